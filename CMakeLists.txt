@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.22)
+project(curious VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(mujoco REQUIRED)
+# Debian's MuJoCo 2.2.2 package names /usr/include/libqhull_r/ as an include path of
+# mujoco::mujoco, which exists only with libqhull-dev. Its headers do not need it: drop
+# the paths that do not exist rather than install a package nothing uses.
+get_target_property(_mujoco_includes mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
+set(_mujoco_existing_includes)
+foreach(_dir IN LISTS _mujoco_includes)
+  if(EXISTS "${_dir}")
+    list(APPEND _mujoco_existing_includes "${_dir}")
+  endif()
+endforeach()
+set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_mujoco_existing_includes}")
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(nlohmann_json REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(Threads REQUIRED)
+
+# Where the shipped model files live, so tests and the program find them
+# without being run from a particular directory.
+set(CURIOUS_MODEL_DIR "${CMAKE_SOURCE_DIR}/models")
+set(CURIOUS_SOURCE_DIR "${CMAKE_SOURCE_DIR}")
+
+enable_testing()
+include(GoogleTest)
+
+# Layers, bottom to top. Each depends only on the ones above it in this list.
+add_subdirectory(src/robot)
+add_subdirectory(src/reactive)
+add_subdirectory(src/agent)
+add_subdirectory(src/experiments)
+add_subdirectory(src/cli)
+
+add_subdirectory(tests)
+add_subdirectory(bench)

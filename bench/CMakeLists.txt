@@ -1,0 +1,1 @@
+# Benchmarks (Google Benchmark). Speed goals live here, never in tests.

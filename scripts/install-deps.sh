@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs the Debian packages curious needs, only those that are missing.
+# Idempotent: a second run installs nothing. Uses sudo only when not root.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config clang-format
+  libmujoco-dev libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
+  nlohmann-json3-dev libcli11-dev
+  libosmesa6-dev libpng-dev
+  libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
+  python3-matplotlib python3-numpy
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"

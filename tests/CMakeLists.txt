@@ -1,0 +1,15 @@
+# One test executable per layer; each folder owns its own list.
+function(curious_add_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    CURIOUS_MODEL_DIR="${CURIOUS_MODEL_DIR}"
+    CURIOUS_SOURCE_DIR="${CURIOUS_SOURCE_DIR}"
+    CURIOUS_BINARY="$<TARGET_FILE:curious>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(robot)
+add_subdirectory(reactive)
+add_subdirectory(agent)
+add_subdirectory(experiments)
