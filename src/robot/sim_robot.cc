@@ -1,0 +1,243 @@
+#include "robot/sim_robot.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <thread>
+
+namespace curious::robot {
+namespace {
+
+constexpr double kDegPerRad = 180.0 / mjPI;
+constexpr double kRadPerDeg = mjPI / 180.0;
+
+double dead_zone(double x, double half_width) {
+  if (x > half_width) return x - half_width;
+  if (x < -half_width) return x + half_width;
+  return 0.0;
+}
+
+}  // namespace
+
+SimRobot::SimRobot(const SimRobotConfig& config)
+    : config_(config), rng_(config.seed), encoder_noise_(0.0, 1.0) {
+  const std::string& path = config.model_path;
+  if (!std::filesystem::exists(path)) {
+    throw RobotError("model file '" + path + "' does not exist");
+  }
+  if (!(config.encoder_noise_deg >= 0.0) || !std::isfinite(config.encoder_noise_deg)) {
+    throw RobotError("encoder_noise_deg must be finite and >= 0");
+  }
+  if (!(config.max_velocity_deg_s > 0.0) || !std::isfinite(config.max_velocity_deg_s)) {
+    throw RobotError("max_velocity_deg_s must be finite and > 0");
+  }
+  char error[1000] = "";
+  model_.reset(mj_loadXML(path.c_str(), nullptr, error, sizeof(error)));
+  if (!model_) {
+    throw RobotError("cannot load model '" + path + "': " + error);
+  }
+  data_.reset(mj_makeData(model_.get()));
+
+  for (int j = 0; j < model_->njnt; ++j) {
+    if (model_->jnt_type[j] != mjJNT_HINGE) {
+      throw RobotError("model '" + path + "': joint " + std::to_string(j) +
+                       " is not a hinge; the simulated robot drives hinge joints only");
+    }
+    const char* name = mj_id2name(model_.get(), mjOBJ_JOINT, j);
+    std::string joint_name = name ? name : "";
+    auto fail = [&](const std::string& what) {
+      throw RobotError("model '" + path + "': joint '" + joint_name + "' " + what);
+    };
+    if (joint_name.empty()) fail("has no name");
+    if (!model_->jnt_limited[j]) fail("has no range (limited=\"true\" is required)");
+    int actuator = -1;
+    for (int a = 0; a < model_->nu; ++a) {
+      if (model_->actuator_trntype[a] == mjTRN_JOINT && model_->actuator_trnid[2 * a] == j) {
+        actuator = a;
+      }
+    }
+    if (actuator < 0) fail("has no motor actuator");
+
+    JointServo servo;
+    servo.qpos_address = model_->jnt_qposadr[j];
+    servo.dof_address = model_->jnt_dofadr[j];
+    servo.actuator = actuator;
+    servo.torque_limit_nm = model_->actuator_ctrllimited[actuator]
+                                ? std::max(std::abs(model_->actuator_ctrlrange[2 * actuator]),
+                                           std::abs(model_->actuator_ctrlrange[2 * actuator + 1]))
+                                : 1e9;
+    servo.lower_rad = model_->jnt_range[2 * j];
+    servo.upper_rad = model_->jnt_range[2 * j + 1];
+    servo.gains = config.default_gains;
+    for (const auto& [fragment, gains] : config.gains_by_name) {
+      if (joint_name.find(fragment) != std::string::npos) {
+        servo.gains = gains;
+        break;
+      }
+    }
+    servo.cable = std::find(config.cable_joints.begin(), config.cable_joints.end(), joint_name) !=
+                  config.cable_joints.end();
+    servos_.push_back(servo);
+    joint_specs_.push_back({joint_name, servo.lower_rad * kDegPerRad, servo.upper_rad * kDegPerRad,
+                            config.max_velocity_deg_s});
+  }
+  std::vector<double> start(servos_.size(), 0.0);
+  for (const auto& [name, value] : config.initial_positions_deg) {
+    if (!std::isfinite(value)) throw RobotError("initial position of '" + name + "' is not finite");
+    start[static_cast<size_t>(joint_index(name))] = value;
+  }
+  reset(start);
+}
+
+void SimRobot::reset(std::span<const double> positions_deg) {
+  if (positions_deg.size() != servos_.size()) {
+    throw RobotError("reset: expected " + std::to_string(servos_.size()) + " positions, got " +
+                     std::to_string(positions_deg.size()));
+  }
+  mj_resetData(model_.get(), data_.get());
+  for (size_t i = 0; i < servos_.size(); ++i) {
+    if (!std::isfinite(positions_deg[i])) {
+      throw RobotError("reset: position of '" + joint_specs_[i].name + "' is not finite");
+    }
+    JointServo& servo = servos_[i];
+    const double q = std::clamp(positions_deg[i] * kRadPerDeg, servo.lower_rad, servo.upper_rad);
+    data_->qpos[servo.qpos_address] = q;
+    servo.mode = Mode::kPosition;
+    servo.command = q;
+    servo.reference_rad = q;
+    servo.reference_vel = 0.0;
+    servo.integral_nm = 0.0;
+  }
+  mj_forward(model_.get(), data_.get());
+  wall_start_ = std::chrono::steady_clock::now();
+  sim_start_s_ = data_->time;
+}
+
+void SimRobot::check_joint(int joint, const char* what) const {
+  if (joint < 0 || joint >= static_cast<int>(servos_.size())) {
+    throw RobotError(std::string(what) + ": no joint with index " + std::to_string(joint));
+  }
+}
+
+void SimRobot::read_encoders(std::span<double> out_deg) {
+  if (out_deg.size() != servos_.size()) {
+    throw RobotError("read_encoders: expected room for " + std::to_string(servos_.size()) +
+                     " joints, got " + std::to_string(out_deg.size()));
+  }
+  for (size_t i = 0; i < servos_.size(); ++i) {
+    out_deg[i] = data_->qpos[servos_[i].qpos_address] * kDegPerRad +
+                 config_.encoder_noise_deg * encoder_noise_(rng_);
+  }
+}
+
+void SimRobot::true_positions(std::span<double> out_deg) const {
+  if (out_deg.size() != servos_.size()) {
+    throw RobotError("true_positions: expected room for " + std::to_string(servos_.size()) +
+                     " joints, got " + std::to_string(out_deg.size()));
+  }
+  for (size_t i = 0; i < servos_.size(); ++i) {
+    out_deg[i] = data_->qpos[servos_[i].qpos_address] * kDegPerRad;
+  }
+}
+
+CommandStatus SimRobot::command_velocity(int joint, double velocity_deg_s) {
+  check_joint(joint, "command_velocity");
+  if (!std::isfinite(velocity_deg_s)) {
+    throw RobotError("command_velocity: velocity for '" + joint_specs_[joint].name +
+                     "' is not finite");
+  }
+  const double limit = config_.max_velocity_deg_s;
+  const double clamped = std::clamp(velocity_deg_s, -limit, limit);
+  JointServo& servo = servos_[joint];
+  if (servo.mode != Mode::kVelocity) {
+    // Switching mode starts the reference from where the joint is, as a board does,
+    // so the switch itself does not jerk the joint.
+    servo.reference_rad = data_->qpos[servo.qpos_address];
+    servo.mode = Mode::kVelocity;
+  }
+  servo.command = clamped * kRadPerDeg;
+  return clamped == velocity_deg_s ? CommandStatus::kApplied : CommandStatus::kClamped;
+}
+
+CommandStatus SimRobot::command_position(int joint, double position_deg) {
+  check_joint(joint, "command_position");
+  if (!std::isfinite(position_deg)) {
+    throw RobotError("command_position: position for '" + joint_specs_[joint].name +
+                     "' is not finite");
+  }
+  const JointSpec& spec = joint_specs_[joint];
+  const double clamped = std::clamp(position_deg, spec.lower_deg, spec.upper_deg);
+  JointServo& servo = servos_[joint];
+  if (servo.mode != Mode::kPosition) {
+    servo.reference_rad = data_->qpos[servo.qpos_address];
+    servo.mode = Mode::kPosition;
+  }
+  servo.command = clamped * kRadPerDeg;
+  return clamped == position_deg ? CommandStatus::kApplied : CommandStatus::kClamped;
+}
+
+void SimRobot::update_servo(JointServo& servo) {
+  const double dt = model_->opt.timestep;
+  const double q = data_->qpos[servo.qpos_address];
+  const double qdot = data_->qvel[servo.dof_address];
+  const double max_step = config_.max_velocity_deg_s * kRadPerDeg * dt;
+  const double max_error = config_.max_following_error_deg * kRadPerDeg;
+
+  double previous = servo.reference_rad;
+  if (servo.mode == Mode::kVelocity) {
+    servo.reference_rad += servo.command * dt;
+  } else {
+    servo.reference_rad += std::clamp(servo.command - servo.reference_rad, -max_step, max_step);
+  }
+  servo.reference_rad = std::clamp(servo.reference_rad, q - max_error, q + max_error);
+  servo.reference_rad = std::clamp(servo.reference_rad, servo.lower_rad, servo.upper_rad);
+  servo.reference_vel = (servo.reference_rad - previous) / dt;
+
+  // Through a cable the motor feels the joint only once the slack is taken up, so the
+  // spring and the integral both act on the error outside the backlash band.
+  double error = servo.reference_rad - q;
+  double stiffness = servo.gains.kp_nm_per_rad;
+  if (servo.cable) {
+    error = dead_zone(error, config_.cable_backlash_deg * kRadPerDeg);
+    stiffness = config_.cable_stiffness_nm_per_rad;
+  }
+  servo.integral_nm = std::clamp(servo.integral_nm + servo.gains.ki_nm_per_rad_s * error * dt,
+                                 -servo.torque_limit_nm, servo.torque_limit_nm);
+  const double torque = stiffness * error + servo.integral_nm +
+                        servo.gains.kd_nm_s_per_rad * (servo.reference_vel - qdot);
+  // MuJoCo clamps ctrl to the actuator's ctrlrange: that is the motor's torque limit.
+  data_->ctrl[servo.actuator] = torque;
+}
+
+void SimRobot::step() {
+  for (JointServo& servo : servos_) update_servo(servo);
+  mj_step(model_.get(), data_.get());
+}
+
+void SimRobot::advance(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0.0) {
+    throw RobotError("advance: duration must be finite and >= 0");
+  }
+  const double dt = model_->opt.timestep;
+  const long steps = std::lround(seconds / dt);
+  for (long i = 0; i < steps; ++i) step();
+  if (config_.pacing == Pacing::kRealTime) {
+    const auto due = wall_start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                       std::chrono::duration<double>(data_->time - sim_start_s_));
+    std::this_thread::sleep_until(due);
+  }
+}
+
+std::vector<Contact> SimRobot::contacts() const {
+  std::vector<Contact> result;
+  for (int i = 0; i < data_->ncon; ++i) {
+    const mjContact& contact = data_->contact[i];
+    if (contact.dist > 0.0) continue;
+    const char* body1 = mj_id2name(model_.get(), mjOBJ_BODY, model_->geom_bodyid[contact.geom1]);
+    const char* body2 = mj_id2name(model_.get(), mjOBJ_BODY, model_->geom_bodyid[contact.geom2]);
+    result.push_back({body1 ? body1 : "", body2 ? body2 : "", -contact.dist});
+  }
+  return result;
+}
+
+}  // namespace curious::robot

@@ -1,0 +1,138 @@
+// The simulated iCub hardware: a MuJoCo model behind the Robot interface.
+//
+// It stands in for the joint boards of a real robot. Each joint has a servo that
+// integrates the commanded velocity (or moves toward the commanded position) into a
+// reference, and a PD law with a torque limit that pulls the joint toward it. Joints
+// named in `cable_joints` are driven through an elastic, slightly slack cable: a softer
+// spring with backlash, so with the joint's own friction the same command from slightly
+// different starts ends in slightly different places, as on the real iCub's shoulder.
+// Encoders add Gaussian noise. Every random effect draws from one seeded generator.
+//
+// Units: degrees and degrees per second at the interface (like the iCub); radians inside
+// MuJoCo; torques in N m; time in seconds of simulated time.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "robot/robot.h"
+
+namespace curious::robot {
+
+enum class Pacing {
+  kAsFastAsPossible,  // simulated time runs as fast as the machine allows
+  kRealTime,          // advance() waits so simulated time keeps pace with the wall clock
+};
+
+// PID gains of one joint's servo: torque = kp * position error + kd * velocity error
+// + the integral term, which lets a joint hold its reference against gravity as the
+// iCub's boards do. The integral is limited to the motor's torque limit.
+struct ServoGains {
+  double kp_nm_per_rad = 200.0;
+  double kd_nm_s_per_rad = 4.0;
+  double ki_nm_per_rad_s = 0.0;
+};
+
+// Everything about the simulated hardware that does not change while it runs.
+struct SimRobotConfig {
+  std::string model_path;  // an MJCF file with one motor actuator per hinge joint
+  std::uint64_t seed = 1;
+  double encoder_noise_deg = 0.1;  // standard deviation of each encoder reading
+  Pacing pacing = Pacing::kAsFastAsPossible;
+  double max_velocity_deg_s = 100.0;  // velocity commands are clamped to this
+  // The servo reference may run ahead of the joint by at most this much, as a real
+  // board's following-error limit, so a blocked joint does not wind up a huge torque.
+  double max_following_error_deg = 6.0;
+  // Gains per joint, chosen by the first matching name fragment; `default_gains` else.
+  std::vector<std::pair<std::string, ServoGains>> gains_by_name = {
+      {"torso", {600.0, 12.0, 1500.0}}, {"shoulder", {250.0, 5.0, 500.0}},
+      {"elbow", {120.0, 2.0, 250.0}},   {"wrist_prosup", {20.0, 0.2, 20.0}},
+      {"wrist", {10.0, 0.08, 10.0}},
+  };
+  ServoGains default_gains = {};
+  // Joints driven through an elastic cable: a softer spring and a slack (backlash) band.
+  std::vector<std::string> cable_joints = {"r_shoulder_pitch", "r_shoulder_roll", "r_shoulder_yaw",
+                                           "l_shoulder_pitch", "l_shoulder_roll", "l_shoulder_yaw"};
+  double cable_stiffness_nm_per_rad = 80.0;
+  double cable_backlash_deg = 0.4;
+  // Starting pose by joint name, degrees; joints not named start at 0 clamped into range.
+  std::vector<std::pair<std::string, double>> initial_positions_deg = {};
+};
+
+class SimRobot final : public Robot {
+ public:
+  // Loads the model and checks that every hinge joint is limited and has a motor.
+  // Throws RobotError with a one-line message naming the file and what is wrong.
+  explicit SimRobot(const SimRobotConfig& config);
+  ~SimRobot() override = default;
+  SimRobot(const SimRobot&) = delete;
+  SimRobot& operator=(const SimRobot&) = delete;
+
+  const std::vector<JointSpec>& joints() const override { return joint_specs_; }
+  void read_encoders(std::span<double> out_deg) override;
+  CommandStatus command_velocity(int joint, double velocity_deg_s) override;
+  CommandStatus command_position(int joint, double position_deg) override;
+  void advance(double seconds) override;
+  double time_s() const override { return data_->time; }
+  std::vector<Contact> contacts() const override;
+
+  // Puts every joint at `positions_deg` (clamped into range), at rest, holding there.
+  void reset(std::span<const double> positions_deg);
+
+  // The true joint positions, degrees, without encoder noise: for tests and recording,
+  // not for controllers, which see only encoders.
+  void true_positions(std::span<double> out_deg) const;
+
+  // Read-only access for rendering and benchmarks.
+  const mjModel* model() const { return model_.get(); }
+  const mjData* data() const { return data_.get(); }
+  double timestep_s() const { return model_->opt.timestep; }
+
+  // One physics step with the servos: what advance() repeats.
+  void step();
+
+ private:
+  enum class Mode { kVelocity, kPosition };
+  struct JointServo {
+    int qpos_address = 0;
+    int dof_address = 0;
+    int actuator = 0;
+    double lower_rad = 0.0;
+    double upper_rad = 0.0;
+    ServoGains gains;
+    bool cable = false;
+    Mode mode = Mode::kPosition;
+    double command = 0.0;          // rad/s in velocity mode, rad in position mode
+    double reference_rad = 0.0;    // where the servo pulls the joint
+    double reference_vel = 0.0;    // rad/s
+    double integral_nm = 0.0;      // the integral term's torque
+    double torque_limit_nm = 0.0;  // from the actuator's ctrlrange
+  };
+
+  void check_joint(int joint, const char* what) const;
+  void update_servo(JointServo& servo);
+
+  SimRobotConfig config_;
+  struct ModelDeleter {
+    void operator()(mjModel* m) const { mj_deleteModel(m); }
+  };
+  struct DataDeleter {
+    void operator()(mjData* d) const { mj_deleteData(d); }
+  };
+  std::unique_ptr<mjModel, ModelDeleter> model_;  // what does not change
+  std::unique_ptr<mjData, DataDeleter> data_;     // what changes each step
+  std::vector<JointSpec> joint_specs_;
+  std::vector<JointServo> servos_;
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> encoder_noise_;
+  std::chrono::steady_clock::time_point wall_start_;
+  double sim_start_s_ = 0.0;
+};
+
+}  // namespace curious::robot

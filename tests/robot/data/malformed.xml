@@ -1,0 +1,3 @@
+<mujoco model="broken">
+  <worldbody>
+    <body name="x">
