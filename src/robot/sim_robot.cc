@@ -36,6 +36,12 @@ SimRobot::SimRobot(const SimRobotConfig& config)
   if (!model_) {
     throw RobotError("cannot load model '" + path + "': " + error);
   }
+  if (config.timestep_s != 0.0) {
+    if (!std::isfinite(config.timestep_s) || config.timestep_s < 1e-4 || config.timestep_s > 0.02) {
+      throw RobotError("timestep_s must be within [0.0001, 0.02] seconds (or 0 for the model's)");
+    }
+    model_->opt.timestep = config.timestep_s;
+  }
   data_.reset(mj_makeData(model_.get()));
 
   for (int j = 0; j < model_->njnt; ++j) {

@@ -45,6 +45,7 @@ struct SimRobotConfig {
   std::uint64_t seed = 1;
   double encoder_noise_deg = 0.1;  // standard deviation of each encoder reading
   Pacing pacing = Pacing::kAsFastAsPossible;
+  double timestep_s = 0.0;            // physics step; 0 keeps the model file's <option timestep>
   double max_velocity_deg_s = 100.0;  // velocity commands are clamped to this
   // The servo reference may run ahead of the joint by at most this much, as a real
   // board's following-error limit, so a blocked joint does not wind up a huge torque.

@@ -1,0 +1,262 @@
+#include "reactive/controller.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace curious::reactive {
+namespace {
+
+double saturating_spring(const SaturatingSpring& spring, double error) {
+  return spring.max_force * error / (spring.max_force / spring.stiffness + std::abs(error));
+}
+
+}  // namespace
+
+ReactiveController::ReactiveController(robot::Robot& robot, const ReactiveConfig& config)
+    : robot_(robot), config_(config) {
+  validate(config_);
+  const auto& specs = robot_.joints();
+  const size_t n = specs.size();
+  std::vector<std::string> names;
+  for (const auto& spec : specs) names.push_back(spec.name);
+  geometry_ =
+      std::make_unique<GeometricModel>(config_.model_path, names, config_.envelope_margin_m);
+
+  auto joint_of = [&](const std::string& name, const std::string& where) {
+    for (size_t i = 0; i < n; ++i) {
+      if (specs[i].name == name) return static_cast<int>(i);
+    }
+    throw std::invalid_argument("reactive config: " + where + " names joint '" + name +
+                                "', which the robot does not have");
+  };
+
+  part_of_joint_.assign(n, -1);
+  for (const auto& spec : config_.parts) {
+    Part part;
+    part.name = spec.name;
+    for (const auto& joint : spec.joints) {
+      const int index = joint_of(joint, "part '" + spec.name + "'");
+      part.joints.push_back(index);
+      part_of_joint_[index] = static_cast<int>(parts_.size());
+    }
+    parts_.push_back(std::move(part));
+  }
+  for (const auto& rule : config_.constraints) {
+    Rule r;
+    double norm_sq = 0.0;
+    for (const auto& [joint, coefficient] : rule.coefficients) {
+      r.coefficients.emplace_back(joint_of(joint, "constraint '" + rule.name + "'"), coefficient);
+      norm_sq += coefficient * coefficient;
+    }
+    r.offset = rule.offset;
+    r.norm = std::sqrt(norm_sq);
+    if (!rule.active_above_joint.empty()) {
+      r.active_above_joint = joint_of(rule.active_above_joint, "constraint '" + rule.name + "'");
+      r.active_above_deg = rule.active_above_deg;
+    }
+    rules_.push_back(r);
+    constraint_names_.push_back(rule.name);
+  }
+
+  q_.assign(n, 0.0);
+  v_.assign(n, 0.0);
+  a_.assign(n, 0.0);
+  for (auto* terms : {&forces_.attractor, &forces_.joint_limits, &forces_.constraints,
+                      &forces_.fields, &forces_.total}) {
+    terms->assign(n, 0.0);
+  }
+  robot_.read_encoders(q_);
+  hold_deg_ = q_;
+  for (Part& part : parts_) {
+    for (int joint : part.joints) part.attractor_deg.push_back(q_[joint]);
+  }
+}
+
+const std::string& ReactiveController::part_name(int part) const {
+  return parts_.at(static_cast<size_t>(part)).name;
+}
+
+int ReactiveController::part_index(const std::string& name) const {
+  std::string known;
+  for (size_t i = 0; i < parts_.size(); ++i) {
+    if (parts_[i].name == name) return static_cast<int>(i);
+    known += (i ? ", " : "") + parts_[i].name;
+  }
+  throw std::invalid_argument("unknown body part '" + name + "' (known: " + known + ")");
+}
+
+const std::vector<int>& ReactiveController::part_joints(int part) const {
+  return parts_.at(static_cast<size_t>(part)).joints;
+}
+
+bool ReactiveController::action_running(int part) const {
+  return parts_.at(static_cast<size_t>(part)).running;
+}
+
+void ReactiveController::start_action(int part_index, std::span<const double> attractor_deg) {
+  if (part_index < 0 || part_index >= part_count()) {
+    throw std::invalid_argument("no body part with index " + std::to_string(part_index));
+  }
+  Part& part = parts_[static_cast<size_t>(part_index)];
+  if (attractor_deg.size() != part.joints.size()) {
+    throw std::invalid_argument("attractor for '" + part.name + "' needs " +
+                                std::to_string(part.joints.size()) + " values, got " +
+                                std::to_string(attractor_deg.size()));
+  }
+  for (size_t i = 0; i < attractor_deg.size(); ++i) {
+    if (!std::isfinite(attractor_deg[i])) {
+      throw std::invalid_argument("attractor for '" + part.name + "' joint '" +
+                                  robot_.joints()[part.joints[i]].name + "' is not finite");
+    }
+  }
+  part.attractor_deg.assign(attractor_deg.begin(), attractor_deg.end());
+  part.running = true;
+  part.outcome = ActionOutcome{};
+  part.outcome.part = part_index;
+  part.outcome.attractor_deg = part.attractor_deg;
+  part.outcome.started_s = robot_.time_s();
+}
+
+std::vector<double> ReactiveController::constraint_margins(std::span<const double> q) const {
+  std::vector<double> margins;
+  margins.reserve(rules_.size());
+  for (const Rule& rule : rules_) {
+    if (rule.active_above_joint >= 0 && !(q[rule.active_above_joint] > rule.active_above_deg)) {
+      margins.push_back(std::numeric_limits<double>::infinity());
+      continue;
+    }
+    double value = rule.offset;
+    for (const auto& [joint, coefficient] : rule.coefficients) value += coefficient * q[joint];
+    margins.push_back(value / rule.norm);
+  }
+  return margins;
+}
+
+void ReactiveController::compute_forces() {
+  const auto& specs = robot_.joints();
+  const size_t n = specs.size();
+  std::fill(forces_.constraints.begin(), forces_.constraints.end(), 0.0);
+  std::fill(forces_.fields.begin(), forces_.fields.end(), 0.0);
+
+  for (size_t i = 0; i < n; ++i) {
+    const int part = part_of_joint_[i];
+    double target = hold_deg_[i];
+    if (part >= 0) {
+      const Part& p = parts_[static_cast<size_t>(part)];
+      const auto it = std::find(p.joints.begin(), p.joints.end(), static_cast<int>(i));
+      target = p.attractor_deg[static_cast<size_t>(it - p.joints.begin())];
+    }
+    forces_.attractor[i] = saturating_spring(config_.attractor, target - q_[i]);
+
+    // Joint limits: zero outside the band, linear within it, and on beyond the limit.
+    const double band = config_.joint_limit_band_deg;
+    const double slope = config_.joint_limit_max_force / band;
+    double limit_force = 0.0;
+    const double above_lower = q_[i] - specs[i].lower_deg;
+    const double below_upper = specs[i].upper_deg - q_[i];
+    if (above_lower < band) limit_force += slope * (band - above_lower);
+    if (below_upper < band) limit_force -= slope * (band - below_upper);
+    forces_.joint_limits[i] = limit_force;
+  }
+
+  const auto margins = constraint_margins(q_);
+  const double band = config_.constraint_band_deg;
+  for (size_t r = 0; r < rules_.size(); ++r) {
+    if (!(margins[r] < band)) continue;
+    const double magnitude = config_.constraint_max_force * (band - margins[r]) / band;
+    for (const auto& [joint, coefficient] : rules_[r].coefficients) {
+      forces_.constraints[joint] += magnitude * coefficient / rules_[r].norm;
+    }
+  }
+
+  geometry_->set_positions(q_);
+  geometry_->add_field_forces(config_.field_stiffness, config_.field_max_force, forces_.fields);
+  for (double& f : forces_.fields) {
+    f = std::clamp(f, -config_.field_max_joint_force, config_.field_max_joint_force);
+  }
+
+  for (size_t i = 0; i < n; ++i) {
+    forces_.total[i] =
+        forces_.attractor[i] + forces_.joint_limits[i] + forces_.constraints[i] + forces_.fields[i];
+  }
+}
+
+std::vector<ActionOutcome> ReactiveController::tick() {
+  const double dt = period_s();
+  robot_.read_encoders(q_);
+  compute_forces();
+  const size_t n = q_.size();
+  for (size_t i = 0; i < n; ++i) {
+    a_[i] = (-config_.damping * v_[i] + forces_.total[i]) / config_.mass;
+    v_[i] = std::clamp(v_[i] + a_[i] * dt, -config_.max_velocity_deg_s, config_.max_velocity_deg_s);
+    robot_.command_velocity(static_cast<int>(i), v_[i]);
+  }
+
+  // Note what pushed back on each running action before time moves on.
+  const auto margins = constraint_margins(q_);
+  for (Part& part : parts_) {
+    if (!part.running) continue;
+    bool field_on_part = false;
+    for (int joint : part.joints) {
+      const auto& spec = robot_.joints()[joint];
+      if (q_[joint] - spec.lower_deg < config_.joint_limit_band_deg ||
+          spec.upper_deg - q_[joint] < config_.joint_limit_band_deg) {
+        part.outcome.joint_limits.insert(spec.name);
+      }
+      field_on_part = field_on_part || forces_.fields[joint] != 0.0;
+    }
+    for (size_t r = 0; r < rules_.size(); ++r) {
+      if (!(margins[r] < config_.constraint_band_deg)) continue;
+      for (const auto& [joint, coefficient] : rules_[r].coefficients) {
+        if (part_of_joint_[joint] == part.outcome.part && coefficient != 0.0) {
+          part.outcome.constraints.insert(constraint_names_[r]);
+          break;
+        }
+      }
+    }
+    if (field_on_part) {
+      for (const FieldContact& c : geometry_->field_contacts()) {
+        part.outcome.fields.insert(geometry_->body_name(c.body1) + "|" +
+                                   geometry_->body_name(c.body2));
+      }
+    }
+  }
+
+  robot_.advance(dt);
+
+  std::vector<ActionOutcome> ended;
+  const double now = robot_.time_s();
+  for (Part& part : parts_) {
+    if (!part.running) continue;
+    bool still = true;
+    for (int joint : part.joints) {
+      still = still && std::abs(v_[joint]) < config_.settle_velocity_deg_s &&
+              std::abs(a_[joint]) < config_.settle_acceleration_deg_s2;
+    }
+    const double duration = now - part.outcome.started_s;
+    const bool timed_out = duration >= config_.action_timeout_s - 1e-9;
+    if (!still && !timed_out) continue;
+    part.running = false;
+    part.outcome.end = still ? ActionEnd::kSettled : ActionEnd::kTimedOut;
+    part.outcome.duration_s = duration;
+    part.outcome.final_deg.clear();
+    for (int joint : part.joints) part.outcome.final_deg.push_back(q_[joint]);
+    ended.push_back(part.outcome);
+  }
+  return ended;
+}
+
+ActionOutcome ReactiveController::run_action(int part, std::span<const double> attractor_deg,
+                                             std::vector<ActionOutcome>* others) {
+  start_action(part, attractor_deg);
+  while (true) {
+    for (ActionOutcome& outcome : tick()) {
+      if (outcome.part == part) return outcome;
+      if (others) others->push_back(std::move(outcome));
+    }
+  }
+}
+
+}  // namespace curious::reactive

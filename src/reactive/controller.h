@@ -1,0 +1,121 @@
+// The reactive controller: the paper's MoBeE (section 2.1, Figures 1-2).
+//
+// Inputs: the robot's encoders (through the Robot interface) and one attractor q* per
+// body part. Output: joint velocity commands streamed to the robot at a fixed rate.
+// Each tick integrates, per joint (M = mass, C = damping, degrees):
+//     M a = -C v + f_attractor(q* - q) + f_joint_limits(q) + f_constraints(q) + f_fields(q)
+//     v  <- v + a dt,   command v
+// An action sets one part's attractor and ends when that part settles (|a| and |v| below
+// thresholds) or times out. Parts run actions independently, in the same loop.
+// It knows nothing of learning agents; it sees the robot only through Robot.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <set>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "reactive/geometric_model.h"
+#include "reactive/reactive_config.h"
+#include "robot/robot.h"
+
+namespace curious::reactive {
+
+enum class ActionEnd { kSettled, kTimedOut };
+
+// What one action did.
+struct ActionOutcome {
+  int part = -1;
+  ActionEnd end = ActionEnd::kSettled;
+  std::vector<double> attractor_deg;  // the part's q*, its joints' order
+  std::vector<double> final_deg;      // encoders of the part's joints at the end
+  double started_s = 0.0;             // robot time
+  double duration_s = 0.0;
+  // What pushed back on the way: joint names whose limit band was entered, constraint
+  // names whose band was entered, and "body1|body2" pairs whose envelopes overlapped.
+  std::set<std::string> joint_limits;
+  std::set<std::string> constraints;
+  std::set<std::string> fields;
+};
+
+// The forces of the last tick, per joint (the robot's joint order), for inspection.
+struct ForceTerms {
+  std::vector<double> attractor, joint_limits, constraints, fields, total;
+};
+
+class ReactiveController {
+ public:
+  // Checks the configuration against the robot: every part's joint must exist, every
+  // constraint's joints too. Throws std::invalid_argument / std::runtime_error with one
+  // line. The attractors start at the robot's current positions, so nothing moves.
+  ReactiveController(robot::Robot& robot, const ReactiveConfig& config);
+
+  const ReactiveConfig& config() const { return config_; }
+  int part_count() const { return static_cast<int>(parts_.size()); }
+  const std::string& part_name(int part) const;
+  // Throws std::invalid_argument naming the part and listing the known ones.
+  int part_index(const std::string& name) const;
+  // Robot joint indices of a part's joints.
+  const std::vector<int>& part_joints(int part) const;
+
+  // Sets a part's attractor (degrees, one per joint of the part) and starts an action.
+  // Refuses non-finite values and wrong sizes (std::invalid_argument); then nothing
+  // changes. Values beyond the joint ranges are allowed: the fields keep the robot safe.
+  void start_action(int part, std::span<const double> attractor_deg);
+  bool action_running(int part) const;
+
+  // One control period: read encoders, compute forces, command velocities, let the
+  // robot advance by 1 / control_rate_hz. Returns the actions that ended in this tick.
+  std::vector<ActionOutcome> tick();
+
+  // Runs ticks until the part's action ends; other parts keep moving meanwhile (their
+  // outcomes, if they end too, are appended to `others` when given).
+  ActionOutcome run_action(int part, std::span<const double> attractor_deg,
+                           std::vector<ActionOutcome>* others = nullptr);
+
+  // Latest encoder readings (degrees, robot order) and the latest force terms.
+  std::span<const double> positions_deg() const { return q_; }
+  std::span<const double> velocities_deg_s() const { return v_; }
+  const ForceTerms& forces() const { return forces_; }
+  const GeometricModel& geometric_model() const { return *geometry_; }
+  double period_s() const { return 1.0 / config_.control_rate_hz; }
+  robot::Robot& robot() { return robot_; }
+
+  // The margin of every enforced rule at q (degrees, distance to the boundary in joint
+  // space; negative when broken). Inactive conditional rules report +infinity.
+  std::vector<double> constraint_margins(std::span<const double> q_deg) const;
+  const std::vector<std::string>& constraint_names() const { return constraint_names_; }
+
+ private:
+  struct Part {
+    std::string name;
+    std::vector<int> joints;
+    std::vector<double> attractor_deg;
+    bool running = false;
+    ActionOutcome outcome;
+  };
+  struct Rule {
+    std::vector<std::pair<int, double>> coefficients;  // robot joint index, coefficient
+    double offset = 0.0;
+    double norm = 1.0;
+    int active_above_joint = -1;
+    double active_above_deg = 0.0;
+  };
+
+  void compute_forces();
+
+  robot::Robot& robot_;
+  ReactiveConfig config_;
+  std::unique_ptr<GeometricModel> geometry_;
+  std::vector<Part> parts_;
+  std::vector<int> part_of_joint_;  // -1 for joints no part owns (held where they are)
+  std::vector<double> hold_deg_;    // attractor of joints no part owns
+  std::vector<Rule> rules_;
+  std::vector<std::string> constraint_names_;
+  std::vector<double> q_, v_, a_;
+  ForceTerms forces_;
+};
+
+}  // namespace curious::reactive

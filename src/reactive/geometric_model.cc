@@ -1,0 +1,123 @@
+#include "reactive/geometric_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+namespace curious::reactive {
+namespace {
+constexpr double kRadPerDeg = mjPI / 180.0;
+}
+
+GeometricModel::GeometricModel(const std::string& model_path,
+                               const std::vector<std::string>& joint_names,
+                               double envelope_margin_m)
+    : envelope_margin_m_(envelope_margin_m) {
+  if (!std::filesystem::exists(model_path)) {
+    throw std::runtime_error("geometric model '" + model_path + "' does not exist");
+  }
+  char error[1000] = "";
+  model_ = mj_loadXML(model_path.c_str(), nullptr, error, sizeof(error));
+  if (!model_)
+    throw std::runtime_error("cannot load geometric model '" + model_path + "': " + error);
+  data_ = mj_makeData(model_);
+
+  dof_to_joint_.assign(static_cast<size_t>(model_->nv), -1);
+  for (size_t i = 0; i < joint_names.size(); ++i) {
+    const int j = mj_name2id(model_, mjOBJ_JOINT, joint_names[i].c_str());
+    if (j < 0 || model_->jnt_type[j] != mjJNT_HINGE) {
+      mj_deleteData(data_);
+      mj_deleteModel(model_);
+      throw std::runtime_error("geometric model '" + model_path + "' has no hinge joint '" +
+                               joint_names[i] + "'");
+    }
+    joint_qpos_.push_back(model_->jnt_qposadr[j]);
+    dof_to_joint_[static_cast<size_t>(model_->jnt_dofadr[j])] = static_cast<int>(i);
+  }
+  // A body that moves with some joint carries an envelope; the rest are obstacles.
+  robot_geom_.assign(static_cast<size_t>(model_->ngeom), 0);
+  for (int g = 0; g < model_->ngeom; ++g) {
+    const int body = model_->geom_bodyid[g];
+    robot_geom_[g] = model_->body_weldid[body] != 0;
+    // Contacts must be generated up to the widest envelope sum, whichever way MuJoCo
+    // combines the two geoms' margins; the overlap is computed here, not by MuJoCo.
+    model_->geom_margin[g] = 2.0 * envelope_margin_m;
+    model_->geom_gap[g] = 2.0 * envelope_margin_m;
+  }
+  jacobian1_.resize(3 * static_cast<size_t>(model_->nv));
+  jacobian2_.resize(3 * static_cast<size_t>(model_->nv));
+}
+
+GeometricModel::~GeometricModel() {
+  mj_deleteData(data_);
+  mj_deleteModel(model_);
+}
+
+void GeometricModel::set_positions(std::span<const double> q_deg) {
+  if (q_deg.size() != joint_qpos_.size()) {
+    throw std::invalid_argument("geometric model: expected " + std::to_string(joint_qpos_.size()) +
+                                " joint positions, got " + std::to_string(q_deg.size()));
+  }
+  for (size_t i = 0; i < joint_qpos_.size(); ++i)
+    data_->qpos[joint_qpos_[i]] = q_deg[i] * kRadPerDeg;
+  mj_kinematics(model_, data_);
+  mj_comPos(model_, data_);  // the Jacobians read cdof and subtree_com
+  mj_collision(model_, data_);
+
+  contacts_.clear();
+  for (int i = 0; i < data_->ncon; ++i) {
+    const mjContact& c = data_->contact[i];
+    const double envelopes = envelope_margin_m_ * (robot_geom_[c.geom1] + robot_geom_[c.geom2]);
+    const double overlap = envelopes - c.dist;
+    if (overlap <= 0.0) continue;
+    FieldContact contact;
+    contact.body1 = model_->geom_bodyid[c.geom1];
+    contact.body2 = model_->geom_bodyid[c.geom2];
+    contact.distance_m = c.dist;
+    contact.overlap_m = overlap;
+    for (int k = 0; k < 3; ++k) {
+      contact.normal[k] = c.frame[k];
+      contact.point[k] = c.pos[k];
+    }
+    contacts_.push_back(contact);
+  }
+}
+
+double GeometricModel::add_field_forces(double stiffness, double max_force, std::span<double> out) {
+  if (out.size() != joint_qpos_.size()) {
+    throw std::invalid_argument("geometric model: field forces need one entry per joint");
+  }
+  double largest = 0.0;
+  const int nv = model_->nv;
+  for (const FieldContact& c : contacts_) {
+    const double force = max_force * c.overlap_m / (max_force / stiffness + c.overlap_m);
+    largest = std::max(largest, force);
+    mj_jac(model_, data_, jacobian1_.data(), nullptr, c.point, c.body1);
+    mj_jac(model_, data_, jacobian2_.data(), nullptr, c.point, c.body2);
+    for (int dof = 0; dof < nv; ++dof) {
+      const int joint = dof_to_joint_[dof];
+      if (joint < 0) continue;
+      // Body2 is pushed along +normal, body1 along -normal: tau = (J2 - J1)^T n f.
+      double along = 0.0;
+      for (int k = 0; k < 3; ++k) {
+        along += (jacobian2_[k * nv + dof] - jacobian1_[k * nv + dof]) * c.normal[k];
+      }
+      out[joint] += along * force;
+    }
+  }
+  return largest;
+}
+
+std::string GeometricModel::body_name(int body) const {
+  const char* name = mj_id2name(model_, mjOBJ_BODY, body);
+  return name ? name : "body" + std::to_string(body);
+}
+
+void GeometricModel::site_position(const std::string& site, double out[3]) const {
+  const int id = mj_name2id(model_, mjOBJ_SITE, site.c_str());
+  if (id < 0) throw std::invalid_argument("geometric model has no site '" + site + "'");
+  for (int k = 0; k < 3; ++k) out[k] = data_->site_xpos[3 * id + k];
+}
+
+}  // namespace curious::reactive

@@ -1,0 +1,71 @@
+// The reactive layer's own kinematic and geometric model of the robot and its known
+// surroundings (the paper's Figure 2, top). It is driven by the encoder stream, never by
+// a simulator's internal state: a second MuJoCo model on the same MJCF, used for forward
+// kinematics, Jacobians and collision detection only, and never stepped.
+//
+// Every robot geom carries an envelope (a "field") `envelope_margin_m` thick. Where the
+// envelopes of two bodies that may collide overlap (self-collision, or a robot body and
+// an obstacle, which has no envelope of its own), the model reports the overlap and turns
+// it into joint forces through the Jacobian transpose.
+//
+// Units: joint positions in degrees in, metres for lengths, the robot's root frame.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace curious::reactive {
+
+struct FieldContact {
+  int body1 = -1;  // body ids in the geometric model
+  int body2 = -1;
+  double distance_m = 0.0;       // between the bodies' surfaces; negative when they intersect
+  double overlap_m = 0.0;        // how deep the envelopes overlap, > 0
+  double normal[3] = {0, 0, 0};  // from body1 toward body2
+  double point[3] = {0, 0, 0};   // where, root frame
+};
+
+class GeometricModel {
+ public:
+  // `joint_names` are the robot interface's joints in its order; each must exist in the
+  // model as a hinge. Throws std::runtime_error with one line naming what is wrong.
+  GeometricModel(const std::string& model_path, const std::vector<std::string>& joint_names,
+                 double envelope_margin_m);
+  ~GeometricModel();
+  GeometricModel(const GeometricModel&) = delete;
+  GeometricModel& operator=(const GeometricModel&) = delete;
+
+  // Sets the configuration (degrees, one per joint in the constructor's order) and
+  // updates kinematics and the envelope contacts.
+  void set_positions(std::span<const double> q_deg);
+
+  // The envelope overlaps at the current configuration.
+  const std::vector<FieldContact>& field_contacts() const { return contacts_; }
+
+  // Joint forces (per joint, the constructor's order) of the collision fields: each
+  // overlap pushes the two bodies apart along the normal with an operational-space
+  // force  f_max o / (f_max / k + o), mapped through the Jacobian transpose (m/rad).
+  // Adds into `out`; returns the largest operational-space force applied.
+  double add_field_forces(double stiffness, double max_force, std::span<double> out);
+
+  std::string body_name(int body) const;
+  // Position of a named site, root frame, metres; throws for an unknown site.
+  void site_position(const std::string& site, double out[3]) const;
+  const mjModel* model() const { return model_; }
+
+ private:
+  mjModel* model_ = nullptr;
+  mjData* data_ = nullptr;
+  double envelope_margin_m_;
+  std::vector<int> joint_qpos_;    // qpos address of each robot joint
+  std::vector<int> dof_to_joint_;  // robot joint index of each model dof, -1 if none
+  std::vector<char> robot_geom_;   // whether a geom belongs to a body that moves
+  std::vector<FieldContact> contacts_;
+  std::vector<double> jacobian1_, jacobian2_;
+};
+
+}  // namespace curious::reactive

@@ -1,0 +1,108 @@
+// The reactive layer's configuration: every parameter of the attractor dynamics and
+// of the repulsive force fields, in one place. The layer is the paper's MoBeE: it
+// integrates, per joint,
+//     M a = -C v + f_attractor + f_joint_limits + f_constraints + f_collisions
+// at a fixed rate and streams v to the robot as velocity commands.
+//
+// Units: joint quantities in degrees (positions, margins), degrees per second
+// (velocities), degrees per second squared (accelerations); "forces" are in those
+// joint-space units with M = 1, as in the original layer. Collision envelopes are in
+// metres, in the frame of the geometric model's world (the robot's root frame).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace curious::reactive {
+
+// A named group of joints that has its own attractor and runs its own actions.
+struct BodyPartSpec {
+  std::string name;                 // e.g. "right_arm"
+  std::vector<std::string> joints;  // joint names at the robot interface
+};
+
+// One half-space rule  sum_i coefficient_i * q_i + offset >= 0  (q in degrees).
+// When `active_above_joint` is set, the rule holds only while that joint's position
+// exceeds `active_above_deg` (the iCub's forearm rule: elbow above 90 degrees).
+struct LinearConstraint {
+  std::string name;
+  std::vector<std::pair<std::string, double>> coefficients;
+  double offset = 0.0;
+  std::string active_above_joint;
+  double active_above_deg = 0.0;
+};
+
+// A saturating spring  f = f_max e / (f_max / k + |e|): linear (k e) near zero,
+// never beyond f_max.
+struct SaturatingSpring {
+  double stiffness = 50.0;  // k, force per degree
+  double max_force = 1000.0;
+};
+
+struct ReactiveConfig {
+  // Geometric model: the MJCF of the robot and its known surroundings (the layer's own
+  // copy; it reads only kinematics and geometry from it, never the simulator's state).
+  std::string model_path;
+
+  double control_rate_hz = 50.0;
+  double mass = 1.0;  // M, per joint
+  // C, per joint. The original layer used 50; with M = 1 and k = 50 that puts the slow
+  // pole at 1/s and actions take twice as long to settle. 25 keeps the motion
+  // overdamped (damping ratio 1.8) and settles in about 3 s.
+  double damping = 25.0;
+  SaturatingSpring attractor = {50.0, 1000.0};
+  double max_velocity_deg_s = 60.0;  // commands are clamped here before the robot's own limit
+
+  // Joint limits: a ramp that rises linearly from 0 at `band` degrees inside the limit
+  // to `max_force` at the limit, and keeps rising at the same slope beyond it.
+  double joint_limit_band_deg = 10.0;
+  double joint_limit_max_force = 1000.0;
+
+  // Linear constraints: a push along the rule's normal once the margin (distance to the
+  // boundary in joint space, degrees) drops below `band`, rising linearly to `max_force`
+  // at the boundary and beyond it.
+  std::vector<LinearConstraint> constraints;
+  double constraint_band_deg = 30.0;
+  double constraint_max_force = 1600.0;
+
+  // Collision fields: every geom of the robot carries an envelope `envelope_margin_m`
+  // thick. Where envelopes of two bodies that may collide overlap (robot-robot or
+  // robot-obstacle), each body is pushed apart along the contact normal with an
+  // operational-space force `field_stiffness` * overlap (capped at field_max_force),
+  // mapped to joints through the Jacobian transpose (metres per radian).
+  double envelope_margin_m = 0.03;
+  double field_stiffness = 4.0e5;         // force per metre of overlap
+  double field_max_force = 1.2e4;         // cap on the operational-space force
+  double field_max_joint_force = 3000.0;  // cap on each joint's share
+
+  // Actions end when every joint of the part is slower than `settle_velocity_deg_s`
+  // and its |a| below `settle_acceleration_deg_s2`, or after `action_timeout_s`.
+  // 1 deg/s rather than the original 2: near the attractor |v| is about 2.2 |e| per
+  // second, so this ends actions within half a degree of a free attractor.
+  double settle_velocity_deg_s = 1.0;
+  double settle_acceleration_deg_s2 = 100.0;
+  double action_timeout_s = 20.0;
+
+  std::vector<BodyPartSpec> parts;
+};
+
+// The iCub defaults: the facts sheet's figures, the three body parts, and the shoulder
+// cable-length rules 1-3 with the forearm rule that the original layer enforced.
+// `model_path` is left for the caller.
+ReactiveConfig icub_reactive_config();
+
+// The iCub Cartesian solver's stricter rules (upper arm off the torso, abduction at
+// most 100 degrees, forearm coupling), for both arms; an option, not a default.
+std::vector<LinearConstraint> icub_strict_constraints();
+
+// The rules the original layer enforced on each arm (rules 1-3 and the forearm rule).
+std::vector<LinearConstraint> icub_cable_constraints();
+
+// Reads a configuration from a JSON file, starting from `base` and overriding the keys
+// present. Throws std::runtime_error with one line naming the file and the bad key.
+ReactiveConfig load_reactive_config(const std::string& path, const ReactiveConfig& base);
+
+// Checks ranges and consistency; throws std::invalid_argument naming what is wrong.
+void validate(const ReactiveConfig& config);
+
+}  // namespace curious::reactive

@@ -1,0 +1,217 @@
+// The reactive layer on the two-joint test arm: each force alone doing its job, actions
+// ending on their own, and bad input refused with nothing moving.
+#include "reactive/controller.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "robot/sim_robot.h"
+
+namespace curious::reactive {
+namespace {
+
+const std::string kData = std::string(CURIOUS_SOURCE_DIR) + "/tests/robot/data/";
+
+robot::SimRobotConfig arm_config() {
+  robot::SimRobotConfig config;
+  config.model_path = kData + "two_link_arm.xml";
+  config.cable_joints = {"shoulder"};
+  config.seed = 11;
+  return config;
+}
+
+ReactiveConfig reactive_config() {
+  ReactiveConfig config;
+  config.model_path = kData + "two_link_arm.xml";
+  config.parts = {{"upper", {"shoulder"}}, {"lower", {"elbow"}}};
+  return config;
+}
+
+double true_position(const robot::SimRobot& robot, int joint) {
+  std::vector<double> q(robot.joints().size());
+  robot.true_positions(q);
+  return q[joint];
+}
+
+TEST(Reactive, FeasibleAttractorIsReachedWithinOneDegree) {
+  robot::SimRobot robot(arm_config());
+  ReactiveController controller(robot, reactive_config());
+  const double targets[][2] = {{20.0, -30.0}, {-35.0, 60.0}, {5.0, 0.0}};
+  for (const auto& target : targets) {
+    const double upper[] = {target[0]};
+    const double lower[] = {target[1]};
+    controller.start_action(controller.part_index("upper"), upper);
+    const ActionOutcome outcome = controller.run_action(controller.part_index("lower"), lower);
+    EXPECT_EQ(outcome.end, ActionEnd::kSettled);
+    while (controller.action_running(0)) controller.tick();
+    EXPECT_NEAR(true_position(robot, 0), target[0], 1.0);
+    EXPECT_NEAR(true_position(robot, 1), target[1], 1.0);
+    EXPECT_TRUE(outcome.constraints.empty());
+    EXPECT_TRUE(outcome.joint_limits.empty());
+  }
+}
+
+TEST(Reactive, JointLimitForcePushesOffTheLimit) {
+  robot::SimRobot robot(arm_config());
+  ReactiveController controller(robot, reactive_config());
+  const double beyond[] = {200.0};  // far past the elbow's upper limit of 120
+  const ActionOutcome outcome = controller.run_action(controller.part_index("lower"), beyond);
+  EXPECT_EQ(outcome.end, ActionEnd::kSettled);
+  EXPECT_LT(true_position(robot, 1), 120.0);
+  EXPECT_GT(true_position(robot, 1), 110.0);  // it went as far as the band lets it
+  EXPECT_EQ(outcome.joint_limits.count("elbow"), 1u);
+  EXPECT_GT(controller.forces().joint_limits[1], 0.0 - 1e9);
+  EXPECT_LT(controller.forces().joint_limits[1], 0.0) << "the limit pushes back down";
+}
+
+TEST(Reactive, ConstraintForcePushesOffTheRule) {
+  robot::SimRobot robot(arm_config());
+  ReactiveConfig config = reactive_config();
+  // shoulder + elbow <= 60 degrees, as  -shoulder - elbow + 60 >= 0.
+  config.constraints = {{"sum_at_most_60", {{"shoulder", -1.0}, {"elbow", -1.0}}, 60.0, "", 0.0}};
+  ReactiveController controller(robot, config);
+  const double upper[] = {50.0};
+  const double lower[] = {50.0};
+  controller.start_action(0, upper);
+  controller.run_action(1, lower);
+  while (controller.action_running(0)) controller.tick();
+  const double sum = true_position(robot, 0) + true_position(robot, 1);
+  EXPECT_LT(sum, 60.0 + 1.0);
+  EXPECT_GT(sum, 30.0);  // pushed back, not thrown away
+  const auto margins = controller.constraint_margins(controller.positions_deg());
+  EXPECT_GT(margins[0], -1.0);
+}
+
+TEST(Reactive, ConditionalRuleActsOnlyWhenItsConditionHolds) {
+  robot::SimRobot robot(arm_config());
+  ReactiveConfig config = reactive_config();
+  // elbow <= 30 only while the shoulder is above 10 degrees.
+  config.constraints = {{"elbow_when_raised", {{"elbow", -1.0}}, 30.0, "shoulder", 10.0}};
+  ReactiveController controller(robot, config);
+  const double shoulder_low[] = {0.0}, elbow_far[] = {70.0};
+  controller.start_action(0, shoulder_low);
+  controller.run_action(1, elbow_far);
+  while (controller.action_running(0)) controller.tick();
+  EXPECT_NEAR(true_position(robot, 1), 70.0, 1.0) << "the rule is inactive";
+  const double shoulder_high[] = {30.0};
+  controller.run_action(0, shoulder_high);
+  controller.run_action(1, elbow_far);
+  EXPECT_LT(true_position(robot, 1), 31.0) << "the rule is active";
+}
+
+TEST(Reactive, CollisionFieldKeepsTheArmOffTheWall) {
+  robot::SimRobot robot(arm_config());
+  ReactiveController controller(robot, reactive_config());
+  const double into_wall[] = {-110.0};  // the wall is in the way from about -80
+  double deepest = 0.0;
+  controller.start_action(1, into_wall);
+  ActionOutcome outcome;
+  bool ended = false;
+  while (!ended) {
+    for (const auto& o : controller.tick()) {
+      outcome = o;
+      ended = true;
+    }
+    for (const auto& contact : robot.contacts()) deepest = std::max(deepest, contact.depth_m);
+  }
+  EXPECT_EQ(outcome.end, ActionEnd::kSettled);
+  // The field deflects the motion: the shoulder gives way or the elbow stops short.
+  const double deflection =
+      std::max(std::abs(true_position(robot, 0)), std::abs(true_position(robot, 1) - (-110.0)));
+  EXPECT_GT(deflection, 3.0);
+  EXPECT_LT(deepest, 0.005);
+  EXPECT_FALSE(outcome.fields.empty());
+  bool names_wall = false;
+  for (const auto& pair : outcome.fields) names_wall |= pair.find("wall") != std::string::npos;
+  EXPECT_TRUE(names_wall);
+}
+
+TEST(Reactive, PartsEndTheirActionsEachOnItsOwn) {
+  robot::SimRobot robot(arm_config());
+  ReactiveController controller(robot, reactive_config());
+  const double near[] = {3.0}, far[] = {80.0};
+  controller.start_action(0, near);
+  controller.start_action(1, far);
+  std::vector<ActionOutcome> ended;
+  while (ended.size() < 2) {
+    for (auto& o : controller.tick()) ended.push_back(o);
+  }
+  EXPECT_EQ(ended[0].part, 0);
+  EXPECT_EQ(ended[1].part, 1);
+  EXPECT_LT(ended[0].duration_s, ended[1].duration_s);
+}
+
+TEST(Reactive, TimeoutIsAnOutcome) {
+  robot::SimRobot robot(arm_config());
+  ReactiveConfig config = reactive_config();
+  config.action_timeout_s = 0.5;
+  ReactiveController controller(robot, config);
+  const double far[] = {80.0};
+  const ActionOutcome outcome = controller.run_action(1, far);
+  EXPECT_EQ(outcome.end, ActionEnd::kTimedOut);
+  EXPECT_NEAR(outcome.duration_s, 0.5, 0.03);
+}
+
+TEST(Reactive, BadAttractorsAndPartsAreRefusedAndNothingMoves) {
+  robot::SimRobot robot(arm_config());
+  ReactiveController controller(robot, reactive_config());
+  const double before = true_position(robot, 1);
+  const double nan[] = {std::nan("")};
+  const double inf[] = {INFINITY};
+  const double two[] = {1.0, 2.0};
+  EXPECT_THROW(controller.start_action(1, nan), std::invalid_argument);
+  EXPECT_THROW(controller.start_action(1, inf), std::invalid_argument);
+  EXPECT_THROW(controller.start_action(1, two), std::invalid_argument);
+  EXPECT_THROW(controller.start_action(7, two), std::invalid_argument);
+  try {
+    controller.part_index("tail");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("tail"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("upper"), std::string::npos);
+  }
+  EXPECT_FALSE(controller.action_running(1));
+  for (int i = 0; i < 50; ++i) controller.tick();
+  EXPECT_NEAR(true_position(robot, 1), before, 0.3);
+}
+
+TEST(Reactive, ConfigurationNamingUnknownJointsIsRefused) {
+  robot::SimRobot robot(arm_config());
+  ReactiveConfig config = reactive_config();
+  config.parts.push_back({"hand", {"wrist"}});
+  EXPECT_THROW(ReactiveController(robot, config), std::invalid_argument);
+  config = reactive_config();
+  config.constraints = {{"bad", {{"knee", 1.0}}, 0.0, "", 0.0}};
+  EXPECT_THROW(ReactiveController(robot, config), std::invalid_argument);
+  config = reactive_config();
+  config.damping = 200.0;  // unstable at 50 Hz
+  EXPECT_THROW(ReactiveController(robot, config), std::invalid_argument);
+}
+
+TEST(ReactiveConfig, MalformedFilesGetOneLineErrors) {
+  const std::string dir = testing::TempDir();
+  auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir + name) << text;
+    return dir + name;
+  };
+  const ReactiveConfig base = reactive_config();
+  EXPECT_THROW(load_reactive_config(dir + "missing.json", base), std::runtime_error);
+  EXPECT_THROW(load_reactive_config(write("bad.json", "{ not json"), base), std::runtime_error);
+  EXPECT_THROW(load_reactive_config(write("key.json", R"({"dampnig": 3})"), base),
+               std::runtime_error);
+  EXPECT_THROW(load_reactive_config(write("type.json", R"({"damping": "x"})"), base),
+               std::runtime_error);
+  EXPECT_THROW(load_reactive_config(write("range.json", R"({"damping": -1})"), base),
+               std::runtime_error);
+  const ReactiveConfig good =
+      load_reactive_config(write("good.json", R"({"damping": 30, "action_timeout_s": 5})"), base);
+  EXPECT_EQ(good.damping, 30.0);
+  EXPECT_EQ(good.action_timeout_s, 5.0);
+}
+
+}  // namespace
+}  // namespace curious::reactive
