@@ -2,3 +2,6 @@
 
 curious_add_test(robot_sim_test sim_robot_test.cc)
 target_link_libraries(robot_sim_test PRIVATE curious_robot)
+
+curious_add_test(robot_model_test model_test.cc)
+target_link_libraries(robot_model_test PRIVATE mujoco::mujoco Eigen3::Eigen)
