@@ -1,3 +1,7 @@
-add_library(curious_robot robot.cc sim_robot.cc)
-    target_include_directories(curious_robot PUBLIC ${CMAKE_SOURCE_DIR} / src)
-        target_link_libraries(curious_robot PUBLIC mujoco::mujoco Eigen3::Eigen)
+# The robot layer: the Robot interface and the simulated hardware behind it.
+add_library(curious_robot
+  robot.cc
+  sim_robot.cc
+)
+target_include_directories(curious_robot PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(curious_robot PUBLIC mujoco::mujoco)
