@@ -1,1 +1,8 @@
-# Filled in by the agent layer.
+# The agent layer: state-action space, learned model, value iteration, explorers.
+add_library(curious_agent
+  state_space.cc
+  transition_model.cc
+  value_iteration.cc
+)
+target_include_directories(curious_agent PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(curious_agent PUBLIC nlohmann_json::nlohmann_json)

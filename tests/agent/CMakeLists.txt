@@ -1,1 +1,7 @@
 # Tests of the agent layer.
+curious_add_test(agent_test
+  state_space_test.cc
+  transition_model_test.cc
+  value_iteration_test.cc
+)
+target_link_libraries(agent_test PRIVATE curious_agent)

@@ -1,0 +1,119 @@
+#include "agent/value_iteration.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace curious::agent {
+namespace {
+
+void check(const TransitionModel& model, std::span<const double> reward,
+           const ValueIterationOptions& options) {
+  const StateSpace& space = model.space();
+  const bool reward_may_be_empty = options.goal_state.has_value();
+  if (reward.size() != static_cast<size_t>(space.num_state_actions()) &&
+      !(reward.empty() && reward_may_be_empty)) {
+    throw std::invalid_argument("value_iteration: reward has " + std::to_string(reward.size()) +
+                                " entries, expected one per state-action (" +
+                                std::to_string(space.num_state_actions()) + ")");
+  }
+  if (!(options.gamma >= 0.0 && options.gamma <= 1.0)) {
+    throw std::invalid_argument("value_iteration: gamma must be in [0,1]");
+  }
+  if (!(options.delta > 0.0)) throw std::invalid_argument("value_iteration: delta must be > 0");
+  if (options.max_sweeps < 1) {
+    throw std::invalid_argument("value_iteration: max_sweeps must be >= 1");
+  }
+  if (options.goal_state &&
+      (*options.goal_state < 0 || *options.goal_state >= space.num_states())) {
+    throw std::invalid_argument("value_iteration: goal_state " +
+                                std::to_string(*options.goal_state) + " out of range");
+  }
+}
+
+}  // namespace
+
+ValueIterationResult value_iteration(const TransitionModel& model, std::span<const double> reward,
+                                     const ValueIterationOptions& options) {
+  ValueIterationResult result;
+  value_iteration(model, reward, options, result);
+  return result;
+}
+
+void value_iteration(const TransitionModel& model, std::span<const double> reward,
+                     const ValueIterationOptions& options, ValueIterationResult& result) {
+  check(model, reward, options);
+  const StateSpace& space = model.space();
+  const int m = space.num_states();
+  const int k = space.k();
+  const int n = space.num_state_actions();
+  const int goal = options.goal_state.value_or(-1);
+
+  result.state_action_values.assign(n, 0.0);
+  result.state_values.assign(m, 0.0);
+  result.sweeps = 0;
+  result.converged = false;
+  double* q = result.state_action_values.data();
+  double* v = result.state_values.data();
+
+  // What one unit of probability of landing in s' is worth this sweep: gamma * V(s'), and
+  // for the goal 1 (its reward) + gamma * 0 (it absorbs). Folding the goal's reward into
+  // this vector keeps the inner loop one multiply-add per bin with no branch. It lives in
+  // the state-value vector during a sweep (V(s) is needed only through it), so a solve
+  // allocates nothing once `result` has its size.
+  double* worth = v;
+
+  while (result.sweeps < options.max_sweeps) {
+    for (int s = 0; s < m; ++s) worth[s] = options.gamma * v[s];
+    if (goal >= 0) worth[goal] = 1.0;
+
+    double max_change = 0.0;
+    for (int sa = 0; sa < n; ++sa) {
+      double expected = 0.0;
+      const int total = model.total_count(sa);
+      if (total > 0) {
+        double sum = 0.0;
+        for (const Bin& bin : model.outcomes(sa)) sum += bin.count * worth[bin.state];
+        expected = sum / total;
+      }
+      const double value = (reward.empty() ? 0.0 : reward[sa]) + expected;
+      max_change = std::max(max_change, std::abs(value - q[sa]));
+      q[sa] = value;
+    }
+
+    for (int s = 0; s < m; ++s) {
+      const double* qs = q + static_cast<size_t>(s) * k;
+      v[s] = *std::max_element(qs, qs + k);
+    }
+    if (goal >= 0) v[goal] = 0.0;
+    ++result.sweeps;
+    if (max_change < options.delta) {
+      result.converged = true;
+      break;
+    }
+  }
+}
+
+int greedy_action(const StateSpace& space, const ValueIterationResult& values, int s,
+                  std::mt19937_64& rng) {
+  const int k = space.num_actions(s);
+  if (values.state_action_values.size() != static_cast<size_t>(space.num_state_actions())) {
+    throw std::invalid_argument("greedy_action: values do not belong to this state space");
+  }
+  const double* qs = values.state_action_values.data() + space.state_action_index(s, 0);
+  const double best = *std::max_element(qs, qs + k);
+  constexpr double kTie = 1e-12;
+  int ties = 0;
+  for (int a = 0; a < k; ++a) ties += qs[a] >= best - kTie;
+  if (ties == 1) return static_cast<int>(std::max_element(qs, qs + k) - qs);
+  // rng() % ties rather than a std distribution: the standard leaves those
+  // implementation-defined, and a seed should give the same run with any library.
+  int pick = static_cast<int>(rng() % static_cast<uint64_t>(ties));
+  for (int a = 0; a < k; ++a) {
+    if (qs[a] >= best - kTie && pick-- == 0) return a;
+  }
+  return k - 1;  // unreachable
+}
+
+}  // namespace curious::agent

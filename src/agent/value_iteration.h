@@ -1,0 +1,52 @@
+// Value iteration over a TransitionModel (the paper's Algorithm 3), and greedy action choice.
+//
+//   V(s,a) = R(s,a) + gamma * sum_{s'} T(s,a,s') V(s'),   V(s) = max_a V(s,a)
+//
+// Sweeps are synchronous (every V(s,a) of a sweep uses the V(s) of the previous one), start
+// from V = 0, and stop when the largest |change| of any V(s,a) in a sweep is below delta.
+// The reward is a vector over state-actions in StateSpace's dense index, so callers can pass
+// the intrinsic reward (TransitionModel::rewards()) or an external one.
+//
+// Goal mode (options.goal_state set): the goal is absorbing with V(goal) = 0, and reaching
+// it earns 1, i.e. the reward used is reward(s,a) + T(s,a,goal) (reward may be empty, meaning
+// zeros). The greedy policy then heads for the goal along the path most likely to get there.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <random>
+#include <span>
+#include <vector>
+
+#include "agent/transition_model.h"
+
+namespace curious::agent {
+
+struct ValueIterationOptions {
+  double gamma = 0.9;
+  double delta = 0.001;
+  int max_sweeps = 10000;
+  std::optional<int> goal_state;
+};
+
+struct ValueIterationResult {
+  std::vector<double> state_action_values;  // V(s,a), dense state-action index
+  std::vector<double> state_values;         // V(s)
+  int sweeps = 0;
+  bool converged = false;  // false when max_sweeps ran out first
+};
+
+ValueIterationResult value_iteration(const TransitionModel& model, std::span<const double> reward,
+                                     const ValueIterationOptions& options = {});
+
+// The same, reusing `result`'s storage so repeated solves (one per transition while
+// exploring) do not allocate.
+void value_iteration(const TransitionModel& model, std::span<const double> reward,
+                     const ValueIterationOptions& options, ValueIterationResult& result);
+
+// The action of s with the largest V(s,a); actions within 1e-12 of the largest tie, and a
+// tie is broken uniformly at random with `rng` (which is drawn from only when there is one).
+int greedy_action(const StateSpace& space, const ValueIterationResult& values, int s,
+                  std::mt19937_64& rng);
+
+}  // namespace curious::agent

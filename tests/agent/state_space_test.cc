@@ -1,0 +1,252 @@
+#include "agent/state_space.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace curious::agent {
+namespace {
+
+double distance(std::span<const double> a, std::span<const double> b) {
+  double sum = 0.0;
+  for (size_t i = 0; i < a.size(); ++i) sum += (a[i] - b[i]) * (a[i] - b[i]);
+  return std::sqrt(sum);
+}
+
+// The index of the lattice state with these coordinates (each 0.25, 0.5 or 0.75).
+int lattice_index(const StateSpace& space, const std::vector<double>& point) {
+  return space.nearest_state(point);
+}
+
+TEST(StateSpaceTest, LatticeSizesMatchThePaper) {
+  const StateSpace arm = StateSpace::lattice(4);
+  EXPECT_EQ(arm.dims(), 4);
+  EXPECT_EQ(arm.num_states(), 81);
+  EXPECT_EQ(arm.k(), 16);
+  EXPECT_EQ(arm.num_actions(40), 16);
+  EXPECT_EQ(arm.num_state_actions(), 1296);
+
+  const StateSpace torso = StateSpace::lattice(3);
+  EXPECT_EQ(torso.num_states(), 27);
+  EXPECT_EQ(torso.k(), 8);
+  EXPECT_EQ(torso.num_state_actions(), 216);
+
+  EXPECT_EQ(StateSpace::lattice(2, {0.0, 0.5, 1.0}, 3).num_state_actions(), 27);
+}
+
+TEST(StateSpaceTest, LatticeSamplesAreEveryCombinationLastDimensionFastest) {
+  const StateSpace space = StateSpace::lattice(4);
+  std::set<std::vector<double>> seen;
+  for (int s = 0; s < space.num_states(); ++s) {
+    const auto sample = space.sample(s);
+    ASSERT_EQ(sample.size(), 4u);
+    for (double x : sample) EXPECT_TRUE(x == 0.25 || x == 0.5 || x == 0.75) << x;
+    seen.insert(std::vector<double>(sample.begin(), sample.end()));
+  }
+  EXPECT_EQ(seen.size(), 81u);
+  EXPECT_EQ(std::vector<double>(space.sample(0).begin(), space.sample(0).end()),
+            (std::vector<double>{0.25, 0.25, 0.25, 0.25}));
+  EXPECT_EQ(std::vector<double>(space.sample(1).begin(), space.sample(1).end()),
+            (std::vector<double>{0.25, 0.25, 0.25, 0.5}));
+  EXPECT_EQ(std::vector<double>(space.sample(80).begin(), space.sample(80).end()),
+            (std::vector<double>{0.75, 0.75, 0.75, 0.75}));
+}
+
+TEST(StateSpaceTest, EachStatesGoalsAreItsSixteenNearestOthersInOrder) {
+  const StateSpace space = StateSpace::lattice(4);
+  for (int s = 0; s < space.num_states(); ++s) {
+    std::vector<double> all;
+    for (int j = 0; j < space.num_states(); ++j) {
+      if (j != s) all.push_back(distance(space.sample(s), space.sample(j)));
+    }
+    std::sort(all.begin(), all.end());
+    std::set<int> goals;
+    double previous = 0.0;
+    for (int a = 0; a < 16; ++a) {
+      const int g = space.goal(s, a);
+      ASSERT_NE(g, s);
+      goals.insert(g);
+      const double d = distance(space.sample(s), space.sample(g));
+      EXPECT_DOUBLE_EQ(d, all[a]) << "state " << s << " action " << a;
+      EXPECT_GE(d, previous);
+      previous = d;
+    }
+    EXPECT_EQ(goals.size(), 16u) << "state " << s;
+  }
+}
+
+TEST(StateSpaceTest, CentreReachesItsEightAxisNeighboursFirst) {
+  const StateSpace space = StateSpace::lattice(4);
+  const int centre = lattice_index(space, {0.5, 0.5, 0.5, 0.5});
+  EXPECT_EQ(centre, 40);
+  std::set<int> axis_neighbours;
+  for (int d = 0; d < 4; ++d) {
+    for (double x : {0.25, 0.75}) {
+      std::vector<double> p(4, 0.5);
+      p[d] = x;
+      axis_neighbours.insert(lattice_index(space, p));
+    }
+  }
+  std::set<int> first_eight;
+  for (int a = 0; a < 8; ++a) first_eight.insert(space.goal(centre, a));
+  EXPECT_EQ(first_eight, axis_neighbours);
+  // The other eight are diagonal neighbours (two coordinates off by 0.25), the lowest
+  // indices among the 24 equidistant ones.
+  for (int a = 8; a < 16; ++a) {
+    EXPECT_NEAR(distance(space.sample(centre), space.sample(space.goal(centre, a))),
+                0.25 * std::sqrt(2.0), 1e-12);
+  }
+  std::vector<int> diagonal_goals;
+  for (int a = 8; a < 16; ++a) diagonal_goals.push_back(space.goal(centre, a));
+  EXPECT_TRUE(std::is_sorted(diagonal_goals.begin(), diagonal_goals.end()));
+  EXPECT_EQ(diagonal_goals.front(), lattice_index(space, {0.25, 0.25, 0.5, 0.5}));
+}
+
+TEST(StateSpaceTest, TiesAreBrokenByIndex) {
+  // 1-D: the middle sample has two neighbours at the same distance.
+  const StateSpace space = StateSpace::from_samples({{0.5}, {0.0}, {1.0}}, 1);
+  EXPECT_EQ(space.goal(0, 0), 1);
+  EXPECT_EQ(space.goal(1, 0), 0);
+  EXPECT_EQ(space.goal(2, 0), 0);
+}
+
+TEST(StateSpaceTest, NearestStateIsTheVoronoiRegion) {
+  const StateSpace space = StateSpace::lattice(4);
+  for (int s = 0; s < space.num_states(); ++s) {
+    EXPECT_EQ(space.nearest_state(space.sample(s)), s);
+  }
+  EXPECT_EQ(space.nearest_state(std::vector<double>{0.0, 0.0, 0.0, 0.0}), 0);
+  EXPECT_EQ(space.nearest_state(std::vector<double>{1.0, 1.0, 1.0, 1.0}), 80);
+  EXPECT_EQ(space.nearest_state(std::vector<double>{-5.0, 0.5, 0.5, 7.0}),
+            lattice_index(space, {0.25, 0.5, 0.5, 0.75}));
+  EXPECT_EQ(space.nearest_state(std::vector<double>{0.6, 0.37, 0.5, 0.5}),
+            lattice_index(space, {0.5, 0.25, 0.5, 0.5}));
+  EXPECT_EQ(space.nearest_state(std::vector<double>{0.6, 0.38, 0.5, 0.5}), 40);
+
+  const StateSpace uneven = StateSpace::from_samples({{0.1, 0.1}, {0.9, 0.2}, {0.4, 0.8}}, 1);
+  EXPECT_EQ(uneven.nearest_state(std::vector<double>{0.45, 0.1}), 0);
+  EXPECT_EQ(uneven.nearest_state(std::vector<double>{0.55, 0.1}), 1);
+  EXPECT_EQ(uneven.nearest_state(std::vector<double>{0.5, 0.6}), 2);
+}
+
+TEST(StateSpaceTest, StateActionIndexIsDense) {
+  const StateSpace space = StateSpace::lattice(3);
+  std::vector<int> seen(space.num_state_actions(), 0);
+  for (int s = 0; s < space.num_states(); ++s) {
+    for (int a = 0; a < space.num_actions(s); ++a) ++seen[space.state_action_index(s, a)];
+  }
+  for (int count : seen) EXPECT_EQ(count, 1);
+}
+
+TEST(StateSpaceTest, RejectsBadArguments) {
+  EXPECT_THROW(StateSpace::lattice(0), std::invalid_argument);
+  EXPECT_THROW(StateSpace::lattice(2, {}), std::invalid_argument);
+  EXPECT_THROW(StateSpace::lattice(1, {0.25, 0.5, 0.75}, 3), std::invalid_argument);
+  EXPECT_THROW(StateSpace::lattice(2, {0.5, 1.5}), std::invalid_argument);
+  EXPECT_THROW(StateSpace::from_samples({}), std::invalid_argument);
+  EXPECT_THROW(StateSpace::from_samples({{0.1, 0.2}, {0.3}}, 1), std::invalid_argument);
+  EXPECT_THROW(StateSpace::from_samples({{0.1}, {0.1}}, 1), std::invalid_argument);
+  EXPECT_THROW(StateSpace::from_samples({{0.1}, {-0.1}}, 1), std::invalid_argument);
+  EXPECT_THROW(StateSpace::from_samples({{0.1}, {NAN}}, 1), std::invalid_argument);
+  EXPECT_THROW(StateSpace::from_samples({{0.1}, {0.2}}, 2), std::invalid_argument);
+  EXPECT_THROW(StateSpace::from_samples({{0.1}, {0.2}}, 0), std::invalid_argument);
+
+  const StateSpace space = StateSpace::lattice(2);
+  EXPECT_THROW(space.sample(9), std::invalid_argument);
+  EXPECT_THROW(space.goal(0, 4), std::invalid_argument);
+  EXPECT_THROW(space.goal(-1, 0), std::invalid_argument);
+  EXPECT_THROW(space.num_actions(9), std::invalid_argument);
+  EXPECT_THROW(space.nearest_state(std::vector<double>{0.5}), std::invalid_argument);
+  EXPECT_THROW(space.nearest_state(std::vector<double>{0.5, INFINITY}), std::invalid_argument);
+}
+
+TEST(StateSpaceTest, LatticeOneDimensionDefaultKNeedsMoreThanTwoSamples) {
+  // 2^1 = 2 neighbours need 3 samples; with 3 fractions that works.
+  EXPECT_EQ(StateSpace::lattice(1, {0.25, 0.5, 0.75}).k(), 2);
+  EXPECT_THROW(StateSpace::lattice(1, {0.25, 0.75}), std::invalid_argument);
+}
+
+class SampleFileTest : public ::testing::Test {
+ protected:
+  std::string write(const std::string& text) {
+    path_ = (std::filesystem::temp_directory_path() /
+             ("curious_samples_" + std::to_string(::getpid()) + "_" +
+              ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".txt"))
+                .string();
+    std::ofstream(path_) << text;
+    return path_;
+  }
+  void TearDown() override {
+    if (!path_.empty()) std::filesystem::remove(path_);
+  }
+
+  // The message of the runtime_error that reading `text` throws.
+  std::string error_of(const std::string& text, int k = -1) {
+    const std::string path = write(text);
+    try {
+      StateSpace::from_file(path, k);
+    } catch (const std::runtime_error& e) {
+      return e.what();
+    }
+    return "no error";
+  }
+
+  std::string path_;
+};
+
+TEST_F(SampleFileTest, ReadsSamplesWithCommentsAndBlankLines) {
+  const std::string path = write(
+      "# three samples in 2-D\n"
+      "0.1 0.1\n"
+      "\n"
+      "  0.9\t0.2   # right\n"
+      "0.4 0.8\n");
+  const StateSpace space = StateSpace::from_file(path, 1);
+  EXPECT_EQ(space.dims(), 2);
+  EXPECT_EQ(space.num_states(), 3);
+  EXPECT_EQ(space.sample(1)[0], 0.9);
+  EXPECT_EQ(space.sample(1)[1], 0.2);
+  EXPECT_EQ(space.goal(0, 0), 2);  // (0.4,0.8) is nearer (0.1,0.1) than (0.9,0.2)
+}
+
+TEST_F(SampleFileTest, ErrorsNameTheFileAndLine) {
+  const std::string bad_number = error_of("0.1 0.1\n0.2 x\n0.3 0.3\n", 1);
+  EXPECT_NE(bad_number.find(path_ + ":2:"), std::string::npos) << bad_number;
+  EXPECT_NE(bad_number.find("'x'"), std::string::npos) << bad_number;
+
+  const std::string half_number = error_of("0.1 0.1\n0.2 0.3e\n", 1);
+  EXPECT_NE(half_number.find(":2:"), std::string::npos) << half_number;
+
+  const std::string wrong_dims = error_of("# c\n0.1 0.1\n0.2 0.3 0.4\n", 1);
+  EXPECT_NE(wrong_dims.find(":3:"), std::string::npos) << wrong_dims;
+  EXPECT_NE(wrong_dims.find("expected 2"), std::string::npos) << wrong_dims;
+
+  const std::string outside = error_of("0.1 0.1\n0.2 1.5\n", 1);
+  EXPECT_NE(outside.find(":2:"), std::string::npos) << outside;
+  EXPECT_NE(outside.find("outside [0,1]"), std::string::npos) << outside;
+
+  const std::string duplicate = error_of("0.1 0.1\n0.2 0.2\n0.1 0.1\n", 1);
+  EXPECT_NE(duplicate.find(":3:"), std::string::npos) << duplicate;
+  EXPECT_NE(duplicate.find("line 1"), std::string::npos) << duplicate;
+
+  const std::string too_few = error_of("0.1 0.1\n0.2 0.2\n0.3 0.3\n");  // k = 4
+  EXPECT_NE(too_few.find(path_ + ": k = 4"), std::string::npos) << too_few;
+
+  EXPECT_NE(error_of("# nothing\n\n").find("no samples"), std::string::npos);
+
+  for (const std::string& message : {bad_number, wrong_dims, outside, duplicate, too_few}) {
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  }
+  EXPECT_THROW(StateSpace::from_file("/nonexistent/curious/samples.txt"), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace curious::agent
