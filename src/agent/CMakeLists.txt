@@ -3,6 +3,8 @@ add_library(curious_agent
   state_space.cc
   transition_model.cc
   value_iteration.cc
+  explorer.cc
+  model_io.cc
 )
 target_include_directories(curious_agent PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(curious_agent PUBLIC nlohmann_json::nlohmann_json)

@@ -1,0 +1,73 @@
+#include "agent/explorer.h"
+
+#include <stdexcept>
+
+namespace curious::agent {
+namespace {
+
+// rng() % n rather than a std distribution: the standard leaves those
+// implementation-defined, and a seed should give the same run with any library.
+int uniform_index(std::mt19937_64& rng, int n) {
+  return static_cast<int>(rng() % static_cast<uint64_t>(n));
+}
+
+}  // namespace
+
+Explorer::Explorer(const StateSpace& space, uint64_t seed) : model_(space), rng_(seed) {
+  model_.initialise_optimistic();
+}
+
+void Explorer::observe(int s, int a, int s_next) { model_.observe(s, a, s_next); }
+
+CuriousExplorer::CuriousExplorer(const StateSpace& space, uint64_t seed,
+                                 ValueIterationOptions options)
+    : Explorer(space, seed), options_(options) {
+  // Exploration maximises intrinsic reward; a goal would turn it into planning.
+  if (options_.goal_state) {
+    throw std::invalid_argument("CuriousExplorer: options must not set a goal_state");
+  }
+  value_iteration(model_, model_.rewards(), options_, values_);
+}
+
+int CuriousExplorer::choose_action(int state) {
+  return greedy_action(space(), values_, state, rng_);
+}
+
+void CuriousExplorer::observe(int s, int a, int s_next) {
+  model_.observe(s, a, s_next);
+  value_iteration(model_, model_.rewards(), options_, values_);
+}
+
+int RandomExplorer::choose_action(int state) {
+  return uniform_index(rng_, space().num_actions(state));
+}
+
+int LeastTriedExplorer::choose_action(int state) {
+  const int k = space().num_actions(state);
+  int fewest = model_.tries(state, 0);
+  int count = 0;
+  for (int a = 0; a < k; ++a) {
+    const int tries = model_.tries(state, a);
+    if (tries < fewest) {
+      fewest = tries;
+      count = 0;
+    }
+    count += tries == fewest;
+  }
+  int pick = uniform_index(rng_, count);
+  for (int a = 0; a < k; ++a) {
+    if (model_.tries(state, a) == fewest && pick-- == 0) return a;
+  }
+  return k - 1;  // unreachable
+}
+
+std::unique_ptr<Explorer> make_explorer(std::string_view name, const StateSpace& space,
+                                        uint64_t seed) {
+  if (name == "curious") return std::make_unique<CuriousExplorer>(space, seed);
+  if (name == "random") return std::make_unique<RandomExplorer>(space, seed);
+  if (name == "least-tried") return std::make_unique<LeastTriedExplorer>(space, seed);
+  throw std::invalid_argument("unknown explorer '" + std::string(name) +
+                              "'; valid names: curious, random, least-tried");
+}
+
+}  // namespace curious::agent

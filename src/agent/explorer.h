@@ -1,0 +1,82 @@
+// Exploration strategies for learning a TransitionModel: the curious agent of the paper
+// (Algorithm 2) and the two baselines it is compared with in section 3.1.
+//
+// The loop is: a = choose_action(s); run it; observe(s, a, s_next). Every explorer owns an
+// optimistically initialised TransitionModel, so every run records a learned model whatever
+// the strategy. All randomness comes from the seed: the same seed, state space and
+// observations give the same choices.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <string>
+#include <string_view>
+
+#include "agent/transition_model.h"
+#include "agent/value_iteration.h"
+
+namespace curious::agent {
+
+class Explorer {
+ public:
+  virtual ~Explorer() = default;
+
+  virtual std::string_view name() const = 0;
+  // The action of `state` to try next, in [0, space().num_actions(state)).
+  virtual int choose_action(int state) = 0;
+  // Tells the explorer what trying (s, a) did; updates its model.
+  virtual void observe(int s, int a, int s_next);
+
+  const TransitionModel& model() const { return model_; }
+  const StateSpace& space() const { return model_.space(); }
+
+ protected:
+  Explorer(const StateSpace& space, uint64_t seed);
+
+  TransitionModel model_;
+  std::mt19937_64 rng_;
+};
+
+// Artificial curiosity: greedy on value iteration over the intrinsic rewards, re-solved
+// after every observation.
+class CuriousExplorer : public Explorer {
+ public:
+  CuriousExplorer(const StateSpace& space, uint64_t seed, ValueIterationOptions options = {});
+
+  std::string_view name() const override { return "curious"; }
+  int choose_action(int state) override;
+  void observe(int s, int a, int s_next) override;
+
+  // The current solution, for inspection.
+  const ValueIterationResult& values() const { return values_; }
+
+ private:
+  ValueIterationOptions options_;
+  ValueIterationResult values_;
+};
+
+// Uniform among the actions of the current state.
+class RandomExplorer : public Explorer {
+ public:
+  RandomExplorer(const StateSpace& space, uint64_t seed) : Explorer(space, seed) {}
+
+  std::string_view name() const override { return "random"; }
+  int choose_action(int state) override;
+};
+
+// Uniform among the least-tried actions of the current state (paper, footnote 5).
+class LeastTriedExplorer : public Explorer {
+ public:
+  LeastTriedExplorer(const StateSpace& space, uint64_t seed) : Explorer(space, seed) {}
+
+  std::string_view name() const override { return "least-tried"; }
+  int choose_action(int state) override;
+};
+
+// "curious", "random" or "least-tried"; anything else throws std::invalid_argument
+// listing those names.
+std::unique_ptr<Explorer> make_explorer(std::string_view name, const StateSpace& space,
+                                        uint64_t seed);
+
+}  // namespace curious::agent

@@ -1,0 +1,292 @@
+#include "agent/model_io.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+
+namespace curious::agent {
+namespace {
+
+constexpr const char* kFormat = "curious-model";
+constexpr int kVersion = 1;
+
+using nlohmann::json;
+
+// Field access that says which field of which file is wrong, instead of nlohmann's
+// generic type errors.
+class Reader {
+ public:
+  explicit Reader(const std::string& source) : source_(source) {}
+
+  [[noreturn]] void fail(const std::string& what) const {
+    throw std::runtime_error(source_ + ": " + what);
+  }
+
+  const json& field(const json& object, const char* key, const std::string& where) const {
+    if (!object.is_object()) fail(where + "not an object");
+    const auto it = object.find(key);
+    if (it == object.end()) fail(where + "missing field '" + key + "'");
+    return *it;
+  }
+
+  int integer(const json& object, const char* key, const std::string& where = {}) const {
+    const json& value = field(object, key, where);
+    if (!value.is_number_integer()) fail(where + "'" + key + "' must be an integer");
+    const auto n = value.get<int64_t>();
+    if (n < -2147483647 || n > 2147483647) fail(where + "'" + key + "' is out of range");
+    return static_cast<int>(n);
+  }
+
+  double number(const json& object, const char* key, const std::string& where = {}) const {
+    const json& value = field(object, key, where);
+    if (!value.is_number()) fail(where + "'" + key + "' must be a number");
+    return value.get<double>();
+  }
+
+  const json& array(const json& object, const char* key, const std::string& where = {}) const {
+    const json& value = field(object, key, where);
+    if (!value.is_array()) fail(where + "'" + key + "' must be an array");
+    return value;
+  }
+
+ private:
+  const std::string& source_;
+};
+
+// An object on one line with `keys` first, in that order (nlohmann sorts keys), so a
+// state-action reads "state, action, goal, ..." left to right.
+std::string dump_in_order(const json& object, std::initializer_list<const char*> keys) {
+  std::string out = "{";
+  const auto append = [&](const std::string& key, const std::string& value) {
+    if (out.size() > 1) out += ",";
+    out += json(key).dump() + ":" + value;
+  };
+  for (const char* key : keys) {
+    if (object.contains(key)) append(key, object.at(key).dump());
+  }
+  for (const auto& [key, value] : object.items()) {
+    if (std::find(keys.begin(), keys.end(), std::string_view(key)) == keys.end()) {
+      append(key, value.dump());
+    }
+  }
+  return out + "}";
+}
+
+std::string dump_state_action(const json& entry) {
+  json plain = entry;
+  plain.erase("outcomes");
+  std::string outcomes = "[";
+  for (const json& bin : entry.at("outcomes")) {
+    if (outcomes.size() > 1) outcomes += ",";
+    outcomes += dump_in_order(bin, {"state", "count"});
+  }
+  outcomes += "]";
+  std::string line = dump_in_order(plain, {"state", "action", "goal", "tries", "reward"});
+  line.insert(line.size() - 1, ",\"outcomes\":" + outcomes);
+  return line;
+}
+
+// One sample or state-action per line: readable, greppable and diffable, unlike both
+// nlohmann's single-line and fully indented output.
+std::string format_model(const json& j) {
+  std::ostringstream out;
+  out << "{\n";
+  for (const char* key : {"format", "version", "agent", "dims", "k", "metadata"}) {
+    out << "  \"" << key << "\": " << j.at(key).dump() << ",\n";
+  }
+  out << "  \"samples\": [";
+  const json& samples = j.at("samples");
+  for (size_t i = 0; i < samples.size(); ++i) {
+    out << (i == 0 ? "\n    " : ",\n    ") << samples[i].dump();
+  }
+  out << "\n  ],\n  \"state_actions\": [";
+  const json& state_actions = j.at("state_actions");
+  for (size_t i = 0; i < state_actions.size(); ++i) {
+    out << (i == 0 ? "\n    " : ",\n    ") << dump_state_action(state_actions[i]);
+  }
+  out << "\n  ],\n  \"visits\": " << j.at("visits").dump() << "\n}\n";
+  return out.str();
+}
+
+}  // namespace
+
+json model_to_json(const std::string& agent, const TransitionModel& model, const json& metadata) {
+  const StateSpace& space = model.space();
+  json j;
+  j["format"] = kFormat;
+  j["version"] = kVersion;
+  j["agent"] = agent;
+  j["dims"] = space.dims();
+  j["k"] = space.k();
+  j["metadata"] = metadata;
+  json samples = json::array();
+  for (int s = 0; s < space.num_states(); ++s) {
+    const auto sample = space.sample(s);
+    samples.push_back(json(std::vector<double>(sample.begin(), sample.end())));
+  }
+  j["samples"] = std::move(samples);
+  json state_actions = json::array();
+  for (int s = 0; s < space.num_states(); ++s) {
+    for (int a = 0; a < space.num_actions(s); ++a) {
+      json outcomes = json::array();
+      for (const Bin& bin : model.outcomes(s, a)) {
+        outcomes.push_back({{"state", bin.state}, {"count", bin.count}});
+      }
+      state_actions.push_back({{"state", s},
+                               {"action", a},
+                               {"goal", space.goal(s, a)},
+                               {"tries", model.tries(s, a)},
+                               {"reward", model.reward(s, a)},
+                               {"outcomes", std::move(outcomes)}});
+    }
+  }
+  j["state_actions"] = std::move(state_actions);
+  const auto visits = model.visits();
+  j["visits"] = std::vector<int>(visits.begin(), visits.end());
+  return j;
+}
+
+LoadedModel model_from_json(const json& j, const std::string& source) {
+  const Reader read(source);
+  if (!j.is_object()) read.fail("not a JSON object");
+  const json& format = read.field(j, "format", {});
+  if (!format.is_string() || format.get<std::string>() != kFormat) {
+    read.fail("format is " + format.dump() + ", expected \"" + kFormat + "\"");
+  }
+  const int version = read.integer(j, "version");
+  if (version != kVersion) {
+    read.fail("unsupported version " + std::to_string(version) + " (this build reads " +
+              std::to_string(kVersion) + ")");
+  }
+  const json& agent = read.field(j, "agent", {});
+  if (!agent.is_string()) read.fail("'agent' must be a string");
+  const int dims = read.integer(j, "dims");
+  const int k = read.integer(j, "k");
+
+  const json& samples_json = read.array(j, "samples");
+  std::vector<std::vector<double>> samples;
+  samples.reserve(samples_json.size());
+  for (size_t i = 0; i < samples_json.size(); ++i) {
+    const json& sample = samples_json[i];
+    const std::string where = "sample " + std::to_string(i) + " ";
+    if (!sample.is_array()) read.fail(where + "must be an array");
+    if (sample.size() != static_cast<size_t>(dims)) {
+      read.fail(where + "has " + std::to_string(sample.size()) + " coordinates, dims is " +
+                std::to_string(dims));
+    }
+    std::vector<double> coordinates;
+    for (const json& x : sample) {
+      if (!x.is_number()) read.fail(where + "has a coordinate that is not a number");
+      coordinates.push_back(x.get<double>());
+    }
+    samples.push_back(std::move(coordinates));
+  }
+  std::optional<StateSpace> space;
+  try {
+    space = StateSpace::from_samples(samples, k);
+  } catch (const std::invalid_argument& e) {
+    read.fail(std::string("bad state space: ") + e.what());
+  }
+
+  const json& state_actions = read.array(j, "state_actions");
+  const size_t n = space->num_state_actions();
+  if (state_actions.size() != n) {
+    read.fail("'state_actions' has " + std::to_string(state_actions.size()) +
+              " entries, expected " + std::to_string(n) + " (" +
+              std::to_string(space->num_states()) + " states x k = " + std::to_string(k) + ")");
+  }
+  std::vector<std::vector<Bin>> outcomes(n);
+  std::vector<int> tries(n);
+  std::vector<double> rewards(n);
+  for (int s = 0; s < space->num_states(); ++s) {
+    for (int a = 0; a < space->num_actions(s); ++a) {
+      const int sa = space->state_action_index(s, a);
+      const json& entry = state_actions[sa];
+      const std::string where = "state_actions[" + std::to_string(sa) + "]: ";
+      if (read.integer(entry, "state", where) != s || read.integer(entry, "action", where) != a) {
+        read.fail(where + "expected state " + std::to_string(s) + " action " + std::to_string(a) +
+                  " at this position");
+      }
+      const int goal = read.integer(entry, "goal", where);
+      if (goal != space->goal(s, a)) {
+        read.fail(where + "goal " + std::to_string(goal) + " differs from " +
+                  std::to_string(space->goal(s, a)) +
+                  ", the nearest-neighbour goal of the samples");
+      }
+      tries[sa] = read.integer(entry, "tries", where);
+      rewards[sa] = read.number(entry, "reward", where);
+      for (const json& bin : read.array(entry, "outcomes", where)) {
+        outcomes[sa].push_back({read.integer(bin, "state", where + "bin "),
+                                read.integer(bin, "count", where + "bin ")});
+      }
+    }
+  }
+
+  const json& visits_json = read.array(j, "visits");
+  if (visits_json.size() != static_cast<size_t>(space->num_states())) {
+    read.fail("'visits' has " + std::to_string(visits_json.size()) + " entries, expected " +
+              std::to_string(space->num_states()));
+  }
+  std::vector<int> visits;
+  for (const json& v : visits_json) {
+    if (!v.is_number_integer()) read.fail("'visits' entries must be integers");
+    visits.push_back(v.get<int>());
+  }
+
+  const json metadata = j.contains("metadata") ? j.at("metadata") : json();
+  try {
+    return LoadedModel{agent.get<std::string>(), metadata,
+                       TransitionModel(*space, std::move(outcomes), std::move(tries),
+                                       std::move(rewards), std::move(visits))};
+  } catch (const std::invalid_argument& e) {
+    read.fail(e.what());
+  }
+}
+
+void save_model(const std::string& path, const std::string& agent, const TransitionModel& model,
+                const json& metadata) {
+  const std::string text = format_model(model_to_json(agent, model, metadata));
+  // Unique per process and call, so concurrent saves (several agents) never share a
+  // temporary; same directory, so the rename cannot cross file systems.
+  static std::atomic<int> counter{0};
+  const std::string temp =
+      path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
+  {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error(path + ": cannot write temporary file " + temp);
+    out << text;
+    out.close();
+    if (!out) {
+      std::error_code ignored;
+      std::filesystem::remove(temp, ignored);
+      throw std::runtime_error(path + ": write failed");
+    }
+  }
+  std::error_code error;
+  std::filesystem::rename(temp, path, error);
+  if (error) {
+    std::error_code ignored;
+    std::filesystem::remove(temp, ignored);
+    throw std::runtime_error(path + ": cannot replace: " + error.message());
+  }
+}
+
+LoadedModel load_model(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot open");
+  json j;
+  try {
+    j = json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw std::runtime_error(path + ": not valid JSON: " + e.what());
+  }
+  return model_from_json(j, path);
+}
+
+}  // namespace curious::agent
