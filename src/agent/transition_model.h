@@ -55,8 +55,9 @@ class TransitionModel {
   double probability(int s, int a, int s_next) const;
   // The non-empty bins of T(s, a), in the order first seen.
   std::span<const Bin> outcomes(int s, int a) const;
+  // By dense index and unchecked, for inner loops such as value iteration's.
   std::span<const Bin> outcomes(int state_action) const { return outcomes_[state_action]; }
-  // Sum of the bins' counts of T(s, a).
+  // Sum of the bins' counts of T(s, a); unchecked like outcomes(state_action).
   int total_count(int state_action) const { return totals_[state_action]; }
   double reward(int s, int a) const;
   // R(s,a) for every state-action, indexed densely: what value iteration takes.
