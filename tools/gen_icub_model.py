@@ -277,7 +277,9 @@ def generate():
     w.line("     Collision bits: torso/chest/head 1, right arm 2, left arm 4, environment 8. -->")
     w.open('<mujoco model="icub_upper_body">')
     w.line('<compiler angle="degree" inertiafromgeom="true"/>')
-    w.line('<option timestep="0.002"/>')
+    # 5 ms: the servos stay stable with the armature below, and a 4000-transition
+    # experiment needs millions of steps; 2 ms would make it 2.5 times slower.
+    w.line('<option timestep="0.005"/>')
     w.open("<worldbody>")
 
     # Torso links 0-1 are shared by both arms, as is the torso-yaw axis.

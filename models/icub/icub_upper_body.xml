@@ -5,7 +5,7 @@
      Collision bits: torso/chest/head 1, right arm 2, left arm 4, environment 8. -->
 <mujoco model="icub_upper_body">
   <compiler angle="degree" inertiafromgeom="true"/>
-  <option timestep="0.002"/>
+  <option timestep="0.005"/>
   <worldbody>
     <body name="torso_pitch_link" pos="0 0 0" quat="0.5 0.5 -0.5 0.5">
       <joint name="torso_pitch" type="hinge" axis="0 0 1" pos="0 0 0" limited="true" range="-20 70" damping="2" frictionloss="0.3" armature="0.05"/>

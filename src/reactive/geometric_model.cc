@@ -40,10 +40,10 @@ GeometricModel::GeometricModel(const std::string& model_path,
   for (int g = 0; g < model_->ngeom; ++g) {
     const int body = model_->geom_bodyid[g];
     robot_geom_[g] = model_->body_weldid[body] != 0;
-    // Contacts must be generated up to the widest envelope sum, whichever way MuJoCo
-    // combines the two geoms' margins; the overlap is computed here, not by MuJoCo.
-    model_->geom_margin[g] = 2.0 * envelope_margin_m;
-    model_->geom_gap[g] = 2.0 * envelope_margin_m;
+    // Contacts must be generated out to the envelope whichever way MuJoCo combines the
+    // two geoms' margins (maximum or sum); the overlap is computed here, not by MuJoCo.
+    model_->geom_margin[g] = envelope_margin_m;
+    model_->geom_gap[g] = envelope_margin_m;
   }
   jacobian1_.resize(3 * static_cast<size_t>(model_->nv));
   jacobian2_.resize(3 * static_cast<size_t>(model_->nv));
@@ -68,8 +68,10 @@ void GeometricModel::set_positions(std::span<const double> q_deg) {
   contacts_.clear();
   for (int i = 0; i < data_->ncon; ++i) {
     const mjContact& c = data_->contact[i];
-    const double envelopes = envelope_margin_m_ * (robot_geom_[c.geom1] + robot_geom_[c.geom2]);
-    const double overlap = envelopes - c.dist;
+    // An envelope reaching into another body (robot or obstacle), as in the original
+    // layer: one envelope's depth, not two envelopes meeting.
+    if (!robot_geom_[c.geom1] && !robot_geom_[c.geom2]) continue;
+    const double overlap = envelope_margin_m_ - c.dist;
     if (overlap <= 0.0) continue;
     FieldContact contact;
     contact.body1 = model_->geom_bodyid[c.geom1];

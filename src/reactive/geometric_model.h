@@ -3,10 +3,10 @@
 // a simulator's internal state: a second MuJoCo model on the same MJCF, used for forward
 // kinematics, Jacobians and collision detection only, and never stepped.
 //
-// Every robot geom carries an envelope (a "field") `envelope_margin_m` thick. Where the
-// envelopes of two bodies that may collide overlap (self-collision, or a robot body and
-// an obstacle, which has no envelope of its own), the model reports the overlap and turns
-// it into joint forces through the Jacobian transpose.
+// Every robot geom carries an envelope (a "field") `envelope_margin_m` thick. Where an
+// envelope reaches into a body it may collide with (another robot body, or an obstacle),
+// the model reports how deep and turns that into joint forces through the Jacobian
+// transpose. Pairs that may collide are MuJoCo's: contype/conaffinity and <exclude>.
 //
 // Units: joint positions in degrees in, metres for lengths, the robot's root frame.
 #pragma once

@@ -66,11 +66,13 @@ struct ReactiveConfig {
   double constraint_max_force = 1600.0;
 
   // Collision fields: every geom of the robot carries an envelope `envelope_margin_m`
-  // thick. Where envelopes of two bodies that may collide overlap (robot-robot or
-  // robot-obstacle), each body is pushed apart along the contact normal with an
-  // operational-space force `field_stiffness` * overlap (capped at field_max_force),
-  // mapped to joints through the Jacobian transpose (metres per radian).
-  double envelope_margin_m = 0.03;
+  // thick. Where an envelope reaches into a body it may collide with (robot-robot or
+  // robot-obstacle), the two are pushed apart along the contact normal with a saturating
+  // operational-space force (stiffness `field_stiffness` per metre, at most
+  // `field_max_force`), mapped to joints through the Jacobian transpose (m/rad).
+  // 2 cm, like the original's 5 cm envelope around a 2.6 cm link; a wider one would
+  // reach the chest from the shoulder root at ordinary poses (2.4 cm away).
+  double envelope_margin_m = 0.02;
   double field_stiffness = 4.0e5;         // force per metre of overlap
   double field_max_force = 1.2e4;         // cap on the operational-space force
   double field_max_joint_force = 3000.0;  // cap on each joint's share
