@@ -1,8 +1,188 @@
+// The `curious` command line: parses and checks arguments, runs one command of the
+// experiments layer, prints its result. Errors are one line on stderr and a non-zero exit.
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "experiments/demo.h"
+#include "experiments/exploration.h"
+#include "experiments/icub_rig.h"
+#include "experiments/physics_bench.h"
+#include "experiments/safety_check.h"
+
+extern char** environ;
+
+namespace {
+
+using namespace curious;
+
+std::atomic<bool> g_stop{false};
+
+void on_interrupt(int) { g_stop = true; }
+
+int run_report(const std::vector<std::string>& run_dirs, const std::string& out_dir) {
+  const std::string script = std::string(CURIOUS_SOURCE_DIR) + "/scripts/report.py";
+  // Debian's interpreter, which has matplotlib; the one on PATH may not.
+  const std::string python = "/usr/bin/python3";
+  std::vector<std::string> args = {python, script};
+  args.insert(args.end(), run_dirs.begin(), run_dirs.end());
+  if (!out_dir.empty()) {
+    args.push_back("--out");
+    args.push_back(out_dir);
+  }
+  std::vector<char*> argv;
+  for (auto& arg : args) argv.push_back(arg.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  if (posix_spawn(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ) != 0) {
+    throw std::runtime_error("cannot run " + python + " (is python3-matplotlib installed?)");
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
-  (void)argc;
-  (void)argv;
-  std::cerr << "curious: no command yet\n";
-  return 2;
+  CLI::App app{"curious: a curious agent learns a Markov model of the iCub's configuration space"};
+  app.require_subcommand(1);
+  std::string model_dir;
+  app.add_option("--models", model_dir, "models directory (default: the source tree's models/)")
+      ->check(CLI::ExistingDirectory);
+
+  // demo
+  auto* demo = app.add_subcommand("demo", "move each arm and the torso through part of its range");
+  std::string demo_scene = "alone";
+  bool real_time = false;
+  demo->add_option("--scene", demo_scene, "alone or table");
+  demo->add_flag("--real-time", real_time, "pace simulated time with the wall clock");
+
+  // bench
+  auto* bench = app.add_subcommand("bench", "physics and control speed, as one JSON object");
+  std::string bench_scene = "alone";
+  int bench_steps = 40000;
+  bench->add_option("--scene", bench_scene, "alone or table");
+  bench->add_option("--steps", bench_steps, "physics steps per measurement")
+      ->check(CLI::PositiveNumber);
+
+  // check-safety
+  auto* safety = app.add_subcommand("check-safety", "fire random attractors, report violations");
+  int attractors = 100;
+  std::uint64_t safety_seed = 1;
+  std::string safety_scene = "alone", reactive_config;
+  safety->add_option("--attractors", attractors, "number of random attractors")
+      ->check(CLI::PositiveNumber);
+  safety->add_option("--seed", safety_seed, "random seed");
+  safety->add_option("--scene", safety_scene, "alone or table");
+  safety->add_option("--reactive-config", reactive_config, "JSON overriding the reactive defaults")
+      ->check(CLI::ExistingFile);
+
+  // explore
+  auto* explore = app.add_subcommand("explore", "run an exploration experiment");
+  std::string experiment = "single-arm", explorer = "curious", out_dir;
+  int transitions = 4000;
+  std::uint64_t seed = 1;
+  bool overwrite = false, no_progress = false;
+  explore->add_option("--experiment", experiment, "single-arm or table")
+      ->check(CLI::IsMember({"single-arm", "table"}));
+  explore->add_option("--explorer", explorer, "curious, random or least-tried")
+      ->check(CLI::IsMember({"curious", "random", "least-tried"}));
+  explore->add_option("--transitions", transitions, "transitions of all agents together")
+      ->check(CLI::PositiveNumber);
+  explore->add_option("--seed", seed, "random seed (robot noise and explorer choices)");
+  explore->add_option("--out", out_dir, "run directory to write")->required();
+  explore->add_flag("--overwrite", overwrite, "replace a run already in --out");
+  explore->add_flag("--no-progress", no_progress, "no progress bar even on a terminal");
+  explore->add_option("--reactive-config", reactive_config, "JSON overriding the reactive defaults")
+      ->check(CLI::ExistingFile);
+
+  // report
+  auto* report = app.add_subcommand("report", "draw the figures of one or several runs");
+  std::vector<std::string> report_dirs;
+  std::string figures_dir;
+  report->add_option("runs", report_dirs, "run directories")->required();
+  report->add_option("--out", figures_dir, "figure directory (required for several runs)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "curious: " << e.what() << "\n";
+    return 2;
+  }
+
+  try {
+    if (*demo) {
+      const auto scene = experiments::parse_scene(demo_scene);
+      auto rig = experiments::make_icub_rig(
+          {scene, 1, model_dir,
+           real_time ? robot::Pacing::kRealTime : robot::Pacing::kAsFastAsPossible, ""});
+      return experiments::run_demo(rig, std::cout) == 0 ? 0 : 1;
+    }
+    if (*bench) {
+      if (!model_dir.empty()) setenv("CURIOUS_MODELS", model_dir.c_str(), 1);
+      const auto result =
+          experiments::run_physics_bench({experiments::parse_scene(bench_scene), bench_steps});
+      std::cout << result.dump(1) << "\n";
+      return 0;
+    }
+    if (*safety) {
+      auto rig = experiments::make_icub_rig({experiments::parse_scene(safety_scene), safety_seed,
+                                             model_dir, robot::Pacing::kAsFastAsPossible,
+                                             reactive_config});
+      experiments::SafetyCheckOptions options;
+      options.attractors = attractors;
+      options.seed = safety_seed;
+      std::cout << experiments::run_safety_check(rig, options).dump(1) << "\n";
+      return 0;
+    }
+    if (*explore) {
+      const bool table = experiment == "table";
+      const auto scene = table ? experiments::Scene::kTable : experiments::Scene::kAlone;
+      experiments::ExplorationOptions options;
+      options.experiment = experiment;
+      options.explorer = explorer;
+      options.transitions = transitions;
+      options.seed = seed;
+      options.out_dir = out_dir;
+      options.overwrite = overwrite;
+      options.progress = !no_progress && isatty(STDERR_FILENO);
+      options.scene = scene;
+      options.stop = &g_stop;
+      auto rig = experiments::make_icub_rig(
+          {scene, seed, model_dir, robot::Pacing::kAsFastAsPossible, reactive_config});
+      if (table) {
+        throw std::runtime_error("the table experiment is not built yet (issue 5)");
+      }
+      std::signal(SIGINT, on_interrupt);
+      std::signal(SIGTERM, on_interrupt);
+      const auto result =
+          experiments::run_exploration(rig, {experiments::single_arm_agent()}, options);
+      const auto& s = result.summary;
+      std::cout << "explored " << s["transitions"] << " transitions in " << s["wall_seconds"]
+                << " s (" << s["robot_seconds"] << " s of robot time); first full coverage at "
+                << s.value("first_full_coverage", nlohmann::json()) << "\nrun written to "
+                << out_dir << "\n";
+      return result.interrupted ? 130 : 0;
+    }
+    if (*report) return run_report(report_dirs, figures_dir);
+  } catch (const std::exception& e) {
+    std::cerr << "curious: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
 }

@@ -1,1 +1,15 @@
-# Filled in by the experiments layer.
+# The experiments layer: wires agents to the reactive layer on the simulated iCub and
+# records what happens.
+add_library(curious_experiments
+  icub_rig.cc
+  part_agent.cc
+  output_dir.cc
+  exploration.cc
+  safety_check.cc
+  physics_bench.cc
+  demo.cc
+)
+target_include_directories(curious_experiments PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_compile_definitions(curious_experiments PRIVATE CURIOUS_MODEL_DIR="${CURIOUS_MODEL_DIR}")
+target_link_libraries(curious_experiments
+  PUBLIC curious_reactive curious_agent nlohmann_json::nlohmann_json)

@@ -122,16 +122,30 @@ void ReactiveController::start_action(int part_index, std::span<const double> at
 std::vector<double> ReactiveController::constraint_margins(std::span<const double> q) const {
   std::vector<double> margins;
   margins.reserve(rules_.size());
-  for (const Rule& rule : rules_) {
-    if (rule.active_above_joint >= 0 && !(q[rule.active_above_joint] > rule.active_above_deg)) {
-      margins.push_back(std::numeric_limits<double>::infinity());
-      continue;
-    }
-    double value = rule.offset;
-    for (const auto& [joint, coefficient] : rule.coefficients) value += coefficient * q[joint];
-    margins.push_back(value / rule.norm);
-  }
+  for (const Rule& rule : rules_) margins.push_back(rule_margin(rule, q).margin);
   return margins;
+}
+
+ReactiveController::RuleMargin ReactiveController::rule_margin(const Rule& rule,
+                                                               std::span<const double> q) const {
+  double value = rule.offset;
+  for (const auto& [joint, coefficient] : rule.coefficients) value += coefficient * q[joint];
+  const double margin = value / rule.norm;
+  if (rule.active_above_joint < 0) return {margin, 1.0, 0.0};
+  // A conditional rule is broken only where its condition holds too: the feasible set is
+  // "condition off OR rule holds", and its margin is the distance to the region where
+  // both fail. With both positive that is about their Euclidean combination; otherwise
+  // the larger one (the nearer way out). The push follows the same split, so a joint is
+  // kept from switching the rule on while the rule is broken (the elbow held below 90
+  // while the forearm is turned far), not only pushed once it is on.
+  const double condition = rule.active_above_deg - q[rule.active_above_joint];
+  if (margin >= 0.0 && condition >= 0.0) {
+    const double distance = std::hypot(margin, condition);
+    if (distance == 0.0) return {0.0, 1.0, 0.0};
+    return {distance, margin / distance, condition / distance};
+  }
+  if (condition > margin) return {condition, 0.0, 1.0};
+  return {margin, 1.0, 0.0};
 }
 
 void ReactiveController::compute_forces() {
@@ -161,21 +175,21 @@ void ReactiveController::compute_forces() {
     forces_.joint_limits[i] = limit_force;
   }
 
-  const auto margins = constraint_margins(q_);
   const double band = config_.constraint_band_deg;
-  for (size_t r = 0; r < rules_.size(); ++r) {
-    if (!(margins[r] < band)) continue;
-    const double magnitude = config_.constraint_max_force * (band - margins[r]) / band;
-    for (const auto& [joint, coefficient] : rules_[r].coefficients) {
-      forces_.constraints[joint] += magnitude * coefficient / rules_[r].norm;
+  for (const Rule& rule : rules_) {
+    const RuleMargin m = rule_margin(rule, q_);
+    if (!(m.margin < band)) continue;
+    const double magnitude = config_.constraint_max_force * (band - m.margin) / band;
+    for (const auto& [joint, coefficient] : rule.coefficients) {
+      forces_.constraints[joint] += magnitude * m.rule_weight * coefficient / rule.norm;
+    }
+    if (rule.active_above_joint >= 0) {
+      forces_.constraints[rule.active_above_joint] -= magnitude * m.condition_weight;
     }
   }
 
   geometry_->set_positions(q_);
-  geometry_->add_field_forces(config_.field_stiffness, config_.field_max_force, forces_.fields);
-  for (double& f : forces_.fields) {
-    f = std::clamp(f, -config_.field_max_joint_force, config_.field_max_joint_force);
-  }
+  geometry_->add_field_forces(config_.field_max_force, forces_.fields);
 
   for (size_t i = 0; i < n; ++i) {
     forces_.total[i] =

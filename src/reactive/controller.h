@@ -82,9 +82,11 @@ class ReactiveController {
   const GeometricModel& geometric_model() const { return *geometry_; }
   double period_s() const { return 1.0 / config_.control_rate_hz; }
   robot::Robot& robot() { return robot_; }
+  const robot::Robot& robot() const { return robot_; }
 
   // The margin of every enforced rule at q (degrees, distance to the boundary in joint
-  // space; negative when broken). Inactive conditional rules report +infinity.
+  // space; negative when broken). A conditional rule's margin is the larger of its own
+  // and its condition's (degrees until the condition switches on).
   std::vector<double> constraint_margins(std::span<const double> q_deg) const;
   const std::vector<std::string>& constraint_names() const { return constraint_names_; }
 
@@ -104,6 +106,12 @@ class ReactiveController {
     double active_above_deg = 0.0;
   };
 
+  struct RuleMargin {
+    double margin;            // degrees to the boundary, negative when broken
+    double rule_weight;       // how much of the push goes along the rule's normal
+    double condition_weight;  // and how much switches the condition off
+  };
+  RuleMargin rule_margin(const Rule& rule, std::span<const double> q) const;
   void compute_forces();
 
   robot::Robot& robot_;

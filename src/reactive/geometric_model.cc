@@ -86,27 +86,34 @@ void GeometricModel::set_positions(std::span<const double> q_deg) {
   }
 }
 
-double GeometricModel::add_field_forces(double stiffness, double max_force, std::span<double> out) {
+double GeometricModel::add_field_forces(double force_at_contact, std::span<double> out) {
   if (out.size() != joint_qpos_.size()) {
     throw std::invalid_argument("geometric model: field forces need one entry per joint");
   }
   double largest = 0.0;
   const int nv = model_->nv;
+  direction_.resize(out.size());
   for (const FieldContact& c : contacts_) {
-    const double force = max_force * c.overlap_m / (max_force / stiffness + c.overlap_m);
-    largest = std::max(largest, force);
     mj_jac(model_, data_, jacobian1_.data(), nullptr, c.point, c.body1);
     mj_jac(model_, data_, jacobian2_.data(), nullptr, c.point, c.body2);
+    std::fill(direction_.begin(), direction_.end(), 0.0);
+    double norm_sq = 0.0;
     for (int dof = 0; dof < nv; ++dof) {
       const int joint = dof_to_joint_[dof];
       if (joint < 0) continue;
-      // Body2 is pushed along +normal, body1 along -normal: tau = (J2 - J1)^T n f.
+      // Body2 is pushed along +normal, body1 along -normal: (J2 - J1)^T n.
       double along = 0.0;
       for (int k = 0; k < 3; ++k) {
         along += (jacobian2_[k * nv + dof] - jacobian1_[k * nv + dof]) * c.normal[k];
       }
-      out[joint] += along * force;
+      direction_[joint] = along;
+      norm_sq += along * along;
     }
+    if (norm_sq < 1e-12) continue;  // no joint of ours can change this distance
+    const double magnitude = force_at_contact * c.overlap_m / envelope_margin_m_;
+    largest = std::max(largest, magnitude);
+    const double scale = magnitude / std::sqrt(norm_sq);
+    for (size_t joint = 0; joint < out.size(); ++joint) out[joint] += direction_[joint] * scale;
   }
   return largest;
 }

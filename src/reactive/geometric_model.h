@@ -47,10 +47,11 @@ class GeometricModel {
   const std::vector<FieldContact>& field_contacts() const { return contacts_; }
 
   // Joint forces (per joint, the constructor's order) of the collision fields: each
-  // overlap pushes the two bodies apart along the normal with an operational-space
-  // force  f_max o / (f_max / k + o), mapped through the Jacobian transpose (m/rad).
-  // Adds into `out`; returns the largest operational-space force applied.
-  double add_field_forces(double stiffness, double max_force, std::span<double> out);
+  // overlap o pushes the two bodies apart along the direction (J2 - J1)^T n in joint
+  // space (J in m/rad, n the contact normal), with magnitude force_at_contact * o / e
+  // (e the envelope: force_at_contact where the bodies touch). Adds into `out`; returns
+  // the largest magnitude applied.
+  double add_field_forces(double force_at_contact, std::span<double> out);
 
   std::string body_name(int body) const;
   // Position of a named site, root frame, metres; throws for an unknown site.
@@ -65,7 +66,7 @@ class GeometricModel {
   std::vector<int> dof_to_joint_;  // robot joint index of each model dof, -1 if none
   std::vector<char> robot_geom_;   // whether a geom belongs to a body that moves
   std::vector<FieldContact> contacts_;
-  std::vector<double> jacobian1_, jacobian2_;
+  std::vector<double> jacobian1_, jacobian2_, direction_;
 };
 
 }  // namespace curious::reactive

@@ -89,9 +89,7 @@ void validate(const ReactiveConfig& c) {
   positive(c.constraint_band_deg, "constraint_band_deg");
   positive(c.constraint_max_force, "constraint_max_force");
   positive(c.envelope_margin_m, "envelope_margin_m");
-  positive(c.field_stiffness, "field_stiffness");
   positive(c.field_max_force, "field_max_force");
-  positive(c.field_max_joint_force, "field_max_joint_force");
   positive(c.settle_velocity_deg_s, "settle_velocity_deg_s");
   positive(c.settle_acceleration_deg_s2, "settle_acceleration_deg_s2");
   positive(c.action_timeout_s, "action_timeout_s");
@@ -160,9 +158,7 @@ ReactiveConfig load_reactive_config(const std::string& path, const ReactiveConfi
                                        "constraint_band_deg",
                                        "constraint_max_force",
                                        "envelope_margin_m",
-                                       "field_stiffness",
                                        "field_max_force",
-                                       "field_max_joint_force",
                                        "settle_velocity_deg_s",
                                        "settle_acceleration_deg_s2",
                                        "action_timeout_s",
@@ -202,12 +198,8 @@ ReactiveConfig load_reactive_config(const std::string& path, const ReactiveConfi
           c.constraint_max_force = x;
         else if (key == "envelope_margin_m")
           c.envelope_margin_m = x;
-        else if (key == "field_stiffness")
-          c.field_stiffness = x;
         else if (key == "field_max_force")
           c.field_max_force = x;
-        else if (key == "field_max_joint_force")
-          c.field_max_joint_force = x;
         else if (key == "settle_velocity_deg_s")
           c.settle_velocity_deg_s = x;
         else if (key == "settle_acceleration_deg_s2")

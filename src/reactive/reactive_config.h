@@ -67,15 +67,16 @@ struct ReactiveConfig {
 
   // Collision fields: every geom of the robot carries an envelope `envelope_margin_m`
   // thick. Where an envelope reaches into a body it may collide with (robot-robot or
-  // robot-obstacle), the two are pushed apart along the contact normal with a saturating
-  // operational-space force (stiffness `field_stiffness` per metre, at most
-  // `field_max_force`), mapped to joints through the Jacobian transpose (m/rad).
+  // robot-obstacle), the two are pushed apart. The direction in joint space is the
+  // original layer's: the contact normal mapped through the Jacobian transpose. The
+  // magnitude is set in joint-space units, like the other forces, rising linearly from 0
+  // at the envelope's edge to `field_max_force` where the bodies touch, and on beyond:
+  // an operational-space force through J^T would be weak at short lever arms (the wrist
+  // near the table) and lose to the attractor.
   // 2 cm, like the original's 5 cm envelope around a 2.6 cm link; a wider one would
   // reach the chest from the shoulder root at ordinary poses (2.4 cm away).
   double envelope_margin_m = 0.02;
-  double field_stiffness = 4.0e5;         // force per metre of overlap
-  double field_max_force = 1.2e4;         // cap on the operational-space force
-  double field_max_joint_force = 3000.0;  // cap on each joint's share
+  double field_max_force = 3000.0;
 
   // Actions end when every joint of the part is slower than `settle_velocity_deg_s`
   // and its |a| below `settle_acceleration_deg_s2`, or after `action_timeout_s`.

@@ -49,7 +49,7 @@ struct SimRobotConfig {
   double max_velocity_deg_s = 100.0;  // velocity commands are clamped to this
   // The servo reference may run ahead of the joint by at most this much, as a real
   // board's following-error limit, so a blocked joint does not wind up a huge torque.
-  double max_following_error_deg = 6.0;
+  double max_following_error_deg = 2.0;
   // Gains per joint, chosen by the first matching name fragment; `default_gains` else.
   std::vector<std::pair<std::string, ServoGains>> gains_by_name = {
       {"torso", {600.0, 12.0, 1500.0}}, {"shoulder", {250.0, 5.0, 500.0}},

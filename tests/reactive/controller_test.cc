@@ -92,15 +92,24 @@ TEST(Reactive, ConditionalRuleActsOnlyWhenItsConditionHolds) {
   // elbow <= 30 only while the shoulder is above 10 degrees.
   config.constraints = {{"elbow_when_raised", {{"elbow", -1.0}}, 30.0, "shoulder", 10.0}};
   ReactiveController controller(robot, config);
-  const double shoulder_low[] = {0.0}, elbow_far[] = {70.0};
-  controller.start_action(0, shoulder_low);
+  const double shoulder_low[] = {-20.0}, shoulder_high[] = {40.0};
+  const double elbow_far[] = {70.0}, elbow_near[] = {10.0};
+
+  controller.run_action(0, shoulder_low);
   controller.run_action(1, elbow_far);
-  while (controller.action_running(0)) controller.tick();
-  EXPECT_NEAR(true_position(robot, 1), 70.0, 1.0) << "the rule is inactive";
-  const double shoulder_high[] = {30.0};
+  EXPECT_NEAR(true_position(robot, 1), 70.0, 1.0) << "the rule is off: the elbow goes far";
   controller.run_action(0, shoulder_high);
+  EXPECT_LT(true_position(robot, 0), 10.0 + 1.0)
+      << "with the elbow far, the shoulder is kept from switching the rule on";
+
+  controller.run_action(1, elbow_near);
+  controller.run_action(0, shoulder_high);
+  EXPECT_NEAR(true_position(robot, 0), 40.0, 1.5) << "with the rule holding, the shoulder rises";
   controller.run_action(1, elbow_far);
-  EXPECT_LT(true_position(robot, 1), 31.0) << "the rule is active";
+  EXPECT_LT(true_position(robot, 1), 30.0 + 1.0) << "the rule is on: the elbow is held back";
+  for (double margin : controller.constraint_margins(controller.positions_deg())) {
+    EXPECT_GT(margin, -1.0);
+  }
 }
 
 TEST(Reactive, CollisionFieldKeepsTheArmOffTheWall) {

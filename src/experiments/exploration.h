@@ -1,0 +1,76 @@
+// Exploration experiments (paper, section 3): one or more PartAgents act through one
+// reactive controller at the same time. An agent's transition ends when its own part's
+// action settles or times out; it then observes (s, a, s'), chooses its next action and
+// starts it while the other parts keep moving.
+//
+// A run directory receives, per agent (suffix "_<agent>" when there are several):
+//   transitions.csv   transition,state,action,goal,next_state,start_robot_s,duration_s,end,reward
+//   rewards.csv       transition,sa,reward: the intrinsic reward of every state-action at
+//                     snapshots 0, 250, 500, 1000, 2000, 3000, ... of that agent's transitions
+//   model.json        the learned model (docs/model-format.md)
+// and summary.json (see docs/run-format.md).
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "experiments/icub_rig.h"
+#include "experiments/part_agent.h"
+
+namespace curious::experiments {
+
+struct AgentSpec {
+  std::string name;  // "right_arm", "torso", ...
+  std::string part;  // the reactive controller's body part
+  std::vector<std::string> learned_joints;
+};
+
+// The single-arm experiment's agent (section 3.1): the right arm's shoulder pitch, roll,
+// yaw and elbow on the 25/50/75 % lattice (81 states, 16 actions each).
+AgentSpec single_arm_agent();
+// The table experiment's three agents (section 3.2): torso (3-D) and both arms (4-D).
+std::vector<AgentSpec> table_agents();
+
+// Watches a run tick by tick, for measures an experiment adds (near-table events, say).
+class RunObserver {
+ public:
+  virtual ~RunObserver() = default;
+  // After every control tick, with the agents whose transitions are under way.
+  virtual void on_tick(const reactive::ReactiveController& controller) = 0;
+  // When agent `agent` ends a transition (its count of transitions so far given).
+  virtual void on_transition(int agent, int agent_transitions, int total_transitions) = 0;
+  // Adds the observer's fields to the agent's section of summary.json.
+  virtual void add_to_summary(int agent, nlohmann::json& section) const = 0;
+};
+
+struct ExplorationOptions {
+  std::string experiment;  // written into summary.json
+  std::string explorer = "curious";
+  int transitions = 4000;  // of all agents together
+  std::uint64_t seed = 1;
+  std::string out_dir;
+  bool overwrite = false;
+  bool progress = false;  // a progress bar on stderr
+  Scene scene = Scene::kAlone;
+  // Set from outside (a signal handler) to stop after the transitions under way; the
+  // run is then written out with "interrupted": true.
+  const std::atomic<bool>* stop = nullptr;
+};
+
+struct ExplorationResult {
+  nlohmann::json summary;
+  bool interrupted = false;
+};
+
+// Runs the agents on `rig` and writes the run directory. Throws std::runtime_error for
+// an unusable output directory (before anything moves).
+ExplorationResult run_exploration(Rig& rig, const std::vector<AgentSpec>& agents,
+                                  const ExplorationOptions& options,
+                                  RunObserver* observer = nullptr);
+
+}  // namespace curious::experiments

@@ -1,0 +1,44 @@
+#include "experiments/icub_rig.h"
+
+#include <cstdlib>
+#include <stdexcept>
+
+namespace curious::experiments {
+
+Scene parse_scene(const std::string& name) {
+  if (name == "alone") return Scene::kAlone;
+  if (name == "table") return Scene::kTable;
+  throw std::invalid_argument("unknown scene '" + name + "' (known: alone, table)");
+}
+
+const char* scene_name(Scene scene) { return scene == Scene::kTable ? "table" : "alone"; }
+
+std::string default_model_dir() {
+  if (const char* env = std::getenv("CURIOUS_MODELS"); env && *env) return env;
+  return CURIOUS_MODEL_DIR;
+}
+
+std::string scene_model_path(Scene scene, const std::string& model_dir) {
+  const std::string dir = model_dir.empty() ? default_model_dir() : model_dir;
+  return scene == Scene::kTable ? dir + "/scenes/table.xml" : dir + "/icub/icub_upper_body.xml";
+}
+
+Rig make_icub_rig(const RigOptions& options) {
+  const std::string path = scene_model_path(options.scene, options.model_dir);
+  robot::SimRobotConfig robot_config;
+  robot_config.model_path = path;
+  robot_config.seed = options.seed;
+  robot_config.pacing = options.pacing;
+  Rig rig;
+  rig.robot = std::make_unique<robot::SimRobot>(robot_config);
+
+  reactive::ReactiveConfig config = reactive::icub_reactive_config();
+  config.model_path = path;
+  if (!options.reactive_config_path.empty()) {
+    config = reactive::load_reactive_config(options.reactive_config_path, config);
+  }
+  rig.controller = std::make_unique<reactive::ReactiveController>(*rig.robot, config);
+  return rig;
+}
+
+}  // namespace curious::experiments

@@ -1,0 +1,55 @@
+#include "experiments/output_dir.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+namespace curious::experiments {
+namespace fs = std::filesystem;
+
+void prepare_run_directory(const std::string& dir, bool overwrite) {
+  if (dir.empty()) throw std::runtime_error("no output directory given (--out DIR)");
+  const fs::path path(dir);
+  std::error_code error;
+  if (fs::exists(path, error)) {
+    if (!fs::is_directory(path, error)) {
+      throw std::runtime_error("output '" + dir + "' exists and is not a directory");
+    }
+    if (fs::exists(path / "summary.json") && !overwrite) {
+      throw std::runtime_error("output directory '" + dir +
+                               "' already holds a run (summary.json); choose another --out "
+                               "or pass --overwrite");
+    }
+  } else {
+    const fs::path parent = fs::absolute(path).parent_path();
+    if (!fs::is_directory(parent, error)) {
+      throw std::runtime_error("cannot create output directory '" + dir + "': its parent '" +
+                               parent.string() + "' does not exist");
+    }
+    if (!fs::create_directory(path, error)) {
+      throw std::runtime_error("cannot create output directory '" + dir + "': " + error.message());
+    }
+  }
+  if (access(dir.c_str(), W_OK | X_OK) != 0) {
+    throw std::runtime_error("output directory '" + dir + "' is not writable");
+  }
+}
+
+void write_file_atomically(const std::string& path, const std::string& text) {
+  const std::string temporary = path + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write '" + temporary + "'");
+    out << text;
+    out.flush();
+    if (!out) throw std::runtime_error("writing '" + temporary + "' failed");
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    throw std::runtime_error("cannot rename '" + temporary + "' to '" + path + "'");
+  }
+}
+
+}  // namespace curious::experiments

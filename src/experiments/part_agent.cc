@@ -1,0 +1,77 @@
+#include "experiments/part_agent.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace curious::experiments {
+
+PartAgent::PartAgent(std::string name, const reactive::ReactiveController& controller,
+                     const std::string& part, const std::vector<std::string>& learned_joints,
+                     const agent::StateSpace& space, const std::string& explorer,
+                     std::uint64_t seed)
+    : name_(std::move(name)), joint_names_(learned_joints) {
+  part_ = controller.part_index(part);
+  if (static_cast<int>(learned_joints.size()) != space.dims()) {
+    throw std::invalid_argument("agent '" + name_ + "': " + std::to_string(learned_joints.size()) +
+                                " learned joints but a " + std::to_string(space.dims()) +
+                                "-dimensional state space");
+  }
+  const auto& part_joints = controller.part_joints(part_);
+  const auto& robot = controller.robot();
+  const auto& specs = robot.joints();
+  const auto q = controller.positions_deg();
+  for (int joint : part_joints) held_deg_.push_back(q[joint]);
+  for (const auto& joint_name : learned_joints) {
+    const int robot_index = robot.joint_index(joint_name);
+    const auto it = std::find(part_joints.begin(), part_joints.end(), robot_index);
+    if (it == part_joints.end()) {
+      throw std::invalid_argument("agent '" + name_ + "': joint '" + joint_name +
+                                  "' is not a joint of part '" + part + "'");
+    }
+    index_in_part_.push_back(static_cast<int>(it - part_joints.begin()));
+    index_in_robot_.push_back(robot_index);
+    lower_deg_.push_back(specs[robot_index].lower_deg);
+    upper_deg_.push_back(specs[robot_index].upper_deg);
+  }
+  explorer_ = agent::make_explorer(explorer, space, seed);
+}
+
+int PartAgent::state_of_part(std::span<const double> part_q_deg) const {
+  std::vector<double> point(joint_names_.size());
+  for (size_t i = 0; i < point.size(); ++i) {
+    const double x =
+        (part_q_deg[index_in_part_[i]] - lower_deg_[i]) / (upper_deg_[i] - lower_deg_[i]);
+    point[i] = std::clamp(x, 0.0, 1.0);
+  }
+  return space().nearest_state(point);
+}
+
+int PartAgent::state_of_robot(std::span<const double> robot_q_deg) const {
+  std::vector<double> point(joint_names_.size());
+  for (size_t i = 0; i < point.size(); ++i) {
+    const double x =
+        (robot_q_deg[index_in_robot_[i]] - lower_deg_[i]) / (upper_deg_[i] - lower_deg_[i]);
+    point[i] = std::clamp(x, 0.0, 1.0);
+  }
+  return space().nearest_state(point);
+}
+
+std::vector<double> PartAgent::attractor_for(int state) const {
+  std::vector<double> attractor = held_deg_;
+  const auto sample = space().sample(state);
+  for (size_t i = 0; i < joint_names_.size(); ++i) {
+    attractor[index_in_part_[i]] = lower_deg_[i] + sample[i] * (upper_deg_[i] - lower_deg_[i]);
+  }
+  return attractor;
+}
+
+nlohmann::json PartAgent::metadata() const {
+  nlohmann::json joints = nlohmann::json::array();
+  for (size_t i = 0; i < joint_names_.size(); ++i) {
+    joints.push_back(
+        {{"name", joint_names_[i]}, {"lower_deg", lower_deg_[i]}, {"upper_deg", upper_deg_[i]}});
+  }
+  return {{"joints", joints}};
+}
+
+}  // namespace curious::experiments

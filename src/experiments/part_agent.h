@@ -1,0 +1,59 @@
+// A learning agent bound to one body part: the map between the agent's normalised
+// state space (pure computation, src/agent) and the part's joints in degrees.
+//
+// The agent learns some of the part's joints (the arm's first four, say); the others are
+// held where they were when the agent was made. Normalised coordinate 0 is a joint's lower
+// limit and 1 its upper limit, as the robot declares them.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "agent/explorer.h"
+#include "agent/state_space.h"
+#include "reactive/controller.h"
+
+namespace curious::experiments {
+
+class PartAgent {
+ public:
+  // Throws std::invalid_argument when the part or a joint is unknown, a joint is not the
+  // part's, or the state space's dimension differs from the number of learned joints.
+  PartAgent(std::string name, const reactive::ReactiveController& controller,
+            const std::string& part, const std::vector<std::string>& learned_joints,
+            const agent::StateSpace& space, const std::string& explorer, std::uint64_t seed);
+
+  const std::string& name() const { return name_; }
+  int part() const { return part_; }
+  agent::Explorer& explorer() { return *explorer_; }
+  const agent::Explorer& explorer() const { return *explorer_; }
+  const agent::StateSpace& space() const { return explorer_->space(); }
+  const std::vector<std::string>& learned_joints() const { return joint_names_; }
+
+  // The state whose region holds the part's configuration (degrees, the part's joint
+  // order, as in ActionOutcome::final_deg).
+  int state_of_part(std::span<const double> part_q_deg) const;
+  // The state of the robot's whole configuration (degrees, the robot's joint order).
+  int state_of_robot(std::span<const double> robot_q_deg) const;
+  // The part's attractor for an action toward `state`: its sample on the learned
+  // joints, the held values on the others (degrees, the part's joint order).
+  std::vector<double> attractor_for(int state) const;
+  // Learned joints' names and ranges, for the model file's metadata.
+  nlohmann::json metadata() const;
+
+ private:
+  std::string name_;
+  int part_ = -1;
+  std::vector<std::string> joint_names_;
+  std::vector<int> index_in_part_;   // learned joint -> position in the part's joints
+  std::vector<int> index_in_robot_;  // learned joint -> robot joint index
+  std::vector<double> lower_deg_, upper_deg_;
+  std::vector<double> held_deg_;  // the part's attractor template
+  std::unique_ptr<agent::Explorer> explorer_;
+};
+
+}  // namespace curious::experiments

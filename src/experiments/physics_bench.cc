@@ -1,0 +1,90 @@
+#include "experiments/physics_bench.h"
+
+#include <mujoco/mujoco.h>
+
+#include <chrono>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+#include "agent/state_space.h"
+#include "experiments/part_agent.h"
+
+namespace curious::experiments {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+nlohmann::json run_physics_bench(const BenchOptions& options) {
+  if (options.steps <= 0) throw std::invalid_argument("--steps must be positive");
+  const std::string path = scene_model_path(options.scene, "");
+
+  // Bare MuJoCo: the model's own dynamics, nothing of ours in the loop.
+  char error[1000] = "";
+  mjModel* model = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
+  if (!model) throw std::runtime_error("cannot load model '" + path + "': " + error);
+  mjData* data = mj_makeData(model);
+  const double timestep = model->opt.timestep;
+  auto start = std::chrono::steady_clock::now();
+  for (int i = 0; i < options.steps; ++i) mj_step(model, data);
+  const double raw_s = seconds_since(start);
+  mj_deleteData(data);
+  mj_deleteModel(model);
+
+  // Through the robot interface: servos hold a pose, encoders are read every tick.
+  Rig rig = make_icub_rig({options.scene, 1, "", robot::Pacing::kAsFastAsPossible, ""});
+  robot::SimRobot& robot = *rig.robot;
+  std::vector<double> q(robot.joints().size());
+  robot.read_encoders(q);
+  for (size_t j = 0; j < q.size(); ++j) robot.command_position(static_cast<int>(j), q[j]);
+  const double tick_s = rig.controller->period_s();
+  const int steps_per_tick = static_cast<int>(std::lround(tick_s / timestep));
+  start = std::chrono::steady_clock::now();
+  for (int i = 0; i < options.steps; ++i) {
+    if (i % steps_per_tick == 0) robot.read_encoders(q);
+    robot.step();
+  }
+  const double robot_s = seconds_since(start);
+
+  // With the reactive layer: the right arm moves between random lattice states.
+  reactive::ReactiveController& controller = *rig.controller;
+  PartAgent arm("right_arm", controller, "right_arm",
+                {"r_shoulder_pitch", "r_shoulder_roll", "r_shoulder_yaw", "r_elbow"},
+                agent::StateSpace::lattice(4), "random", 1);
+  std::mt19937_64 rng(1);
+  std::uniform_int_distribution<int> any_state(0, arm.space().num_states() - 1);
+  const int ticks = std::max(1, options.steps / steps_per_tick);
+  int actions = 0;
+  start = std::chrono::steady_clock::now();
+  for (int t = 0; t < ticks; ++t) {
+    if (!controller.action_running(arm.part())) {
+      controller.start_action(arm.part(), arm.attractor_for(any_state(rng)));
+      ++actions;
+    }
+    controller.tick();
+  }
+  const double reactive_s = seconds_since(start);
+  const double reactive_steps = static_cast<double>(ticks) * steps_per_tick;
+  const double robot_step_s = robot_s / options.steps;
+
+  return {
+      {"model", path},
+      {"scene", scene_name(options.scene)},
+      {"timestep_s", timestep},
+      {"control_rate_hz", 1.0 / tick_s},
+      {"steps", options.steps},
+      {"raw_steps_per_s", options.steps / raw_s},
+      {"robot_steps_per_s", options.steps / robot_s},
+      {"reactive_steps_per_s", reactive_steps / reactive_s},
+      {"reactive_to_raw_ratio", (reactive_steps / reactive_s) / (options.steps / raw_s)},
+      {"control_tick_us", (reactive_s - reactive_steps * robot_step_s) / ticks * 1e6},
+      {"reactive_actions", actions},
+      {"robot_seconds_per_wall_second", ticks * tick_s / reactive_s},
+  };
+}
+
+}  // namespace curious::experiments
