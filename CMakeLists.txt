@@ -41,6 +41,7 @@ include(GoogleTest)
 add_subdirectory(src/robot)
 add_subdirectory(src/reactive)
 add_subdirectory(src/agent)
+add_subdirectory(src/planning)
 add_subdirectory(src/experiments)
 add_subdirectory(src/cli)
 

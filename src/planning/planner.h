@@ -1,0 +1,119 @@
+// Planning queries in the agent's discrete terms: states and actions of an agent::StateSpace.
+//
+// A DiscretePlanner is told a goal state (plan) and then answers, for any state, which action
+// to take next (next_action). Two implementations:
+//   - MdpPlanner: value iteration in goal mode on a learned TransitionModel, with the intrinsic
+//     reward dropped (the paper's section 3.2.1): it prefers actions that reliably reach their
+//     intended state, so it plans around regions where actions tend to fail.
+//   - GraphPlanner: fewest actions on the graph of intended goals (edge s -> goal(s,a), unit
+//     cost), ignoring what was learned: the plan a PRM-like roadmap of the same states gives.
+// execute_plan is the execution loop both share.
+//
+// Conventions:
+//   - States and actions are the StateSpace's indices (actions of a state 0..k-1, closest goal
+//     first). Ties between equally good actions go to the lowest action index, so plans are
+//     deterministic.
+//   - next_action returns std::nullopt at the goal itself and in states from which the goal
+//     cannot be reached; it throws std::logic_error before the first plan().
+//   - Out-of-range states and goals throw std::invalid_argument with a one-line message.
+//   - Planners keep a reference to the model or space they are given, which must outlive them.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "agent/state_space.h"
+#include "agent/transition_model.h"
+#include "agent/value_iteration.h"
+
+namespace curious::planning {
+
+class DiscretePlanner {
+ public:
+  virtual ~DiscretePlanner() = default;
+
+  // Prepares answers for `goal_state`; replaces any previous plan.
+  virtual void plan(int goal_state) = 0;
+  // The action to take in `state` towards the planned goal (see the conventions above).
+  virtual std::optional<int> next_action(int state) const = 0;
+  // The goal of the current plan, std::nullopt before the first plan().
+  virtual std::optional<int> goal() const = 0;
+  // A short lower-case name for reports: "mdp", "graph".
+  virtual std::string_view name() const = 0;
+};
+
+struct MdpPlannerOptions {
+  double gamma = 0.9;
+  // Tighter than exploration's 0.001: a plan is solved once per goal, and a coarse solve can
+  // leave two routes within delta of each other ordered wrongly.
+  double delta = 1e-6;
+  int max_sweeps = 10000;
+};
+
+class MdpPlanner final : public DiscretePlanner {
+ public:
+  explicit MdpPlanner(const agent::TransitionModel& model, MdpPlannerOptions options = {});
+
+  void plan(int goal_state) override;
+  std::optional<int> next_action(int state) const override;
+  std::optional<int> goal() const override { return goal_; }
+  std::string_view name() const override { return "mdp"; }
+
+  // Per state, the best action, or -1 at the goal and where the goal cannot be reached.
+  std::span<const int> policy() const { return policy_; }
+  // Per state, the discounted probability of reaching the goal by following the policy: an
+  // action that reaches it directly with probability p is worth p, each further step
+  // multiplies by gamma. 0 where the model knows no way to the goal (or where it is so many
+  // steps away that its value stays below delta before the solve converges), 0 at the goal.
+  std::span<const double> values() const { return solution_.state_values; }
+  // The value iteration behind the current plan (sweeps, convergence, V(s,a)).
+  const agent::ValueIterationResult& solution() const { return solution_; }
+
+ private:
+  const agent::TransitionModel& model_;
+  MdpPlannerOptions options_;
+  std::optional<int> goal_;
+  agent::ValueIterationResult solution_;
+  std::vector<int> policy_;
+};
+
+class GraphPlanner final : public DiscretePlanner {
+ public:
+  explicit GraphPlanner(const agent::StateSpace& space);
+
+  void plan(int goal_state) override;
+  std::optional<int> next_action(int state) const override;
+  std::optional<int> goal() const override { return goal_; }
+  std::string_view name() const override { return "graph"; }
+
+  // Per state, the best action, or -1 at the goal and where the goal cannot be reached.
+  std::span<const int> policy() const { return policy_; }
+  // Per state, the fewest actions to the goal, or -1 where it cannot be reached.
+  std::span<const int> steps_to_goal() const { return steps_; }
+
+ private:
+  const agent::StateSpace& space_;
+  // Reverse edges, grouped by target: the (state, action) pairs whose intended goal is t are
+  // predecessors_[predecessor_begin_[t] .. predecessor_begin_[t+1]).
+  std::vector<int> predecessor_begin_;
+  std::vector<int> predecessors_;  // source states
+  std::optional<int> goal_;
+  std::vector<int> steps_;
+  std::vector<int> policy_;
+};
+
+struct Execution {
+  std::vector<int> states;  // the start, then the state after each action
+  std::vector<int> actions;
+  bool reached_goal = false;
+};
+
+// Runs a plan: from `start`, takes next_action and lets `act(state, action)` say where the
+// robot ended, until the goal, a state with no action, or `max_actions` actions.
+Execution execute_plan(const DiscretePlanner& planner, int start,
+                       const std::function<int(int state, int action)>& act, int max_actions);
+
+}  // namespace curious::planning

@@ -1,0 +1,6 @@
+# Tests of the planning layer.
+curious_add_test(planning_test
+  planner_test.cc
+  prm_planner_test.cc
+)
+target_link_libraries(planning_test PRIVATE curious_planning)

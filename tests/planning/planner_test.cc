@@ -1,0 +1,232 @@
+#include "planning/planner.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <stdexcept>
+#include <vector>
+
+namespace curious::planning {
+namespace {
+
+using agent::Bin;
+using agent::StateSpace;
+using agent::TransitionModel;
+
+// A model with the given bins per state-action (dense index), no tries, rewards or visits.
+TransitionModel hand_made(const StateSpace& space, std::vector<std::vector<Bin>> bins) {
+  const int n = space.num_state_actions();
+  return TransitionModel(space, std::move(bins), std::vector<int>(n), std::vector<double>(n),
+                         std::vector<int>(space.num_states()));
+}
+
+// Every action reaches its intended goal, always.
+TransitionModel reliable(const StateSpace& space) {
+  std::vector<std::vector<Bin>> bins(space.num_state_actions());
+  for (int s = 0; s < space.num_states(); ++s) {
+    for (int a = 0; a < space.k(); ++a)
+      bins[space.state_action_index(s, a)] = {{space.goal(s, a), 1}};
+  }
+  return hand_made(space, std::move(bins));
+}
+
+// Three states on a line: S = 0 at 0.0, A = 1 at 0.3, G = 2 at 0.6, two actions each
+// (nearest first, ties to the lower index): S -> A, S -> G; A -> S, A -> G; G -> A, G -> S.
+// The shortcut S -> G succeeds 30 % of the time (else the arm stays in S); the detour
+// S -> A -> G always works.
+struct Shortcut {
+  static constexpr int kS = 0, kA = 1, kG = 2;
+  static constexpr int kToA = 0, kShortcut = 1;
+  StateSpace space = StateSpace::from_samples({{0.0}, {0.3}, {0.6}}, 2);
+  TransitionModel model = hand_made(space, {
+                                               {{kA, 10}},          // S -> A
+                                               {{kG, 3}, {kS, 7}},  // S -> G, unreliable
+                                               {{kS, 10}},          // A -> S
+                                               {{kG, 10}},          // A -> G
+                                               {{kA, 10}},          // G -> A
+                                               {{kS, 10}},          // G -> S
+                                           });
+};
+
+TEST(PlannerTest, ShortcutSpaceIsWhatTheTestAssumes) {
+  const Shortcut f;
+  EXPECT_EQ(f.space.goal(Shortcut::kS, Shortcut::kToA), Shortcut::kA);
+  EXPECT_EQ(f.space.goal(Shortcut::kS, Shortcut::kShortcut), Shortcut::kG);
+  EXPECT_EQ(f.space.goal(Shortcut::kA, 1), Shortcut::kG);
+  EXPECT_NEAR(f.model.probability(Shortcut::kS, Shortcut::kShortcut, Shortcut::kG), 0.3, 1e-12);
+}
+
+TEST(PlannerTest, MdpTakesTheReliableDetourGraphTakesTheShortcut) {
+  const Shortcut f;
+  MdpPlanner mdp(f.model);
+  GraphPlanner graph(f.space);
+  mdp.plan(Shortcut::kG);
+  graph.plan(Shortcut::kG);
+
+  // Retrying the shortcut is worth 0.3 / (1 - 0.9 * 0.7) = 0.81; the detour 0.9 * 1.
+  EXPECT_EQ(mdp.next_action(Shortcut::kS), Shortcut::kToA);
+  EXPECT_NEAR(mdp.values()[Shortcut::kS], 0.9, 1e-5);
+  EXPECT_NEAR(mdp.values()[Shortcut::kA], 1.0, 1e-5);
+  EXPECT_EQ(mdp.next_action(Shortcut::kA), 1);
+
+  EXPECT_EQ(graph.next_action(Shortcut::kS), Shortcut::kShortcut);
+  EXPECT_EQ(graph.steps_to_goal()[Shortcut::kS], 1);
+  EXPECT_EQ(graph.steps_to_goal()[Shortcut::kA], 1);
+
+  EXPECT_EQ(mdp.next_action(Shortcut::kG), std::nullopt);
+  EXPECT_EQ(graph.next_action(Shortcut::kG), std::nullopt);
+}
+
+TEST(PlannerTest, MdpAlsoTakesTheShortcutOnceItIsReliableEnough) {
+  // At 95 % the shortcut is worth 0.95 / (1 - 0.9 * 0.05) = 0.995 > 0.9: the MDP is not
+  // simply avoiding long edges.
+  Shortcut f;
+  f.model = hand_made(f.space, {{{Shortcut::kA, 10}},
+                                {{Shortcut::kG, 19}, {Shortcut::kS, 1}},
+                                {{Shortcut::kS, 10}},
+                                {{Shortcut::kG, 10}},
+                                {{Shortcut::kA, 10}},
+                                {{Shortcut::kS, 10}}});
+  MdpPlanner mdp(f.model);
+  mdp.plan(Shortcut::kG);
+  EXPECT_EQ(mdp.next_action(Shortcut::kS), Shortcut::kShortcut);
+}
+
+TEST(PlannerTest, BothReachEveryGoalOnAReliableLatticeInTheFewestActions) {
+  const StateSpace space = StateSpace::lattice(4);  // 81 states, 16 actions each
+  const TransitionModel model = reliable(space);
+  MdpPlanner mdp(model);
+  GraphPlanner graph(space);
+  auto act = [&](int s, int a) { return space.goal(s, a); };
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 20; ++trial) {
+    const int goal = static_cast<int>(rng() % space.num_states());
+    mdp.plan(goal);
+    graph.plan(goal);
+    for (int start = 0; start < space.num_states(); ++start) {
+      const int fewest = graph.steps_to_goal()[start];
+      ASSERT_GE(fewest, 0) << "lattice should be strongly connected";
+      const Execution by_graph = execute_plan(graph, start, act, 100);
+      const Execution by_mdp = execute_plan(mdp, start, act, 100);
+      ASSERT_TRUE(by_graph.reached_goal) << start << " -> " << goal;
+      ASSERT_TRUE(by_mdp.reached_goal) << start << " -> " << goal;
+      EXPECT_EQ(static_cast<int>(by_graph.actions.size()), fewest);
+      // With certain outcomes, discounting makes the MDP minimise the number of actions too.
+      EXPECT_EQ(static_cast<int>(by_mdp.actions.size()), fewest);
+      EXPECT_EQ(by_mdp.states.back(), goal);
+    }
+  }
+}
+
+TEST(PlannerTest, ExecutionFollowsWhereTheRobotActuallyEnds) {
+  // On the shortcut model, a run that happens to be pushed back (A -> S once) still ends at G.
+  const Shortcut f;
+  MdpPlanner mdp(f.model);
+  mdp.plan(Shortcut::kG);
+  int pushes_left = 1;
+  auto act = [&](int s, int a) {
+    if (s == Shortcut::kA && pushes_left-- > 0) return Shortcut::kS;
+    return f.space.goal(s, a);
+  };
+  const Execution run = execute_plan(mdp, Shortcut::kS, act, 10);
+  EXPECT_TRUE(run.reached_goal);
+  EXPECT_EQ(run.states, (std::vector<int>{Shortcut::kS, Shortcut::kA, Shortcut::kS, Shortcut::kA,
+                                          Shortcut::kG}));
+  EXPECT_EQ(run.actions.size(), 4u);
+}
+
+TEST(PlannerTest, GraphReportsAGoalNoActionLeadsTo) {
+  // k = 1 on {0, 0.1, 0.2, 1.0}: 0 -> 1, 1 -> 0 (tie with 2, lower index), 2 -> 1, 3 -> 2.
+  // No action intends to reach 3.
+  const StateSpace space = StateSpace::from_samples({{0.0}, {0.1}, {0.2}, {1.0}}, 1);
+  GraphPlanner graph(space);
+  graph.plan(3);
+  for (int s = 0; s < 3; ++s) {
+    EXPECT_EQ(graph.next_action(s), std::nullopt) << s;
+    EXPECT_EQ(graph.steps_to_goal()[s], -1) << s;
+    EXPECT_EQ(graph.policy()[s], -1) << s;
+  }
+  // The other way round works: 3 -> 2 -> 1 -> 0.
+  graph.plan(0);
+  EXPECT_EQ(graph.steps_to_goal()[3], 3);
+  const Execution run = execute_plan(
+      graph, 3, [&](int s, int a) { return space.goal(s, a); }, 10);
+  EXPECT_TRUE(run.reached_goal);
+  EXPECT_EQ(run.states, (std::vector<int>{3, 2, 1, 0}));
+
+  const TransitionModel model = reliable(space);
+  MdpPlanner mdp(model);
+  mdp.plan(3);
+  for (int s = 0; s < 3; ++s) {
+    EXPECT_EQ(mdp.next_action(s), std::nullopt) << s;
+    EXPECT_EQ(mdp.values()[s], 0.0) << s;
+  }
+  const Execution stuck = execute_plan(
+      mdp, 0, [&](int s, int a) { return space.goal(s, a); }, 10);
+  EXPECT_FALSE(stuck.reached_goal);
+  EXPECT_TRUE(stuck.actions.empty());
+}
+
+TEST(PlannerTest, MdpReportsAGoalTheModelNeverSawReached) {
+  // The graph can reach G, but every action aimed at G was seen to stay put: the learned
+  // model knows no way there, the graph planner does not care.
+  Shortcut f;
+  f.model = hand_made(f.space, {{{Shortcut::kA, 10}},
+                                {{Shortcut::kS, 10}},
+                                {{Shortcut::kS, 10}},
+                                {{Shortcut::kA, 10}},
+                                {{Shortcut::kA, 10}},
+                                {{Shortcut::kS, 10}}});
+  MdpPlanner mdp(f.model);
+  mdp.plan(Shortcut::kG);
+  EXPECT_EQ(mdp.next_action(Shortcut::kS), std::nullopt);
+  EXPECT_EQ(mdp.next_action(Shortcut::kA), std::nullopt);
+  GraphPlanner graph(f.space);
+  graph.plan(Shortcut::kG);
+  EXPECT_EQ(graph.next_action(Shortcut::kS), Shortcut::kShortcut);
+}
+
+TEST(PlannerTest, ReplanningReplacesThePlan) {
+  const StateSpace space = StateSpace::lattice(2);  // 9 states, 4 actions
+  const TransitionModel model = reliable(space);
+  MdpPlanner mdp(model);
+  mdp.plan(0);
+  EXPECT_EQ(mdp.goal(), 0);
+  EXPECT_EQ(mdp.next_action(0), std::nullopt);
+  EXPECT_TRUE(mdp.next_action(8).has_value());
+  mdp.plan(8);
+  EXPECT_EQ(mdp.goal(), 8);
+  EXPECT_EQ(mdp.next_action(8), std::nullopt);
+  ASSERT_TRUE(mdp.next_action(0).has_value());
+  EXPECT_TRUE(mdp.solution().converged);
+}
+
+TEST(PlannerTest, BadGoalsAndStatesAreRejected) {
+  const Shortcut f;
+  MdpPlanner mdp(f.model);
+  GraphPlanner graph(f.space);
+  DiscretePlanner* planners[] = {&mdp, &graph};
+  for (DiscretePlanner* planner : planners) {
+    EXPECT_EQ(planner->goal(), std::nullopt);
+    EXPECT_THROW(planner->next_action(0), std::logic_error) << planner->name();
+    EXPECT_THROW(planner->plan(-1), std::invalid_argument) << planner->name();
+    EXPECT_THROW(planner->plan(3), std::invalid_argument) << planner->name();
+    EXPECT_EQ(planner->goal(), std::nullopt) << "a rejected goal leaves no plan";
+    planner->plan(Shortcut::kG);
+    EXPECT_THROW(planner->next_action(3), std::invalid_argument) << planner->name();
+    EXPECT_THROW(planner->next_action(-1), std::invalid_argument) << planner->name();
+  }
+  try {
+    mdp.plan(7);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("goal state 7"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(mdp.name(), "mdp");
+  EXPECT_EQ(graph.name(), "graph");
+  EXPECT_THROW(MdpPlanner(f.model, {.gamma = 1.0}), std::invalid_argument);
+  EXPECT_THROW(MdpPlanner(f.model, {.delta = 0.0}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace curious::planning
