@@ -54,6 +54,19 @@ int run_report(const std::vector<std::string>& run_dirs, const std::string& out_
 
 }  // namespace
 
+// CLI11 validator: a whole number >= 1, with a message a person reads.
+const CLI::Validator kPositive(
+    [](std::string& text) -> std::string {
+      try {
+        size_t used = 0;
+        const long long value = std::stoll(text, &used);
+        if (used == text.size() && value >= 1) return "";
+      } catch (const std::exception&) {
+      }
+      return "must be a whole number >= 1, not '" + text + "'";
+    },
+    "POSITIVE");
+
 int main(int argc, char** argv) {
   CLI::App app{"curious: a curious agent learns a Markov model of the iCub's configuration space"};
   app.require_subcommand(1);
@@ -73,16 +86,14 @@ int main(int argc, char** argv) {
   std::string bench_scene = "alone";
   int bench_steps = 40000;
   bench->add_option("--scene", bench_scene, "alone or table");
-  bench->add_option("--steps", bench_steps, "physics steps per measurement")
-      ->check(CLI::PositiveNumber);
+  bench->add_option("--steps", bench_steps, "physics steps per measurement")->check(kPositive);
 
   // check-safety
   auto* safety = app.add_subcommand("check-safety", "fire random attractors, report violations");
   int attractors = 100;
   std::uint64_t safety_seed = 1;
   std::string safety_scene = "alone", reactive_config;
-  safety->add_option("--attractors", attractors, "number of random attractors")
-      ->check(CLI::PositiveNumber);
+  safety->add_option("--attractors", attractors, "number of random attractors")->check(kPositive);
   safety->add_option("--seed", safety_seed, "random seed");
   safety->add_option("--scene", safety_scene, "alone or table");
   safety->add_option("--reactive-config", reactive_config, "JSON overriding the reactive defaults")
@@ -93,17 +104,19 @@ int main(int argc, char** argv) {
   std::string experiment = "single-arm", explorer = "curious", out_dir;
   int transitions = 4000;
   std::uint64_t seed = 1;
-  bool overwrite = false, no_progress = false;
+  bool overwrite = false, no_progress = false, until_covered = false;
   explore->add_option("--experiment", experiment, "single-arm or table")
       ->check(CLI::IsMember({"single-arm", "table"}));
   explore->add_option("--explorer", explorer, "curious, random or least-tried")
       ->check(CLI::IsMember({"curious", "random", "least-tried"}));
   explore->add_option("--transitions", transitions, "transitions of all agents together")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   explore->add_option("--seed", seed, "random seed (robot noise and explorer choices)");
   explore->add_option("--out", out_dir, "run directory to write")->required();
   explore->add_flag("--overwrite", overwrite, "replace a run already in --out");
   explore->add_flag("--no-progress", no_progress, "no progress bar even on a terminal");
+  explore->add_flag("--until-covered", until_covered,
+                    "stop once every state-action was tried (--transitions is then a cap)");
   explore->add_option("--reactive-config", reactive_config, "JSON overriding the reactive defaults")
       ->check(CLI::ExistingFile);
 
@@ -114,6 +127,19 @@ int main(int argc, char** argv) {
   report->add_option("runs", report_dirs, "run directories")->required();
   report->add_option("--out", figures_dir, "figure directory (required for several runs)");
 
+  // A first word that is neither an option nor a command is a mistyped command.
+  if (argc > 1 && argv[1][0] != '-') {
+    bool known = false;
+    std::string names;
+    for (const auto* command : app.get_subcommands({})) {
+      known = known || command->get_name() == argv[1];
+      names += (names.empty() ? "" : ", ") + command->get_name();
+    }
+    if (!known) {
+      std::cerr << "curious: unknown command '" << argv[1] << "' (known: " << names << ")\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -160,6 +186,7 @@ int main(int argc, char** argv) {
       options.seed = seed;
       options.out_dir = out_dir;
       options.overwrite = overwrite;
+      options.until_covered = until_covered;
       options.progress = !no_progress && isatty(STDERR_FILENO);
       options.scene = scene;
       options.stop = &g_stop;

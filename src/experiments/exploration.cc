@@ -175,6 +175,11 @@ ExplorationResult run_exploration(Rig& rig, const std::vector<AgentSpec>& specs,
       }
       if (total < options.transitions) start_next(run);
     }
+    if (options.until_covered) {
+      bool all_covered = true;
+      for (const AgentRun& run : runs) all_covered = all_covered && run.first_full_coverage;
+      if (all_covered) break;
+    }
   }
   if (options.progress && interrupted) std::fprintf(stderr, "\ninterrupted\n");
 
@@ -221,6 +226,7 @@ ExplorationResult run_exploration(Rig& rig, const std::vector<AgentSpec>& specs,
   summary["scene"] = scene_name(options.scene);
   summary["transitions"] = total;
   summary["interrupted"] = interrupted;
+  summary["until_covered"] = options.until_covered;
   summary["wall_seconds"] = wall_s;
   summary["robot_seconds"] = robot_s;
   if (several) {

@@ -57,6 +57,9 @@ struct ExplorationOptions {
   bool overwrite = false;
   bool progress = false;  // a progress bar on stderr
   Scene scene = Scene::kAlone;
+  // Stop once every agent has tried each of its state-actions (then `transitions` is a
+  // cap): how the paper's comparison of explorers measures coverage time.
+  bool until_covered = false;
   // Set from outside (a signal handler) to stop after the transitions under way; the
   // run is then written out with "interrupted": true.
   const std::atomic<bool>* stop = nullptr;

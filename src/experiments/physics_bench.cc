@@ -26,7 +26,13 @@ nlohmann::json run_physics_bench(const BenchOptions& options) {
   // Bare MuJoCo: the model's own dynamics, nothing of ours in the loop.
   char error[1000] = "";
   mjModel* model = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
-  if (!model) throw std::runtime_error("cannot load model '" + path + "': " + error);
+  if (!model) {
+    std::string message = error;
+    for (char& c : message) {
+      if (c == '\n' || c == '\r') c = ' ';
+    }
+    throw std::runtime_error("cannot load model '" + path + "': " + message);
+  }
   mjData* data = mj_makeData(model);
   const double timestep = model->opt.timestep;
   auto start = std::chrono::steady_clock::now();

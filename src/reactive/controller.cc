@@ -189,11 +189,47 @@ void ReactiveController::compute_forces() {
   }
 
   geometry_->set_positions(q_);
-  geometry_->add_field_forces(config_.field_max_force, forces_.fields);
+  geometry_->add_field_forces(config_.field_max_force, forces_.fields, v_, config_.field_damping);
+  keep_fields_off_hard_limits();
 
   for (size_t i = 0; i < n; ++i) {
     forces_.total[i] =
         forces_.attractor[i] + forces_.joint_limits[i] + forces_.constraints[i] + forces_.fields[i];
+  }
+}
+
+void ReactiveController::keep_fields_off_hard_limits() {
+  // Joint limits and the linear rules protect the robot's own mechanics (the shoulder
+  // cables); a collision field may push a body away from the table but never into them.
+  // Within a rule's or a limit's band, the part of the field force pointing into it is
+  // removed: the body escapes the obstacle along the other joints instead.
+  const auto& specs = robot_.joints();
+  const double joint_band = config_.joint_limit_band_deg;
+  for (size_t i = 0; i < specs.size(); ++i) {
+    if (q_[i] - specs[i].lower_deg < joint_band)
+      forces_.fields[i] = std::max(0.0, forces_.fields[i]);
+    if (specs[i].upper_deg - q_[i] < joint_band)
+      forces_.fields[i] = std::min(0.0, forces_.fields[i]);
+  }
+  for (const Rule& rule : rules_) {
+    const RuleMargin m = rule_margin(rule, q_);
+    if (!(m.margin < config_.constraint_band_deg)) continue;
+    // The rule's outward normal, the direction its own force pushes.
+    std::vector<std::pair<int, double>> normal;
+    for (const auto& [joint, coefficient] : rule.coefficients) {
+      normal.emplace_back(joint, m.rule_weight * coefficient / rule.norm);
+    }
+    if (rule.active_above_joint >= 0)
+      normal.emplace_back(rule.active_above_joint, -m.condition_weight);
+    double along = 0.0, norm_sq = 0.0;
+    for (const auto& [joint, component] : normal) {
+      along += forces_.fields[joint] * component;
+      norm_sq += component * component;
+    }
+    if (along >= 0.0 || norm_sq == 0.0) continue;
+    for (const auto& [joint, component] : normal) {
+      forces_.fields[joint] -= along * component / norm_sq;
+    }
   }
 }
 

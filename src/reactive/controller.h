@@ -113,6 +113,7 @@ class ReactiveController {
   };
   RuleMargin rule_margin(const Rule& rule, std::span<const double> q) const;
   void compute_forces();
+  void keep_fields_off_hard_limits();
 
   robot::Robot& robot_;
   ReactiveConfig config_;

@@ -86,7 +86,8 @@ void GeometricModel::set_positions(std::span<const double> q_deg) {
   }
 }
 
-double GeometricModel::add_field_forces(double force_at_contact, std::span<double> out) {
+double GeometricModel::add_field_forces(double force_at_contact, std::span<double> out,
+                                        std::span<const double> velocity_deg_s, double damping) {
   if (out.size() != joint_qpos_.size()) {
     throw std::invalid_argument("geometric model: field forces need one entry per joint");
   }
@@ -112,7 +113,17 @@ double GeometricModel::add_field_forces(double force_at_contact, std::span<doubl
     if (norm_sq < 1e-12) continue;  // no joint of ours can change this distance
     const double magnitude = force_at_contact * c.overlap_m / envelope_margin_m_;
     largest = std::max(largest, magnitude);
-    const double scale = magnitude / std::sqrt(norm_sq);
+    const double norm = std::sqrt(norm_sq);
+    double approach_deg_s = 0.0;  // velocity along the unit direction
+    if (velocity_deg_s.size() == out.size()) {
+      for (size_t joint = 0; joint < out.size(); ++joint) {
+        approach_deg_s += direction_[joint] / norm * velocity_deg_s[joint];
+      }
+    }
+    // Shared among the contacts, so that many contacts along one direction do not add up
+    // to a damping the explicit integration cannot carry.
+    const double share = damping / static_cast<double>(contacts_.size());
+    const double scale = (magnitude - share * approach_deg_s) / norm;
     for (size_t joint = 0; joint < out.size(); ++joint) out[joint] += direction_[joint] * scale;
   }
   return largest;

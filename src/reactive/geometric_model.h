@@ -51,7 +51,10 @@ class GeometricModel {
   // space (J in m/rad, n the contact normal), with magnitude force_at_contact * o / e
   // (e the envelope: force_at_contact where the bodies touch). Adds into `out`; returns
   // the largest magnitude applied.
-  double add_field_forces(double force_at_contact, std::span<double> out);
+  // With `velocity_deg_s` given, each contact also damps the motion along its direction
+  // by `damping` (force per deg/s), so a body does not bounce on an envelope.
+  double add_field_forces(double force_at_contact, std::span<double> out,
+                          std::span<const double> velocity_deg_s = {}, double damping = 0.0);
 
   std::string body_name(int body) const;
   // Position of a named site, root frame, metres; throws for an unknown site.

@@ -90,6 +90,9 @@ void validate(const ReactiveConfig& c) {
   positive(c.constraint_max_force, "constraint_max_force");
   positive(c.envelope_margin_m, "envelope_margin_m");
   positive(c.field_max_force, "field_max_force");
+  if (!std::isfinite(c.field_damping) || c.field_damping < 0.0) {
+    throw std::invalid_argument("reactive config: field_damping must be finite and >= 0");
+  }
   positive(c.settle_velocity_deg_s, "settle_velocity_deg_s");
   positive(c.settle_acceleration_deg_s2, "settle_acceleration_deg_s2");
   positive(c.action_timeout_s, "action_timeout_s");
@@ -159,6 +162,7 @@ ReactiveConfig load_reactive_config(const std::string& path, const ReactiveConfi
                                        "constraint_max_force",
                                        "envelope_margin_m",
                                        "field_max_force",
+                                       "field_damping",
                                        "settle_velocity_deg_s",
                                        "settle_acceleration_deg_s2",
                                        "action_timeout_s",
@@ -200,6 +204,8 @@ ReactiveConfig load_reactive_config(const std::string& path, const ReactiveConfi
           c.envelope_margin_m = x;
         else if (key == "field_max_force")
           c.field_max_force = x;
+        else if (key == "field_damping")
+          c.field_damping = x;
         else if (key == "settle_velocity_deg_s")
           c.settle_velocity_deg_s = x;
         else if (key == "settle_acceleration_deg_s2")

@@ -77,6 +77,10 @@ struct ReactiveConfig {
   // reach the chest from the shoulder root at ordinary poses (2.4 cm away).
   double envelope_margin_m = 0.02;
   double field_max_force = 3000.0;
+  // Extra damping along each active field's direction (force per deg/s): an envelope is
+  // a stiff spring (a few degrees deep), and without it a part pressed onto the table by
+  // another part's motion keeps bouncing and never settles.
+  double field_damping = 50.0;
 
   // Actions end when every joint of the part is slower than `settle_velocity_deg_s`
   // and its |a| below `settle_acceleration_deg_s2`, or after `action_timeout_s`.

@@ -11,6 +11,20 @@ namespace {
 constexpr double kDegPerRad = 180.0 / mjPI;
 constexpr double kRadPerDeg = mjPI / 180.0;
 
+// MuJoCo's parser messages span lines; errors here are one line.
+std::string one_line(const char* text) {
+  std::string line;
+  for (const char* c = text; *c; ++c) {
+    if (*c == '\n' || *c == '\r') {
+      if (!line.empty() && line.back() != ' ') line += ' ';
+    } else {
+      line += *c;
+    }
+  }
+  while (!line.empty() && line.back() == ' ') line.pop_back();
+  return line;
+}
+
 double dead_zone(double x, double half_width) {
   if (x > half_width) return x - half_width;
   if (x < -half_width) return x + half_width;
@@ -34,7 +48,7 @@ SimRobot::SimRobot(const SimRobotConfig& config)
   char error[1000] = "";
   model_.reset(mj_loadXML(path.c_str(), nullptr, error, sizeof(error)));
   if (!model_) {
-    throw RobotError("cannot load model '" + path + "': " + error);
+    throw RobotError("cannot load model '" + path + "': " + one_line(error));
   }
   if (config.timestep_s != 0.0) {
     if (!std::isfinite(config.timestep_s) || config.timestep_s < 1e-4 || config.timestep_s > 0.02) {

@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# The command line refuses bad input with one line on stderr and a non-zero exit, and
+# nothing is written or moved:  bash cli_test.sh PATH_TO_CURIOUS
+set -u
+CURIOUS=${1:?usage: cli_test.sh PATH_TO_CURIOUS}
+TMP=$(mktemp -d "${TMPDIR:-/tmp}/cli_test.XXXXXX")
+trap 'rm -rf "$TMP"' EXIT
+failures=0
+
+# refuses WHAT ARGS...: the command exits non-zero, prints exactly one line on stderr
+# mentioning WHAT, and nothing on stdout.
+refuses() {
+  local what=$1; shift
+  "$CURIOUS" "$@" >"$TMP/out" 2>"$TMP/err"
+  local rc=$?
+  local lines
+  lines=$(wc -l <"$TMP/err")
+  if [ "$rc" -eq 0 ]; then
+    echo "FAIL: '$*' exited 0"; failures=$((failures + 1))
+  elif [ "$lines" -ne 1 ]; then
+    echo "FAIL: '$*' printed $lines lines on stderr:"; cat "$TMP/err"; failures=$((failures + 1))
+  elif ! grep -qi -- "$what" "$TMP/err"; then
+    echo "FAIL: '$*' error does not mention '$what':"; cat "$TMP/err"; failures=$((failures + 1))
+  elif [ -s "$TMP/out" ]; then
+    echo "FAIL: '$*' printed on stdout"; failures=$((failures + 1))
+  else
+    echo "ok: $* -> $(cat "$TMP/err")"
+  fi
+}
+
+refuses "subcommand" 
+refuses "frobnicate" frobnicate
+refuses "transitions" explore --transitions -5 --out "$TMP/a"
+refuses "transitions" explore --transitions nan --out "$TMP/a"
+refuses "explorer" explore --explorer greedy --out "$TMP/a"
+refuses "out" explore --transitions 5
+refuses "experiment" explore --experiment maze --out "$TMP/a"
+refuses "parent" explore --transitions 5 --out "$TMP/missing/run"
+refuses "attractors" check-safety --attractors 0
+refuses "scene" check-safety --attractors 3 --scene kitchen
+refuses "reactive-config" check-safety --attractors 3 --reactive-config "$TMP/none.json"
+echo '{ "damping": ' >"$TMP/bad.json"
+refuses "not valid JSON" check-safety --attractors 3 --reactive-config "$TMP/bad.json"
+echo '{ "dampnig": 3 }' >"$TMP/key.json"
+refuses "dampnig" check-safety --attractors 3 --reactive-config "$TMP/key.json"
+mkdir -p "$TMP/models/icub"
+echo '<mujoco><worldbody>' >"$TMP/models/icub/icub_upper_body.xml"
+refuses "cannot load model" --models "$TMP/models" demo
+refuses "models" --models "$TMP/nowhere" demo
+[ -e "$TMP/a" ] && { echo "FAIL: a refused run created its directory"; failures=$((failures + 1)); }
+
+if [ "$failures" -ne 0 ]; then
+  echo "$failures failed"; exit 1
+fi
+echo "all command-line checks passed"
