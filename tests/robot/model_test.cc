@@ -174,7 +174,7 @@ TEST(RobotModel, OneTorqueMotorPerJointNamedAfterIt) {
     EXPECT_GT(m->actuator_ctrlrange[2 * a + 1], 0.0);
     EXPECT_DOUBLE_EQ(m->actuator_ctrlrange[2 * a], -m->actuator_ctrlrange[2 * a + 1]);
   }
-  EXPECT_DOUBLE_EQ(m->opt.timestep, 0.002);
+  EXPECT_DOUBLE_EQ(m->opt.timestep, 0.005);
 }
 
 TEST(RobotModel, HandSitesFollowTheDhChainsAtRandomConfigurations) {

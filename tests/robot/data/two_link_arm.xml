@@ -1,12 +1,13 @@
 <!-- A two-joint test arm for the simulated-hardware tests: small, fast, and with one
-     cable-driven joint ("shoulder") and one direct joint ("elbow"). A wall stands in
+     cable-driven joint ("shoulder", turning in the horizontal plane so that gravity does
+     not load its slack) and one direct joint ("elbow"). A wall stands in
      the elbow's way at its upper range so contacts can be provoked. -->
 <mujoco model="two_link_arm">
   <compiler angle="degree"/>
   <option timestep="0.002"/>
   <worldbody>
     <body name="upper" pos="0 0 1">
-      <joint name="shoulder" type="hinge" axis="0 1 0" range="-90 90" limited="true"
+      <joint name="shoulder" type="hinge" axis="0 0 1" range="-90 90" limited="true"
              damping="1" frictionloss="0.1" armature="0.02"/>
       <geom name="upper_geom" type="capsule" fromto="0 0 0 0.3 0 0" size="0.03" mass="1"
             contype="2" conaffinity="8"/>
