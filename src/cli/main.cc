@@ -17,6 +17,7 @@
 #include "experiments/demo.h"
 #include "experiments/exploration.h"
 #include "experiments/icub_rig.h"
+#include "experiments/near_table.h"
 #include "experiments/physics_bench.h"
 #include "experiments/safety_check.h"
 
@@ -192,18 +193,37 @@ int main(int argc, char** argv) {
       options.stop = &g_stop;
       auto rig = experiments::make_icub_rig(
           {scene, seed, model_dir, robot::Pacing::kAsFastAsPossible, reactive_config});
-      if (table) {
-        throw std::runtime_error("the table experiment is not built yet (issue 5)");
-      }
       std::signal(SIGINT, on_interrupt);
       std::signal(SIGTERM, on_interrupt);
-      const auto result =
-          experiments::run_exploration(rig, {experiments::single_arm_agent()}, options);
+      experiments::ExplorationResult result;
+      if (table) {
+        const auto agents = experiments::table_agents();
+        std::vector<std::string> hands;
+        for (const auto& agent : agents) {
+          hands.push_back(agent.name == "left_arm"    ? "l_hand"
+                          : agent.name == "right_arm" ? "r_hand"
+                                                      : "");
+        }
+        experiments::NearTableObserver near_table(*rig.controller, hands);
+        result = experiments::run_exploration(rig, agents, options, &near_table);
+      } else {
+        result = experiments::run_exploration(rig, {experiments::single_arm_agent()}, options);
+      }
       const auto& s = result.summary;
       std::cout << "explored " << s["transitions"] << " transitions in " << s["wall_seconds"]
-                << " s (" << s["robot_seconds"] << " s of robot time); first full coverage at "
-                << s.value("first_full_coverage", nlohmann::json()) << "\nrun written to "
-                << out_dir << "\n";
+                << " s (" << s["robot_seconds"] << " s of robot time)\n";
+      if (s.contains("agents")) {
+        for (const auto& [name, agent] : s["agents"].items()) {
+          std::cout << "  " << name << ": " << agent["transitions"]
+                    << " transitions, first full coverage at " << agent["first_full_coverage"];
+          if (agent.contains("near_table"))
+            std::cout << ", near the table in " << agent["near_table"];
+          std::cout << "\n";
+        }
+      } else {
+        std::cout << "first full coverage at " << s["first_full_coverage"] << "\n";
+      }
+      std::cout << "run written to " << out_dir << "\n";
       return result.interrupted ? 130 : 0;
     }
     if (*report) return run_report(report_dirs, figures_dir);

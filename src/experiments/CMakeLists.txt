@@ -8,6 +8,7 @@ add_library(curious_experiments
   safety_check.cc
   physics_bench.cc
   demo.cc
+  near_table.cc
 )
 target_include_directories(curious_experiments PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_definitions(curious_experiments PRIVATE CURIOUS_MODEL_DIR="${CURIOUS_MODEL_DIR}")

@@ -126,6 +126,21 @@ ExplorationResult run_exploration(Rig& rig, const std::vector<AgentSpec>& specs,
 
   const auto wall_start = std::chrono::steady_clock::now();
   const double robot_start_s = controller.robot().time_s();
+
+  // The robot's pose once a second of robot time, for pictures of the run (Figure 8).
+  std::ofstream poses_csv = open_for_writing(options.out_dir + "/poses.csv");
+  poses_csv << "robot_s";
+  for (const auto& spec : controller.robot().joints()) poses_csv << ',' << spec.name;
+  poses_csv << '\n' << std::fixed << std::setprecision(2);
+  double next_pose_s = robot_start_s;
+  auto record_pose = [&] {
+    const double now = controller.robot().time_s();
+    if (now + 1e-9 < next_pose_s) return;
+    next_pose_s += options.pose_interval_s;
+    poses_csv << now;
+    for (double q : controller.positions_deg()) poses_csv << ',' << q;
+    poses_csv << '\n';
+  };
   auto wall_seconds = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   };
@@ -138,6 +153,7 @@ ExplorationResult run_exploration(Rig& rig, const std::vector<AgentSpec>& specs,
       break;
     }
     const auto ended = controller.tick();
+    record_pose();
     if (observer) observer->on_tick(controller);
     for (const reactive::ActionOutcome& outcome : ended) {
       if (total >= options.transitions) break;
@@ -183,6 +199,7 @@ ExplorationResult run_exploration(Rig& rig, const std::vector<AgentSpec>& specs,
   }
   if (options.progress && interrupted) std::fprintf(stderr, "\ninterrupted\n");
 
+  poses_csv.flush();
   const double wall_s = wall_seconds();
   const double robot_s = controller.robot().time_s() - robot_start_s;
   nlohmann::json agents = nlohmann::json::object();

@@ -8,7 +8,8 @@
 //   rewards.csv       transition,sa,reward: the intrinsic reward of every state-action at
 //                     snapshots 0, 250, 500, 1000, 2000, 3000, ... of that agent's transitions
 //   model.json        the learned model (docs/model-format.md)
-// and summary.json (see docs/run-format.md).
+// and summary.json (see docs/run-format.md), and poses.csv: robot_s and every joint's
+// encoder reading (degrees), once per second of robot time.
 #pragma once
 
 #include <atomic>
@@ -60,6 +61,7 @@ struct ExplorationOptions {
   // Stop once every agent has tried each of its state-actions (then `transitions` is a
   // cap): how the paper's comparison of explorers measures coverage time.
   bool until_covered = false;
+  double pose_interval_s = 1.0;  // robot time between rows of poses.csv
   // Set from outside (a signal handler) to stop after the transitions under way; the
   // run is then written out with "interrupted": true.
   const std::atomic<bool>* stop = nullptr;

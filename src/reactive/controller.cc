@@ -130,7 +130,10 @@ ReactiveController::RuleMargin ReactiveController::rule_margin(const Rule& rule,
                                                                std::span<const double> q) const {
   double value = rule.offset;
   for (const auto& [joint, coefficient] : rule.coefficients) value += coefficient * q[joint];
-  const double margin = value / rule.norm;
+  // The original layer's margin: the rule's own value a.q + b, in degrees (the
+  // coefficients are dimensionless cable ratios). In joint-space distance that is
+  // value / |a|: 10 degrees for the cable rules within a 30-degree band, not 30.
+  const double margin = value;
   if (rule.active_above_joint < 0) return {margin, 1.0, 0.0};
   // A conditional rule is broken only where its condition holds too: the feasible set is
   // "condition off OR rule holds", and its margin is the distance to the region where

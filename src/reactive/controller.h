@@ -84,9 +84,9 @@ class ReactiveController {
   robot::Robot& robot() { return robot_; }
   const robot::Robot& robot() const { return robot_; }
 
-  // The margin of every enforced rule at q (degrees, distance to the boundary in joint
-  // space; negative when broken). A conditional rule's margin is the larger of its own
-  // and its condition's (degrees until the condition switches on).
+  // The margin of every enforced rule at q: its value a.q + b in degrees (negative when
+  // broken; joint-space distance to the boundary is that over |a|). A conditional rule's
+  // margin combines its own and its condition's (degrees until it switches on).
   std::vector<double> constraint_margins(std::span<const double> q_deg) const;
   const std::vector<std::string>& constraint_names() const { return constraint_names_; }
 

@@ -58,9 +58,9 @@ struct ReactiveConfig {
   double joint_limit_band_deg = 10.0;
   double joint_limit_max_force = 1000.0;
 
-  // Linear constraints: a push along the rule's normal once the margin (distance to the
-  // boundary in joint space, degrees) drops below `band`, rising linearly to `max_force`
-  // at the boundary and beyond it.
+  // Linear constraints: a push along the rule's normal once the margin (the rule's value
+  // a.q + b, degrees, as in the original layer) drops below `band`, rising linearly to
+  // `max_force` at the boundary and beyond it.
   std::vector<LinearConstraint> constraints;
   double constraint_band_deg = 30.0;
   double constraint_max_force = 1600.0;
