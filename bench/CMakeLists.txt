@@ -3,3 +3,7 @@ add_executable(agent_bench agent_bench.cc)
 target_link_libraries(agent_bench PRIVATE curious_agent benchmark::benchmark)
 add_executable(planning_bench planning_bench.cc)
 target_link_libraries(planning_bench PRIVATE curious_planning benchmark::benchmark)
+
+add_executable(physics_bench physics_bench.cc)
+target_link_libraries(physics_bench PRIVATE curious_experiments benchmark::benchmark)
+target_compile_definitions(physics_bench PRIVATE CURIOUS_MODEL_DIR="${CURIOUS_MODEL_DIR}")
