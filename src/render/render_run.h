@@ -1,0 +1,31 @@
+// The `curious render DIR [--out FIGDIR]` command: pictures of a finished exploration run
+// from its summary.json (which scene) and poses.csv (joint angles in degrees, one row per
+// second of robot time).
+#pragma once
+
+#include <ostream>
+#include <string>
+
+namespace curious::render {
+
+struct RenderRunOptions {
+  int width = 1024;
+  int height = 768;
+  // The composite samples at most this many poses, evenly over the run, first and last
+  // included: beyond a few hundred the cloud only gets more opaque.
+  int max_composite_poses = 200;
+};
+
+// Writes into out_dir (run_dir/figures when out_dir is empty; created if need be):
+// snapshot.png (the last pose), snapshot_first.png (the first) and composite.png (see
+// composite.h), and prints each path written to `out`, one per line. model_dir holds
+// icub/ and scenes/. Returns 0. Throws std::runtime_error with a one-line message naming
+// the file (and line) for a missing run directory, a missing or malformed summary.json or
+// poses.csv, a row with the wrong number of columns or a field that is not a finite
+// number, or a joint column the scene's model does not have.
+int render_run(const std::string& run_dir, const std::string& out_dir, const std::string& model_dir,
+               std::ostream& out);
+int render_run(const std::string& run_dir, const std::string& out_dir, const std::string& model_dir,
+               std::ostream& out, const RenderRunOptions& options);
+
+}  // namespace curious::render

@@ -1,0 +1,359 @@
+#include "render/renderer.h"
+
+#include <GL/osmesa.h>
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+namespace curious::render {
+namespace {
+
+constexpr double kRadPerDeg = mjPI / 180.0;
+constexpr int kMaxBufferSize = 4096;
+constexpr int kMaxSupersampling = 4;
+// Room for the robot's 18 geoms, a table and whatever a scene file adds.
+constexpr int kMaxSceneGeoms = 1000;
+// What OpenGL leaves in the depth buffer where nothing was drawn.
+constexpr float kClearedDepth = 1.0f;
+
+// MuJoCo's parser messages span lines; errors here are one line.
+std::string one_line(const std::string& text) {
+  std::string line;
+  for (char c : text) {
+    if (c == '\n' || c == '\r' || c == '\t') {
+      if (!line.empty() && line.back() != ' ') line += ' ';
+    } else {
+      line += c;
+    }
+  }
+  while (!line.empty() && line.back() == ' ') line.pop_back();
+  return line;
+}
+
+void check_camera(const Camera& camera) {
+  for (const double value :
+       {camera.lookat_m[0], camera.lookat_m[1], camera.lookat_m[2], camera.distance_m,
+        camera.azimuth_deg, camera.elevation_deg, camera.fovy_deg}) {
+    if (!std::isfinite(value)) throw std::invalid_argument("camera has a non-finite parameter");
+  }
+  if (!(camera.distance_m > 0.0) || !(camera.fovy_deg > 0.0 && camera.fovy_deg < 180.0)) {
+    throw std::invalid_argument("camera distance must be > 0 and fovy within (0, 180) deg");
+  }
+}
+
+bool same_camera(const Camera& a, const Camera& b) {
+  return a.lookat_m == b.lookat_m && a.distance_m == b.distance_m &&
+         a.azimuth_deg == b.azimuth_deg && a.elevation_deg == b.elevation_deg &&
+         a.fovy_deg == b.fovy_deg;
+}
+
+mjModel* load_model(const std::string& model_path) {
+  if (!std::filesystem::is_regular_file(model_path)) {
+    throw std::runtime_error("model file '" + model_path + "' does not exist");
+  }
+  char error[1000] = "";
+  mjModel* model = mj_loadXML(model_path.c_str(), nullptr, error, sizeof(error));
+  if (model == nullptr) {
+    throw std::runtime_error("cannot load model '" + model_path + "': " + one_line(error));
+  }
+  return model;
+}
+
+// Hinge joints with names, and their ids.
+void list_hinge_joints(const mjModel* model, std::vector<std::string>& names,
+                       std::vector<int>& ids) {
+  for (int j = 0; j < model->njnt; ++j) {
+    const char* name = mj_id2name(model, mjOBJ_JOINT, j);
+    if (model->jnt_type[j] == mjJNT_HINGE && name != nullptr) {
+      names.emplace_back(name);
+      ids.push_back(j);
+    }
+  }
+}
+
+Image blank_image(int width, int height) {
+  Image image;
+  image.width = width;
+  image.height = height;
+  image.rgb.assign(3 * image.pixel_count(), 0);
+  return image;
+}
+
+}  // namespace
+
+struct Renderer::State {
+  std::string model_path;
+  int width = 0;  // of the pictures handed out
+  int height = 0;
+  int supersampling = 1;
+  int buffer_width = 0;  // of the buffer drawn into
+  int buffer_height = 0;
+  mjModel* model = nullptr;
+  mjData* data = nullptr;
+  // OSMesa wants a client buffer to make a context current, although MuJoCo draws into
+  // its own framebuffer object of offwidth x offheight.
+  std::vector<unsigned char> osmesa_buffer;
+  OSMesaContext gl = nullptr;
+  bool mjr_made = false;
+  mjrContext context;
+  bool scene_made = false;
+  mjvScene scene;
+  mjvOption option;
+  std::vector<std::string> joint_names;
+  std::vector<int> joint_ids;  // parallel to joint_names
+  // Geoms on bodies that joints move: what "the robot" is.
+  std::vector<bool> geom_moves;
+
+  // The last drawing, at buffer size, rows bottom-up as OpenGL reads them.
+  std::vector<unsigned char> drawn_rgb;
+  std::vector<float> drawn_depth;
+  // Depth of the scene without the robot for `static_camera`: where a pose's depth is
+  // nearer, the robot is in front of everything else.
+  bool has_static_depth = false;
+  Camera static_camera;
+  std::vector<float> static_depth;
+
+  void make_current() {
+    if (!OSMesaMakeCurrent(gl, osmesa_buffer.data(), GL_UNSIGNED_BYTE, buffer_width,
+                           buffer_height)) {
+      throw std::runtime_error("cannot make the OSMesa context current");
+    }
+  }
+
+  // Draws the scene for the current mj_forward'ed data into drawn_rgb and drawn_depth.
+  void draw(const Camera& camera, bool with_robot) {
+    mjvCamera view;
+    mjv_defaultCamera(&view);
+    view.type = mjCAMERA_FREE;
+    for (int i = 0; i < 3; ++i) view.lookat[i] = camera.lookat_m[i];
+    view.distance = camera.distance_m;
+    view.azimuth = camera.azimuth_deg;
+    view.elevation = camera.elevation_deg;
+    model->vis.global.fovy = static_cast<float>(camera.fovy_deg);
+
+    make_current();
+    mjv_updateScene(model, data, &option, nullptr, &view, mjCAT_ALL, &scene);
+    if (!with_robot) {
+      int kept = 0;
+      for (int i = 0; i < scene.ngeom; ++i) {
+        const mjvGeom& geom = scene.geoms[i];
+        if (!(geom.objtype == mjOBJ_GEOM && geom_moves[geom.objid])) scene.geoms[kept++] = geom;
+      }
+      scene.ngeom = kept;
+    }
+    const mjrRect viewport = {0, 0, buffer_width, buffer_height};
+    mjr_setBuffer(mjFB_OFFSCREEN, &context);
+    mjr_render(viewport, &scene, &context);
+    mjr_readPixels(drawn_rgb.data(), drawn_depth.data(), viewport, &context);
+  }
+
+  void ensure_static_depth(const Camera& camera) {
+    if (has_static_depth && same_camera(camera, static_camera)) return;
+    draw(camera, false);
+    static_depth = drawn_depth;
+    static_camera = camera;
+    has_static_depth = true;
+  }
+
+  // Averages the last drawing down to picture size, top row first, with the background
+  // colour where nothing was drawn. With `frame`, also the robot's coverage and colour.
+  void downsample(Image& image, Frame* frame) const {
+    image = blank_image(width, height);
+    if (frame != nullptr) {
+      frame->robot_coverage.assign(image.pixel_count(), 0.0f);
+      frame->robot_rgb = blank_image(width, height);
+    }
+    const int n = supersampling;
+    const float samples = static_cast<float>(n * n);
+    for (int row = 0; row < height; ++row) {
+      for (int col = 0; col < width; ++col) {
+        float all[3] = {0, 0, 0};
+        float robot[3] = {0, 0, 0};
+        int robot_samples = 0;
+        for (int k = 0; k < n; ++k) {
+          const std::size_t drawn_row = static_cast<std::size_t>(buffer_height - 1 - (row * n + k));
+          for (int j = 0; j < n; ++j) {
+            const std::size_t sample = drawn_row * static_cast<std::size_t>(buffer_width) +
+                                       static_cast<std::size_t>(col * n + j);
+            const bool empty = drawn_depth[sample] >= kClearedDepth;
+            const bool is_robot = frame != nullptr && drawn_depth[sample] < static_depth[sample];
+            for (int c = 0; c < 3; ++c) {
+              const float value = empty ? kBackgroundRgb[c] : drawn_rgb[3 * sample + c];
+              all[c] += value;
+              if (is_robot) robot[c] += value;
+            }
+            robot_samples += is_robot ? 1 : 0;
+          }
+        }
+        const std::size_t pixel = static_cast<std::size_t>(row) * static_cast<std::size_t>(width) +
+                                  static_cast<std::size_t>(col);
+        for (int c = 0; c < 3; ++c) {
+          image.rgb[3 * pixel + c] = static_cast<std::uint8_t>(std::lround(all[c] / samples));
+        }
+        if (frame != nullptr && robot_samples > 0) {
+          frame->robot_coverage[pixel] = static_cast<float>(robot_samples) / samples;
+          for (int c = 0; c < 3; ++c) {
+            frame->robot_rgb.rgb[3 * pixel + c] = static_cast<std::uint8_t>(
+                std::lround(robot[c] / static_cast<float>(robot_samples)));
+          }
+        }
+      }
+    }
+  }
+
+  ~State() {
+    // MuJoCo frees GL objects, so its context must be current while it does.
+    if (gl != nullptr && mjr_made) {
+      if (OSMesaMakeCurrent(gl, osmesa_buffer.data(), GL_UNSIGNED_BYTE, buffer_width,
+                            buffer_height)) {
+        mjr_freeContext(&context);
+      }
+    }
+    if (gl != nullptr) OSMesaDestroyContext(gl);
+    if (scene_made) mjv_freeScene(&scene);
+    if (data != nullptr) mj_deleteData(data);
+    if (model != nullptr) mj_deleteModel(model);
+  }
+};
+
+Renderer::Renderer(const std::string& model_path, int width, int height, int supersampling)
+    : state_(std::make_unique<State>()) {
+  if (supersampling < 1 || supersampling > kMaxSupersampling) {
+    throw std::invalid_argument("supersampling " + std::to_string(supersampling) +
+                                " is outside 1.." + std::to_string(kMaxSupersampling));
+  }
+  if (width < 1 || height < 1 || width * supersampling > kMaxBufferSize ||
+      height * supersampling > kMaxBufferSize) {
+    throw std::invalid_argument("image size " + std::to_string(width) + "x" +
+                                std::to_string(height) + " times supersampling " +
+                                std::to_string(supersampling) + " is outside 1..4096");
+  }
+  State& s = *state_;
+  s.model_path = model_path;
+  s.width = width;
+  s.height = height;
+  s.supersampling = supersampling;
+  s.buffer_width = width * supersampling;
+  s.buffer_height = height * supersampling;
+  s.model = load_model(model_path);
+  s.data = mj_makeData(s.model);
+  list_hinge_joints(s.model, s.joint_names, s.joint_ids);
+  s.geom_moves.resize(s.model->ngeom);
+  for (int g = 0; g < s.model->ngeom; ++g) {
+    // weldid 0: the body is welded to the world, so no joint moves it.
+    s.geom_moves[g] = s.model->body_weldid[s.model->geom_bodyid[g]] != 0;
+  }
+
+  // The offscreen framebuffer takes its size from the model; this copy is ours to change.
+  s.model->vis.global.offwidth = s.buffer_width;
+  s.model->vis.global.offheight = s.buffer_height;
+  // Supersampling anti-aliases; multisampling would blend edges with MuJoCo's black clear
+  // colour before the background colour replaces it.
+  s.model->vis.quality.offsamples = 0;
+  // MuJoCo's default headlight (ambient 0.1, diffuse 0.4) leaves the robot nearly black
+  // where the scene has no light of its own, and dull under the table's top light.
+  const bool scene_has_lights = s.model->nlight > 0;
+  for (int c = 0; c < 3; ++c) {
+    s.model->vis.headlight.ambient[c] = scene_has_lights ? 0.25f : 0.35f;
+    s.model->vis.headlight.diffuse[c] = scene_has_lights ? 0.6f : 0.75f;
+  }
+
+  const std::size_t samples =
+      static_cast<std::size_t>(s.buffer_width) * static_cast<std::size_t>(s.buffer_height);
+  s.osmesa_buffer.resize(4 * samples);
+  s.drawn_rgb.resize(3 * samples);
+  s.drawn_depth.resize(samples);
+  s.gl = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 8, nullptr);
+  if (s.gl == nullptr) throw std::runtime_error("cannot create an OSMesa context");
+  s.make_current();
+
+  mjr_defaultContext(&s.context);
+  mjr_makeContext(s.model, &s.context, mjFONTSCALE_100);
+  s.mjr_made = true;
+  mjr_setBuffer(mjFB_OFFSCREEN, &s.context);
+  if (s.context.currentBuffer != mjFB_OFFSCREEN) {
+    throw std::runtime_error("OpenGL offers no offscreen framebuffer");
+  }
+  if (s.context.offWidth != s.buffer_width || s.context.offHeight != s.buffer_height) {
+    throw std::runtime_error("offscreen framebuffer is " + std::to_string(s.context.offWidth) +
+                             "x" + std::to_string(s.context.offHeight) + ", not the requested " +
+                             std::to_string(s.buffer_width) + "x" +
+                             std::to_string(s.buffer_height));
+  }
+
+  mjv_defaultScene(&s.scene);
+  mjv_makeScene(s.model, &s.scene, kMaxSceneGeoms);
+  s.scene_made = true;
+  mjv_defaultOption(&s.option);
+  // Sites mark frames for the controllers (the hand's DH frame); a figure shows bodies.
+  std::fill(std::begin(s.option.sitegroup), std::end(s.option.sitegroup), 0);
+}
+
+std::vector<std::string> hinge_joint_names(const std::string& model_path) {
+  mjModel* model = load_model(model_path);
+  std::vector<std::string> names;
+  std::vector<int> ids;
+  list_hinge_joints(model, names, ids);
+  mj_deleteModel(model);
+  return names;
+}
+
+Renderer::~Renderer() = default;
+
+int Renderer::width() const { return state_->width; }
+int Renderer::height() const { return state_->height; }
+const std::vector<std::string>& Renderer::joint_names() const { return state_->joint_names; }
+
+bool Renderer::has_joint(const std::string& name) const {
+  const auto& names = state_->joint_names;
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+Image Renderer::render(const JointPose& pose_deg, const Camera& camera) {
+  return render_frame(pose_deg, camera).image;
+}
+
+Frame Renderer::render_frame(const JointPose& pose_deg, const Camera& camera) {
+  State& s = *state_;
+  // Check the whole pose before touching the data, so a bad pose changes nothing.
+  std::vector<std::pair<int, double>> qpos_rad;
+  qpos_rad.reserve(pose_deg.size());
+  for (const auto& [name, angle_deg] : pose_deg) {
+    const auto it = std::find(s.joint_names.begin(), s.joint_names.end(), name);
+    if (it == s.joint_names.end()) {
+      throw std::invalid_argument("unknown joint '" + name + "' in model '" + s.model_path + "'");
+    }
+    if (!std::isfinite(angle_deg)) {
+      throw std::invalid_argument("joint '" + name + "': angle is not a finite number");
+    }
+    const int joint = s.joint_ids[it - s.joint_names.begin()];
+    qpos_rad.emplace_back(s.model->jnt_qposadr[joint], angle_deg * kRadPerDeg);
+  }
+  check_camera(camera);
+
+  mj_resetData(s.model, s.data);
+  for (const auto& [address, value] : qpos_rad) s.data->qpos[address] = value;
+  mj_forward(s.model, s.data);
+
+  s.ensure_static_depth(camera);
+  s.draw(camera, true);
+  Frame frame;
+  s.downsample(frame.image, &frame);
+  return frame;
+}
+
+Image Renderer::render_without_robot(const Camera& camera) {
+  State& s = *state_;
+  check_camera(camera);
+  mj_resetData(s.model, s.data);
+  mj_forward(s.model, s.data);
+  s.draw(camera, false);
+  Image image;
+  s.downsample(image, nullptr);
+  return image;
+}
+
+}  // namespace curious::render
