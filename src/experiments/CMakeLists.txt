@@ -9,8 +9,10 @@ add_library(curious_experiments
   physics_bench.cc
   demo.cc
   near_table.cc
+  plan_validity.cc
+  plan_trials.cc
 )
 target_include_directories(curious_experiments PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_definitions(curious_experiments PRIVATE CURIOUS_MODEL_DIR="${CURIOUS_MODEL_DIR}")
 target_link_libraries(curious_experiments
-  PUBLIC curious_reactive curious_agent nlohmann_json::nlohmann_json)
+  PUBLIC curious_reactive curious_agent curious_planning nlohmann_json::nlohmann_json)
