@@ -19,7 +19,9 @@
 #include "experiments/icub_rig.h"
 #include "experiments/near_table.h"
 #include "experiments/physics_bench.h"
+#include "experiments/plan_trials.h"
 #include "experiments/safety_check.h"
+#include "render/render_run.h"
 
 extern char** environ;
 
@@ -128,6 +130,37 @@ int main(int argc, char** argv) {
   report->add_option("runs", report_dirs, "run directories")->required();
   report->add_option("--out", figures_dir, "figure directory (required for several runs)");
 
+  // render
+  auto* render = app.add_subcommand("render", "pictures of a run: snapshots and a pose composite");
+  std::string render_dir, render_out;
+  render->add_option("run", render_dir, "run directory")->required();
+  render->add_option("--out", render_out, "figure directory (default: RUN/figures)");
+
+  // plan
+  auto* plan = app.add_subcommand("plan", "use a learned model as a motion planner, measured");
+  experiments::PlanTrialOptions plan_options;
+  plan->add_option("--model", plan_options.run_dir, "run directory holding the model")->required();
+  plan->add_option("--agent", plan_options.agent, "right_arm or left_arm");
+  plan->add_option("--goal", plan_options.goal, "goal state index, or random");
+  plan->add_option("--trials", plan_options.trials, "start/goal trials")->check(kPositive);
+  plan->add_option("--seed", plan_options.seed, "random seed");
+  plan->add_option("--planner", plan_options.planner, "mdp, graph or prm")
+      ->check(CLI::IsMember({"mdp", "graph", "prm"}));
+  plan->add_option("--scene", plan_options.scene, "alone or table (default: the run's)");
+  plan->add_option("--disturb", plan_options.disturb, "torso: the torso moves on its own")
+      ->check(CLI::IsMember({"torso"}));
+
+  // compare-planners
+  auto* compare = app.add_subcommand("compare-planners", "mdp, graph and PRM on the same pairs");
+  experiments::ComparisonOptions compare_options;
+  std::string compare_out;
+  compare->add_option("--model", compare_options.run_dir, "run directory holding the model")
+      ->required();
+  compare->add_option("--agent", compare_options.agent, "right_arm or left_arm");
+  compare->add_option("--trials", compare_options.trials, "start/goal pairs")->check(kPositive);
+  compare->add_option("--seed", compare_options.seed, "random seed");
+  compare->add_option("--out", compare_out, "directory for planners.md, .json, .png")->required();
+
   // A first word that is neither an option nor a command is a mistyped command.
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;
@@ -227,6 +260,23 @@ int main(int argc, char** argv) {
       return result.interrupted ? 130 : 0;
     }
     if (*report) return run_report(report_dirs, figures_dir);
+    if (*plan) {
+      plan_options.models_dir = model_dir;
+      std::cout << experiments::run_plan_trials(plan_options).dump(1) << "\n";
+      return 0;
+    }
+    if (*compare) {
+      compare_options.models_dir = model_dir;
+      const auto result = experiments::run_planner_comparison(compare_options, compare_out);
+      std::cout << "wrote " << compare_out << "/planners.md, planners.json, planners.png\n";
+      (void)result;
+      return 0;
+    }
+    if (*render) {
+      return render::render_run(render_dir, render_out,
+                                model_dir.empty() ? experiments::default_model_dir() : model_dir,
+                                std::cout);
+    }
   } catch (const std::exception& e) {
     std::cerr << "curious: " << e.what() << "\n";
     return 1;

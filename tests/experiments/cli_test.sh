@@ -47,6 +47,8 @@ mkdir -p "$TMP/models/icub"
 echo '<mujoco><worldbody>' >"$TMP/models/icub/icub_upper_body.xml"
 refuses "cannot load model" --models "$TMP/models" demo
 refuses "models" --models "$TMP/nowhere" demo
+refuses "run" render "$TMP/no-run"
+refuses "report" report "$TMP/no-run"
 [ -e "$TMP/a" ] && { echo "FAIL: a refused run created its directory"; failures=$((failures + 1)); }
 
 if [ "$failures" -ne 0 ]; then
