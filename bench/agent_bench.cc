@@ -4,24 +4,13 @@
 
 #include "agent/explorer.h"
 #include "agent/value_iteration.h"
+#include "explored_model.h"
 
 namespace {
 
 using namespace curious::agent;
 
-// A model partway through exploration, so the solve sees realistic rewards and bins.
-TransitionModel explored_arm_model() {
-  const StateSpace space = StateSpace::lattice(4);
-  CuriousExplorer explorer(space, 1);
-  int s = 0;
-  for (int t = 0; t < 1000; ++t) {
-    const int a = explorer.choose_action(s);
-    const int s_next = (s + a) % 11 == 0 ? space.goal(s, (a + 5) % 16) : space.goal(s, a);
-    explorer.observe(s, a, s_next);
-    s = s_next;
-  }
-  return explorer.model();
-}
+using curious::bench::explored_arm_model;
 
 void BM_ValueIterationArmLattice(benchmark::State& state) {
   const TransitionModel model = explored_arm_model();

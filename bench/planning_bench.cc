@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "agent/explorer.h"
+#include "explored_model.h"
 #include "planning/planner.h"
 #include "planning/prm_planner.h"
 
@@ -16,20 +17,7 @@ namespace {
 
 using namespace curious;
 
-// A model partway through exploration (as in agent_bench), so plans see realistic bins:
-// some actions unreliable, most still at their optimistic initialisation.
-agent::TransitionModel explored_arm_model() {
-  const agent::StateSpace space = agent::StateSpace::lattice(4);
-  agent::CuriousExplorer explorer(space, 1);
-  int s = 0;
-  for (int t = 0; t < 1000; ++t) {
-    const int a = explorer.choose_action(s);
-    const int s_next = (s + a) % 11 == 0 ? space.goal(s, (a + 5) % 16) : space.goal(s, a);
-    explorer.observe(s, a, s_next);
-    s = s_next;
-  }
-  return explorer.model();
-}
+using curious::bench::explored_arm_model;
 
 void BM_MdpPlanArmLattice(benchmark::State& state) {
   const agent::TransitionModel model = explored_arm_model();

@@ -36,24 +36,21 @@ PartAgent::PartAgent(std::string name, const reactive::ReactiveController& contr
   explorer_ = agent::make_explorer(explorer, space, seed);
 }
 
-int PartAgent::state_of_part(std::span<const double> part_q_deg) const {
+int PartAgent::state_of(std::span<const double> q_deg, const std::vector<int>& index) const {
   std::vector<double> point(joint_names_.size());
   for (size_t i = 0; i < point.size(); ++i) {
-    const double x =
-        (part_q_deg[index_in_part_[i]] - lower_deg_[i]) / (upper_deg_[i] - lower_deg_[i]);
+    const double x = (q_deg[index[i]] - lower_deg_[i]) / (upper_deg_[i] - lower_deg_[i]);
     point[i] = std::clamp(x, 0.0, 1.0);
   }
   return space().nearest_state(point);
 }
 
+int PartAgent::state_of_part(std::span<const double> part_q_deg) const {
+  return state_of(part_q_deg, index_in_part_);
+}
+
 int PartAgent::state_of_robot(std::span<const double> robot_q_deg) const {
-  std::vector<double> point(joint_names_.size());
-  for (size_t i = 0; i < point.size(); ++i) {
-    const double x =
-        (robot_q_deg[index_in_robot_[i]] - lower_deg_[i]) / (upper_deg_[i] - lower_deg_[i]);
-    point[i] = std::clamp(x, 0.0, 1.0);
-  }
-  return space().nearest_state(point);
+  return state_of(robot_q_deg, index_in_robot_);
 }
 
 std::vector<double> PartAgent::attractor_for(int state) const {

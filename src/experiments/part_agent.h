@@ -46,6 +46,9 @@ class PartAgent {
   nlohmann::json metadata() const;
 
  private:
+  // Normalises the learned joints, read from `q_deg` at `index`, and finds their state.
+  int state_of(std::span<const double> q_deg, const std::vector<int>& index) const;
+
   std::string name_;
   int part_ = -1;
   std::vector<std::string> joint_names_;
