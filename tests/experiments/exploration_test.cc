@@ -113,3 +113,26 @@ TEST(Exploration, MissingParentAndUnknownExplorerAreRefusedBeforeAnythingIsWritt
 
 }  // namespace
 }  // namespace curious::experiments
+
+namespace curious::experiments {
+namespace {
+
+TEST(Exploration, AStopRequestStillWritesTheRun) {
+  const fs::path dir = fresh_dir("run_stopped");
+  Rig rig = make_icub_rig({Scene::kAlone, 1, "", robot::Pacing::kAsFastAsPossible, ""});
+  std::atomic<bool> stop{true};
+  ExplorationOptions options;
+  options.experiment = "single-arm";
+  options.transitions = 100;
+  options.out_dir = dir.string();
+  options.stop = &stop;
+  const auto result = run_exploration(rig, {single_arm_agent()}, options);
+  EXPECT_TRUE(result.interrupted);
+  const auto summary = nlohmann::json::parse(read_all((dir / "summary.json").string()));
+  EXPECT_TRUE(summary["interrupted"].get<bool>());
+  EXPECT_EQ(summary["transitions"], 0);
+  EXPECT_TRUE(fs::exists(dir / "model.json"));
+}
+
+}  // namespace
+}  // namespace curious::experiments
