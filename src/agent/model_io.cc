@@ -283,7 +283,7 @@ LoadedModel load_model(const std::string& path) {
   json j;
   try {
     j = json::parse(in);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for 1e999
     throw std::runtime_error(path + ": not valid JSON: " + e.what());
   }
   return model_from_json(j, path);

@@ -70,6 +70,15 @@ const CLI::Validator kPositive(
     },
     "POSITIVE");
 
+// CLI11 validator: a seed, a whole number >= 0 (an unsigned parse would wrap -1 around).
+const CLI::Validator kSeed(
+    [](std::string& text) -> std::string {
+      const bool digits =
+          !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+      return digits && text.size() <= 19 ? "" : "must be a whole number >= 0, not '" + text + "'";
+    },
+    "SEED");
+
 int main(int argc, char** argv) {
   CLI::App app{"curious: a curious agent learns a Markov model of the iCub's configuration space"};
   app.require_subcommand(1);
@@ -97,7 +106,7 @@ int main(int argc, char** argv) {
   std::uint64_t safety_seed = 1;
   std::string safety_scene = "alone", reactive_config;
   safety->add_option("--attractors", attractors, "number of random attractors")->check(kPositive);
-  safety->add_option("--seed", safety_seed, "random seed");
+  safety->add_option("--seed", safety_seed, "random seed")->check(kSeed);
   safety->add_option("--scene", safety_scene, "alone or table");
   safety->add_option("--reactive-config", reactive_config, "JSON overriding the reactive defaults")
       ->check(CLI::ExistingFile);
@@ -114,7 +123,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"curious", "random", "least-tried"}));
   explore->add_option("--transitions", transitions, "transitions of all agents together")
       ->check(kPositive);
-  explore->add_option("--seed", seed, "random seed (robot noise and explorer choices)");
+  explore->add_option("--seed", seed, "random seed (robot noise and explorer choices)")
+      ->check(kSeed);
   explore->add_option("--out", out_dir, "run directory to write")->required();
   explore->add_flag("--overwrite", overwrite, "replace a run already in --out");
   explore->add_flag("--no-progress", no_progress, "no progress bar even on a terminal");
@@ -143,7 +153,7 @@ int main(int argc, char** argv) {
   plan->add_option("--agent", plan_options.agent, "right_arm or left_arm");
   plan->add_option("--goal", plan_options.goal, "goal state index, or random");
   plan->add_option("--trials", plan_options.trials, "start/goal trials")->check(kPositive);
-  plan->add_option("--seed", plan_options.seed, "random seed");
+  plan->add_option("--seed", plan_options.seed, "random seed")->check(kSeed);
   plan->add_option("--planner", plan_options.planner, "mdp, graph or prm")
       ->check(CLI::IsMember({"mdp", "graph", "prm"}));
   plan->add_option("--scene", plan_options.scene, "alone or table (default: the run's)");
@@ -158,7 +168,7 @@ int main(int argc, char** argv) {
       ->required();
   compare->add_option("--agent", compare_options.agent, "right_arm or left_arm");
   compare->add_option("--trials", compare_options.trials, "start/goal pairs")->check(kPositive);
-  compare->add_option("--seed", compare_options.seed, "random seed");
+  compare->add_option("--seed", compare_options.seed, "random seed")->check(kSeed);
   compare->add_option("--out", compare_out, "directory for planners.md, .json, .png")->required();
 
   // A first word that is neither an option nor a command is a mistyped command.

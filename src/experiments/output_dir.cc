@@ -10,9 +10,34 @@
 namespace curious::experiments {
 namespace fs = std::filesystem;
 
+namespace {
+
+// The files a run writes (docs/run-format.md): removed before a run replaces another, so
+// the directory never mixes two runs, and summary.json first, so that a crash meanwhile
+// leaves no directory that claims to hold a finished run.
+bool is_run_file(const fs::path& file) {
+  const std::string name = file.filename().string();
+  auto starts = [&](const char* prefix) { return name.rfind(prefix, 0) == 0; };
+  const std::string ext = file.extension().string();
+  return name == "poses.csv" || (ext == ".json" && starts("model")) ||
+         (ext == ".csv" && (starts("transitions") || starts("rewards")));
+}
+
+void remove_previous_run(const fs::path& dir) {
+  fs::remove(dir / "summary.json");
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.is_regular_file() && is_run_file(entry.path())) fs::remove(entry.path());
+  }
+  fs::remove_all(dir / "figures");
+}
+
+}  // namespace
+
 void prepare_run_directory(const std::string& dir, bool overwrite) {
   if (dir.empty()) throw std::runtime_error("no output directory given (--out DIR)");
-  const fs::path path(dir);
+  // "runs/new/" names runs/new: drop the trailing separator before asking for the parent.
+  fs::path path = fs::path(dir).lexically_normal();
+  if (!path.has_filename() && path.has_parent_path()) path = path.parent_path();
   std::error_code error;
   if (fs::exists(path, error)) {
     if (!fs::is_directory(path, error)) {
@@ -23,6 +48,7 @@ void prepare_run_directory(const std::string& dir, bool overwrite) {
                                "' already holds a run (summary.json); choose another --out "
                                "or pass --overwrite");
     }
+    if (overwrite && access(dir.c_str(), W_OK | X_OK) == 0) remove_previous_run(path);
   } else {
     const fs::path parent = fs::absolute(path).parent_path();
     if (!fs::is_directory(parent, error)) {

@@ -2,6 +2,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <random>
@@ -9,6 +10,7 @@
 
 #include "agent/state_space.h"
 #include "experiments/part_agent.h"
+#include "robot/mjcf.h"
 
 namespace curious::experiments {
 namespace {
@@ -24,22 +26,14 @@ nlohmann::json run_physics_bench(const BenchOptions& options) {
   const std::string path = scene_model_path(options.scene, "");
 
   // Bare MuJoCo: the model's own dynamics, nothing of ours in the loop.
-  char error[1000] = "";
-  mjModel* model = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
-  if (!model) {
-    std::string message = error;
-    for (char& c : message) {
-      if (c == '\n' || c == '\r') c = ' ';
-    }
-    throw std::runtime_error("cannot load model '" + path + "': " + message);
-  }
-  mjData* data = mj_makeData(model);
+  robot::MjModelPtr model_owner = robot::load_mjcf(path);
+  mjModel* model = model_owner.get();
+  robot::MjDataPtr data_owner(mj_makeData(model));
+  mjData* data = data_owner.get();
   const double timestep = model->opt.timestep;
   auto start = std::chrono::steady_clock::now();
   for (int i = 0; i < options.steps; ++i) mj_step(model, data);
   const double raw_s = seconds_since(start);
-  mj_deleteData(data);
-  mj_deleteModel(model);
 
   // Through the robot interface: servos hold a pose, encoders are read every tick.
   Rig rig = make_icub_rig({options.scene, 1, "", robot::Pacing::kAsFastAsPossible, ""});
@@ -48,7 +42,7 @@ nlohmann::json run_physics_bench(const BenchOptions& options) {
   robot.read_encoders(q);
   for (size_t j = 0; j < q.size(); ++j) robot.command_position(static_cast<int>(j), q[j]);
   const double tick_s = rig.controller->period_s();
-  const int steps_per_tick = static_cast<int>(std::lround(tick_s / timestep));
+  const int steps_per_tick = std::max(1, static_cast<int>(std::lround(tick_s / timestep)));
   start = std::chrono::steady_clock::now();
   for (int i = 0; i < options.steps; ++i) {
     if (i % steps_per_tick == 0) robot.read_encoders(q);

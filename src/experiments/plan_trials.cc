@@ -21,6 +21,7 @@
 #include "experiments/plan_validity.h"
 #include "planning/planner.h"
 #include "planning/prm_planner.h"
+#include "robot/mjcf.h"
 
 extern char** environ;
 
@@ -32,11 +33,6 @@ using Clock = std::chrono::steady_clock;
 
 double ms_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
-std::string one_line(std::string text) {
-  std::replace(text.begin(), text.end(), '\n', ' ');
-  return text;
 }
 
 // model_<agent>.json (a run of several agents) before model.json (a single agent's run).
@@ -58,7 +54,7 @@ agent::LoadedModel load_model_file(const std::string& path) {
     return agent::load_model(path);
   } catch (const std::exception& e) {
     // load_model's messages start with the path; say it if one ever does not.
-    std::string message = one_line(e.what());
+    std::string message = robot::one_line(e.what());
     if (message.find(path) == std::string::npos) message = path + ": " + message;
     throw std::runtime_error(message);
   }

@@ -17,6 +17,16 @@ double saturating_spring(const SaturatingSpring& spring, double error) {
 ReactiveController::ReactiveController(robot::Robot& robot, const ReactiveConfig& config)
     : robot_(robot), config_(config) {
   validate(config_);
+  const double robot_step = robot_.time_step_s();
+  if (robot_step > 0.0) {
+    const double steps = 1.0 / (config_.control_rate_hz * robot_step);
+    if (std::abs(steps - std::round(steps)) > 1e-6) {
+      throw std::invalid_argument(
+          "reactive config: the control period 1/control_rate_hz must be a whole number of "
+          "the robot's time steps (" +
+          std::to_string(robot_step * 1000.0) + " ms)");
+    }
+  }
   const auto& specs = robot_.joints();
   const size_t n = specs.size();
   std::vector<std::string> names;

@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "robot/mjcf.h"
+
 namespace curious::reactive {
 namespace {
 constexpr double kRadPerDeg = mjPI / 180.0;
@@ -14,13 +16,7 @@ GeometricModel::GeometricModel(const std::string& model_path,
                                const std::vector<std::string>& joint_names,
                                double envelope_margin_m)
     : envelope_margin_m_(envelope_margin_m) {
-  if (!std::filesystem::exists(model_path)) {
-    throw std::runtime_error("geometric model '" + model_path + "' does not exist");
-  }
-  char error[1000] = "";
-  model_ = mj_loadXML(model_path.c_str(), nullptr, error, sizeof(error));
-  if (!model_)
-    throw std::runtime_error("cannot load geometric model '" + model_path + "': " + error);
+  model_ = robot::load_mjcf(model_path).release();
   data_ = mj_makeData(model_);
 
   dof_to_joint_.assign(static_cast<size_t>(model_->nv), -1);

@@ -89,6 +89,11 @@ void validate(const ReactiveConfig& c) {
   positive(c.constraint_band_deg, "constraint_band_deg");
   positive(c.constraint_max_force, "constraint_max_force");
   positive(c.envelope_margin_m, "envelope_margin_m");
+  // Beyond 10 cm every body would be in every other's field at ordinary poses (and
+  // MuJoCo's contact buffer overflows): surely a unit mistake.
+  if (c.envelope_margin_m > 0.1) {
+    throw std::invalid_argument("reactive config: envelope_margin_m must be at most 0.1 (metres)");
+  }
   positive(c.field_max_force, "field_max_force");
   if (!std::isfinite(c.field_damping) || c.field_damping < 0.0) {
     throw std::invalid_argument("reactive config: field_damping must be finite and >= 0");
@@ -144,7 +149,7 @@ ReactiveConfig load_reactive_config(const std::string& path, const ReactiveConfi
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range for 1e999
     throw std::runtime_error("reactive config '" + path + "' is not valid JSON: " + e.what());
   }
   if (!j.is_object()) throw std::runtime_error("reactive config '" + path + "': not an object");

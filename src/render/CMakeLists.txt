@@ -13,5 +13,5 @@ add_library(curious_render
 target_include_directories(curious_render PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_include_directories(curious_render PRIVATE ${OSMESA_INCLUDE_DIR})
 target_link_libraries(curious_render
-  PUBLIC mujoco::mujoco
+  PUBLIC mujoco::mujoco curious_robot
   PRIVATE ${OSMESA_LIBRARY} PNG::PNG nlohmann_json::nlohmann_json)

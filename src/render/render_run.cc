@@ -14,6 +14,7 @@
 #include "render/composite.h"
 #include "render/png.h"
 #include "render/renderer.h"
+#include "robot/mjcf.h"
 
 namespace curious::render {
 namespace {
@@ -32,13 +33,6 @@ std::string read_text(const std::string& path) {
   text << in.rdbuf();
   if (!in && !in.eof()) throw std::runtime_error(path + ": cannot be read");
   return text.str();
-}
-
-std::string one_line(std::string text) {
-  for (char& c : text) {
-    if (c == '\n' || c == '\r') c = ' ';
-  }
-  return text;
 }
 
 std::string trimmed(const std::string& text) {
@@ -64,7 +58,7 @@ std::string scene_model(const std::string& summary_path, const std::string& mode
   try {
     summary = nlohmann::json::parse(read_text(summary_path));
   } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(summary_path + ": not valid JSON: " + one_line(e.what()));
+    throw std::runtime_error(summary_path + ": not valid JSON: " + robot::one_line(e.what()));
   }
   if (!summary.is_object() || !summary.contains("scene") || !summary["scene"].is_string()) {
     throw std::runtime_error(summary_path + ": has no \"scene\" string");

@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "robot/mjcf.h"
+
 namespace curious::render {
 namespace {
 
@@ -18,20 +20,6 @@ constexpr int kMaxSupersampling = 4;
 constexpr int kMaxSceneGeoms = 1000;
 // What OpenGL leaves in the depth buffer where nothing was drawn.
 constexpr float kClearedDepth = 1.0f;
-
-// MuJoCo's parser messages span lines; errors here are one line.
-std::string one_line(const std::string& text) {
-  std::string line;
-  for (char c : text) {
-    if (c == '\n' || c == '\r' || c == '\t') {
-      if (!line.empty() && line.back() != ' ') line += ' ';
-    } else {
-      line += c;
-    }
-  }
-  while (!line.empty() && line.back() == ' ') line.pop_back();
-  return line;
-}
 
 void check_camera(const Camera& camera) {
   for (const double value :
@@ -51,15 +39,7 @@ bool same_camera(const Camera& a, const Camera& b) {
 }
 
 mjModel* load_model(const std::string& model_path) {
-  if (!std::filesystem::is_regular_file(model_path)) {
-    throw std::runtime_error("model file '" + model_path + "' does not exist");
-  }
-  char error[1000] = "";
-  mjModel* model = mj_loadXML(model_path.c_str(), nullptr, error, sizeof(error));
-  if (model == nullptr) {
-    throw std::runtime_error("cannot load model '" + model_path + "': " + one_line(error));
-  }
-  return model;
+  return robot::load_mjcf(model_path).release();
 }
 
 // Hinge joints with names, and their ids.

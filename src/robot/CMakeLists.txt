@@ -1,6 +1,7 @@
 # The robot layer: the Robot interface and the simulated hardware behind it.
 add_library(curious_robot
   robot.cc
+  mjcf.cc
   sim_robot.cc
 )
 target_include_directories(curious_robot PUBLIC ${CMAKE_SOURCE_DIR}/src)

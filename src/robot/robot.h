@@ -67,6 +67,10 @@ class Robot {
   // Robot time since start, seconds.
   virtual double time_s() const = 0;
 
+  // The smallest step advance() takes (a simulator's physics step), seconds; durations
+  // passed to advance() must be whole multiples of it. 0: time is continuous (hardware).
+  virtual double time_step_s() const { return 0.0; }
+
   // The contacts happening now.
   virtual std::vector<Contact> contacts() const = 0;
 };

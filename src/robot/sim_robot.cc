@@ -5,25 +5,13 @@
 #include <filesystem>
 #include <thread>
 
+#include "robot/mjcf.h"
+
 namespace curious::robot {
 namespace {
 
 constexpr double kDegPerRad = 180.0 / mjPI;
 constexpr double kRadPerDeg = mjPI / 180.0;
-
-// MuJoCo's parser messages span lines; errors here are one line.
-std::string one_line(const char* text) {
-  std::string line;
-  for (const char* c = text; *c; ++c) {
-    if (*c == '\n' || *c == '\r') {
-      if (!line.empty() && line.back() != ' ') line += ' ';
-    } else {
-      line += *c;
-    }
-  }
-  while (!line.empty() && line.back() == ' ') line.pop_back();
-  return line;
-}
 
 double dead_zone(double x, double half_width) {
   if (x > half_width) return x - half_width;
@@ -36,19 +24,16 @@ double dead_zone(double x, double half_width) {
 SimRobot::SimRobot(const SimRobotConfig& config)
     : config_(config), rng_(config.seed), encoder_noise_(0.0, 1.0) {
   const std::string& path = config.model_path;
-  if (!std::filesystem::exists(path)) {
-    throw RobotError("model file '" + path + "' does not exist");
-  }
   if (!(config.encoder_noise_deg >= 0.0) || !std::isfinite(config.encoder_noise_deg)) {
     throw RobotError("encoder_noise_deg must be finite and >= 0");
   }
   if (!(config.max_velocity_deg_s > 0.0) || !std::isfinite(config.max_velocity_deg_s)) {
     throw RobotError("max_velocity_deg_s must be finite and > 0");
   }
-  char error[1000] = "";
-  model_.reset(mj_loadXML(path.c_str(), nullptr, error, sizeof(error)));
-  if (!model_) {
-    throw RobotError("cannot load model '" + path + "': " + one_line(error));
+  try {
+    model_ = load_mjcf(path);
+  } catch (const std::runtime_error& e) {
+    throw RobotError(e.what());
   }
   if (config.timestep_s != 0.0) {
     if (!std::isfinite(config.timestep_s) || config.timestep_s < 1e-4 || config.timestep_s > 0.02) {
@@ -114,11 +99,13 @@ void SimRobot::reset(std::span<const double> positions_deg) {
     throw RobotError("reset: expected " + std::to_string(servos_.size()) + " positions, got " +
                      std::to_string(positions_deg.size()));
   }
-  mj_resetData(model_.get(), data_.get());
   for (size_t i = 0; i < servos_.size(); ++i) {
     if (!std::isfinite(positions_deg[i])) {
       throw RobotError("reset: position of '" + joint_specs_[i].name + "' is not finite");
     }
+  }
+  mj_resetData(model_.get(), data_.get());
+  for (size_t i = 0; i < servos_.size(); ++i) {
     JointServo& servo = servos_[i];
     const double q = std::clamp(positions_deg[i] * kRadPerDeg, servo.lower_rad, servo.upper_rad);
     data_->qpos[servo.qpos_address] = q;
@@ -240,6 +227,11 @@ void SimRobot::advance(double seconds) {
   }
   const double dt = model_->opt.timestep;
   const long steps = std::lround(seconds / dt);
+  if (std::abs(static_cast<double>(steps) * dt - seconds) > 1e-9) {
+    throw RobotError("advance: " + std::to_string(seconds) +
+                     " s is not a whole number of the model's physics steps (" +
+                     std::to_string(dt) + " s)");
+  }
   for (long i = 0; i < steps; ++i) step();
   if (config_.pacing == Pacing::kRealTime) {
     const auto due = wall_start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(

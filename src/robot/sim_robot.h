@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "robot/mjcf.h"
 #include "robot/robot.h"
 
 namespace curious::robot {
@@ -81,6 +82,7 @@ class SimRobot final : public Robot {
   CommandStatus command_position(int joint, double position_deg) override;
   void advance(double seconds) override;
   double time_s() const override { return data_->time; }
+  double time_step_s() const override { return model_->opt.timestep; }
   std::vector<Contact> contacts() const override;
 
   // Puts every joint at `positions_deg` (clamped into range), at rest, holding there.
@@ -93,7 +95,6 @@ class SimRobot final : public Robot {
   // Read-only access for rendering and benchmarks.
   const mjModel* model() const { return model_.get(); }
   const mjData* data() const { return data_.get(); }
-  double timestep_s() const { return model_->opt.timestep; }
 
   // One physics step with the servos: what advance() repeats.
   void step();
@@ -120,14 +121,8 @@ class SimRobot final : public Robot {
   void update_servo(JointServo& servo);
 
   SimRobotConfig config_;
-  struct ModelDeleter {
-    void operator()(mjModel* m) const { mj_deleteModel(m); }
-  };
-  struct DataDeleter {
-    void operator()(mjData* d) const { mj_deleteData(d); }
-  };
-  std::unique_ptr<mjModel, ModelDeleter> model_;  // what does not change
-  std::unique_ptr<mjData, DataDeleter> data_;     // what changes each step
+  MjModelPtr model_;
+  MjDataPtr data_;
   std::vector<JointSpec> joint_specs_;
   std::vector<JointServo> servos_;
   std::mt19937_64 rng_;

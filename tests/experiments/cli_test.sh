@@ -37,6 +37,8 @@ refuses "out" explore --transitions 5
 refuses "experiment" explore --experiment maze --out "$TMP/a"
 refuses "parent" explore --transitions 5 --out "$TMP/missing/run"
 refuses "attractors" check-safety --attractors 0
+refuses "seed" explore --seed -1 --out "$TMP/a"
+refuses "seed" check-safety --seed 1.5
 refuses "scene" check-safety --attractors 3 --scene kitchen
 refuses "reactive-config" check-safety --attractors 3 --reactive-config "$TMP/none.json"
 echo '{ "damping": ' >"$TMP/bad.json"
@@ -50,6 +52,14 @@ refuses "models" --models "$TMP/nowhere" demo
 refuses "run" render "$TMP/no-run"
 refuses "report" report "$TMP/no-run"
 [ -e "$TMP/a" ] && { echo "FAIL: a refused run created its directory"; failures=$((failures + 1)); }
+
+# A trailing slash names the same directory.
+if "$CURIOUS" explore --transitions 2 --out "$TMP/slash/" --no-progress >/dev/null 2>"$TMP/err" &&
+  [ -f "$TMP/slash/summary.json" ]; then
+  echo "ok: --out DIR/ with a trailing slash"
+else
+  echo "FAIL: --out DIR/ with a trailing slash:"; cat "$TMP/err"; failures=$((failures + 1))
+fi
 
 if [ "$failures" -ne 0 ]; then
   echo "$failures failed"; exit 1

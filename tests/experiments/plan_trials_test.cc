@@ -132,7 +132,7 @@ TEST(PlanTrials, MdpReachesGoalsOnTheStaticArm) {
   EXPECT_TRUE(result["failures"].empty());
   EXPECT_GE(result["mean_steps"].get<double>(), 1.0);
   EXPECT_GT(result["mean_robot_seconds"].get<double>(), 0.5);
-  EXPECT_GE(result["plan_wall_ms"].get<double>(), 0.0);
+  EXPECT_GT(result["plan_wall_ms"].get<double>(), 0.0);
   EXPECT_FALSE(result.contains("build"));
   ASSERT_EQ(result["runs"].size(), 5u);
   for (const auto& run : result["runs"]) {
@@ -183,6 +183,7 @@ TEST(PlanTrials, TorsoDisturbsTheTable) {
   EXPECT_EQ(result["scene"], "table");
   EXPECT_EQ(result["disturb"], "torso");
   EXPECT_EQ(result["trials"], 2);
+  EXPECT_GT(result["torso_moves"].get<int>(), 0) << "the torso must actually have moved";
   options.scene = "alone";
   EXPECT_NE(error_of(options).find("table"), std::string::npos);
 }

@@ -64,7 +64,6 @@ TEST(Reactive, JointLimitForcePushesOffTheLimit) {
   EXPECT_LT(true_position(robot, 1), 120.0);
   EXPECT_GT(true_position(robot, 1), 110.0);  // it went as far as the band lets it
   EXPECT_EQ(outcome.joint_limits.count("elbow"), 1u);
-  EXPECT_GT(controller.forces().joint_limits[1], 0.0 - 1e9);
   EXPECT_LT(controller.forces().joint_limits[1], 0.0) << "the limit pushes back down";
 }
 
@@ -186,6 +185,18 @@ TEST(Reactive, BadAttractorsAndPartsAreRefusedAndNothingMoves) {
   EXPECT_FALSE(controller.action_running(1));
   for (int i = 0; i < 50; ++i) controller.tick();
   EXPECT_NEAR(true_position(robot, 1), before, 0.3);
+}
+
+TEST(Reactive, ControlPeriodMustBeWholePhysicsSteps) {
+  robot::SimRobot robot(arm_config());  // 2 ms steps
+  ReactiveConfig config = reactive_config();
+  config.control_rate_hz = 1000.0;  // 1 ms: less than one step
+  EXPECT_THROW(ReactiveController(robot, config), std::invalid_argument);
+  config.control_rate_hz = 60.0;  // 16.7 ms: not a whole number of steps
+  EXPECT_THROW(ReactiveController(robot, config), std::invalid_argument);
+  config.control_rate_hz = 100.0;  // 10 ms: five steps
+  EXPECT_NO_THROW(ReactiveController(robot, config));
+  EXPECT_THROW(robot.advance(0.003), robot::RobotError);
 }
 
 TEST(Reactive, ConfigurationNamingUnknownJointsIsRefused) {
