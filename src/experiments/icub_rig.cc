@@ -29,6 +29,16 @@ Rig make_icub_rig(const RigOptions& options) {
   robot_config.model_path = path;
   robot_config.seed = options.seed;
   robot_config.pacing = options.pacing;
+  if (options.scene == Scene::kTable) {
+    // At the zero pose the hands hang at the table's front edge, inside the collision
+    // envelope, and the fields would start by pushing the torso back and forth. Start
+    // with the forearms raised instead: every body at least 2 cm from the table.
+    for (const std::string side : {"r_", "l_"}) {
+      robot_config.initial_positions_deg.push_back({side + "shoulder_pitch", -20.0});
+      robot_config.initial_positions_deg.push_back({side + "shoulder_roll", 30.0});
+      robot_config.initial_positions_deg.push_back({side + "elbow", 60.0});
+    }
+  }
   Rig rig;
   rig.robot = std::make_unique<robot::SimRobot>(robot_config);
 

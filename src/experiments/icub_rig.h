@@ -39,7 +39,9 @@ struct Rig {
 };
 
 // Both the hardware and the reactive layer's geometric model load the same scene file:
-// the layer knows the robot and the table as MoBeE did, but reads only encoders.
+// the layer knows the robot and the table as MoBeE did, but reads only encoders. The robot
+// starts at the zero pose (elbows at their 15-degree limit), except at the table, where
+// the arms start raised forward (shoulder pitch -20, roll 30, elbow 60), clear of it.
 Rig make_icub_rig(const RigOptions& options);
 
 }  // namespace curious::experiments

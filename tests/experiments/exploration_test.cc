@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numeric>
@@ -132,6 +134,24 @@ TEST(Exploration, AStopRequestStillWritesTheRun) {
   EXPECT_TRUE(summary["interrupted"].get<bool>());
   EXPECT_EQ(summary["transitions"], 0);
   EXPECT_TRUE(fs::exists(dir / "model.json"));
+}
+
+}  // namespace
+}  // namespace curious::experiments
+
+namespace curious::experiments {
+namespace {
+
+TEST(IcubRig, TheTableSceneStartsAtRestClearOfTheTable) {
+  // The reactive layer must not begin a table run by fighting an envelope.
+  Rig rig = make_icub_rig({Scene::kTable, 1, "", robot::Pacing::kAsFastAsPossible, ""});
+  double fastest = 0.0;
+  for (int tick = 0; tick < 250; ++tick) {
+    rig.controller->tick();
+    EXPECT_TRUE(rig.controller->geometric_model().field_contacts().empty());
+    for (double v : rig.controller->velocities_deg_s()) fastest = std::max(fastest, std::abs(v));
+  }
+  EXPECT_LT(fastest, 3.0) << "deg/s: only encoder noise should move it";
 }
 
 }  // namespace
