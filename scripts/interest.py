@@ -33,10 +33,11 @@ def real_outcomes(sa):
 
 def describe(indices, tries):
     if not indices:
-        return "0 | - | -"
+        return "0, -, -, -"
+    mean = statistics.mean(tries[i] for i in indices)
     median = statistics.median(tries[i] for i in indices)
     percentile = statistics.median(100.0 * sum(t < tries[i] for t in tries) / len(tries) for i in indices)
-    return f"{len(indices)} | {median:g} | {percentile:.0f}"
+    return f"{len(indices)}, {mean:.2f}, {median:g}, {percentile:.0f}"
 
 
 def agents_of(run, summary):
@@ -48,7 +49,7 @@ def agents_of(run, summary):
 
 
 def main(dirs):
-    print("| run | agent | median tries | deflected: n, median tries, percentile | surprising: n, median, percentile | varying: n, median, percentile |")
+    print("| run | agent | all: mean, median tries | deflected: n, mean, median, percentile | surprising: n, mean, median, percentile | varying: n, mean, median, percentile |")
     print("|---|---|---|---|---|---|")
     for d in dirs:
         run = pathlib.Path(d)
@@ -61,7 +62,7 @@ def main(dirs):
             surprising = [i for i, (sa, o) in enumerate(zip(model["state_actions"], outcomes))
                           if any(s not in (sa["goal"], sa["state"]) for s in o)]
             varying = [i for i, o in enumerate(outcomes) if len(o) >= 2]
-            print(f"| {run.name} | {agent} | {statistics.median(tries):g} | {describe(deflected, tries)} | "
+            print(f"| {run.name} | {agent} | {statistics.mean(tries):.2f}, {statistics.median(tries):g} | {describe(deflected, tries)} | "
                   f"{describe(surprising, tries)} | {describe(varying, tries)} |")
 
 

@@ -261,14 +261,14 @@ std::vector<ActionOutcome> ReactiveController::tick() {
   const auto margins = constraint_margins(q_);
   for (Part& part : parts_) {
     if (!part.running) continue;
-    bool field_on_part = false;
+    std::uint64_t part_mask = 0;
     for (int joint : part.joints) {
       const auto& spec = robot_.joints()[joint];
       if (q_[joint] - spec.lower_deg < config_.joint_limit_band_deg ||
           spec.upper_deg - q_[joint] < config_.joint_limit_band_deg) {
         part.outcome.joint_limits.insert(spec.name);
       }
-      field_on_part = field_on_part || forces_.fields[joint] != 0.0;
+      part_mask |= std::uint64_t{1} << std::min(joint, 63);
     }
     for (size_t r = 0; r < rules_.size(); ++r) {
       if (!(margins[r] < config_.constraint_band_deg)) continue;
@@ -279,8 +279,9 @@ std::vector<ActionOutcome> ReactiveController::tick() {
         }
       }
     }
-    if (field_on_part) {
-      for (const FieldContact& c : geometry_->field_contacts()) {
+    // Only the fields that pushed this part's own joints.
+    for (const FieldContact& c : geometry_->field_contacts()) {
+      if (c.joint_mask & part_mask) {
         part.outcome.fields.insert(geometry_->body_name(c.body1) + "|" +
                                    geometry_->body_name(c.body2));
       }

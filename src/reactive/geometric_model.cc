@@ -90,7 +90,8 @@ double GeometricModel::add_field_forces(double force_at_contact, std::span<doubl
   double largest = 0.0;
   const int nv = model_->nv;
   direction_.resize(out.size());
-  for (const FieldContact& c : contacts_) {
+  for (FieldContact& c : contacts_) {
+    c.joint_mask = 0;
     mj_jac(model_, data_, jacobian1_.data(), nullptr, c.point, c.body1);
     mj_jac(model_, data_, jacobian2_.data(), nullptr, c.point, c.body2);
     std::fill(direction_.begin(), direction_.end(), 0.0);
@@ -105,6 +106,7 @@ double GeometricModel::add_field_forces(double force_at_contact, std::span<doubl
       }
       direction_[joint] = along;
       norm_sq += along * along;
+      if (along != 0.0) c.joint_mask |= std::uint64_t{1} << std::min(joint, 63);
     }
     if (norm_sq < 1e-12) continue;  // no joint of ours can change this distance
     const double magnitude = force_at_contact * c.overlap_m / envelope_margin_m_;

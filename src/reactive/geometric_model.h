@@ -13,6 +13,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <cstdint>
 #include <memory>
 #include <span>
 #include <string>
@@ -24,9 +25,12 @@ struct FieldContact {
   int body1 = -1;  // body ids in the geometric model
   int body2 = -1;
   double distance_m = 0.0;       // between the bodies' surfaces; negative when they intersect
-  double overlap_m = 0.0;        // how deep the envelopes overlap, > 0
+  double overlap_m = 0.0;        // how deep the envelope reaches into the other body, > 0
   double normal[3] = {0, 0, 0};  // from body1 toward body2
   double point[3] = {0, 0, 0};   // where, root frame
+  // Bit j set: this contact's field pushes joint j (the constructor's order; joints past
+  // 63 share bit 63). Set by add_field_forces.
+  std::uint64_t joint_mask = 0;
 };
 
 class GeometricModel {
