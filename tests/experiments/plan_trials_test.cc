@@ -269,8 +269,9 @@ ArmValidity arm_validity(Scene scene) {
   return v;
 }
 
-// The arm's pose at the start (pitch 0, roll 0, yaw 0, elbow 15): it hangs by the body.
-// Roll and elbow start at their lower limits, where encoder noise may put them outside.
+// The arm's pose at the start (alone: pitch 0, roll 0, yaw 0, elbow 15, hanging by the
+// body; at the table: raised forward). Clamped, as encoder noise may put a joint that
+// starts at its limit just outside.
 std::vector<double> rest_pose(const ArmValidity& v) {
   std::vector<double> q;
   for (int joint : v.joints) {
@@ -289,10 +290,13 @@ TEST(PartValidity, RejectsRulesRangesAndContacts) {
   EXPECT_EQ(alone.validity->why_invalid(std::vector<double>{0.0, 170.0, 0.0, 50.0}),
             "range r_shoulder_roll");
 
-  // At the table the hanging hand is inside the table top until the fields push it out.
+  // At the table an arm hanging straight down (the zero pose) has its hand at the table's
+  // edge; the table scene's start pose, forearms raised, is clear of it.
   const ArmValidity table = arm_validity(Scene::kTable);
-  EXPECT_EQ(table.validity->why_invalid(rest_pose(table)).rfind("contact", 0), 0u)
-      << table.validity->why_invalid(rest_pose(table));
+  const std::vector<double> hanging = {0.0, 0.0, 0.0, 15.0};
+  EXPECT_EQ(table.validity->why_invalid(hanging).rfind("contact", 0), 0u)
+      << table.validity->why_invalid(hanging);
+  EXPECT_EQ(table.validity->why_invalid(rest_pose(table)), "");
 
   // Uniform samples of the box: some hit the table or the body, some break a rule.
   std::mt19937_64 rng(3);
