@@ -69,9 +69,11 @@ TransitionModel::TransitionModel(StateSpace space, std::vector<std::vector<Bin>>
         throw std::invalid_argument(where + "outcome state " + std::to_string(bin.state) +
                                     " out of range");
       }
-      if (bin.count < 1) {
+      // Bounded so that a state-action's total stays far inside int (a hand-made file
+      // could otherwise overflow it).
+      if (bin.count < 1 || bin.count > 100'000'000) {
         throw std::invalid_argument(where + "bin count " + std::to_string(bin.count) +
-                                    " must be >= 1");
+                                    " must be within 1..100000000");
       }
       for (size_t j = 0; j < i; ++j) {
         if (outcomes_[sa][j].state == bin.state) {

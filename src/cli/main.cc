@@ -127,6 +127,12 @@ int main(int argc, char** argv) {
       ->check(kSeed);
   explore->add_option("--out", out_dir, "run directory to write")->required();
   explore->add_flag("--overwrite", overwrite, "replace a run already in --out");
+  std::string samples_path;
+  explore
+      ->add_option("--samples", samples_path,
+                   "single-arm: a file of samples instead of the lattice (one normalised "
+                   "configuration per line)")
+      ->check(CLI::ExistingFile);
   explore->add_flag("--no-progress", no_progress, "no progress bar even on a terminal");
   explore->add_flag("--until-covered", until_covered,
                     "stop once every state-action was tried (--transitions is then a cap)");
@@ -236,6 +242,9 @@ int main(int argc, char** argv) {
       options.stop = &g_stop;
       auto rig = experiments::make_icub_rig(
           {scene, seed, model_dir, robot::Pacing::kAsFastAsPossible, reactive_config});
+      if (table && !samples_path.empty()) {
+        throw std::invalid_argument("--samples applies to the single-arm experiment only");
+      }
       std::signal(SIGINT, on_interrupt);
       std::signal(SIGTERM, on_interrupt);
       experiments::ExplorationResult result;
@@ -250,7 +259,9 @@ int main(int argc, char** argv) {
         experiments::NearTableObserver near_table(*rig.controller, hands);
         result = experiments::run_exploration(rig, agents, options, &near_table);
       } else {
-        result = experiments::run_exploration(rig, {experiments::single_arm_agent()}, options);
+        experiments::AgentSpec arm = experiments::single_arm_agent();
+        arm.samples_path = samples_path;
+        result = experiments::run_exploration(rig, {arm}, options);
       }
       const auto& s = result.summary;
       std::cout << "explored " << s["transitions"] << " transitions in " << s["wall_seconds"]

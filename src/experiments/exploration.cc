@@ -74,33 +74,37 @@ void draw_progress(int done, int total, double wall_s) {
 
 }  // namespace
 
-AgentSpec single_arm_agent() { return {"right_arm", "right_arm", with_prefix("r_", kArmLearned)}; }
+AgentSpec single_arm_agent() { return {"right_arm", "right_arm", with_prefix("r_", kArmLearned), ""}; }
 
 std::vector<AgentSpec> table_agents() {
-  return {{"torso", "torso", {"torso_pitch", "torso_roll", "torso_yaw"}},
-          {"left_arm", "left_arm", with_prefix("l_", kArmLearned)},
-          {"right_arm", "right_arm", with_prefix("r_", kArmLearned)}};
+  return {{"torso", "torso", {"torso_pitch", "torso_roll", "torso_yaw"}, ""},
+          {"left_arm", "left_arm", with_prefix("l_", kArmLearned), ""},
+          {"right_arm", "right_arm", with_prefix("r_", kArmLearned), ""}};
 }
 
 ExplorationResult run_exploration(Rig& rig, const std::vector<AgentSpec>& specs,
                                   const ExplorationOptions& options, RunObserver* observer) {
   if (options.transitions <= 0) throw std::invalid_argument("--transitions must be positive");
   if (specs.empty()) throw std::invalid_argument("an exploration needs at least one agent");
-  // The explorer name is checked before the directory is touched.
-  agent::make_explorer(options.explorer, agent::StateSpace::lattice(1, {0.25, 0.75}, 1), 0);
-  prepare_run_directory(options.out_dir, options.overwrite);
-
   reactive::ReactiveController& controller = *rig.controller;
   const bool several = specs.size() > 1;
+  // Agents (state spaces, sample files, explorer names) are made before the directory is
+  // touched, so that bad input leaves an existing run as it was.
   std::vector<AgentRun> runs(specs.size());
   for (size_t i = 0; i < specs.size(); ++i) {
     const AgentSpec& spec = specs[i];
-    const auto space = agent::StateSpace::lattice(static_cast<int>(spec.learned_joints.size()));
+    const int dims = static_cast<int>(spec.learned_joints.size());
+    const auto space = spec.samples_path.empty() ? agent::StateSpace::lattice(dims)
+                                                 : agent::StateSpace::from_file(spec.samples_path);
     // Each agent draws from its own stream, derived from the run's seed.
     const std::uint64_t seed = options.seed * 0x9E3779B97F4A7C15ull + i + 1;
+    runs[i].agent = std::make_unique<PartAgent>(spec.name, controller, spec.part,
+                                                spec.learned_joints, space, options.explorer, seed);
+  }
+  prepare_run_directory(options.out_dir, options.overwrite);
+  for (size_t i = 0; i < specs.size(); ++i) {
+    const AgentSpec& spec = specs[i];
     AgentRun& run = runs[i];
-    run.agent = std::make_unique<PartAgent>(spec.name, controller, spec.part, spec.learned_joints,
-                                            space, options.explorer, seed);
     const std::string suffix = several ? "_" + spec.name : "";
     run.transitions_csv = open_for_writing(options.out_dir + "/transitions" + suffix + ".csv");
     run.transitions_csv

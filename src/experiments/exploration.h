@@ -29,6 +29,9 @@ struct AgentSpec {
   std::string name;  // "right_arm", "torso", ...
   std::string part;  // the reactive controller's body part
   std::vector<std::string> learned_joints;
+  // A file of samples (agent::StateSpace::from_file: one normalised configuration per
+  // line) instead of the 25/50/75 % lattice; empty for the lattice.
+  std::string samples_path;
 };
 
 // The single-arm experiment's agent (section 3.1): the right arm's shoulder pitch, roll,

@@ -156,3 +156,40 @@ TEST(IcubRig, TheTableSceneStartsAtRestClearOfTheTable) {
 
 }  // namespace
 }  // namespace curious::experiments
+
+namespace curious::experiments {
+namespace {
+
+TEST(Exploration, AnySampleSetCanReplaceTheLattice) {
+  const fs::path dir = fresh_dir("run_samples");
+  const fs::path samples = fs::path(testing::TempDir()) / "samples.txt";
+  {
+    std::ofstream out(samples);
+    out << "# 20 configurations of shoulder pitch, roll, yaw, elbow (normalised)\n";
+    for (int i = 0; i < 20; ++i) {
+      out << 0.2 + 0.03 * i << ' ' << 0.3 + 0.02 * (i % 7) << ' ' << 0.4 + 0.01 * (i % 5) << ' '
+          << 0.5 - 0.02 * (i % 3) << '\n';
+    }
+  }
+  Rig rig = make_icub_rig({Scene::kAlone, 1, "", robot::Pacing::kAsFastAsPossible, ""});
+  AgentSpec arm = single_arm_agent();
+  arm.samples_path = samples.string();
+  ExplorationOptions options;
+  options.experiment = "single-arm";
+  options.transitions = 10;
+  options.out_dir = dir.string();
+  run_exploration(rig, {arm}, options);
+  const auto summary = nlohmann::json::parse(read_all((dir / "summary.json").string()));
+  EXPECT_EQ(summary["states_total"], 20);
+  EXPECT_EQ(summary["state_actions_total"], 20 * 16);
+
+  // A sample file that does not fit is refused before an existing run is touched.
+  std::ofstream(samples) << "0.5 0.5 0.5\n";
+  const std::string before = read_all((dir / "summary.json").string());
+  options.overwrite = true;
+  EXPECT_THROW(run_exploration(rig, {arm}, options), std::runtime_error);
+  EXPECT_EQ(read_all((dir / "summary.json").string()), before);
+}
+
+}  // namespace
+}  // namespace curious::experiments
