@@ -65,15 +65,20 @@ void prepare_run_directory(const std::string& dir, bool overwrite) {
 }
 
 void write_file_atomically(const std::string& path, const std::string& text) {
-  const std::string temporary = path + ".tmp";
+  // A name of this process's own, so two writers never share a temporary file.
+  const std::string temporary = path + ".tmp." + std::to_string(getpid());
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error("cannot write '" + temporary + "'");
     out << text;
     out.flush();
-    if (!out) throw std::runtime_error("writing '" + temporary + "' failed");
+    if (!out) {
+      std::remove(temporary.c_str());
+      throw std::runtime_error("writing '" + temporary + "' failed");
+    }
   }
   if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    std::remove(temporary.c_str());
     throw std::runtime_error("cannot rename '" + temporary + "' to '" + path + "'");
   }
 }
