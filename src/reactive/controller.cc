@@ -68,6 +68,7 @@ ReactiveController::ReactiveController(robot::Robot& robot, const ReactiveConfig
     }
     rules_.push_back(r);
     constraint_names_.push_back(rule.name);
+    rule_margins_.push_back({});
   }
 
   q_.assign(n, 0.0);
@@ -188,9 +189,12 @@ void ReactiveController::compute_forces() {
     forces_.joint_limits[i] = limit_force;
   }
 
+  // Margins once per tick: the forces, the field projection and the action log read them.
   const double band = config_.constraint_band_deg;
-  for (const Rule& rule : rules_) {
-    const RuleMargin m = rule_margin(rule, q_);
+  for (size_t r = 0; r < rules_.size(); ++r) rule_margins_[r] = rule_margin(rules_[r], q_);
+  for (size_t r = 0; r < rules_.size(); ++r) {
+    const Rule& rule = rules_[r];
+    const RuleMargin& m = rule_margins_[r];
     if (!(m.margin < band)) continue;
     const double magnitude = config_.constraint_max_force * (band - m.margin) / band;
     for (const auto& [joint, coefficient] : rule.coefficients) {
@@ -224,24 +228,29 @@ void ReactiveController::keep_fields_off_hard_limits() {
     if (specs[i].upper_deg - q_[i] < joint_band)
       forces_.fields[i] = std::min(0.0, forces_.fields[i]);
   }
-  for (const Rule& rule : rules_) {
-    const RuleMargin m = rule_margin(rule, q_);
+  for (size_t r = 0; r < rules_.size(); ++r) {
+    const Rule& rule = rules_[r];
+    const RuleMargin& m = rule_margins_[r];
     if (!(m.margin < config_.constraint_band_deg)) continue;
-    // The rule's outward normal, the direction its own force pushes.
-    std::vector<std::pair<int, double>> normal;
-    for (const auto& [joint, coefficient] : rule.coefficients) {
-      normal.emplace_back(joint, m.rule_weight * coefficient / rule.norm);
-    }
-    if (rule.active_above_joint >= 0)
-      normal.emplace_back(rule.active_above_joint, -m.condition_weight);
+    // Along the rule's outward normal (the direction its own force pushes): the rule's
+    // coefficients, and the condition joint for a conditional rule.
+    const double condition_component = -m.condition_weight;
+    auto component = [&](double coefficient) { return m.rule_weight * coefficient / rule.norm; };
     double along = 0.0, norm_sq = 0.0;
-    for (const auto& [joint, component] : normal) {
-      along += forces_.fields[joint] * component;
-      norm_sq += component * component;
+    for (const auto& [joint, coefficient] : rule.coefficients) {
+      along += forces_.fields[joint] * component(coefficient);
+      norm_sq += component(coefficient) * component(coefficient);
+    }
+    if (rule.active_above_joint >= 0) {
+      along += forces_.fields[rule.active_above_joint] * condition_component;
+      norm_sq += condition_component * condition_component;
     }
     if (along >= 0.0 || norm_sq == 0.0) continue;
-    for (const auto& [joint, component] : normal) {
-      forces_.fields[joint] -= along * component / norm_sq;
+    for (const auto& [joint, coefficient] : rule.coefficients) {
+      forces_.fields[joint] -= along * component(coefficient) / norm_sq;
+    }
+    if (rule.active_above_joint >= 0) {
+      forces_.fields[rule.active_above_joint] -= along * condition_component / norm_sq;
     }
   }
 }
@@ -258,7 +267,6 @@ std::vector<ActionOutcome> ReactiveController::tick() {
   }
 
   // Note what pushed back on each running action before time moves on.
-  const auto margins = constraint_margins(q_);
   for (Part& part : parts_) {
     if (!part.running) continue;
     std::uint64_t part_mask = 0;
@@ -271,7 +279,7 @@ std::vector<ActionOutcome> ReactiveController::tick() {
       part_mask |= std::uint64_t{1} << std::min(joint, 63);
     }
     for (size_t r = 0; r < rules_.size(); ++r) {
-      if (!(margins[r] < config_.constraint_band_deg)) continue;
+      if (!(rule_margins_[r].margin < config_.constraint_band_deg)) continue;
       for (const auto& [joint, coefficient] : rules_[r].coefficients) {
         if (part_of_joint_[joint] == part.outcome.part && coefficient != 0.0) {
           part.outcome.constraints.insert(constraint_names_[r]);

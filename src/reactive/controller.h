@@ -123,6 +123,7 @@ class ReactiveController {
   std::vector<double> hold_deg_;    // attractor of joints no part owns
   std::vector<Rule> rules_;
   std::vector<std::string> constraint_names_;
+  std::vector<RuleMargin> rule_margins_;  // of the current tick, one per rule
   std::vector<double> q_, v_, a_;
   ForceTerms forces_;
 };
