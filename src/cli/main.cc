@@ -1,7 +1,5 @@
 // The `curious` command line: parses and checks arguments, runs one command of the
 // experiments layer, prints its result. Errors are one line on stderr and a non-zero exit.
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -16,14 +14,13 @@
 
 #include "experiments/demo.h"
 #include "experiments/exploration.h"
+#include "experiments/figure_scripts.h"
 #include "experiments/icub_rig.h"
 #include "experiments/near_table.h"
 #include "experiments/physics_bench.h"
 #include "experiments/plan_trials.h"
 #include "experiments/safety_check.h"
 #include "render/render_run.h"
-
-extern char** environ;
 
 namespace {
 
@@ -34,25 +31,12 @@ std::atomic<bool> g_stop{false};
 void on_interrupt(int) { g_stop = true; }
 
 int run_report(const std::vector<std::string>& run_dirs, const std::string& out_dir) {
-  const std::string script = std::string(CURIOUS_SOURCE_DIR) + "/scripts/report.py";
-  // Debian's interpreter, which has matplotlib; the one on PATH may not.
-  const std::string python = "/usr/bin/python3";
-  std::vector<std::string> args = {python, script};
-  args.insert(args.end(), run_dirs.begin(), run_dirs.end());
+  std::vector<std::string> args = run_dirs;
   if (!out_dir.empty()) {
     args.push_back("--out");
     args.push_back(out_dir);
   }
-  std::vector<char*> argv;
-  for (auto& arg : args) argv.push_back(arg.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  if (posix_spawn(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ) != 0) {
-    throw std::runtime_error("cannot run " + python + " (is python3-matplotlib installed?)");
-  }
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
+  return experiments::run_figure_script("report.py", args);
 }
 
 }  // namespace

@@ -8,11 +8,13 @@ add_library(curious_experiments
   safety_check.cc
   physics_bench.cc
   demo.cc
+  figure_scripts.cc
   near_table.cc
   plan_validity.cc
   plan_trials.cc
 )
 target_include_directories(curious_experiments PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_compile_definitions(curious_experiments PRIVATE CURIOUS_MODEL_DIR="${CURIOUS_MODEL_DIR}")
+target_compile_definitions(curious_experiments PRIVATE
+  CURIOUS_MODEL_DIR="${CURIOUS_MODEL_DIR}" CURIOUS_SOURCE_DIR="${CURIOUS_SOURCE_DIR}")
 target_link_libraries(curious_experiments
   PUBLIC curious_reactive curious_agent curious_planning nlohmann_json::nlohmann_json)

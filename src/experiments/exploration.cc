@@ -74,7 +74,9 @@ void draw_progress(int done, int total, double wall_s) {
 
 }  // namespace
 
-AgentSpec single_arm_agent() { return {"right_arm", "right_arm", with_prefix("r_", kArmLearned), ""}; }
+AgentSpec single_arm_agent() {
+  return {"right_arm", "right_arm", with_prefix("r_", kArmLearned), ""};
+}
 
 std::vector<AgentSpec> table_agents() {
   return {{"torso", "torso", {"torso_pitch", "torso_roll", "torso_yaw"}, ""},

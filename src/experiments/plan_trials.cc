@@ -1,8 +1,5 @@
 #include "experiments/plan_trials.h"
 
-#include <spawn.h>
-#include <sys/wait.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -15,6 +12,7 @@
 
 #include "agent/model_io.h"
 #include "experiments/exploration.h"
+#include "experiments/figure_scripts.h"
 #include "experiments/icub_rig.h"
 #include "experiments/output_dir.h"
 #include "experiments/part_agent.h"
@@ -22,8 +20,6 @@
 #include "planning/planner.h"
 #include "planning/prm_planner.h"
 #include "robot/mjcf.h"
-
-extern char** environ;
 
 namespace curious::experiments {
 namespace {
@@ -551,20 +547,6 @@ std::string markdown_table(const nlohmann::json& comparison) {
   return md.str();
 }
 
-int run_process(const std::vector<std::string>& args) {
-  std::vector<std::string> copies = args;
-  std::vector<char*> argv;
-  for (auto& arg : copies) argv.push_back(arg.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  if (posix_spawn(&pid, copies[0].c_str(), nullptr, nullptr, argv.data(), environ) != 0) {
-    throw std::runtime_error("cannot run " + copies[0]);
-  }
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
-}
-
 }  // namespace
 
 nlohmann::json run_planner_comparison(const ComparisonOptions& options,
@@ -614,10 +596,9 @@ nlohmann::json run_planner_comparison(const ComparisonOptions& options,
   write_file_atomically((out / "planners.json").string(), comparison.dump(1) + "\n");
   write_file_atomically((out / "planners.md").string(), markdown_table(comparison));
   if (!options.python.empty()) {
-    const std::string script =
-        (fs::path(CURIOUS_MODEL_DIR).parent_path() / "scripts" / "plot_planners.py").string();
-    const int status = run_process({options.python, script, (out / "planners.json").string(),
-                                    (out / "planners.png").string()});
+    const int status = run_figure_script(
+        "plot_planners.py", {(out / "planners.json").string(), (out / "planners.png").string()},
+        options.python);
     if (status != 0) {
       throw std::runtime_error("scripts/plot_planners.py failed (exit " + std::to_string(status) +
                                "); planners.md and planners.json are written in '" + out_dir + "'");

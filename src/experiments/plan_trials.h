@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "agent/transition_model.h"
+#include "experiments/figure_scripts.h"
 
 namespace curious::experiments {
 
@@ -104,7 +105,7 @@ struct ComparisonOptions {
   std::string reactive_config_path;
   // The interpreter for the source tree's scripts/plot_planners.py (it needs matplotlib);
   // empty: no figure.
-  std::string python = "/usr/bin/python3";
+  std::string python = kFigurePython;  // "" skips the figure
 };
 
 // Runs mdp, graph and prm on the same start/goal pairs (drawn once from the seed), static
