@@ -1,7 +1,5 @@
 #include "experiments/near_table.h"
 
-#include <mujoco/mujoco.h>
-
 #include <stdexcept>
 
 namespace curious::experiments {
@@ -10,8 +8,8 @@ NearTableObserver::NearTableObserver(const reactive::ReactiveController& control
                                      const std::vector<std::string>& hand_bodies,
                                      const std::string& table_body, double threshold_m)
     : threshold_m_(threshold_m) {
-  const mjModel* model = controller.geometric_model().model();
-  table_body_ = mj_name2id(model, mjOBJ_BODY, table_body.c_str());
+  const reactive::GeometricModel& geometry = controller.geometric_model();
+  table_body_ = geometry.body_id(table_body);
   if (table_body_ < 0) {
     throw std::invalid_argument("the scene has no body '" + table_body + "' (a table scene?)");
   }
@@ -21,7 +19,7 @@ NearTableObserver::NearTableObserver(const reactive::ReactiveController& control
   for (const auto& name : hand_bodies) {
     int id = -1;
     if (!name.empty()) {
-      id = mj_name2id(model, mjOBJ_BODY, name.c_str());
+      id = geometry.body_id(name);
       if (id < 0) throw std::invalid_argument("the robot has no body '" + name + "'");
     }
     hand_body_.push_back(id);

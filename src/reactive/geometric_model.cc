@@ -132,6 +132,10 @@ std::string GeometricModel::body_name(int body) const {
   return name ? name : "body" + std::to_string(body);
 }
 
+int GeometricModel::body_id(const std::string& name) const {
+  return mj_name2id(model_, mjOBJ_BODY, name.c_str());
+}
+
 void GeometricModel::site_position(const std::string& site, double out[3]) const {
   const int id = mj_name2id(model_, mjOBJ_SITE, site.c_str());
   if (id < 0) throw std::invalid_argument("geometric model has no site '" + site + "'");

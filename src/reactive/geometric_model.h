@@ -61,6 +61,8 @@ class GeometricModel {
                           std::span<const double> velocity_deg_s = {}, double damping = 0.0);
 
   std::string body_name(int body) const;
+  // The id of a named body (as in FieldContact), -1 when the model has none.
+  int body_id(const std::string& name) const;
   // Position of a named site, root frame, metres; throws for an unknown site.
   void site_position(const std::string& site, double out[3]) const;
   const mjModel* model() const { return model_; }
