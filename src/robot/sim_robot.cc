@@ -147,40 +147,35 @@ void SimRobot::true_positions(std::span<double> out_deg) const {
   }
 }
 
-CommandStatus SimRobot::command_velocity(int joint, double velocity_deg_s) {
-  check_joint(joint, "command_velocity");
-  if (!std::isfinite(velocity_deg_s)) {
-    throw RobotError("command_velocity: velocity for '" + joint_specs_[joint].name +
+CommandStatus SimRobot::command(int joint, Mode mode, double value, double lower, double upper,
+                                const char* what) {
+  check_joint(joint, what);
+  if (!std::isfinite(value)) {
+    throw RobotError(std::string(what) + ": value for '" + joint_specs_[joint].name +
                      "' is not finite");
   }
-  const double limit = config_.max_velocity_deg_s;
-  const double clamped = std::clamp(velocity_deg_s, -limit, limit);
+  const double clamped = std::clamp(value, lower, upper);
   JointServo& servo = servos_[joint];
-  if (servo.mode != Mode::kVelocity) {
+  if (servo.mode != mode) {
     // Switching mode starts the reference from where the joint is, as a board does,
     // so the switch itself does not jerk the joint.
     servo.reference_rad = data_->qpos[servo.qpos_address];
-    servo.mode = Mode::kVelocity;
+    servo.mode = mode;
   }
-  servo.command = clamped * kRadPerDeg;
-  return clamped == velocity_deg_s ? CommandStatus::kApplied : CommandStatus::kClamped;
+  servo.command = clamped * kRadPerDeg;  // rad/s or rad
+  return clamped == value ? CommandStatus::kApplied : CommandStatus::kClamped;
+}
+
+CommandStatus SimRobot::command_velocity(int joint, double velocity_deg_s) {
+  const double limit = config_.max_velocity_deg_s;
+  return command(joint, Mode::kVelocity, velocity_deg_s, -limit, limit, "command_velocity");
 }
 
 CommandStatus SimRobot::command_position(int joint, double position_deg) {
   check_joint(joint, "command_position");
-  if (!std::isfinite(position_deg)) {
-    throw RobotError("command_position: position for '" + joint_specs_[joint].name +
-                     "' is not finite");
-  }
   const JointSpec& spec = joint_specs_[joint];
-  const double clamped = std::clamp(position_deg, spec.lower_deg, spec.upper_deg);
-  JointServo& servo = servos_[joint];
-  if (servo.mode != Mode::kPosition) {
-    servo.reference_rad = data_->qpos[servo.qpos_address];
-    servo.mode = Mode::kPosition;
-  }
-  servo.command = clamped * kRadPerDeg;
-  return clamped == position_deg ? CommandStatus::kApplied : CommandStatus::kClamped;
+  return command(joint, Mode::kPosition, position_deg, spec.lower_deg, spec.upper_deg,
+                 "command_position");
 }
 
 void SimRobot::update_servo(JointServo& servo) {

@@ -118,6 +118,9 @@ class SimRobot final : public Robot {
   };
 
   void check_joint(int joint, const char* what) const;
+  // Both command modes: check, clamp into [lower, upper] (degrees or deg/s), switch mode.
+  CommandStatus command(int joint, Mode mode, double value, double lower, double upper,
+                        const char* what);
   void update_servo(JointServo& servo);
 
   SimRobotConfig config_;
