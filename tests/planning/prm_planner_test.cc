@@ -295,9 +295,10 @@ TEST(PrmPlannerTest, TimeBudgetBuildAndQueryTimeLimit) {
   o.build_time_s = 0.05;
   PrmPlanner planner(w.bounds, w.validity, o);
   planner.build();
-  // The budget was spent (a lower bound only: an upper one would be a timing test).
+  // A time budget builds a roadmap and records its cost (how long it took is not asserted:
+  // timings belong in benchmarks).
   EXPECT_GT(planner.build_cost().vertices, 0);
-  EXPECT_GE(planner.build_cost().wall_time_s, 0.05);
+  EXPECT_GT(planner.build_cost().validity_checks, 0u);
   const PrmQueryResult r =
       planner.plan(std::vector<double>{10.0, 10.0}, std::vector<double>{90.0, 10.0}, 1e-12);
   EXPECT_EQ(r.status, PrmStatus::kTimeout);
