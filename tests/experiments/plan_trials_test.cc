@@ -8,6 +8,7 @@
 #include "experiments/plan_trials.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -27,8 +28,11 @@ namespace curious::experiments {
 namespace {
 namespace fs = std::filesystem;
 
+// ctest runs each test in a process of its own, two at a time: a directory several tests
+// make (the shared arm run) must be this process's alone.
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(testing::TempDir()) / ("plan_trials_" + name);
+  const fs::path dir =
+      fs::path(testing::TempDir()) / ("plan_trials_" + name + "_" + std::to_string(getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -319,7 +323,7 @@ TEST(PartValidity, RejectsRulesRangesAndContacts) {
 }
 
 TEST(PlannerComparison, WritesTableJsonAndFigure) {
-  const fs::path out = fs::path(testing::TempDir()) / "plan_trials_comparison";
+  const fs::path out = fresh_dir("comparison");
   fs::remove_all(out);
   ComparisonOptions options;
   options.run_dir = arm_run().string();
