@@ -14,7 +14,9 @@ namespace curious::agent {
 namespace {
 
 constexpr const char* kFormat = "curious-model";
-constexpr int kVersion = 1;
+// Version 2 stores each state's goal list, which is authoritative, and how it was made;
+// version 1 files (goals implied by the samples with index ties) are still read.
+constexpr int kVersion = 2;
 
 using nlohmann::json;
 
@@ -97,21 +99,64 @@ std::string dump_state_action(const json& entry) {
 std::string format_model(const json& j) {
   std::ostringstream out;
   out << "{\n";
-  for (const char* key : {"format", "version", "agent", "dims", "k", "metadata"}) {
+  for (const char* key :
+       {"format", "version", "agent", "dims", "k", "tie_rule", "tie_seed", "metadata"}) {
     out << "  \"" << key << "\": " << j.at(key).dump() << ",\n";
   }
-  out << "  \"samples\": [";
-  const json& samples = j.at("samples");
-  for (size_t i = 0; i < samples.size(); ++i) {
-    out << (i == 0 ? "\n    " : ",\n    ") << samples[i].dump();
+  for (const char* key : {"samples", "goals"}) {
+    out << "  \"" << key << "\": [";
+    const json& rows = j.at(key);
+    for (size_t i = 0; i < rows.size(); ++i) {
+      out << (i == 0 ? "\n    " : ",\n    ") << rows[i].dump();
+    }
+    out << "\n  ],\n";
   }
-  out << "\n  ],\n  \"state_actions\": [";
+  out << "  \"state_actions\": [";
   const json& state_actions = j.at("state_actions");
   for (size_t i = 0; i < state_actions.size(); ++i) {
     out << (i == 0 ? "\n    " : ",\n    ") << dump_state_action(state_actions[i]);
   }
   out << "\n  ],\n  \"visits\": " << j.at("visits").dump() << "\n}\n";
   return out.str();
+}
+
+std::vector<std::vector<int>> read_goals(const Reader& read, const json& j, size_t states) {
+  const json& goals_json = read.array(j, "goals");
+  if (goals_json.size() != states) {
+    read.fail("'goals' has " + std::to_string(goals_json.size()) + " lists, expected " +
+              std::to_string(states) + " (one per sample)");
+  }
+  std::vector<std::vector<int>> goals;
+  goals.reserve(states);
+  for (size_t s = 0; s < states; ++s) {
+    const json& list = goals_json[s];
+    if (!list.is_array()) read.fail("goals[" + std::to_string(s) + "] must be an array");
+    std::vector<int> row;
+    for (const json& g : list) {
+      if (!g.is_number_integer() || g.get<int64_t>() < 0 || g.get<int64_t>() > 2147483647) {
+        read.fail("goals[" + std::to_string(s) + "] has an entry that is not a state index");
+      }
+      row.push_back(g.get<int>());
+    }
+    goals.push_back(std::move(row));
+  }
+  return goals;
+}
+
+Connectivity read_connectivity(const Reader& read, const json& j, int k) {
+  const json& rule = read.field(j, "tie_rule", {});
+  if (!rule.is_string()) read.fail("'tie_rule' must be a string");
+  Connectivity connectivity;
+  connectivity.k = k;
+  try {
+    connectivity.ties = parse_tie_rule(rule.get<std::string>());
+  } catch (const std::invalid_argument& e) {
+    read.fail(e.what());
+  }
+  const json& seed = read.field(j, "tie_seed", {});
+  if (!seed.is_number_unsigned()) read.fail("'tie_seed' must be a whole number >= 0");
+  connectivity.tie_seed = seed.get<std::uint64_t>();
+  return connectivity;
 }
 
 }  // namespace
@@ -124,13 +169,20 @@ json model_to_json(const std::string& agent, const TransitionModel& model, const
   j["agent"] = agent;
   j["dims"] = space.dims();
   j["k"] = space.k();
+  j["tie_rule"] = tie_rule_name(space.tie_rule());
+  j["tie_seed"] = space.tie_seed();
   j["metadata"] = metadata;
   json samples = json::array();
+  json goals = json::array();
   for (int s = 0; s < space.num_states(); ++s) {
     const auto sample = space.sample(s);
     samples.push_back(json(std::vector<double>(sample.begin(), sample.end())));
+    std::vector<int> list;
+    for (int a = 0; a < space.num_actions(s); ++a) list.push_back(space.goal(s, a));
+    goals.push_back(json(list));
   }
   j["samples"] = std::move(samples);
+  j["goals"] = std::move(goals);
   json state_actions = json::array();
   for (int s = 0; s < space.num_states(); ++s) {
     for (int a = 0; a < space.num_actions(s); ++a) {
@@ -160,8 +212,8 @@ LoadedModel model_from_json(const json& j, const std::string& source) {
     read.fail("format is " + format.dump() + ", expected \"" + kFormat + "\"");
   }
   const int version = read.integer(j, "version");
-  if (version != kVersion) {
-    read.fail("unsupported version " + std::to_string(version) + " (this build reads " +
+  if (version != 1 && version != kVersion) {
+    read.fail("unsupported version " + std::to_string(version) + " (this build reads 1 to " +
               std::to_string(kVersion) + ")");
   }
   const json& agent = read.field(j, "agent", {});
@@ -189,7 +241,9 @@ LoadedModel model_from_json(const json& j, const std::string& source) {
   }
   std::optional<StateSpace> space;
   try {
-    space = StateSpace::from_samples(samples, k);
+    space = version == 1 ? StateSpace::from_samples(samples, Connectivity{k, TieRule::kIndex, 0})
+                         : StateSpace::from_goals(samples, read_goals(read, j, samples.size()),
+                                                  read_connectivity(read, j, k));
   } catch (const std::invalid_argument& e) {
     read.fail(std::string("bad state space: ") + e.what());
   }
@@ -217,7 +271,8 @@ LoadedModel model_from_json(const json& j, const std::string& source) {
       if (goal != space->goal(s, a)) {
         read.fail(where + "goal " + std::to_string(goal) + " differs from " +
                   std::to_string(space->goal(s, a)) +
-                  ", the nearest-neighbour goal of the samples");
+                  (version == 1 ? ", the nearest-neighbour goal of the samples"
+                                : ", the goal in 'goals'"));
       }
       tries[sa] = read.integer(entry, "tries", where);
       rewards[sa] = read.number(entry, "reward", where);

@@ -1,4 +1,4 @@
-// Reading and writing a learned model as a JSON file ("curious-model", version 1; the
+// Reading and writing a learned model as a JSON file ("curious-model", version 2; the
 // format is documented in docs/model-format.md).
 //
 // The file holds the state space (samples, k), the TransitionModel (per state-action goal,

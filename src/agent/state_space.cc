@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 
@@ -44,9 +45,65 @@ std::string sample_problem(const std::vector<double>& sample, size_t dims) {
   return {};
 }
 
+// Squared distances this close, relative to their size, count as equal: rounding in the
+// coordinates (0.1 + 0.2) is ~1e-16 relative, while any deliberate offset of a sample
+// (1e-9 jitter, say) is far above it and still breaks the tie.
+bool ties_with(double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(a, b); }
+
+// rng() % n rather than a std distribution: the standard leaves those
+// implementation-defined, and a seed should give the same graph with any library.
+void shuffle(std::vector<int>& values, std::mt19937_64& rng) {
+  for (size_t i = values.size(); i > 1; --i) {
+    std::swap(values[i - 1], values[rng() % i]);
+  }
+}
+
+// The k goals of state s given squared distances to every sample, nearest first.
+// `order` is scratch space. Equal distances are ordered by index; under kRandom the
+// candidates that tie with the k-th nearest are first drawn at random for the places
+// they compete for.
+void nearest_goals(int s, int k, const std::vector<double>& distance, TieRule rule,
+                   std::mt19937_64& rng, std::vector<int>& order, int* goals_out) {
+  const int m = static_cast<int>(distance.size());
+  order.clear();
+  for (int j = 0; j < m; ++j) {
+    if (j != s) order.push_back(j);
+  }
+  const auto by_distance_then_index = [&](int a, int b) {
+    return distance[a] != distance[b] ? distance[a] < distance[b] : a < b;
+  };
+  std::partial_sort(order.begin(), order.begin() + k, order.end(), by_distance_then_index);
+  if (rule == TieRule::kIndex) {
+    std::copy(order.begin(), order.begin() + k, goals_out);
+    return;
+  }
+  const double last = distance[order[k - 1]];
+  int closer = 0;  // places won outright, not by a tie
+  while (closer < k && !ties_with(distance[order[closer]], last)) ++closer;
+  std::vector<int> tied;
+  for (int j = 0; j < m; ++j) {
+    if (j != s && ties_with(distance[j], last)) tied.push_back(j);
+  }
+  shuffle(tied, rng);
+  tied.resize(k - closer);
+  std::sort(tied.begin(), tied.end(), by_distance_then_index);
+  std::copy(order.begin(), order.begin() + closer, goals_out);
+  std::copy(tied.begin(), tied.end(), goals_out + closer);
+}
+
 }  // namespace
 
-StateSpace StateSpace::lattice(int dims, const std::vector<double>& fractions, int k) {
+const char* tie_rule_name(TieRule rule) { return rule == TieRule::kIndex ? "index" : "random"; }
+
+TieRule parse_tie_rule(std::string_view name) {
+  if (name == "random") return TieRule::kRandom;
+  if (name == "index") return TieRule::kIndex;
+  throw std::invalid_argument("unknown tie rule '" + std::string(name) +
+                              "' (known: random, index)");
+}
+
+StateSpace StateSpace::lattice(int dims, const std::vector<double>& fractions,
+                               const Connectivity& connectivity) {
   if (dims < 1) {
     throw std::invalid_argument("StateSpace::lattice: dims must be >= 1, got " +
                                 std::to_string(dims));
@@ -68,10 +125,12 @@ StateSpace StateSpace::lattice(int dims, const std::vector<double>& fractions, i
       rest /= static_cast<int>(fractions.size());
     }
   }
-  return from_samples(samples, k);
+  return from_samples(samples, connectivity);
 }
 
-StateSpace StateSpace::from_samples(const std::vector<std::vector<double>>& samples, int k) {
+StateSpace StateSpace::from_samples(const std::vector<std::vector<double>>& samples,
+                                    const Connectivity& connectivity) {
+  int k = connectivity.k;
   if (samples.empty()) {
     throw std::invalid_argument("StateSpace: no samples");
   }
@@ -95,6 +154,8 @@ StateSpace StateSpace::from_samples(const std::vector<std::vector<double>>& samp
   space.dims_ = static_cast<int>(dims);
   space.num_states_ = m;
   space.k_ = k;
+  space.tie_rule_ = connectivity.ties;
+  space.tie_seed_ = connectivity.tie_seed;
   space.samples_.reserve(m * dims);
   for (const auto& sample : samples) {
     space.samples_.insert(space.samples_.end(), sample.begin(), sample.end());
@@ -111,25 +172,66 @@ StateSpace StateSpace::from_samples(const std::vector<std::vector<double>>& samp
   }
 
   space.goals_.resize(static_cast<size_t>(m) * k);
-  std::vector<int> order(m - 1);
+  std::vector<int> order;
   std::vector<double> distance(m);
+  // One generator for the whole graph, drawn in state order: the graph depends on the
+  // samples, k and tie_seed alone.
+  std::mt19937_64 rng(connectivity.tie_seed);
   for (int s = 0; s < m; ++s) {
     for (int j = 0; j < m; ++j) distance[j] = squared_distance(space.sample(s), space.sample(j));
-    int n = 0;
-    for (int j = 0; j < m; ++j) {
-      if (j != s) order[n++] = j;
-    }
-    // Sorting by (distance, index) makes equidistant neighbours, as on a lattice,
-    // resolve the same way on every platform.
-    std::partial_sort(order.begin(), order.begin() + k, order.end(), [&](int a, int b) {
-      return distance[a] != distance[b] ? distance[a] < distance[b] : a < b;
-    });
-    std::copy(order.begin(), order.begin() + k, space.goals_.begin() + static_cast<size_t>(s) * k);
+    nearest_goals(s, k, distance, connectivity.ties, rng, order,
+                  space.goals_.data() + static_cast<size_t>(s) * k);
   }
   return space;
 }
 
-StateSpace StateSpace::from_file(const std::string& path, int k) {
+StateSpace StateSpace::from_goals(const std::vector<std::vector<double>>& samples,
+                                  const std::vector<std::vector<int>>& goals,
+                                  const Connectivity& connectivity) {
+  const int m = static_cast<int>(samples.size());
+  if (goals.size() != samples.size()) {
+    throw std::invalid_argument("StateSpace: " + std::to_string(goals.size()) + " goal lists for " +
+                                std::to_string(m) + " samples");
+  }
+  if (goals.empty()) throw std::invalid_argument("StateSpace: no samples");
+  const int k = static_cast<int>(goals[0].size());
+  if (connectivity.k != -1 && connectivity.k != k) {
+    throw std::invalid_argument("StateSpace: k = " + std::to_string(connectivity.k) +
+                                " but state 0 has " + std::to_string(k) + " goals");
+  }
+  if (k < 1 || k >= m) {
+    throw std::invalid_argument("StateSpace: k = " + std::to_string(k) +
+                                " must be in [1, m-1] with m = " + std::to_string(m) + " samples");
+  }
+  // Validates the samples (and builds a graph that is then replaced).
+  StateSpace space = from_samples(samples, Connectivity{k, TieRule::kIndex, 0});
+  space.tie_rule_ = connectivity.ties;
+  space.tie_seed_ = connectivity.tie_seed;
+  for (int s = 0; s < m; ++s) {
+    const auto& list = goals[s];
+    const std::string where = "StateSpace: state " + std::to_string(s) + " ";
+    if (static_cast<int>(list.size()) != k) {
+      throw std::invalid_argument(where + "has " + std::to_string(list.size()) +
+                                  " goals, state 0 has " + std::to_string(k));
+    }
+    for (int a = 0; a < k; ++a) {
+      const int g = list[a];
+      if (g < 0 || g >= m) {
+        throw std::invalid_argument(where + "goal " + std::to_string(g) + " out of range [0, " +
+                                    std::to_string(m) + ")");
+      }
+      if (g == s) throw std::invalid_argument(where + "has itself as a goal");
+      if (std::find(list.begin(), list.begin() + a, g) != list.begin() + a) {
+        throw std::invalid_argument(where + "lists goal " + std::to_string(g) + " twice");
+      }
+      space.goals_[static_cast<size_t>(s) * k + a] = g;
+    }
+  }
+  return space;
+}
+
+StateSpace StateSpace::from_file(const std::string& path, const Connectivity& connectivity) {
+  const int k = connectivity.k;
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open");
   std::vector<std::vector<double>> samples;
@@ -188,7 +290,9 @@ StateSpace StateSpace::from_file(const std::string& path, int k) {
     throw std::runtime_error(path + ": k = " + std::to_string(effective_k) +
                              " needs more than k samples, the file has " + std::to_string(m));
   }
-  return from_samples(samples, effective_k);
+  Connectivity effective = connectivity;
+  effective.k = effective_k;
+  return from_samples(samples, effective);
 }
 
 int StateSpace::num_actions(int s) const {
@@ -236,6 +340,26 @@ int StateSpace::nearest_state(std::span<const double> point) const {
     }
   }
   return best;
+}
+
+GraphShape StateSpace::graph_shape() const {
+  std::vector<int> in_degree(num_states_, 0);
+  for (int g : goals_) ++in_degree[g];
+  GraphShape shape;
+  for (int s = 0; s < num_states_; ++s) {
+    for (int a = 0; a < k_; ++a) {
+      const int g = goal(s, a);
+      const auto back = goals_.begin() + static_cast<size_t>(g) * k_;
+      if (std::find(back, back + k_, s) == back + k_) ++shape.without_reverse;
+    }
+  }
+  std::vector<int> sorted = in_degree;
+  std::sort(sorted.begin(), sorted.end());
+  shape.in_degree_min = sorted.front();
+  shape.in_degree_max = sorted.back();
+  const size_t n = sorted.size();
+  shape.in_degree_median = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+  return shape;
 }
 
 }  // namespace curious::agent

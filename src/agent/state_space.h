@@ -7,33 +7,88 @@
 //     The agent layer never sees joint units; the caller maps to and from them.
 //   - Distances are Euclidean in normalised coordinates.
 //   - States are indexed 0..m-1 in sample order; actions of a state 0..k-1 in order of
-//     increasing distance to their goal (ties: lower goal index first).
+//     increasing distance to their goal (equal distances: lower goal index first).
+//   - Which of several equidistant candidates fill a state's last places is the tie rule
+//     (TieRule). On a lattice this decides the graph's shape: an interior 4-D state has 8
+//     axis neighbours and 24 equidistant diagonal ones for its remaining 8 places.
 //   - State-actions have a dense index s * k + a (state_action_index), the index every
 //     per-state-action vector in this layer uses.
 // Invalid arguments throw std::invalid_argument with a one-line message.
 #pragma once
 
+#include <cstdint>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace curious::agent {
 
+// How equidistant candidates for a state's last goal places are chosen. The paper does
+// not say; its original code (LibRL) sorted with an unstable sort whose ties fell in an
+// arbitrary but unbiased order.
+enum class TieRule {
+  // Uniformly at random, from a generator seeded by Connectivity::tie_seed only, so the
+  // same samples and seed give the same graph whatever else the run does.
+  kRandom,
+  // The lower sample index first: deterministic, but biased on a lattice (low-index
+  // states collect up to ten times the incoming actions of high-index ones). Kept to
+  // compare with earlier results.
+  kIndex,
+};
+
+// "random" or "index".
+const char* tie_rule_name(TieRule rule);
+// The inverse of tie_rule_name; anything else throws std::invalid_argument naming both.
+TieRule parse_tie_rule(std::string_view name);
+
+// How states are connected by actions (section 2.2.1).
+struct Connectivity {
+  int k = -1;  // actions per state; -1 means 2^dims (a hypercube's vertex count)
+  TieRule ties = TieRule::kRandom;
+  std::uint64_t tie_seed = 0;  // used by TieRule::kRandom only
+};
+
+// The shape of a state graph: how evenly actions lead into states.
+struct GraphShape {
+  int in_degree_min = 0;  // fewest actions whose goal is one state
+  double in_degree_median = 0.0;
+  int in_degree_max = 0;
+  int without_reverse = 0;  // actions s->g for which g has no action g->s
+};
+
 class StateSpace {
  public:
   // A lattice over [0,1]^dims: every combination of `fractions` in every dimension,
-  // the last dimension varying fastest. k = -1 means 2^dims (a hypercube's vertex count).
-  // dims 4 gives 81 states and 1296 state-actions; dims 3 gives 27 and 216.
+  // the last dimension varying fastest. dims 4 gives 81 states and 1296 state-actions;
+  // dims 3 gives 27 and 216.
   static StateSpace lattice(int dims, const std::vector<double>& fractions = {0.25, 0.5, 0.75},
-                            int k = -1);
+                            const Connectivity& connectivity = {});
+  static StateSpace lattice(int dims, const std::vector<double>& fractions, int k) {
+    return lattice(dims, fractions, Connectivity{.k = k});
+  }
 
   // Any sample set: all of one dimensionality, inside [0,1], no duplicates, 1 <= k < m.
-  static StateSpace from_samples(const std::vector<std::vector<double>>& samples, int k = -1);
+  static StateSpace from_samples(const std::vector<std::vector<double>>& samples,
+                                 const Connectivity& connectivity = {});
+  static StateSpace from_samples(const std::vector<std::vector<double>>& samples, int k) {
+    return from_samples(samples, Connectivity{.k = k});
+  }
+
+  // Samples with their goal lists given (a saved model's), which are taken as they are:
+  // each state has the same number k of distinct goals, none itself. `connectivity`
+  // records how they were once made (its k must be k or -1). Throws std::invalid_argument.
+  static StateSpace from_goals(const std::vector<std::vector<double>>& samples,
+                               const std::vector<std::vector<int>>& goals,
+                               const Connectivity& connectivity);
 
   // A sample set from a text file: one sample per line, whitespace-separated normalised
   // coordinates; '#' starts a comment; blank lines are ignored. Problems throw
   // std::runtime_error naming the file and the line.
-  static StateSpace from_file(const std::string& path, int k = -1);
+  static StateSpace from_file(const std::string& path, const Connectivity& connectivity = {});
+  static StateSpace from_file(const std::string& path, int k) {
+    return from_file(path, Connectivity{.k = k});
+  }
 
   int dims() const { return dims_; }
   int num_states() const { return num_states_; }
@@ -41,6 +96,9 @@ class StateSpace {
   int num_state_actions() const { return num_states_ * k_; }
   // Actions per state; the same for every state.
   int k() const { return k_; }
+  // How the goal lists were made.
+  TieRule tie_rule() const { return tie_rule_; }
+  std::uint64_t tie_seed() const { return tie_seed_; }
 
   // The sample of state s, dims() normalised coordinates.
   std::span<const double> sample(int s) const;
@@ -51,12 +109,16 @@ class StateSpace {
   // Points outside [0,1]^n are allowed: the regions cover all of R^n.
   int nearest_state(std::span<const double> point) const;
 
+  GraphShape graph_shape() const;
+
  private:
   StateSpace() = default;
 
   int dims_ = 0;
   int num_states_ = 0;
   int k_ = 0;
+  TieRule tie_rule_ = TieRule::kRandom;
+  std::uint64_t tie_seed_ = 0;
   std::vector<double> samples_;  // num_states_ x dims_, row-major
   std::vector<int> goals_;       // num_states_ x k_, row-major
 };

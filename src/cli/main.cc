@@ -105,8 +105,22 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"single-arm", "table"}));
   explore->add_option("--explorer", explorer, "curious, random or least-tried")
       ->check(CLI::IsMember({"curious", "random", "least-tried"}));
-  explore->add_option("--transitions", transitions, "transitions of all agents together")
-      ->check(kPositive);
+  explore->add_option("--transitions", transitions, "transitions of each agent")->check(kPositive);
+  std::string ties = "random", schedule = "lockstep";
+  double imperfection = 1.0;
+  explore
+      ->add_option("--ties", ties,
+                   "how equidistant goals are chosen: random (default) or index (lower first)")
+      ->check(CLI::IsMember({"random", "index"}));
+  explore
+      ->add_option("--schedule", schedule,
+                   "table: lockstep (default; all agents start together) or async")
+      ->check(CLI::IsMember({"lockstep", "async"}));
+  explore
+      ->add_option("--imperfection", imperfection,
+                   "scale of the simulated robot's imperfections (noise, backlash, cable "
+                   "compliance, friction): 0 ideal, 1 default")
+      ->check(CLI::Range(0.0, 10.0));
   explore->add_option("--seed", seed, "random seed (robot noise and explorer choices)")
       ->check(kSeed);
   explore->add_option("--out", out_dir, "run directory to write")->required();
@@ -189,8 +203,9 @@ int main(int argc, char** argv) {
     if (*demo) {
       const auto scene = experiments::parse_scene(demo_scene);
       auto rig = experiments::make_icub_rig(
-          {scene, 1, model_dir,
-           real_time ? robot::Pacing::kRealTime : robot::Pacing::kAsFastAsPossible, ""});
+          {.scene = scene,
+           .model_dir = model_dir,
+           .pacing = real_time ? robot::Pacing::kRealTime : robot::Pacing::kAsFastAsPossible});
       return experiments::run_demo(rig, std::cout) == 0 ? 0 : 1;
     }
     if (*bench) {
@@ -201,9 +216,10 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*safety) {
-      auto rig = experiments::make_icub_rig({experiments::parse_scene(safety_scene), safety_seed,
-                                             model_dir, robot::Pacing::kAsFastAsPossible,
-                                             reactive_config});
+      auto rig = experiments::make_icub_rig({.scene = experiments::parse_scene(safety_scene),
+                                             .seed = safety_seed,
+                                             .model_dir = model_dir,
+                                             .reactive_config_path = reactive_config});
       experiments::SafetyCheckOptions options;
       options.attractors = attractors;
       options.seed = safety_seed;
@@ -222,10 +238,14 @@ int main(int argc, char** argv) {
       options.overwrite = overwrite;
       options.until_covered = until_covered;
       options.progress = !no_progress && isatty(STDERR_FILENO);
-      options.scene = scene;
+      options.ties = agent::parse_tie_rule(ties);
+      options.schedule = experiments::parse_schedule(schedule);
       options.stop = &g_stop;
-      auto rig = experiments::make_icub_rig(
-          {scene, seed, model_dir, robot::Pacing::kAsFastAsPossible, reactive_config});
+      auto rig = experiments::make_icub_rig({.scene = scene,
+                                             .seed = seed,
+                                             .model_dir = model_dir,
+                                             .reactive_config_path = reactive_config,
+                                             .imperfection = imperfection});
       if (table && !samples_path.empty()) {
         throw std::invalid_argument("--samples applies to the single-arm experiment only");
       }

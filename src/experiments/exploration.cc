@@ -42,10 +42,14 @@ struct AgentRun {
   std::set<int> states_visited;
   int state_actions_tried = 0;
   std::optional<int> first_full_coverage;
+  // Robot time since the run's start at which the agent made its last transition.
+  std::optional<double> finished_s;
   nlohmann::json coverage = nlohmann::json::array();
   std::ofstream transitions_csv;
   std::ofstream rewards_csv;
   std::string model_path;
+
+  bool finished() const { return finished_s.has_value(); }
 
   void write_reward_snapshot() {
     const auto rewards = agent->explorer().model().rewards();
@@ -72,6 +76,149 @@ void draw_progress(int done, int total, double wall_s) {
   std::fflush(stderr);
 }
 
+// SplitMix64's finaliser: spreads nearby seeds (1, 2, 3) over the whole range.
+std::uint64_t mix(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+// Stage 1: agents (state spaces, sample files, explorer names), made before the run
+// directory is touched so that bad input leaves an existing run as it was.
+std::vector<AgentRun> make_agent_runs(const reactive::ReactiveController& controller,
+                                      const std::vector<AgentSpec>& specs,
+                                      const ExplorationOptions& options) {
+  const agent::Connectivity connectivity{-1, options.ties, tie_seed_for_run(options.seed)};
+  std::vector<AgentRun> runs(specs.size());
+  for (size_t i = 0; i < specs.size(); ++i) {
+    const AgentSpec& spec = specs[i];
+    const int dims = static_cast<int>(spec.learned_joints.size());
+    const auto space = spec.samples_path.empty()
+                           ? agent::StateSpace::lattice(dims, {0.25, 0.5, 0.75}, connectivity)
+                           : agent::StateSpace::from_file(spec.samples_path, connectivity);
+    // Each agent draws from its own stream, derived from the run's seed.
+    const std::uint64_t seed = options.seed * 0x9E3779B97F4A7C15ull + i + 1;
+    runs[i].agent = std::make_unique<PartAgent>(spec.name, controller, spec.part,
+                                                spec.learned_joints, space, options.explorer, seed);
+  }
+  return runs;
+}
+
+// Stage 2: the per-agent files, with their headers and the first reward snapshot.
+void open_agent_files(std::vector<AgentRun>& runs, const ExplorationOptions& options) {
+  for (AgentRun& run : runs) {
+    const std::string suffix = runs.size() > 1 ? "_" + run.agent->name() : "";
+    run.transitions_csv = open_for_writing(options.out_dir + "/transitions" + suffix + ".csv");
+    run.transitions_csv
+        << "transition,state,action,goal,next_state,start_robot_s,duration_s,end,reward\n";
+    run.rewards_csv = open_for_writing(options.out_dir + "/rewards" + suffix + ".csv");
+    run.rewards_csv << "transition,sa,reward\n";
+    run.model_path = options.out_dir + "/model" + suffix + ".json";
+    run.write_reward_snapshot();
+  }
+}
+
+// The robot's pose once per interval of robot time, for pictures of the run (Figure 8).
+class PoseRecorder {
+ public:
+  PoseRecorder(const reactive::ReactiveController& controller, const std::string& path,
+               double interval_s)
+      : controller_(controller), out_(open_for_writing(path)), interval_s_(interval_s) {
+    out_ << "robot_s";
+    for (const auto& spec : controller.robot().joints()) out_ << ',' << spec.name;
+    out_ << '\n' << std::fixed << std::setprecision(2);
+    next_s_ = controller.robot().time_s();
+  }
+
+  void record() {
+    const double now = controller_.robot().time_s();
+    if (now + 1e-9 < next_s_) return;
+    next_s_ += interval_s_;
+    out_ << now;
+    for (double q : controller_.positions_deg()) out_ << ',' << q;
+    out_ << '\n';
+  }
+
+  void flush() { out_.flush(); }
+
+ private:
+  const reactive::ReactiveController& controller_;
+  std::ofstream out_;
+  double interval_s_;
+  double next_s_ = 0.0;
+};
+
+// Stage 3, per ended action: the observation (s, a, s') and everything counted about it.
+void record_transition(AgentRun& run, const reactive::ActionOutcome& outcome) {
+  agent::Explorer& explorer = run.agent->explorer();
+  const int next_state = run.agent->state_of_part(outcome.final_deg);
+  explorer.observe(run.state, run.action, next_state);
+  ++run.transitions;
+  const bool settled = outcome.end == reactive::ActionEnd::kSettled;
+  settled ? ++run.settled : ++run.timeouts;
+  if (next_state != run.goal) ++run.deflected;
+  if (explorer.model().tries(run.state, run.action) == 1) ++run.state_actions_tried;
+  run.states_visited.insert(next_state);
+  if (!run.first_full_coverage && run.state_actions_tried == explorer.space().num_state_actions()) {
+    run.first_full_coverage = run.transitions;
+  }
+  run.coverage.push_back(
+      {run.transitions, static_cast<int>(run.states_visited.size()), run.state_actions_tried});
+  run.transitions_csv << run.transitions << ',' << run.state << ',' << run.action << ',' << run.goal
+                      << ',' << next_state << ',' << std::fixed << std::setprecision(3)
+                      << run.action_started_s << ',' << outcome.duration_s << ','
+                      << (settled ? "settled" : "timeout") << ',' << std::defaultfloat
+                      << std::setprecision(10) << explorer.model().reward(run.state, run.action)
+                      << '\n';
+  if (run.transitions % 100 == 0) run.transitions_csv.flush();
+  if (is_snapshot(run.transitions)) run.write_reward_snapshot();
+  run.state = next_state;
+}
+
+nlohmann::json graph_json(const agent::StateSpace& space) {
+  const agent::GraphShape shape = space.graph_shape();
+  return {{"in_degree_min", shape.in_degree_min},
+          {"in_degree_median", shape.in_degree_median},
+          {"in_degree_max", shape.in_degree_max},
+          {"without_reverse", shape.without_reverse}};
+}
+
+// Stage 4: one agent's model file and its section of summary.json.
+nlohmann::json finish_agent(AgentRun& run, const Rig& rig, const ExplorationOptions& options) {
+  if (!is_snapshot(run.transitions)) run.write_reward_snapshot();
+  run.transitions_csv.flush();
+  const agent::TransitionModel& model = run.agent->explorer().model();
+  nlohmann::json metadata = run.agent->metadata();
+  metadata["experiment"] = options.experiment;
+  metadata["explorer"] = options.explorer;
+  metadata["seed"] = options.seed;
+  metadata["scene"] = scene_name(rig.options.scene);
+  metadata["imperfection"] = rig.options.imperfection;
+  agent::save_model(run.model_path, run.agent->name(), model, metadata);
+
+  nlohmann::json section;
+  section["agent"] = run.agent->name();
+  section["joints"] = run.agent->learned_joints();
+  section["transitions"] = run.transitions;
+  section["finished_robot_s"] = run.finished_s ? nlohmann::json(*run.finished_s) : nlohmann::json();
+  section["states_total"] = model.space().num_states();
+  section["state_actions_total"] = model.space().num_state_actions();
+  section["k"] = model.space().k();
+  section["graph"] = graph_json(model.space());
+  section["first_full_coverage"] =
+      run.first_full_coverage ? nlohmann::json(*run.first_full_coverage) : nlohmann::json();
+  section["states_visited"] = run.states_visited.size();
+  section["state_actions_tried"] = run.state_actions_tried;
+  section["settled"] = run.settled;
+  section["timeouts"] = run.timeouts;
+  section["deflected"] = run.deflected;
+  section["coverage"] = run.coverage;
+  section["tries"] = std::vector<int>(model.tries().begin(), model.tries().end());
+  section["visits"] = std::vector<int>(model.visits().begin(), model.visits().end());
+  return section;
+}
+
 }  // namespace
 
 AgentSpec single_arm_agent() {
@@ -84,39 +231,35 @@ std::vector<AgentSpec> table_agents() {
           {"right_arm", "right_arm", with_prefix("r_", kArmLearned), ""}};
 }
 
+const char* schedule_name(Schedule schedule) {
+  return schedule == Schedule::kAsync ? "async" : "lockstep";
+}
+
+Schedule parse_schedule(const std::string& name) {
+  if (name == "lockstep") return Schedule::kLockstep;
+  if (name == "async") return Schedule::kAsync;
+  throw std::invalid_argument("unknown schedule '" + name + "' (known: lockstep, async)");
+}
+
+std::uint64_t tie_seed_for_run(std::uint64_t seed) {
+  // A constant of its own ("ties" in ASCII) keeps this stream apart from the explorers'.
+  return mix(seed ^ 0x7469657300000000ull);
+}
+
 ExplorationResult run_exploration(Rig& rig, const std::vector<AgentSpec>& specs,
                                   const ExplorationOptions& options, RunObserver* observer) {
   if (options.transitions <= 0) throw std::invalid_argument("--transitions must be positive");
   if (specs.empty()) throw std::invalid_argument("an exploration needs at least one agent");
   reactive::ReactiveController& controller = *rig.controller;
-  const bool several = specs.size() > 1;
-  // Agents (state spaces, sample files, explorer names) are made before the directory is
-  // touched, so that bad input leaves an existing run as it was.
-  std::vector<AgentRun> runs(specs.size());
-  for (size_t i = 0; i < specs.size(); ++i) {
-    const AgentSpec& spec = specs[i];
-    const int dims = static_cast<int>(spec.learned_joints.size());
-    const auto space = spec.samples_path.empty() ? agent::StateSpace::lattice(dims)
-                                                 : agent::StateSpace::from_file(spec.samples_path);
-    // Each agent draws from its own stream, derived from the run's seed.
-    const std::uint64_t seed = options.seed * 0x9E3779B97F4A7C15ull + i + 1;
-    runs[i].agent = std::make_unique<PartAgent>(spec.name, controller, spec.part,
-                                                spec.learned_joints, space, options.explorer, seed);
-  }
+  std::vector<AgentRun> runs = make_agent_runs(controller, specs, options);
   prepare_run_directory(options.out_dir, options.overwrite);
-  for (size_t i = 0; i < specs.size(); ++i) {
-    const AgentSpec& spec = specs[i];
-    AgentRun& run = runs[i];
-    const std::string suffix = several ? "_" + spec.name : "";
-    run.transitions_csv = open_for_writing(options.out_dir + "/transitions" + suffix + ".csv");
-    run.transitions_csv
-        << "transition,state,action,goal,next_state,start_robot_s,duration_s,end,reward\n";
-    run.rewards_csv = open_for_writing(options.out_dir + "/rewards" + suffix + ".csv");
-    run.rewards_csv << "transition,sa,reward\n";
-    run.model_path = options.out_dir + "/model" + suffix + ".json";
-    run.write_reward_snapshot();
-  }
+  open_agent_files(runs, options);
 
+  const auto wall_start = std::chrono::steady_clock::now();
+  const double robot_start_s = controller.robot().time_s();
+  auto wall_seconds = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  };
   auto start_next = [&](AgentRun& run) {
     agent::Explorer& explorer = run.agent->explorer();
     run.action = explorer.choose_action(run.state);
@@ -124,137 +267,90 @@ ExplorationResult run_exploration(Rig& rig, const std::vector<AgentSpec>& specs,
     run.action_started_s = controller.robot().time_s();
     controller.start_action(run.agent->part(), run.agent->attractor_for(run.goal));
   };
+  // An agent is done with its N transitions, or (until_covered) at its first full coverage.
+  auto done = [&](const AgentRun& run) {
+    return run.transitions >= options.transitions ||
+           (options.until_covered && run.first_full_coverage.has_value());
+  };
   for (AgentRun& run : runs) {
     run.state = run.agent->state_of_robot(controller.positions_deg());
     run.states_visited.insert(run.state);
     start_next(run);
   }
 
-  const auto wall_start = std::chrono::steady_clock::now();
-  const double robot_start_s = controller.robot().time_s();
-
-  // The robot's pose once a second of robot time, for pictures of the run (Figure 8).
-  std::ofstream poses_csv = open_for_writing(options.out_dir + "/poses.csv");
-  poses_csv << "robot_s";
-  for (const auto& spec : controller.robot().joints()) poses_csv << ',' << spec.name;
-  poses_csv << '\n' << std::fixed << std::setprecision(2);
-  double next_pose_s = robot_start_s;
-  auto record_pose = [&] {
-    const double now = controller.robot().time_s();
-    if (now + 1e-9 < next_pose_s) return;
-    next_pose_s += options.pose_interval_s;
-    poses_csv << now;
-    for (double q : controller.positions_deg()) poses_csv << ',' << q;
-    poses_csv << '\n';
-  };
-  auto wall_seconds = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  };
-  int total = 0;
+  PoseRecorder poses(controller, options.out_dir + "/poses.csv", options.pose_interval_s);
+  const int all_transitions = options.transitions * static_cast<int>(runs.size());
+  const int progress_step = std::max(1, all_transitions / 200);
+  int total = 0, finished = 0;
   bool interrupted = false;
-  const int progress_step = std::max(1, options.transitions / 200);
-  while (total < options.transitions) {
+  while (finished < static_cast<int>(runs.size())) {
     if (options.stop && options.stop->load()) {
       interrupted = true;
       break;
     }
     const auto ended = controller.tick();
-    record_pose();
+    poses.record();
     if (observer) observer->on_tick(controller);
     for (const reactive::ActionOutcome& outcome : ended) {
-      if (total >= options.transitions) break;
       size_t index = 0;
       while (runs[index].agent->part() != outcome.part) ++index;
       AgentRun& run = runs[index];
-      agent::Explorer& explorer = run.agent->explorer();
-      const int next_state = run.agent->state_of_part(outcome.final_deg);
-      explorer.observe(run.state, run.action, next_state);
-      ++run.transitions;
+      record_transition(run, outcome);
       ++total;
-      const bool settled = outcome.end == reactive::ActionEnd::kSettled;
-      settled ? ++run.settled : ++run.timeouts;
-      if (next_state != run.goal) ++run.deflected;
-      if (explorer.model().tries(run.state, run.action) == 1) ++run.state_actions_tried;
-      run.states_visited.insert(next_state);
-      if (!run.first_full_coverage &&
-          run.state_actions_tried == explorer.space().num_state_actions()) {
-        run.first_full_coverage = run.transitions;
-      }
-      run.coverage.push_back(
-          {run.transitions, static_cast<int>(run.states_visited.size()), run.state_actions_tried});
-      run.transitions_csv << run.transitions << ',' << run.state << ',' << run.action << ','
-                          << run.goal << ',' << next_state << ',' << std::fixed
-                          << std::setprecision(3) << run.action_started_s << ','
-                          << outcome.duration_s << ',' << (settled ? "settled" : "timeout") << ','
-                          << std::defaultfloat << std::setprecision(10)
-                          << explorer.model().reward(run.state, run.action) << '\n';
-      if (run.transitions % 100 == 0) run.transitions_csv.flush();
-      if (is_snapshot(run.transitions)) run.write_reward_snapshot();
       if (observer) observer->on_transition(static_cast<int>(index), run.transitions, total);
-      run.state = next_state;
-      if (options.progress && (total % progress_step == 0 || total == options.transitions)) {
-        draw_progress(total, options.transitions, wall_seconds());
+      if (options.progress && (total % progress_step == 0 || total == all_transitions)) {
+        draw_progress(total, all_transitions, wall_seconds());
       }
-      if (total < options.transitions) start_next(run);
+      if (done(run)) {
+        run.finished_s = controller.robot().time_s() - robot_start_s;
+        controller.hold_part(run.agent->part());
+        ++finished;
+      } else if (options.schedule == Schedule::kAsync) {
+        start_next(run);
+      }
     }
-    if (options.until_covered) {
-      bool all_covered = true;
-      for (const AgentRun& run : runs) all_covered = all_covered && run.first_full_coverage;
-      if (all_covered) break;
+    if (options.schedule == Schedule::kLockstep) {
+      bool any_running = false;
+      for (const AgentRun& run : runs) {
+        any_running = any_running || controller.action_running(run.agent->part());
+      }
+      if (!any_running) {
+        for (AgentRun& run : runs) {
+          if (!run.finished()) start_next(run);
+        }
+      }
     }
   }
   if (options.progress && interrupted) std::fprintf(stderr, "\ninterrupted\n");
+  poses.flush();
 
-  poses_csv.flush();
   const double wall_s = wall_seconds();
   const double robot_s = controller.robot().time_s() - robot_start_s;
   nlohmann::json agents = nlohmann::json::object();
   for (size_t i = 0; i < runs.size(); ++i) {
-    AgentRun& run = runs[i];
-    if (!is_snapshot(run.transitions)) run.write_reward_snapshot();
-    run.transitions_csv.flush();
-    const agent::TransitionModel& model = run.agent->explorer().model();
-    nlohmann::json metadata = run.agent->metadata();
-    metadata["experiment"] = options.experiment;
-    metadata["explorer"] = options.explorer;
-    metadata["seed"] = options.seed;
-    metadata["scene"] = scene_name(options.scene);
-    agent::save_model(run.model_path, run.agent->name(), model, metadata);
-
-    nlohmann::json section;
-    section["agent"] = run.agent->name();
-    section["joints"] = run.agent->learned_joints();
-    section["transitions"] = run.transitions;
-    section["states_total"] = model.space().num_states();
-    section["state_actions_total"] = model.space().num_state_actions();
-    section["k"] = model.space().k();
-    section["first_full_coverage"] =
-        run.first_full_coverage ? nlohmann::json(*run.first_full_coverage) : nlohmann::json();
-    section["states_visited"] = run.states_visited.size();
-    section["state_actions_tried"] = run.state_actions_tried;
-    section["settled"] = run.settled;
-    section["timeouts"] = run.timeouts;
-    section["deflected"] = run.deflected;
-    section["coverage"] = run.coverage;
-    section["tries"] = std::vector<int>(model.tries().begin(), model.tries().end());
-    section["visits"] = std::vector<int>(model.visits().begin(), model.visits().end());
+    nlohmann::json section = finish_agent(runs[i], rig, options);
     if (observer) observer->add_to_summary(static_cast<int>(i), section);
-    agents[run.agent->name()] = section;
+    agents[runs[i].agent->name()] = section;
   }
 
   nlohmann::json summary;
   summary["experiment"] = options.experiment;
   summary["explorer"] = options.explorer;
   summary["seed"] = options.seed;
-  summary["scene"] = scene_name(options.scene);
-  summary["transitions"] = total;
+  summary["scene"] = scene_name(rig.options.scene);
+  summary["tie_rule"] = agent::tie_rule_name(options.ties);
+  summary["tie_seed"] = tie_seed_for_run(options.seed);
+  summary["schedule"] = schedule_name(options.schedule);
+  summary["imperfection"] = rig.options.imperfection;
   summary["interrupted"] = interrupted;
   summary["until_covered"] = options.until_covered;
   summary["wall_seconds"] = wall_s;
   summary["robot_seconds"] = robot_s;
-  if (several) {
+  if (runs.size() > 1) {
+    summary["transitions"] = options.transitions;  // per agent; each agent's own count below
     summary["agents"] = agents;
   } else {
+    summary["transitions"] = runs[0].transitions;
     for (auto& [key, value] : agents.begin().value().items()) {
       if (key != "transitions") summary[key] = value;
     }

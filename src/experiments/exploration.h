@@ -1,7 +1,8 @@
 // Exploration experiments (paper, section 3): one or more PartAgents act through one
 // reactive controller at the same time. An agent's transition ends when its own part's
-// action settles or times out; it then observes (s, a, s'), chooses its next action and
-// starts it while the other parts keep moving.
+// action settles or times out; it then observes (s, a, s'). When it starts its next
+// action is the schedule (Schedule). Each agent makes its own number of transitions; one
+// that has made them holds its part still, and the run ends when all have.
 //
 // A run directory receives, per agent (suffix "_<agent>" when there are several):
 //   transitions.csv   transition,state,action,goal,next_state,start_robot_s,duration_s,end,reward
@@ -52,16 +53,35 @@ class RunObserver {
   virtual void add_to_summary(int agent, nlohmann::json& section) const = 0;
 };
 
+// When agents start their actions, with several agents.
+enum class Schedule {
+  // As the original multi-agent program: every agent waits until all parts' actions
+  // have ended, then each chooses from its own state and all start together.
+  kLockstep,
+  // An agent starts its next action as soon as its own has ended, while the others
+  // still move; its outcomes then depend on where a moving part happens to be.
+  kAsync,
+};
+// "lockstep" or "async"; parse_schedule throws std::invalid_argument for anything else.
+const char* schedule_name(Schedule schedule);
+Schedule parse_schedule(const std::string& name);
+
+// The seed of the tie rule's generator for a run (agent::Connectivity::tie_seed): from
+// the run's seed alone, apart from every explorer's generator, so every explorer run with
+// one seed gets the same graphs and agents with identical sample sets share one graph.
+std::uint64_t tie_seed_for_run(std::uint64_t seed);
+
 struct ExplorationOptions {
   std::string experiment;  // written into summary.json
   std::string explorer = "curious";
-  int transitions = 4000;  // of all agents together
+  int transitions = 4000;  // per agent, as in the paper's 18 000 for each of three learners
   std::uint64_t seed = 1;
+  agent::TieRule ties = agent::TieRule::kRandom;
+  Schedule schedule = Schedule::kLockstep;
   std::string out_dir;
   bool overwrite = false;
   bool progress = false;  // a progress bar on stderr
-  Scene scene = Scene::kAlone;
-  // Stop once every agent has tried each of its state-actions (then `transitions` is a
+  // An agent stops once it has tried each of its state-actions (then `transitions` is a
   // cap): how the paper's comparison of explorers measures coverage time.
   bool until_covered = false;
   double pose_interval_s = 1.0;  // robot time between rows of poses.csv

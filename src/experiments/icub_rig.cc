@@ -29,6 +29,14 @@ Rig make_icub_rig(const RigOptions& options) {
   robot_config.model_path = path;
   robot_config.seed = options.seed;
   robot_config.pacing = options.pacing;
+  if (!(options.imperfection >= 0.0 && options.imperfection <= 10.0)) {
+    throw std::invalid_argument("imperfection must be within [0, 10], got " +
+                                std::to_string(options.imperfection));
+  }
+  robot_config.encoder_noise_deg *= options.imperfection;
+  robot_config.cable_backlash_deg *= options.imperfection;
+  robot_config.cable_compliance_scale = options.imperfection;
+  robot_config.friction_scale = options.imperfection;
   if (options.scene == Scene::kTable) {
     // At the zero pose the hands hang at the table's front edge, inside the collision
     // envelope, and the fields would start by pushing the torso back and forth. Start
@@ -40,6 +48,7 @@ Rig make_icub_rig(const RigOptions& options) {
     }
   }
   Rig rig;
+  rig.options = options;
   rig.robot = std::make_unique<robot::SimRobot>(robot_config);
 
   reactive::ReactiveConfig config = reactive::icub_reactive_config();

@@ -28,12 +28,17 @@ std::string scene_model_path(Scene scene, const std::string& model_dir);
 struct RigOptions {
   Scene scene = Scene::kAlone;
   std::uint64_t seed = 1;
-  std::string model_dir;  // empty: default_model_dir()
+  std::string model_dir = {};  // empty: default_model_dir()
   robot::Pacing pacing = robot::Pacing::kAsFastAsPossible;
-  std::string reactive_config_path;  // optional JSON overriding the iCub defaults
+  std::string reactive_config_path = {};  // optional JSON overriding the iCub defaults
+  // Scales every imperfection of the simulated hardware together: encoder noise, cable
+  // backlash, cable compliance (robot::SimRobotConfig::cable_compliance_scale) and joint
+  // friction. 0 is an ideal, repeatable robot; 1 the defaults; in [0, 10].
+  double imperfection = 1.0;
 };
 
 struct Rig {
+  RigOptions options;  // what it was made with, for the record
   std::unique_ptr<robot::SimRobot> robot;
   std::unique_ptr<reactive::ReactiveController> controller;
 };

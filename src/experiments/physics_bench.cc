@@ -36,7 +36,7 @@ nlohmann::json run_physics_bench(const BenchOptions& options) {
   const double raw_s = seconds_since(start);
 
   // Through the robot interface: servos hold a pose, encoders are read every tick.
-  Rig rig = make_icub_rig({options.scene, 1, "", robot::Pacing::kAsFastAsPossible, ""});
+  Rig rig = make_icub_rig({.scene = options.scene});
   robot::SimRobot& robot = *rig.robot;
   std::vector<double> q(robot.joints().size());
   robot.read_encoders(q);

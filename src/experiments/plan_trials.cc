@@ -347,8 +347,20 @@ nlohmann::json run_plan_trials(const PlanTrialOptions& options) {
     }
   }
 
-  Rig rig = make_icub_rig({scene, options.seed, options.models_dir,
-                           robot::Pacing::kAsFastAsPossible, options.reactive_config_path});
+  // Plans are tried on the robot the model was learned on, imperfections included.
+  double recorded = 1.0;
+  if (loaded.metadata.is_object() && loaded.metadata.contains("imperfection")) {
+    const auto& value = loaded.metadata["imperfection"];
+    if (!value.is_number()) {
+      throw std::runtime_error(path + ": metadata 'imperfection' must be a number");
+    }
+    recorded = value.get<double>();
+  }
+  Rig rig = make_icub_rig({.scene = scene,
+                           .seed = options.seed,
+                           .model_dir = options.models_dir,
+                           .reactive_config_path = options.reactive_config_path,
+                           .imperfection = recorded});
   const std::vector<std::string> joints =
       checked_joints(loaded, path, options.agent, *rig.controller);
   TrialBench bench(std::move(rig), space, options.agent, joints, disturb, options.seed);

@@ -106,6 +106,15 @@ bool ReactiveController::action_running(int part) const {
   return parts_.at(static_cast<size_t>(part)).running;
 }
 
+void ReactiveController::hold_part(int part_index) {
+  if (part_index < 0 || part_index >= part_count()) {
+    throw std::invalid_argument("no body part with index " + std::to_string(part_index));
+  }
+  Part& part = parts_[static_cast<size_t>(part_index)];
+  for (size_t i = 0; i < part.joints.size(); ++i) part.attractor_deg[i] = q_[part.joints[i]];
+  part.running = false;
+}
+
 void ReactiveController::start_action(int part_index, std::span<const double> attractor_deg) {
   if (part_index < 0 || part_index >= part_count()) {
     throw std::invalid_argument("no body part with index " + std::to_string(part_index));

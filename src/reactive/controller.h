@@ -65,6 +65,10 @@ class ReactiveController {
   // changes. Values beyond the joint ranges are allowed: the fields keep the robot safe.
   void start_action(int part, std::span<const double> attractor_deg);
   bool action_running(int part) const;
+  // Ends the part's action, if any, without an outcome, and sets its attractor where its
+  // encoders are now, so it stays still there (the fields still act on it). For a learner
+  // that has finished while others go on.
+  void hold_part(int part);
 
   // One control period: read encoders, compute forces, command velocities, let the
   // robot advance by 1 / control_rate_hz. Returns the actions that ended in this tick.

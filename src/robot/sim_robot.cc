@@ -30,6 +30,18 @@ SimRobot::SimRobot(const SimRobotConfig& config)
   if (!(config.max_velocity_deg_s > 0.0) || !std::isfinite(config.max_velocity_deg_s)) {
     throw RobotError("max_velocity_deg_s must be finite and > 0");
   }
+  for (const auto& [name, value] :
+       {std::pair<const char*, double>{"cable_backlash_deg", config.cable_backlash_deg},
+        {"cable_compliance_scale", config.cable_compliance_scale},
+        {"friction_scale", config.friction_scale}}) {
+    if (!(value >= 0.0) || !std::isfinite(value)) {
+      throw RobotError(std::string(name) + " must be finite and >= 0");
+    }
+  }
+  if (!(config.cable_stiffness_nm_per_rad > 0.0) ||
+      !std::isfinite(config.cable_stiffness_nm_per_rad)) {
+    throw RobotError("cable_stiffness_nm_per_rad must be finite and > 0");
+  }
   try {
     model_ = load_mjcf(path);
   } catch (const std::runtime_error& e) {
@@ -41,6 +53,7 @@ SimRobot::SimRobot(const SimRobotConfig& config)
     }
     model_->opt.timestep = config.timestep_s;
   }
+  for (int dof = 0; dof < model_->nv; ++dof) model_->dof_frictionloss[dof] *= config.friction_scale;
   data_.reset(mj_makeData(model_.get()));
 
   for (int j = 0; j < model_->njnt; ++j) {
@@ -82,6 +95,15 @@ SimRobot::SimRobot(const SimRobotConfig& config)
     }
     servo.cable = std::find(config.cable_joints.begin(), config.cable_joints.end(), joint_name) !=
                   config.cable_joints.end();
+    if (servo.cable) {
+      const double kp = servo.gains.kp_nm_per_rad;
+      const double servo_compliance = kp > 0.0 ? 1.0 / kp : 0.0;
+      const double compliance =
+          servo_compliance + config.cable_compliance_scale *
+                                 (1.0 / config.cable_stiffness_nm_per_rad - servo_compliance);
+      if (!(compliance > 0.0)) fail("has a cable no softer than rigid at this compliance scale");
+      servo.cable_stiffness_nm_per_rad = 1.0 / compliance;
+    }
     servos_.push_back(servo);
     joint_specs_.push_back({joint_name, servo.lower_rad * kDegPerRad, servo.upper_rad * kDegPerRad,
                             config.max_velocity_deg_s});
@@ -201,7 +223,7 @@ void SimRobot::update_servo(JointServo& servo) {
   double stiffness = servo.gains.kp_nm_per_rad;
   if (servo.cable) {
     error = dead_zone(error, config_.cable_backlash_deg * kRadPerDeg);
-    stiffness = config_.cable_stiffness_nm_per_rad;
+    stiffness = servo.cable_stiffness_nm_per_rad;
   }
   servo.integral_nm = std::clamp(servo.integral_nm + servo.gains.ki_nm_per_rad_s * error * dt,
                                  -servo.torque_limit_nm, servo.torque_limit_nm);

@@ -63,6 +63,12 @@ struct SimRobotConfig {
                                            "l_shoulder_pitch", "l_shoulder_roll", "l_shoulder_yaw"};
   double cable_stiffness_nm_per_rad = 80.0;
   double cable_backlash_deg = 0.4;
+  // Scales the compliance the cable adds to its servo, 1/cable_stiffness - 1/kp: 0 makes
+  // a cable joint as stiff as its servo (kp), 1 gives cable_stiffness, 3 a cable three
+  // times as compliant. Compliance, not stiffness, is scaled so that 0 means "no cable".
+  double cable_compliance_scale = 1.0;
+  // Multiplies every joint's frictionloss of the model file (0 removes dry friction).
+  double friction_scale = 1.0;
   // Starting pose by joint name, degrees; joints not named start at 0 clamped into range.
   std::vector<std::pair<std::string, double>> initial_positions_deg = {};
 };
@@ -109,6 +115,7 @@ class SimRobot final : public Robot {
     double upper_rad = 0.0;
     ServoGains gains;
     bool cable = false;
+    double cable_stiffness_nm_per_rad = 0.0;  // its spring, from the compliance scale
     Mode mode = Mode::kPosition;
     double command = 0.0;          // rad/s in velocity mode, rad in position mode
     double reference_rad = 0.0;    // where the servo pulls the joint

@@ -155,27 +155,31 @@ TEST(ExplorerTest, CuriousChoosesGreedilyOnItsValues) {
   EXPECT_EQ(fresh.state_action_values, explorer.values().state_action_values);
 }
 
-TEST(ExplorerTest, CuriousCoversTheArmLatticeMuchFasterThanLeastTried) {
+TEST(ExplorerTest, CuriousCoversTheArmLatticeFasterThanLeastTried) {
   // The paper's first experiment without constraints: on the 81-state lattice, where every
-  // action succeeds, count transitions until all 1296 state-actions have been tried.
-  const StateSpace space = StateSpace::lattice(4);
+  // action succeeds, count transitions until all 1296 state-actions have been tried. On
+  // graphs with random ties (each seed its own) curious needs about 1560 and least-tried
+  // about 2800 (ratio 0.56; the paper measured about 1/2 on the robot). With index ties
+  // the ratio was 0.1, an artifact of starved states; the index rule is not tested here.
   constexpr int kLimit = 200000;
-  std::vector<int> curious_steps, least_tried_steps;
   for (uint64_t seed : {1, 2, 3}) {
+    const StateSpace space =
+        StateSpace::lattice(4, {0.25, 0.5, 0.75}, {-1, TieRule::kRandom, seed});
     CuriousExplorer curious(space, seed);
     LeastTriedExplorer least_tried(space, seed);
-    curious_steps.push_back(steps_to_cover(curious, kLimit));
-    least_tried_steps.push_back(steps_to_cover(least_tried, kLimit));
+    const int curious_steps = steps_to_cover(curious, kLimit);
+    const int least_tried_steps = steps_to_cover(least_tried, kLimit);
     std::printf("seed %d: curious %d, least-tried %d transitions to try all 1296\n",
-                static_cast<int>(seed), curious_steps.back(), least_tried_steps.back());
-  }
-  for (size_t i = 0; i < curious_steps.size(); ++i) {
-    ASSERT_GT(curious_steps[i], 0) << "curious did not cover in " << kLimit;
-    ASSERT_GT(least_tried_steps[i], 0) << "least-tried did not cover in " << kLimit;
-    // Neither can beat one new state-action per transition.
-    EXPECT_GE(curious_steps[i], 1296);
-    // The paper reports about half the time on the robot.
-    EXPECT_LT(curious_steps[i] * 2, least_tried_steps[i]) << "seed " << i + 1;
+                static_cast<int>(seed), curious_steps, least_tried_steps);
+    ASSERT_GT(curious_steps, 0) << "curious did not cover in " << kLimit;
+    ASSERT_GT(least_tried_steps, 0) << "least-tried did not cover in " << kLimit;
+    // Neither can beat one new state-action per transition; curious, which plans its way
+    // to untried actions, comes within 30 % of that bound.
+    EXPECT_GE(curious_steps, 1296);
+    EXPECT_LT(curious_steps, 1.3 * 1296) << "seed " << seed;
+    // Clearly faster than least-tried, which wanders locally (0.56 measured; 0.7 leaves
+    // room for other seeds but fails if the planning advantage is lost).
+    EXPECT_LT(curious_steps, 0.7 * least_tried_steps) << "seed " << seed;
   }
 }
 

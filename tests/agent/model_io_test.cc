@@ -116,7 +116,11 @@ TEST_F(ModelIoTest, FileIsReadableJsonWithTheDocumentedFields) {
   std::ifstream in(file);
   const json j = json::parse(in);
   EXPECT_EQ(j.at("format"), "curious-model");
-  EXPECT_EQ(j.at("version"), 1);
+  EXPECT_EQ(j.at("version"), 2);
+  EXPECT_EQ(j.at("tie_rule"), "random");
+  EXPECT_TRUE(j.at("tie_seed").is_number_unsigned());
+  ASSERT_EQ(j.at("goals").size(), 27u);
+  EXPECT_EQ(j.at("goals").at(5).size(), 8u);
   EXPECT_EQ(j.at("agent"), "right_arm");
   EXPECT_EQ(j.at("dims"), 3);
   EXPECT_EQ(j.at("k"), 8);
@@ -159,7 +163,15 @@ TEST_F(ModelIoTest, ErrorsNameTheFileAndTheProblemOnOneLine) {
       {error_of(path("absent.json")), "cannot open"},
       {error_after([](json& j) { j["format"] = "something-else"; }), "format"},
       {error_after([](json& j) { j.erase("format"); }), "missing field 'format'"},
-      {error_after([](json& j) { j["version"] = 2; }), "unsupported version 2"},
+      {error_after([](json& j) { j["version"] = 3; }), "unsupported version 3"},
+      {error_after([](json& j) { j.erase("goals"); }), "missing field 'goals'"},
+      {error_after([](json& j) { j["goals"].erase(3); }), "'goals' has 26 lists"},
+      {error_after([](json& j) { j["goals"][3][0] = 3; }), "has itself as a goal"},
+      {error_after([](json& j) { j["goals"][3][0] = -1; }), "not a state index"},
+      {error_after([](json& j) { j["goals"][3][1] = j["goals"][3][0]; }), "twice"},
+      {error_after([](json& j) { j["goals"][3].erase(0); }), "state 3 has 7 goals"},
+      {error_after([](json& j) { j["tie_rule"] = "lowest"; }), "unknown tie rule 'lowest'"},
+      {error_after([](json& j) { j["tie_seed"] = -4; }), "'tie_seed' must be a whole number"},
       {error_after([](json& j) { j["version"] = "1"; }), "'version' must be an integer"},
       {error_after([](json& j) { j["agent"] = 5; }), "'agent' must be a string"},
       {error_after([](json& j) { j["k"] = 30; }), "bad state space"},
@@ -186,6 +198,49 @@ TEST_F(ModelIoTest, ErrorsNameTheFileAndTheProblemOnOneLine) {
     EXPECT_NE(message.find(expected), std::string::npos) << message;
     EXPECT_NE(message.find(dir_.string()), std::string::npos) << message;
     EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  }
+}
+
+TEST_F(ModelIoTest, TheStoredGoalListsAreTheGraph) {
+  // A random-tie graph is not what the samples imply under the index rule; it must come
+  // back exactly, with its rule and seed, or plan and report would refuse the run.
+  const StateSpace space = StateSpace::lattice(4, {0.25, 0.5, 0.75}, {-1, TieRule::kRandom, 42});
+  const TransitionModel model(space);
+  const std::string file = path("random.json");
+  save_model(file, "right_arm", model);
+  const LoadedModel loaded = load_model(file);
+  EXPECT_EQ(loaded.space().tie_rule(), TieRule::kRandom);
+  EXPECT_EQ(loaded.space().tie_seed(), 42u);
+  for (int s = 0; s < space.num_states(); ++s) {
+    for (int a = 0; a < space.k(); ++a) ASSERT_EQ(loaded.space().goal(s, a), space.goal(s, a));
+  }
+}
+
+TEST_F(ModelIoTest, VersionOneFilesAreStillRead) {
+  // Version 1 had no goal lists: the graph was the samples' under the index rule.
+  const StateSpace space = StateSpace::lattice(3, {0.25, 0.5, 0.75}, {-1, TieRule::kIndex, 0});
+  json j = model_to_json("torso", TransitionModel(space), metadata());
+  j["version"] = 1;
+  for (const char* key : {"goals", "tie_rule", "tie_seed"}) j.erase(key);
+  const std::string file = path("v1.json");
+  std::ofstream(file) << j.dump();
+  const LoadedModel loaded = load_model(file);
+  EXPECT_EQ(loaded.space().tie_rule(), TieRule::kIndex);
+  EXPECT_EQ(loaded.space().goal(13, 7), space.goal(13, 7));
+
+  // A version-1 file whose goals are not the index rule's is refused, not reinterpreted.
+  json random = model_to_json(
+      "torso",
+      TransitionModel(StateSpace::lattice(3, {0.25, 0.5, 0.75}, {-1, TieRule::kRandom, 5})),
+      metadata());
+  random["version"] = 1;
+  const std::string bad = path("v1_random.json");
+  std::ofstream(bad) << random.dump();
+  try {
+    load_model(bad);
+    ADD_FAILURE() << "loaded a version-1 file with non-index goals";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("nearest-neighbour goal"), std::string::npos) << e.what();
   }
 }
 

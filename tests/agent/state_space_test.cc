@@ -83,39 +83,188 @@ TEST(StateSpaceTest, EachStatesGoalsAreItsSixteenNearestOthersInOrder) {
   }
 }
 
-TEST(StateSpaceTest, CentreReachesItsEightAxisNeighboursFirst) {
-  const StateSpace space = StateSpace::lattice(4);
-  const int centre = lattice_index(space, {0.5, 0.5, 0.5, 0.5});
-  EXPECT_EQ(centre, 40);
-  std::set<int> axis_neighbours;
+constexpr Connectivity kIndexTies{-1, TieRule::kIndex, 0};
+
+std::set<int> axis_neighbours_of_centre(const StateSpace& space) {
+  std::set<int> result;
   for (int d = 0; d < 4; ++d) {
     for (double x : {0.25, 0.75}) {
       std::vector<double> p(4, 0.5);
       p[d] = x;
-      axis_neighbours.insert(lattice_index(space, p));
+      result.insert(lattice_index(space, p));
     }
   }
-  std::set<int> first_eight;
-  for (int a = 0; a < 8; ++a) first_eight.insert(space.goal(centre, a));
-  EXPECT_EQ(first_eight, axis_neighbours);
-  // The other eight are diagonal neighbours (two coordinates off by 0.25), the lowest
-  // indices among the 24 equidistant ones.
-  for (int a = 8; a < 16; ++a) {
-    EXPECT_NEAR(distance(space.sample(centre), space.sample(space.goal(centre, a))),
-                0.25 * std::sqrt(2.0), 1e-12);
-  }
-  std::vector<int> diagonal_goals;
-  for (int a = 8; a < 16; ++a) diagonal_goals.push_back(space.goal(centre, a));
-  EXPECT_TRUE(std::is_sorted(diagonal_goals.begin(), diagonal_goals.end()));
-  EXPECT_EQ(diagonal_goals.front(), lattice_index(space, {0.25, 0.25, 0.5, 0.5}));
+  return result;
 }
 
-TEST(StateSpaceTest, TiesAreBrokenByIndex) {
-  // 1-D: the middle sample has two neighbours at the same distance.
-  const StateSpace space = StateSpace::from_samples({{0.5}, {0.0}, {1.0}}, 1);
+TEST(StateSpaceTest, CentreReachesItsEightAxisNeighboursFirst) {
+  for (const Connectivity& connectivity :
+       {kIndexTies, Connectivity{}, Connectivity{-1, TieRule::kRandom, 9}}) {
+    const StateSpace space = StateSpace::lattice(4, {0.25, 0.5, 0.75}, connectivity);
+    const int centre = lattice_index(space, {0.5, 0.5, 0.5, 0.5});
+    EXPECT_EQ(centre, 40);
+    std::set<int> first_eight;
+    for (int a = 0; a < 8; ++a) first_eight.insert(space.goal(centre, a));
+    EXPECT_EQ(first_eight, axis_neighbours_of_centre(space));
+    // The other eight are diagonal neighbours (two coordinates off by 0.25), 8 of the 24
+    // equidistant ones, listed by index.
+    std::vector<int> diagonal_goals;
+    for (int a = 8; a < 16; ++a) {
+      EXPECT_NEAR(distance(space.sample(centre), space.sample(space.goal(centre, a))),
+                  0.25 * std::sqrt(2.0), 1e-12);
+      diagonal_goals.push_back(space.goal(centre, a));
+    }
+    EXPECT_TRUE(std::is_sorted(diagonal_goals.begin(), diagonal_goals.end()));
+  }
+}
+
+TEST(StateSpaceTest, TheIndexRuleTakesTheLowestIndicesAmongTies) {
+  const StateSpace space =
+      StateSpace::from_samples({{0.5}, {0.0}, {1.0}}, Connectivity{1, TieRule::kIndex, 0});
   EXPECT_EQ(space.goal(0, 0), 1);
   EXPECT_EQ(space.goal(1, 0), 0);
   EXPECT_EQ(space.goal(2, 0), 0);
+  const StateSpace lattice = StateSpace::lattice(4, {0.25, 0.5, 0.75}, kIndexTies);
+  EXPECT_EQ(lattice.goal(40, 8), lattice_index(lattice, {0.25, 0.25, 0.5, 0.5}));
+}
+
+// The graph as the index rule has always built it: every other sample stably sorted by
+// distance, the first k taken. Written independently of StateSpace's partial sort.
+std::vector<int> index_rule_reference(const StateSpace& space) {
+  std::vector<int> goals;
+  for (int s = 0; s < space.num_states(); ++s) {
+    std::vector<std::pair<double, int>> others;
+    for (int j = 0; j < space.num_states(); ++j) {
+      if (j != s) {
+        double d2 = 0.0;
+        for (int i = 0; i < space.dims(); ++i) {
+          d2 +=
+              (space.sample(s)[i] - space.sample(j)[i]) * (space.sample(s)[i] - space.sample(j)[i]);
+        }
+        others.push_back({d2, j});
+      }
+    }
+    std::stable_sort(others.begin(), others.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (int a = 0; a < space.k(); ++a) goals.push_back(others[a].second);
+  }
+  return goals;
+}
+
+std::vector<int> goals_of(const StateSpace& space) {
+  std::vector<int> goals;
+  for (int s = 0; s < space.num_states(); ++s) {
+    for (int a = 0; a < space.k(); ++a) goals.push_back(space.goal(s, a));
+  }
+  return goals;
+}
+
+TEST(StateSpaceTest, TheIndexRuleReproducesTheEarlierGraph) {
+  const StateSpace arm = StateSpace::lattice(4, {0.25, 0.5, 0.75}, kIndexTies);
+  EXPECT_EQ(goals_of(arm), index_rule_reference(arm));
+  const StateSpace torso = StateSpace::lattice(3, {0.25, 0.5, 0.75}, kIndexTies);
+  EXPECT_EQ(goals_of(torso), index_rule_reference(torso));
+  // The lopsided shape the review found: in-degree 4 to 39, 988 of 1296 actions reversible.
+  const GraphShape shape = arm.graph_shape();
+  EXPECT_EQ(shape.in_degree_min, 4);
+  EXPECT_EQ(shape.in_degree_max, 39);
+  EXPECT_EQ(shape.without_reverse, 1296 - 988);
+  EXPECT_EQ(arm.tie_rule(), TieRule::kIndex);
+}
+
+TEST(StateSpaceTest, TheRandomRuleGivesOneGraphPerSeed) {
+  const auto graph = [](std::uint64_t seed) {
+    return goals_of(StateSpace::lattice(4, {0.25, 0.5, 0.75}, {-1, TieRule::kRandom, seed}));
+  };
+  EXPECT_EQ(graph(7), graph(7));
+  EXPECT_NE(graph(7), graph(8));
+  EXPECT_NE(graph(7), goals_of(StateSpace::lattice(4, {0.25, 0.5, 0.75}, kIndexTies)));
+  // Only the tied places are drawn: every state keeps its k nearest distances.
+  const StateSpace space = StateSpace::lattice(4, {0.25, 0.5, 0.75}, {-1, TieRule::kRandom, 7});
+  const StateSpace reference = StateSpace::lattice(4, {0.25, 0.5, 0.75}, kIndexTies);
+  for (int s = 0; s < space.num_states(); ++s) {
+    for (int a = 0; a < space.k(); ++a) {
+      EXPECT_DOUBLE_EQ(distance(space.sample(s), space.sample(space.goal(s, a))),
+                       distance(reference.sample(s), reference.sample(reference.goal(s, a))));
+    }
+  }
+  EXPECT_EQ(space.tie_rule(), TieRule::kRandom);
+  EXPECT_EQ(space.tie_seed(), 7u);
+}
+
+// The state whose sample is s's with coordinate d flipped (x -> 1 - x).
+int mirror(const StateSpace& space, int s, int d) {
+  std::vector<double> p(space.sample(s).begin(), space.sample(s).end());
+  p[d] = 1.0 - p[d];
+  return space.nearest_state(p);
+}
+
+// Mean in-degree of every state over `seeds` graphs, and the largest gap between a state
+// and any of its mirror images measured in standard errors of that gap.
+double worst_mirror_gap_in_standard_errors(TieRule rule, int seeds) {
+  const int m = 81;
+  std::vector<std::vector<int>> in_degree(seeds, std::vector<int>(m, 0));
+  for (int seed = 0; seed < seeds; ++seed) {
+    const StateSpace space = StateSpace::lattice(
+        4, {0.25, 0.5, 0.75}, {-1, rule, static_cast<std::uint64_t>(seed) * 7919 + 1});
+    for (int g : goals_of(space)) ++in_degree[seed][g];
+  }
+  const StateSpace space = StateSpace::lattice(4);
+  double worst = 0.0;
+  for (int s = 0; s < m; ++s) {
+    for (int d = 0; d < 4; ++d) {
+      const int t = mirror(space, s, d);
+      double mean = 0.0, square = 0.0;
+      for (int seed = 0; seed < seeds; ++seed) {
+        const double gap = in_degree[seed][s] - in_degree[seed][t];
+        mean += gap;
+        square += gap * gap;
+      }
+      mean /= seeds;
+      const double variance = square / seeds - mean * mean;
+      // A gap that never varies is either exactly 0 (fine) or a fixed bias.
+      const double standard_error = std::sqrt(std::max(variance, 0.0) / seeds);
+      const double z =
+          standard_error > 0.0 ? std::abs(mean) / standard_error : (mean == 0.0 ? 0.0 : 1e9);
+      worst = std::max(worst, z);
+    }
+  }
+  return worst;
+}
+
+TEST(StateSpaceTest, TheRandomRuleIsUnbiasedUnderMirroring) {
+  // A mirror image of a lattice state has the same neighbourhood, so an unbiased rule
+  // gives both the same expected in-degree. With 300 seeds the mean gap is within 5
+  // standard errors of 0 unless biased: over the 324 (state, coordinate) pairs the chance
+  // that an unbiased rule exceeds 5 anywhere is about 324 * 6e-7, 2e-4. The index rule
+  // misses by far more: its gaps are fixed, up to 35 actions.
+  EXPECT_LT(worst_mirror_gap_in_standard_errors(TieRule::kRandom, 300), 5.0);
+  EXPECT_GT(worst_mirror_gap_in_standard_errors(TieRule::kIndex, 300), 5.0);
+}
+
+TEST(StateSpaceTest, GivenGoalsAreTakenAsTheyAreAndChecked) {
+  const std::vector<std::vector<double>> samples = {{0.0}, {0.5}, {1.0}};
+  const StateSpace space =
+      StateSpace::from_goals(samples, {{2}, {0}, {1}}, {-1, TieRule::kRandom, 3});
+  EXPECT_EQ(space.goal(0, 0), 2);
+  EXPECT_EQ(space.goal(1, 0), 0);
+  EXPECT_EQ(space.goal(2, 0), 1);
+  EXPECT_EQ(space.tie_seed(), 3u);
+  EXPECT_THROW(StateSpace::from_goals(samples, {{2}, {0}}, {}), std::invalid_argument);
+  EXPECT_THROW(StateSpace::from_goals(samples, {{0}, {0}, {1}}, {}), std::invalid_argument);
+  EXPECT_THROW(StateSpace::from_goals(samples, {{3}, {0}, {1}}, {}), std::invalid_argument);
+  EXPECT_THROW(StateSpace::from_goals(samples, {{1, 1}, {0, 2}, {0, 1}}, {}),
+               std::invalid_argument);
+  EXPECT_THROW(StateSpace::from_goals(samples, {{1}, {0, 2}, {0}}, {}), std::invalid_argument);
+  EXPECT_THROW(StateSpace::from_goals(samples, {{1}, {0}, {0}}, {2, TieRule::kRandom, 0}),
+               std::invalid_argument);
+}
+
+TEST(StateSpaceTest, TieRulesHaveNames) {
+  EXPECT_EQ(parse_tie_rule("random"), TieRule::kRandom);
+  EXPECT_EQ(parse_tie_rule("index"), TieRule::kIndex);
+  EXPECT_STREQ(tie_rule_name(TieRule::kIndex), "index");
+  EXPECT_THROW(parse_tie_rule("lowest"), std::invalid_argument);
 }
 
 TEST(StateSpaceTest, NearestStateIsTheVoronoiRegion) {

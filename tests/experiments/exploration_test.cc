@@ -33,7 +33,7 @@ fs::path fresh_dir(const std::string& name) {
 
 ExplorationResult explore(const fs::path& dir, int transitions, std::uint64_t seed,
                           const std::string& explorer = "curious", bool overwrite = false) {
-  Rig rig = make_icub_rig({Scene::kAlone, seed, "", robot::Pacing::kAsFastAsPossible, ""});
+  Rig rig = make_icub_rig({.scene = Scene::kAlone, .seed = seed});
   ExplorationOptions options;
   options.experiment = "single-arm";
   options.explorer = explorer;
@@ -121,7 +121,7 @@ namespace {
 
 TEST(Exploration, AStopRequestStillWritesTheRun) {
   const fs::path dir = fresh_dir("run_stopped");
-  Rig rig = make_icub_rig({Scene::kAlone, 1, "", robot::Pacing::kAsFastAsPossible, ""});
+  Rig rig = make_icub_rig({.scene = Scene::kAlone});
   std::atomic<bool> stop{true};
   ExplorationOptions options;
   options.experiment = "single-arm";
@@ -144,7 +144,7 @@ namespace {
 
 TEST(IcubRig, TheTableSceneStartsAtRestClearOfTheTable) {
   // The reactive layer must not begin a table run by fighting an envelope.
-  Rig rig = make_icub_rig({Scene::kTable, 1, "", robot::Pacing::kAsFastAsPossible, ""});
+  Rig rig = make_icub_rig({.scene = Scene::kTable});
   double fastest = 0.0;
   for (int tick = 0; tick < 250; ++tick) {
     rig.controller->tick();
@@ -171,7 +171,7 @@ TEST(Exploration, AnySampleSetCanReplaceTheLattice) {
           << 0.5 - 0.02 * (i % 3) << '\n';
     }
   }
-  Rig rig = make_icub_rig({Scene::kAlone, 1, "", robot::Pacing::kAsFastAsPossible, ""});
+  Rig rig = make_icub_rig({.scene = Scene::kAlone});
   AgentSpec arm = single_arm_agent();
   arm.samples_path = samples.string();
   ExplorationOptions options;
