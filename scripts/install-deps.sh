@@ -10,6 +10,7 @@ packages=(
   libosmesa6-dev libpng-dev
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   python3-matplotlib python3-numpy
+  parallel  # GNU parallel runs the manifests of scripts/*_study.sh
 )
 
 missing=()

@@ -15,6 +15,12 @@ hit the table.  Do not mistake its figures for results.
 Usage:
     /usr/bin/python3 scripts/make_fake_run.py OUT_DIR [--experiment single-arm|table]
         [--explorer curious|random|least-tried] [--seed N] [--transitions N]
+        [--tie-rule index|random] [--imperfection N]
+
+--tie-rule breaks the ties among equidistant lattice neighbours by lower index or at random
+(seeded by --seed) and records "tie_rule" in summary.json; --imperfection is only recorded
+("imperfection" in summary.json), the toy world ignores it.  Without them neither field is
+written, as in runs made before they existed.
 
 Standard library and numpy only.
 """
@@ -62,7 +68,7 @@ def limits_of(joint):
 class Space:
     """The 3-level lattice with k = 2^dims nearest goals, as StateSpace::lattice builds it."""
 
-    def __init__(self, dims):
+    def __init__(self, dims, tie_rng=None):
         self.dims = dims
         self.k = 2 ** dims
         self.m = len(LEVELS) ** dims
@@ -79,7 +85,8 @@ class Space:
         self.goals = np.zeros((self.m, self.k), dtype=int)
         for s in range(self.m):
             dist = ((pts - pts[s]) ** 2).sum(axis=1)
-            order = sorted((j for j in range(self.m) if j != s), key=lambda j: (dist[j], j))
+            tie = tie_rng.permutation(self.m) if tie_rng is not None else np.arange(self.m)
+            order = sorted((j for j in range(self.m) if j != s), key=lambda j: (dist[j], tie[j]))
             self.goals[s] = order[: self.k]
 
     def state_of(self, idx):
@@ -215,10 +222,10 @@ def duration(rng, timeout):
 
 
 class Agent:
-    def __init__(self, name, explorer, rng, table):
+    def __init__(self, name, explorer, rng, table, tie_rng=None):
         dims = 3 if name == "torso" else 4
         self.name = name
-        self.space = Space(dims)
+        self.space = Space(dims, tie_rng)
         self.explorer = Explorer(explorer, self.space, rng)
         self.world = None if name == "torso" else ArmWorld(self.space, table)
         self.state = self.space.state_of([1] * dims)  # starts in the middle
@@ -322,6 +329,8 @@ def main():
     p.add_argument("--explorer", choices=["curious", "random", "least-tried"], default="curious")
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--transitions", type=int, default=4000)
+    p.add_argument("--tie-rule", choices=["index", "random"])
+    p.add_argument("--imperfection", type=float)
     args = p.parse_args()
     if args.transitions < 1:
         p.error("--transitions must be >= 1")
@@ -329,7 +338,8 @@ def main():
     rng = np.random.default_rng(args.seed)
     table = args.experiment == "table"
     names = ["torso", "left_arm", "right_arm"] if table else ["right_arm"]
-    agents = [Agent(n, args.explorer, rng, table) for n in names]
+    tie_rng = np.random.default_rng([args.seed, 7]) if args.tie_rule == "random" else None
+    agents = [Agent(n, args.explorer, rng, table, tie_rng) for n in names]
     snaps = snapshot_times(args.transitions)
     clock = 0.0
     for a in agents:
@@ -361,6 +371,11 @@ def main():
         summary.update(a.summary_fields(args.transitions))
         summary.update({"wall_seconds": round(wall, 3), "robot_seconds": round(clock, 3)})
         a.write(args.out, "")
+    if args.tie_rule is not None:
+        summary["tie_rule"] = args.tie_rule
+    if args.imperfection is not None:
+        summary["imperfection"] = (int(args.imperfection) if args.imperfection.is_integer()
+                                   else args.imperfection)
     with open(os.path.join(args.out, "summary.json"), "w") as f:
         json.dump(summary, f, separators=(",", ":"))
         f.write("\n")

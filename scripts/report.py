@@ -9,9 +9,13 @@ One run: writes that run's figures into RUN_DIR/figures/ (or FIG_DIR).
                    reward_decay.png (Fig. 6), mdp.png (Fig. 7)
   table run:       tries_per_agent.png (Fig. 10), interesting_outcomes.png (Fig. 9)
 Several runs: writes comparison figures into FIG_DIR (required; created if its parent
-exists), runs overlaid and coloured by explorer:
+exists), runs overlaid and coloured by explorer, each seed faint and the median over seeds
+bold:
   single-arm runs: coverage_compare.png, first_coverage.png, distributions_compare.png
   table runs:      near_table_compare.png
+Runs that differ in summary.json's tie_rule, imperfection or schedule (missing: tie_rule
+"index", imperfection 1, no schedule) are not pooled: each combination is a group of its
+own, labelled e.g. "curious (AC) (ties index)".
 
 The paths of the PNGs written are printed on stdout, one per line.  Bad input (a run
 directory that does not exist, a missing or malformed summary.json / model / rewards file,
@@ -56,6 +60,10 @@ SA_COLOURS = ["#D55E00", "#0072B2", "#009E73", "#CC79A7", "#E69F00", "#56B4E9",
 SA_STYLES = ["-", "--", ":"]
 BORING = "#9a9a9a"
 AGENT_ORDER = ["torso", "left_arm", "right_arm"]
+# summary.json fields that split comparison groups: (key, label word, value if absent).
+VARIANT_FIELDS = [("tie_rule", "ties", "index"), ("imperfection", "imperfection", 1),
+                  ("schedule", "schedule", None)]
+VARIANT_STYLES = ["--", ":", "-.", "-"]
 
 plt.rcParams.update({
     "font.size": 10,
@@ -192,7 +200,7 @@ def read_model(rd, path, name, states_total, k):
     if fmt != "curious-model":
         rd.fail("%s: format is '%s', expected 'curious-model'" % (name, fmt))
     version = rd.field(data, "version", "int", name)
-    if version != 1:
+    if version not in (1, 2):  # 2 adds per-state "goals" and "tie_rule"; entries unchanged
         rd.fail("%s: unsupported version %d" % (name, version))
     dims = rd.field(data, "dims", "int", name)
     mk = rd.field(data, "k", "int", name)
@@ -314,6 +322,8 @@ class Run:
         self.transitions = self.rd.field(s, "transitions", "int", ctx)
         self.wall_seconds = self.rd.field(s, "wall_seconds", "num", ctx)
         self.robot_seconds = self.rd.field(s, "robot_seconds", "num", ctx)
+        # Settings that make runs incomparable; runs before they existed get the defaults.
+        self.variant = {key: _whole(s.get(key, default)) for key, _, default in VARIANT_FIELDS}
         if self.experiment == "single-arm":
             self.agent_name = self.rd.field(s, "agent", "str", ctx)
             self.arm = read_agent(self.rd, s, ctx, need_coverage=True)
@@ -822,11 +832,63 @@ def table_figures(run, out):
 
 # ----------------------------------------------------------------------------- comparisons
 
+def _whole(value):
+    """1.0 -> 1, so that runs writing the same setting differently still match."""
+    if isinstance(value, float) and value.is_integer():
+        return int(value)
+    return value
+
+
+def _variant_key(value):
+    return json.dumps(value, sort_keys=True)
+
+
+def _variant_text(word, value):
+    if value is None:
+        return "no %s" % word
+    return "%s %s" % (word, value if isinstance(value, str) else json.dumps(value))
+
+
+def _shade(colour, amount):
+    """colour mixed with black (amount > 0) or white (amount < 0)."""
+    rgb = np.array(matplotlib.colors.to_rgb(colour))
+    target = np.zeros(3) if amount > 0 else np.ones(3)
+    return matplotlib.colors.to_hex(rgb + abs(amount) * (target - rgb))
+
+
+class Group:
+    """Runs of one explorer with the same tie_rule / imperfection / schedule, drawn alike.
+    variant: the text of the settings that differ among the runs compared ("" if none)."""
+
+    def __init__(self, explorer, variant, index):
+        self.explorer, self.variant = explorer, variant
+        colour, ls, marker, name = explorer_style(explorer)
+        if index:  # a second setting of the same explorer: other shade and line style
+            colour = _shade(colour, (0.45, -0.45, 0.7, -0.7)[(index - 1) % 4])
+            ls = [x for x in VARIANT_STYLES if x != ls][(index - 1) % 3]
+            marker = ["D", "v", "P", "X"][(index - 1) % 4]
+        self.name = name
+        self.label = "%s (%s)" % (name, variant) if variant else name
+        self.style = (colour, ls, marker, self.label)
+
+
 def by_explorer(runs):
+    """Groups of runs, by explorer and by any tie_rule / imperfection / schedule that the
+    given runs do not all share, each group's runs by seed."""
+    differ = [(key, word) for key, word, _ in VARIANT_FIELDS
+              if len({_variant_key(r.variant[key]) for r in runs}) > 1]
     groups = {}
     for r in runs:
-        groups.setdefault(r.explorer, []).append(r)
-    return {e: sorted(groups[e], key=lambda r: r.seed) for e in sorted(groups, key=explorer_sort_key)}
+        vkey = tuple(_variant_key(r.variant[key]) for key, _ in differ)
+        groups.setdefault((r.explorer, vkey), []).append(r)
+    out, seen = {}, {}
+    for e, vkey in sorted(groups, key=lambda g: (explorer_sort_key(g[0]), g[1])):
+        rs = sorted(groups[(e, vkey)], key=lambda r: r.seed)
+        variant = ", ".join(_variant_text(word, rs[0].variant[key]) for key, word in differ)
+        index = seen.get(e, 0)
+        seen[e] = index + 1
+        out[Group(e, variant, index)] = rs
+    return out
 
 
 def median_curve(curves):
@@ -838,8 +900,8 @@ def median_curve(curves):
 def plot_runs(ax, groups, curve_of):
     """Individual runs thin, the median across seeds thick, coloured by explorer."""
     handles = []
-    for e, runs in groups.items():
-        colour, ls, _, label = explorer_style(e)
+    for g, runs in groups.items():
+        colour, ls, _, label = g.style
         curves = [curve_of(r) for r in runs]
         if len(curves) > 1:
             for x, y in curves:
@@ -890,12 +952,13 @@ def fig_coverage_compare(runs, out, written):
 
 def fig_first_coverage(runs, out, written):
     groups = by_explorer(runs)
-    fig, ax = plt.subplots(figsize=(6.5, 4.8), constrained_layout=True)
+    width = 6.5 if not any(g.variant for g in groups) else max(6.5, 1.9 * len(groups) + 1.0)
+    fig, ax = plt.subplots(figsize=(width, 4.8), constrained_layout=True)
     rng = np.random.default_rng(0)
     labels = []
     top = max(r.transitions for r in runs)
-    for i, (e, rs) in enumerate(groups.items()):
-        colour, _, marker, label = explorer_style(e)
+    for i, (g, rs) in enumerate(groups.items()):
+        colour, _, marker, _ = g.style
         jitter = rng.uniform(-0.12, 0.12, len(rs)) if len(rs) > 1 else np.zeros(1)
         done = [(j, r.arm["first_full_coverage"]) for j, r in zip(jitter, rs)
                 if r.arm["first_full_coverage"] is not None]
@@ -903,26 +966,28 @@ def fig_first_coverage(runs, out, written):
                  if r.arm["first_full_coverage"] is None]
         if done:
             ax.scatter([i + j for j, _ in done], [v for _, v in done], s=42, color=colour,
-                       marker=marker, edgecolor="black", lw=0.5, zorder=3)
+                       marker=marker, edgecolor="black", lw=0.5, alpha=0.55, zorder=3)
             med = float(np.median([v for _, v in done]))
-            ax.plot([i - 0.25, i + 0.25], [med, med], color="black", lw=1.6, zorder=4)
+            ax.plot([i - 0.28, i + 0.28], [med, med], color="black", lw=2.6, zorder=2.5)
         for j, n in never:
             ax.scatter([i + j], [n], s=60, marker="^", facecolor="white", edgecolor=colour,
-                       lw=1.6, zorder=3)
+                       lw=1.6, alpha=0.7, zorder=3)
         for n in sorted({n for _, n in never}):  # one label per run length
             count = sum(1 for _, m in never if m == n)
             right = max(j for j, m in never if m == n)
             ax.annotate(">%d%s" % (n, " (%d runs)" % count if count > 1 else ""), (i + right, n),
                         xytext=(8, 0), textcoords="offset points", fontsize=8, va="center")
-        labels.append("%s\n%d of %d covered" % (label, len(done), len(rs)))
+        variant = g.variant.replace(", ", "\n") + "\n" if g.variant else ""
+        labels.append("%s\n%s%d of %d covered" % (g.name, variant, len(done), len(rs)))
     ax.set_xticks(range(len(groups)))
     ax.set_xticklabels(labels)
     ax.set_xlim(-0.6, len(groups) - 0.1)
     ax.set_ylim(0, top * 1.25)  # headroom: the legend sits above the longest run
     ax.set_ylabel("transitions until every state-action\nwas tried once")
     ax.grid(axis="y", alpha=0.25)
-    handles = [Line2D([], [], color="#555555", marker="o", ls="none", label="one seed"),
-               Line2D([], [], color="black", lw=1.6, label="median of covered seeds"),
+    handles = [Line2D([], [], color="#555555", marker="o", ls="none", alpha=0.55,
+                      label="one seed"),
+               Line2D([], [], color="black", lw=2.6, label="median of covered seeds"),
                Line2D([], [], marker="^", mfc="white", mec="#555555", ls="none",
                       label="never covered: run length (>N)")]
     ax.legend(handles=handles, loc="upper center", ncol=3, fontsize=8)
@@ -941,20 +1006,29 @@ def fig_distributions_compare(runs, out, written):
     fig, axes = plt.subplots(1, 2, figsize=(11.0, 4.6), constrained_layout=True)
     for ax, key, what in ((axes[0], "tries", "state-action"), (axes[1], "visits", "state")):
         handles = []
-        for e, rs in groups.items():
-            colour, ls, _, label = explorer_style(e)
-            cvs = []
+        for g, rs in groups.items():
+            colour, ls, _, label = g.style
+            cvs, curves = [], []
             for r in rs:
                 v = r.arm[key].astype(float)
                 cvs.append(cv(v))
                 if not same_length:
                     v = v / max(v.mean(), 1e-12)
-                ranks = np.arange(1, len(v) + 1) / len(v)
-                ax.plot(ranks, np.sort(v)[::-1], color=colour, ls=ls, lw=1.5 if len(rs) < 4 else 1.0,
-                        alpha=0.9)
-            handles.append(Line2D([], [], color=colour, ls=ls, lw=1.8,
-                                  label="%s: CV %.2f (%d run%s)" % (label, float(np.median(cvs)),
-                                                                      len(rs), "s" * (len(rs) > 1))))
+                curves.append(((np.arange(len(v)) + 1.0) / len(v), np.sort(v)[::-1]))
+            if len(curves) > 1:  # every seed faint, the median over seeds (rank by rank) bold
+                for x, y in curves:
+                    ax.plot(x, y, color=colour, ls="-", lw=0.8, alpha=0.4)
+                grid = max((c[0] for c in curves), key=len)
+                ax.plot(grid, np.median([np.interp(grid, x, y) for x, y in curves], axis=0),
+                        color=colour, ls=ls, lw=2.4)
+                text = "%s: median of %d seeds, CV %.2f" % (label, len(rs), float(np.median(cvs)))
+            else:
+                ax.plot(*curves[0], color=colour, ls=ls, lw=1.8)
+                text = "%s: seed %d, CV %.2f" % (label, rs[0].seed, cvs[0])
+            handles.append(Line2D([], [], color=colour, ls=ls, lw=2.4, label=text))
+        if any(len(rs) > 1 for rs in groups.values()):
+            handles.append(Line2D([], [], color="#555555", lw=0.8, alpha=0.6,
+                                  label="thin: individual seeds"))
         if same_length:
             mean = float(np.mean([r.arm[key].mean() for r in runs]))
             ax.axhline(mean, color="black", ls=":", lw=1.0)

@@ -1,43 +1,74 @@
 #!/usr/bin/env bash
-# The paper's comparison of explorers on the single arm (section 3.1, Figures 4-5):
-# curious for 4000 transitions, least-tried and random until every state-action has been
-# tried (at most 20 000), each over seeds 1-5, two runs at a time; then the comparison
-# figures and a table of first full coverage.
-#   bash scripts/single_arm_study.sh [BUILD_DIR] [OUT_DIR]
+# The paper's comparison of explorers on the single arm (section 3.1, Figures 4-5): curious
+# for 4000 transitions, least-tried and random until every state-action has been tried (at
+# most --cap transitions), over seeds; then first full coverage per explorer with medians,
+# quartiles and a bootstrap interval of the curious/least-tried ratio, and the comparison
+# figures.
+#   bash scripts/single_arm_study.sh [options] BUILD_DIR OUT_DIR
+# Options:
+#   --seeds N | "LIST"    N: seeds 1..N (default 10); LIST: seeds and ranges, "1 4 7-9"
+#   --explorers "LIST"    of curious least-tried random (default all three)
+#   --ties "LIST"         state-graph tie rule(s), random and/or index (default random)
+#   --imperfection "LIST" robot imperfection scale(s), e.g. "0 1 3" (default 1)
+#   --transitions N       curious run length (default 4000)
+#   --cap N               until-covered runs stop at N at the latest (default 20000)
+#   --jobs N              runs at a time (default: the number of cores)
+#   --manifest-only       write OUT_DIR/manifest.txt and stop
+#   --slurm               write OUT_DIR/study.sbatch (a job array) instead of running
+#   --stats-only          run nothing; statistics and figures of the finished runs
+# Run directories: OUT_DIR/EXPLORER-ties_TIES-impX-seedS, e.g. curious-ties_random-imp1-seed3.
+# A finished run (summary.json with "interrupted": false) is not run again, so the same
+# command with more seeds extends a study. Statistics: OUT_DIR/study.md and study.json
+# (scripts/study_stats.py); figures: OUT_DIR/figures/ties_TIES-impX/; logs: OUT_DIR/logs/.
+# Exit: 0, 1 when a run failed or is unfinished, 2 on bad arguments.
 set -euo pipefail
-BUILD=${1:-build}
-OUT=${2:-runs/single-arm-study}
-SEEDS=${SEEDS:-"1 2 3 4 5"}
-mkdir -p "$OUT"
+PROG=single_arm_study
+# shellcheck source=study_lib.sh source-path=SCRIPTDIR
+source "$(dirname "${BASH_SOURCE[0]}")/study_lib.sh"
 
-jobs=()
-for seed in $SEEDS; do
-  jobs+=("curious $seed 4000")
-  jobs+=("least-tried $seed 20000 --until-covered")
-  jobs+=("random $seed 20000 --until-covered")
+SEED_SPEC=10
+explorers_spec="curious least-tried random"
+imperfection_spec=1
+transitions=4000
+cap=20000
+positional=()
+while (($#)); do
+  case $1 in
+    --explorers) need_value "$@"; explorers_spec=$2; shift 2 ;;
+    --imperfection) need_value "$@"; imperfection_spec=$2; shift 2 ;;
+    --transitions) need_value "$@"; transitions=$(parse_count "$1" "$2") || exit 2; shift 2 ;;
+    --cap) need_value "$@"; cap=$(parse_count "$1" "$2") || exit 2; shift 2 ;;
+    -h | --help) print_usage "$0"; exit 0 ;;
+    --) shift; positional+=("$@"); break ;;
+    -*)
+      if common_option "$@"; then shift "$CONSUMED"; else usage_error "unknown option $1"; fi ;;
+    *) positional+=("$1"); shift ;;
+  esac
 done
-printf '%s\n' "${jobs[@]}" | xargs -P 2 -L 1 bash -c '
-  explorer=$0 seed=$1 n=$2 extra=${3:-}
-  dir='"$OUT"'/$explorer-seed$seed
-  '"$BUILD"'/curious explore --experiment single-arm --explorer $explorer --seed $seed \
-    --transitions $n $extra --out $dir --overwrite --no-progress >/dev/null || exit 255
-  echo "done $dir"'
+((${#positional[@]} == 2)) || usage_error "usage: single_arm_study.sh [options] BUILD_DIR OUT_DIR (--help)"
+parse_seeds "$SEED_SPEC"
+parse_choices --explorers "$explorers_spec" curious least-tried random
+explorers=("${CHOICES[@]}")
+parse_choices --ties "$TIES_SPEC" random index
+ties_rules=("${CHOICES[@]}")
+parse_imperfections "$imperfection_spec"
 
-"$BUILD/curious" report "$OUT"/*-seed* --out "$OUT/figures" >/dev/null
-/usr/bin/python3 - "$OUT" <<'PY'
-import json, pathlib, statistics, sys
-out = pathlib.Path(sys.argv[1])
-rows = {}
-for summary in sorted(out.glob("*-seed*/summary.json")):
-    s = json.loads(summary.read_text())
-    rows.setdefault(s["explorer"], []).append(s)
-print("| explorer | seeds | first full coverage (per seed) | median | wall s per 1000 transitions |")
-print("|---|---|---|---|---|")
-for explorer, runs in rows.items():
-    firsts = [r["first_full_coverage"] for r in runs]
-    known = [f for f in firsts if f is not None]
-    median = statistics.median(known) if len(known) == len(firsts) else None
-    speed = statistics.median(1000 * r["wall_seconds"] / r["transitions"] for r in runs)
-    cells = ", ".join(str(f) if f is not None else ">%d" % r["transitions"] for f, r in zip(firsts, runs))
-    print(f"| {explorer} | {len(runs)} | {cells} | {median} | {speed:.1f} |")
-PY
+study_init "${positional[0]}" "${positional[1]}"
+for ties in "${ties_rules[@]}"; do
+  for imp in "${IMPERFECTIONS[@]}"; do
+    group="ties_$ties-imp$imp"
+    for seed in "${SEEDS[@]}"; do
+      for explorer in "${explorers[@]}"; do
+        if [[ $explorer == curious ]]; then
+          length=(--transitions "$transitions")
+        else
+          length=(--transitions "$cap" --until-covered)
+        fi
+        add_run "$group" "$explorer-$group-seed$seed" --experiment single-arm \
+          --explorer "$explorer" --seed "$seed" "${length[@]}" --ties "$ties" \
+          --imperfection "$imp"
+      done
+    done
+  done
+done
+study_finish single-arm --cap "$cap"

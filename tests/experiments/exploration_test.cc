@@ -193,3 +193,120 @@ TEST(Exploration, AnySampleSetCanReplaceTheLattice) {
 
 }  // namespace
 }  // namespace curious::experiments
+
+namespace curious::experiments {
+namespace {
+
+// The start time of every transition of one agent, from its transitions_<agent>.csv.
+std::vector<std::string> start_times(const fs::path& csv_path) {
+  std::ifstream csv(csv_path);
+  std::string line;
+  std::getline(csv, line);  // header
+  std::vector<std::string> starts;
+  while (std::getline(csv, line)) {
+    std::stringstream fields(line);
+    std::string field;
+    for (int column = 0; column <= 5; ++column) std::getline(fields, field, ',');
+    starts.push_back(field);  // start_robot_s
+  }
+  return starts;
+}
+
+nlohmann::json explore_table(const fs::path& dir, Schedule schedule, int transitions) {
+  Rig rig = make_icub_rig({.scene = Scene::kTable, .seed = 2});
+  ExplorationOptions options;
+  options.experiment = "table";
+  options.transitions = transitions;
+  options.seed = 2;
+  options.schedule = schedule;
+  options.out_dir = dir.string();
+  return run_exploration(rig, table_agents(), options).summary;
+}
+
+TEST(Exploration, EveryAgentMakesItsOwnTransitionsInLockstep) {
+  const fs::path dir = fresh_dir("table_lockstep");
+  const auto summary = explore_table(dir, Schedule::kLockstep, 6);
+  EXPECT_EQ(summary["transitions"], 6);
+  EXPECT_EQ(summary["schedule"], "lockstep");
+  EXPECT_EQ(summary["tie_rule"], "random");
+  std::vector<std::vector<std::string>> starts;
+  for (const char* name : {"torso", "left_arm", "right_arm"}) {
+    const auto& agent = summary["agents"][name];
+    EXPECT_EQ(agent["transitions"], 6) << name;
+    ASSERT_TRUE(agent["finished_robot_s"].is_number()) << name;
+    EXPECT_LE(agent["finished_robot_s"].get<double>(), summary["robot_seconds"].get<double>());
+    starts.push_back(start_times(dir / (std::string("transitions_") + name + ".csv")));
+    ASSERT_EQ(starts.back().size(), 6u) << name;
+  }
+  // All three start each action together, after all three have ended the previous one.
+  EXPECT_EQ(starts[0], starts[1]);
+  EXPECT_EQ(starts[0], starts[2]);
+  // The run ends when the last agent ends its last action.
+  double last = 0.0;
+  for (const char* name : {"torso", "left_arm", "right_arm"}) {
+    last = std::max(last, summary["agents"][name]["finished_robot_s"].get<double>());
+  }
+  EXPECT_NEAR(last, summary["robot_seconds"].get<double>(), 1e-6);
+}
+
+TEST(Exploration, AsyncAgentsStartWhenTheirOwnActionEnds) {
+  const fs::path dir = fresh_dir("table_async");
+  const auto summary = explore_table(dir, Schedule::kAsync, 6);
+  EXPECT_EQ(summary["schedule"], "async");
+  const auto torso = start_times(dir / "transitions_torso.csv");
+  const auto arm = start_times(dir / "transitions_right_arm.csv");
+  ASSERT_EQ(torso.size(), 6u);
+  ASSERT_EQ(arm.size(), 6u);
+  EXPECT_EQ(torso[0], arm[0]);  // all start at the beginning
+  EXPECT_NE(torso, arm);        // then each goes at its own pace
+}
+
+TEST(Exploration, ArmsWithTheSameSamplesShareOneGraphAndItIsRecorded) {
+  const fs::path dir = fresh_dir("table_graphs");
+  const auto summary = explore_table(dir, Schedule::kLockstep, 2);
+  const auto left = agent::load_model((dir / "model_left_arm.json").string());
+  const auto right = agent::load_model((dir / "model_right_arm.json").string());
+  const auto torso = agent::load_model((dir / "model_torso.json").string());
+  EXPECT_EQ(left.space().tie_rule(), agent::TieRule::kRandom);
+  EXPECT_EQ(left.space().tie_seed(), tie_seed_for_run(2));
+  EXPECT_EQ(torso.space().tie_seed(), tie_seed_for_run(2));
+  int in_degree_sum_check = 0;
+  for (int s = 0; s < 81; ++s) {
+    for (int a = 0; a < 16; ++a) {
+      ASSERT_EQ(left.space().goal(s, a), right.space().goal(s, a));
+      in_degree_sum_check += left.space().goal(s, a) >= 0;
+    }
+  }
+  EXPECT_EQ(in_degree_sum_check, 1296);
+  const auto& graph = summary["agents"]["right_arm"]["graph"];
+  const agent::GraphShape shape = right.space().graph_shape();
+  EXPECT_EQ(graph["in_degree_min"], shape.in_degree_min);
+  EXPECT_EQ(graph["in_degree_max"], shape.in_degree_max);
+  EXPECT_EQ(graph["without_reverse"], shape.without_reverse);
+  // Random ties leave no state as starved as the index rule's least-reached (4 incoming
+  // actions); the most-reached still collect about 40, as the lattice's geometry implies.
+  EXPECT_GT(shape.in_degree_min, 4);
+}
+
+TEST(Exploration, TheIndexRuleGivesTheEarlierGraph) {
+  const fs::path dir = fresh_dir("run_index_ties");
+  Rig rig = make_icub_rig({.scene = Scene::kAlone});
+  ExplorationOptions options;
+  options.experiment = "single-arm";
+  options.transitions = 3;
+  options.ties = agent::TieRule::kIndex;
+  options.out_dir = dir.string();
+  const auto summary = run_exploration(rig, {single_arm_agent()}, options).summary;
+  EXPECT_EQ(summary["tie_rule"], "index");
+  EXPECT_EQ(summary["graph"]["in_degree_min"], 4);
+  EXPECT_EQ(summary["graph"]["in_degree_max"], 39);
+  const auto loaded = agent::load_model((dir / "model.json").string());
+  const auto reference =
+      agent::StateSpace::lattice(4, {0.25, 0.5, 0.75}, {-1, agent::TieRule::kIndex, 0});
+  for (int s = 0; s < 81; ++s) {
+    for (int a = 0; a < 16; ++a) ASSERT_EQ(loaded.space().goal(s, a), reference.goal(s, a));
+  }
+}
+
+}  // namespace
+}  // namespace curious::experiments

@@ -246,12 +246,12 @@ TEST(PlanTrials, ClearErrors) {
   {
     std::ifstream in(arm_run() / "model.json");
     nlohmann::json j = nlohmann::json::parse(in);
-    j["version"] = 2;
+    j["version"] = 3;
     std::ofstream((future / "model.json").string()) << j.dump(1);
   }
   options.run_dir = future.string();
   expect_error(options, (future / "model.json").string());
-  expect_error(options, "version 2");
+  expect_error(options, "version 3");
 }
 
 struct ArmValidity {
@@ -261,7 +261,7 @@ struct ArmValidity {
 };
 
 ArmValidity arm_validity(Scene scene) {
-  ArmValidity v{make_icub_rig({scene, 1, "", robot::Pacing::kAsFastAsPossible, ""}), {}, {}};
+  ArmValidity v{make_icub_rig({.scene = scene}), {}, {}};
   const auto& controller = *v.rig.controller;
   for (const auto& name : single_arm_agent().learned_joints) {
     v.joints.push_back(v.rig.robot->joint_index(name));

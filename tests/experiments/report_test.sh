@@ -1,14 +1,18 @@
 #!/usr/bin/env bash
-# Test of scripts/report.py on fake runs from scripts/make_fake_run.py (no real run needed).
+# Test of scripts/report.py and scripts/interest.py on fake runs from scripts/make_fake_run.py
+# (no real run needed).
 #   bash tests/experiments/report_test.sh SOURCE_DIR
 # Checks that every expected figure is written and is a PNG, that stdout lists exactly the
-# PNGs written, and that bad input exits 2 with one line on stderr and no traceback.
+# PNGs written, that runs of different tie rules are separate groups, that interest.py
+# prints its table, spike and correlation lines (and --json, --aggregate), and that bad
+# input exits 2 with one line on stderr and no traceback.
 set -u
 
 SRC=${1:?usage: report_test.sh SOURCE_DIR}
 PY=/usr/bin/python3  # Debian's interpreter, the one with matplotlib and numpy
 REPORT="$SRC/scripts/report.py"
 FAKE="$SRC/scripts/make_fake_run.py"
+INTEREST="$SRC/scripts/interest.py"
 TMP=$(mktemp -d "${TMPDIR:-/tmp}/report_test.XXXXXX")
 trap 'rm -rf "$TMP"' EXIT
 
@@ -90,6 +94,7 @@ fake lt1 --explorer least-tried --seed 1 --transitions 1500
 fake lt2 --explorer least-tried --seed 2 --transitions 1200
 fake table1 --experiment table --explorer curious --seed 1 --transitions 600
 fake table2 --experiment table --explorer random --seed 2 --transitions 600
+fake tie1 --explorer curious --seed 3 --transitions 1500 --tie-rule random --imperfection 0
 
 # ---------------------------------------------------------------- figures
 if run_ok single "$TMP/curious1"; then
@@ -113,6 +118,31 @@ if run_ok compare-mixed "$TMP/curious1" "$TMP/random1" "$TMP/table1" "$TMP/table
   expect_figures compare-mixed "$TMP/compare-mixed" "$OUT" "${COMPARE_FIGS[@]}" \
     near_table_compare.png
 fi
+
+# Runs of another tie rule / imperfection are a group of their own, labelled by what differs.
+# groups_of RUN_DIR...: report.py's comparison groups, "label xN; ..."
+groups_of() {
+  "$PY" - "$REPORT" "$@" 2>&1 <<'EOF'
+import importlib.util, sys
+spec = importlib.util.spec_from_file_location("report", sys.argv[1])
+report = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(report)
+groups = report.by_explorer([report.Run(d) for d in sys.argv[2:]])
+print("; ".join("%s x%d" % (g.label, len(rs)) for g, rs in groups.items()))
+EOF
+}
+if run_ok compare-ties "$TMP/curious1" "$TMP/curious2" "$TMP/tie1" "$TMP/random1" \
+    --out "$TMP/compare-ties"; then
+  expect_figures compare-ties "$TMP/compare-ties" "$OUT" "${COMPARE_FIGS[@]}"
+fi
+labels=$(groups_of "$TMP/curious1" "$TMP/curious2" "$TMP/tie1" "$TMP/random1")
+want="curious (AC) (ties index, imperfection 1) x2; curious (AC) (ties random, imperfection 0) x1; random (RAND) (ties index, imperfection 1) x1"
+if [[ "$labels" == "$want" ]]; then pass "compare-ties groups: $labels"
+else fail "compare-ties groups: [$labels], expected [$want]"; fi
+labels=$(groups_of "$TMP/curious1" "$TMP/curious2" "$TMP/random1")
+want="curious (AC) x2; random (RAND) x1"
+if [[ "$labels" == "$want" ]]; then pass "compare-same groups: $labels"
+else fail "compare-same groups: [$labels], expected [$want]"; fi
 
 # A model where nothing was deflected: mdp.png must still be drawn.
 cp -r "$TMP/curious2" "$TMP/boring"
@@ -185,6 +215,64 @@ expect_error compare-no-out "--out" "$TMP/curious1" "$TMP/random1"
 expect_error out-parent-missing "parent directory does not exist" \
   "$TMP/curious1" "$TMP/random1" --out "$TMP/no/such/dir"
 expect_error no-args "RUN_DIR"
+
+# ---------------------------------------------------------------- interest.py
+SPIKE='^  spikes: ([0-2]{4}->[0-2]{4} \([0-9]+, (deflected|surprising|varying|plain)\)(, |$)){5}'
+CORR='correlation of tries with 1/in-degree of the goal: Pearson (-?[0-9.]+|n/a), Spearman (-?[0-9.]+|n/a)$'
+"$PY" "$INTEREST" "$TMP/curious1" "$TMP/tie1" "$TMP/table1" --json "$TMP/interest.json" \
+  >"$TMP/out" 2>"$TMP/err"
+rc=$?
+if ((rc != 0)) || [[ -s "$TMP/err" ]]; then
+  fail "interest: exit $rc, stderr: $(head -c 2000 "$TMP/err")"
+elif (($(grep -c '^| curious1 | right_arm | ' "$TMP/out") != 1)) \
+    || (($(grep -c '^| table1 | ' "$TMP/out") != 2)); then
+  fail "interest: table rows missing: $(cat "$TMP/out")"
+elif (($(grep -cE "$SPIKE" "$TMP/out") != 4)) || (($(grep -cE "$CORR" "$TMP/out") != 4)) \
+    || (($(grep -cE '^  percentiles: deflected ' "$TMP/out") != 4)); then
+  fail "interest: expected 4 spike, correlation and percentile lines: $(cat "$TMP/out")"
+elif ! "$PY" -c 'import json, sys
+d = json.load(open(sys.argv[1]))
+r = d["runs"]
+assert len(r) == 4 and [x["tie_rule"] for x in r] == ["index", "random", "index", "index"]
+assert all(len(x["spikes"]) == 5 and "pearson" in x["correlation_tries_inverse_in_degree"] for x in r)' \
+    "$TMP/interest.json" 2>"$TMP/err"; then
+  fail "interest --json: $(head -c 2000 "$TMP/err")"
+else
+  pass "interest: table, spikes, correlations, percentiles, --json"
+fi
+"$PY" "$INTEREST" --aggregate "$TMP/curious1" "$TMP/curious2" "$TMP/tie1" "$TMP/random1" \
+  >"$TMP/out" 2>"$TMP/err"
+rc=$?
+if ((rc != 0)) || [[ -s "$TMP/err" ]]; then
+  fail "interest --aggregate: exit $rc, stderr: $(head -c 2000 "$TMP/err")"
+elif ! grep -qE '^\| curious \| index \| 1 \| right_arm \| 2 \| 1500 \| ' "$TMP/out" \
+    || ! grep -qE '^\| curious \| random \| 0 \| right_arm \| 1 \| ' "$TMP/out" \
+    || ! grep -qE '^\| random \| index \| 1 \| right_arm \| 1 \| ' "$TMP/out"; then
+  fail "interest --aggregate: groups missing: $(cat "$TMP/out")"
+else
+  pass "interest --aggregate: 3 groups"
+fi
+
+# interest_error NAME PATTERN ARGS...: exit 2, nothing on stdout, one stderr line
+# "interest: ..." matching PATTERN, no traceback.
+interest_error() {
+  local name=$1 pattern=$2; shift 2
+  "$PY" "$INTEREST" "$@" >"$TMP/out" 2>"$TMP/err"
+  local rc=$? lines
+  lines=$(wc -l <"$TMP/err")
+  if ((rc != 2)) || ((lines != 1)) || [[ -s "$TMP/out" ]] || grep -q Traceback "$TMP/err" \
+      || ! grep -qE -- "^interest: .*$pattern" "$TMP/err"; then
+    fail "interest $name: exit $rc, $lines stderr lines: $(head -c 2000 "$TMP/err")"
+  else
+    pass "interest $name: $(cat "$TMP/err")"
+  fi
+}
+interest_error missing-dir "nope: no such directory" "$TMP/curious1" "$TMP/nope"
+interest_error missing-summary "empty/summary.json: missing" "$TMP/empty"
+interest_error malformed-json "malformed/summary.json: not valid JSON" "$TMP/malformed"
+interest_error missing-model "nomodel/model.json: missing" "$TMP/nomodel"
+interest_error missing-field "nofield/summary.json: missing field 'tries'" "$TMP/nofield"
+interest_error no-args "usage"
 
 if ((failures)); then
   echo "$failures check(s) failed" >&2

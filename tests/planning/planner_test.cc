@@ -138,7 +138,8 @@ TEST(PlannerTest, ExecutionFollowsWhereTheRobotActuallyEnds) {
 TEST(PlannerTest, GraphReportsAGoalNoActionLeadsTo) {
   // k = 1 on {0, 0.1, 0.2, 1.0}: 0 -> 1, 1 -> 0 (tie with 2, lower index), 2 -> 1, 3 -> 2.
   // No action intends to reach 3.
-  const StateSpace space = StateSpace::from_samples({{0.0}, {0.1}, {0.2}, {1.0}}, 1);
+  const StateSpace space = StateSpace::from_samples(
+      {{0.0}, {0.1}, {0.2}, {1.0}}, agent::Connectivity{1, agent::TieRule::kIndex, 0});
   GraphPlanner graph(space);
   graph.plan(3);
   for (int s = 0; s < 3; ++s) {
