@@ -102,7 +102,11 @@ SimRobot::SimRobot(const SimRobotConfig& config)
           servo_compliance + config.cable_compliance_scale *
                                  (1.0 / config.cable_stiffness_nm_per_rad - servo_compliance);
       if (!(compliance > 0.0)) fail("has a cable no softer than rigid at this compliance scale");
-      servo.cable_stiffness_nm_per_rad = 1.0 / compliance;
+      // At scale 1 the configured stiffness itself, not its round trip through 1/x, so
+      // default runs stay bit-identical to those made before the scale existed.
+      servo.cable_stiffness_nm_per_rad = config.cable_compliance_scale == 1.0
+                                             ? config.cable_stiffness_nm_per_rad
+                                             : 1.0 / compliance;
     }
     servos_.push_back(servo);
     joint_specs_.push_back({joint_name, servo.lower_rad * kDegPerRad, servo.upper_rad * kDegPerRad,
