@@ -59,11 +59,13 @@ void shuffle(std::vector<int>& values, std::mt19937_64& rng) {
 }
 
 // The k goals of state s given squared distances to every sample, nearest first.
-// `order` is scratch space. Equal distances are ordered by index; under kRandom the
-// candidates that tie with the k-th nearest are first drawn at random for the places
-// they compete for.
+// `order` is scratch space. Equal distances are ordered by index; unless the rule is
+// kIndex, the candidates that tie with the k-th nearest are drawn at random for the
+// places they compete for, those for which `preferred` holds first.
+template <typename Preferred>
 void nearest_goals(int s, int k, const std::vector<double>& distance, TieRule rule,
-                   std::mt19937_64& rng, std::vector<int>& order, int* goals_out) {
+                   std::mt19937_64& rng, std::vector<int>& order, int* goals_out,
+                   Preferred preferred) {
   const int m = static_cast<int>(distance.size());
   order.clear();
   for (int j = 0; j < m; ++j) {
@@ -80,26 +82,39 @@ void nearest_goals(int s, int k, const std::vector<double>& distance, TieRule ru
   const double last = distance[order[k - 1]];
   int closer = 0;  // places won outright, not by a tie
   while (closer < k && !ties_with(distance[order[closer]], last)) ++closer;
-  std::vector<int> tied;
+  std::vector<int> first, rest;
   for (int j = 0; j < m; ++j) {
-    if (j != s && ties_with(distance[j], last)) tied.push_back(j);
+    if (j != s && ties_with(distance[j], last)) (preferred(j) ? first : rest).push_back(j);
   }
-  shuffle(tied, rng);
-  tied.resize(k - closer);
-  std::sort(tied.begin(), tied.end(), by_distance_then_index);
+  shuffle(first, rng);
+  shuffle(rest, rng);
+  first.insert(first.end(), rest.begin(), rest.end());
+  first.resize(k - closer);
+  std::sort(first.begin(), first.end(), by_distance_then_index);
   std::copy(order.begin(), order.begin() + closer, goals_out);
-  std::copy(tied.begin(), tied.end(), goals_out + closer);
+  std::copy(first.begin(), first.end(), goals_out + closer);
 }
 
 }  // namespace
 
-const char* tie_rule_name(TieRule rule) { return rule == TieRule::kIndex ? "index" : "random"; }
+const char* tie_rule_name(TieRule rule) {
+  switch (rule) {
+    case TieRule::kIndex:
+      return "index";
+    case TieRule::kReciprocal:
+      return "reciprocal";
+    case TieRule::kRandom:
+      break;
+  }
+  return "random";
+}
 
 TieRule parse_tie_rule(std::string_view name) {
   if (name == "random") return TieRule::kRandom;
   if (name == "index") return TieRule::kIndex;
+  if (name == "reciprocal") return TieRule::kReciprocal;
   throw std::invalid_argument("unknown tie rule '" + std::string(name) +
-                              "' (known: random, index)");
+                              "' (known: random, index, reciprocal)");
 }
 
 StateSpace StateSpace::lattice(int dims, const std::vector<double>& fractions,
@@ -177,10 +192,22 @@ StateSpace StateSpace::from_samples(const std::vector<std::vector<double>>& samp
   // One generator for the whole graph, drawn in state order: the graph depends on the
   // samples, k and tie_seed alone.
   std::mt19937_64 rng(connectivity.tie_seed);
-  for (int s = 0; s < m; ++s) {
+  // kReciprocal fills states in a random order (an index order would favour low indices
+  // again) and prefers candidates already filled with an action back to s.
+  std::vector<int> fill_order(m);
+  for (int s = 0; s < m; ++s) fill_order[s] = s;
+  std::vector<char> filled(m, 0);
+  const bool reciprocal = connectivity.ties == TieRule::kReciprocal;
+  if (reciprocal) shuffle(fill_order, rng);
+  for (int s : fill_order) {
     for (int j = 0; j < m; ++j) distance[j] = squared_distance(space.sample(s), space.sample(j));
-    nearest_goals(s, k, distance, connectivity.ties, rng, order,
-                  space.goals_.data() + static_cast<size_t>(s) * k);
+    int* goals = space.goals_.data() + static_cast<size_t>(s) * k;
+    nearest_goals(s, k, distance, connectivity.ties, rng, order, goals, [&](int j) {
+      if (!reciprocal || !filled[j]) return false;
+      const int* back = space.goals_.data() + static_cast<size_t>(j) * k;
+      return std::find(back, back + k, s) != back + k;
+    });
+    filled[s] = 1;
   }
   return space;
 }

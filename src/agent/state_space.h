@@ -35,9 +35,14 @@ enum class TieRule {
   // states collect up to ten times the incoming actions of high-index ones). Kept to
   // compare with earlier results.
   kIndex,
+  // Like kRandom, but a candidate that already has an action back to the state is taken
+  // first, with states filled in a random order: as many actions as the ties allow get a
+  // reverse action. (Not all can: a lattice corner's farthest goals do not have the
+  // corner among their own k nearest.)
+  kReciprocal,
 };
 
-// "random" or "index".
+// "random", "index" or "reciprocal".
 const char* tie_rule_name(TieRule rule);
 // The inverse of tie_rule_name; anything else throws std::invalid_argument naming both.
 TieRule parse_tie_rule(std::string_view name);

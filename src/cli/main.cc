@@ -15,6 +15,7 @@
 #include "experiments/demo.h"
 #include "experiments/exploration.h"
 #include "experiments/figure_scripts.h"
+#include "experiments/graph_study.h"
 #include "experiments/icub_rig.h"
 #include "experiments/near_table.h"
 #include "experiments/physics_bench.h"
@@ -110,8 +111,9 @@ int main(int argc, char** argv) {
   double imperfection = 1.0;
   explore
       ->add_option("--ties", ties,
-                   "how equidistant goals are chosen: random (default) or index (lower first)")
-      ->check(CLI::IsMember({"random", "index"}));
+                   "how equidistant goals are chosen: random (default), index (lower first) or "
+                   "reciprocal (random, reverse actions first)")
+      ->check(CLI::IsMember({"random", "index", "reciprocal"}));
   explore
       ->add_option("--schedule", schedule,
                    "table: lockstep (default; all agents start together) or async")
@@ -174,6 +176,20 @@ int main(int argc, char** argv) {
   compare->add_option("--trials", compare_options.trials, "start/goal pairs")->check(kPositive);
   compare->add_option("--seed", compare_options.seed, "random seed")->check(kSeed);
   compare->add_option("--out", compare_out, "directory for planners.md, .json, .png")->required();
+
+  // graph
+  auto* graph = app.add_subcommand(
+      "graph", "the state graph's shape and idealised coverage (no robot), as JSON, per seed");
+  experiments::GraphStudyOptions graph_options;
+  std::string graph_ties = "random";
+  int graph_seeds = 10;
+  graph->add_option("--samples", graph_options.samples_path, "a sample file instead of the lattice")
+      ->check(CLI::ExistingFile);
+  graph->add_option("--dims", graph_options.dims, "lattice dimensions (default 4, the arm)")
+      ->check(CLI::Range(1, 5));  // 3^5 states, 7776 state-actions: seconds
+  graph->add_option("--ties", graph_ties, "random, index or reciprocal")
+      ->check(CLI::IsMember({"random", "index", "reciprocal"}));
+  graph->add_option("--seeds", graph_seeds, "seeds 1..N (default 10)")->check(kPositive);
 
   // A first word that is neither an option nor a command is a mistyped command.
   if (argc > 1 && argv[1][0] != '-') {
@@ -285,6 +301,14 @@ int main(int argc, char** argv) {
       return result.interrupted ? 130 : 0;
     }
     if (*report) return run_report(report_dirs, figures_dir);
+    if (*graph) {
+      graph_options.ties = agent::parse_tie_rule(graph_ties);
+      graph_options.seeds.clear();
+      for (int seed = 1; seed <= graph_seeds; ++seed) graph_options.seeds.push_back(seed);
+      const auto runs = experiments::run_graph_study(graph_options);
+      std::cout << experiments::graph_study_to_json(graph_options, runs).dump(1) << "\n";
+      return 0;
+    }
     if (*plan) {
       plan_options.models_dir = model_dir;
       std::cout << experiments::run_plan_trials(plan_options).dump(1) << "\n";

@@ -12,6 +12,7 @@ add_library(curious_experiments
   near_table.cc
   plan_validity.cc
   plan_trials.cc
+  graph_study.cc
 )
 target_include_directories(curious_experiments PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_definitions(curious_experiments PRIVATE

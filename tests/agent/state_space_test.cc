@@ -239,7 +239,28 @@ TEST(StateSpaceTest, TheRandomRuleIsUnbiasedUnderMirroring) {
   // that an unbiased rule exceeds 5 anywhere is about 324 * 6e-7, 2e-4. The index rule
   // misses by far more: its gaps are fixed, up to 35 actions.
   EXPECT_LT(worst_mirror_gap_in_standard_errors(TieRule::kRandom, 300), 5.0);
+  EXPECT_LT(worst_mirror_gap_in_standard_errors(TieRule::kReciprocal, 300), 5.0);
   EXPECT_GT(worst_mirror_gap_in_standard_errors(TieRule::kIndex, 300), 5.0);
+}
+
+TEST(StateSpaceTest, TheReciprocalRuleGivesMoreActionsAReverse) {
+  // Ties decide only some places, so some actions stay one-way under any rule; preferring
+  // candidates with an action back leaves fewer of them on every seed (measured: about
+  // 223 of 1296 against 281 at random and 308 by index).
+  const Connectivity index{-1, TieRule::kIndex, 0};
+  const int by_index =
+      StateSpace::lattice(4, {0.25, 0.5, 0.75}, index).graph_shape().without_reverse;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const StateSpace reciprocal =
+        StateSpace::lattice(4, {0.25, 0.5, 0.75}, {-1, TieRule::kReciprocal, seed});
+    const StateSpace random =
+        StateSpace::lattice(4, {0.25, 0.5, 0.75}, {-1, TieRule::kRandom, seed});
+    EXPECT_LT(reciprocal.graph_shape().without_reverse, random.graph_shape().without_reverse)
+        << "seed " << seed;
+    EXPECT_LT(reciprocal.graph_shape().without_reverse, by_index) << "seed " << seed;
+    EXPECT_EQ(goals_of(reciprocal), goals_of(StateSpace::lattice(
+                                        4, {0.25, 0.5, 0.75}, {-1, TieRule::kReciprocal, seed})));
+  }
 }
 
 TEST(StateSpaceTest, GivenGoalsAreTakenAsTheyAreAndChecked) {
@@ -263,6 +284,8 @@ TEST(StateSpaceTest, GivenGoalsAreTakenAsTheyAreAndChecked) {
 TEST(StateSpaceTest, TieRulesHaveNames) {
   EXPECT_EQ(parse_tie_rule("random"), TieRule::kRandom);
   EXPECT_EQ(parse_tie_rule("index"), TieRule::kIndex);
+  EXPECT_EQ(parse_tie_rule("reciprocal"), TieRule::kReciprocal);
+  EXPECT_STREQ(tie_rule_name(TieRule::kReciprocal), "reciprocal");
   EXPECT_STREQ(tie_rule_name(TieRule::kIndex), "index");
   EXPECT_THROW(parse_tie_rule("lowest"), std::invalid_argument);
 }

@@ -51,6 +51,16 @@ refuses "cannot load model" --models "$TMP/models" demo
 refuses "models" --models "$TMP/nowhere" demo
 refuses "run" render "$TMP/no-run"
 refuses "report" report "$TMP/no-run"
+refuses "ties" explore --ties lowest --out "$TMP/a"
+refuses "schedule" explore --experiment table --schedule together --out "$TMP/a"
+refuses "imperfection" explore --imperfection 11 --out "$TMP/a"
+refuses "imperfection" explore --imperfection -1 --out "$TMP/a"
+refuses "imperfection" explore --imperfection nan --out "$TMP/a"
+refuses "ties" graph --ties lowest
+refuses "seeds" graph --seeds 0
+refuses "samples" graph --samples "$TMP/no-samples.txt"
+printf '0.5 0.5\n0.5\n' >"$TMP/bad-samples.txt"
+refuses "bad-samples.txt:2" graph --samples "$TMP/bad-samples.txt"
 [ -e "$TMP/a" ] && { echo "FAIL: a refused run created its directory"; failures=$((failures + 1)); }
 
 # A trailing slash names the same directory.

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "agent/model_io.h"
+#include "experiments/graph_study.h"
 
 namespace curious::experiments {
 namespace {
@@ -306,6 +307,40 @@ TEST(Exploration, TheIndexRuleGivesTheEarlierGraph) {
   for (int s = 0; s < 81; ++s) {
     for (int a = 0; a < 16; ++a) ASSERT_EQ(loaded.space().goal(s, a), reference.goal(s, a));
   }
+}
+
+}  // namespace
+}  // namespace curious::experiments
+
+namespace curious::experiments {
+namespace {
+
+TEST(GraphStudy, TheIndexRulesGraphAloneMakesLeastTriedSlow) {
+  // The review's finding, without the robot: on the index rule's lopsided graph
+  // least-tried needs about ten times curious's transitions (on the robot: 0.105), on
+  // random ties about twice (0.56). So that ratio measures the graph, not the robot.
+  GraphStudyOptions options;
+  options.seeds = {1, 2};
+  for (agent::TieRule rule : {agent::TieRule::kIndex, agent::TieRule::kRandom}) {
+    options.ties = rule;
+    for (const GraphStudyRun& run : run_graph_study(options)) {
+      ASSERT_GT(run.curious_coverage, 0);
+      ASSERT_GT(run.least_tried_coverage, 0);
+      const double ratio = static_cast<double>(run.curious_coverage) / run.least_tried_coverage;
+      if (rule == agent::TieRule::kIndex) {
+        EXPECT_LT(ratio, 0.2) << "seed " << run.seed;
+        EXPECT_EQ(run.shape.in_degree_min, 4);
+      } else {
+        EXPECT_GT(ratio, 0.4) << "seed " << run.seed;
+        EXPECT_GT(run.shape.in_degree_min, 4);
+      }
+    }
+  }
+  const auto json = graph_study_to_json(options, run_graph_study(options));
+  EXPECT_EQ(json["tie_rule"], "random");
+  EXPECT_EQ(json["runs"].size(), 2u);
+  options.seeds.clear();
+  EXPECT_THROW(run_graph_study(options), std::invalid_argument);
 }
 
 }  // namespace
