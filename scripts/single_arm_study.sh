@@ -8,7 +8,7 @@
 # Options:
 #   --seeds N | "LIST"    N: seeds 1..N (default 10); LIST: seeds and ranges, "1 4 7-9"
 #   --explorers "LIST"    of curious least-tried random (default all three)
-#   --ties "LIST"         state-graph tie rule(s): random, index, reciprocal (default random)
+#   --ties "LIST"         state-graph tie rule(s): random, index, reciprocal, balanced (default random)
 #   --imperfection "LIST" robot imperfection scale(s), e.g. "0 1 3" (default 1)
 #   --transitions N       curious run length (default 4000)
 #   --cap N               until-covered runs stop at N at the latest (default 20000)
@@ -49,7 +49,7 @@ done
 parse_seeds "$SEED_SPEC"
 parse_choices --explorers "$explorers_spec" curious least-tried random
 explorers=("${CHOICES[@]}")
-parse_choices --ties "$TIES_SPEC" random index reciprocal
+parse_choices --ties "$TIES_SPEC" random index reciprocal balanced
 ties_rules=("${CHOICES[@]}")
 parse_imperfections "$imperfection_spec"
 

@@ -8,7 +8,7 @@
 # Options:
 #   --seeds N | "LIST"    N: seeds 1..N (default 5); LIST: seeds and ranges, "1 4 7-9"
 #   --schedules "LIST"    of lockstep async (default both)
-#   --ties "LIST"         state-graph tie rule(s): random, index, reciprocal (default random)
+#   --ties "LIST"         state-graph tie rule(s): random, index, reciprocal, balanced (default random)
 #   --transitions N       transitions of each agent (default 18000)
 #   --jobs N              runs at a time (default: the number of cores)
 #   --manifest-only       write OUT_DIR/manifest.txt and stop
@@ -44,7 +44,7 @@ done
 parse_seeds "$SEED_SPEC"
 parse_choices --schedules "$schedules_spec" lockstep async
 schedules=("${CHOICES[@]}")
-parse_choices --ties "$TIES_SPEC" random index reciprocal
+parse_choices --ties "$TIES_SPEC" random index reciprocal balanced
 ties_rules=("${CHOICES[@]}")
 
 study_init "${positional[0]}" "${positional[1]}"

@@ -220,6 +220,7 @@ LoadedModel model_from_json(const json& j, const std::string& source) {
   if (!agent.is_string()) read.fail("'agent' must be a string");
   const int dims = read.integer(j, "dims");
   const int k = read.integer(j, "k");
+  if (k < 1) read.fail("'k' must be >= 1, got " + std::to_string(k));
 
   const json& samples_json = read.array(j, "samples");
   std::vector<std::vector<double>> samples;

@@ -61,11 +61,10 @@ void shuffle(std::vector<int>& values, std::mt19937_64& rng) {
 // The k goals of state s given squared distances to every sample, nearest first.
 // `order` is scratch space. Equal distances are ordered by index; unless the rule is
 // kIndex, the candidates that tie with the k-th nearest are drawn at random for the
-// places they compete for, those for which `preferred` holds first.
-template <typename Preferred>
+// places they compete for, those of lower `rank` first.
+template <typename Rank>
 void nearest_goals(int s, int k, const std::vector<double>& distance, TieRule rule,
-                   std::mt19937_64& rng, std::vector<int>& order, int* goals_out,
-                   Preferred preferred) {
+                   std::mt19937_64& rng, std::vector<int>& order, int* goals_out, Rank rank) {
   const int m = static_cast<int>(distance.size());
   order.clear();
   for (int j = 0; j < m; ++j) {
@@ -82,17 +81,18 @@ void nearest_goals(int s, int k, const std::vector<double>& distance, TieRule ru
   const double last = distance[order[k - 1]];
   int closer = 0;  // places won outright, not by a tie
   while (closer < k && !ties_with(distance[order[closer]], last)) ++closer;
-  std::vector<int> first, rest;
+  std::vector<int> tied;
   for (int j = 0; j < m; ++j) {
-    if (j != s && ties_with(distance[j], last)) (preferred(j) ? first : rest).push_back(j);
+    if (j != s && ties_with(distance[j], last)) tied.push_back(j);
   }
-  shuffle(first, rng);
-  shuffle(rest, rng);
-  first.insert(first.end(), rest.begin(), rest.end());
-  first.resize(k - closer);
-  std::sort(first.begin(), first.end(), by_distance_then_index);
+  // Shuffled, then stably ordered by rank: random among candidates of equal rank.
+  shuffle(tied, rng);
+  std::stable_sort(tied.begin(), tied.end(), [&](int a, int b) { return rank(a) < rank(b); });
+  tied.resize(k - closer);
+  // By index alone: their distances are equal up to rounding, which must not reorder them.
+  std::sort(tied.begin(), tied.end());
   std::copy(order.begin(), order.begin() + closer, goals_out);
-  std::copy(first.begin(), first.end(), goals_out + closer);
+  std::copy(tied.begin(), tied.end(), goals_out + closer);
 }
 
 }  // namespace
@@ -103,6 +103,8 @@ const char* tie_rule_name(TieRule rule) {
       return "index";
     case TieRule::kReciprocal:
       return "reciprocal";
+    case TieRule::kBalanced:
+      return "balanced";
     case TieRule::kRandom:
       break;
   }
@@ -113,8 +115,9 @@ TieRule parse_tie_rule(std::string_view name) {
   if (name == "random") return TieRule::kRandom;
   if (name == "index") return TieRule::kIndex;
   if (name == "reciprocal") return TieRule::kReciprocal;
+  if (name == "balanced") return TieRule::kBalanced;
   throw std::invalid_argument("unknown tie rule '" + std::string(name) +
-                              "' (known: random, index, reciprocal)");
+                              "' (known: random, index, reciprocal, balanced)");
 }
 
 StateSpace StateSpace::lattice(int dims, const std::vector<double>& fractions,
@@ -192,21 +195,24 @@ StateSpace StateSpace::from_samples(const std::vector<std::vector<double>>& samp
   // One generator for the whole graph, drawn in state order: the graph depends on the
   // samples, k and tie_seed alone.
   std::mt19937_64 rng(connectivity.tie_seed);
-  // kReciprocal fills states in a random order (an index order would favour low indices
-  // again) and prefers candidates already filled with an action back to s.
+  // kReciprocal and kBalanced fill states in a random order (an index order would favour
+  // low indices again) and rank candidates by what the states filled so far chose.
   std::vector<int> fill_order(m);
   for (int s = 0; s < m; ++s) fill_order[s] = s;
   std::vector<char> filled(m, 0);
-  const bool reciprocal = connectivity.ties == TieRule::kReciprocal;
-  if (reciprocal) shuffle(fill_order, rng);
+  std::vector<int> in_degree(m, 0);
+  const TieRule rule = connectivity.ties;
+  if (rule == TieRule::kReciprocal || rule == TieRule::kBalanced) shuffle(fill_order, rng);
   for (int s : fill_order) {
     for (int j = 0; j < m; ++j) distance[j] = squared_distance(space.sample(s), space.sample(j));
     int* goals = space.goals_.data() + static_cast<size_t>(s) * k;
-    nearest_goals(s, k, distance, connectivity.ties, rng, order, goals, [&](int j) {
-      if (!reciprocal || !filled[j]) return false;
+    nearest_goals(s, k, distance, rule, rng, order, goals, [&](int j) {
+      if (rule == TieRule::kBalanced) return in_degree[j];
+      if (rule != TieRule::kReciprocal || !filled[j]) return 1;
       const int* back = space.goals_.data() + static_cast<size_t>(j) * k;
-      return std::find(back, back + k, s) != back + k;
+      return std::find(back, back + k, s) != back + k ? 0 : 1;
     });
+    for (int a = 0; a < k; ++a) ++in_degree[goals[a]];
     filled[s] = 1;
   }
   return space;

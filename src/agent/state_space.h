@@ -40,9 +40,12 @@ enum class TieRule {
   // reverse action. (Not all can: a lattice corner's farthest goals do not have the
   // corner among their own k nearest.)
   kReciprocal,
+  // Like kRandom, but the candidate fewest states have chosen so far is taken first,
+  // states filled in a random order: incoming actions spread as evenly as the ties allow.
+  kBalanced,
 };
 
-// "random", "index" or "reciprocal".
+// "random", "index", "reciprocal" or "balanced".
 const char* tie_rule_name(TieRule rule);
 // The inverse of tie_rule_name; anything else throws std::invalid_argument naming both.
 TieRule parse_tie_rule(std::string_view name);
@@ -51,7 +54,7 @@ TieRule parse_tie_rule(std::string_view name);
 struct Connectivity {
   int k = -1;  // actions per state; -1 means 2^dims (a hypercube's vertex count)
   TieRule ties = TieRule::kRandom;
-  std::uint64_t tie_seed = 0;  // used by TieRule::kRandom only
+  std::uint64_t tie_seed = 0;  // used by every rule but kIndex
 };
 
 // The shape of a state graph: how evenly actions lead into states.
@@ -69,6 +72,7 @@ class StateSpace {
   // dims 3 gives 27 and 216.
   static StateSpace lattice(int dims, const std::vector<double>& fractions = {0.25, 0.5, 0.75},
                             const Connectivity& connectivity = {});
+  // The overloads taking k alone use the default rule: random ties from seed 0.
   static StateSpace lattice(int dims, const std::vector<double>& fractions, int k) {
     return lattice(dims, fractions, Connectivity{.k = k});
   }

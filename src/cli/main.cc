@@ -113,7 +113,7 @@ int main(int argc, char** argv) {
       ->add_option("--ties", ties,
                    "how equidistant goals are chosen: random (default), index (lower first) or "
                    "reciprocal (random, reverse actions first)")
-      ->check(CLI::IsMember({"random", "index", "reciprocal"}));
+      ->check(CLI::IsMember({"random", "index", "reciprocal", "balanced"}));
   explore
       ->add_option("--schedule", schedule,
                    "table: lockstep (default; all agents start together) or async")
@@ -187,8 +187,8 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   graph->add_option("--dims", graph_options.dims, "lattice dimensions (default 4, the arm)")
       ->check(CLI::Range(1, 5));  // 3^5 states, 7776 state-actions: seconds
-  graph->add_option("--ties", graph_ties, "random, index or reciprocal")
-      ->check(CLI::IsMember({"random", "index", "reciprocal"}));
+  graph->add_option("--ties", graph_ties, "random, index, reciprocal or balanced")
+      ->check(CLI::IsMember({"random", "index", "reciprocal", "balanced"}));
   graph->add_option("--seeds", graph_seeds, "seeds 1..N (default 10)")->check(kPositive);
 
   // A first word that is neither an option nor a command is a mistyped command.
@@ -284,9 +284,12 @@ int main(int argc, char** argv) {
         result = experiments::run_exploration(rig, {arm}, options);
       }
       const auto& s = result.summary;
-      std::cout << "explored " << s["transitions"] << " transitions in " << s["wall_seconds"]
-                << " s (" << s["robot_seconds"] << " s of robot time)\n";
       if (s.contains("agents")) {
+        int all = 0;
+        for (const auto& [name, agent] : s["agents"].items())
+          all += agent["transitions"].get<int>();
+        std::cout << "explored " << all << " transitions of " << s["agents"].size() << " agents in "
+                  << s["wall_seconds"] << " s (" << s["robot_seconds"] << " s of robot time)\n";
         for (const auto& [name, agent] : s["agents"].items()) {
           std::cout << "  " << name << ": " << agent["transitions"]
                     << " transitions, first full coverage at " << agent["first_full_coverage"];
@@ -295,6 +298,8 @@ int main(int argc, char** argv) {
           std::cout << "\n";
         }
       } else {
+        std::cout << "explored " << s["transitions"] << " transitions in " << s["wall_seconds"]
+                  << " s (" << s["robot_seconds"] << " s of robot time)\n";
         std::cout << "first full coverage at " << s["first_full_coverage"] << "\n";
       }
       std::cout << "run written to " << out_dir << "\n";

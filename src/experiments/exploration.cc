@@ -97,8 +97,7 @@ std::vector<AgentRun> make_agent_runs(const reactive::ReactiveController& contro
     const auto space = spec.samples_path.empty()
                            ? agent::StateSpace::lattice(dims, {0.25, 0.5, 0.75}, connectivity)
                            : agent::StateSpace::from_file(spec.samples_path, connectivity);
-    // Each agent draws from its own stream, derived from the run's seed.
-    const std::uint64_t seed = options.seed * 0x9E3779B97F4A7C15ull + i + 1;
+    const std::uint64_t seed = explorer_seed_for_run(options.seed, static_cast<int>(i));
     runs[i].agent = std::make_unique<PartAgent>(spec.name, controller, spec.part,
                                                 spec.learned_joints, space, options.explorer, seed);
   }
@@ -246,6 +245,11 @@ std::uint64_t tie_seed_for_run(std::uint64_t seed) {
   return mix(seed ^ 0x7469657300000000ull);
 }
 
+std::uint64_t explorer_seed_for_run(std::uint64_t seed, int agent) {
+  // Each agent draws from its own stream, derived from the run's seed.
+  return seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(agent) + 1;
+}
+
 ExplorationResult run_exploration(Rig& rig, const std::vector<AgentSpec>& specs,
                                   const ExplorationOptions& options, RunObserver* observer) {
   if (options.transitions <= 0) throw std::invalid_argument("--transitions must be positive");
@@ -321,7 +325,13 @@ ExplorationResult run_exploration(Rig& rig, const std::vector<AgentSpec>& specs,
       }
     }
   }
-  if (options.progress && interrupted) std::fprintf(stderr, "\ninterrupted\n");
+  if (options.progress) {
+    // A run that ends early (until_covered) or is stopped still ends the bar's line.
+    if (interrupted)
+      std::fprintf(stderr, "\ninterrupted\n");
+    else if (total < all_transitions)
+      std::fprintf(stderr, "\n");
+  }
   poses.flush();
 
   const double wall_s = wall_seconds();

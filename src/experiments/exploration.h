@@ -70,6 +70,8 @@ Schedule parse_schedule(const std::string& name);
 // the run's seed alone, apart from every explorer's generator, so every explorer run with
 // one seed gets the same graphs and agents with identical sample sets share one graph.
 std::uint64_t tie_seed_for_run(std::uint64_t seed);
+// The seed of agent `agent`'s explorer (0 for the first or only agent) in a run.
+std::uint64_t explorer_seed_for_run(std::uint64_t seed, int agent);
 
 struct ExplorationOptions {
   std::string experiment;  // written into summary.json

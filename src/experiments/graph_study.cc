@@ -40,8 +40,7 @@ std::vector<GraphStudyRun> run_graph_study(const GraphStudyOptions& options) {
         options.samples_path.empty()
             ? agent::StateSpace::lattice(options.dims, {0.25, 0.5, 0.75}, connectivity)
             : agent::StateSpace::from_file(options.samples_path, connectivity);
-    // The seed run_exploration gives its first (or only) agent.
-    const std::uint64_t explorer_seed = seed * 0x9E3779B97F4A7C15ull + 1;
+    const std::uint64_t explorer_seed = explorer_seed_for_run(seed, 0);
     GraphStudyRun run;
     run.seed = seed;
     run.shape = space.graph_shape();

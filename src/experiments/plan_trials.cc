@@ -167,9 +167,11 @@ class TrialBench {
     }
     if (disturb) {
       const AgentSpec torso = table_agents()[0];
-      torso_ =
-          std::make_unique<PartAgent>(torso.name, controller_, torso.part, torso.learned_joints,
-                                      agent::StateSpace::lattice(3), "random", seed);
+      torso_ = std::make_unique<PartAgent>(
+          torso.name, controller_, torso.part, torso.learned_joints,
+          agent::StateSpace::lattice(3, {0.25, 0.5, 0.75},
+                                     {-1, agent::TieRule::kRandom, tie_seed_for_run(seed)}),
+          "random", seed);
       // The torso starts its wandering from its middle state, the PRM is built there.
       const std::vector<double> middle = {0.5, 0.5, 0.5};
       torso_state_ = torso_->space().nearest_state(middle);
@@ -351,8 +353,8 @@ nlohmann::json run_plan_trials(const PlanTrialOptions& options) {
   double recorded = 1.0;
   if (loaded.metadata.is_object() && loaded.metadata.contains("imperfection")) {
     const auto& value = loaded.metadata["imperfection"];
-    if (!value.is_number()) {
-      throw std::runtime_error(path + ": metadata 'imperfection' must be a number");
+    if (!value.is_number() || !(value.get<double>() >= 0.0 && value.get<double>() <= 10.0)) {
+      throw std::runtime_error(path + ": metadata 'imperfection' must be a number in [0, 10]");
     }
     recorded = value.get<double>();
   }

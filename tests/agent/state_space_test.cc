@@ -240,13 +240,14 @@ TEST(StateSpaceTest, TheRandomRuleIsUnbiasedUnderMirroring) {
   // misses by far more: its gaps are fixed, up to 35 actions.
   EXPECT_LT(worst_mirror_gap_in_standard_errors(TieRule::kRandom, 300), 5.0);
   EXPECT_LT(worst_mirror_gap_in_standard_errors(TieRule::kReciprocal, 300), 5.0);
+  EXPECT_LT(worst_mirror_gap_in_standard_errors(TieRule::kBalanced, 300), 5.0);
   EXPECT_GT(worst_mirror_gap_in_standard_errors(TieRule::kIndex, 300), 5.0);
 }
 
 TEST(StateSpaceTest, TheReciprocalRuleGivesMoreActionsAReverse) {
   // Ties decide only some places, so some actions stay one-way under any rule; preferring
   // candidates with an action back leaves fewer of them on every seed (measured: about
-  // 223 of 1296 against 281 at random and 308 by index).
+  // 215 of 1296 against 281 at random and 308 by index).
   const Connectivity index{-1, TieRule::kIndex, 0};
   const int by_index =
       StateSpace::lattice(4, {0.25, 0.5, 0.75}, index).graph_shape().without_reverse;
@@ -281,11 +282,27 @@ TEST(StateSpaceTest, GivenGoalsAreTakenAsTheyAreAndChecked) {
                std::invalid_argument);
 }
 
+TEST(StateSpaceTest, TheBalancedRuleSpreadsIncomingActionsMostEvenly) {
+  // Measured over seeds 1-10: in-degree 9-11 to 27-29 balanced, 7-9 to 36-46 at random,
+  // 4 to 39 by index. The lattice's geometry bounds how even it can get: a corner is
+  // among few states' nearest.
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const GraphShape balanced =
+        StateSpace::lattice(4, {0.25, 0.5, 0.75}, {-1, TieRule::kBalanced, seed}).graph_shape();
+    const GraphShape random =
+        StateSpace::lattice(4, {0.25, 0.5, 0.75}, {-1, TieRule::kRandom, seed}).graph_shape();
+    EXPECT_GT(balanced.in_degree_min, random.in_degree_min) << "seed " << seed;
+    EXPECT_LT(balanced.in_degree_max, random.in_degree_max) << "seed " << seed;
+    EXPECT_LE(balanced.in_degree_max - balanced.in_degree_min, 20) << "seed " << seed;
+  }
+}
+
 TEST(StateSpaceTest, TieRulesHaveNames) {
   EXPECT_EQ(parse_tie_rule("random"), TieRule::kRandom);
   EXPECT_EQ(parse_tie_rule("index"), TieRule::kIndex);
   EXPECT_EQ(parse_tie_rule("reciprocal"), TieRule::kReciprocal);
   EXPECT_STREQ(tie_rule_name(TieRule::kReciprocal), "reciprocal");
+  EXPECT_EQ(parse_tie_rule(tie_rule_name(TieRule::kBalanced)), TieRule::kBalanced);
   EXPECT_STREQ(tie_rule_name(TieRule::kIndex), "index");
   EXPECT_THROW(parse_tie_rule("lowest"), std::invalid_argument);
 }

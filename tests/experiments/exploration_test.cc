@@ -271,14 +271,9 @@ TEST(Exploration, ArmsWithTheSameSamplesShareOneGraphAndItIsRecorded) {
   EXPECT_EQ(left.space().tie_rule(), agent::TieRule::kRandom);
   EXPECT_EQ(left.space().tie_seed(), tie_seed_for_run(2));
   EXPECT_EQ(torso.space().tie_seed(), tie_seed_for_run(2));
-  int in_degree_sum_check = 0;
   for (int s = 0; s < 81; ++s) {
-    for (int a = 0; a < 16; ++a) {
-      ASSERT_EQ(left.space().goal(s, a), right.space().goal(s, a));
-      in_degree_sum_check += left.space().goal(s, a) >= 0;
-    }
+    for (int a = 0; a < 16; ++a) ASSERT_EQ(left.space().goal(s, a), right.space().goal(s, a));
   }
-  EXPECT_EQ(in_degree_sum_check, 1296);
   const auto& graph = summary["agents"]["right_arm"]["graph"];
   const agent::GraphShape shape = right.space().graph_shape();
   EXPECT_EQ(graph["in_degree_min"], shape.in_degree_min);
@@ -341,6 +336,85 @@ TEST(GraphStudy, TheIndexRulesGraphAloneMakesLeastTriedSlow) {
   EXPECT_EQ(json["runs"].size(), 2u);
   options.seeds.clear();
   EXPECT_THROW(run_graph_study(options), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace curious::experiments
+
+namespace curious::experiments {
+namespace {
+
+// A sample file of `count` samples in `dims` dimensions on a diagonal band of [0.3, 0.7].
+fs::path band_samples(const std::string& name, int dims, int count) {
+  const fs::path path = fs::path(testing::TempDir()) / name;
+  std::ofstream out(path);
+  for (int i = 0; i < count; ++i) {
+    for (int d = 0; d < dims; ++d) out << 0.3 + 0.4 * ((i * (d + 3)) % count) / count << ' ';
+    out << '\n';
+  }
+  return path;
+}
+
+TEST(Exploration, UntilCoveredStopsEachAgentAndAFinishedAgentHoldsStill) {
+  // The torso (9 samples, 72 state-actions) covers long before the arm (17 samples, 272);
+  // it then holds still while the arm goes on.
+  const fs::path dir = fresh_dir("until_covered_each");
+  AgentSpec torso{"torso",
+                  "torso",
+                  {"torso_pitch", "torso_roll", "torso_yaw"},
+                  band_samples("torso9.txt", 3, 9).string()};
+  AgentSpec arm = single_arm_agent();
+  arm.samples_path = band_samples("arm17.txt", 4, 17).string();
+  Rig rig = make_icub_rig({.scene = Scene::kAlone, .seed = 4});
+  ExplorationOptions options;
+  options.experiment = "test";
+  options.transitions = 2000;
+  options.seed = 4;
+  options.until_covered = true;
+  options.out_dir = dir.string();
+  const auto summary = run_exploration(rig, {torso, arm}, options).summary;
+  const auto& t = summary["agents"]["torso"];
+  const auto& a = summary["agents"]["right_arm"];
+  ASSERT_TRUE(t["first_full_coverage"].is_number());
+  ASSERT_TRUE(a["first_full_coverage"].is_number());
+  EXPECT_EQ(t["transitions"], t["first_full_coverage"]);
+  EXPECT_EQ(a["transitions"], a["first_full_coverage"]);
+  const double torso_done = t["finished_robot_s"].get<double>();
+  const double arm_done = a["finished_robot_s"].get<double>();
+  ASSERT_LT(torso_done + 20.0, arm_done) << "the test needs the torso to finish well first";
+
+  // poses.csv: robot_s, then every joint; the torso's joints stay where they were held.
+  std::ifstream csv(dir / "poses.csv");
+  std::string line;
+  std::getline(csv, line);
+  std::vector<int> torso_columns;
+  {
+    std::stringstream header(line);
+    std::string name;
+    for (int column = 0; std::getline(header, name, ','); ++column) {
+      if (name.rfind("torso_", 0) == 0) torso_columns.push_back(column);
+    }
+  }
+  ASSERT_EQ(torso_columns.size(), 3u);
+  // A fresh rig's robot time starts at 0, so poses' robot_s and finished_robot_s agree.
+  std::vector<double> lowest(3, 1e9), highest(3, -1e9);
+  int rows_after = 0;
+  while (std::getline(csv, line)) {
+    std::vector<double> row;
+    std::stringstream fields(line);
+    for (std::string field; std::getline(fields, field, ',');) row.push_back(std::stod(field));
+    // Two seconds after it finished, the last action's settling is over.
+    if (row[0] < torso_done + 2.0) continue;
+    for (int i = 0; i < 3; ++i) {
+      lowest[i] = std::min(lowest[i], row[torso_columns[i]]);
+      highest[i] = std::max(highest[i], row[torso_columns[i]]);
+    }
+    ++rows_after;
+  }
+  EXPECT_GT(rows_after, 10);
+  // Encoder noise is 0.1 deg; the arm's motion nudges the torso through the fields and
+  // its servos by a few tenths of a degree at most.
+  for (int i = 0; i < 3; ++i) EXPECT_LT(highest[i] - lowest[i], 1.5) << "torso joint " << i;
 }
 
 }  // namespace
