@@ -1,6 +1,7 @@
 #include "agent/explorer.h"
 
 #include <stdexcept>
+#include <vector>
 
 namespace curious::agent {
 namespace {
@@ -59,6 +60,26 @@ int LeastTriedExplorer::choose_action(int state) {
     if (model_.tries(state, a) == fewest && pick-- == 0) return a;
   }
   return k - 1;  // unreachable
+}
+
+int transitions_to_cover_ideal(Explorer& explorer, int limit, int start) {
+  const StateSpace& space = explorer.space();
+  std::vector<bool> tried(space.num_state_actions(), false);
+  int untried = space.num_state_actions();
+  int s = start;
+  space.num_actions(s);  // validates start
+  for (int t = 1; t <= limit; ++t) {
+    const int a = explorer.choose_action(s);
+    const int s_next = space.goal(s, a);
+    explorer.observe(s, a, s_next);
+    const int sa = space.state_action_index(s, a);
+    if (!tried[sa]) {
+      tried[sa] = true;
+      if (--untried == 0) return t;
+    }
+    s = s_next;
+  }
+  return -1;
 }
 
 std::unique_ptr<Explorer> make_explorer(std::string_view name, const StateSpace& space,

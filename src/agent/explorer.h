@@ -74,6 +74,11 @@ class LeastTriedExplorer : public Explorer {
   int choose_action(int state) override;
 };
 
+// Explores an ideal world, where every action reaches its goal, from state `start`: the
+// transitions until every state-action was tried once, or -1 if not within `limit`.
+// What a state graph alone does to an explorer, with no robot.
+int transitions_to_cover_ideal(Explorer& explorer, int limit, int start = 0);
+
 // "curious", "random" or "least-tried"; anything else throws std::invalid_argument
 // listing those names.
 std::unique_ptr<Explorer> make_explorer(std::string_view name, const StateSpace& space,

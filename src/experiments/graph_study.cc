@@ -6,29 +6,6 @@
 #include "experiments/exploration.h"
 
 namespace curious::experiments {
-namespace {
-
-// Every action reaches its goal; count transitions until each state-action was tried.
-int transitions_to_cover(agent::Explorer& explorer, int limit) {
-  const agent::StateSpace& space = explorer.space();
-  std::vector<bool> tried(space.num_state_actions(), false);
-  int untried = space.num_state_actions();
-  int s = 0;
-  for (int t = 1; t <= limit; ++t) {
-    const int a = explorer.choose_action(s);
-    const int s_next = space.goal(s, a);
-    explorer.observe(s, a, s_next);
-    const int sa = space.state_action_index(s, a);
-    if (!tried[sa]) {
-      tried[sa] = true;
-      if (--untried == 0) return t;
-    }
-    s = s_next;
-  }
-  return -1;
-}
-
-}  // namespace
 
 std::vector<GraphStudyRun> run_graph_study(const GraphStudyOptions& options) {
   if (options.seeds.empty()) throw std::invalid_argument("graph study: no seeds");
@@ -45,9 +22,9 @@ std::vector<GraphStudyRun> run_graph_study(const GraphStudyOptions& options) {
     run.seed = seed;
     run.shape = space.graph_shape();
     agent::CuriousExplorer curious(space, explorer_seed);
-    run.curious_coverage = transitions_to_cover(curious, options.limit);
+    run.curious_coverage = agent::transitions_to_cover_ideal(curious, options.limit);
     agent::LeastTriedExplorer least_tried(space, explorer_seed);
-    run.least_tried_coverage = transitions_to_cover(least_tried, options.limit);
+    run.least_tried_coverage = agent::transitions_to_cover_ideal(least_tried, options.limit);
     runs.push_back(run);
   }
   return runs;

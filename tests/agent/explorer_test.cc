@@ -34,25 +34,6 @@ std::vector<int> run(Explorer& explorer, int steps, const World& world = reach_g
 }
 
 // Runs until every state-action was tried; -1 if that takes more than `limit` transitions.
-int steps_to_cover(Explorer& explorer, int limit) {
-  const StateSpace& space = explorer.space();
-  std::vector<bool> tried(space.num_state_actions(), false);
-  int untried = space.num_state_actions();
-  int s = 0;
-  for (int t = 1; t <= limit; ++t) {
-    const int a = explorer.choose_action(s);
-    const int s_next = space.goal(s, a);
-    explorer.observe(s, a, s_next);
-    const int sa = space.state_action_index(s, a);
-    if (!tried[sa]) {
-      tried[sa] = true;
-      if (--untried == 0) return t;
-    }
-    s = s_next;
-  }
-  return -1;
-}
-
 TEST(ExplorerTest, FactoryMakesEachNamedExplorerAndRejectsOthers) {
   const StateSpace space = StateSpace::lattice(3);
   for (const char* name : {"curious", "random", "least-tried"}) {
@@ -167,8 +148,8 @@ TEST(ExplorerTest, CuriousCoversTheArmLatticeFasterThanLeastTried) {
         StateSpace::lattice(4, {0.25, 0.5, 0.75}, {-1, TieRule::kRandom, seed});
     CuriousExplorer curious(space, seed);
     LeastTriedExplorer least_tried(space, seed);
-    const int curious_steps = steps_to_cover(curious, kLimit);
-    const int least_tried_steps = steps_to_cover(least_tried, kLimit);
+    const int curious_steps = transitions_to_cover_ideal(curious, kLimit);
+    const int least_tried_steps = transitions_to_cover_ideal(least_tried, kLimit);
     std::printf("seed %d: curious %d, least-tried %d transitions to try all 1296\n",
                 static_cast<int>(seed), curious_steps, least_tried_steps);
     ASSERT_GT(curious_steps, 0) << "curious did not cover in " << kLimit;
