@@ -967,11 +967,15 @@ def fig_first_coverage(runs, out, written):
         if done:
             ax.scatter([i + j for j, _ in done], [v for _, v in done], s=42, color=colour,
                        marker=marker, edgecolor="black", lw=0.5, alpha=0.55, zorder=3)
-            med = float(np.median([v for _, v in done]))
+        # The median over every seed, a run that never covered counting as longer than
+        # any that did (as scripts/study_stats.py counts it); none if it is such a run.
+        ranked = sorted([v for _, v in done]) + [math.inf] * len(never)
+        med = float(np.median(ranked)) if ranked else math.inf
+        if math.isfinite(med):
             ax.plot([i - 0.28, i + 0.28], [med, med], color="black", lw=2.6, zorder=2.5)
         for j, n in never:
-            ax.scatter([i + j], [n], s=60, marker="^", facecolor="white", edgecolor=colour,
-                       lw=1.6, alpha=0.7, zorder=3)
+            ax.scatter([i + j], [n], s=70, marker="X", facecolor="white", edgecolor=colour,
+                       lw=1.4, alpha=0.8, zorder=3)
         for n in sorted({n for _, n in never}):  # one label per run length
             count = sum(1 for _, m in never if m == n)
             right = max(j for j, m in never if m == n)
@@ -987,8 +991,8 @@ def fig_first_coverage(runs, out, written):
     ax.grid(axis="y", alpha=0.25)
     handles = [Line2D([], [], color="#555555", marker="o", ls="none", alpha=0.55,
                       label="one seed"),
-               Line2D([], [], color="black", lw=2.6, label="median of covered seeds"),
-               Line2D([], [], marker="^", mfc="white", mec="#555555", ls="none",
+               Line2D([], [], color="black", lw=2.6, label="median (uncovered count as longest)"),
+               Line2D([], [], marker="X", mfc="white", mec="#555555", ls="none",
                       label="never covered: run length (>N)")]
     ax.legend(handles=handles, loc="upper center", ncol=3, fontsize=8)
     ax.set_title("First full coverage of the state-action space (%d runs)" % len(runs))
