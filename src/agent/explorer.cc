@@ -82,13 +82,42 @@ int transitions_to_cover_ideal(Explorer& explorer, int limit, int start) {
   return -1;
 }
 
-std::unique_ptr<Explorer> make_explorer(std::string_view name, const StateSpace& space,
-                                        uint64_t seed) {
-  if (name == "curious") return std::make_unique<CuriousExplorer>(space, seed);
-  if (name == "random") return std::make_unique<RandomExplorer>(space, seed);
-  if (name == "least-tried") return std::make_unique<LeastTriedExplorer>(space, seed);
+const char* explorer_name(ExplorerKind kind) {
+  switch (kind) {
+    case ExplorerKind::kRandom:
+      return "random";
+    case ExplorerKind::kLeastTried:
+      return "least-tried";
+    case ExplorerKind::kCurious:
+      break;
+  }
+  return "curious";
+}
+
+ExplorerKind parse_explorer(std::string_view name) {
+  for (ExplorerKind kind :
+       {ExplorerKind::kCurious, ExplorerKind::kRandom, ExplorerKind::kLeastTried}) {
+    if (name == explorer_name(kind)) return kind;
+  }
   throw std::invalid_argument("unknown explorer '" + std::string(name) +
                               "'; valid names: curious, random, least-tried");
+}
+
+std::unique_ptr<Explorer> make_explorer(ExplorerKind kind, const StateSpace& space, uint64_t seed) {
+  switch (kind) {
+    case ExplorerKind::kRandom:
+      return std::make_unique<RandomExplorer>(space, seed);
+    case ExplorerKind::kLeastTried:
+      return std::make_unique<LeastTriedExplorer>(space, seed);
+    case ExplorerKind::kCurious:
+      break;
+  }
+  return std::make_unique<CuriousExplorer>(space, seed);
+}
+
+std::unique_ptr<Explorer> make_explorer(std::string_view name, const StateSpace& space,
+                                        uint64_t seed) {
+  return make_explorer(parse_explorer(name), space, seed);
 }
 
 }  // namespace curious::agent

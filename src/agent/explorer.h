@@ -74,13 +74,20 @@ class LeastTriedExplorer : public Explorer {
   int choose_action(int state) override;
 };
 
+// The explorers by kind, for options and records; names "curious", "random",
+// "least-tried".
+enum class ExplorerKind { kCurious, kRandom, kLeastTried };
+const char* explorer_name(ExplorerKind kind);
+// Throws std::invalid_argument listing the valid names.
+ExplorerKind parse_explorer(std::string_view name);
+std::unique_ptr<Explorer> make_explorer(ExplorerKind kind, const StateSpace& space, uint64_t seed);
+
 // Explores an ideal world, where every action reaches its goal, from state `start`: the
 // transitions until every state-action was tried once, or -1 if not within `limit`.
 // What a state graph alone does to an explorer, with no robot.
 int transitions_to_cover_ideal(Explorer& explorer, int limit, int start = 0);
 
-// "curious", "random" or "least-tried"; anything else throws std::invalid_argument
-// listing those names.
+// make_explorer(parse_explorer(name), space, seed).
 std::unique_ptr<Explorer> make_explorer(std::string_view name, const StateSpace& space,
                                         uint64_t seed);
 

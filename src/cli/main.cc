@@ -247,7 +247,7 @@ int main(int argc, char** argv) {
       const auto scene = table ? experiments::Scene::kTable : experiments::Scene::kAlone;
       experiments::ExplorationOptions options;
       options.experiment = experiment;
-      options.explorer = explorer;
+      options.explorer = agent::parse_explorer(explorer);
       options.transitions = transitions;
       options.seed = seed;
       options.out_dir = out_dir;

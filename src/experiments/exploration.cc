@@ -190,7 +190,7 @@ nlohmann::json finish_agent(AgentRun& run, const Rig& rig, const ExplorationOpti
   const agent::TransitionModel& model = run.agent->explorer().model();
   nlohmann::json metadata = run.agent->metadata();
   metadata["experiment"] = options.experiment;
-  metadata["explorer"] = options.explorer;
+  metadata["explorer"] = agent::explorer_name(options.explorer);
   metadata["seed"] = options.seed;
   metadata["scene"] = scene_name(rig.options.scene);
   metadata["imperfection"] = rig.options.imperfection;
@@ -345,7 +345,7 @@ ExplorationResult run_exploration(Rig& rig, const std::vector<AgentSpec>& specs,
 
   nlohmann::json summary;
   summary["experiment"] = options.experiment;
-  summary["explorer"] = options.explorer;
+  summary["explorer"] = agent::explorer_name(options.explorer);
   summary["seed"] = options.seed;
   summary["scene"] = scene_name(rig.options.scene);
   summary["tie_rule"] = agent::tie_rule_name(options.ties);

@@ -75,7 +75,7 @@ std::uint64_t explorer_seed_for_run(std::uint64_t seed, int agent);
 
 struct ExplorationOptions {
   std::string experiment;  // written into summary.json
-  std::string explorer = "curious";
+  agent::ExplorerKind explorer = agent::ExplorerKind::kCurious;
   int transitions = 4000;  // per agent, as in the paper's 18 000 for each of three learners
   std::uint64_t seed = 1;
   agent::TieRule ties = agent::TieRule::kRandom;

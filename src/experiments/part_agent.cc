@@ -7,7 +7,7 @@ namespace curious::experiments {
 
 PartAgent::PartAgent(std::string name, const reactive::ReactiveController& controller,
                      const std::string& part, const std::vector<std::string>& learned_joints,
-                     const agent::StateSpace& space, const std::string& explorer,
+                     const agent::StateSpace& space, agent::ExplorerKind explorer,
                      std::uint64_t seed)
     : name_(std::move(name)), joint_names_(learned_joints) {
   part_ = controller.part_index(part);

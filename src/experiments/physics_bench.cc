@@ -54,8 +54,8 @@ nlohmann::json run_physics_bench(const BenchOptions& options) {
   reactive::ReactiveController& controller = *rig.controller;
   PartAgent arm("right_arm", controller, "right_arm",
                 {"r_shoulder_pitch", "r_shoulder_roll", "r_shoulder_yaw", "r_elbow"},
-                agent::StateSpace::lattice(4, {0.25, 0.5, 0.75}, agent::Connectivity{}), "random",
-                1);
+                agent::StateSpace::lattice(4, {0.25, 0.5, 0.75}, agent::Connectivity{}),
+                agent::ExplorerKind::kRandom, 1);
   std::mt19937_64 rng(1);
   std::uniform_int_distribution<int> any_state(0, arm.space().num_states() - 1);
   const int ticks = std::max(1, options.steps / steps_per_tick);

@@ -157,7 +157,8 @@ class TrialBench {
   TrialBench(Rig rig, const agent::StateSpace& space, const std::string& agent,
              const std::vector<std::string>& joints, bool disturb, std::uint64_t seed)
       : rig_(std::move(rig)), controller_(*rig_.controller), torso_rng_(seed * 31 + 7) {
-    arm_ = std::make_unique<PartAgent>(agent, controller_, agent, joints, space, "random", seed);
+    arm_ = std::make_unique<PartAgent>(agent, controller_, agent, joints, space,
+                                       agent::ExplorerKind::kRandom, seed);
     const auto& part_joints = controller_.part_joints(arm_->part());
     for (const auto& name : joints) {
       const int robot_index = controller_.robot().joint_index(name);
@@ -171,7 +172,7 @@ class TrialBench {
           torso.name, controller_, torso.part, torso.learned_joints,
           agent::StateSpace::lattice(3, {0.25, 0.5, 0.75},
                                      {-1, agent::TieRule::kRandom, tie_seed_for_run(seed)}),
-          "random", seed);
+          agent::ExplorerKind::kRandom, seed);
       // The torso starts its wandering from its middle state, the PRM is built there.
       const std::vector<double> middle = {0.5, 0.5, 0.5};
       torso_state_ = torso_->space().nearest_state(middle);

@@ -33,7 +33,6 @@ std::vector<int> run(Explorer& explorer, int steps, const World& world = reach_g
   return actions;
 }
 
-// Runs until every state-action was tried; -1 if that takes more than `limit` transitions.
 TEST(ExplorerTest, FactoryMakesEachNamedExplorerAndRejectsOthers) {
   const StateSpace space = StateSpace::lattice(3);
   for (const char* name : {"curious", "random", "least-tried"}) {
@@ -41,6 +40,9 @@ TEST(ExplorerTest, FactoryMakesEachNamedExplorerAndRejectsOthers) {
     ASSERT_NE(explorer, nullptr);
     EXPECT_EQ(explorer->name(), name);
     EXPECT_EQ(explorer->space().num_state_actions(), 216);
+    // The kind and its name go both ways.
+    EXPECT_STREQ(explorer_name(parse_explorer(name)), name);
+    EXPECT_EQ(make_explorer(parse_explorer(name), space, 1)->name(), name);
   }
   try {
     make_explorer("greedy", space, 1);

@@ -37,7 +37,7 @@ ExplorationResult explore(const fs::path& dir, int transitions, std::uint64_t se
   Rig rig = make_icub_rig({.scene = Scene::kAlone, .seed = seed});
   ExplorationOptions options;
   options.experiment = "single-arm";
-  options.explorer = explorer;
+  options.explorer = agent::parse_explorer(explorer);
   options.transitions = transitions;
   options.seed = seed;
   options.out_dir = dir.string();

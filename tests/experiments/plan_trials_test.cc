@@ -42,8 +42,8 @@ fs::path fresh_dir(const std::string& name) {
 nlohmann::json arm_metadata(const AgentSpec& spec) {
   Rig rig = make_icub_rig({});
   PartAgent part(spec.name, *rig.controller, spec.part, spec.learned_joints,
-                 agent::StateSpace::lattice(static_cast<int>(spec.learned_joints.size())), "random",
-                 1);
+                 agent::StateSpace::lattice(static_cast<int>(spec.learned_joints.size())),
+                 agent::ExplorerKind::kRandom, 1);
   nlohmann::json metadata = part.metadata();
   metadata["experiment"] = "single-arm";
   metadata["explorer"] = "curious";
