@@ -28,6 +28,10 @@ first. Below it, per run and agent:
   means the spikes are the entries of starved states;
 - percentiles: median and range (min-max) of the percentiles of the deflected, surprising
   and varying state-actions.
+Last, for table runs, the Pearson correlation of the two arms' tries per state-action
+(the paper's Figure 10: "the distribution of selected state-actions for the right arm
+and the left arm are very similar indeed"; both arms share one graph, which accounts
+for part of it).
 
 --aggregate prints, instead, one row per group of runs (explorer, tie_rule, imperfection
 and schedule from summary.json; runs before those fields count as tie_rule "index",
@@ -375,7 +379,7 @@ def main(argv):
                    help="one row per explorer / tie_rule / imperfection group")
     args = p.parse_args(argv)
 
-    results, rows = [], []
+    results, rows, arm_tries = [], [], {}
     for d in args.runs:
         run = pathlib.Path(d)
         if not run.is_dir():
@@ -385,6 +389,7 @@ def main(argv):
             model = read_model(model_path, tries)
             r = analyse(run, summary, agent, tries, model)
             results.append(r)
+            arm_tries[(run.name, agent)] = tries
             rows.append(f"| {run.name} | {agent} | {statistics.mean(tries):.2f}, "
                         f"{statistics.median(tries):g} | {r['groups']['deflected']['table_cell']} | "
                         f"{r['groups']['surprising']['table_cell']} | "
@@ -408,7 +413,27 @@ def main(argv):
     for r in results:
         print()
         print_details(r)
+    print_arm_similarity(arm_tries)
     return 0
+
+
+def print_arm_similarity(arm_tries):
+    """Table runs: how alike the two arms' tries are (the paper's Figure 10 remark that
+    the left and right distributions are "very similar indeed"). Both arms share one
+    state graph, so part of the likeness is the graph's."""
+    by_run = {}
+    for (run, agent), tries in arm_tries.items():
+        by_run.setdefault(run, {})[agent] = tries
+    pairs = [(run, arms) for run, arms in by_run.items()
+             if {"left_arm", "right_arm"} <= arms.keys()
+             and len(arms["left_arm"]) == len(arms["right_arm"])]
+    if not pairs:
+        return
+    print()
+    print("| run | Pearson(left arm's tries, right arm's tries), per state-action |")
+    print("|---|---|")
+    for run, arms in pairs:
+        print(f"| {run} | {fmt(pearson(arms['left_arm'], arms['right_arm']))} |")
 
 
 if __name__ == "__main__":

@@ -225,11 +225,14 @@ rc=$?
 if ((rc != 0)) || [[ -s "$TMP/err" ]]; then
   fail "interest: exit $rc, stderr: $(head -c 2000 "$TMP/err")"
 elif (($(grep -c '^| curious1 | right_arm | ' "$TMP/out") != 1)) \
-    || (($(grep -c '^| table1 | ' "$TMP/out") != 2)); then
+    || (($(grep -cE '^\| table1 \| (left|right)_arm \| ' "$TMP/out") != 2)); then
   fail "interest: table rows missing: $(cat "$TMP/out")"
 elif (($(grep -cE "$SPIKE" "$TMP/out") != 4)) || (($(grep -cE "$CORR" "$TMP/out") != 4)) \
     || (($(grep -cE '^  percentiles: deflected ' "$TMP/out") != 4)); then
   fail "interest: expected 4 spike, correlation and percentile lines: $(cat "$TMP/out")"
+elif ! grep -qE '^\| table1 \| (-?[01]\.[0-9]{2}) \|$' "$TMP/out" \
+    || grep -qE '^\| curious1 \| -?[01]\.' "$TMP/out"; then
+  fail "interest: one left/right similarity row, for the table run only: $(cat "$TMP/out")"
 elif ! "$PY" -c 'import json, sys
 d = json.load(open(sys.argv[1]))
 r = d["runs"]
