@@ -171,6 +171,7 @@ TEST_F(ModelIoTest, ErrorsNameTheFileAndTheProblemOnOneLine) {
       {error_after([](json& j) { j["goals"][3][1] = j["goals"][3][0]; }), "twice"},
       {error_after([](json& j) { j["goals"][3].erase(0); }), "state 3 has 7 goals"},
       {error_after([](json& j) { j["tie_rule"] = "lowest"; }), "unknown tie rule 'lowest'"},
+      {error_after([](json& j) { j["k"] = -1; }), "'k' must be >= 1"},
       {error_after([](json& j) { j["tie_seed"] = -4; }), "'tie_seed' must be a whole number"},
       {error_after([](json& j) { j["version"] = "1"; }), "'version' must be an integer"},
       {error_after([](json& j) { j["agent"] = 5; }), "'agent' must be a string"},
