@@ -3,17 +3,9 @@
 #include <stdexcept>
 #include <vector>
 
+#include "agent/portable_random.h"
+
 namespace curious::agent {
-namespace {
-
-// rng() % n rather than a std distribution: the standard leaves those
-// implementation-defined, and a seed should give the same run with any library.
-int uniform_index(std::mt19937_64& rng, int n) {
-  return static_cast<int>(rng() % static_cast<uint64_t>(n));
-}
-
-}  // namespace
-
 Explorer::Explorer(const StateSpace& space, uint64_t seed) : model_(space), rng_(seed) {
   model_.initialise_optimistic();
 }

@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "agent/portable_random.h"
+
 namespace curious::agent {
 namespace {
 
@@ -49,14 +51,6 @@ std::string sample_problem(const std::vector<double>& sample, size_t dims) {
 // coordinates (0.1 + 0.2) is ~1e-16 relative, while any deliberate offset of a sample
 // (1e-9 jitter, say) is far above it and still breaks the tie.
 bool ties_with(double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(a, b); }
-
-// rng() % n rather than a std distribution: the standard leaves those
-// implementation-defined, and a seed should give the same graph with any library.
-void shuffle(std::vector<int>& values, std::mt19937_64& rng) {
-  for (size_t i = values.size(); i > 1; --i) {
-    std::swap(values[i - 1], values[rng() % i]);
-  }
-}
 
 // The k goals of state s given squared distances to every sample, nearest first.
 // `order` is scratch space. Equal distances are ordered by index; unless the rule is
@@ -146,9 +140,8 @@ StateSpace StateSpace::lattice(int dims, const std::vector<double>& fractions,
   return from_samples(samples, connectivity);
 }
 
-StateSpace StateSpace::from_samples(const std::vector<std::vector<double>>& samples,
-                                    const Connectivity& connectivity) {
-  int k = connectivity.k;
+StateSpace StateSpace::without_goals(const std::vector<std::vector<double>>& samples, int k,
+                                     const Connectivity& provenance) {
   if (samples.empty()) {
     throw std::invalid_argument("StateSpace: no samples");
   }
@@ -172,8 +165,8 @@ StateSpace StateSpace::from_samples(const std::vector<std::vector<double>>& samp
   space.dims_ = static_cast<int>(dims);
   space.num_states_ = m;
   space.k_ = k;
-  space.tie_rule_ = connectivity.ties;
-  space.tie_seed_ = connectivity.tie_seed;
+  space.tie_rule_ = provenance.ties;
+  space.tie_seed_ = provenance.tie_seed;
   space.samples_.reserve(m * dims);
   for (const auto& sample : samples) {
     space.samples_.insert(space.samples_.end(), sample.begin(), sample.end());
@@ -188,8 +181,15 @@ StateSpace StateSpace::from_samples(const std::vector<std::vector<double>>& samp
       }
     }
   }
-
   space.goals_.resize(static_cast<size_t>(m) * k);
+  return space;
+}
+
+StateSpace StateSpace::from_samples(const std::vector<std::vector<double>>& samples,
+                                    const Connectivity& connectivity) {
+  StateSpace space = without_goals(samples, connectivity.k, connectivity);
+  const int m = space.num_states_;
+  const int k = space.k_;
   std::vector<int> order;
   std::vector<double> distance(m);
   // One generator for the whole graph, drawn in state order: the graph depends on the
@@ -232,14 +232,7 @@ StateSpace StateSpace::from_goals(const std::vector<std::vector<double>>& sample
     throw std::invalid_argument("StateSpace: k = " + std::to_string(connectivity.k) +
                                 " but state 0 has " + std::to_string(k) + " goals");
   }
-  if (k < 1 || k >= m) {
-    throw std::invalid_argument("StateSpace: k = " + std::to_string(k) +
-                                " must be in [1, m-1] with m = " + std::to_string(m) + " samples");
-  }
-  // Validates the samples (and builds a graph that is then replaced).
-  StateSpace space = from_samples(samples, Connectivity{k, TieRule::kIndex, 0});
-  space.tie_rule_ = connectivity.ties;
-  space.tie_seed_ = connectivity.tie_seed;
+  StateSpace space = without_goals(samples, k, connectivity);  // checks k in [1, m-1]
   for (int s = 0; s < m; ++s) {
     const auto& list = goals[s];
     const std::string where = "StateSpace: state " + std::to_string(s) + " ";

@@ -122,6 +122,10 @@ class StateSpace {
 
  private:
   StateSpace() = default;
+  // Checked samples and k (-1: 2^dims), the goal table sized but not filled; the rule
+  // and seed of `provenance` are recorded.
+  static StateSpace without_goals(const std::vector<std::vector<double>>& samples, int k,
+                                  const Connectivity& provenance);
 
   int dims_ = 0;
   int num_states_ = 0;

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "agent/portable_random.h"
+
 namespace curious::agent {
 namespace {
 
@@ -107,9 +109,7 @@ int greedy_action(const StateSpace& space, const ValueIterationResult& values, i
   int ties = 0;
   for (int a = 0; a < k; ++a) ties += qs[a] >= best - kTie;
   if (ties == 1) return static_cast<int>(std::max_element(qs, qs + k) - qs);
-  // rng() % ties rather than a std distribution: the standard leaves those
-  // implementation-defined, and a seed should give the same run with any library.
-  int pick = static_cast<int>(rng() % static_cast<uint64_t>(ties));
+  int pick = uniform_index(rng, ties);
   for (int a = 0; a < k; ++a) {
     if (qs[a] >= best - kTie && pick-- == 0) return a;
   }
