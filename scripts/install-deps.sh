@@ -11,6 +11,9 @@ packages=(
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   python3-matplotlib python3-numpy
   parallel  # GNU parallel runs the manifests of scripts/*_study.sh
+  libyaml-cpp-dev  # spec files (docs/spec-format.md)
+  libtinyxml2-dev  # robot descriptions edited in memory (fixed root, scene additions)
+  libmujoco-samples  # MuJoCo's own models, among them the humanoid of experiments/
 )
 
 missing=()

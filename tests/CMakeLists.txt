@@ -2,6 +2,7 @@
 function(curious_add_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     CURIOUS_MODEL_DIR="${CURIOUS_MODEL_DIR}"
     CURIOUS_SOURCE_DIR="${CURIOUS_SOURCE_DIR}"
@@ -13,5 +14,6 @@ add_subdirectory(robot)
 add_subdirectory(reactive)
 add_subdirectory(agent)
 add_subdirectory(experiments)
+add_subdirectory(spec)
 add_subdirectory(planning)
 add_subdirectory(render)

@@ -3,7 +3,7 @@
 
 Usage:  /usr/bin/python3 tools/gen_icub_model.py [--output PATH] [--check]
 
-Writes models/icub/icub_upper_body.xml (relative to the repository root). With --check
+Writes robots/icub/icub_upper_body.xml (relative to the repository root). With --check
 nothing is written; the exit status says whether the committed file is up to date.
 
 Frames: every body frame is F_{i-1} * Rz(q_i), with the hinge along its z axis at its
@@ -337,7 +337,7 @@ def generate():
 def main():
     root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--output", default=os.path.join(root, "models", "icub",
+    parser.add_argument("--output", default=os.path.join(root, "robots", "icub",
                                                          "icub_upper_body.xml"))
     parser.add_argument("--check", action="store_true",
                         help="exit 1 if the file differs from what would be generated")

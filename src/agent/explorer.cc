@@ -95,7 +95,8 @@ ExplorerKind parse_explorer(std::string_view name) {
                               "'; valid names: curious, random, least-tried");
 }
 
-std::unique_ptr<Explorer> make_explorer(ExplorerKind kind, const StateSpace& space, uint64_t seed) {
+std::unique_ptr<Explorer> make_explorer(ExplorerKind kind, const StateSpace& space, uint64_t seed,
+                                        const ValueIterationOptions& value_iteration) {
   switch (kind) {
     case ExplorerKind::kRandom:
       return std::make_unique<RandomExplorer>(space, seed);
@@ -104,7 +105,7 @@ std::unique_ptr<Explorer> make_explorer(ExplorerKind kind, const StateSpace& spa
     case ExplorerKind::kCurious:
       break;
   }
-  return std::make_unique<CuriousExplorer>(space, seed);
+  return std::make_unique<CuriousExplorer>(space, seed, value_iteration);
 }
 
 std::unique_ptr<Explorer> make_explorer(std::string_view name, const StateSpace& space,

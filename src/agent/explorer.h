@@ -80,7 +80,9 @@ enum class ExplorerKind { kCurious, kRandom, kLeastTried };
 const char* explorer_name(ExplorerKind kind);
 // Throws std::invalid_argument listing the valid names.
 ExplorerKind parse_explorer(std::string_view name);
-std::unique_ptr<Explorer> make_explorer(ExplorerKind kind, const StateSpace& space, uint64_t seed);
+// `value_iteration` is the curious explorer's (the others solve nothing).
+std::unique_ptr<Explorer> make_explorer(ExplorerKind kind, const StateSpace& space, uint64_t seed,
+                                        const ValueIterationOptions& value_iteration = {});
 
 // Explores an ideal world, where every action reaches its goal, from state `start`: the
 // transitions until every state-action was tried once, or -1 if not within `limit`.

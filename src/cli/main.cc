@@ -12,16 +12,18 @@
 #include <string>
 #include <vector>
 
+#include "experiments/body_events.h"
 #include "experiments/demo.h"
 #include "experiments/exploration.h"
 #include "experiments/figure_scripts.h"
 #include "experiments/graph_study.h"
-#include "experiments/icub_rig.h"
-#include "experiments/near_table.h"
 #include "experiments/physics_bench.h"
 #include "experiments/plan_trials.h"
 #include "experiments/safety_check.h"
+#include "experiments/world.h"
 #include "render/render_run.h"
+#include "spec/experiment_spec.h"
+#include "spec/robot_description.h"
 
 namespace {
 
@@ -38,6 +40,44 @@ int run_report(const std::vector<std::string>& run_dirs, const std::string& out_
     args.push_back(out_dir);
   }
   return experiments::run_figure_script("report.py", args);
+}
+
+// The world of demo, bench and check-safety: a spec's, or the shipped spec a scene names.
+spec::ExperimentSpec world_spec(const std::string& spec_path, const std::string& scene,
+                                const std::string& robots_dir) {
+  return spec::load_experiment_spec(spec_path.empty() ? spec::shipped_spec_path(scene) : spec_path,
+                                    {{}, robots_dir});
+}
+
+// A reactive configuration file (JSON) over the spec's parameters; its strict_constraints
+// switch the spec's on, so that the filled spec says what ran.
+void apply_reactive_config(spec::ExperimentSpec& spec, const std::string& path) {
+  if (path.empty()) return;
+  auto& world = spec.world;
+  const size_t rules = world.reactive.constraints.size();
+  world.reactive =
+      reactive::load_reactive_config(path, world.reactive, world.robot.strict_constraints);
+  if (world.reactive.constraints.size() > rules) spec.strict_constraints = true;
+}
+
+void print_exploration(const nlohmann::json& s, const std::string& out_dir) {
+  if (s.contains("agents")) {
+    int all = 0;
+    for (const auto& [name, agent] : s["agents"].items()) all += agent["transitions"].get<int>();
+    std::cout << "explored " << all << " transitions of " << s["agents"].size() << " agents in "
+              << s["wall_seconds"] << " s (" << s["robot_seconds"] << " s of robot time)\n";
+    for (const auto& [name, agent] : s["agents"].items()) {
+      std::cout << "  " << name << ": " << agent["transitions"]
+                << " transitions, first full coverage at " << agent["first_full_coverage"];
+      if (agent.contains("near_table")) std::cout << ", near the table in " << agent["near_table"];
+      std::cout << "\n";
+    }
+  } else {
+    std::cout << "explored " << s["transitions"] << " transitions in " << s["wall_seconds"]
+              << " s (" << s["robot_seconds"] << " s of robot time)\n";
+    std::cout << "first full coverage at " << s["first_full_coverage"] << "\n";
+  }
+  std::cout << "run written to " << out_dir << "\n";
 }
 
 }  // namespace
@@ -67,32 +107,40 @@ const CLI::Validator kSeed(
 int main(int argc, char** argv) {
   CLI::App app{"curious: a curious agent learns a Markov model of the iCub's configuration space"};
   app.require_subcommand(1);
-  std::string model_dir;
-  app.add_option("--models", model_dir, "models directory (default: the source tree's models/)")
+  std::string robots_dir;
+  app.add_option("--robots", robots_dir,
+                 "robot descriptions directory, for specs naming a robot by name (default: the "
+                 "source tree's robots/)")
       ->check(CLI::ExistingDirectory);
 
   // demo
   auto* demo = app.add_subcommand("demo", "move each arm and the torso through part of its range");
-  std::string demo_scene = "alone";
+  std::string demo_scene = "alone", demo_spec;
   bool real_time = false;
   demo->add_option("--scene", demo_scene, "alone or table");
+  demo->add_option("--spec", demo_spec, "a spec file: its robot and scene")
+      ->check(CLI::ExistingFile);
   demo->add_flag("--real-time", real_time, "pace simulated time with the wall clock");
 
   // bench
   auto* bench = app.add_subcommand("bench", "physics and control speed, as one JSON object");
-  std::string bench_scene = "alone";
+  std::string bench_scene = "alone", bench_spec;
   int bench_steps = 40000;
   bench->add_option("--scene", bench_scene, "alone or table");
+  bench->add_option("--spec", bench_spec, "a spec file: its world and first agent")
+      ->check(CLI::ExistingFile);
   bench->add_option("--steps", bench_steps, "physics steps per measurement")->check(kPositive);
 
   // check-safety
   auto* safety = app.add_subcommand("check-safety", "fire random attractors, report violations");
   int attractors = 100;
   std::uint64_t safety_seed = 1;
-  std::string safety_scene = "alone", reactive_config;
+  std::string safety_scene = "alone", safety_spec, reactive_config;
   safety->add_option("--attractors", attractors, "number of random attractors")->check(kPositive);
   safety->add_option("--seed", safety_seed, "random seed")->check(kSeed);
   safety->add_option("--scene", safety_scene, "alone or table");
+  safety->add_option("--spec", safety_spec, "a spec file: its robot and scene")
+      ->check(CLI::ExistingFile);
   safety->add_option("--reactive-config", reactive_config, "JSON overriding the reactive defaults")
       ->check(CLI::ExistingFile);
 
@@ -102,8 +150,15 @@ int main(int argc, char** argv) {
   int transitions = 4000;
   std::uint64_t seed = 1;
   bool overwrite = false, no_progress = false, until_covered = false;
-  explore->add_option("--experiment", experiment, "single-arm or table")
-      ->check(CLI::IsMember({"single-arm", "table"}));
+  std::string spec_path;
+  std::vector<std::string> set_values;
+  auto* experiment_option =
+      explore->add_option("--experiment", experiment, "single-arm or table (shipped specs)")
+          ->check(CLI::IsMember({"single-arm", "table"}));
+  explore->add_option("--spec", spec_path, "a spec file (docs/spec-format.md)")
+      ->check(CLI::ExistingFile)
+      ->excludes(experiment_option);
+  explore->add_option("--set", set_values, "KEY=VALUE: override any key of the spec (repeatable)");
   explore->add_option("--explorer", explorer, "curious, random or least-tried")
       ->check(CLI::IsMember({"curious", "random", "least-tried"}));
   explore->add_option("--transitions", transitions, "transitions of each agent")->check(kPositive);
@@ -217,25 +272,21 @@ int main(int argc, char** argv) {
 
   try {
     if (*demo) {
-      const auto scene = experiments::parse_scene(demo_scene);
-      auto rig = experiments::make_icub_rig(
-          {.scene = scene,
-           .model_dir = model_dir,
-           .pacing = real_time ? robot::Pacing::kRealTime : robot::Pacing::kAsFastAsPossible});
+      auto world = world_spec(demo_spec, demo_scene, robots_dir).world;
+      auto rig = experiments::make_rig(
+          world, 1, real_time ? robot::Pacing::kRealTime : robot::Pacing::kAsFastAsPossible);
       return experiments::run_demo(rig, std::cout) == 0 ? 0 : 1;
     }
     if (*bench) {
-      if (!model_dir.empty()) setenv("CURIOUS_MODELS", model_dir.c_str(), 1);
-      const auto result =
-          experiments::run_physics_bench({experiments::parse_scene(bench_scene), bench_steps});
+      const auto spec = world_spec(bench_spec, bench_scene, robots_dir);
+      const auto result = experiments::run_physics_bench({spec.world, spec.agents[0], bench_steps});
       std::cout << result.dump(1) << "\n";
       return 0;
     }
     if (*safety) {
-      auto rig = experiments::make_icub_rig({.scene = experiments::parse_scene(safety_scene),
-                                             .seed = safety_seed,
-                                             .model_dir = model_dir,
-                                             .reactive_config_path = reactive_config});
+      auto spec = world_spec(safety_spec, safety_scene, robots_dir);
+      apply_reactive_config(spec, reactive_config);
+      auto rig = experiments::make_rig(spec.world, safety_seed);
       experiments::SafetyCheckOptions options;
       options.attractors = attractors;
       options.seed = safety_seed;
@@ -243,66 +294,65 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*explore) {
-      const bool table = experiment == "table";
-      const auto scene = table ? experiments::Scene::kTable : experiments::Scene::kAlone;
+      spec::SpecOverrides overrides{{}, robots_dir};
+      for (const std::string& item : set_values) {
+        const auto eq = item.find('=');
+        if (eq == std::string::npos) {
+          throw std::invalid_argument("--set '" + item + "': expected KEY=VALUE");
+        }
+        overrides.set.emplace_back(item.substr(0, eq), item.substr(eq + 1));
+      }
+      // The usual flags override the spec's values, given or not: their defaults are the
+      // shipped specs' (curious, 4000 transitions, seed 1).
+      if (explore->count("--explorer")) overrides.set.emplace_back("explorer.kind", explorer);
+      if (explore->count("--transitions")) {
+        overrides.set.emplace_back("transitions", std::to_string(transitions));
+      }
+      if (explore->count("--seed")) overrides.set.emplace_back("seed", std::to_string(seed));
+      if (explore->count("--schedule")) overrides.set.emplace_back("schedule", schedule);
+      if (explore->count("--imperfection")) {
+        overrides.set.emplace_back("imperfection", std::to_string(imperfection));
+      }
+      if (until_covered) overrides.set.emplace_back("until_covered", "true");
+      auto spec = spec::load_experiment_spec(
+          spec_path.empty() ? spec::shipped_spec_path(experiment) : spec_path, overrides);
+      if (explore->count("--ties")) {
+        for (auto& agent : spec.agents) agent.ties = agent::parse_tie_rule(ties);
+      }
+      if (!samples_path.empty()) {
+        if (spec.agents.size() != 1) {
+          throw std::invalid_argument("--samples applies to an experiment of one agent only");
+        }
+        spec.agents[0].samples_path = std::filesystem::absolute(samples_path).string();
+      }
+      apply_reactive_config(spec, reactive_config);
+
       experiments::ExplorationOptions options;
-      options.experiment = experiment;
-      options.explorer = agent::parse_explorer(explorer);
-      options.transitions = transitions;
-      options.seed = seed;
+      options.experiment = spec.name;
+      options.explorer = spec.explorer;
+      options.value_iteration = spec.value_iteration;
+      options.transitions = spec.transitions;
+      options.seed = spec.seed;
+      options.schedule = spec.schedule;
+      options.until_covered = spec.until_covered;
+      options.pose_interval_s = spec.pose_interval_s;
       options.out_dir = out_dir;
       options.overwrite = overwrite;
-      options.until_covered = until_covered;
       options.progress = !no_progress && isatty(STDERR_FILENO);
-      options.ties = agent::parse_tie_rule(ties);
-      options.schedule = experiments::parse_schedule(schedule);
       options.stop = &g_stop;
-      auto rig = experiments::make_icub_rig({.scene = scene,
-                                             .seed = seed,
-                                             .model_dir = model_dir,
-                                             .reactive_config_path = reactive_config,
-                                             .imperfection = imperfection});
-      if (table && !samples_path.empty()) {
-        throw std::invalid_argument("--samples applies to the single-arm experiment only");
+      options.extra_files = {{"spec.yaml", spec::spec_to_yaml(spec)}};
+      auto rig = experiments::make_rig(spec.world, spec.seed);
+      std::vector<std::string> agent_names;
+      for (const auto& agent : spec.agents) agent_names.push_back(agent.name);
+      std::unique_ptr<experiments::BodyEventObserver> events;
+      if (!spec.events.empty()) {
+        events = std::make_unique<experiments::BodyEventObserver>(*rig.controller, spec.events,
+                                                                  agent_names);
       }
       std::signal(SIGINT, on_interrupt);
       std::signal(SIGTERM, on_interrupt);
-      experiments::ExplorationResult result;
-      if (table) {
-        const auto agents = experiments::table_agents();
-        std::vector<std::string> hands;
-        for (const auto& agent : agents) {
-          hands.push_back(agent.name == "left_arm"    ? "l_hand"
-                          : agent.name == "right_arm" ? "r_hand"
-                                                      : "");
-        }
-        experiments::NearTableObserver near_table(*rig.controller, hands);
-        result = experiments::run_exploration(rig, agents, options, &near_table);
-      } else {
-        experiments::AgentSpec arm = experiments::single_arm_agent();
-        arm.samples_path = samples_path;
-        result = experiments::run_exploration(rig, {arm}, options);
-      }
-      const auto& s = result.summary;
-      if (s.contains("agents")) {
-        int all = 0;
-        for (const auto& [name, agent] : s["agents"].items())
-          all += agent["transitions"].get<int>();
-        std::cout << "explored " << all << " transitions of " << s["agents"].size() << " agents in "
-                  << s["wall_seconds"] << " s (" << s["robot_seconds"] << " s of robot time)\n";
-        for (const auto& [name, agent] : s["agents"].items()) {
-          std::cout << "  " << name << ": " << agent["transitions"]
-                    << " transitions, first full coverage at " << agent["first_full_coverage"];
-          if (agent.contains("near_table"))
-            std::cout << ", near the table in " << agent["near_table"];
-          std::cout << "\n";
-        }
-      } else {
-        std::cout << "explored " << s["transitions"] << " transitions in " << s["wall_seconds"]
-                  << " s (" << s["robot_seconds"] << " s of robot time)\n";
-        std::cout << "first full coverage at " << s["first_full_coverage"] << "\n";
-      }
-      std::cout << "run written to " << out_dir << "\n";
+      const auto result = experiments::run_exploration(rig, spec.agents, options, events.get());
+      print_exploration(result.summary, out_dir);
       return result.interrupted ? 130 : 0;
     }
     if (*report) return run_report(report_dirs, figures_dir);

@@ -1,17 +1,14 @@
 # The experiments layer: wires agents to the reactive layer on the simulated iCub and
 # records what happens.
 add_library(curious_experiments
-  icub_rig.cc
+  world.cc
   part_agent.cc
   output_dir.cc
   exploration.cc
-  safety_check.cc
   physics_bench.cc
   demo.cc
   figure_scripts.cc
-  near_table.cc
-  plan_validity.cc
-  plan_trials.cc
+  body_events.cc
   graph_study.cc
 )
 target_include_directories(curious_experiments PUBLIC ${CMAKE_SOURCE_DIR}/src)

@@ -7,38 +7,37 @@
 namespace curious::experiments {
 namespace {
 
-struct DemoMove {
-  const char* part;
-  const char* what;
-  std::vector<double> attractor_deg;  // the part's joints, in order
-};
+// Without moves of its own, a robot shows each part at 30 % and 70 % of its joints' ranges,
+// then back where it started.
+std::vector<DemoMove> default_moves(const reactive::ReactiveController& controller) {
+  std::vector<DemoMove> moves;
+  const auto& joints = controller.robot().joints();
+  for (int part = 0; part < controller.part_count(); ++part) {
+    DemoMove low{controller.part_name(part), "to 30 % of its ranges", {}};
+    DemoMove high{controller.part_name(part), "to 70 % of its ranges", {}};
+    DemoMove back{controller.part_name(part), "back to the start", {}};
+    for (int joint : controller.part_joints(part)) {
+      const auto& spec = joints[static_cast<size_t>(joint)];
+      low.attractor_deg.push_back(spec.lower_deg + 0.3 * (spec.upper_deg - spec.lower_deg));
+      high.attractor_deg.push_back(spec.lower_deg + 0.7 * (spec.upper_deg - spec.lower_deg));
+      back.attractor_deg.push_back(controller.positions_deg()[static_cast<size_t>(joint)]);
+    }
+    moves.insert(moves.end(), {low, high, back});
+  }
+  return moves;
+}
 
 }  // namespace
 
 int run_demo(Rig& rig, std::ostream& out) {
   reactive::ReactiveController& controller = *rig.controller;
-  // Arm joints: shoulder pitch, roll, yaw, elbow, wrist prosup, pitch, yaw.
-  const std::vector<DemoMove> moves = {
-      {"right_arm", "raise forward", {-60, 30, 20, 50, 0, 0, 0}},
-      {"right_arm", "abduct and bend", {-30, 90, 10, 90, 0, 0, 0}},
-      {"right_arm",
-       "reach across the chest (the cable rules deflect it)",
-       {-70, 150, 75, 60, 0, 0, 0}},
-      {"right_arm", "back down", {0, 20, 0, 20, 0, 0, 0}},
-      {"left_arm", "raise forward", {-60, 30, 20, 50, 0, 0, 0}},
-      {"left_arm", "abduct and bend", {-30, 90, 10, 90, 0, 0, 0}},
-      {"left_arm", "back down", {0, 20, 0, 20, 0, 0, 0}},
-      {"torso", "lean forward and turn", {30, 0, 25, 0, 0, 0, 0}},
-      {"torso", "upright", {0, 0, 0, 0, 0, 0, 0}},
-  };
+  const std::vector<DemoMove> moves =
+      rig.world.robot.demo_moves.empty() ? default_moves(controller) : rig.world.robot.demo_moves;
   int timeouts = 0;
   out << std::fixed << std::setprecision(1);
   for (const DemoMove& move : moves) {
     const int part = controller.part_index(move.part);
-    std::vector<double> attractor(
-        move.attractor_deg.begin(),
-        move.attractor_deg.begin() + static_cast<long>(controller.part_joints(part).size()));
-    const auto outcome = controller.run_action(part, attractor);
+    const auto outcome = controller.run_action(part, move.attractor_deg);
     if (outcome.end == reactive::ActionEnd::kTimedOut) ++timeouts;
     out << move.part << ": " << move.what << " -> "
         << (outcome.end == reactive::ActionEnd::kSettled ? "settled" : "timed out") << " after "

@@ -1,10 +1,10 @@
-// `curious demo`: each arm, then the torso, through part of its range by the reactive
-// layer, with what happened on the way, as lines of text.
+// `curious demo`: each body part through part of its range by the reactive layer (the
+// robot description's demo moves), with what happened on the way, as lines of text.
 #pragma once
 
 #include <ostream>
 
-#include "experiments/icub_rig.h"
+#include "experiments/world.h"
 
 namespace curious::experiments {
 

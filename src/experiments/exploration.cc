@@ -17,16 +17,6 @@
 namespace curious::experiments {
 namespace {
 
-const std::vector<std::string> kArmLearned = {"shoulder_pitch", "shoulder_roll", "shoulder_yaw",
-                                              "elbow"};
-
-std::vector<std::string> with_prefix(const std::string& prefix,
-                                     const std::vector<std::string>& names) {
-  std::vector<std::string> out;
-  for (const auto& name : names) out.push_back(prefix + name);
-  return out;
-}
-
 bool is_snapshot(int transitions) {
   if (transitions == 0 || transitions == 250 || transitions == 500) return true;
   return transitions >= 1000 && transitions % 1000 == 0;
@@ -89,17 +79,18 @@ std::uint64_t mix(std::uint64_t x) {
 std::vector<AgentRun> make_agent_runs(const reactive::ReactiveController& controller,
                                       const std::vector<AgentSpec>& specs,
                                       const ExplorationOptions& options) {
-  const agent::Connectivity connectivity{-1, options.ties, tie_seed_for_run(options.seed)};
   std::vector<AgentRun> runs(specs.size());
   for (size_t i = 0; i < specs.size(); ++i) {
     const AgentSpec& spec = specs[i];
+    const agent::Connectivity connectivity{spec.k, spec.ties, tie_seed_for_run(options.seed)};
     const int dims = static_cast<int>(spec.learned_joints.size());
     const auto space = spec.samples_path.empty()
-                           ? agent::StateSpace::lattice(dims, {0.25, 0.5, 0.75}, connectivity)
+                           ? agent::StateSpace::lattice(dims, spec.lattice, connectivity)
                            : agent::StateSpace::from_file(spec.samples_path, connectivity);
     const std::uint64_t seed = explorer_seed_for_run(options.seed, static_cast<int>(i));
-    runs[i].agent = std::make_unique<PartAgent>(spec.name, controller, spec.part,
-                                                spec.learned_joints, space, options.explorer, seed);
+    runs[i].agent =
+        std::make_unique<PartAgent>(spec.name, controller, spec.part, spec.learned_joints, space,
+                                    options.explorer, seed, options.value_iteration);
   }
   return runs;
 }
@@ -192,8 +183,8 @@ nlohmann::json finish_agent(AgentRun& run, const Rig& rig, const ExplorationOpti
   metadata["experiment"] = options.experiment;
   metadata["explorer"] = agent::explorer_name(options.explorer);
   metadata["seed"] = options.seed;
-  metadata["scene"] = scene_name(rig.options.scene);
-  metadata["imperfection"] = rig.options.imperfection;
+  metadata["scene"] = rig.world.scene.name;
+  metadata["imperfection"] = rig.world.imperfection;
   agent::save_model(run.model_path, run.agent->name(), model, metadata);
 
   nlohmann::json section;
@@ -204,6 +195,7 @@ nlohmann::json finish_agent(AgentRun& run, const Rig& rig, const ExplorationOpti
   section["states_total"] = model.space().num_states();
   section["state_actions_total"] = model.space().num_state_actions();
   section["k"] = model.space().k();
+  section["tie_rule"] = agent::tie_rule_name(model.space().tie_rule());
   section["graph"] = graph_json(model.space());
   section["first_full_coverage"] =
       run.first_full_coverage ? nlohmann::json(*run.first_full_coverage) : nlohmann::json();
@@ -219,16 +211,6 @@ nlohmann::json finish_agent(AgentRun& run, const Rig& rig, const ExplorationOpti
 }
 
 }  // namespace
-
-AgentSpec single_arm_agent() {
-  return {"right_arm", "right_arm", with_prefix("r_", kArmLearned), ""};
-}
-
-std::vector<AgentSpec> table_agents() {
-  return {{"torso", "torso", {"torso_pitch", "torso_roll", "torso_yaw"}, ""},
-          {"left_arm", "left_arm", with_prefix("l_", kArmLearned), ""},
-          {"right_arm", "right_arm", with_prefix("r_", kArmLearned), ""}};
-}
 
 const char* schedule_name(Schedule schedule) {
   return schedule == Schedule::kAsync ? "async" : "lockstep";
@@ -257,6 +239,9 @@ ExplorationResult run_exploration(Rig& rig, const std::vector<AgentSpec>& specs,
   reactive::ReactiveController& controller = *rig.controller;
   std::vector<AgentRun> runs = make_agent_runs(controller, specs, options);
   prepare_run_directory(options.out_dir, options.overwrite);
+  for (const auto& [name, contents] : options.extra_files) {
+    write_file_atomically(options.out_dir + "/" + name, contents);
+  }
   open_agent_files(runs, options);
 
   const auto wall_start = std::chrono::steady_clock::now();
@@ -347,11 +332,17 @@ ExplorationResult run_exploration(Rig& rig, const std::vector<AgentSpec>& specs,
   summary["experiment"] = options.experiment;
   summary["explorer"] = agent::explorer_name(options.explorer);
   summary["seed"] = options.seed;
-  summary["scene"] = scene_name(rig.options.scene);
-  summary["tie_rule"] = agent::tie_rule_name(options.ties);
+  summary["scene"] = rig.world.scene.name;
+  // One rule for the run when its agents share it (every shipped experiment), else "mixed";
+  // each agent's section names its own.
+  std::string tie_rule = agent::tie_rule_name(specs[0].ties);
+  for (const AgentSpec& spec : specs) {
+    if (spec.ties != specs[0].ties) tie_rule = "mixed";
+  }
+  summary["tie_rule"] = tie_rule;
   summary["tie_seed"] = tie_seed_for_run(options.seed);
   summary["schedule"] = schedule_name(options.schedule);
-  summary["imperfection"] = rig.options.imperfection;
+  summary["imperfection"] = rig.world.imperfection;
   summary["interrupted"] = interrupted;
   summary["until_covered"] = options.until_covered;
   summary["wall_seconds"] = wall_s;

@@ -9,8 +9,8 @@
 //   rewards.csv       transition,sa,reward: the intrinsic reward of every state-action at
 //                     snapshots 0, 250, 500, 1000, 2000, 3000, ... of that agent's transitions
 //   model.json        the learned model (docs/model-format.md)
-// and summary.json (see docs/run-format.md), and poses.csv: robot_s and every joint's
-// encoder reading (degrees), once per second of robot time.
+// and summary.json (see docs/run-format.md), options.extra_files (spec.yaml), and poses.csv:
+// robot_s and every joint's encoder reading (degrees), once per second of robot time.
 #pragma once
 
 #include <atomic>
@@ -21,25 +21,26 @@
 #include <string>
 #include <vector>
 
-#include "experiments/icub_rig.h"
 #include "experiments/part_agent.h"
+#include "experiments/world.h"
 
 namespace curious::experiments {
 
+// One learning agent: which body part it acts with, which of the part's joints it learns
+// (the others are held), and its state space.
 struct AgentSpec {
   std::string name;  // "right_arm", "torso", ...
   std::string part;  // the reactive controller's body part
   std::vector<std::string> learned_joints;
+  // The lattice's levels on every learned joint, normalised (0 the lower limit, 1 the
+  // upper): the paper's 25/50/75 % by default, 3^n states.
+  std::vector<double> lattice = {0.25, 0.5, 0.75};
   // A file of samples (agent::StateSpace::from_file: one normalised configuration per
-  // line) instead of the 25/50/75 % lattice; empty for the lattice.
+  // line) instead of the lattice; empty for the lattice.
   std::string samples_path;
+  int k = -1;  // actions per state: nearest goals; -1 is the paper's 2^n
+  agent::TieRule ties = agent::TieRule::kRandom;
 };
-
-// The single-arm experiment's agent (section 3.1): the right arm's shoulder pitch, roll,
-// yaw and elbow on the 25/50/75 % lattice (81 states, 16 actions each).
-AgentSpec single_arm_agent();
-// The table experiment's three agents (section 3.2): torso (3-D) and both arms (4-D).
-std::vector<AgentSpec> table_agents();
 
 // Watches a run tick by tick, for measures an experiment adds (near-table events, say).
 class RunObserver {
@@ -76,9 +77,9 @@ std::uint64_t explorer_seed_for_run(std::uint64_t seed, int agent);
 struct ExplorationOptions {
   std::string experiment;  // written into summary.json
   agent::ExplorerKind explorer = agent::ExplorerKind::kCurious;
+  agent::ValueIterationOptions value_iteration = {};  // the curious explorer's
   int transitions = 4000;  // per agent, as in the paper's 18 000 for each of three learners
   std::uint64_t seed = 1;
-  agent::TieRule ties = agent::TieRule::kRandom;
   Schedule schedule = Schedule::kLockstep;
   std::string out_dir;
   bool overwrite = false;
@@ -90,6 +91,9 @@ struct ExplorationOptions {
   // Set from outside (a signal handler) to stop after the transitions under way; the
   // run is then written out with "interrupted": true.
   const std::atomic<bool>* stop = nullptr;
+  // Files written into the run directory with the others (name, contents): the filled
+  // spec the run was made from, say.
+  std::vector<std::pair<std::string, std::string>> extra_files = {};
 };
 
 struct ExplorationResult {

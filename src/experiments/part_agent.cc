@@ -8,7 +8,7 @@ namespace curious::experiments {
 PartAgent::PartAgent(std::string name, const reactive::ReactiveController& controller,
                      const std::string& part, const std::vector<std::string>& learned_joints,
                      const agent::StateSpace& space, agent::ExplorerKind explorer,
-                     std::uint64_t seed)
+                     std::uint64_t seed, const agent::ValueIterationOptions& value_iteration)
     : name_(std::move(name)), joint_names_(learned_joints) {
   part_ = controller.part_index(part);
   if (static_cast<int>(learned_joints.size()) != space.dims()) {
@@ -33,7 +33,7 @@ PartAgent::PartAgent(std::string name, const reactive::ReactiveController& contr
     lower_deg_.push_back(specs[robot_index].lower_deg);
     upper_deg_.push_back(specs[robot_index].upper_deg);
   }
-  explorer_ = agent::make_explorer(explorer, space, seed);
+  explorer_ = agent::make_explorer(explorer, space, seed, value_iteration);
 }
 
 int PartAgent::state_of(std::span<const double> q_deg, const std::vector<int>& index) const {

@@ -25,7 +25,8 @@ class PartAgent {
   // part's, or the state space's dimension differs from the number of learned joints.
   PartAgent(std::string name, const reactive::ReactiveController& controller,
             const std::string& part, const std::vector<std::string>& learned_joints,
-            const agent::StateSpace& space, agent::ExplorerKind explorer, std::uint64_t seed);
+            const agent::StateSpace& space, agent::ExplorerKind explorer, std::uint64_t seed,
+            const agent::ValueIterationOptions& value_iteration = {});
 
   const std::string& name() const { return name_; }
   int part() const { return part_; }

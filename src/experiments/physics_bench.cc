@@ -23,10 +23,10 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 nlohmann::json run_physics_bench(const BenchOptions& options) {
   if (options.steps <= 0) throw std::invalid_argument("--steps must be positive");
-  const std::string path = scene_model_path(options.scene, "");
+  const robot::MjcfSource source = world_model(options.world);
 
   // Bare MuJoCo: the model's own dynamics, nothing of ours in the loop.
-  robot::MjModelPtr model_owner = robot::load_mjcf(path);
+  robot::MjModelPtr model_owner = robot::load_mjcf(source);
   mjModel* model = model_owner.get();
   robot::MjDataPtr data_owner(mj_makeData(model));
   mjData* data = data_owner.get();
@@ -36,7 +36,7 @@ nlohmann::json run_physics_bench(const BenchOptions& options) {
   const double raw_s = seconds_since(start);
 
   // Through the robot interface: servos hold a pose, encoders are read every tick.
-  Rig rig = make_icub_rig({.scene = options.scene});
+  Rig rig = make_rig(options.world, 1);
   robot::SimRobot& robot = *rig.robot;
   std::vector<double> q(robot.joints().size());
   robot.read_encoders(q);
@@ -50,11 +50,12 @@ nlohmann::json run_physics_bench(const BenchOptions& options) {
   }
   const double robot_s = seconds_since(start);
 
-  // With the reactive layer: the right arm moves between random lattice states.
+  // With the reactive layer: the agent's part moves between random lattice states.
   reactive::ReactiveController& controller = *rig.controller;
-  PartAgent arm("right_arm", controller, "right_arm",
-                {"r_shoulder_pitch", "r_shoulder_roll", "r_shoulder_yaw", "r_elbow"},
-                agent::StateSpace::lattice(4, {0.25, 0.5, 0.75}, agent::Connectivity{}),
+  const AgentSpec& spec = options.agent;
+  PartAgent arm(spec.name, controller, spec.part, spec.learned_joints,
+                agent::StateSpace::lattice(static_cast<int>(spec.learned_joints.size()),
+                                           spec.lattice, agent::Connectivity{}),
                 agent::ExplorerKind::kRandom, 1);
   std::mt19937_64 rng(1);
   std::uniform_int_distribution<int> any_state(0, arm.space().num_states() - 1);
@@ -73,8 +74,8 @@ nlohmann::json run_physics_bench(const BenchOptions& options) {
   const double robot_step_s = robot_s / options.steps;
 
   return {
-      {"model", path},
-      {"scene", scene_name(options.scene)},
+      {"model", source.path},
+      {"scene", options.world.scene.name},
       {"timestep_s", timestep},
       {"control_rate_hz", 1.0 / tick_s},
       {"steps", options.steps},

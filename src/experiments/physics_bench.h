@@ -1,16 +1,17 @@
 // `curious bench`: how fast the layers run, measured in one process, one after another,
-// on the same model: bare MuJoCo stepping, stepping through the robot interface (servos,
+// on the same world model: bare MuJoCo stepping, stepping through the robot interface (servos,
 // encoders), and the same with the reactive layer running actions.
 #pragma once
 
 #include <nlohmann/json.hpp>
 
-#include "experiments/icub_rig.h"
+#include "experiments/exploration.h"
 
 namespace curious::experiments {
 
 struct BenchOptions {
-  Scene scene = Scene::kAlone;
+  WorldSpec world;
+  AgentSpec agent;    // whose part moves between random states of its lattice
   int steps = 40000;  // physics steps per measurement
 };
 

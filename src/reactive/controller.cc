@@ -31,8 +31,8 @@ ReactiveController::ReactiveController(robot::Robot& robot, const ReactiveConfig
   const size_t n = specs.size();
   std::vector<std::string> names;
   for (const auto& spec : specs) names.push_back(spec.name);
-  geometry_ =
-      std::make_unique<GeometricModel>(config_.model_path, names, config_.envelope_margin_m);
+  geometry_ = std::make_unique<GeometricModel>(
+      robot::MjcfSource{config_.model_path, config_.model_text}, names, config_.envelope_margin_m);
 
   auto joint_of = [&](const std::string& name, const std::string& where) {
     for (size_t i = 0; i < n; ++i) {

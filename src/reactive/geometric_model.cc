@@ -12,11 +12,12 @@ namespace {
 constexpr double kRadPerDeg = mjPI / 180.0;
 }
 
-GeometricModel::GeometricModel(const std::string& model_path,
+GeometricModel::GeometricModel(const robot::MjcfSource& model,
                                const std::vector<std::string>& joint_names,
                                double envelope_margin_m)
     : envelope_margin_m_(envelope_margin_m) {
-  model_ = robot::load_mjcf(model_path).release();
+  const std::string& model_path = model.path;
+  model_ = robot::load_mjcf(model).release();
   data_ = mj_makeData(model_);
 
   dof_to_joint_.assign(static_cast<size_t>(model_->nv), -1);

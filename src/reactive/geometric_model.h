@@ -19,6 +19,8 @@
 #include <string>
 #include <vector>
 
+#include "robot/mjcf.h"
+
 namespace curious::reactive {
 
 struct FieldContact {
@@ -37,7 +39,7 @@ class GeometricModel {
  public:
   // `joint_names` are the robot interface's joints in its order; each must exist in the
   // model as a hinge. Throws std::runtime_error with one line naming what is wrong.
-  GeometricModel(const std::string& model_path, const std::vector<std::string>& joint_names,
+  GeometricModel(const robot::MjcfSource& model, const std::vector<std::string>& joint_names,
                  double envelope_margin_m);
   ~GeometricModel();
   GeometricModel(const GeometricModel&) = delete;

@@ -1,5 +1,6 @@
 #include "reactive/reactive_config.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -7,68 +8,29 @@
 #include <stdexcept>
 
 namespace curious::reactive {
-namespace {
-
-std::vector<std::string> prefixed(const std::string& prefix, std::vector<std::string> names) {
-  for (auto& name : names) name = prefix + name;
-  return names;
-}
-
-const std::vector<std::string> kArmJoints = {"shoulder_pitch", "shoulder_roll", "shoulder_yaw",
-                                             "elbow",          "wrist_prosup",  "wrist_pitch",
-                                             "wrist_yaw"};
-
-}  // namespace
-
-std::vector<LinearConstraint> icub_cable_constraints() {
-  std::vector<LinearConstraint> rules;
-  for (const std::string side : {"r_", "l_"}) {
-    const std::string p = side + "shoulder_pitch", r = side + "shoulder_roll",
-                      y = side + "shoulder_yaw";
-    rules.push_back({side + "cable_1", {{p, 1.71}, {r, -1.71}}, 347.0, "", 0.0});
-    rules.push_back({side + "cable_2_lower", {{p, 1.71}, {r, -1.71}, {y, -1.71}}, 366.57, "", 0.0});
-    rules.push_back({side + "cable_2_upper", {{p, -1.71}, {r, 1.71}, {y, 1.71}}, 112.42, "", 0.0});
-    rules.push_back({side + "cable_3_lower", {{r, 1.0}, {y, 1.0}}, 66.6, "", 0.0});
-    rules.push_back({side + "cable_3_upper", {{r, -1.0}, {y, -1.0}}, 213.3, "", 0.0});
-    rules.push_back({side + "forearm_prosup_upper",
-                     {{side + "wrist_prosup", -1.0}},
-                     45.0,
-                     side + "elbow",
-                     90.0});
-    rules.push_back({side + "forearm_prosup_lower",
-                     {{side + "wrist_prosup", 1.0}},
-                     45.0,
-                     side + "elbow",
-                     90.0});
-  }
-  return rules;
-}
-
-std::vector<LinearConstraint> icub_strict_constraints() {
-  std::vector<LinearConstraint> rules;
-  const double m = (23.0 - 28.0) / (80.0 + 37.0);
-  const double n = 28.0 + 37.0 * m;
-  const double m_elbow = -2.5, n_elbow = 302.5;
-  for (const std::string side : {"r_", "l_"}) {
-    const std::string r = side + "shoulder_roll", y = side + "shoulder_yaw", e = side + "elbow",
-                      s = side + "wrist_prosup";
-    rules.push_back({side + "upper_arm_off_torso", {{r, 1.0}, {y, -m}}, -n, "", 0.0});
-    rules.push_back({side + "max_abduction", {{r, -1.0}}, 100.0, "", 0.0});
-    rules.push_back({side + "forearm_upper", {{e, m_elbow}, {s, -1.0}}, n_elbow, "", 0.0});
-    rules.push_back({side + "forearm_lower", {{e, m_elbow}, {s, 1.0}}, n_elbow, "", 0.0});
-  }
-  return rules;
-}
-
-ReactiveConfig icub_reactive_config() {
-  ReactiveConfig config;
-  config.parts = {
-      {"torso", {"torso_pitch", "torso_roll", "torso_yaw"}},
-      {"right_arm", prefixed("r_", kArmJoints)},
-      {"left_arm", prefixed("l_", kArmJoints)},
+const std::vector<ReactiveParameter>& reactive_parameters() {
+  static const std::vector<ReactiveParameter> table = {
+      {"control_rate_hz", [](ReactiveConfig& c) -> double& { return c.control_rate_hz; }},
+      {"mass", [](ReactiveConfig& c) -> double& { return c.mass; }},
+      {"damping", [](ReactiveConfig& c) -> double& { return c.damping; }},
+      {"attractor_stiffness", [](ReactiveConfig& c) -> double& { return c.attractor.stiffness; }},
+      {"attractor_max_force", [](ReactiveConfig& c) -> double& { return c.attractor.max_force; }},
+      {"max_velocity_deg_s", [](ReactiveConfig& c) -> double& { return c.max_velocity_deg_s; }},
+      {"joint_limit_band_deg", [](ReactiveConfig& c) -> double& { return c.joint_limit_band_deg; }},
+      {"joint_limit_max_force",
+       [](ReactiveConfig& c) -> double& { return c.joint_limit_max_force; }},
+      {"constraint_band_deg", [](ReactiveConfig& c) -> double& { return c.constraint_band_deg; }},
+      {"constraint_max_force", [](ReactiveConfig& c) -> double& { return c.constraint_max_force; }},
+      {"envelope_margin_m", [](ReactiveConfig& c) -> double& { return c.envelope_margin_m; }},
+      {"field_max_force", [](ReactiveConfig& c) -> double& { return c.field_max_force; }},
+      {"field_damping", [](ReactiveConfig& c) -> double& { return c.field_damping; }},
+      {"settle_velocity_deg_s",
+       [](ReactiveConfig& c) -> double& { return c.settle_velocity_deg_s; }},
+      {"settle_acceleration_deg_s2",
+       [](ReactiveConfig& c) -> double& { return c.settle_acceleration_deg_s2; }},
+      {"action_timeout_s", [](ReactiveConfig& c) -> double& { return c.action_timeout_s; }},
   };
-  config.constraints = icub_cable_constraints();
-  return config;
+  return table;
 }
 
 void validate(const ReactiveConfig& c) {
@@ -143,7 +105,8 @@ void validate(const ReactiveConfig& c) {
   }
 }
 
-ReactiveConfig load_reactive_config(const std::string& path, const ReactiveConfig& base) {
+ReactiveConfig load_reactive_config(const std::string& path, const ReactiveConfig& base,
+                                    const std::vector<LinearConstraint>& strict_rules) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot read reactive config '" + path + "'");
   nlohmann::json j;
@@ -154,69 +117,27 @@ ReactiveConfig load_reactive_config(const std::string& path, const ReactiveConfi
   }
   if (!j.is_object()) throw std::runtime_error("reactive config '" + path + "': not an object");
   ReactiveConfig c = base;
-  const std::set<std::string> known = {"model_path",
-                                       "control_rate_hz",
-                                       "mass",
-                                       "damping",
-                                       "attractor_stiffness",
-                                       "attractor_max_force",
-                                       "max_velocity_deg_s",
-                                       "joint_limit_band_deg",
-                                       "joint_limit_max_force",
-                                       "constraint_band_deg",
-                                       "constraint_max_force",
-                                       "envelope_margin_m",
-                                       "field_max_force",
-                                       "field_damping",
-                                       "settle_velocity_deg_s",
-                                       "settle_acceleration_deg_s2",
-                                       "action_timeout_s",
-                                       "strict_constraints"};
   for (const auto& [key, value] : j.items()) {
-    if (!known.count(key)) {
+    const auto& table = reactive_parameters();
+    const auto parameter = std::find_if(table.begin(), table.end(),
+                                        [&](const ReactiveParameter& p) { return key == p.key; });
+    if (parameter == table.end() && key != "model_path" && key != "strict_constraints") {
       throw std::runtime_error("reactive config '" + path + "': unknown key '" + key + "'");
     }
     try {
-      if (key == "model_path")
+      if (key == "model_path") {
         c.model_path = value.get<std::string>();
-      else if (key == "strict_constraints") {
+        c.model_text.clear();
+      } else if (key == "strict_constraints") {
         if (value.get<bool>()) {
-          for (auto& rule : icub_strict_constraints()) c.constraints.push_back(rule);
+          if (strict_rules.empty()) {
+            throw std::runtime_error("reactive config '" + path +
+                                     "': strict_constraints, but the robot has no strict rules");
+          }
+          for (const auto& rule : strict_rules) c.constraints.push_back(rule);
         }
       } else {
-        const double x = value.get<double>();
-        if (key == "control_rate_hz")
-          c.control_rate_hz = x;
-        else if (key == "mass")
-          c.mass = x;
-        else if (key == "damping")
-          c.damping = x;
-        else if (key == "attractor_stiffness")
-          c.attractor.stiffness = x;
-        else if (key == "attractor_max_force")
-          c.attractor.max_force = x;
-        else if (key == "max_velocity_deg_s")
-          c.max_velocity_deg_s = x;
-        else if (key == "joint_limit_band_deg")
-          c.joint_limit_band_deg = x;
-        else if (key == "joint_limit_max_force")
-          c.joint_limit_max_force = x;
-        else if (key == "constraint_band_deg")
-          c.constraint_band_deg = x;
-        else if (key == "constraint_max_force")
-          c.constraint_max_force = x;
-        else if (key == "envelope_margin_m")
-          c.envelope_margin_m = x;
-        else if (key == "field_max_force")
-          c.field_max_force = x;
-        else if (key == "field_damping")
-          c.field_damping = x;
-        else if (key == "settle_velocity_deg_s")
-          c.settle_velocity_deg_s = x;
-        else if (key == "settle_acceleration_deg_s2")
-          c.settle_acceleration_deg_s2 = x;
-        else if (key == "action_timeout_s")
-          c.action_timeout_s = x;
+        parameter->value(c) = value.get<double>();
       }
     } catch (const nlohmann::json::exception&) {
       throw std::runtime_error("reactive config '" + path + "': key '" + key +

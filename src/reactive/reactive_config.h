@@ -23,7 +23,7 @@ struct BodyPartSpec {
 
 // One half-space rule  sum_i coefficient_i * q_i + offset >= 0  (q in degrees).
 // When `active_above_joint` is set, the rule holds only while that joint's position
-// exceeds `active_above_deg` (the iCub's forearm rule: elbow above 90 degrees).
+// exceeds `active_above_deg` (the iCub's forearm rule, say: elbow above 90 degrees).
 struct LinearConstraint {
   std::string name;
   std::vector<std::pair<std::string, double>> coefficients;
@@ -43,6 +43,7 @@ struct ReactiveConfig {
   // Geometric model: the MJCF of the robot and its known surroundings (the layer's own
   // copy; it reads only kinematics and geometry from it, never the simulator's state).
   std::string model_path;
+  std::string model_text;  // when not empty, MJCF text standing in for model_path (robot/mjcf.h)
 
   double control_rate_hz = 50.0;
   double mass = 1.0;  // M, per joint
@@ -93,21 +94,25 @@ struct ReactiveConfig {
   std::vector<BodyPartSpec> parts;
 };
 
-// The iCub defaults: the facts sheet's figures, the three body parts, and the shoulder
-// cable-length rules 1-3 with the forearm rule that the original layer enforced.
-// `model_path` is left for the caller.
-ReactiveConfig icub_reactive_config();
-
-// The iCub Cartesian solver's stricter rules (upper arm off the torso, abduction at
-// most 100 degrees, forearm coupling), for both arms; an option, not a default.
-std::vector<LinearConstraint> icub_strict_constraints();
-
-// The rules the original layer enforced on each arm (rules 1-3 and the forearm rule).
-std::vector<LinearConstraint> icub_cable_constraints();
+// The configuration's numeric parameters by the names files give them, with their
+// accessors: the one table that the JSON reader (load_reactive_config), the spec reader and
+// the spec writer all use, so a parameter is never listed twice.
+struct ReactiveParameter {
+  const char* key;  // "damping", "attractor_stiffness", ...
+  double& (*value)(ReactiveConfig&);
+};
+const std::vector<ReactiveParameter>& reactive_parameters();
+inline double parameter_value(const ReactiveConfig& config, const ReactiveParameter& parameter) {
+  // The accessor only names the member; reading through it does not modify `config`.
+  return parameter.value(const_cast<ReactiveConfig&>(config));
+}
 
 // Reads a configuration from a JSON file, starting from `base` and overriding the keys
-// present. Throws std::runtime_error with one line naming the file and the bad key.
-ReactiveConfig load_reactive_config(const std::string& path, const ReactiveConfig& base);
+// present: those of reactive_parameters(), "model_path", and "strict_constraints" (true
+// appends `strict_rules`, the robot's optional stricter rules). Throws std::runtime_error
+// with one line naming the file and the bad key.
+ReactiveConfig load_reactive_config(const std::string& path, const ReactiveConfig& base,
+                                    const std::vector<LinearConstraint>& strict_rules = {});
 
 // Checks ranges and consistency; throws std::invalid_argument naming what is wrong.
 void validate(const ReactiveConfig& config);

@@ -5,4 +5,6 @@ add_library(curious_robot
   sim_robot.cc
 )
 target_include_directories(curious_robot PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(curious_robot PUBLIC mujoco::mujoco)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
+target_link_libraries(curious_robot PUBLIC mujoco::mujoco PRIVATE PkgConfig::TINYXML2)

@@ -43,7 +43,7 @@ SimRobot::SimRobot(const SimRobotConfig& config)
     throw RobotError("cable_stiffness_nm_per_rad must be finite and > 0");
   }
   try {
-    model_ = load_mjcf(path);
+    model_ = load_mjcf(MjcfSource{path, config.model_text});
   } catch (const std::runtime_error& e) {
     throw RobotError(e.what());
   }
@@ -80,18 +80,23 @@ SimRobot::SimRobot(const SimRobotConfig& config)
     servo.qpos_address = model_->jnt_qposadr[j];
     servo.dof_address = model_->jnt_dofadr[j];
     servo.actuator = actuator;
-    servo.torque_limit_nm = model_->actuator_ctrllimited[actuator]
-                                ? std::max(std::abs(model_->actuator_ctrlrange[2 * actuator]),
-                                           std::abs(model_->actuator_ctrlrange[2 * actuator + 1]))
-                                : 1e9;
+    // A motor's torque is its gear times its control, and the control is limited to
+    // ctrlrange: the joint's torque limit is the gear times the range.
+    servo.gear = model_->actuator_gear[6 * actuator];
+    if (!(std::abs(servo.gear) > 0.0) || !std::isfinite(servo.gear)) {
+      fail("has a motor with gear 0 or not finite");
+    }
+    const double control_limit =
+        model_->actuator_ctrllimited[actuator]
+            ? std::max(std::abs(model_->actuator_ctrlrange[2 * actuator]),
+                       std::abs(model_->actuator_ctrlrange[2 * actuator + 1]))
+            : 1e9;
+    servo.torque_limit_nm = std::abs(servo.gear) * control_limit;
     servo.lower_rad = model_->jnt_range[2 * j];
     servo.upper_rad = model_->jnt_range[2 * j + 1];
     servo.gains = config.default_gains;
-    for (const auto& [fragment, gains] : config.gains_by_name) {
-      if (joint_name.find(fragment) != std::string::npos) {
-        servo.gains = gains;
-        break;
-      }
+    for (const auto& [joint, gains] : config.joint_gains) {
+      if (joint == joint_name) servo.gains = gains;
     }
     servo.cable = std::find(config.cable_joints.begin(), config.cable_joints.end(), joint_name) !=
                   config.cable_joints.end();
@@ -112,6 +117,14 @@ SimRobot::SimRobot(const SimRobotConfig& config)
     joint_specs_.push_back({joint_name, servo.lower_rad * kDegPerRad, servo.upper_rad * kDegPerRad,
                             config.max_velocity_deg_s});
   }
+  auto check_named = [&](const std::string& name, const char* what) {
+    if (std::none_of(joint_specs_.begin(), joint_specs_.end(),
+                     [&](const JointSpec& spec) { return spec.name == name; })) {
+      throw RobotError("model '" + path + "' has no joint '" + name + "' (named in " + what + ")");
+    }
+  };
+  for (const auto& [joint, gains] : config.joint_gains) check_named(joint, "the servo gains");
+  for (const auto& joint : config.cable_joints) check_named(joint, "the cable joints");
   std::vector<double> start(servos_.size(), 0.0);
   for (const auto& [name, value] : config.initial_positions_deg) {
     if (!std::isfinite(value)) throw RobotError("initial position of '" + name + "' is not finite");
@@ -234,7 +247,8 @@ void SimRobot::update_servo(JointServo& servo) {
   const double torque = stiffness * error + servo.integral_nm +
                         servo.gains.kd_nm_s_per_rad * (servo.reference_vel - qdot);
   // MuJoCo clamps ctrl to the actuator's ctrlrange: that is the motor's torque limit.
-  data_->ctrl[servo.actuator] = torque;
+  // With gear 1 (the iCub's) the division is exact, so its runs are as before gear counted.
+  data_->ctrl[servo.actuator] = torque / servo.gear;
 }
 
 void SimRobot::step() {

@@ -1,4 +1,5 @@
-// The simulated iCub hardware: a MuJoCo model behind the Robot interface.
+// Simulated hardware: a MuJoCo model behind the Robot interface (the iCub's, or any
+// model whose hinge joints each have a motor).
 //
 // It stands in for the joint boards of a real robot. Each joint has a servo that
 // integrates the commanded velocity (or moves toward the commanded position) into a
@@ -43,6 +44,7 @@ struct ServoGains {
 // Everything about the simulated hardware that does not change while it runs.
 struct SimRobotConfig {
   std::string model_path;  // an MJCF file with one motor actuator per hinge joint
+  std::string model_text;  // when not empty, MJCF text standing in for model_path (mjcf.h)
   std::uint64_t seed = 1;
   double encoder_noise_deg = 0.1;  // standard deviation of each encoder reading
   Pacing pacing = Pacing::kAsFastAsPossible;
@@ -51,16 +53,12 @@ struct SimRobotConfig {
   // The servo reference may run ahead of the joint by at most this much, as a real
   // board's following-error limit, so a blocked joint does not wind up a huge torque.
   double max_following_error_deg = 2.0;
-  // Gains per joint, chosen by the first matching name fragment; `default_gains` else.
-  std::vector<std::pair<std::string, ServoGains>> gains_by_name = {
-      {"torso", {600.0, 12.0, 1500.0}}, {"shoulder", {250.0, 5.0, 500.0}},
-      {"elbow", {120.0, 2.0, 250.0}},   {"wrist_prosup", {20.0, 0.2, 20.0}},
-      {"wrist", {10.0, 0.08, 10.0}},
-  };
+  // Gains by joint name (each name must be a joint of the model); `default_gains` for the
+  // joints not named. The robot's description (robots/NAME/robot.yaml) gives its own.
+  std::vector<std::pair<std::string, ServoGains>> joint_gains = {};
   ServoGains default_gains = {};
   // Joints driven through an elastic cable: a softer spring and a slack (backlash) band.
-  std::vector<std::string> cable_joints = {"r_shoulder_pitch", "r_shoulder_roll", "r_shoulder_yaw",
-                                           "l_shoulder_pitch", "l_shoulder_roll", "l_shoulder_yaw"};
+  std::vector<std::string> cable_joints = {};
   double cable_stiffness_nm_per_rad = 80.0;
   double cable_backlash_deg = 0.4;
   // Scales the compliance the cable adds to its servo, 1/cable_stiffness - 1/kp: 0 makes
@@ -121,7 +119,8 @@ class SimRobot final : public Robot {
     double reference_rad = 0.0;    // where the servo pulls the joint
     double reference_vel = 0.0;    // rad/s
     double integral_nm = 0.0;      // the integral term's torque
-    double torque_limit_nm = 0.0;  // from the actuator's ctrlrange
+    double torque_limit_nm = 0.0;  // the actuator's gear times its control range
+    double gear = 1.0;             // joint torque per unit of the actuator's control
   };
 
   void check_joint(int joint, const char* what) const;

@@ -13,11 +13,15 @@
 #include <sstream>
 
 #include "agent/model_io.h"
+#include "common/shipped.h"
 #include "experiments/graph_study.h"
 
 namespace curious::experiments {
 namespace {
 namespace fs = std::filesystem;
+using testing_support::shipped;
+using testing_support::shipped_agent;
+using testing_support::shipped_rig;
 
 std::string read_all(const std::string& path) {
   std::ifstream in(path);
@@ -34,7 +38,7 @@ fs::path fresh_dir(const std::string& name) {
 
 ExplorationResult explore(const fs::path& dir, int transitions, std::uint64_t seed,
                           const std::string& explorer = "curious", bool overwrite = false) {
-  Rig rig = make_icub_rig({.scene = Scene::kAlone, .seed = seed});
+  Rig rig = shipped_rig("single-arm", seed);
   ExplorationOptions options;
   options.experiment = "single-arm";
   options.explorer = agent::parse_explorer(explorer);
@@ -42,7 +46,7 @@ ExplorationResult explore(const fs::path& dir, int transitions, std::uint64_t se
   options.seed = seed;
   options.out_dir = dir.string();
   options.overwrite = overwrite;
-  return run_exploration(rig, {single_arm_agent()}, options);
+  return run_exploration(rig, {shipped_agent("single-arm", "right_arm")}, options);
 }
 
 TEST(Exploration, RunDirectoryHoldsAConsistentRun) {
@@ -122,14 +126,14 @@ namespace {
 
 TEST(Exploration, AStopRequestStillWritesTheRun) {
   const fs::path dir = fresh_dir("run_stopped");
-  Rig rig = make_icub_rig({.scene = Scene::kAlone});
+  Rig rig = shipped_rig("single-arm");
   std::atomic<bool> stop{true};
   ExplorationOptions options;
   options.experiment = "single-arm";
   options.transitions = 100;
   options.out_dir = dir.string();
   options.stop = &stop;
-  const auto result = run_exploration(rig, {single_arm_agent()}, options);
+  const auto result = run_exploration(rig, {shipped_agent("single-arm", "right_arm")}, options);
   EXPECT_TRUE(result.interrupted);
   const auto summary = nlohmann::json::parse(read_all((dir / "summary.json").string()));
   EXPECT_TRUE(summary["interrupted"].get<bool>());
@@ -143,9 +147,9 @@ TEST(Exploration, AStopRequestStillWritesTheRun) {
 namespace curious::experiments {
 namespace {
 
-TEST(IcubRig, TheTableSceneStartsAtRestClearOfTheTable) {
+TEST(World, TheTableSceneStartsAtRestClearOfTheTable) {
   // The reactive layer must not begin a table run by fighting an envelope.
-  Rig rig = make_icub_rig({.scene = Scene::kTable});
+  Rig rig = shipped_rig("table");
   double fastest = 0.0;
   for (int tick = 0; tick < 250; ++tick) {
     rig.controller->tick();
@@ -172,8 +176,8 @@ TEST(Exploration, AnySampleSetCanReplaceTheLattice) {
           << 0.5 - 0.02 * (i % 3) << '\n';
     }
   }
-  Rig rig = make_icub_rig({.scene = Scene::kAlone});
-  AgentSpec arm = single_arm_agent();
+  Rig rig = shipped_rig("single-arm");
+  AgentSpec arm = shipped_agent("single-arm", "right_arm");
   arm.samples_path = samples.string();
   ExplorationOptions options;
   options.experiment = "single-arm";
@@ -214,14 +218,14 @@ std::vector<std::string> start_times(const fs::path& csv_path) {
 }
 
 nlohmann::json explore_table(const fs::path& dir, Schedule schedule, int transitions) {
-  Rig rig = make_icub_rig({.scene = Scene::kTable, .seed = 2});
+  Rig rig = shipped_rig("table", 2);
   ExplorationOptions options;
   options.experiment = "table";
   options.transitions = transitions;
   options.seed = 2;
   options.schedule = schedule;
   options.out_dir = dir.string();
-  return run_exploration(rig, table_agents(), options).summary;
+  return run_exploration(rig, shipped("table").agents, options).summary;
 }
 
 TEST(Exploration, EveryAgentMakesItsOwnTransitionsInLockstep) {
@@ -286,13 +290,14 @@ TEST(Exploration, ArmsWithTheSameSamplesShareOneGraphAndItIsRecorded) {
 
 TEST(Exploration, TheIndexRuleGivesTheEarlierGraph) {
   const fs::path dir = fresh_dir("run_index_ties");
-  Rig rig = make_icub_rig({.scene = Scene::kAlone});
+  Rig rig = shipped_rig("single-arm");
   ExplorationOptions options;
   options.experiment = "single-arm";
   options.transitions = 3;
-  options.ties = agent::TieRule::kIndex;
   options.out_dir = dir.string();
-  const auto summary = run_exploration(rig, {single_arm_agent()}, options).summary;
+  AgentSpec arm = shipped_agent("single-arm", "right_arm");
+  arm.ties = agent::TieRule::kIndex;
+  const auto summary = run_exploration(rig, {arm}, options).summary;
   EXPECT_EQ(summary["tie_rule"], "index");
   EXPECT_EQ(summary["graph"]["in_degree_min"], 4);
   EXPECT_EQ(summary["graph"]["in_degree_max"], 39);
@@ -359,13 +364,11 @@ TEST(Exploration, UntilCoveredStopsEachAgentAndAFinishedAgentHoldsStill) {
   // The torso (9 samples, 72 state-actions) covers long before the arm (17 samples, 272);
   // it then holds still while the arm goes on.
   const fs::path dir = fresh_dir("until_covered_each");
-  AgentSpec torso{"torso",
-                  "torso",
-                  {"torso_pitch", "torso_roll", "torso_yaw"},
-                  band_samples("torso9.txt", 3, 9).string()};
-  AgentSpec arm = single_arm_agent();
+  AgentSpec torso = shipped_agent("table", "torso");
+  torso.samples_path = band_samples("torso9.txt", 3, 9).string();
+  AgentSpec arm = shipped_agent("single-arm", "right_arm");
   arm.samples_path = band_samples("arm17.txt", 4, 17).string();
-  Rig rig = make_icub_rig({.scene = Scene::kAlone, .seed = 4});
+  Rig rig = shipped_rig("single-arm", 4);
   ExplorationOptions options;
   options.experiment = "test";
   options.transitions = 2000;

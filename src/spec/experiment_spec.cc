@@ -1,0 +1,491 @@
+#include "spec/experiment_spec.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "robot/mjcf.h"
+#include "spec/robot_description.h"
+
+namespace curious::spec {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::vector<std::string> kTopKeys = {"name",
+                                           "robot",
+                                           "scene",
+                                           "initial_positions_deg",
+                                           "parts",
+                                           "agents",
+                                           "explorer",
+                                           "transitions",
+                                           "seed",
+                                           "schedule",
+                                           "until_covered",
+                                           "imperfection",
+                                           "pose_interval_s",
+                                           "reactive",
+                                           "events"};
+
+std::string absolute_from(const std::string& path, const fs::path& folder) {
+  const fs::path p(path);
+  return (p.is_absolute() ? p : folder / p).lexically_normal().string();
+}
+
+// The shortest text that reads back as the same double, so a filled spec is exact and
+// still says 0.1, not 0.10000000000000001.
+YAML::Node number(double x) {
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), x);
+  return YAML::Node(std::string(buffer, result.ptr));
+}
+
+// --- the world -------------------------------------------------------------------------
+
+void read_scene(const SpecNode& node, const fs::path& folder, experiments::SceneSpec& scene) {
+  node.expect_keys({"name", "add"});
+  if (node.has("name")) scene.name = node["name"].text();
+  for (const SpecNode& item : node["add"].items()) {
+    item.expect_keys({"file", "mjcf"});
+    if (item.has("file") == item.has("mjcf")) {
+      item.fail("expected either file: an MJCF file with a <mujoco> root, or mjcf: elements");
+    }
+    if (item.has("file")) {
+      const std::string file = absolute_from(item["file"].text(), folder);
+      if (!fs::is_regular_file(file)) item["file"].fail("the file '" + file + "' does not exist");
+      scene.fragment_files.push_back(file);
+    } else {
+      scene.worldbody_fragments.push_back(item["mjcf"].text());
+    }
+  }
+}
+
+std::vector<reactive::BodyPartSpec> read_parts(const SpecNode& node) {
+  std::vector<reactive::BodyPartSpec> parts;
+  for (const auto& [name, joints] : node.entries()) {
+    parts.push_back({name, joints.texts()});
+    if (parts.back().joints.empty()) joints.fail("a part needs joints");
+  }
+  return parts;
+}
+
+experiments::AgentSpec read_agent(const std::string& name, const SpecNode& node,
+                                  const fs::path& folder) {
+  node.expect_keys({"part", "joints", "lattice", "samples", "k", "ties"});
+  experiments::AgentSpec agent;
+  agent.name = name;
+  agent.part = node.has("part") ? node["part"].text() : name;
+  agent.learned_joints = node["joints"].texts();
+  if (agent.learned_joints.empty()) node["joints"].fail("expected the joints the agent learns");
+  if (node.has("lattice")) {
+    agent.lattice = node["lattice"].numbers(0.0, 1.0);
+    std::set<double> unique(agent.lattice.begin(), agent.lattice.end());
+    if (agent.lattice.empty() || unique.size() != agent.lattice.size()) {
+      node["lattice"].fail("expected distinct levels within [0, 1]");
+    }
+  }
+  if (node.has("samples")) {
+    agent.samples_path = absolute_from(node["samples"].text(), folder);
+    if (!fs::is_regular_file(agent.samples_path)) {
+      node["samples"].fail("the sample file '" + agent.samples_path + "' does not exist");
+    }
+  }
+  const int dims = static_cast<int>(agent.learned_joints.size());
+  const double states = agent.samples_path.empty()
+                            ? std::pow(static_cast<double>(agent.lattice.size()), dims)
+                            : 1e9;  // the sample file's own check bounds k
+  if (states > 1e6) {
+    if (agent.samples_path.empty()) node["lattice"].fail("more than a million states");
+  }
+  if (node.has("k")) {
+    const int most = agent.samples_path.empty() ? static_cast<int>(states) - 1 : 1 << 20;
+    if (most < 1) node["k"].fail("a state space of one state has no actions");
+    agent.k = node["k"].integer(1, most);
+  }
+  if (node.has("ties")) {
+    agent.ties =
+        agent::parse_tie_rule(node["ties"].choice({"random", "index", "reciprocal", "balanced"}));
+  }
+  return agent;
+}
+
+experiments::EventSpec read_event(const SpecNode& node) {
+  node.expect_keys({"name", "agent", "bodies", "distance_m"});
+  experiments::EventSpec event;
+  if (!node.has("name")) node.fail("an event needs a name");
+  event.name = node["name"].text();
+  if (!node.has("agent")) node.fail("an event needs the agent whose transitions it counts");
+  event.agent = node["agent"].text();
+  const auto bodies = node["bodies"].texts();
+  if (bodies.size() != 2) node["bodies"].fail("expected a pair of body names");
+  event.body1 = bodies[0];
+  event.body2 = bodies[1];
+  if (node.has("distance_m")) event.distance_m = node["distance_m"].number(1e-6, 1.0);
+  return event;
+}
+
+// --- checks against the model ----------------------------------------------------------
+
+class ModelNames {
+ public:
+  explicit ModelNames(const robot::MjModelPtr& model) : model_(model.get()) {}
+  bool hinge(const std::string& name) const {
+    const int id = mj_name2id(model_, mjOBJ_JOINT, name.c_str());
+    return id >= 0 && model_->jnt_type[id] == mjJNT_HINGE;
+  }
+  bool body(const std::string& name) const {
+    return mj_name2id(model_, mjOBJ_BODY, name.c_str()) >= 0;
+  }
+
+ private:
+  const mjModel* model_;
+};
+
+std::string known_list(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& name : names) out += (out.empty() ? "" : ", ") + name;
+  return out;
+}
+
+std::string resolve_body(const experiments::RobotDescription& robot, const std::string& name) {
+  for (const auto& [alias, body] : robot.bodies) {
+    if (alias == name) return body;
+  }
+  return name;
+}
+
+void check_world(const SpecNode& root, const ExperimentSpec& spec, const ModelNames& names) {
+  const auto& world = spec.world;
+  auto joint = [&](const SpecNode& at, const std::string& name) {
+    if (!names.hinge(name))
+      at.fail("the robot '" + world.robot.name + "' has no joint '" + name + "'");
+  };
+  const SpecNode initial = root["initial_positions_deg"];
+  for (const auto& [name, value] : initial.entries()) joint(value, name);
+  const SpecNode parts = root["parts"];
+  for (const auto& part : world.reactive.parts) {
+    for (size_t i = 0; i < part.joints.size(); ++i) {
+      joint(spec.parts_given ? parts[part.name].items()[i] : root["robot"], part.joints[i]);
+    }
+  }
+  const auto added = root["reactive"]["constraints"].items();
+  for (size_t r = 0; r < spec.added_constraints.size(); ++r) {
+    const auto& rule = spec.added_constraints[r];
+    for (const auto& [name, coefficient] : rule.coefficients) joint(added[r]["terms"], name);
+    if (!rule.active_above_joint.empty()) joint(added[r]["active_above"], rule.active_above_joint);
+  }
+  // The robot's own names: a description that disagrees with its model is a mistake of
+  // the description, but it is met here, with the model loaded.
+  for (const auto& rule : world.reactive.constraints) {
+    for (const auto& [name, coefficient] : rule.coefficients) {
+      if (!names.hinge(name)) {
+        root["robot"].fail("the robot's rule '" + rule.name + "' names joint '" + name +
+                           "', which its model does not have");
+      }
+    }
+  }
+}
+
+void check_agents(const SpecNode& root, const ExperimentSpec& spec) {
+  std::map<std::string, std::vector<std::string>> part_joints;
+  std::vector<std::string> part_names;
+  for (const auto& part : spec.world.reactive.parts) {
+    part_joints[part.name] = part.joints;
+    part_names.push_back(part.name);
+  }
+  std::set<std::string> parts_used;
+  for (const auto& agent : spec.agents) {
+    const SpecNode node = root["agents"][agent.name];
+    const auto it = part_joints.find(agent.part);
+    if (it == part_joints.end()) {
+      node[node.has("part") ? "part" : "joints"].fail("no body part '" + agent.part +
+                                                      "' (parts: " + known_list(part_names) + ")");
+    }
+    if (!parts_used.insert(agent.part).second) {
+      node.fail("part '" + agent.part + "' already has an agent (one agent per part)");
+    }
+    const auto joints = node["joints"].items();
+    std::set<std::string> seen;
+    for (size_t i = 0; i < agent.learned_joints.size(); ++i) {
+      const std::string& name = agent.learned_joints[i];
+      if (std::find(it->second.begin(), it->second.end(), name) == it->second.end()) {
+        joints[i].fail("'" + name + "' is not a joint of part '" + agent.part +
+                       "' (its joints: " + known_list(it->second) + ")");
+      }
+      if (!seen.insert(name).second) joints[i].fail("'" + name + "' is given twice");
+    }
+  }
+}
+
+void check_events(const SpecNode& root, const ExperimentSpec& spec, const ModelNames& names) {
+  const auto items = root["events"].items();
+  for (size_t i = 0; i < spec.events.size(); ++i) {
+    const auto& event = spec.events[i];
+    bool known = false;
+    for (const auto& agent : spec.agents) known = known || agent.name == event.agent;
+    if (!known) items[i]["agent"].fail("no agent '" + event.agent + "'");
+    const auto bodies = items[i]["bodies"].items();
+    for (size_t b = 0; b < 2; ++b) {
+      const std::string& body = b == 0 ? event.body1 : event.body2;
+      if (!names.body(body))
+        items[i]["bodies"].items()[b].fail("the model has no body '" + body + "'");
+    }
+    if (event.distance_m > spec.world.reactive.envelope_margin_m) {
+      items[i]["distance_m"].fail(
+          "must not exceed the collision envelope (reactive."
+          "envelope_margin_m, " +
+          std::to_string(spec.world.reactive.envelope_margin_m) + " m)");
+    }
+  }
+}
+
+// --- reading ---------------------------------------------------------------------------
+
+ExperimentSpec read_spec(const SpecNode& root, const std::string& path,
+                         const std::string& robots_dir) {
+  root.expect_keys(kTopKeys);
+  const fs::path folder = fs::absolute(fs::path(path).parent_path());
+  ExperimentSpec spec;
+  spec.source = fs::absolute(path).lexically_normal().string();
+  if (!root.has("name")) root.fail("expected name: the experiment's name");
+  spec.name = root["name"].text();
+  if (!root.has("robot")) root.fail("expected robot: a robot description (robots/NAME)");
+  const std::string description =
+      robot_description_path(root["robot"].text(), robots_dir, folder.string());
+  try {
+    spec.world.robot = load_robot_description(description);
+  } catch (const SpecError& e) {
+    root["robot"].fail(e.what());
+  }
+  experiments::WorldSpec& world = spec.world;
+  read_scene(root["scene"], folder, world.scene);
+  for (const auto& [joint, value] : root["initial_positions_deg"].entries()) {
+    world.initial_positions_deg.emplace_back(joint, value.number(-360.0, 360.0));
+  }
+  spec.parts_given = root.has("parts");
+  world.reactive = world.robot.reactive;
+  world.reactive.parts = spec.parts_given ? read_parts(root["parts"]) : world.robot.joint_groups;
+  const SpecNode reactive = root["reactive"];
+  read_reactive_parameters(reactive, world.reactive, {"strict_constraints", "constraints"});
+  world.reactive.constraints = world.robot.constraints;
+  if (reactive.has("strict_constraints")) {
+    spec.strict_constraints = reactive["strict_constraints"].boolean();
+  }
+  if (spec.strict_constraints) {
+    if (world.robot.strict_constraints.empty()) {
+      reactive["strict_constraints"].fail("the robot '" + world.robot.name +
+                                          "' has no strict rules");
+    }
+    for (const auto& rule : world.robot.strict_constraints)
+      world.reactive.constraints.push_back(rule);
+  }
+  spec.added_constraints = read_constraints(reactive["constraints"]);
+  for (const auto& rule : spec.added_constraints) world.reactive.constraints.push_back(rule);
+  try {
+    reactive::validate(world.reactive);
+  } catch (const std::invalid_argument& e) {
+    reactive.fail(e.what());
+  }
+  if (root.has("imperfection")) world.imperfection = root["imperfection"].number(0.0, 10.0);
+
+  for (const auto& [name, node] : root["agents"].entries()) {
+    spec.agents.push_back(read_agent(name, node, folder));
+  }
+  if (spec.agents.empty()) root["agents"].fail("expected at least one agent: {name: {...}}");
+
+  const SpecNode explorer = root["explorer"];
+  explorer.expect_keys({"kind", "gamma", "delta"});
+  if (explorer.has("kind")) {
+    spec.explorer =
+        agent::parse_explorer(explorer["kind"].choice({"curious", "random", "least-tried"}));
+  }
+  // gamma < 1 for value iteration to converge; delta > 0 for it to stop.
+  if (explorer.has("gamma")) spec.value_iteration.gamma = explorer["gamma"].number(0.0, 0.999);
+  if (explorer.has("delta")) spec.value_iteration.delta = explorer["delta"].number(1e-12, 1.0);
+  if (root.has("transitions")) spec.transitions = root["transitions"].integer(1, 1000000000);
+  if (root.has("seed")) spec.seed = root["seed"].seed();
+  if (root.has("schedule")) {
+    spec.schedule = experiments::parse_schedule(root["schedule"].choice({"lockstep", "async"}));
+  }
+  if (root.has("until_covered")) spec.until_covered = root["until_covered"].boolean();
+  if (root.has("pose_interval_s")) {
+    spec.pose_interval_s = root["pose_interval_s"].number(0.01, 3600.0);
+  }
+  for (const SpecNode& item : root["events"].items()) spec.events.push_back(read_event(item));
+  for (auto& event : spec.events) {
+    event.body1 = resolve_body(world.robot, event.body1);
+    event.body2 = resolve_body(world.robot, event.body2);
+  }
+
+  // Names against the model itself: the robot's with the scene's additions.
+  robot::MjModelPtr model;
+  try {
+    model = robot::load_mjcf(experiments::world_model(world));
+  } catch (const std::runtime_error& e) {
+    root[root.has("scene") ? "scene" : "robot"].fail(robot::one_line(e.what()));
+  }
+  const ModelNames names(model);
+  check_world(root, spec, names);
+  check_agents(root, spec);
+  check_events(root, spec, names);
+  return spec;
+}
+
+}  // namespace
+
+ExperimentSpec load_experiment_spec(const std::string& path, const SpecOverrides& overrides) {
+  SpecNode root = SpecNode::load_file(path, "spec");
+  if (!root.yaml().IsMap()) root.fail("expected a map of keys (name, robot, agents, ...)");
+  for (const auto& [key, value] : overrides.set) {
+    try {
+      set_value(root.yaml(), key, value);
+    } catch (const SpecError& e) {
+      throw SpecError("spec '" + path + "': " + e.what());
+    }
+  }
+  const std::string robots_dir =
+      overrides.robots_dir.empty() ? default_robots_dir() : overrides.robots_dir;
+  return read_spec(root, path, robots_dir);
+}
+
+std::string spec_to_yaml(const ExperimentSpec& spec) {
+  YAML::Node root(YAML::NodeType::Map);
+  root["name"] = spec.name;
+  root["robot"] = spec.world.robot.folder;
+  YAML::Node scene(YAML::NodeType::Map);
+  scene["name"] = spec.world.scene.name;
+  YAML::Node add(YAML::NodeType::Sequence);
+  for (const auto& file : spec.world.scene.fragment_files) {
+    YAML::Node item;
+    item["file"] = file;
+    add.push_back(item);
+  }
+  for (const auto& text : spec.world.scene.worldbody_fragments) {
+    YAML::Node item;
+    item["mjcf"] = text;
+    add.push_back(item);
+  }
+  scene["add"] = add;
+  root["scene"] = scene;
+  YAML::Node initial(YAML::NodeType::Map);
+  for (const auto& [joint, value] : spec.world.initial_positions_deg)
+    initial[joint] = number(value);
+  root["initial_positions_deg"] = initial;
+  YAML::Node parts(YAML::NodeType::Map);
+  for (const auto& part : spec.world.reactive.parts) parts[part.name] = part.joints;
+  root["parts"] = parts;
+  YAML::Node agents(YAML::NodeType::Map);
+  for (const auto& agent : spec.agents) {
+    YAML::Node a(YAML::NodeType::Map);
+    a["part"] = agent.part;
+    a["joints"] = agent.learned_joints;
+    YAML::Node lattice(YAML::NodeType::Sequence);
+    for (double level : agent.lattice) lattice.push_back(number(level));
+    a["lattice"] = lattice;
+    a["samples"] = agent.samples_path.empty() ? YAML::Node() : YAML::Node(agent.samples_path);
+    a["k"] = agent.k > 0 ? YAML::Node(agent.k) : YAML::Node();  // null: 2^n
+    a["ties"] = agent::tie_rule_name(agent.ties);
+    agents[agent.name] = a;
+  }
+  root["agents"] = agents;
+  YAML::Node explorer(YAML::NodeType::Map);
+  explorer["kind"] = agent::explorer_name(spec.explorer);
+  explorer["gamma"] = number(spec.value_iteration.gamma);
+  explorer["delta"] = number(spec.value_iteration.delta);
+  root["explorer"] = explorer;
+  root["transitions"] = spec.transitions;
+  root["seed"] = spec.seed;
+  root["schedule"] = experiments::schedule_name(spec.schedule);
+  root["until_covered"] = spec.until_covered;
+  root["imperfection"] = number(spec.world.imperfection);
+  root["pose_interval_s"] = number(spec.pose_interval_s);
+  YAML::Node reactive(YAML::NodeType::Map);
+  for (const auto& parameter : reactive::reactive_parameters()) {
+    reactive[parameter.key] = number(reactive::parameter_value(spec.world.reactive, parameter));
+  }
+  reactive["strict_constraints"] = spec.strict_constraints;
+  YAML::Node rules = constraints_to_yaml(spec.added_constraints);
+  for (size_t i = 0; i < rules.size(); ++i) {
+    rules[i]["offset"] = number(spec.added_constraints[i].offset);
+  }
+  reactive["constraints"] = rules;
+  root["reactive"] = reactive;
+  YAML::Node events(YAML::NodeType::Sequence);
+  for (const auto& event : spec.events) {
+    YAML::Node e(YAML::NodeType::Map);
+    e["name"] = event.name;
+    e["agent"] = event.agent;
+    e["bodies"].push_back(event.body1);
+    e["bodies"].push_back(event.body2);
+    e["distance_m"] = number(event.distance_m);
+    events.push_back(e);
+  }
+  root["events"] = events;
+  YAML::Emitter out;
+  out << YAML::Comment("The spec of this run, every default filled in (docs/spec-format.md).")
+      << YAML::Newline << root;
+  return std::string(out.c_str()) + "\n";
+}
+
+std::string default_experiments_dir() {
+  if (const char* env = std::getenv("CURIOUS_EXPERIMENTS"); env && *env) return env;
+  return std::string(CURIOUS_SOURCE_DIR) + "/experiments";
+}
+
+std::string shipped_spec_path(const std::string& shorthand) {
+  if (shorthand == "single-arm" || shorthand == "alone") {
+    return default_experiments_dir() + "/icub-single-arm.yaml";
+  }
+  if (shorthand == "table") return default_experiments_dir() + "/icub-table.yaml";
+  throw std::invalid_argument("unknown experiment '" + shorthand +
+                              "' (known: single-arm, table; or a spec file with --spec)");
+}
+
+ExperimentSpec load_run_spec(const std::string& run_dir, const std::string& robots_dir) {
+  const fs::path stored = fs::path(run_dir) / "spec.yaml";
+  if (fs::exists(stored)) return load_experiment_spec(stored.string(), {{}, robots_dir});
+  // Runs made before specs: their summary names the experiment, the rest is its shipped spec.
+  const fs::path summary_path = fs::path(run_dir) / "summary.json";
+  std::ifstream in(summary_path);
+  if (!in) {
+    throw std::runtime_error("'" + run_dir + "' holds neither spec.yaml nor summary.json");
+  }
+  nlohmann::json summary;
+  try {
+    summary = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error("'" + summary_path.string() +
+                             "' is not valid JSON: " + robot::one_line(e.what()));
+  }
+  const std::string experiment =
+      summary.is_object() && summary.contains("experiment") && summary["experiment"].is_string()
+          ? summary["experiment"].get<std::string>()
+          : "";
+  std::string path;
+  try {
+    path = shipped_spec_path(experiment);
+  } catch (const std::invalid_argument&) {
+    throw std::runtime_error("'" + summary_path.string() + "': no spec.yaml, and experiment '" +
+                             experiment + "' is not a shipped one");
+  }
+  SpecOverrides overrides{{}, robots_dir};
+  if (summary.contains("seed") && summary["seed"].is_number_unsigned()) {
+    overrides.set.emplace_back("seed", std::to_string(summary["seed"].get<std::uint64_t>()));
+  }
+  if (summary.contains("explorer") && summary["explorer"].is_string()) {
+    overrides.set.emplace_back("explorer.kind", summary["explorer"].get<std::string>());
+  }
+  if (summary.contains("imperfection") && summary["imperfection"].is_number()) {
+    overrides.set.emplace_back("imperfection",
+                               std::to_string(summary["imperfection"].get<double>()));
+  }
+  return load_experiment_spec(path, overrides);
+}
+
+}  // namespace curious::spec

@@ -1,0 +1,72 @@
+// Experiments as data: a spec file (YAML, docs/spec-format.md) says everything an
+// exploration needs — the robot, the scene, the body parts, the agents with their state
+// spaces, the explorer, transitions and seed, the robot's imperfections, the reactive
+// parameters and constraints, and the events to count. `curious explore --spec FILE` runs
+// one; the paper's two experiments are shipped specs (experiments/icub-single-arm.yaml,
+// experiments/icub-table.yaml), and --experiment single-arm|table names them.
+//
+// Reading a spec checks everything before anything runs: unknown keys, wrong types, values
+// out of range, and every joint and body against the robot's model. Each mistake is one
+// line naming the file, the key and what was expected (SpecError).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "agent/explorer.h"
+#include "experiments/body_events.h"
+#include "experiments/exploration.h"
+#include "experiments/world.h"
+
+namespace curious::spec {
+
+struct ExperimentSpec {
+  std::string name;    // "single-arm": summary.json's and the models' "experiment"
+  std::string source;  // the file it was read from
+  experiments::WorldSpec world;
+  std::vector<experiments::AgentSpec> agents;
+  agent::ExplorerKind explorer = agent::ExplorerKind::kCurious;
+  agent::ValueIterationOptions value_iteration = {};
+  int transitions = 4000;  // per agent
+  std::uint64_t seed = 1;
+  experiments::Schedule schedule = experiments::Schedule::kLockstep;
+  bool until_covered = false;
+  double pose_interval_s = 1.0;
+  std::vector<experiments::EventSpec> events;
+  // As the spec gave them, so that the filled spec says them again: the rules added to
+  // the robot's, and whether its strict rules are on (both are in world.reactive too).
+  std::vector<reactive::LinearConstraint> added_constraints;
+  bool strict_constraints = false;
+  // The part names the spec gave (empty: the robot's joint groups).
+  bool parts_given = false;
+};
+
+// Overrides from the command line, applied to the file's tree before it is read, so they
+// are checked like the file's own values.
+struct SpecOverrides {
+  std::vector<std::pair<std::string, std::string>> set = {};  // --set key=value, in order
+  std::string robots_dir = {};                                // empty: default_robots_dir()
+};
+
+// Reads and checks a spec (see the header comment). Throws SpecError.
+ExperimentSpec load_experiment_spec(const std::string& path, const SpecOverrides& overrides = {});
+
+// The spec with every default filled in, paths made absolute: what a run stores as
+// spec.yaml. Reading it back gives the same spec.
+std::string spec_to_yaml(const ExperimentSpec& spec);
+
+// The shipped spec a shorthand names: "single-arm" (or the scene "alone") and "table".
+// Throws std::invalid_argument for anything else, naming the known ones.
+std::string shipped_spec_path(const std::string& shorthand);
+// The folder of shipped specs: $CURIOUS_EXPERIMENTS if set, else the source tree's
+// experiments/.
+std::string default_experiments_dir();
+
+// The spec of a run directory: its spec.yaml, or for a run made before specs existed, the
+// shipped spec its summary's "experiment" names, with the run's seed, explorer and
+// imperfection. Throws SpecError or std::runtime_error naming the run.
+ExperimentSpec load_run_spec(const std::string& run_dir, const std::string& robots_dir = "");
+
+}  // namespace curious::spec

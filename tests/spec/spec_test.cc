@@ -1,0 +1,175 @@
+// Specs as data: the shipped specs read into the experiments' typed structs, a filled spec
+// reads back as itself, --set overrides any key, and every kind of mistake is one line
+// naming the file, the key and what was expected.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "spec/experiment_spec.h"
+#include "spec/robot_description.h"
+
+namespace curious::spec {
+namespace {
+namespace fs = std::filesystem;
+
+std::string read_all(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+fs::path write_spec(const std::string& name, const std::string& text) {
+  const fs::path path = fs::path(testing::TempDir()) / name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string shipped_text(const std::string& file) {
+  return read_all(default_experiments_dir() + "/" + file);
+}
+
+// The shipped single-arm spec with `from` replaced by `to` (once), written elsewhere:
+// relative paths then no longer resolve, so the robot is named by its folder.
+fs::path edited(const std::string& name, const std::string& from, const std::string& to,
+                const std::string& file = "icub-single-arm.yaml") {
+  std::string text = shipped_text(file);
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  const std::string scene = "../scenes/table.xml";
+  if (const auto s = text.find(scene); s != std::string::npos) {
+    text.replace(s, scene.size(), std::string(CURIOUS_SOURCE_DIR) + "/scenes/table.xml");
+  }
+  return write_spec(name, text);
+}
+
+// Reading `path` fails with one line that mentions every one of `words`.
+void expect_refused(const fs::path& path, const std::vector<std::string>& words,
+                    const SpecOverrides& overrides = {}) {
+  try {
+    load_experiment_spec(path.string(), overrides);
+    ADD_FAILURE() << path << " was accepted";
+  } catch (const SpecError& e) {
+    const std::string message = e.what();
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    EXPECT_NE(message.find(path.filename().string()), std::string::npos) << message;
+    for (const auto& word : words) EXPECT_NE(message.find(word), std::string::npos) << message;
+  }
+}
+
+TEST(Spec, TheShippedSingleArmSpecIsThePapersFirstExperiment) {
+  const ExperimentSpec spec = load_experiment_spec(shipped_spec_path("single-arm"));
+  EXPECT_EQ(spec.name, "single-arm");
+  EXPECT_EQ(spec.explorer, agent::ExplorerKind::kCurious);
+  EXPECT_EQ(spec.transitions, 4000);
+  EXPECT_EQ(spec.seed, 1u);
+  EXPECT_EQ(spec.world.robot.name, "icub");
+  EXPECT_EQ(spec.world.scene.name, "alone");
+  ASSERT_EQ(spec.agents.size(), 1u);
+  EXPECT_EQ(spec.agents[0].part, "right_arm");
+  EXPECT_EQ(spec.agents[0].learned_joints.size(), 4u);
+  EXPECT_EQ(spec.agents[0].k, -1);
+  EXPECT_EQ(spec.world.reactive.parts.size(), 3u);         // the robot's joint groups
+  EXPECT_EQ(spec.world.reactive.constraints.size(), 14u);  // cable and forearm rules, both arms
+  EXPECT_TRUE(spec.events.empty());
+}
+
+TEST(Spec, TheShippedTableSpecHasThreeAgentsAndCountsHandsNearTheTable) {
+  const ExperimentSpec spec = load_experiment_spec(shipped_spec_path("table"));
+  ASSERT_EQ(spec.agents.size(), 3u);
+  EXPECT_EQ(spec.agents[0].name, "torso");
+  EXPECT_EQ(spec.world.scene.fragment_files.size(), 1u);
+  ASSERT_EQ(spec.events.size(), 2u);
+  EXPECT_EQ(spec.events[1].agent, "right_arm");
+  EXPECT_EQ(spec.events[1].body1, "r_hand");  // the robot's name for its right hand
+  EXPECT_EQ(spec.events[1].body2, "table");
+  EXPECT_EQ(spec.world.initial_positions_deg.size(), 6u);
+}
+
+TEST(Spec, AFilledSpecReadsBackAsItself) {
+  for (const char* name : {"single-arm", "table"}) {
+    const ExperimentSpec spec = load_experiment_spec(shipped_spec_path(name));
+    const std::string filled = spec_to_yaml(spec);
+    const fs::path path = write_spec(std::string("filled-") + name + ".yaml", filled);
+    EXPECT_EQ(spec_to_yaml(load_experiment_spec(path.string())), filled) << name;
+    EXPECT_NE(filled.find("gamma: 0.9\n"), std::string::npos) << "shortest exact numbers";
+  }
+}
+
+TEST(Spec, SetOverridesAnyKeyAndIsCheckedLikeTheFile) {
+  const auto spec = load_experiment_spec(shipped_spec_path("single-arm"),
+                                         {.set = {{"transitions", "12"},
+                                                  {"agents.right_arm.k", "8"},
+                                                  {"reactive.damping", "30"},
+                                                  {"explorer.kind", "least-tried"}}});
+  EXPECT_EQ(spec.transitions, 12);
+  EXPECT_EQ(spec.agents[0].k, 8);
+  EXPECT_EQ(spec.world.reactive.damping, 30.0);
+  EXPECT_EQ(spec.explorer, agent::ExplorerKind::kLeastTried);
+  const fs::path single = shipped_spec_path("single-arm");
+  expect_refused(single, {"dampnig", "unknown key"}, {.set = {{"reactive.dampnig", "3"}}});
+  expect_refused(single, {"agents.right_arm.k", "whole number"},
+                 {.set = {{"agents.right_arm.k", "many"}}});
+  const fs::path table = shipped_spec_path("table");
+  expect_refused(table, {"events.7", "index"}, {.set = {{"events.7.distance_m", "0.01"}}});
+}
+
+TEST(Spec, UnknownKeysAreRefused) {
+  expect_refused(edited("unknown-top.yaml", "seed: 1", "sed: 1"), {"sed", "unknown key", "seed"});
+  expect_refused(edited("unknown-nested.yaml", "ties: random", "tie: random"),
+                 {"agents.right_arm.tie", "unknown key"});
+}
+
+TEST(Spec, WrongTypesAreRefused) {
+  expect_refused(edited("type-transitions.yaml", "transitions: 4000", "transitions: lots"),
+                 {"transitions", "whole number", "lots"});
+  expect_refused(edited("type-joints.yaml", "joints: [", "joints: {a: 1}\n    old: ["),
+                 {"agents.right_arm"});
+  expect_refused(edited("type-gamma.yaml", "gamma: 0.9", "gamma: [0.9]"),
+                 {"explorer.gamma", "number", "a list"});
+}
+
+TEST(Spec, OutOfRangeValuesAreRefused) {
+  expect_refused(edited("range-gamma.yaml", "gamma: 0.9", "gamma: 1.5"), {"explorer.gamma"});
+  expect_refused(edited("range-lattice.yaml", "[0.25, 0.5, 0.75]", "[0.25, 1.5]"),
+                 {"agents.right_arm.lattice.1", "[0, 1]"});
+  expect_refused(edited("range-k.yaml", "ties: random", "ties: random\n    k: 81"),
+                 {"agents.right_arm.k", "[1, 80]"});
+  expect_refused(edited("range-ties.yaml", "ties: random", "ties: lowest"),
+                 {"agents.right_arm.ties", "reciprocal"});
+  expect_refused(edited("range-reactive.yaml", "seed: 1", "seed: 1\nreactive: {damping: -1}"),
+                 {"reactive", "damping"});
+}
+
+TEST(Spec, UnknownJointsAndBodiesAreRefused) {
+  expect_refused(edited("joint.yaml", "r_shoulder_roll", "r_shoulder_rol"),
+                 {"agents.right_arm.joints.1", "r_shoulder_rol", "right_arm"});
+  expect_refused(edited("joint-other-part.yaml", "r_shoulder_roll", "l_shoulder_roll"),
+                 {"agents.right_arm.joints.1", "not a joint of part 'right_arm'"});
+  expect_refused(edited("body.yaml", "bodies: [right_hand, table]", "bodies: [right_hand, desk]",
+                        "icub-table.yaml"),
+                 {"events.1.bodies.1", "desk"});
+  expect_refused(edited("initial.yaml", "r_elbow: 60", "r_elbo: 60", "icub-table.yaml"),
+                 {"initial_positions_deg.r_elbo", "no joint"});
+  expect_refused(edited("part.yaml", "part: right_arm", "part: right_leg"),
+                 {"agents.right_arm.part", "right_leg", "torso"});
+}
+
+TEST(Spec, BrokenFilesAreRefused) {
+  expect_refused(write_spec("syntax.yaml", "name: x\nagents: [\n"), {"not valid YAML", "line"});
+  expect_refused(write_spec("list.yaml", "- a\n- b\n"), {"expected a map"});
+  expect_refused(edited("robot.yaml", "robot: icub", "robot: marsupial"),
+                 {"robot", "marsupial", "does not exist"});
+  try {
+    load_experiment_spec("/nowhere/spec.yaml");
+    ADD_FAILURE();
+  } catch (const SpecError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nowhere/spec.yaml"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace curious::spec
