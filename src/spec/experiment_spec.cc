@@ -250,7 +250,7 @@ void check_events(const SpecNode& root, const ExperimentSpec& spec, const ModelN
 ExperimentSpec read_spec(const SpecNode& root, const std::string& path,
                          const std::string& robots_dir) {
   root.expect_keys(kTopKeys);
-  const fs::path folder = fs::absolute(fs::path(path).parent_path());
+  const fs::path folder = fs::absolute(fs::path(path)).parent_path();
   ExperimentSpec spec;
   spec.source = fs::absolute(path).lexically_normal().string();
   if (!root.has("name")) root.fail("expected name: the experiment's name");

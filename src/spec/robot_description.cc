@@ -140,7 +140,7 @@ experiments::RobotDescription load_robot_description(const std::string& given) {
   root.expect_keys({"name", "mjcf", "fixed_root", "exclude_contacts", "joint_groups", "bodies",
                     "hardware", "reactive", "constraints", "strict_constraints", "demo"});
   experiments::RobotDescription robot;
-  robot.folder = fs::absolute(fs::path(path).parent_path()).lexically_normal().string();
+  robot.folder = fs::absolute(fs::path(path)).parent_path().lexically_normal().string();
   if (!root.has("name")) root.fail("expected name: the robot's name");
   robot.name = root["name"].text();
   if (!root.has("mjcf")) root.fail("expected mjcf: the robot's MJCF file");
