@@ -38,6 +38,7 @@ enable_testing()
 include(GoogleTest)
 
 # Layers, bottom to top. Each depends only on the ones above it in this list.
+add_subdirectory(src/common)
 add_subdirectory(src/robot)
 add_subdirectory(src/reactive)
 add_subdirectory(src/agent)

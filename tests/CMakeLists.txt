@@ -9,6 +9,7 @@ function(curious_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+add_subdirectory(common)
 add_subdirectory(robot)
 add_subdirectory(reactive)
 add_subdirectory(agent)

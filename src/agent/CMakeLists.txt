@@ -7,4 +7,4 @@ add_library(curious_agent
   model_io.cc
 )
 target_include_directories(curious_agent PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(curious_agent PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(curious_agent PUBLIC curious_common nlohmann_json::nlohmann_json)

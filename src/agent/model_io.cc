@@ -10,6 +10,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/json_file.h"
+
 namespace curious::agent {
 namespace {
 
@@ -21,7 +23,7 @@ constexpr int kVersion = 2;
 using nlohmann::json;
 
 // Field access that says which field of which file is wrong, instead of nlohmann's
-// generic type errors.
+// generic type errors (common/json_file.h's messages, with this file's ranges).
 class Reader {
  public:
   explicit Reader(const std::string& source) : source_(source) {}
@@ -31,30 +33,27 @@ class Reader {
   }
 
   const json& field(const json& object, const char* key, const std::string& where) const {
-    if (!object.is_object()) fail(where + "not an object");
-    const auto it = object.find(key);
-    if (it == object.end()) fail(where + "missing field '" + key + "'");
-    return *it;
+    return common::require(object, key, source_, where);
+  }
+
+  const json& typed(const json& object, const char* key, json::value_t type,
+                    const std::string& where = {}) const {
+    return common::require(object, key, type, source_, where);
   }
 
   int integer(const json& object, const char* key, const std::string& where = {}) const {
-    const json& value = field(object, key, where);
-    if (!value.is_number_integer()) fail(where + "'" + key + "' must be an integer");
+    const json& value = common::require(object, key, json::value_t::number_integer, source_, where);
     const auto n = value.get<int64_t>();
     if (n < -2147483647 || n > 2147483647) fail(where + "'" + key + "' is out of range");
     return static_cast<int>(n);
   }
 
   double number(const json& object, const char* key, const std::string& where = {}) const {
-    const json& value = field(object, key, where);
-    if (!value.is_number()) fail(where + "'" + key + "' must be a number");
-    return value.get<double>();
+    return common::require(object, key, json::value_t::number_float, source_, where).get<double>();
   }
 
   const json& array(const json& object, const char* key, const std::string& where = {}) const {
-    const json& value = field(object, key, where);
-    if (!value.is_array()) fail(where + "'" + key + "' must be an array");
-    return value;
+    return common::require(object, key, json::value_t::array, source_, where);
   }
 
  private:
@@ -144,8 +143,7 @@ std::vector<std::vector<int>> read_goals(const Reader& read, const json& j, size
 }
 
 Connectivity read_connectivity(const Reader& read, const json& j, int k) {
-  const json& rule = read.field(j, "tie_rule", {});
-  if (!rule.is_string()) read.fail("'tie_rule' must be a string");
+  const json& rule = read.typed(j, "tie_rule", json::value_t::string);
   Connectivity connectivity;
   connectivity.k = k;
   try {
@@ -153,8 +151,7 @@ Connectivity read_connectivity(const Reader& read, const json& j, int k) {
   } catch (const std::invalid_argument& e) {
     read.fail(e.what());
   }
-  const json& seed = read.field(j, "tie_seed", {});
-  if (!seed.is_number_unsigned()) read.fail("'tie_seed' must be a whole number >= 0");
+  const json& seed = read.typed(j, "tie_seed", json::value_t::number_unsigned);
   connectivity.tie_seed = seed.get<std::uint64_t>();
   return connectivity;
 }
@@ -216,8 +213,7 @@ LoadedModel model_from_json(const json& j, const std::string& source) {
     read.fail("unsupported version " + std::to_string(version) + " (this build reads 1 to " +
               std::to_string(kVersion) + ")");
   }
-  const json& agent = read.field(j, "agent", {});
-  if (!agent.is_string()) read.fail("'agent' must be a string");
+  const json& agent = read.typed(j, "agent", json::value_t::string);
   const int dims = read.integer(j, "dims");
   const int k = read.integer(j, "k");
   if (k < 1) read.fail("'k' must be >= 1, got " + std::to_string(k));
@@ -334,15 +330,7 @@ void save_model(const std::string& path, const std::string& agent, const Transit
 }
 
 LoadedModel load_model(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open");
-  json j;
-  try {
-    j = json::parse(in);
-  } catch (const json::exception& e) {  // parse_error, and out_of_range for 1e999
-    throw std::runtime_error(path + ": not valid JSON: " + e.what());
-  }
-  return model_from_json(j, path);
+  return model_from_json(common::read_json_file(path, "model file"), path);
 }
 
 }  // namespace curious::agent

@@ -14,4 +14,4 @@ target_include_directories(curious_render PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_include_directories(curious_render PRIVATE ${OSMESA_INCLUDE_DIR})
 target_link_libraries(curious_render
   PUBLIC mujoco::mujoco curious_robot
-  PRIVATE ${OSMESA_LIBRARY} PNG::PNG nlohmann_json::nlohmann_json)
+  PRIVATE ${OSMESA_LIBRARY} PNG::PNG curious_common nlohmann_json::nlohmann_json)

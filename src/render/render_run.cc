@@ -11,10 +11,10 @@
 #include <stdexcept>
 #include <vector>
 
+#include "common/json_file.h"
 #include "render/composite.h"
 #include "render/png.h"
 #include "render/renderer.h"
-#include "robot/mjcf.h"
 
 namespace curious::render {
 namespace {
@@ -54,12 +54,7 @@ std::vector<std::string> split_fields(const std::string& line) {
 
 // Returns the model file for the run's scene.
 std::string scene_model(const std::string& summary_path, const std::string& model_dir) {
-  nlohmann::json summary;
-  try {
-    summary = nlohmann::json::parse(read_text(summary_path));
-  } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(summary_path + ": not valid JSON: " + robot::one_line(e.what()));
-  }
+  const nlohmann::json summary = common::read_json_file(summary_path, "run summary");
   if (!summary.is_object() || !summary.contains("scene") || !summary["scene"].is_string()) {
     throw std::runtime_error(summary_path + ": has no \"scene\" string");
   }
