@@ -44,6 +44,7 @@ add_subdirectory(src/reactive)
 add_subdirectory(src/agent)
 add_subdirectory(src/planning)
 add_subdirectory(src/experiments)
+add_subdirectory(src/evaluation)
 add_subdirectory(src/render)
 add_subdirectory(src/cli)
 

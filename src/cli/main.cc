@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "evaluation/plan_trials.h"
+#include "evaluation/safety_check.h"
 #include "experiments/demo.h"
 #include "experiments/exploration.h"
 #include "experiments/figure_scripts.h"
@@ -19,8 +21,6 @@
 #include "experiments/icub_rig.h"
 #include "experiments/near_table.h"
 #include "experiments/physics_bench.h"
-#include "experiments/plan_trials.h"
-#include "experiments/safety_check.h"
 #include "render/render_run.h"
 
 namespace {
@@ -38,6 +38,38 @@ int run_report(const std::vector<std::string>& run_dirs, const std::string& out_
     args.push_back(out_dir);
   }
   return experiments::run_figure_script("report.py", args);
+}
+
+// check-safety: random attractors on the scene's rig; prints the result's JSON.
+int run_safety_command(const std::string& safety_scene, std::uint64_t safety_seed, int attractors,
+                       const std::string& model_dir, const std::string& reactive_config) {
+  auto rig = experiments::make_icub_rig({.scene = experiments::parse_scene(safety_scene),
+                                         .seed = safety_seed,
+                                         .model_dir = model_dir,
+                                         .reactive_config_path = reactive_config});
+  evaluation::SafetyCheckOptions options;
+  options.attractors = attractors;
+  options.seed = safety_seed;
+  std::cout << evaluation::to_json(evaluation::run_safety_check(rig, options)).dump(1) << "\n";
+  return 0;
+}
+
+// plan: the planner's name becomes its enum here, at the edge; prints the result's JSON.
+int run_plan_command(evaluation::PlanTrialOptions plan_options, const std::string& planner,
+                     const std::string& model_dir) {
+  plan_options.planner = evaluation::parse_planner(planner);
+  plan_options.models_dir = model_dir;
+  std::cout << evaluation::to_json(evaluation::run_plan_trials(plan_options)).dump(1) << "\n";
+  return 0;
+}
+
+// compare-planners: writes planners.md, .json and .png in compare_out.
+int run_compare_command(evaluation::ComparisonOptions compare_options,
+                        const std::string& compare_out, const std::string& model_dir) {
+  compare_options.models_dir = model_dir;
+  evaluation::run_planner_comparison(compare_options, compare_out);
+  std::cout << "wrote " << compare_out << "/planners.md, planners.json, planners.png\n";
+  return 0;
 }
 
 }  // namespace
@@ -154,21 +186,22 @@ int main(int argc, char** argv) {
 
   // plan
   auto* plan = app.add_subcommand("plan", "use a learned model as a motion planner, measured");
-  experiments::PlanTrialOptions plan_options;
+  evaluation::PlanTrialOptions plan_options;
+  std::string plan_planner = "mdp";
   plan->add_option("--model", plan_options.run_dir, "run directory holding the model")->required();
   plan->add_option("--agent", plan_options.agent, "right_arm or left_arm");
   plan->add_option("--goal", plan_options.goal, "goal state index, or random");
   plan->add_option("--trials", plan_options.trials, "start/goal trials")->check(kPositive);
   plan->add_option("--seed", plan_options.seed, "random seed")->check(kSeed);
-  plan->add_option("--planner", plan_options.planner, "mdp, graph or prm")
+  plan->add_option("--planner", plan_planner, "mdp, graph or prm")
       ->check(CLI::IsMember({"mdp", "graph", "prm"}));
   plan->add_option("--scene", plan_options.scene, "alone or table (default: the run's)");
-  plan->add_option("--disturb", plan_options.disturb, "torso: the torso moves on its own")
+  plan->add_option("--disturb", plan_options.disturb_part, "torso: the torso moves on its own")
       ->check(CLI::IsMember({"torso"}));
 
   // compare-planners
   auto* compare = app.add_subcommand("compare-planners", "mdp, graph and PRM on the same pairs");
-  experiments::ComparisonOptions compare_options;
+  evaluation::ComparisonOptions compare_options;
   std::string compare_out;
   compare->add_option("--model", compare_options.run_dir, "run directory holding the model")
       ->required();
@@ -232,15 +265,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*safety) {
-      auto rig = experiments::make_icub_rig({.scene = experiments::parse_scene(safety_scene),
-                                             .seed = safety_seed,
-                                             .model_dir = model_dir,
-                                             .reactive_config_path = reactive_config});
-      experiments::SafetyCheckOptions options;
-      options.attractors = attractors;
-      options.seed = safety_seed;
-      std::cout << experiments::run_safety_check(rig, options).dump(1) << "\n";
-      return 0;
+      return run_safety_command(safety_scene, safety_seed, attractors, model_dir, reactive_config);
     }
     if (*explore) {
       const bool table = experiment == "table";
@@ -314,18 +339,8 @@ int main(int argc, char** argv) {
       std::cout << experiments::graph_study_to_json(graph_options, runs).dump(1) << "\n";
       return 0;
     }
-    if (*plan) {
-      plan_options.models_dir = model_dir;
-      std::cout << experiments::run_plan_trials(plan_options).dump(1) << "\n";
-      return 0;
-    }
-    if (*compare) {
-      compare_options.models_dir = model_dir;
-      const auto result = experiments::run_planner_comparison(compare_options, compare_out);
-      std::cout << "wrote " << compare_out << "/planners.md, planners.json, planners.png\n";
-      (void)result;
-      return 0;
-    }
+    if (*plan) return run_plan_command(plan_options, plan_planner, model_dir);
+    if (*compare) return run_compare_command(compare_options, compare_out, model_dir);
     if (*render) {
       return render::render_run(render_dir, render_out,
                                 model_dir.empty() ? experiments::default_model_dir() : model_dir,

@@ -5,13 +5,10 @@ add_library(curious_experiments
   part_agent.cc
   output_dir.cc
   exploration.cc
-  safety_check.cc
   physics_bench.cc
   demo.cc
   figure_scripts.cc
   near_table.cc
-  plan_validity.cc
-  plan_trials.cc
   graph_study.cc
 )
 target_include_directories(curious_experiments PUBLIC ${CMAKE_SOURCE_DIR}/src)

@@ -4,5 +4,4 @@ target_link_libraries(experiments_test PRIVATE curious_experiments)
 
 add_test(NAME cli_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:curious>)
 include(${CMAKE_CURRENT_SOURCE_DIR}/report.cmake)
-include(${CMAKE_CURRENT_SOURCE_DIR}/plan_trials.cmake)
 add_test(NAME study_scripts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study_test.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE:curious>)

@@ -1,4 +1,4 @@
-#include "experiments/plan_trials.h"
+#include "evaluation/plan_trials.h"
 
 #include <algorithm>
 #include <chrono>
@@ -11,17 +11,32 @@
 #include <stdexcept>
 
 #include "agent/model_io.h"
+#include "common/json_file.h"
+#include "evaluation/plan_validity.h"
 #include "experiments/exploration.h"
 #include "experiments/figure_scripts.h"
 #include "experiments/icub_rig.h"
 #include "experiments/output_dir.h"
 #include "experiments/part_agent.h"
-#include "experiments/plan_validity.h"
 #include "planning/planner.h"
 #include "planning/prm_planner.h"
-#include "robot/mjcf.h"
 
-namespace curious::experiments {
+namespace curious::evaluation {
+
+// The experiments layer's rig, agents and files, by their names there.
+using experiments::AgentSpec;
+using experiments::make_icub_rig;
+using experiments::parse_scene;
+using experiments::PartAgent;
+using experiments::Rig;
+using experiments::run_figure_script;
+using experiments::Scene;
+using experiments::scene_model_path;
+using experiments::scene_name;
+using experiments::table_agents;
+using experiments::tie_seed_for_run;
+using experiments::write_file_atomically;
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -50,7 +65,7 @@ agent::LoadedModel load_model_file(const std::string& path) {
     return agent::load_model(path);
   } catch (const std::exception& e) {
     // load_model's messages start with the path; say it if one ever does not.
-    std::string message = robot::one_line(e.what());
+    std::string message = common::one_line(e.what());
     if (message.find(path) == std::string::npos) message = path + ": " + message;
     throw std::runtime_error(message);
   }
@@ -144,10 +159,6 @@ std::optional<int> parse_goal(const std::string& goal, int num_states) {
                                 std::to_string(num_states - 1) + ")");
   }
   return static_cast<int>(value);
-}
-
-nlohmann::json mean_or_null(double sum, int count) {
-  return count > 0 ? nlohmann::json(sum / count) : nlohmann::json();
 }
 
 // Everything one call of run_plan_trials drives: the rig, the arm's map between states and
@@ -299,17 +310,93 @@ std::vector<TrialPair> draw_trial_pairs(const agent::TransitionModel& model,
   return pairs;
 }
 
-nlohmann::json run_plan_trials(const PlanTrialOptions& options) {
-  if (options.planner != "mdp" && options.planner != "graph" && options.planner != "prm") {
-    throw std::invalid_argument("--planner must be mdp, graph or prm, not '" + options.planner +
-                                "'");
+const char* planner_name(Planner planner) {
+  switch (planner) {
+    case Planner::kMdp:
+      return "mdp";
+    case Planner::kGraph:
+      return "graph";
+    case Planner::kPrm:
+      return "prm";
   }
-  if (!options.disturb.empty() && options.disturb != "torso") {
-    throw std::invalid_argument("--disturb must be torso, not '" + options.disturb + "'");
+  return "?";
+}
+
+Planner parse_planner(const std::string& name) {
+  for (Planner planner : {Planner::kMdp, Planner::kGraph, Planner::kPrm}) {
+    if (name == planner_name(planner)) return planner;
   }
-  const bool disturb = !options.disturb.empty();
-  if (disturb && options.agent == "torso") {
-    throw std::invalid_argument("--disturb torso moves the torso: plan for an arm");
+  throw std::invalid_argument("unknown planner '" + name + "' (known: mdp, graph, prm)");
+}
+
+nlohmann::json to_json(const PlanTrialResult& result) {
+  nlohmann::json j;
+  if (result.build) {
+    const PrmBuildStats& b = *result.build;
+    j["build"] = {{"validity_checks", b.validity_checks},
+                  {"wall_s", b.wall_s},
+                  {"vertices", b.vertices},
+                  {"edges", b.edges},
+                  {"components", b.components}};
+  }
+  const auto or_null = [](const std::optional<double>& value) {
+    return value ? nlohmann::json(*value) : nlohmann::json();
+  };
+  nlohmann::json runs = nlohmann::json::array();
+  for (const TrialRun& run : result.runs) {
+    runs.push_back({{"start", run.start},
+                    {"goal", run.goal},
+                    {"reached", run.reached},
+                    {"steps", run.steps},
+                    {"graph_steps", run.graph_steps},
+                    {"robot_seconds", run.robot_seconds},
+                    {"plan_wall_ms", run.plan_wall_ms}});
+  }
+  nlohmann::json failures = nlohmann::json::array();
+  for (const TrialFailure& failure : result.failures) {
+    failures.push_back({{"trial", failure.trial},
+                        {"start", failure.start},
+                        {"goal", failure.goal},
+                        {"final_state", failure.final_state},
+                        {"steps", failure.steps},
+                        {"reason", failure.reason}});
+  }
+  j["planner"] = planner_name(result.planner);
+  j["agent"] = result.agent;
+  j["model"] = result.model;
+  j["scene"] = result.scene;
+  j["disturb"] = result.disturb_part.empty() ? "none" : result.disturb_part;
+  j["seed"] = result.seed;
+  j["trials"] = result.trials;
+  j["reached"] = result.reached;
+  j["reach_rate"] = result.reach_rate;
+  j["mean_steps"] = or_null(result.mean_steps);
+  j["mean_robot_seconds"] = or_null(result.mean_robot_seconds);
+  j["plan_wall_ms"] = result.plan_wall_ms;
+  if (result.query_validity_checks) j["query_validity_checks"] = *result.query_validity_checks;
+  if (result.disturb_moves) j["torso_moves"] = *result.disturb_moves;
+  j["start_redraws"] = result.start_redraws;
+  j["failures"] = std::move(failures);
+  j["runs"] = std::move(runs);
+  return j;
+}
+
+namespace {
+
+// The stages of run_plan_trials, in the order it runs them. Each is a stage because it
+// ends at a point where everything before it is settled: what a person can get wrong is
+// refused before anything slow starts, and a trial's robot motion never depends on how
+// the results are summed.
+
+// Stage 1, the options alone: mistakes a person makes on the command line are refused
+// before any file is read.
+void check_options(const PlanTrialOptions& options) {
+  const std::string& part = options.disturb_part;
+  if (!part.empty() && part != "torso") {
+    throw std::invalid_argument("--disturb must be torso, not '" + part + "'");
+  }
+  if (!part.empty() && options.agent == part) {
+    throw std::invalid_argument("--disturb " + part + " moves the " + part + ": plan for an arm");
   }
   if (options.pairs.empty() && options.trials < 1) {
     throw std::invalid_argument("--trials must be a whole number >= 1");
@@ -317,9 +404,24 @@ nlohmann::json run_plan_trials(const PlanTrialOptions& options) {
   if (options.start_attempts < 1 || options.start_redraws < 0) {
     throw std::invalid_argument("start_attempts must be >= 1 and start_redraws >= 0");
   }
+}
 
+// What the run directory and the options settle before the robot exists: the model
+// file, the scene, the start/goal pairs and the robot's imperfection.
+struct TrialSetup {
+  std::string path;  // the model file
+  agent::LoadedModel loaded;
+  Scene scene = Scene::kAlone;
+  std::vector<TrialPair> pairs;
+  double imperfection = 1.0;  // the scale the model's robot had (metadata "imperfection")
+};
+
+// Stage 2, the model and what it says: read and checked before the (slow) rig is made.
+TrialSetup resolve_setup(const PlanTrialOptions& options) {
+  const bool disturb = !options.disturb_part.empty();
   const std::string path = find_model_file(options.run_dir, options.agent);
-  const agent::LoadedModel loaded = load_model_file(path);
+  TrialSetup setup{path, load_model_file(path), Scene::kAlone, {}, 1.0};
+  const agent::LoadedModel& loaded = setup.loaded;
   const agent::StateSpace& space = loaded.space();
   const std::optional<int> fixed_goal = parse_goal(options.goal, space.num_states());
 
@@ -332,16 +434,16 @@ nlohmann::json run_plan_trials(const PlanTrialOptions& options) {
   }
   const Scene scene = parse_scene(scene_text);
   if (disturb && scene != Scene::kTable) {
-    throw std::invalid_argument(
-        "--disturb torso needs the table scene: alone, the torso carries the arm and disturbs "
-        "nothing");
+    throw std::invalid_argument("--disturb " + options.disturb_part +
+                                " needs the table scene: alone, the " + options.disturb_part +
+                                " carries the arm and disturbs nothing");
   }
+  setup.scene = scene;
 
-  const std::vector<TrialPair> pairs =
-      options.pairs.empty()
-          ? draw_trial_pairs(loaded.model, fixed_goal, options.trials, options.seed)
-          : options.pairs;
-  for (const TrialPair& pair : pairs) {
+  setup.pairs = options.pairs.empty()
+                    ? draw_trial_pairs(loaded.model, fixed_goal, options.trials, options.seed)
+                    : options.pairs;
+  for (const TrialPair& pair : setup.pairs) {
     if (pair.start < 0 || pair.start >= space.num_states() || pair.goal < 0 ||
         pair.goal >= space.num_states() || pair.start == pair.goal) {
       throw std::invalid_argument("start/goal pair (" + std::to_string(pair.start) + ", " +
@@ -351,167 +453,241 @@ nlohmann::json run_plan_trials(const PlanTrialOptions& options) {
   }
 
   // Plans are tried on the robot the model was learned on, imperfections included.
-  double recorded = 1.0;
   if (loaded.metadata.is_object() && loaded.metadata.contains("imperfection")) {
     const auto& value = loaded.metadata["imperfection"];
     if (!value.is_number() || !(value.get<double>() >= 0.0 && value.get<double>() <= 10.0)) {
       throw std::runtime_error(path + ": metadata 'imperfection' must be a number in [0, 10]");
     }
-    recorded = value.get<double>();
+    setup.imperfection = value.get<double>();
   }
+  return setup;
+}
+
+// Stage 3, the bench: the robot the model was learned on, the model's joints checked
+// against its arm, everything at rest. The first stage that moves the robot.
+TrialBench make_bench(const PlanTrialOptions& options, const TrialSetup& setup) {
+  const Scene scene = setup.scene;
+  const double recorded = setup.imperfection;
   Rig rig = make_icub_rig({.scene = scene,
                            .seed = options.seed,
                            .model_dir = options.models_dir,
                            .reactive_config_path = options.reactive_config_path,
                            .imperfection = recorded});
   const std::vector<std::string> joints =
-      checked_joints(loaded, path, options.agent, *rig.controller);
-  TrialBench bench(std::move(rig), space, options.agent, joints, disturb, options.seed);
+      checked_joints(setup.loaded, setup.path, options.agent, *rig.controller);
+  return TrialBench(std::move(rig), setup.loaded.space(), options.agent, joints,
+                    !options.disturb_part.empty(), options.seed);
+}
 
+// The learned joints' ranges (degrees), in the model's order: the PRM's box and the map
+// from a state's sample to degrees. checked_joints has checked the entries.
+std::vector<planning::JointInterval> joint_bounds(const agent::LoadedModel& loaded) {
   std::vector<planning::JointInterval> bounds;
   for (const auto& joint : loaded.metadata["joints"]) {
     bounds.push_back({joint["lower_deg"].get<double>(), joint["upper_deg"].get<double>()});
   }
+  return bounds;
+}
 
-  planning::GraphPlanner distances(space);
+// The planner under test: a discrete one, or the PRM with its validity check.
+struct TrialPlanners {
   std::unique_ptr<planning::DiscretePlanner> discrete;
   std::unique_ptr<PartValidity> validity;
   std::unique_ptr<planning::PrmPlanner> prm;
-  nlohmann::json result;
-  if (options.planner == "mdp") {
-    discrete = std::make_unique<planning::MdpPlanner>(loaded.model);
-  } else if (options.planner == "graph") {
-    discrete = std::make_unique<planning::GraphPlanner>(space);
+  std::optional<PrmBuildStats> build;
+};
+
+// Stage 4, the planner: the PRM is built here, once, before any trial, with the other
+// joints where the bench holds them; its build cost is part of the result.
+TrialPlanners make_planners(const PlanTrialOptions& options, const TrialSetup& setup,
+                            TrialBench& bench, const std::vector<planning::JointInterval>& bounds) {
+  const Scene scene = setup.scene;
+  TrialPlanners planners;
+  if (options.planner == Planner::kMdp) {
+    planners.discrete = std::make_unique<planning::MdpPlanner>(setup.loaded.model);
+  } else if (options.planner == Planner::kGraph) {
+    planners.discrete = std::make_unique<planning::GraphPlanner>(setup.loaded.space());
   } else {
     const std::string scene_path = scene_model_path(scene, options.models_dir);
-    validity = std::make_unique<PartValidity>(scene_path, bench.controller(), bench.arm().part(),
-                                              bench.learned_robot_joints(),
-                                              bench.held_configuration(), options.prm.clearance_m);
+    planners.validity = std::make_unique<PartValidity>(
+        scene_path, bench.controller(), bench.arm().part(), bench.learned_robot_joints(),
+        bench.held_configuration(), options.prm.clearance_m);
     planning::PrmOptions prm_options;
     // OMPL's seed generator refuses 0.
     prm_options.seed = static_cast<std::uint32_t>(options.seed % 0xFFFFFFFFull) + 1;
     prm_options.build_vertices = options.prm.vertices;
     prm_options.build_time_s = options.prm.build_cap_s;
     prm_options.resolution_deg = options.prm.resolution_deg;
-    prm = std::make_unique<planning::PrmPlanner>(bounds, *validity, prm_options);
-    prm->build();
-    const planning::PrmBuildCost& cost = prm->build_cost();
-    result["build"] = {{"validity_checks", cost.validity_checks},
-                       {"wall_s", cost.wall_time_s},
-                       {"vertices", cost.vertices},
-                       {"edges", cost.edges},
-                       {"components", cost.components}};
+    planners.prm = std::make_unique<planning::PrmPlanner>(bounds, *planners.validity, prm_options);
+    planners.prm->build();
+    const planning::PrmBuildCost& cost = planners.prm->build_cost();
+    planners.build = PrmBuildStats{cost.validity_checks, cost.wall_time_s, cost.vertices,
+                                   cost.edges, cost.components};
   }
+  return planners;
+}
 
-  nlohmann::json runs = nlohmann::json::array();
-  nlohmann::json failures = nlohmann::json::array();
-  int reached = 0, redraws = 0;
+// Stage 5, the start: the arm is moved to the trial's start state. A start the arm cannot
+// get to is replaced from a stream of the trial's own, so runs of different planners on
+// the same pairs replace it the same way. Returns the start reached; counts the redraws.
+int reach_start(TrialBench& bench, const PlanTrialOptions& options, const std::vector<int>& visited,
+                size_t t, const TrialPair& pair, int& redraws) {
+  const int goal = pair.goal;
+  int start = pair.start;
+  std::mt19937_64 redraw_rng(options.seed * 0x2545F4914F6CDD1Dull + t);
+  for (int draw = 0;; ++draw) {
+    int state = -1;
+    for (int attempt = 0; attempt < options.start_attempts && state != start; ++attempt) {
+      state = bench.act(bench.arm().attractor_for(start), false);
+    }
+    if (state == start) return start;
+    if (draw == options.start_redraws) {
+      throw std::runtime_error("trial " + std::to_string(t) + ": no start state reached in " +
+                               std::to_string(draw + 1) + " draws");
+    }
+    ++redraws;
+    start = draw_other(visited, goal, redraw_rng);
+  }
+}
+
+// One trial's execution, with what the result keeps only for failures.
+struct TrialOutcome {
+  TrialRun run;
+  int final_state = 0;
+  std::string reason;              // why it did not reach; empty when it did
+  std::uint64_t query_checks = 0;  // the PRM query's validity checks
+};
+
+// Stage 6, one trial: plan from the start, execute until the goal or the step limit.
+// The planner differs (closed loop on states, or open loop on the PRM's waypoints); the
+// limit and the measures do not.
+TrialOutcome run_trial(TrialBench& bench, const TrialPlanners& planners,
+                       planning::GraphPlanner& distances, const agent::StateSpace& space,
+                       const std::vector<planning::JointInterval>& bounds,
+                       const PlanTrialOptions& options, int start, int goal) {
+  const bool disturb = !options.disturb_part.empty();
+  distances.plan(goal);
+  const int graph_steps = distances.steps_to_goal()[start];
+  const int limit = 3 * std::max(graph_steps, 0) + 10;
+  const double robot_start = bench.robot_s();
+  int steps = 0;
+  TrialOutcome outcome;
+  int& final_state = outcome.final_state;
+  std::string& reason = outcome.reason;
+  final_state = start;
+  double plan_ms = 0.0;
+  if (planners.discrete) {
+    const auto plan_start = Clock::now();
+    planners.discrete->plan(goal);
+    plan_ms = ms_since(plan_start);
+    const planning::Execution run = planning::execute_plan(
+        *planners.discrete, start,
+        [&](int state, int action) {
+          return bench.act(bench.arm().attractor_for(space.goal(state, action)), disturb);
+        },
+        limit);
+    steps = static_cast<int>(run.actions.size());
+    final_state = run.states.back();
+    if (!run.reached_goal) reason = steps >= limit ? "step limit" : "no action from here";
+  } else {
+    const auto start_deg = sample_deg(space, start, bounds);
+    const auto goal_deg = sample_deg(space, goal, bounds);
+    const auto plan_start = Clock::now();
+    const planning::PrmQueryResult query =
+        planners.prm->plan(start_deg, goal_deg, options.prm.query_time_limit_s);
+    plan_ms = ms_since(plan_start);
+    outcome.query_checks = query.validity_checks;
+    if (!query.found()) {
+      reason = std::string("prm: ") + planning::to_string(query.status);
+    } else {
+      for (size_t w = 1; w < query.waypoints_deg.size() && final_state != goal; ++w) {
+        if (steps >= limit) break;
+        final_state = bench.act(bench.attractor_at(query.waypoints_deg[w]), disturb);
+        ++steps;
+      }
+      if (final_state != goal) reason = steps >= limit ? "step limit" : "path ended elsewhere";
+    }
+  }
+  const double robot_s = bench.robot_s() - robot_start;
+  outcome.run = {start, goal, final_state == goal, steps, graph_steps, robot_s, plan_ms};
+  return outcome;
+}
+
+// Stage 7, the summary: means over the trials, in trial order (so the sums, and the
+// printed numbers, are the same as when they were summed while running).
+void summarise(PlanTrialResult& result, std::uint64_t query_checks, bool prm) {
+  const int trials = static_cast<int>(result.runs.size());
+  int reached = 0;
   double steps_sum = 0.0, robot_sum = 0.0, plan_ms_sum = 0.0;
-  std::uint64_t query_checks = 0;
-  const std::vector<int> visited = visited_states(loaded.model);
-  for (size_t t = 0; t < pairs.size(); ++t) {
-    const int goal = pairs[t].goal;
-    int start = pairs[t].start;
-    // A start the arm cannot get to is replaced from a stream of the trial's own, so runs of
-    // different planners on the same pairs replace it the same way.
-    std::mt19937_64 redraw_rng(options.seed * 0x2545F4914F6CDD1Dull + t);
-    for (int draw = 0;; ++draw) {
-      int state = -1;
-      for (int attempt = 0; attempt < options.start_attempts && state != start; ++attempt) {
-        state = bench.act(bench.arm().attractor_for(start), false);
-      }
-      if (state == start) break;
-      if (draw == options.start_redraws) {
-        throw std::runtime_error("trial " + std::to_string(t) + ": no start state reached in " +
-                                 std::to_string(draw + 1) + " draws");
-      }
-      ++redraws;
-      start = draw_other(visited, goal, redraw_rng);
-    }
-
-    distances.plan(goal);
-    const int graph_steps = distances.steps_to_goal()[start];
-    const int limit = 3 * std::max(graph_steps, 0) + 10;
-    const double robot_start = bench.robot_s();
-    int steps = 0;
-    int final_state = start;
-    std::string reason;
-    double plan_ms = 0.0;
-    if (discrete) {
-      const auto plan_start = Clock::now();
-      discrete->plan(goal);
-      plan_ms = ms_since(plan_start);
-      const planning::Execution run = planning::execute_plan(
-          *discrete, start,
-          [&](int state, int action) {
-            return bench.act(bench.arm().attractor_for(space.goal(state, action)), disturb);
-          },
-          limit);
-      steps = static_cast<int>(run.actions.size());
-      final_state = run.states.back();
-      if (!run.reached_goal) reason = steps >= limit ? "step limit" : "no action from here";
-    } else {
-      const auto start_deg = sample_deg(space, start, bounds);
-      const auto goal_deg = sample_deg(space, goal, bounds);
-      const auto plan_start = Clock::now();
-      const planning::PrmQueryResult query =
-          prm->plan(start_deg, goal_deg, options.prm.query_time_limit_s);
-      plan_ms = ms_since(plan_start);
-      query_checks += query.validity_checks;
-      if (!query.found()) {
-        reason = std::string("prm: ") + planning::to_string(query.status);
-      } else {
-        for (size_t w = 1; w < query.waypoints_deg.size() && final_state != goal; ++w) {
-          if (steps >= limit) break;
-          final_state = bench.act(bench.attractor_at(query.waypoints_deg[w]), disturb);
-          ++steps;
-        }
-        if (final_state != goal) reason = steps >= limit ? "step limit" : "path ended elsewhere";
-      }
-    }
-    const double robot_s = bench.robot_s() - robot_start;
-    const bool ok = final_state == goal;
-    plan_ms_sum += plan_ms;
-    if (ok) {
+  for (const TrialRun& run : result.runs) {
+    plan_ms_sum += run.plan_wall_ms;
+    if (run.reached) {
       ++reached;
-      steps_sum += steps;
-      robot_sum += robot_s;
-    } else {
-      failures.push_back({{"trial", t},
-                          {"start", start},
-                          {"goal", goal},
-                          {"final_state", final_state},
-                          {"steps", steps},
-                          {"reason", reason}});
+      steps_sum += run.steps;
+      robot_sum += run.robot_seconds;
     }
-    runs.push_back({{"start", start},
-                    {"goal", goal},
-                    {"reached", ok},
-                    {"steps", steps},
-                    {"graph_steps", graph_steps},
-                    {"robot_seconds", robot_s},
-                    {"plan_wall_ms", plan_ms}});
   }
+  result.trials = trials;
+  result.reached = reached;
+  result.reach_rate = static_cast<double>(reached) / trials;
+  if (reached > 0) {
+    result.mean_steps = steps_sum / reached;
+    result.mean_robot_seconds = robot_sum / reached;
+  }
+  result.plan_wall_ms = plan_ms_sum / trials;
+  if (prm) result.query_validity_checks = static_cast<double>(query_checks) / trials;
+}
 
-  const int trials = static_cast<int>(pairs.size());
-  result["planner"] = options.planner;
-  result["agent"] = options.agent;
-  result["model"] = path;
-  result["scene"] = scene_name(scene);
-  result["disturb"] = disturb ? options.disturb : "none";
-  result["seed"] = options.seed;
-  result["trials"] = trials;
-  result["reached"] = reached;
-  result["reach_rate"] = static_cast<double>(reached) / trials;
-  result["mean_steps"] = mean_or_null(steps_sum, reached);
-  result["mean_robot_seconds"] = mean_or_null(robot_sum, reached);
-  result["plan_wall_ms"] = plan_ms_sum / trials;
-  if (prm) result["query_validity_checks"] = static_cast<double>(query_checks) / trials;
-  if (disturb) result["torso_moves"] = bench.torso_moves();
-  result["start_redraws"] = redraws;
-  result["failures"] = failures;
-  result["runs"] = runs;
+}  // namespace
+
+PlanTrialResult run_plan_trials(const PlanTrialOptions& options) {
+  check_options(options);
+  const TrialSetup setup = resolve_setup(options);
+  const agent::StateSpace& space = setup.loaded.space();
+  TrialBench bench = make_bench(options, setup);
+  const std::vector<planning::JointInterval> bounds = joint_bounds(setup.loaded);
+  planning::GraphPlanner distances(space);
+  const TrialPlanners planners = make_planners(options, setup, bench, bounds);
+
+  PlanTrialResult result;
+  result.planner = options.planner;
+  result.agent = options.agent;
+  result.model = setup.path;
+  result.scene = scene_name(setup.scene);
+  result.disturb_part = options.disturb_part;
+  result.seed = options.seed;
+  result.build = planners.build;
+  std::uint64_t query_checks = 0;
+  const std::vector<int> visited = visited_states(setup.loaded.model);
+  for (size_t t = 0; t < setup.pairs.size(); ++t) {
+    const int start = reach_start(bench, options, visited, t, setup.pairs[t], result.start_redraws);
+    const int goal = setup.pairs[t].goal;
+    const TrialOutcome outcome =
+        run_trial(bench, planners, distances, space, bounds, options, start, goal);
+    query_checks += outcome.query_checks;
+    if (!outcome.run.reached) {
+      result.failures.push_back({static_cast<int>(t), start, goal, outcome.final_state,
+                                 outcome.run.steps, outcome.reason});
+    }
+    result.runs.push_back(outcome.run);
+  }
+  summarise(result, query_checks, planners.prm != nullptr);
+  if (!options.disturb_part.empty()) result.disturb_moves = bench.torso_moves();
   return result;
+}
+
+nlohmann::json to_json(const PlannerComparison& comparison) {
+  nlohmann::json j;
+  j["model"] = comparison.model;
+  j["agent"] = comparison.agent;
+  j["trials"] = comparison.trials;
+  j["seed"] = comparison.seed;
+  nlohmann::json pair_list = nlohmann::json::array();
+  for (const TrialPair& pair : comparison.pairs) pair_list.push_back({pair.start, pair.goal});
+  j["pairs"] = pair_list;
+  j["runs"] = nlohmann::json::array();
+  for (const PlanTrialResult& run : comparison.runs) j["runs"].push_back(to_json(run));
+  return j;
 }
 
 namespace {
@@ -522,50 +698,46 @@ std::string fixed(double value, int digits) {
   return buffer;
 }
 
-std::string number_or_dash(const nlohmann::json& value, int digits) {
-  return value.is_number() ? fixed(value.get<double>(), digits) : "-";
+std::string number_or_dash(const std::optional<double>& value, int digits) {
+  return value ? fixed(*value, digits) : "-";
 }
 
-std::string markdown_table(const nlohmann::json& comparison) {
+std::string scene_label(const PlanTrialResult& run) {
+  return run.scene + (run.disturb_part.empty() ? " (static)" : " + moving torso");
+}
+
+std::string markdown_table(const PlannerComparison& comparison) {
   std::ostringstream md;
   md << "# Planners on the same start/goal pairs\n\n"
-     << "Model: `" << comparison["model"].get<std::string>() << "`, agent "
-     << comparison["agent"].get<std::string>() << ", " << comparison["trials"]
-     << " pairs from seed " << comparison["seed"]
+     << "Model: `" << comparison.model << "`, agent " << comparison.agent << ", "
+     << comparison.trials << " pairs from seed " << comparison.seed
      << ". Steps and robot time are means over the trials that reached; "
      << "plan time is the mean wall time of one query.\n\n"
      << "| planner | scene | reach rate | mean steps | mean robot time (s) | plan time per query "
         "(ms) |\n"
      << "|---|---|---|---|---|---|\n";
-  for (const auto& run : comparison["runs"]) {
-    const std::string scene = run["scene"].get<std::string>() +
-                              (run["disturb"] == "none" ? " (static)" : " + moving torso");
-    md << "| " << run["planner"].get<std::string>() << " | " << scene << " | "
-       << run["reached"].get<int>() << "/" << run["trials"].get<int>() << " ("
-       << fixed(100.0 * run["reach_rate"].get<double>(), 0) << " %) | "
-       << number_or_dash(run["mean_steps"], 2) << " | "
-       << number_or_dash(run["mean_robot_seconds"], 1) << " | "
-       << fixed(run["plan_wall_ms"].get<double>(), 3) << " |\n";
+  for (const PlanTrialResult& run : comparison.runs) {
+    md << "| " << planner_name(run.planner) << " | " << scene_label(run) << " | " << run.reached
+       << "/" << run.trials << " (" << fixed(100.0 * run.reach_rate, 0) << " %) | "
+       << number_or_dash(run.mean_steps, 2) << " | " << number_or_dash(run.mean_robot_seconds, 1)
+       << " | " << fixed(run.plan_wall_ms, 3) << " |\n";
   }
   md << "\nPRM build cost (once per scene, before any query):\n\n"
      << "| scene | validity checks | wall time (s) | vertices | edges | components |\n"
      << "|---|---|---|---|---|---|\n";
-  for (const auto& run : comparison["runs"]) {
-    if (!run.contains("build")) continue;
-    const auto& b = run["build"];
-    const std::string scene = run["scene"].get<std::string>() +
-                              (run["disturb"] == "none" ? " (static)" : " + moving torso");
-    md << "| " << scene << " | " << b["validity_checks"] << " | "
-       << fixed(b["wall_s"].get<double>(), 2) << " | " << b["vertices"] << " | " << b["edges"]
-       << " | " << b["components"] << " |\n";
+  for (const PlanTrialResult& run : comparison.runs) {
+    if (!run.build) continue;
+    const PrmBuildStats& b = *run.build;
+    md << "| " << scene_label(run) << " | " << b.validity_checks << " | " << fixed(b.wall_s, 2)
+       << " | " << b.vertices << " | " << b.edges << " | " << b.components << " |\n";
   }
   return md.str();
 }
 
 }  // namespace
 
-nlohmann::json run_planner_comparison(const ComparisonOptions& options,
-                                      const std::string& out_dir) {
+PlannerComparison run_planner_comparison(const ComparisonOptions& options,
+                                         const std::string& out_dir) {
   if (out_dir.empty()) throw std::invalid_argument("--out: no output directory given");
   // Everything that can be refused is refused before anything runs.
   const std::string path = find_model_file(options.run_dir, options.agent);
@@ -582,33 +754,31 @@ nlohmann::json run_planner_comparison(const ComparisonOptions& options,
     }
   }
 
-  nlohmann::json comparison;
-  comparison["model"] = path;
-  comparison["agent"] = options.agent;
-  comparison["trials"] = options.trials;
-  comparison["seed"] = options.seed;
-  nlohmann::json pair_list = nlohmann::json::array();
-  for (const TrialPair& pair : pairs) pair_list.push_back({pair.start, pair.goal});
-  comparison["pairs"] = pair_list;
-  comparison["runs"] = nlohmann::json::array();
+  PlannerComparison comparison;
+  comparison.model = path;
+  comparison.agent = options.agent;
+  comparison.trials = options.trials;
+  comparison.seed = options.seed;
+  comparison.pairs = pairs;
   for (const std::string disturb : {"", "torso"}) {
-    for (const std::string planner : {"mdp", "graph", "prm"}) {
+    for (const Planner planner : {Planner::kMdp, Planner::kGraph, Planner::kPrm}) {
       PlanTrialOptions trial;
       trial.run_dir = options.run_dir;
       trial.agent = options.agent;
       trial.seed = options.seed;
       trial.planner = planner;
       trial.scene = disturb.empty() ? options.static_scene : "table";
-      trial.disturb = disturb;
+      trial.disturb_part = disturb;
       trial.pairs = pairs;
       trial.prm = options.prm;
       trial.models_dir = options.models_dir;
       trial.reactive_config_path = options.reactive_config_path;
-      comparison["runs"].push_back(run_plan_trials(trial));
+      comparison.runs.push_back(run_plan_trials(trial));
     }
   }
 
-  write_file_atomically((out / "planners.json").string(), comparison.dump(1) + "\n");
+  // The edge: JSON and Markdown files.
+  write_file_atomically((out / "planners.json").string(), to_json(comparison).dump(1) + "\n");
   write_file_atomically((out / "planners.md").string(), markdown_table(comparison));
   if (!options.python.empty()) {
     const int status = run_figure_script(
@@ -622,4 +792,4 @@ nlohmann::json run_planner_comparison(const ComparisonOptions& options,
   return comparison;
 }
 
-}  // namespace curious::experiments
+}  // namespace curious::evaluation

@@ -20,7 +20,7 @@
 #include "reactive/controller.h"
 #include "reactive/geometric_model.h"
 
-namespace curious::experiments {
+namespace curious::evaluation {
 
 class PartValidity final : public planning::ConfigurationValidity {
  public:
@@ -57,4 +57,4 @@ class PartValidity final : public planning::ConfigurationValidity {
   mutable std::vector<double> q_;
 };
 
-}  // namespace curious::experiments
+}  // namespace curious::evaluation

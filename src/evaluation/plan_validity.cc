@@ -1,9 +1,9 @@
-#include "experiments/plan_validity.h"
+#include "evaluation/plan_validity.h"
 
 #include <cmath>
 #include <stdexcept>
 
-namespace curious::experiments {
+namespace curious::evaluation {
 
 PartValidity::PartValidity(const std::string& model_path,
                            const reactive::ReactiveController& controller, int part,
@@ -91,4 +91,4 @@ std::string PartValidity::why_invalid(std::span<const double> q_deg) const {
   return "";
 }
 
-}  // namespace curious::experiments
+}  // namespace curious::evaluation

@@ -1,4 +1,4 @@
-#include "experiments/safety_check.h"
+#include "evaluation/safety_check.h"
 
 #include <algorithm>
 #include <chrono>
@@ -6,9 +6,29 @@
 #include <random>
 #include <stdexcept>
 
-namespace curious::experiments {
+namespace curious::evaluation {
 
-nlohmann::json run_safety_check(Rig& rig, const SafetyCheckOptions& options) {
+nlohmann::json to_json(const SafetyCheckResult& result) {
+  const SafetyWorst& worst = result.worst;
+  return {
+      {"attractors", result.attractors},
+      {"settled", result.settled},
+      {"timeouts", result.timeouts},
+      {"joint_limit_violations", result.joint_limit_violations},
+      {"constraint_violations", result.constraint_violations},
+      {"max_penetration_mm", result.max_penetration_mm},
+      {"wall_seconds", result.wall_seconds},
+      {"robot_seconds", result.robot_seconds},
+      {"worst",
+       {{"joint", worst.joint},
+        {"joint_excess_deg", worst.joint_excess_deg},
+        {"constraint", worst.constraint},
+        {"constraint_excess_deg", worst.constraint_excess_deg},
+        {"penetration_pair", worst.penetration_pair}}},
+  };
+}
+
+SafetyCheckResult run_safety_check(experiments::Rig& rig, const SafetyCheckOptions& options) {
   if (options.attractors <= 0) throw std::invalid_argument("--attractors must be positive");
   reactive::ReactiveController& controller = *rig.controller;
   robot::SimRobot& robot = *rig.robot;
@@ -81,22 +101,16 @@ nlohmann::json run_safety_check(Rig& rig, const SafetyCheckOptions& options) {
   }
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  return {
-      {"attractors", fired},
-      {"settled", settled},
-      {"timeouts", timeouts},
-      {"joint_limit_violations", joint_violations},
-      {"constraint_violations", constraint_violations},
-      {"max_penetration_mm", deepest_m * 1000.0},
-      {"wall_seconds", wall_s},
-      {"robot_seconds", robot.time_s()},
-      {"worst",
-       {{"joint", worst_joint},
-        {"joint_excess_deg", worst_joint_excess_deg},
-        {"constraint", worst_constraint},
-        {"constraint_excess_deg", worst_constraint_excess_deg},
-        {"penetration_pair", deepest_pair}}},
-  };
+  return {fired,
+          settled,
+          timeouts,
+          joint_violations,
+          constraint_violations,
+          deepest_m * 1000.0,
+          wall_s,
+          robot.time_s(),
+          {worst_joint, worst_joint_excess_deg, worst_constraint, worst_constraint_excess_deg,
+           deepest_pair}};
 }
 
-}  // namespace curious::experiments
+}  // namespace curious::evaluation

@@ -5,7 +5,7 @@
 // The model comes from a model file written here in which every state-action was tried once
 // and reached its goal: what a long exploration of the unobstructed arm learns almost
 // everywhere, without spending a minute exploring.
-#include "experiments/plan_trials.h"
+#include "evaluation/plan_trials.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -19,14 +19,15 @@
 #include <sstream>
 
 #include "agent/model_io.h"
+#include "evaluation/plan_validity.h"
 #include "experiments/exploration.h"
 #include "experiments/icub_rig.h"
 #include "experiments/part_agent.h"
-#include "experiments/plan_validity.h"
 
-namespace curious::experiments {
+namespace curious::evaluation {
 namespace {
 namespace fs = std::filesystem;
+using namespace curious::experiments;
 
 // ctest runs each test in a process of its own, two at a time: a directory several tests
 // make (the shared arm run) must be this process's alone.
@@ -83,7 +84,7 @@ PrmTrialOptions small_prm() {
 PlanTrialOptions trial_options(const std::string& planner, int trials) {
   PlanTrialOptions options;
   options.run_dir = arm_run().string();
-  options.planner = planner;
+  options.planner = parse_planner(planner);
   options.trials = trials;
   options.seed = 5;
   options.prm = small_prm();
@@ -127,7 +128,7 @@ TEST(TrialPairs, SameSeedSamePairsAmongVisitedStates) {
 }
 
 TEST(PlanTrials, MdpReachesGoalsOnTheStaticArm) {
-  const nlohmann::json result = run_plan_trials(trial_options("mdp", 5));
+  const nlohmann::json result = to_json(run_plan_trials(trial_options("mdp", 5)));
   EXPECT_EQ(result["planner"], "mdp");
   EXPECT_EQ(result["scene"], "alone");
   EXPECT_EQ(result["disturb"], "none");
@@ -147,7 +148,7 @@ TEST(PlanTrials, MdpReachesGoalsOnTheStaticArm) {
   }
 
   // The pairs come from the seed, whichever planner runs them.
-  const nlohmann::json graph = run_plan_trials(trial_options("graph", 5));
+  const nlohmann::json graph = to_json(run_plan_trials(trial_options("graph", 5)));
   EXPECT_EQ(graph["planner"], "graph");
   for (size_t t = 0; t < 5; ++t) {
     EXPECT_EQ(graph["runs"][t]["start"], result["runs"][t]["start"]);
@@ -158,13 +159,13 @@ TEST(PlanTrials, MdpReachesGoalsOnTheStaticArm) {
 TEST(PlanTrials, FixedGoal) {
   PlanTrialOptions options = trial_options("mdp", 2);
   options.goal = "40";
-  const nlohmann::json result = run_plan_trials(options);
+  const nlohmann::json result = to_json(run_plan_trials(options));
   for (const auto& run : result["runs"]) EXPECT_EQ(run["goal"], 40);
   EXPECT_EQ(result["reached"], 2);
 }
 
 TEST(PlanTrials, PrmBuildsOnceAndExecutesItsPaths) {
-  const nlohmann::json result = run_plan_trials(trial_options("prm", 4));
+  const nlohmann::json result = to_json(run_plan_trials(trial_options("prm", 4)));
   EXPECT_EQ(result["planner"], "prm");
   ASSERT_TRUE(result.contains("build"));
   EXPECT_GE(result["build"]["vertices"].get<int>(), 300);
@@ -182,8 +183,8 @@ TEST(PlanTrials, PrmBuildsOnceAndExecutesItsPaths) {
 
 TEST(PlanTrials, TorsoDisturbsTheTable) {
   PlanTrialOptions options = trial_options("mdp", 2);
-  options.disturb = "torso";
-  const nlohmann::json result = run_plan_trials(options);
+  options.disturb_part = "torso";
+  const nlohmann::json result = to_json(run_plan_trials(options));
   EXPECT_EQ(result["scene"], "table");
   EXPECT_EQ(result["disturb"], "torso");
   EXPECT_EQ(result["trials"], 2);
@@ -204,9 +205,6 @@ TEST(PlanTrials, ClearErrors) {
   expect_error(options, "state 81 does not exist");
   options.goal = "north";
   expect_error(options, "--goal");
-  options = trial_options("astar", 1);
-  expect_error(options, "--planner");
-
   options = trial_options("mdp", 1);
   const fs::path empty = fresh_dir("empty");
   options.run_dir = empty.string();
@@ -330,7 +328,7 @@ TEST(PlannerComparison, WritesTableJsonAndFigure) {
   options.trials = 2;
   options.seed = 2;
   options.prm = small_prm();
-  const nlohmann::json comparison = run_planner_comparison(options, out.string());
+  const nlohmann::json comparison = to_json(run_planner_comparison(options, out.string()));
   ASSERT_EQ(comparison["runs"].size(), 6u);
   const auto pairs = comparison["pairs"];
   for (const auto& run : comparison["runs"]) {
@@ -356,4 +354,4 @@ TEST(PlannerComparison, WritesTableJsonAndFigure) {
 }
 
 }  // namespace
-}  // namespace curious::experiments
+}  // namespace curious::evaluation

@@ -1,0 +1,11 @@
+# The evaluation layer: measures what the experiments learned and how safe the reactive
+# layer is (plan trials, the PRM's validity check, the safety check), on the experiments'
+# rigs and agents.
+add_library(curious_evaluation
+  plan_validity.cc
+  plan_trials.cc
+  safety_check.cc
+)
+target_include_directories(curious_evaluation PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(curious_evaluation
+  PUBLIC curious_experiments curious_planning curious_common nlohmann_json::nlohmann_json)

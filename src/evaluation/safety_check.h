@@ -1,0 +1,62 @@
+// The reactive layer's safety check: fire random attractors, in and far beyond the joint
+// ranges and through infeasible regions, at single parts and at several at once, and
+// measure whether the robot ever left its ranges, broke an enforced rule, or touched
+// anything. The measure is taken on the simulator's true state, not on the encoders.
+//
+// What this header offers: run_safety_check (typed options in, a typed SafetyCheckResult
+// out) and to_json, the object `curious check-safety` prints. Units: joint angles and
+// rule margins in degrees, penetration in millimetres, times in seconds.
+#pragma once
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "experiments/icub_rig.h"
+
+namespace curious::evaluation {
+
+struct SafetyCheckOptions {
+  int attractors = 100;
+  std::uint64_t seed = 1;
+  // Attractors are drawn uniformly from each joint's range widened by this fraction of
+  // the range on either side.
+  double beyond_range_fraction = 0.5;
+  double joint_limit_tolerance_deg = 0.5;
+  double constraint_tolerance_deg = 1.0;
+};
+
+// The worst case of each kind seen during the check (JSON: "worst").
+struct SafetyWorst {
+  std::string joint;                   // the joint farthest outside its range ("" if none)
+  double joint_excess_deg = 0.0;       // how far outside, degrees
+  std::string constraint;              // the rule broken the most ("" if none)
+  double constraint_excess_deg = 0.0;  // by how much, degrees of margin
+  std::string penetration_pair;        // "<body1>|<body2>" of the deepest contact ("" if none)
+};
+
+// What run_safety_check measured. JSON keys (to_json) are the field names.
+struct SafetyCheckResult {
+  int attractors = 0;  // attractors fired
+  int settled = 0;     // actions that ended settled
+  int timeouts = 0;    // actions that ended by timing out
+  // Control ticks x joints (or rules) beyond their tolerance, counted on the true state.
+  long joint_limit_violations = 0;
+  long constraint_violations = 0;
+  double max_penetration_mm = 0.0;  // deepest contact between any two bodies, mm
+  double wall_seconds = 0.0;        // wall-clock time of the check, s
+  double robot_seconds = 0.0;       // the robot's simulated time when the check ended, s
+  SafetyWorst worst;
+};
+
+// The JSON object `curious check-safety` prints: attractors, constraint_violations,
+// joint_limit_violations, max_penetration_mm, robot_seconds, settled, timeouts,
+// wall_seconds, worst {constraint, constraint_excess_deg, joint, joint_excess_deg,
+// penetration_pair}.
+nlohmann::json to_json(const SafetyCheckResult& result);
+
+// Fires the attractors on `rig`. Prints nothing. Throws std::invalid_argument when
+// options.attractors < 1.
+SafetyCheckResult run_safety_check(experiments::Rig& rig, const SafetyCheckOptions& options);
+
+}  // namespace curious::evaluation

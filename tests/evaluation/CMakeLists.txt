@@ -1,0 +1,5 @@
+# Tests of the evaluation layer: plan trials, the PRM's validity check, typed results.
+curious_add_test(plan_trials_test plan_trials_test.cc)
+target_link_libraries(plan_trials_test PRIVATE curious_evaluation)
+curious_add_test(evaluation_test typed_results_test.cc)
+target_link_libraries(evaluation_test PRIVATE curious_evaluation)

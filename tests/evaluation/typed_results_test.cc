@@ -1,0 +1,167 @@
+// The evaluation layer's typed edges, without a robot: planner names, and the JSON the
+// results become (the keys `curious plan`, `check-safety` and planners.json have always had).
+#include <gtest/gtest.h>
+
+#include <set>
+#include <stdexcept>
+#include <string>
+
+#include "evaluation/plan_trials.h"
+#include "evaluation/safety_check.h"
+
+namespace curious::evaluation {
+namespace {
+
+std::set<std::string> keys_of(const nlohmann::json& object) {
+  std::set<std::string> keys;
+  for (const auto& [key, value] : object.items()) keys.insert(key);
+  return keys;
+}
+
+std::string error_of_parse(const std::string& name) {
+  try {
+    parse_planner(name);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(Planner, NamesRoundTripAndUnknownNamesAreRefused) {
+  for (Planner planner : {Planner::kMdp, Planner::kGraph, Planner::kPrm}) {
+    EXPECT_EQ(parse_planner(planner_name(planner)), planner);
+  }
+  EXPECT_STREQ(planner_name(Planner::kMdp), "mdp");
+  EXPECT_STREQ(planner_name(Planner::kGraph), "graph");
+  EXPECT_STREQ(planner_name(Planner::kPrm), "prm");
+  EXPECT_EQ(error_of_parse("astar"), "unknown planner 'astar' (known: mdp, graph, prm)");
+  EXPECT_EQ(error_of_parse(""), "unknown planner '' (known: mdp, graph, prm)");
+  EXPECT_EQ(error_of_parse("MDP"), "unknown planner 'MDP' (known: mdp, graph, prm)");
+}
+
+PlanTrialResult two_trials() {
+  PlanTrialResult result;
+  result.planner = Planner::kGraph;
+  result.agent = "right_arm";
+  result.model = "run/model.json";
+  result.scene = "alone";
+  result.seed = 7;
+  result.trials = 2;
+  result.reached = 1;
+  result.reach_rate = 0.5;
+  result.mean_steps = 3.0;
+  result.mean_robot_seconds = 4.25;
+  result.plan_wall_ms = 0.125;
+  result.start_redraws = 1;
+  result.runs = {{10, 20, true, 3, 2, 4.25, 0.1}, {11, 21, false, 16, 2, 30.5, 0.15}};
+  result.failures = {{1, 11, 21, 12, 16, "step limit"}};
+  return result;
+}
+
+TEST(PlanTrialResultJson, HasExactlyTheDocumentedKeysAndValues) {
+  const nlohmann::json j = to_json(two_trials());
+  EXPECT_EQ(keys_of(j),
+            (std::set<std::string>{"agent", "disturb", "failures", "mean_robot_seconds",
+                                   "mean_steps", "model", "plan_wall_ms", "planner", "reach_rate",
+                                   "reached", "runs", "scene", "seed", "start_redraws", "trials"}));
+  EXPECT_EQ(j["planner"], "graph");
+  EXPECT_EQ(j["disturb"], "none");
+  EXPECT_EQ(j["seed"], 7);
+  EXPECT_EQ(j["reach_rate"], 0.5);
+  EXPECT_EQ(j["mean_steps"], 3.0);
+  EXPECT_EQ(j["start_redraws"], 1);
+  ASSERT_EQ(j["runs"].size(), 2u);
+  EXPECT_EQ(keys_of(j["runs"][1]),
+            (std::set<std::string>{"goal", "graph_steps", "plan_wall_ms", "reached",
+                                   "robot_seconds", "start", "steps"}));
+  EXPECT_EQ(j["runs"][1]["start"], 11);
+  EXPECT_EQ(j["runs"][1]["reached"], false);
+  EXPECT_EQ(j["runs"][1]["robot_seconds"], 30.5);
+  ASSERT_EQ(j["failures"].size(), 1u);
+  EXPECT_EQ(keys_of(j["failures"][0]),
+            (std::set<std::string>{"final_state", "goal", "reason", "start", "steps", "trial"}));
+  EXPECT_EQ(j["failures"][0]["reason"], "step limit");
+  EXPECT_EQ(j["failures"][0]["final_state"], 12);
+
+  // Keys are sorted, as nlohmann's default object orders them: the printed text is stable.
+  const std::string text = j.dump(1);
+  EXPECT_LT(text.find("\"agent\""), text.find("\"disturb\""));
+  EXPECT_LT(text.find("\"start_redraws\""), text.find("\"trials\""));
+  // Dumped and parsed back, the object is the same.
+  EXPECT_EQ(nlohmann::json::parse(text), j);
+}
+
+TEST(PlanTrialResultJson, OptionalPartsAppearOnlyWhenSet) {
+  PlanTrialResult result = two_trials();
+  result.reached = 0;
+  result.mean_steps.reset();
+  result.mean_robot_seconds.reset();
+  nlohmann::json j = to_json(result);
+  EXPECT_TRUE(j["mean_steps"].is_null());
+  EXPECT_TRUE(j["mean_robot_seconds"].is_null());
+  EXPECT_FALSE(j.contains("build"));
+  EXPECT_FALSE(j.contains("query_validity_checks"));
+  EXPECT_FALSE(j.contains("torso_moves"));
+
+  result.planner = Planner::kPrm;
+  result.scene = "table";
+  result.disturb_part = "torso";
+  result.disturb_moves = 9;
+  result.query_validity_checks = 396.5;
+  result.build = PrmBuildStats{259241, 1.5, 1003, 7631, 1};
+  j = to_json(result);
+  EXPECT_EQ(j["planner"], "prm");
+  EXPECT_EQ(j["disturb"], "torso");
+  EXPECT_EQ(j["torso_moves"], 9);
+  EXPECT_EQ(j["query_validity_checks"], 396.5);
+  EXPECT_EQ(keys_of(j["build"]), (std::set<std::string>{"components", "edges", "validity_checks",
+                                                        "vertices", "wall_s"}));
+  EXPECT_EQ(j["build"]["validity_checks"], 259241);
+  EXPECT_EQ(j["build"]["edges"], 7631);
+  EXPECT_EQ(j["build"]["wall_s"], 1.5);
+}
+
+TEST(PlannerComparisonJson, HoldsThePairsAndEveryRun) {
+  PlannerComparison comparison;
+  comparison.model = "run/model.json";
+  comparison.agent = "right_arm";
+  comparison.trials = 2;
+  comparison.seed = 3;
+  comparison.pairs = {{10, 20}, {11, 21}};
+  comparison.runs = {two_trials(), two_trials()};
+  const nlohmann::json j = to_json(comparison);
+  EXPECT_EQ(keys_of(j),
+            (std::set<std::string>{"agent", "model", "pairs", "runs", "seed", "trials"}));
+  EXPECT_EQ(j["pairs"], nlohmann::json::parse("[[10, 20], [11, 21]]"));
+  ASSERT_EQ(j["runs"].size(), 2u);
+  EXPECT_EQ(j["runs"][0], to_json(two_trials()));
+}
+
+TEST(SafetyCheckResultJson, HasExactlyTheDocumentedKeys) {
+  SafetyCheckResult result;
+  result.attractors = 30;
+  result.settled = 28;
+  result.timeouts = 2;
+  result.joint_limit_violations = 0;
+  result.constraint_violations = 1;
+  result.max_penetration_mm = 0.25;
+  result.wall_seconds = 1.5;
+  result.robot_seconds = 120.0;
+  result.worst = {"r_elbow", 0.1, "r_cable_1", 1.25, "r_hand|table"};
+  const nlohmann::json j = to_json(result);
+  EXPECT_EQ(keys_of(j),
+            (std::set<std::string>{"attractors", "constraint_violations", "joint_limit_violations",
+                                   "max_penetration_mm", "robot_seconds", "settled", "timeouts",
+                                   "wall_seconds", "worst"}));
+  EXPECT_EQ(keys_of(j["worst"]),
+            (std::set<std::string>{"constraint", "constraint_excess_deg", "joint",
+                                   "joint_excess_deg", "penetration_pair"}));
+  EXPECT_EQ(j["attractors"], 30);
+  EXPECT_EQ(j["constraint_violations"], 1);
+  EXPECT_EQ(j["worst"]["penetration_pair"], "r_hand|table");
+  EXPECT_EQ(j["worst"]["constraint_excess_deg"], 1.25);
+  EXPECT_EQ(nlohmann::json::parse(j.dump(1)), j);
+}
+
+}  // namespace
+}  // namespace curious::evaluation

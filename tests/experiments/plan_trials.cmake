@@ -1,2 +1,0 @@
-curious_add_test(plan_trials_test plan_trials_test.cc)
-target_link_libraries(plan_trials_test PRIVATE curious_experiments curious_planning)
