@@ -31,19 +31,20 @@ find_package(Threads REQUIRED)
 
 # Where the shipped model files live, so tests and the program find them
 # without being run from a particular directory.
-set(CURIOUS_MODEL_DIR "${CMAKE_SOURCE_DIR}/models")
 set(CURIOUS_SOURCE_DIR "${CMAKE_SOURCE_DIR}")
 
 enable_testing()
 include(GoogleTest)
 
 # Layers, bottom to top. Each depends only on the ones above it in this list.
+add_subdirectory(src/common)
 add_subdirectory(src/robot)
 add_subdirectory(src/reactive)
 add_subdirectory(src/agent)
 add_subdirectory(src/planning)
 add_subdirectory(src/experiments)
 add_subdirectory(src/spec)
+add_subdirectory(src/evaluation)
 add_subdirectory(src/render)
 add_subdirectory(src/cli)
 

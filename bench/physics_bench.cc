@@ -8,13 +8,14 @@
 #include <string>
 #include <vector>
 
-#include "experiments/icub_rig.h"
+#include "spec/experiment_spec.h"
 
 namespace {
 
 using namespace curious;
 
-const std::string kRobotModel = std::string(CURIOUS_MODEL_DIR) + "/icub/icub_upper_body.xml";
+const std::string kRobotModel =
+    std::string(CURIOUS_SOURCE_DIR) + "/robots/icub/icub_upper_body.xml";
 
 void BM_RawMujocoStep(benchmark::State& state) {
   char error[1000] = "";
@@ -31,7 +32,8 @@ void BM_RawMujocoStep(benchmark::State& state) {
 BENCHMARK(BM_RawMujocoStep);
 
 void BM_SimRobotStep(benchmark::State& state) {
-  robot::SimRobotConfig config;
+  robot::SimRobotConfig config =
+      spec::load_experiment_spec(spec::shipped_spec_path("single-arm")).world.robot.hardware;
   config.model_path = kRobotModel;
   robot::SimRobot robot(config);
   std::vector<double> q(robot.joints().size());
@@ -43,8 +45,9 @@ void BM_SimRobotStep(benchmark::State& state) {
 BENCHMARK(BM_SimRobotStep);
 
 void BM_ReactiveTick(benchmark::State& state) {
-  const auto scene = state.range(0) ? experiments::Scene::kTable : experiments::Scene::kAlone;
-  auto rig = experiments::make_icub_rig({scene, 1, "", robot::Pacing::kAsFastAsPossible, ""});
+  const auto spec =
+      spec::load_experiment_spec(spec::shipped_spec_path(state.range(0) ? "table" : "single-arm"));
+  auto rig = experiments::make_rig(spec.world, 1);
   auto& controller = *rig.controller;
   const int arm = controller.part_index("right_arm");
   const std::vector<std::vector<double>> targets = {{-60, 40, 20, 40, 0, 0, 0},

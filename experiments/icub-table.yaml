@@ -35,6 +35,9 @@ explorer:
 transitions: 4000
 seed: 1
 schedule: lockstep
+# Planners tried in this world with a disturbance (curious plan --disturb torso,
+# compare-planners) have the torso move between random neighbouring states meanwhile.
+disturbance: torso
 events:
   - {name: near_table, agent: left_arm, bodies: [left_hand, table], distance_m: 0.02}
   - {name: near_table, agent: right_arm, bodies: [right_hand, table], distance_m: 0.02}

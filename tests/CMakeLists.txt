@@ -4,16 +4,17 @@ function(curious_add_test name)
   target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
-    CURIOUS_MODEL_DIR="${CURIOUS_MODEL_DIR}"
     CURIOUS_SOURCE_DIR="${CURIOUS_SOURCE_DIR}"
     CURIOUS_BINARY="$<TARGET_FILE:curious>")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+add_subdirectory(common)
 add_subdirectory(robot)
 add_subdirectory(reactive)
 add_subdirectory(agent)
 add_subdirectory(experiments)
 add_subdirectory(spec)
+add_subdirectory(evaluation)
 add_subdirectory(planning)
 add_subdirectory(render)

@@ -68,6 +68,11 @@ strict_constraints:
   - {name: l_forearm_upper, terms: {l_elbow: -2.5, l_wrist_prosup: -1.0}, offset: 302.5}
   - {name: l_forearm_lower, terms: {l_elbow: -2.5, l_wrist_prosup: 1.0}, offset: 302.5}
 
+# How `curious render` frames it: in front of the robot and to its right (+y), a little
+# above the head, so the right arm is on the viewer's left; both arms over their whole
+# range, their reach over the table and the table top are all in the picture.
+camera: {lookat_m: [-0.18, 0.0, 0.08], distance_m: 1.4, azimuth_deg: -40, elevation_deg: -22}
+
 # What `curious demo` shows (degrees, the part's joints in order).
 demo:
   - {part: right_arm, what: raise forward, attractor_deg: [-60, 30, 20, 50, 0, 0, 0]}

@@ -12,14 +12,14 @@
 #include <string>
 #include <vector>
 
+#include "evaluation/plan_trials.h"
+#include "evaluation/safety_check.h"
 #include "experiments/body_events.h"
 #include "experiments/demo.h"
 #include "experiments/exploration.h"
 #include "experiments/figure_scripts.h"
 #include "experiments/graph_study.h"
 #include "experiments/physics_bench.h"
-#include "experiments/plan_trials.h"
-#include "experiments/safety_check.h"
 #include "experiments/world.h"
 #include "render/render_run.h"
 #include "spec/experiment_spec.h"
@@ -80,6 +80,36 @@ void print_exploration(const nlohmann::json& s, const std::string& out_dir) {
   std::cout << "run written to " << out_dir << "\n";
 }
 
+// check-safety: random attractors on the scene's rig; prints the result's JSON.
+int run_safety_command(spec::ExperimentSpec spec, std::uint64_t safety_seed, int attractors,
+                       const std::string& reactive_config) {
+  apply_reactive_config(spec, reactive_config);
+  auto rig = experiments::make_rig(spec.world, safety_seed);
+  evaluation::SafetyCheckOptions options;
+  options.attractors = attractors;
+  options.seed = safety_seed;
+  std::cout << evaluation::to_json(evaluation::run_safety_check(rig, options)).dump(1) << "\n";
+  return 0;
+}
+
+// plan: the planner's name becomes its enum here, at the edge; prints the result's JSON.
+int run_plan_command(evaluation::PlanTrialOptions plan_options, const std::string& planner,
+                     const std::string& robots_dir) {
+  plan_options.planner = evaluation::parse_planner(planner);
+  plan_options.robots_dir = robots_dir;
+  std::cout << evaluation::to_json(evaluation::run_plan_trials(plan_options)).dump(1) << "\n";
+  return 0;
+}
+
+// compare-planners: writes planners.md, .json and .png in compare_out.
+int run_compare_command(evaluation::ComparisonOptions compare_options,
+                        const std::string& compare_out, const std::string& robots_dir) {
+  compare_options.robots_dir = robots_dir;
+  evaluation::run_planner_comparison(compare_options, compare_out);
+  std::cout << "wrote " << compare_out << "/planners.md, planners.json, planners.png\n";
+  return 0;
+}
+
 }  // namespace
 
 // CLI11 validator: a whole number >= 1, with a message a person reads.
@@ -114,10 +144,11 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingDirectory);
 
   // demo
-  auto* demo = app.add_subcommand("demo", "move each arm and the torso through part of its range");
+  auto* demo = app.add_subcommand("demo", "move each body part through part of its range");
   std::string demo_scene = "alone", demo_spec;
   bool real_time = false;
-  demo->add_option("--scene", demo_scene, "alone or table");
+  demo->add_option("--scene", demo_scene, "alone or table")
+      ->check(CLI::IsMember({"alone", "table"}));
   demo->add_option("--spec", demo_spec, "a spec file: its robot and scene")
       ->check(CLI::ExistingFile);
   demo->add_flag("--real-time", real_time, "pace simulated time with the wall clock");
@@ -126,7 +157,8 @@ int main(int argc, char** argv) {
   auto* bench = app.add_subcommand("bench", "physics and control speed, as one JSON object");
   std::string bench_scene = "alone", bench_spec;
   int bench_steps = 40000;
-  bench->add_option("--scene", bench_scene, "alone or table");
+  bench->add_option("--scene", bench_scene, "alone or table")
+      ->check(CLI::IsMember({"alone", "table"}));
   bench->add_option("--spec", bench_spec, "a spec file: its world and first agent")
       ->check(CLI::ExistingFile);
   bench->add_option("--steps", bench_steps, "physics steps per measurement")->check(kPositive);
@@ -138,7 +170,8 @@ int main(int argc, char** argv) {
   std::string safety_scene = "alone", safety_spec, reactive_config;
   safety->add_option("--attractors", attractors, "number of random attractors")->check(kPositive);
   safety->add_option("--seed", safety_seed, "random seed")->check(kSeed);
-  safety->add_option("--scene", safety_scene, "alone or table");
+  safety->add_option("--scene", safety_scene, "alone or table")
+      ->check(CLI::IsMember({"alone", "table"}));
   safety->add_option("--spec", safety_spec, "a spec file: its robot and scene")
       ->check(CLI::ExistingFile);
   safety->add_option("--reactive-config", reactive_config, "JSON overriding the reactive defaults")
@@ -209,25 +242,27 @@ int main(int argc, char** argv) {
 
   // plan
   auto* plan = app.add_subcommand("plan", "use a learned model as a motion planner, measured");
-  experiments::PlanTrialOptions plan_options;
+  evaluation::PlanTrialOptions plan_options;
+  std::string plan_planner = "mdp";
   plan->add_option("--model", plan_options.run_dir, "run directory holding the model")->required();
-  plan->add_option("--agent", plan_options.agent, "right_arm or left_arm");
+  plan->add_option("--agent", plan_options.agent, "an agent of the run (default: its first)");
   plan->add_option("--goal", plan_options.goal, "goal state index, or random");
   plan->add_option("--trials", plan_options.trials, "start/goal trials")->check(kPositive);
   plan->add_option("--seed", plan_options.seed, "random seed")->check(kSeed);
-  plan->add_option("--planner", plan_options.planner, "mdp, graph or prm")
+  plan->add_option("--planner", plan_planner, "mdp, graph or prm")
       ->check(CLI::IsMember({"mdp", "graph", "prm"}));
-  plan->add_option("--scene", plan_options.scene, "alone or table (default: the run's)");
-  plan->add_option("--disturb", plan_options.disturb, "torso: the torso moves on its own")
-      ->check(CLI::IsMember({"torso"}));
+  plan->add_option("--scene", plan_options.scene, "alone or table (default: the run's world)")
+      ->check(CLI::IsMember({"alone", "table"}));
+  plan->add_option("--disturb", plan_options.disturb_part,
+                   "an agent of the world whose part moves on its own meanwhile");
 
   // compare-planners
   auto* compare = app.add_subcommand("compare-planners", "mdp, graph and PRM on the same pairs");
-  experiments::ComparisonOptions compare_options;
+  evaluation::ComparisonOptions compare_options;
   std::string compare_out;
   compare->add_option("--model", compare_options.run_dir, "run directory holding the model")
       ->required();
-  compare->add_option("--agent", compare_options.agent, "right_arm or left_arm");
+  compare->add_option("--agent", compare_options.agent, "an agent of the run (default: its first)");
   compare->add_option("--trials", compare_options.trials, "start/goal pairs")->check(kPositive);
   compare->add_option("--seed", compare_options.seed, "random seed")->check(kSeed);
   compare->add_option("--out", compare_out, "directory for planners.md, .json, .png")->required();
@@ -284,14 +319,8 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*safety) {
-      auto spec = world_spec(safety_spec, safety_scene, robots_dir);
-      apply_reactive_config(spec, reactive_config);
-      auto rig = experiments::make_rig(spec.world, safety_seed);
-      experiments::SafetyCheckOptions options;
-      options.attractors = attractors;
-      options.seed = safety_seed;
-      std::cout << experiments::run_safety_check(rig, options).dump(1) << "\n";
-      return 0;
+      return run_safety_command(world_spec(safety_spec, safety_scene, robots_dir), safety_seed,
+                                attractors, reactive_config);
     }
     if (*explore) {
       spec::SpecOverrides overrides{{}, robots_dir};
@@ -364,21 +393,16 @@ int main(int argc, char** argv) {
       std::cout << experiments::graph_study_to_json(graph_options, runs).dump(1) << "\n";
       return 0;
     }
-    if (*plan) {
-      plan_options.models_dir = model_dir;
-      std::cout << experiments::run_plan_trials(plan_options).dump(1) << "\n";
-      return 0;
-    }
-    if (*compare) {
-      compare_options.models_dir = model_dir;
-      const auto result = experiments::run_planner_comparison(compare_options, compare_out);
-      std::cout << "wrote " << compare_out << "/planners.md, planners.json, planners.png\n";
-      (void)result;
-      return 0;
-    }
+    if (*plan) return run_plan_command(plan_options, plan_planner, robots_dir);
+    if (*compare) return run_compare_command(compare_options, compare_out, robots_dir);
     if (*render) {
-      return render::render_run(render_dir, render_out,
-                                model_dir.empty() ? experiments::default_model_dir() : model_dir,
+      const auto world = spec::load_run_spec(render_dir, robots_dir).world;
+      std::optional<render::Camera> camera;
+      if (const auto& view = world.robot.camera) {
+        camera = render::Camera{view->lookat_m, view->distance_m, view->azimuth_deg,
+                                view->elevation_deg};
+      }
+      return render::render_run(render_dir, render_out, experiments::world_model(world), camera,
                                 std::cout);
     }
   } catch (const std::exception& e) {

@@ -13,6 +13,6 @@ add_library(curious_experiments
 )
 target_include_directories(curious_experiments PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_definitions(curious_experiments PRIVATE
-  CURIOUS_MODEL_DIR="${CURIOUS_MODEL_DIR}" CURIOUS_SOURCE_DIR="${CURIOUS_SOURCE_DIR}")
+  CURIOUS_SOURCE_DIR="${CURIOUS_SOURCE_DIR}")
 target_link_libraries(curious_experiments
   PUBLIC curious_reactive curious_agent curious_planning nlohmann_json::nlohmann_json)

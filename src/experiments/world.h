@@ -8,8 +8,10 @@
 // Units: joint angles in degrees, lengths in metres, torques in N m, as in the layers below.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -25,6 +27,15 @@ struct DemoMove {
   std::string part;
   std::string what;  // what it shows, printed with the outcome
   std::vector<double> attractor_deg;
+};
+
+// Where pictures of the robot are taken from, in render::Camera's terms (metres, degrees,
+// the model's world frame).
+struct CameraView {
+  std::array<double, 3> lookat_m = {0.0, 0.0, 0.0};
+  double distance_m = 1.0;
+  double azimuth_deg = 0.0;
+  double elevation_deg = 0.0;
 };
 
 // What a robot is, as data: its model, how to hold it, its joint groups, its hardware's
@@ -50,6 +61,8 @@ struct RobotDescription {
   std::vector<reactive::LinearConstraint> strict_constraints;  // on request (strict_constraints)
   // What `curious demo` shows; empty: each part to 30 % and 70 % of its ranges and back.
   std::vector<DemoMove> demo_moves;
+  // How `curious render` frames it; unset: from the model's extent.
+  std::optional<CameraView> camera;
 };
 
 // Obstacles and surroundings added to the robot's model.

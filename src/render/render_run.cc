@@ -5,7 +5,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -14,7 +13,6 @@
 #include "render/composite.h"
 #include "render/png.h"
 #include "render/renderer.h"
-#include "robot/mjcf.h"
 
 namespace curious::render {
 namespace {
@@ -50,24 +48,6 @@ std::vector<std::string> split_fields(const std::string& line) {
     if (comma == std::string::npos) return fields;
     start = comma + 1;
   }
-}
-
-// Returns the model file for the run's scene.
-std::string scene_model(const std::string& summary_path, const std::string& model_dir) {
-  nlohmann::json summary;
-  try {
-    summary = nlohmann::json::parse(read_text(summary_path));
-  } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(summary_path + ": not valid JSON: " + robot::one_line(e.what()));
-  }
-  if (!summary.is_object() || !summary.contains("scene") || !summary["scene"].is_string()) {
-    throw std::runtime_error(summary_path + ": has no \"scene\" string");
-  }
-  const std::string scene = summary["scene"].get<std::string>();
-  if (scene == "alone") return (fs::path(model_dir) / "icub" / "icub_upper_body.xml").string();
-  if (scene == "table") return (fs::path(model_dir) / "scenes" / "table.xml").string();
-  throw std::runtime_error(summary_path + ": unknown scene '" + scene +
-                           "' (expected \"alone\" or \"table\")");
 }
 
 PoseTable read_poses(const std::string& path, const std::vector<std::string>& model_joints) {
@@ -142,28 +122,22 @@ std::vector<std::size_t> evenly_spaced(std::size_t rows, std::size_t count) {
 
 }  // namespace
 
-int render_run(const std::string& run_dir, const std::string& out_dir, const std::string& model_dir,
-               std::ostream& out) {
-  return render_run(run_dir, out_dir, model_dir, out, RenderRunOptions{});
-}
-
-int render_run(const std::string& run_dir, const std::string& out_dir, const std::string& model_dir,
-               std::ostream& out, const RenderRunOptions& options) {
+int render_run(const std::string& run_dir, const std::string& out_dir,
+               const robot::MjcfSource& model, const std::optional<Camera>& view, std::ostream& out,
+               const RenderRunOptions& options) {
   if (!fs::is_directory(run_dir)) {
     throw std::runtime_error("run directory '" + run_dir + "' does not exist");
   }
   if (options.max_composite_poses < 1) {
     throw std::runtime_error("max_composite_poses must be at least 1");
   }
-  const std::string summary_path = (fs::path(run_dir) / "summary.json").string();
   const std::string poses_path = (fs::path(run_dir) / "poses.csv").string();
-  const std::string model_path = scene_model(summary_path, model_dir);
   if (!fs::is_regular_file(poses_path)) {
     throw std::runtime_error(poses_path + ": file does not exist");
   }
 
   // Everything that can be wrong with the run is found before the (slow) OpenGL set-up.
-  const PoseTable table = read_poses(poses_path, hinge_joint_names(model_path));
+  const PoseTable table = read_poses(poses_path, hinge_joint_names(model));
 
   const fs::path figures = out_dir.empty() ? fs::path(run_dir) / "figures" : fs::path(out_dir);
   std::error_code error;
@@ -173,8 +147,8 @@ int render_run(const std::string& run_dir, const std::string& out_dir, const std
                              "': " + (error ? error.message() : "not a directory"));
   }
 
-  Renderer renderer(model_path, options.width, options.height);
-  const Camera camera;
+  Renderer renderer(model, options.width, options.height);
+  const Camera camera = view ? *view : renderer.framing();
   const std::size_t rows = table.rows_deg.size();
   auto write = [&](const Image& image, const std::string& name) {
     const std::string path = (figures / name).string();

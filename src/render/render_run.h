@@ -1,10 +1,14 @@
 // The `curious render DIR [--out FIGDIR]` command: pictures of a finished exploration run
-// from its summary.json (which scene) and poses.csv (joint angles in degrees, one row per
-// second of robot time).
+// from its world's model (the caller reads it from the run's spec) and poses.csv (joint
+// angles in degrees, one row per second of robot time).
 #pragma once
 
+#include <optional>
 #include <ostream>
 #include <string>
+
+#include "render/renderer.h"
+#include "robot/mjcf.h"
 
 namespace curious::render {
 
@@ -18,14 +22,14 @@ struct RenderRunOptions {
 
 // Writes into out_dir (run_dir/figures when out_dir is empty; created if need be):
 // snapshot.png (the last pose), snapshot_first.png (the first) and composite.png (see
-// composite.h), and prints each path written to `out`, one per line. model_dir holds
-// icub/ and scenes/. Returns 0. Throws std::runtime_error with a one-line message naming
-// the file (and line) for a missing run directory, a missing or malformed summary.json or
-// poses.csv, a row with the wrong number of columns or a field that is not a finite
-// number, or a joint column the scene's model does not have.
-int render_run(const std::string& run_dir, const std::string& out_dir, const std::string& model_dir,
-               std::ostream& out);
-int render_run(const std::string& run_dir, const std::string& out_dir, const std::string& model_dir,
-               std::ostream& out, const RenderRunOptions& options);
+// composite.h), and prints each path written to `out`, one per line. `model` is the run's
+// world model; `camera` its robot's framing (unset: Renderer::framing()). Returns 0.
+// Throws std::runtime_error with a one-line message naming the file (and line) for a
+// missing run directory, a missing or malformed poses.csv, a row with the wrong number of
+// columns or a field that is not a finite number, or a joint column the model does not
+// have.
+int render_run(const std::string& run_dir, const std::string& out_dir,
+               const robot::MjcfSource& model, const std::optional<Camera>& camera,
+               std::ostream& out, const RenderRunOptions& options = {});
 
 }  // namespace curious::render

@@ -38,9 +38,7 @@ bool same_camera(const Camera& a, const Camera& b) {
          a.fovy_deg == b.fovy_deg;
 }
 
-mjModel* load_model(const std::string& model_path) {
-  return robot::load_mjcf(model_path).release();
-}
+mjModel* load_model(const robot::MjcfSource& model) { return robot::load_mjcf(model).release(); }
 
 // Hinge joints with names, and their ids.
 void list_hinge_joints(const mjModel* model, std::vector<std::string>& names,
@@ -199,7 +197,7 @@ struct Renderer::State {
   }
 };
 
-Renderer::Renderer(const std::string& model_path, int width, int height, int supersampling)
+Renderer::Renderer(const robot::MjcfSource& model, int width, int height, int supersampling)
     : state_(std::make_unique<State>()) {
   if (supersampling < 1 || supersampling > kMaxSupersampling) {
     throw std::invalid_argument("supersampling " + std::to_string(supersampling) +
@@ -212,13 +210,13 @@ Renderer::Renderer(const std::string& model_path, int width, int height, int sup
                                 std::to_string(supersampling) + " is outside 1..4096");
   }
   State& s = *state_;
-  s.model_path = model_path;
+  s.model_path = model.path;
   s.width = width;
   s.height = height;
   s.supersampling = supersampling;
   s.buffer_width = width * supersampling;
   s.buffer_height = height * supersampling;
-  s.model = load_model(model_path);
+  s.model = load_model(model);
   s.data = mj_makeData(s.model);
   list_hinge_joints(s.model, s.joint_names, s.joint_ids);
   s.geom_moves.resize(s.model->ngeom);
@@ -272,8 +270,17 @@ Renderer::Renderer(const std::string& model_path, int width, int height, int sup
   std::fill(std::begin(s.option.sitegroup), std::end(s.option.sitegroup), 0);
 }
 
-std::vector<std::string> hinge_joint_names(const std::string& model_path) {
-  mjModel* model = load_model(model_path);
+Camera Renderer::framing() const {
+  const mjModel* m = state_->model;
+  Camera camera;
+  for (int k = 0; k < 3; ++k) camera.lookat_m[k] = m->stat.center[k];
+  // stat.extent is about the model's size; twice it keeps all of it in a 45-degree view.
+  camera.distance_m = 2.0 * m->stat.extent;
+  return camera;
+}
+
+std::vector<std::string> hinge_joint_names(const robot::MjcfSource& source) {
+  mjModel* model = load_model(source);
   std::vector<std::string> names;
   std::vector<int> ids;
   list_hinge_joints(model, names, ids);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "render/image.h"
+#include "robot/mjcf.h"
 
 namespace curious::render {
 
@@ -48,7 +49,7 @@ struct Frame {
 // Names of the hinge joints of the MJCF model at `model_path`, in model order: what a
 // pose may set. Loads the model without setting up OpenGL, so it is cheap. Throws
 // std::runtime_error (one line) for a missing or malformed model.
-std::vector<std::string> hinge_joint_names(const std::string& model_path);
+std::vector<std::string> hinge_joint_names(const robot::MjcfSource& model);
 
 // Owns the model, its data, the OSMesa context and MuJoCo's render context. Not copyable;
 // use from one thread at a time. Several renderers may coexist: each makes its own
@@ -63,7 +64,7 @@ class Renderer {
   // Loads the MJCF file and sets up a width x height offscreen buffer. Throws
   // std::runtime_error (one line) for a missing or malformed model or when OpenGL cannot
   // be set up, std::invalid_argument for a size outside [1, 4096] once supersampled.
-  Renderer(const std::string& model_path, int width, int height, int supersampling = 2);
+  Renderer(const robot::MjcfSource& model, int width, int height, int supersampling = 2);
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
@@ -85,6 +86,10 @@ class Renderer {
   // The scene without the robot: only what joints do not move (the table, the world's
   // geoms), and so without the robot's shadow.
   Image render_without_robot(const Camera& camera);
+
+  // A camera that frames the whole model from its front right and a little above, from
+  // MuJoCo's own measure of the model's extent: for robots whose description has none.
+  Camera framing() const;
 
   // The colour of pixels where nothing is drawn.
   static constexpr std::uint8_t kBackgroundRgb[3] = {242, 242, 242};

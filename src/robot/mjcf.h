@@ -41,16 +41,16 @@ struct MjcfSource {
 struct MjcfEdits {
   // The body whose free joint is removed, welding it to the world (empty: none). The body
   // must be in the top file, not in one it includes.
-  std::string fixed_root_body;
+  std::string fixed_root_body = {};
   // Files whose root is <mujoco>: their children are appended to the model's <mujoco>,
   // as an <include> at the end of the file would (a <worldbody> with a table, say).
-  std::vector<std::string> fragment_files;
+  std::vector<std::string> fragment_files = {};
   // MJCF elements appended to the model's <worldbody> ("<body name=...>...</body>").
-  std::vector<std::string> worldbody_fragments;
+  std::vector<std::string> worldbody_fragments = {};
   // Body pairs never in contact, neither in physics nor in the reactive layer's fields
   // (MJCF <contact><exclude>): for bodies always within a collision envelope of each
   // other, such as a shoulder and the chest it is mounted on.
-  std::vector<std::pair<std::string, std::string>> excluded_body_pairs;
+  std::vector<std::pair<std::string, std::string>> excluded_body_pairs = {};
 
   bool empty() const {
     return fixed_root_body.empty() && fragment_files.empty() && worldbody_fragments.empty() &&

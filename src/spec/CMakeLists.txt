@@ -10,4 +10,4 @@ target_include_directories(curious_spec PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_definitions(curious_spec PRIVATE CURIOUS_SOURCE_DIR="${CURIOUS_SOURCE_DIR}")
 target_link_libraries(curious_spec
   PUBLIC curious_experiments yaml-cpp
-  PRIVATE nlohmann_json::nlohmann_json)
+  PRIVATE curious_common nlohmann_json::nlohmann_json)

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "common/json_file.h"
 #include "robot/mjcf.h"
 #include "spec/robot_description.h"
 
@@ -31,7 +32,8 @@ const std::vector<std::string> kTopKeys = {"name",
                                            "imperfection",
                                            "pose_interval_s",
                                            "reactive",
-                                           "events"};
+                                           "events",
+                                           "disturbance"};
 
 std::string absolute_from(const std::string& path, const fs::path& folder) {
   const fs::path p(path);
@@ -318,6 +320,12 @@ ExperimentSpec read_spec(const SpecNode& root, const std::string& path,
     spec.pose_interval_s = root["pose_interval_s"].number(0.01, 3600.0);
   }
   for (const SpecNode& item : root["events"].items()) spec.events.push_back(read_event(item));
+  if (root.has("disturbance")) {
+    spec.disturbance = root["disturbance"].text();
+    bool known = false;
+    for (const auto& agent : spec.agents) known = known || agent.name == spec.disturbance;
+    if (!known) root["disturbance"].fail("no agent '" + spec.disturbance + "'");
+  }
   for (auto& event : spec.events) {
     event.body1 = resolve_body(world.robot, event.body1);
     event.body2 = resolve_body(world.robot, event.body2);
@@ -335,6 +343,21 @@ ExperimentSpec read_spec(const SpecNode& root, const std::string& path,
   check_agents(root, spec);
   check_events(root, spec, names);
   return spec;
+}
+
+// Lists of scalars on one line ([a, b, c]), as people write them; maps stay in blocks.
+void flow_style_lists(YAML::Node node) {
+  if (node.IsSequence()) {
+    bool scalars = true;  // an empty list too: []
+    for (const auto& item : node) scalars = scalars && item.IsScalar();
+    if (scalars) {
+      node.SetStyle(YAML::EmitterStyle::Flow);
+      return;
+    }
+  }
+  if (node.IsSequence() || node.IsMap()) {
+    for (auto item : node) flow_style_lists(node.IsMap() ? item.second : item);
+  }
 }
 
 }  // namespace
@@ -389,7 +412,8 @@ std::string spec_to_yaml(const ExperimentSpec& spec) {
     for (double level : agent.lattice) lattice.push_back(number(level));
     a["lattice"] = lattice;
     a["samples"] = agent.samples_path.empty() ? YAML::Node() : YAML::Node(agent.samples_path);
-    a["k"] = agent.k > 0 ? YAML::Node(agent.k) : YAML::Node();  // null: 2^n
+    // The paper's 2^n, said as the number it is.
+    a["k"] = agent.k > 0 ? agent.k : 1 << agent.learned_joints.size();
     a["ties"] = agent::tie_rule_name(agent.ties);
     agents[agent.name] = a;
   }
@@ -427,6 +451,8 @@ std::string spec_to_yaml(const ExperimentSpec& spec) {
     events.push_back(e);
   }
   root["events"] = events;
+  root["disturbance"] = spec.disturbance.empty() ? YAML::Node() : YAML::Node(spec.disturbance);
+  flow_style_lists(root);
   YAML::Emitter out;
   out << YAML::Comment("The spec of this run, every default filled in (docs/spec-format.md).")
       << YAML::Newline << root;
@@ -448,20 +474,32 @@ std::string shipped_spec_path(const std::string& shorthand) {
 }
 
 ExperimentSpec load_run_spec(const std::string& run_dir, const std::string& robots_dir) {
+  if (!fs::is_directory(run_dir)) {
+    throw std::runtime_error("run directory '" + run_dir + "' does not exist");
+  }
   const fs::path stored = fs::path(run_dir) / "spec.yaml";
   if (fs::exists(stored)) return load_experiment_spec(stored.string(), {{}, robots_dir});
-  // Runs made before specs: their summary names the experiment, the rest is its shipped spec.
-  const fs::path summary_path = fs::path(run_dir) / "summary.json";
-  std::ifstream in(summary_path);
-  if (!in) {
-    throw std::runtime_error("'" + run_dir + "' holds neither spec.yaml nor summary.json");
-  }
+  // Runs made before specs: their summary (or, failing that, a model's metadata) names the
+  // experiment, the rest is its shipped spec.
+  fs::path summary_path = fs::path(run_dir) / "summary.json";
   nlohmann::json summary;
-  try {
-    summary = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error("'" + summary_path.string() +
-                             "' is not valid JSON: " + robot::one_line(e.what()));
+  if (fs::exists(summary_path)) {
+    summary = common::read_json_file(summary_path.string(), "run summary");
+  } else {
+    std::vector<fs::path> models;
+    for (const auto& entry : fs::directory_iterator(run_dir)) {
+      const std::string name = entry.path().filename().string();
+      if (name.rfind("model", 0) == 0 && entry.path().extension() == ".json") {
+        models.push_back(entry.path());
+      }
+    }
+    if (models.empty()) {
+      throw std::runtime_error("'" + run_dir + "' holds no spec.yaml, summary.json or model");
+    }
+    std::sort(models.begin(), models.end());
+    summary_path = models.front();
+    const nlohmann::json model = common::read_json_file(summary_path.string(), "model file");
+    if (model.is_object() && model.contains("metadata")) summary = model["metadata"];
   }
   const std::string experiment =
       summary.is_object() && summary.contains("experiment") && summary["experiment"].is_string()

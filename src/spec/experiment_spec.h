@@ -35,6 +35,10 @@ struct ExperimentSpec {
   bool until_covered = false;
   double pose_interval_s = 1.0;
   std::vector<experiments::EventSpec> events;
+  // The agent whose part, moving on its own, disturbs the others' plans when planners are
+  // tried in this world with a disturbance (curious plan --disturb, compare-planners);
+  // empty: none.
+  std::string disturbance;
   // As the spec gave them, so that the filled spec says them again: the rules added to
   // the robot's, and whether its strict rules are on (both are in world.reactive too).
   std::vector<reactive::LinearConstraint> added_constraints;

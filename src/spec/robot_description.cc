@@ -138,7 +138,7 @@ experiments::RobotDescription load_robot_description(const std::string& given) {
       fs::is_directory(given) ? (fs::path(given) / "robot.yaml").string() : given;
   const SpecNode root = SpecNode::load_file(path, "robot description");
   root.expect_keys({"name", "mjcf", "fixed_root", "exclude_contacts", "joint_groups", "bodies",
-                    "hardware", "reactive", "constraints", "strict_constraints", "demo"});
+                    "hardware", "reactive", "constraints", "strict_constraints", "demo", "camera"});
   experiments::RobotDescription robot;
   robot.folder = fs::absolute(fs::path(path)).parent_path().lexically_normal().string();
   if (!root.has("name")) root.fail("expected name: the robot's name");
@@ -172,6 +172,18 @@ experiments::RobotDescription load_robot_description(const std::string& given) {
     item.expect_keys({"part", "what", "attractor_deg"});
     robot.demo_moves.push_back(
         {item["part"].text(), item["what"].text(), item["attractor_deg"].numbers(-360.0, 360.0)});
+  }
+  const SpecNode camera = root["camera"];
+  camera.expect_keys({"lookat_m", "distance_m", "azimuth_deg", "elevation_deg"});
+  if (camera.present()) {
+    experiments::CameraView view;
+    const auto lookat = camera["lookat_m"].numbers(-1e3, 1e3);
+    if (lookat.size() != 3) camera["lookat_m"].fail("expected [x, y, z] in metres");
+    std::copy(lookat.begin(), lookat.end(), view.lookat_m.begin());
+    view.distance_m = camera["distance_m"].number(1e-3, 1e3);
+    view.azimuth_deg = camera["azimuth_deg"].number(-360.0, 360.0);
+    view.elevation_deg = camera["elevation_deg"].number(-90.0, 90.0);
+    robot.camera = view;
   }
   return robot;
 }

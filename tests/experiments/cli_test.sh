@@ -45,10 +45,11 @@ echo '{ "damping": ' >"$TMP/bad.json"
 refuses "not valid JSON" check-safety --attractors 3 --reactive-config "$TMP/bad.json"
 echo '{ "dampnig": 3 }' >"$TMP/key.json"
 refuses "dampnig" check-safety --attractors 3 --reactive-config "$TMP/key.json"
-mkdir -p "$TMP/models/icub"
-echo '<mujoco><worldbody>' >"$TMP/models/icub/icub_upper_body.xml"
-refuses "cannot load model" --models "$TMP/models" demo
-refuses "models" --models "$TMP/nowhere" demo
+mkdir -p "$TMP/robots/icub"
+cp "$(dirname "$0")/../../robots/icub/robot.yaml" "$TMP/robots/icub/"
+echo '<mujoco><worldbody>' >"$TMP/robots/icub/icub_upper_body.xml"
+refuses "cannot load model" --robots "$TMP/robots" demo
+refuses "robots" --robots "$TMP/nowhere" demo
 refuses "run" render "$TMP/no-run"
 refuses "report" report "$TMP/no-run"
 refuses "ties" explore --ties lowest --out "$TMP/a"

@@ -20,6 +20,8 @@ robot::SimRobotConfig arm_config() {
   robot::SimRobotConfig config;
   config.model_path = kData + "two_link_arm.xml";
   config.cable_joints = {"shoulder"};
+  // The iCub's shoulder and elbow gains, which these tests were written with.
+  config.joint_gains = {{"shoulder", {250.0, 5.0, 500.0}}, {"elbow", {120.0, 2.0, 250.0}}};
   config.seed = 11;
   return config;
 }

@@ -8,22 +8,21 @@
 #include <string>
 #include <vector>
 
+#include "common/shipped.h"
 #include "reactive/controller.h"
 #include "robot/sim_robot.h"
 
 namespace curious::reactive {
 namespace {
 
-const std::string kModels = CURIOUS_MODEL_DIR;
-
+// The iCub of the shipped experiments, at the zero pose.
 struct Icub {
-  explicit Icub(const std::string& scene) {
-    robot::SimRobotConfig config;
-    config.model_path = scene;
-    robot = std::make_unique<robot::SimRobot>(config);
-    ReactiveConfig reactive = icub_reactive_config();
-    reactive.model_path = scene;
-    controller = std::make_unique<ReactiveController>(*robot, reactive);
+  explicit Icub(const std::string& experiment) {
+    experiments::WorldSpec world = testing_support::shipped(experiment).world;
+    world.initial_positions_deg.clear();
+    rig = experiments::make_rig(world, 1);
+    robot = rig.robot.get();
+    controller = rig.controller.get();
   }
   // Runs the action to its end, returning it and the deepest contact on the way: the
   // bodies themselves touching, which the fields should prevent altogether.
@@ -38,8 +37,9 @@ struct Icub {
       }
     }
   }
-  std::unique_ptr<robot::SimRobot> robot;
-  std::unique_ptr<ReactiveController> controller;
+  experiments::Rig rig;
+  robot::SimRobot* robot = nullptr;
+  ReactiveController* controller = nullptr;
 };
 
 bool names_pair(const std::set<std::string>& fields, const std::string& a, const std::string& b) {
@@ -49,7 +49,7 @@ bool names_pair(const std::set<std::string>& fields, const std::string& a, const
 }
 
 TEST(IcubFields, LeaningOverTheTableKeepsTheHandOffIt) {
-  Icub icub(kModels + "/scenes/table.xml");
+  Icub icub("table");
   // A low arm pose that clears the table upright and goes into it at 47.5 degrees of lean.
   const auto [arm, arm_depth] = icub.run("right_arm", {-42.8, 40.2, 21.5, 37.8, 0, 0, 0});
   EXPECT_LT(arm_depth, 0.0) << "no contact";
@@ -59,7 +59,7 @@ TEST(IcubFields, LeaningOverTheTableKeepsTheHandOffIt) {
 }
 
 TEST(IcubFields, OneArmIsKeptOffTheOther) {
-  Icub icub(kModels + "/icub/icub_upper_body.xml");
+  Icub icub("single-arm");
   // Both arms raised forward and turned in: without the fields the forearms intersect.
   const std::vector<double> across = {-40, 20, 60, 60, 0, 0, 0};
   icub.run("left_arm", across);

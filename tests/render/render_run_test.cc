@@ -8,7 +8,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "experiments/world.h"
 #include "render/png.h"
+#include "spec/experiment_spec.h"
 
 namespace curious::render {
 namespace {
@@ -42,7 +44,7 @@ class RenderRun : public testing::Test {
             std::string(testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    write("summary.json", R"({"experiment": "single-arm", "scene": "table"})");
+    write("summary.json", R"({"experiment": "table", "scene": "table"})");
     write("poses.csv", kHeader + "\n" + kRows);
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -52,7 +54,11 @@ class RenderRun : public testing::Test {
   }
 
   int run(const std::string& out_dir, std::ostream& out) {
-    return render_run(dir_.string(), out_dir, CURIOUS_MODEL_DIR, out, small());
+    // As `curious render` does: the world from the run's spec (here, from its summary's
+    // experiment, as for runs made before specs).
+    const auto world = spec::load_run_spec(dir_.string()).world;
+    return render_run(dir_.string(), out_dir, experiments::world_model(world), std::nullopt, out,
+                      small());
   }
 
   // The message of the runtime_error render_run throws, checked to be one line.
@@ -105,7 +111,10 @@ TEST_F(RenderRun, MissingRunDirectory) {
   std::ostringstream out;
   const std::string missing = (dir_ / "nope").string();
   try {
-    render_run(missing, "", CURIOUS_MODEL_DIR, out, small());
+    render_run(
+        missing, "",
+        robot::MjcfSource{std::string(CURIOUS_SOURCE_DIR) + "/robots/icub/icub_upper_body.xml", ""},
+        std::nullopt, out, small());
     FAIL() << "no error";
   } catch (const std::runtime_error& e) {
     EXPECT_TRUE(contains(e.what(), missing)) << e.what();
@@ -126,9 +135,9 @@ TEST_F(RenderRun, MalformedSummary) {
 }
 
 TEST_F(RenderRun, SummaryWithoutAKnownScene) {
-  write("summary.json", R"({"experiment": "single-arm"})");
+  write("summary.json", R"({"scene": "alone"})");
   EXPECT_TRUE(contains(error(), "summary.json"));
-  write("summary.json", R"({"scene": "kitchen"})");
+  write("summary.json", R"({"experiment": "kitchen"})");
   const std::string message = error();
   EXPECT_TRUE(contains(message, "summary.json")) << message;
   EXPECT_TRUE(contains(message, "kitchen")) << message;

@@ -22,8 +22,10 @@ namespace fs = std::filesystem;
 constexpr int kWidth = 160;
 constexpr int kHeight = 120;
 
-const std::string kTable = std::string(CURIOUS_MODEL_DIR) + "/scenes/table.xml";
-const std::string kAlone = std::string(CURIOUS_MODEL_DIR) + "/icub/icub_upper_body.xml";
+const std::string kRobot = std::string(CURIOUS_SOURCE_DIR) + "/robots/icub/icub_upper_body.xml";
+const robot::MjcfSource kAlone{kRobot, ""};
+const robot::MjcfSource kTable = robot::compose_mjcf(
+    kRobot, {.fragment_files = {std::string(CURIOUS_SOURCE_DIR) + "/scenes/table.xml"}});
 
 // Arms hanging in front of the body, elbows bent: inside every joint range.
 const JointPose kArmsDown = {
@@ -171,21 +173,24 @@ TEST(Renderer, RejectsUnknownJointsAndNonFiniteAngles) {
   bad.distance_m = 0.0;
   EXPECT_THROW(renderer.render(kArmsDown, bad), std::invalid_argument);
   EXPECT_EQ(hinge_joint_names(kTable), renderer.joint_names());
-  EXPECT_THROW(hinge_joint_names("/nonexistent/model.xml"), std::runtime_error);
+  EXPECT_THROW(hinge_joint_names(robot::MjcfSource{"/nonexistent/model.xml", ""}),
+               std::runtime_error);
   EXPECT_TRUE(renderer.has_joint("torso_yaw"));
   EXPECT_FALSE(renderer.has_joint("r_knee"));
   EXPECT_EQ(renderer.joint_names().size(), 17u);
 }
 
 TEST(Renderer, MissingOrMalformedModelIsAOneLineError) {
-  const std::string missing = error_of<std::runtime_error>(
-      [] { Renderer renderer("/nonexistent/model.xml", kWidth, kHeight); });
+  const std::string missing = error_of<std::runtime_error>([] {
+    Renderer renderer(robot::MjcfSource{"/nonexistent/model.xml", ""}, kWidth, kHeight);
+  });
   EXPECT_NE(missing.find("/nonexistent/model.xml"), std::string::npos) << missing;
 
   const fs::path bad = fs::path(testing::TempDir()) / "render_bad_model.xml";
   std::ofstream(bad) << "<mujoco>\n  <worldbody>\n    <geom type=\"nonsense\"/>\n</mujoco>\n";
-  const std::string malformed =
-      error_of<std::runtime_error>([&] { Renderer renderer(bad.string(), kWidth, kHeight); });
+  const std::string malformed = error_of<std::runtime_error>([&] {
+    Renderer renderer(robot::MjcfSource{bad.string(), ""}, kWidth, kHeight);
+  });
   EXPECT_NE(malformed.find(bad.string()), std::string::npos) << malformed;
   EXPECT_EQ(malformed.find('\n'), std::string::npos) << malformed;
   EXPECT_THROW(Renderer(kTable, 0, kHeight), std::invalid_argument);

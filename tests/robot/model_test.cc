@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "dh_chain.h"
+#include "robot/mjcf.h"
 
 namespace {
 
@@ -26,8 +27,10 @@ using curious::test::kLeftArmV2;
 using curious::test::kRightArmV2;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-const std::string kRobotXml = std::string(CURIOUS_MODEL_DIR) + "/icub/icub_upper_body.xml";
-const std::string kTableXml = std::string(CURIOUS_MODEL_DIR) + "/scenes/table.xml";
+const std::string kRobotXml = std::string(CURIOUS_SOURCE_DIR) + "/robots/icub/icub_upper_body.xml";
+// The table experiment's world: the robot with the table fragment added, as its spec says.
+const curious::robot::MjcfSource kTableXml = curious::robot::compose_mjcf(
+    kRobotXml, {.fragment_files = {std::string(CURIOUS_SOURCE_DIR) + "/scenes/table.xml"}});
 
 struct ModelDeleter {
   void operator()(mjModel* m) const { mj_deleteModel(m); }
@@ -38,12 +41,15 @@ struct DataDeleter {
 using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
 using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 
-ModelPtr load(const std::string& path) {
-  std::array<char, 1000> error{};
-  ModelPtr m(mj_loadXML(path.c_str(), nullptr, error.data(), static_cast<int>(error.size())));
-  EXPECT_TRUE(m) << path << ": " << error.data();
-  return m;
+ModelPtr load(const curious::robot::MjcfSource& source) {
+  try {
+    return ModelPtr(curious::robot::load_mjcf(source).release());
+  } catch (const std::runtime_error& e) {
+    ADD_FAILURE() << e.what();
+    return nullptr;
+  }
 }
+ModelPtr load(const std::string& path) { return load(curious::robot::MjcfSource{path, ""}); }
 
 struct JointRange {
   const char* name;
@@ -289,12 +295,12 @@ TEST(RobotModel, EveryGeomCarriesTheCollisionBitsOfItsPart) {
 }
 
 TEST(RobotModel, NoContactAtZeroPose) {
-  for (const auto& path : {kRobotXml, kTableXml}) {
+  for (const auto& path : {curious::robot::MjcfSource{kRobotXml, ""}, kTableXml}) {
     ModelPtr m = load(path);
     ASSERT_TRUE(m);
     DataPtr d(mj_makeData(m.get()));
     mj_forward(m.get(), d.get());
-    EXPECT_EQ(d->ncon, 0) << path << ":" << describe_contacts(m.get(), d.get());
+    EXPECT_EQ(d->ncon, 0) << path.path << ":" << describe_contacts(m.get(), d.get());
   }
 }
 

@@ -18,6 +18,8 @@ SimRobotConfig two_link_config(std::uint64_t seed = 7) {
   config.model_path = kDataDir + "two_link_arm.xml";
   config.seed = seed;
   config.cable_joints = {"shoulder"};
+  // The iCub's shoulder and elbow gains, which these tests were written with.
+  config.joint_gains = {{"shoulder", {250.0, 5.0, 500.0}}, {"elbow", {120.0, 2.0, 250.0}}};
   return config;
 }
 
@@ -189,6 +191,29 @@ TEST(SimRobot, ReportsContactWithTheWall) {
     EXPECT_LT(c.depth_m, 0.02);
   }
   EXPECT_TRUE(wall);
+}
+
+}  // namespace
+}  // namespace curious::robot
+
+namespace curious::robot {
+namespace {
+
+TEST(SimRobot, ActuatorGearScalesTheTorqueLimit) {
+  // The pendulum needs 2.45 N m to hold; its motor gives gear 10 times a control of at
+  // most 1. Counted without the gear, the torque limit would be 1 N m and it would sag
+  // to hang down; with the gear it holds within a degree of its reference.
+  SimRobotConfig config;
+  config.model_path = kDataDir + "geared_pendulum.xml";
+  config.encoder_noise_deg = 0.0;
+  config.joint_gains = {{"hinge", {200.0, 4.0, 200.0}}};
+  SimRobot robot(config);
+  robot.command_position(0, 0.0);
+  robot.advance(3.0);
+  EXPECT_NEAR(truth(robot)[0], 0.0, 1.0);
+  // A joint named in the gains that the model does not have is a mistake of the config.
+  config.joint_gains = {{"knee", {}}};
+  EXPECT_THROW(SimRobot{config}, RobotError);
 }
 
 }  // namespace

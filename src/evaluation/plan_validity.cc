@@ -1,11 +1,11 @@
-#include "experiments/plan_validity.h"
+#include "evaluation/plan_validity.h"
 
 #include <cmath>
 #include <stdexcept>
 
-namespace curious::experiments {
+namespace curious::evaluation {
 
-PartValidity::PartValidity(const std::string& model_path,
+PartValidity::PartValidity(const robot::MjcfSource& model,
                            const reactive::ReactiveController& controller, int part,
                            std::vector<int> learned_joints, std::span<const double> held_deg,
                            double clearance_m)
@@ -25,7 +25,7 @@ PartValidity::PartValidity(const std::string& model_path,
   }
   std::vector<std::string> names;
   for (const auto& spec : specs) names.push_back(spec.name);
-  geometry_ = std::make_unique<reactive::GeometricModel>(model_path, names, envelope);
+  geometry_ = std::make_unique<reactive::GeometricModel>(model, names, envelope);
   set_held(held_deg);
 
   // A body moves with the part when a joint of the part lies on its chain to the root;
@@ -91,4 +91,4 @@ std::string PartValidity::why_invalid(std::span<const double> q_deg) const {
   return "";
 }
 
-}  // namespace curious::experiments
+}  // namespace curious::evaluation

@@ -5,7 +5,7 @@
 // The model comes from a model file written here in which every state-action was tried once
 // and reached its goal: what a long exploration of the unobstructed arm learns almost
 // everywhere, without spending a minute exploring.
-#include "experiments/plan_trials.h"
+#include "evaluation/plan_trials.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -19,14 +19,19 @@
 #include <sstream>
 
 #include "agent/model_io.h"
+#include "common/shipped.h"
+#include "evaluation/plan_validity.h"
 #include "experiments/exploration.h"
-#include "experiments/icub_rig.h"
 #include "experiments/part_agent.h"
-#include "experiments/plan_validity.h"
+#include "experiments/world.h"
 
-namespace curious::experiments {
+namespace curious::evaluation {
 namespace {
 namespace fs = std::filesystem;
+using namespace curious::experiments;
+using testing_support::shipped;
+using testing_support::shipped_agent;
+using testing_support::shipped_rig;
 
 // ctest runs each test in a process of its own, two at a time: a directory several tests
 // make (the shared arm run) must be this process's alone.
@@ -40,7 +45,7 @@ fs::path fresh_dir(const std::string& name) {
 
 // The arm agent's metadata as an exploration writes it, from the robot itself.
 nlohmann::json arm_metadata(const AgentSpec& spec) {
-  Rig rig = make_icub_rig({});
+  Rig rig = shipped_rig("single-arm");
   PartAgent part(spec.name, *rig.controller, spec.part, spec.learned_joints,
                  agent::StateSpace::lattice(static_cast<int>(spec.learned_joints.size())),
                  agent::ExplorerKind::kRandom, 1);
@@ -67,7 +72,7 @@ const fs::path& arm_run() {
   static const fs::path dir = [] {
     const fs::path d = fresh_dir("arm_run");
     agent::save_model((d / "model.json").string(), "right_arm", all_succeed(4),
-                      arm_metadata(single_arm_agent()));
+                      arm_metadata(shipped_agent("single-arm", "right_arm")));
     return d;
   }();
   return dir;
@@ -83,7 +88,7 @@ PrmTrialOptions small_prm() {
 PlanTrialOptions trial_options(const std::string& planner, int trials) {
   PlanTrialOptions options;
   options.run_dir = arm_run().string();
-  options.planner = planner;
+  options.planner = parse_planner(planner);
   options.trials = trials;
   options.seed = 5;
   options.prm = small_prm();
@@ -127,7 +132,7 @@ TEST(TrialPairs, SameSeedSamePairsAmongVisitedStates) {
 }
 
 TEST(PlanTrials, MdpReachesGoalsOnTheStaticArm) {
-  const nlohmann::json result = run_plan_trials(trial_options("mdp", 5));
+  const nlohmann::json result = to_json(run_plan_trials(trial_options("mdp", 5)));
   EXPECT_EQ(result["planner"], "mdp");
   EXPECT_EQ(result["scene"], "alone");
   EXPECT_EQ(result["disturb"], "none");
@@ -147,7 +152,7 @@ TEST(PlanTrials, MdpReachesGoalsOnTheStaticArm) {
   }
 
   // The pairs come from the seed, whichever planner runs them.
-  const nlohmann::json graph = run_plan_trials(trial_options("graph", 5));
+  const nlohmann::json graph = to_json(run_plan_trials(trial_options("graph", 5)));
   EXPECT_EQ(graph["planner"], "graph");
   for (size_t t = 0; t < 5; ++t) {
     EXPECT_EQ(graph["runs"][t]["start"], result["runs"][t]["start"]);
@@ -158,13 +163,13 @@ TEST(PlanTrials, MdpReachesGoalsOnTheStaticArm) {
 TEST(PlanTrials, FixedGoal) {
   PlanTrialOptions options = trial_options("mdp", 2);
   options.goal = "40";
-  const nlohmann::json result = run_plan_trials(options);
+  const nlohmann::json result = to_json(run_plan_trials(options));
   for (const auto& run : result["runs"]) EXPECT_EQ(run["goal"], 40);
   EXPECT_EQ(result["reached"], 2);
 }
 
 TEST(PlanTrials, PrmBuildsOnceAndExecutesItsPaths) {
-  const nlohmann::json result = run_plan_trials(trial_options("prm", 4));
+  const nlohmann::json result = to_json(run_plan_trials(trial_options("prm", 4)));
   EXPECT_EQ(result["planner"], "prm");
   ASSERT_TRUE(result.contains("build"));
   EXPECT_GE(result["build"]["vertices"].get<int>(), 300);
@@ -182,14 +187,15 @@ TEST(PlanTrials, PrmBuildsOnceAndExecutesItsPaths) {
 
 TEST(PlanTrials, TorsoDisturbsTheTable) {
   PlanTrialOptions options = trial_options("mdp", 2);
-  options.disturb = "torso";
-  const nlohmann::json result = run_plan_trials(options);
+  options.disturb_part = "torso";
+  const nlohmann::json result = to_json(run_plan_trials(options));
   EXPECT_EQ(result["scene"], "table");
   EXPECT_EQ(result["disturb"], "torso");
   EXPECT_EQ(result["trials"], 2);
   EXPECT_GT(result["torso_moves"].get<int>(), 0) << "the torso must actually have moved";
+  // Alone, there is no torso agent to disturb anything.
   options.scene = "alone";
-  EXPECT_NE(error_of(options).find("table"), std::string::npos);
+  EXPECT_NE(error_of(options).find("has no such agent"), std::string::npos);
 }
 
 TEST(PlanTrials, ClearErrors) {
@@ -204,20 +210,17 @@ TEST(PlanTrials, ClearErrors) {
   expect_error(options, "state 81 does not exist");
   options.goal = "north";
   expect_error(options, "--goal");
-  options = trial_options("astar", 1);
-  expect_error(options, "--planner");
-
   options = trial_options("mdp", 1);
   const fs::path empty = fresh_dir("empty");
   options.run_dir = empty.string();
-  expect_error(options, "holds no model for agent 'right_arm'");
+  expect_error(options, "holds no spec.yaml, summary.json or model");
   options.run_dir = (empty / "missing").string();
   expect_error(options, "not a run directory");
 
   // A model of the torso where the right arm's is asked for.
   const fs::path torso = fresh_dir("torso");
   agent::save_model((torso / "model_torso.json").string(), "torso", all_succeed(3),
-                    arm_metadata(table_agents()[0]));
+                    arm_metadata(shipped_agent("table", "torso")));
   options.run_dir = torso.string();
   expect_error(options, "holds no model for agent 'right_arm'");
   fs::rename(torso / "model_torso.json", torso / "model.json");
@@ -225,17 +228,17 @@ TEST(PlanTrials, ClearErrors) {
 
   // A right-arm model whose joints are the left arm's, and one from another robot.
   const fs::path left = fresh_dir("left");
-  nlohmann::json metadata = arm_metadata(table_agents()[1]);
+  nlohmann::json metadata = arm_metadata(shipped_agent("table", "left_arm"));
   agent::save_model((left / "model_right_arm.json").string(), "right_arm", all_succeed(4),
                     metadata);
   options.run_dir = left.string();
   expect_error(options, "'l_shoulder_pitch' is not a joint of part 'right_arm'");
-  metadata = arm_metadata(single_arm_agent());
+  metadata = arm_metadata(shipped_agent("single-arm", "right_arm"));
   metadata["joints"][0]["name"] = "r_hip_pitch";
   agent::save_model((left / "model_right_arm.json").string(), "right_arm", all_succeed(4),
                     metadata);
   expect_error(options, "'r_hip_pitch' is not a joint of this robot");
-  metadata = arm_metadata(single_arm_agent());
+  metadata = arm_metadata(shipped_agent("single-arm", "right_arm"));
   metadata["joints"][3]["upper_deg"] = 160.0;
   agent::save_model((left / "model_right_arm.json").string(), "right_arm", all_succeed(4),
                     metadata);
@@ -260,15 +263,16 @@ struct ArmValidity {
   std::unique_ptr<PartValidity> validity;
 };
 
-ArmValidity arm_validity(Scene scene) {
-  ArmValidity v{make_icub_rig({.scene = scene}), {}, {}};
+ArmValidity arm_validity(const std::string& experiment) {
+  const WorldSpec world = shipped(experiment).world;
+  ArmValidity v{make_rig(world, 1), {}, {}};
   const auto& controller = *v.rig.controller;
-  for (const auto& name : single_arm_agent().learned_joints) {
+  for (const auto& name : shipped_agent("single-arm", "right_arm").learned_joints) {
     v.joints.push_back(v.rig.robot->joint_index(name));
   }
   const std::vector<double> held(controller.positions_deg().begin(),
                                  controller.positions_deg().end());
-  v.validity = std::make_unique<PartValidity>(scene_model_path(scene, ""), controller,
+  v.validity = std::make_unique<PartValidity>(world_model(world), controller,
                                               controller.part_index("right_arm"), v.joints, held);
   return v;
 }
@@ -286,7 +290,7 @@ std::vector<double> rest_pose(const ArmValidity& v) {
 }
 
 TEST(PartValidity, RejectsRulesRangesAndContacts) {
-  const ArmValidity alone = arm_validity(Scene::kAlone);
+  const ArmValidity alone = arm_validity("single-arm");
   EXPECT_EQ(alone.validity->why_invalid(rest_pose(alone)), "");
   // Pitch up with the arm rolled far out pulls the shoulder cables too far (rule 1).
   EXPECT_EQ(alone.validity->why_invalid(std::vector<double>{-95.0, 120.0, 80.0, 50.0}),
@@ -296,7 +300,7 @@ TEST(PartValidity, RejectsRulesRangesAndContacts) {
 
   // At the table an arm hanging straight down (the zero pose) has its hand at the table's
   // edge; the table scene's start pose, forearms raised, is clear of it.
-  const ArmValidity table = arm_validity(Scene::kTable);
+  const ArmValidity table = arm_validity("table");
   const std::vector<double> hanging = {0.0, 0.0, 0.0, 15.0};
   EXPECT_EQ(table.validity->why_invalid(hanging).rfind("contact", 0), 0u)
       << table.validity->why_invalid(hanging);
@@ -330,7 +334,7 @@ TEST(PlannerComparison, WritesTableJsonAndFigure) {
   options.trials = 2;
   options.seed = 2;
   options.prm = small_prm();
-  const nlohmann::json comparison = run_planner_comparison(options, out.string());
+  const nlohmann::json comparison = to_json(run_planner_comparison(options, out.string()));
   ASSERT_EQ(comparison["runs"].size(), 6u);
   const auto pairs = comparison["pairs"];
   for (const auto& run : comparison["runs"]) {
@@ -356,4 +360,4 @@ TEST(PlannerComparison, WritesTableJsonAndFigure) {
 }
 
 }  // namespace
-}  // namespace curious::experiments
+}  // namespace curious::evaluation

@@ -19,18 +19,19 @@
 #include "planning/prm_planner.h"
 #include "reactive/controller.h"
 #include "reactive/geometric_model.h"
+#include "robot/mjcf.h"
 
-namespace curious::experiments {
+namespace curious::evaluation {
 
 class PartValidity final : public planning::ConfigurationValidity {
  public:
-  // `model_path`: the scene the controller's geometric model loads. `learned_joints`: robot
+  // `model`: the world model the controller's geometric model loads. `learned_joints`: robot
   // joint indices, one per dimension of the planner's box, in its order. `held_deg`: the
   // whole robot configuration (robot order) the other joints are held at. `clearance_m` must
   // be in [0, envelope margin): contacts farther than the envelope are not reported.
   // The controller must outlive this object. Throws std::invalid_argument for bad
   // arguments, std::runtime_error when the model cannot be loaded.
-  PartValidity(const std::string& model_path, const reactive::ReactiveController& controller,
+  PartValidity(const robot::MjcfSource& model, const reactive::ReactiveController& controller,
                int part, std::vector<int> learned_joints, std::span<const double> held_deg,
                double clearance_m = 0.0);
   ~PartValidity() override;
@@ -57,4 +58,4 @@ class PartValidity final : public planning::ConfigurationValidity {
   mutable std::vector<double> q_;
 };
 
-}  // namespace curious::experiments
+}  // namespace curious::evaluation
