@@ -60,7 +60,9 @@ void apply_reactive_config(spec::ExperimentSpec& spec, const std::string& path) 
   if (world.reactive.constraints.size() > rules) spec.strict_constraints = true;
 }
 
-void print_exploration(const nlohmann::json& s, const std::string& out_dir) {
+// What a run did, in a few lines; each event the spec counts is named with its count.
+void print_exploration(const nlohmann::json& s, const std::vector<experiments::EventSpec>& events,
+                       const std::string& out_dir) {
   if (s.contains("agents")) {
     int all = 0;
     for (const auto& [name, agent] : s["agents"].items()) all += agent["transitions"].get<int>();
@@ -69,7 +71,9 @@ void print_exploration(const nlohmann::json& s, const std::string& out_dir) {
     for (const auto& [name, agent] : s["agents"].items()) {
       std::cout << "  " << name << ": " << agent["transitions"]
                 << " transitions, first full coverage at " << agent["first_full_coverage"];
-      if (agent.contains("near_table")) std::cout << ", near the table in " << agent["near_table"];
+      for (const auto& event : events) {
+        if (event.agent == name) std::cout << ", " << event.name << " in " << agent[event.name];
+      }
       std::cout << "\n";
     }
   } else {
@@ -79,38 +83,6 @@ void print_exploration(const nlohmann::json& s, const std::string& out_dir) {
   }
   std::cout << "run written to " << out_dir << "\n";
 }
-
-// check-safety: random attractors on the scene's rig; prints the result's JSON.
-int run_safety_command(spec::ExperimentSpec spec, std::uint64_t safety_seed, int attractors,
-                       const std::string& reactive_config) {
-  apply_reactive_config(spec, reactive_config);
-  auto rig = experiments::make_rig(spec.world, safety_seed);
-  evaluation::SafetyCheckOptions options;
-  options.attractors = attractors;
-  options.seed = safety_seed;
-  std::cout << evaluation::to_json(evaluation::run_safety_check(rig, options)).dump(1) << "\n";
-  return 0;
-}
-
-// plan: the planner's name becomes its enum here, at the edge; prints the result's JSON.
-int run_plan_command(evaluation::PlanTrialOptions plan_options, const std::string& planner,
-                     const std::string& robots_dir) {
-  plan_options.planner = evaluation::parse_planner(planner);
-  plan_options.robots_dir = robots_dir;
-  std::cout << evaluation::to_json(evaluation::run_plan_trials(plan_options)).dump(1) << "\n";
-  return 0;
-}
-
-// compare-planners: writes planners.md, .json and .png in compare_out.
-int run_compare_command(evaluation::ComparisonOptions compare_options,
-                        const std::string& compare_out, const std::string& robots_dir) {
-  compare_options.robots_dir = robots_dir;
-  evaluation::run_planner_comparison(compare_options, compare_out);
-  std::cout << "wrote " << compare_out << "/planners.md, planners.json, planners.png\n";
-  return 0;
-}
-
-}  // namespace
 
 // CLI11 validator: a whole number >= 1, with a message a person reads.
 const CLI::Validator kPositive(
@@ -134,166 +106,402 @@ const CLI::Validator kSeed(
     },
     "SEED");
 
-int main(int argc, char** argv) {
-  CLI::App app{"curious: a curious agent learns a Markov model of the iCub's configuration space"};
-  app.require_subcommand(1);
+// --- one struct of arguments, one function that declares them, one that runs, per command.
+
+// Options every command shares.
+struct Common {
   std::string robots_dir;
-  app.add_option("--robots", robots_dir,
-                 "robot descriptions directory, for specs naming a robot by name (default: the "
-                 "source tree's robots/)")
-      ->check(CLI::ExistingDirectory);
+};
 
-  // demo
-  auto* demo = app.add_subcommand("demo", "move each body part through part of its range");
-  std::string demo_scene = "alone", demo_spec;
+// The world a command without a run of its own uses: a spec's, or a shipped one by scene.
+struct WorldArgs {
+  std::string scene = "alone";
+  std::string spec;
+};
+
+void add_world_options(CLI::App* command, WorldArgs& args, const char* what) {
+  command->add_option("--scene", args.scene, "alone or table")
+      ->check(CLI::IsMember({"alone", "table"}));
+  command->add_option("--spec", args.spec, what)->check(CLI::ExistingFile);
+}
+
+struct DemoArgs {
+  WorldArgs world;
   bool real_time = false;
-  demo->add_option("--scene", demo_scene, "alone or table")
-      ->check(CLI::IsMember({"alone", "table"}));
-  demo->add_option("--spec", demo_spec, "a spec file: its robot and scene")
-      ->check(CLI::ExistingFile);
-  demo->add_flag("--real-time", real_time, "pace simulated time with the wall clock");
+};
 
-  // bench
+CLI::App* add_demo(CLI::App& app, DemoArgs& args) {
+  auto* demo = app.add_subcommand("demo", "move each body part through part of its range");
+  add_world_options(demo, args.world, "a spec file: its robot and scene");
+  demo->add_flag("--real-time", args.real_time, "pace simulated time with the wall clock");
+  return demo;
+}
+
+int run_demo_command(const DemoArgs& args, const Common& common) {
+  const auto world = world_spec(args.world.spec, args.world.scene, common.robots_dir).world;
+  auto rig = experiments::make_rig(
+      world, 1, args.real_time ? robot::Pacing::kRealTime : robot::Pacing::kAsFastAsPossible);
+  return experiments::run_demo(rig, std::cout) == 0 ? 0 : 1;
+}
+
+struct BenchArgs {
+  WorldArgs world;
+  int steps = 40000;
+};
+
+CLI::App* add_bench(CLI::App& app, BenchArgs& args) {
   auto* bench = app.add_subcommand("bench", "physics and control speed, as one JSON object");
-  std::string bench_scene = "alone", bench_spec;
-  int bench_steps = 40000;
-  bench->add_option("--scene", bench_scene, "alone or table")
-      ->check(CLI::IsMember({"alone", "table"}));
-  bench->add_option("--spec", bench_spec, "a spec file: its world and first agent")
-      ->check(CLI::ExistingFile);
-  bench->add_option("--steps", bench_steps, "physics steps per measurement")->check(kPositive);
+  add_world_options(bench, args.world, "a spec file: its world and first agent");
+  bench->add_option("--steps", args.steps, "physics steps per measurement")->check(kPositive);
+  return bench;
+}
 
-  // check-safety
-  auto* safety = app.add_subcommand("check-safety", "fire random attractors, report violations");
+int run_bench_command(const BenchArgs& args, const Common& common) {
+  const auto spec = world_spec(args.world.spec, args.world.scene, common.robots_dir);
+  std::cout << experiments::run_physics_bench({spec.world, spec.agents[0], args.steps}).dump(1)
+            << "\n";
+  return 0;
+}
+
+struct SafetyArgs {
+  WorldArgs world;
   int attractors = 100;
-  std::uint64_t safety_seed = 1;
-  std::string safety_scene = "alone", safety_spec, reactive_config;
-  safety->add_option("--attractors", attractors, "number of random attractors")->check(kPositive);
-  safety->add_option("--seed", safety_seed, "random seed")->check(kSeed);
-  safety->add_option("--scene", safety_scene, "alone or table")
-      ->check(CLI::IsMember({"alone", "table"}));
-  safety->add_option("--spec", safety_spec, "a spec file: its robot and scene")
-      ->check(CLI::ExistingFile);
-  safety->add_option("--reactive-config", reactive_config, "JSON overriding the reactive defaults")
-      ->check(CLI::ExistingFile);
+  std::uint64_t seed = 1;
+  std::string reactive_config;
+};
 
-  // explore
-  auto* explore = app.add_subcommand("explore", "run an exploration experiment");
-  std::string experiment = "single-arm", explorer = "curious", out_dir;
+CLI::App* add_safety(CLI::App& app, SafetyArgs& args) {
+  auto* safety = app.add_subcommand("check-safety", "fire random attractors, report violations");
+  safety->add_option("--attractors", args.attractors, "number of random attractors")
+      ->check(kPositive);
+  safety->add_option("--seed", args.seed, "random seed")->check(kSeed);
+  add_world_options(safety, args.world, "a spec file: its robot and scene");
+  safety
+      ->add_option("--reactive-config", args.reactive_config,
+                   "JSON overriding the reactive defaults")
+      ->check(CLI::ExistingFile);
+  return safety;
+}
+
+// check-safety: random attractors on the world's rig; prints the result's JSON.
+int run_safety_command(const SafetyArgs& args, const Common& common) {
+  auto spec = world_spec(args.world.spec, args.world.scene, common.robots_dir);
+  apply_reactive_config(spec, args.reactive_config);
+  auto rig = experiments::make_rig(spec.world, args.seed);
+  evaluation::SafetyCheckOptions options;
+  options.attractors = args.attractors;
+  options.seed = args.seed;
+  std::cout << evaluation::to_json(evaluation::run_safety_check(rig, options)).dump(1) << "\n";
+  return 0;
+}
+
+struct ExploreArgs {
+  std::string experiment = "single-arm";
+  std::string spec;
+  std::vector<std::string> set;
+  std::string explorer = "curious";
   int transitions = 4000;
   std::uint64_t seed = 1;
-  bool overwrite = false, no_progress = false, until_covered = false;
-  std::string spec_path;
-  std::vector<std::string> set_values;
-  auto* experiment_option =
-      explore->add_option("--experiment", experiment, "single-arm or table (shipped specs)")
-          ->check(CLI::IsMember({"single-arm", "table"}));
-  explore->add_option("--spec", spec_path, "a spec file (docs/spec-format.md)")
-      ->check(CLI::ExistingFile)
-      ->excludes(experiment_option);
-  explore->add_option("--set", set_values, "KEY=VALUE: override any key of the spec (repeatable)");
-  explore->add_option("--explorer", explorer, "curious, random or least-tried")
-      ->check(CLI::IsMember({"curious", "random", "least-tried"}));
-  explore->add_option("--transitions", transitions, "transitions of each agent")->check(kPositive);
-  std::string ties = "random", schedule = "lockstep";
+  std::string ties = "random";
+  std::string schedule = "lockstep";
   double imperfection = 1.0;
+  std::string out_dir;
+  bool overwrite = false;
+  std::string samples;
+  bool no_progress = false;
+  bool until_covered = false;
+  std::string reactive_config;
+  CLI::App* command = nullptr;  // to ask which flags were given
+};
+
+CLI::App* add_explore(CLI::App& app, ExploreArgs& args) {
+  auto* explore = app.add_subcommand("explore", "run an exploration experiment");
+  args.command = explore;
+  auto* experiment =
+      explore->add_option("--experiment", args.experiment, "single-arm or table (shipped specs)")
+          ->check(CLI::IsMember({"single-arm", "table"}));
+  explore->add_option("--spec", args.spec, "a spec file (docs/spec-format.md)")
+      ->check(CLI::ExistingFile)
+      ->excludes(experiment);
+  explore->add_option("--set", args.set, "KEY=VALUE: override any key of the spec (repeatable)");
+  explore->add_option("--explorer", args.explorer, "curious, random or least-tried")
+      ->check(CLI::IsMember({"curious", "random", "least-tried"}));
+  explore->add_option("--transitions", args.transitions, "transitions of each agent")
+      ->check(kPositive);
   explore
-      ->add_option("--ties", ties,
-                   "how equidistant goals are chosen: random (default), index (lower first) or "
-                   "reciprocal (random, reverse actions first)")
+      ->add_option("--ties", args.ties,
+                   "how equidistant goals are chosen: random (default), index (lower first), "
+                   "reciprocal (random, reverse actions first) or balanced")
       ->check(CLI::IsMember({"random", "index", "reciprocal", "balanced"}));
   explore
-      ->add_option("--schedule", schedule,
-                   "table: lockstep (default; all agents start together) or async")
+      ->add_option("--schedule", args.schedule,
+                   "several agents: lockstep (default; all start together) or async")
       ->check(CLI::IsMember({"lockstep", "async"}));
   explore
-      ->add_option("--imperfection", imperfection,
+      ->add_option("--imperfection", args.imperfection,
                    "scale of the simulated robot's imperfections (noise, backlash, cable "
                    "compliance, friction): 0 ideal, 1 default")
       ->check(CLI::Range(0.0, 10.0));
-  explore->add_option("--seed", seed, "random seed (robot noise and explorer choices)")
+  explore->add_option("--seed", args.seed, "random seed (robot noise and explorer choices)")
       ->check(kSeed);
-  explore->add_option("--out", out_dir, "run directory to write")->required();
-  explore->add_flag("--overwrite", overwrite, "replace a run already in --out");
-  std::string samples_path;
+  explore->add_option("--out", args.out_dir, "run directory to write")->required();
+  explore->add_flag("--overwrite", args.overwrite, "replace a run already in --out");
   explore
-      ->add_option("--samples", samples_path,
-                   "single-arm: a file of samples instead of the lattice (one normalised "
+      ->add_option("--samples", args.samples,
+                   "one agent: a file of samples instead of the lattice (one normalised "
                    "configuration per line)")
       ->check(CLI::ExistingFile);
-  explore->add_flag("--no-progress", no_progress, "no progress bar even on a terminal");
-  explore->add_flag("--until-covered", until_covered,
+  explore->add_flag("--no-progress", args.no_progress, "no progress bar even on a terminal");
+  explore->add_flag("--until-covered", args.until_covered,
                     "stop once every state-action was tried (--transitions is then a cap)");
-  explore->add_option("--reactive-config", reactive_config, "JSON overriding the reactive defaults")
+  explore
+      ->add_option("--reactive-config", args.reactive_config,
+                   "JSON overriding the reactive defaults")
       ->check(CLI::ExistingFile);
+  return explore;
+}
 
-  // report
+// Stage 1: the spec, with --set and the usual flags applied to its tree, so that they are
+// checked like the file's own values. The flags override the spec only when given: their
+// defaults are the shipped specs' (curious, 4000 transitions, seed 1).
+spec::ExperimentSpec read_explore_spec(const ExploreArgs& args, const Common& common) {
+  spec::SpecOverrides overrides{{}, common.robots_dir};
+  for (const std::string& item : args.set) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos) {
+      throw std::invalid_argument("--set '" + item + "': expected KEY=VALUE");
+    }
+    overrides.set.emplace_back(item.substr(0, eq), item.substr(eq + 1));
+  }
+  const CLI::App& command = *args.command;
+  auto given = [&](const char* flag) { return command.count(flag) > 0; };
+  if (given("--explorer")) overrides.set.emplace_back("explorer.kind", args.explorer);
+  if (given("--transitions")) {
+    overrides.set.emplace_back("transitions", std::to_string(args.transitions));
+  }
+  if (given("--seed")) overrides.set.emplace_back("seed", std::to_string(args.seed));
+  if (given("--schedule")) overrides.set.emplace_back("schedule", args.schedule);
+  if (given("--imperfection")) {
+    overrides.set.emplace_back("imperfection", std::to_string(args.imperfection));
+  }
+  if (args.until_covered) overrides.set.emplace_back("until_covered", "true");
+  auto spec = spec::load_experiment_spec(
+      args.spec.empty() ? spec::shipped_spec_path(args.experiment) : args.spec, overrides);
+  if (given("--ties")) {
+    for (auto& agent : spec.agents) agent.ties = agent::parse_tie_rule(args.ties);
+  }
+  if (!args.samples.empty()) {
+    if (spec.agents.size() != 1) {
+      throw std::invalid_argument("--samples applies to an experiment of one agent only");
+    }
+    spec.agents[0].samples_path = std::filesystem::absolute(args.samples).string();
+  }
+  apply_reactive_config(spec, args.reactive_config);
+  return spec;
+}
+
+// Stage 2: the exploration's options, the filled spec among the run's files.
+experiments::ExplorationOptions exploration_options(const spec::ExperimentSpec& spec,
+                                                    const ExploreArgs& args) {
+  experiments::ExplorationOptions options;
+  options.experiment = spec.name;
+  options.explorer = spec.explorer;
+  options.value_iteration = spec.value_iteration;
+  options.transitions = spec.transitions;
+  options.seed = spec.seed;
+  options.schedule = spec.schedule;
+  options.until_covered = spec.until_covered;
+  options.pose_interval_s = spec.pose_interval_s;
+  options.out_dir = args.out_dir;
+  options.overwrite = args.overwrite;
+  options.progress = !args.no_progress && isatty(STDERR_FILENO);
+  options.stop = &g_stop;
+  options.extra_files = {{"spec.yaml", spec::spec_to_yaml(spec)}};
+  return options;
+}
+
+// Stage 3: the rig, the events to count, the run; Ctrl-C ends it with the run written.
+int run_explore_command(const ExploreArgs& args, const Common& common) {
+  const spec::ExperimentSpec spec = read_explore_spec(args, common);
+  const experiments::ExplorationOptions options = exploration_options(spec, args);
+  auto rig = experiments::make_rig(spec.world, spec.seed);
+  std::vector<std::string> agent_names;
+  for (const auto& agent : spec.agents) agent_names.push_back(agent.name);
+  std::unique_ptr<experiments::BodyEventObserver> events;
+  if (!spec.events.empty()) {
+    events =
+        std::make_unique<experiments::BodyEventObserver>(*rig.controller, spec.events, agent_names);
+  }
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+  const auto result = experiments::run_exploration(rig, spec.agents, options, events.get());
+  print_exploration(result.summary, spec.events, args.out_dir);
+  return result.interrupted ? 130 : 0;
+}
+
+struct ReportArgs {
+  std::vector<std::string> runs;
+  std::string out_dir;
+};
+
+CLI::App* add_report(CLI::App& app, ReportArgs& args) {
   auto* report = app.add_subcommand("report", "draw the figures of one or several runs");
-  std::vector<std::string> report_dirs;
-  std::string figures_dir;
-  report->add_option("runs", report_dirs, "run directories")->required();
-  report->add_option("--out", figures_dir, "figure directory (required for several runs)");
+  report->add_option("runs", args.runs, "run directories")->required();
+  report->add_option("--out", args.out_dir, "figure directory (required for several runs)");
+  return report;
+}
 
-  // render
+struct RenderArgs {
+  std::string run;
+  std::string out_dir;
+};
+
+CLI::App* add_render(CLI::App& app, RenderArgs& args) {
   auto* render = app.add_subcommand("render", "pictures of a run: snapshots and a pose composite");
-  std::string render_dir, render_out;
-  render->add_option("run", render_dir, "run directory")->required();
-  render->add_option("--out", render_out, "figure directory (default: RUN/figures)");
+  render->add_option("run", args.run, "run directory")->required();
+  render->add_option("--out", args.out_dir, "figure directory (default: RUN/figures)");
+  return render;
+}
 
-  // plan
+// render: the run's world from its spec, its robot's camera.
+int run_render_command(const RenderArgs& args, const Common& common) {
+  const auto world = spec::load_run_spec(args.run, common.robots_dir).world;
+  std::optional<render::Camera> camera;
+  if (const auto& view = world.robot.camera) {
+    camera =
+        render::Camera{view->lookat_m, view->distance_m, view->azimuth_deg, view->elevation_deg};
+  }
+  return render::render_run(args.run, args.out_dir, experiments::world_model(world), camera,
+                            std::cout);
+}
+
+struct PlanArgs {
+  evaluation::PlanTrialOptions options;
+  std::string planner = "mdp";
+};
+
+CLI::App* add_plan(CLI::App& app, PlanArgs& args) {
   auto* plan = app.add_subcommand("plan", "use a learned model as a motion planner, measured");
-  evaluation::PlanTrialOptions plan_options;
-  std::string plan_planner = "mdp";
-  plan->add_option("--model", plan_options.run_dir, "run directory holding the model")->required();
-  plan->add_option("--agent", plan_options.agent, "an agent of the run (default: its first)");
-  plan->add_option("--goal", plan_options.goal, "goal state index, or random");
-  plan->add_option("--trials", plan_options.trials, "start/goal trials")->check(kPositive);
-  plan->add_option("--seed", plan_options.seed, "random seed")->check(kSeed);
-  plan->add_option("--planner", plan_planner, "mdp, graph or prm")
+  auto& o = args.options;
+  plan->add_option("--model", o.run_dir, "run directory holding the model")->required();
+  plan->add_option("--agent", o.agent, "an agent of the run (default: its first)");
+  plan->add_option("--goal", o.goal, "goal state index, or random");
+  plan->add_option("--trials", o.trials, "start/goal trials")->check(kPositive);
+  plan->add_option("--seed", o.seed, "random seed")->check(kSeed);
+  plan->add_option("--planner", args.planner, "mdp, graph or prm")
       ->check(CLI::IsMember({"mdp", "graph", "prm"}));
-  plan->add_option("--scene", plan_options.scene, "alone or table (default: the run's world)")
+  plan->add_option("--scene", o.scene, "alone or table (default: the run's world)")
       ->check(CLI::IsMember({"alone", "table"}));
-  plan->add_option("--disturb", plan_options.disturb_part,
+  plan->add_option("--disturb", o.disturb_part,
                    "an agent of the world whose part moves on its own meanwhile");
+  return plan;
+}
 
-  // compare-planners
+// plan: the planner's name becomes its enum here, at the edge; prints the result's JSON.
+int run_plan_command(PlanArgs args, const Common& common) {
+  args.options.planner = evaluation::parse_planner(args.planner);
+  args.options.robots_dir = common.robots_dir;
+  std::cout << evaluation::to_json(evaluation::run_plan_trials(args.options)).dump(1) << "\n";
+  return 0;
+}
+
+struct CompareArgs {
+  evaluation::ComparisonOptions options;
+  std::string out_dir;
+};
+
+CLI::App* add_compare(CLI::App& app, CompareArgs& args) {
   auto* compare = app.add_subcommand("compare-planners", "mdp, graph and PRM on the same pairs");
-  evaluation::ComparisonOptions compare_options;
-  std::string compare_out;
-  compare->add_option("--model", compare_options.run_dir, "run directory holding the model")
-      ->required();
-  compare->add_option("--agent", compare_options.agent, "an agent of the run (default: its first)");
-  compare->add_option("--trials", compare_options.trials, "start/goal pairs")->check(kPositive);
-  compare->add_option("--seed", compare_options.seed, "random seed")->check(kSeed);
-  compare->add_option("--out", compare_out, "directory for planners.md, .json, .png")->required();
+  auto& o = args.options;
+  compare->add_option("--model", o.run_dir, "run directory holding the model")->required();
+  compare->add_option("--agent", o.agent, "an agent of the run (default: its first)");
+  compare->add_option("--trials", o.trials, "start/goal pairs")->check(kPositive);
+  compare->add_option("--seed", o.seed, "random seed")->check(kSeed);
+  compare->add_option("--out", args.out_dir, "directory for planners.md, .json, .png")->required();
+  return compare;
+}
 
-  // graph
+// compare-planners: writes planners.md, .json and .png in the output directory.
+int run_compare_command(CompareArgs args, const Common& common) {
+  args.options.robots_dir = common.robots_dir;
+  evaluation::run_planner_comparison(args.options, args.out_dir);
+  std::cout << "wrote " << args.out_dir << "/planners.md, planners.json, planners.png\n";
+  return 0;
+}
+
+struct GraphArgs {
+  experiments::GraphStudyOptions options;
+  std::string ties = "random";
+  int seeds = 10;
+};
+
+CLI::App* add_graph(CLI::App& app, GraphArgs& args) {
   auto* graph = app.add_subcommand(
       "graph", "the state graph's shape and idealised coverage (no robot), as JSON, per seed");
-  experiments::GraphStudyOptions graph_options;
-  std::string graph_ties = "random";
-  int graph_seeds = 10;
-  graph->add_option("--samples", graph_options.samples_path, "a sample file instead of the lattice")
+  graph->add_option("--samples", args.options.samples_path, "a sample file instead of the lattice")
       ->check(CLI::ExistingFile);
-  graph->add_option("--dims", graph_options.dims, "lattice dimensions (default 4, the arm)")
+  graph->add_option("--dims", args.options.dims, "lattice dimensions (default 4, the arm)")
       ->check(CLI::Range(1, 5));  // 3^5 states, 7776 state-actions: seconds
-  graph->add_option("--ties", graph_ties, "random, index, reciprocal or balanced")
+  graph->add_option("--ties", args.ties, "random, index, reciprocal or balanced")
       ->check(CLI::IsMember({"random", "index", "reciprocal", "balanced"}));
-  graph->add_option("--seeds", graph_seeds, "seeds 1..N (default 10)")->check(kPositive);
+  graph->add_option("--seeds", args.seeds, "seeds 1..N (default 10)")->check(kPositive);
+  return graph;
+}
 
-  // A first word that is neither an option nor a command is a mistyped command.
-  if (argc > 1 && argv[1][0] != '-') {
-    bool known = false;
-    std::string names;
-    for (const auto* command : app.get_subcommands({})) {
-      known = known || command->get_name() == argv[1];
-      names += (names.empty() ? "" : ", ") + command->get_name();
-    }
-    if (!known) {
-      std::cerr << "curious: unknown command '" << argv[1] << "' (known: " << names << ")\n";
-      return 2;
-    }
+int run_graph_command(GraphArgs args) {
+  args.options.ties = agent::parse_tie_rule(args.ties);
+  args.options.seeds.clear();
+  for (int seed = 1; seed <= args.seeds; ++seed) args.options.seeds.push_back(seed);
+  const auto runs = experiments::run_graph_study(args.options);
+  std::cout << experiments::graph_study_to_json(args.options, runs).dump(1) << "\n";
+  return 0;
+}
+
+// A first word that is neither an option nor a command is a mistyped command: say which
+// commands there are (CLI11 alone would call it an extra argument).
+bool known_command(const CLI::App& app, int argc, char** argv) {
+  if (argc <= 1 || argv[1][0] == '-') return true;
+  bool known = false;
+  std::string names;
+  for (const auto* command : app.get_subcommands({})) {
+    known = known || command->get_name() == argv[1];
+    names += (names.empty() ? "" : ", ") + command->get_name();
   }
+  if (!known)
+    std::cerr << "curious: unknown command '" << argv[1] << "' (known: " << names << ")\n";
+  return known;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"curious: a curious agent learns a Markov model of a robot's configuration space"};
+  app.require_subcommand(1);
+  Common common;
+  app.add_option("--robots", common.robots_dir,
+                 "robot descriptions directory, for specs naming a robot by name (default: the "
+                 "source tree's robots/)")
+      ->check(CLI::ExistingDirectory);
+  DemoArgs demo;
+  BenchArgs bench;
+  SafetyArgs safety;
+  ExploreArgs explore;
+  ReportArgs report;
+  RenderArgs render;
+  PlanArgs plan;
+  CompareArgs compare;
+  GraphArgs graph;
+  const auto* demo_command = add_demo(app, demo);
+  const auto* bench_command = add_bench(app, bench);
+  const auto* safety_command = add_safety(app, safety);
+  const auto* explore_command = add_explore(app, explore);
+  const auto* report_command = add_report(app, report);
+  const auto* render_command = add_render(app, render);
+  const auto* plan_command = add_plan(app, plan);
+  const auto* compare_command = add_compare(app, compare);
+  const auto* graph_command = add_graph(app, graph);
+
+  if (!known_command(app, argc, argv)) return 2;
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -306,105 +514,15 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (*demo) {
-      auto world = world_spec(demo_spec, demo_scene, robots_dir).world;
-      auto rig = experiments::make_rig(
-          world, 1, real_time ? robot::Pacing::kRealTime : robot::Pacing::kAsFastAsPossible);
-      return experiments::run_demo(rig, std::cout) == 0 ? 0 : 1;
-    }
-    if (*bench) {
-      const auto spec = world_spec(bench_spec, bench_scene, robots_dir);
-      const auto result = experiments::run_physics_bench({spec.world, spec.agents[0], bench_steps});
-      std::cout << result.dump(1) << "\n";
-      return 0;
-    }
-    if (*safety) {
-      return run_safety_command(world_spec(safety_spec, safety_scene, robots_dir), safety_seed,
-                                attractors, reactive_config);
-    }
-    if (*explore) {
-      spec::SpecOverrides overrides{{}, robots_dir};
-      for (const std::string& item : set_values) {
-        const auto eq = item.find('=');
-        if (eq == std::string::npos) {
-          throw std::invalid_argument("--set '" + item + "': expected KEY=VALUE");
-        }
-        overrides.set.emplace_back(item.substr(0, eq), item.substr(eq + 1));
-      }
-      // The usual flags override the spec's values, given or not: their defaults are the
-      // shipped specs' (curious, 4000 transitions, seed 1).
-      if (explore->count("--explorer")) overrides.set.emplace_back("explorer.kind", explorer);
-      if (explore->count("--transitions")) {
-        overrides.set.emplace_back("transitions", std::to_string(transitions));
-      }
-      if (explore->count("--seed")) overrides.set.emplace_back("seed", std::to_string(seed));
-      if (explore->count("--schedule")) overrides.set.emplace_back("schedule", schedule);
-      if (explore->count("--imperfection")) {
-        overrides.set.emplace_back("imperfection", std::to_string(imperfection));
-      }
-      if (until_covered) overrides.set.emplace_back("until_covered", "true");
-      auto spec = spec::load_experiment_spec(
-          spec_path.empty() ? spec::shipped_spec_path(experiment) : spec_path, overrides);
-      if (explore->count("--ties")) {
-        for (auto& agent : spec.agents) agent.ties = agent::parse_tie_rule(ties);
-      }
-      if (!samples_path.empty()) {
-        if (spec.agents.size() != 1) {
-          throw std::invalid_argument("--samples applies to an experiment of one agent only");
-        }
-        spec.agents[0].samples_path = std::filesystem::absolute(samples_path).string();
-      }
-      apply_reactive_config(spec, reactive_config);
-
-      experiments::ExplorationOptions options;
-      options.experiment = spec.name;
-      options.explorer = spec.explorer;
-      options.value_iteration = spec.value_iteration;
-      options.transitions = spec.transitions;
-      options.seed = spec.seed;
-      options.schedule = spec.schedule;
-      options.until_covered = spec.until_covered;
-      options.pose_interval_s = spec.pose_interval_s;
-      options.out_dir = out_dir;
-      options.overwrite = overwrite;
-      options.progress = !no_progress && isatty(STDERR_FILENO);
-      options.stop = &g_stop;
-      options.extra_files = {{"spec.yaml", spec::spec_to_yaml(spec)}};
-      auto rig = experiments::make_rig(spec.world, spec.seed);
-      std::vector<std::string> agent_names;
-      for (const auto& agent : spec.agents) agent_names.push_back(agent.name);
-      std::unique_ptr<experiments::BodyEventObserver> events;
-      if (!spec.events.empty()) {
-        events = std::make_unique<experiments::BodyEventObserver>(*rig.controller, spec.events,
-                                                                  agent_names);
-      }
-      std::signal(SIGINT, on_interrupt);
-      std::signal(SIGTERM, on_interrupt);
-      const auto result = experiments::run_exploration(rig, spec.agents, options, events.get());
-      print_exploration(result.summary, out_dir);
-      return result.interrupted ? 130 : 0;
-    }
-    if (*report) return run_report(report_dirs, figures_dir);
-    if (*graph) {
-      graph_options.ties = agent::parse_tie_rule(graph_ties);
-      graph_options.seeds.clear();
-      for (int seed = 1; seed <= graph_seeds; ++seed) graph_options.seeds.push_back(seed);
-      const auto runs = experiments::run_graph_study(graph_options);
-      std::cout << experiments::graph_study_to_json(graph_options, runs).dump(1) << "\n";
-      return 0;
-    }
-    if (*plan) return run_plan_command(plan_options, plan_planner, robots_dir);
-    if (*compare) return run_compare_command(compare_options, compare_out, robots_dir);
-    if (*render) {
-      const auto world = spec::load_run_spec(render_dir, robots_dir).world;
-      std::optional<render::Camera> camera;
-      if (const auto& view = world.robot.camera) {
-        camera = render::Camera{view->lookat_m, view->distance_m, view->azimuth_deg,
-                                view->elevation_deg};
-      }
-      return render::render_run(render_dir, render_out, experiments::world_model(world), camera,
-                                std::cout);
-    }
+    if (*demo_command) return run_demo_command(demo, common);
+    if (*bench_command) return run_bench_command(bench, common);
+    if (*safety_command) return run_safety_command(safety, common);
+    if (*explore_command) return run_explore_command(explore, common);
+    if (*report_command) return run_report(report.runs, report.out_dir);
+    if (*render_command) return run_render_command(render, common);
+    if (*plan_command) return run_plan_command(plan, common);
+    if (*compare_command) return run_compare_command(compare, common);
+    if (*graph_command) return run_graph_command(graph);
   } catch (const std::exception& e) {
     std::cerr << "curious: " << e.what() << "\n";
     return 1;

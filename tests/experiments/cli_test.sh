@@ -62,6 +62,17 @@ refuses "seeds" graph --seeds 0
 refuses "samples" graph --samples "$TMP/no-samples.txt"
 printf '0.5 0.5\n0.5\n' >"$TMP/bad-samples.txt"
 refuses "bad-samples.txt:2" graph --samples "$TMP/bad-samples.txt"
+# Specs: each kind of mistake is one line naming the file and the key.
+SPECS=$(dirname "$0")/../../experiments
+sed 's/^seed: 1/sed: 1/' "$SPECS/icub-single-arm.yaml" >"$TMP/unknown-key.yaml"
+refuses "unknown-key.yaml.*key 'sed': unknown key" explore --spec "$TMP/unknown-key.yaml" --out "$TMP/a"
+sed 's/r_shoulder_roll/r_shoulder_rol/' "$SPECS/icub-single-arm.yaml" >"$TMP/bad-joint.yaml"
+refuses "agents.right_arm.joints.1.*r_shoulder_rol" explore --spec "$TMP/bad-joint.yaml" --out "$TMP/a"
+refuses "transitions.*whole number" explore --set transitions=lots --out "$TMP/a"
+refuses "expected KEY=VALUE" explore --set transitions --out "$TMP/a"
+refuses "excludes" explore --spec "$SPECS/icub-table.yaml" --experiment table --out "$TMP/a"
+refuses "spec" explore --spec "$TMP/no-such-spec.yaml" --out "$TMP/a"
+refuses "scene" demo --scene kitchen
 [ -e "$TMP/a" ] && { echo "FAIL: a refused run created its directory"; failures=$((failures + 1)); }
 
 # A trailing slash names the same directory.
