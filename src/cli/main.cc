@@ -54,10 +54,14 @@ spec::ExperimentSpec world_spec(const std::string& spec_path, const std::string&
 void apply_reactive_config(spec::ExperimentSpec& spec, const std::string& path) {
   if (path.empty()) return;
   auto& world = spec.world;
-  const size_t rules = world.reactive.constraints.size();
+  const auto rules = world.reactive.constraints;
   world.reactive =
       reactive::load_reactive_config(path, world.reactive, world.robot.strict_constraints);
-  if (world.reactive.constraints.size() > rules) spec.strict_constraints = true;
+  if (world.reactive.constraints.size() > rules.size()) {
+    // Strict rules asked for twice (spec and file) are enforced once.
+    if (spec.strict_constraints) world.reactive.constraints = rules;
+    spec.strict_constraints = true;
+  }
 }
 
 // What a run did, in a few lines; each event the spec counts is named with its count.
@@ -282,7 +286,7 @@ spec::ExperimentSpec read_explore_spec(const ExploreArgs& args, const Common& co
   if (given("--seed")) overrides.set.emplace_back("seed", std::to_string(args.seed));
   if (given("--schedule")) overrides.set.emplace_back("schedule", args.schedule);
   if (given("--imperfection")) {
-    overrides.set.emplace_back("imperfection", std::to_string(args.imperfection));
+    overrides.set.emplace_back("imperfection", spec::number_text(args.imperfection));
   }
   if (args.until_covered) overrides.set.emplace_back("until_covered", "true");
   auto spec = spec::load_experiment_spec(

@@ -35,8 +35,11 @@ Rig make_rig(const WorldSpec& world, std::uint64_t seed, robot::Pacing pacing) {
   rig.seed = seed;
   rig.robot = std::make_unique<robot::SimRobot>(robot_config);
   reactive::ReactiveConfig config = world.reactive;
-  config.model_path = model.path;
-  config.model_text = model.text;
+  // The world's model, unless the reactive configuration names a geometric model of its own.
+  if (config.model_path.empty()) {
+    config.model_path = model.path;
+    config.model_text = model.text;
+  }
   rig.controller = std::make_unique<reactive::ReactiveController>(*rig.robot, config);
   return rig;
 }

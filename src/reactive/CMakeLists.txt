@@ -7,4 +7,4 @@ add_library(curious_reactive
 target_include_directories(curious_reactive PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(curious_reactive
   PUBLIC curious_robot mujoco::mujoco
-  PRIVATE nlohmann_json::nlohmann_json)
+  PRIVATE curious_common nlohmann_json::nlohmann_json)

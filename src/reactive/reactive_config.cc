@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <stdexcept>
+
+#include "common/json_file.h"
 
 namespace curious::reactive {
 const std::vector<ReactiveParameter>& reactive_parameters() {
@@ -107,14 +108,7 @@ void validate(const ReactiveConfig& c) {
 
 ReactiveConfig load_reactive_config(const std::string& path, const ReactiveConfig& base,
                                     const std::vector<LinearConstraint>& strict_rules) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read reactive config '" + path + "'");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range for 1e999
-    throw std::runtime_error("reactive config '" + path + "' is not valid JSON: " + e.what());
-  }
+  const nlohmann::json j = common::read_json_file(path, "reactive config");
   if (!j.is_object()) throw std::runtime_error("reactive config '" + path + "': not an object");
   ReactiveConfig c = base;
   for (const auto& [key, value] : j.items()) {

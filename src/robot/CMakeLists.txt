@@ -7,4 +7,4 @@ add_library(curious_robot
 target_include_directories(curious_robot PUBLIC ${CMAKE_SOURCE_DIR}/src)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
-target_link_libraries(curious_robot PUBLIC mujoco::mujoco PRIVATE PkgConfig::TINYXML2)
+target_link_libraries(curious_robot PUBLIC mujoco::mujoco PRIVATE PkgConfig::TINYXML2 curious_common)

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "common/json_file.h"
+
 namespace curious::robot {
 namespace {
 
@@ -29,7 +31,8 @@ void load_document(tinyxml2::XMLDocument& doc, const std::string& path) {
     throw std::runtime_error("model file '" + path + "' does not exist");
   }
   if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS) {
-    throw std::runtime_error("cannot load model '" + path + "': " + one_line(doc.ErrorStr()));
+    throw std::runtime_error("cannot load model '" + path +
+                             "': " + common::one_line(doc.ErrorStr()));
   }
 }
 
@@ -73,19 +76,6 @@ void append_children(tinyxml2::XMLElement* to, const tinyxml2::XMLElement* from,
 
 }  // namespace
 
-std::string one_line(std::string text) {
-  std::string line;
-  for (char c : text) {
-    if (c == '\n' || c == '\r') {
-      if (!line.empty() && line.back() != ' ') line += ' ';
-    } else {
-      line += c;
-    }
-  }
-  while (!line.empty() && line.back() == ' ') line.pop_back();
-  return line;
-}
-
 MjcfSource compose_mjcf(const std::string& path, const MjcfEdits& edits) {
   if (edits.empty()) return {path, ""};
   tinyxml2::XMLDocument doc;
@@ -103,8 +93,8 @@ MjcfSource compose_mjcf(const std::string& path, const MjcfEdits& edits) {
       tinyxml2::XMLDocument fragment;
       const std::string wrapped = "<worldbody>" + text + "</worldbody>";
       if (fragment.Parse(wrapped.c_str()) != tinyxml2::XML_SUCCESS) {
-        throw model_error(path,
-                          "a scene fragment is not valid XML: " + one_line(fragment.ErrorStr()));
+        throw model_error(
+            path, "a scene fragment is not valid XML: " + common::one_line(fragment.ErrorStr()));
       }
       append_children(worldbody, fragment.RootElement(), doc);
     }
@@ -151,7 +141,8 @@ MjModelPtr load_mjcf(const MjcfSource& source) {
     model.reset(mj_loadXML(path.c_str(), vfs.get(), error, sizeof(error)));
     mj_deleteVFS(vfs.get());
   }
-  if (!model) throw std::runtime_error("cannot load model '" + path + "': " + one_line(error));
+  if (!model)
+    throw std::runtime_error("cannot load model '" + path + "': " + common::one_line(error));
   return model;
 }
 

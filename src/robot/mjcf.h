@@ -68,7 +68,4 @@ MjcfSource compose_mjcf(const std::string& path, const MjcfEdits& edits);
 MjModelPtr load_mjcf(const MjcfSource& source);
 inline MjModelPtr load_mjcf(const std::string& path) { return load_mjcf(MjcfSource{path, ""}); }
 
-// `text` with line breaks folded into single spaces and trailing space removed.
-std::string one_line(std::string text);
-
 }  // namespace curious::robot

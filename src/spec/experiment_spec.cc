@@ -40,13 +40,7 @@ std::string absolute_from(const std::string& path, const fs::path& folder) {
   return (p.is_absolute() ? p : folder / p).lexically_normal().string();
 }
 
-// The shortest text that reads back as the same double, so a filled spec is exact and
-// still says 0.1, not 0.10000000000000001.
-YAML::Node number(double x) {
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), x);
-  return YAML::Node(std::string(buffer, result.ptr));
-}
+YAML::Node number(double x) { return number_node(x); }
 
 // --- the world -------------------------------------------------------------------------
 
@@ -109,6 +103,11 @@ experiments::AgentSpec read_agent(const std::string& name, const SpecNode& node,
     const int most = agent.samples_path.empty() ? static_cast<int>(states) - 1 : 1 << 20;
     if (most < 1) node["k"].fail("a state space of one state has no actions");
     agent.k = node["k"].integer(1, most);
+  } else if (agent.samples_path.empty() && std::pow(2.0, dims) > states - 1) {
+    // The paper's 2^n needs more than 2^n states; a coarse lattice must say its k.
+    node.fail("k: the default 2^" + std::to_string(dims) + " needs more than " +
+              number_text(std::pow(2.0, dims)) + " states, the lattice has " + number_text(states) +
+              "; give k");
   }
   if (node.has("ties")) {
     agent.ties =
@@ -143,6 +142,15 @@ class ModelNames {
   }
   bool body(const std::string& name) const {
     return mj_name2id(model_, mjOBJ_BODY, name.c_str()) >= 0;
+  }
+  std::string first_non_hinge() const {
+    for (int j = 0; j < model_->njnt; ++j) {
+      if (model_->jnt_type[j] != mjJNT_HINGE) {
+        const char* name = mj_id2name(model_, mjOBJ_JOINT, j);
+        return name ? name : "joint " + std::to_string(j);
+      }
+    }
+    return "";
   }
 
  private:
@@ -184,13 +192,29 @@ void check_world(const SpecNode& root, const ExperimentSpec& spec, const ModelNa
   }
   // The robot's own names: a description that disagrees with its model is a mistake of
   // the description, but it is met here, with the model loaded.
-  for (const auto& rule : world.reactive.constraints) {
-    for (const auto& [name, coefficient] : rule.coefficients) {
-      if (!names.hinge(name)) {
-        root["robot"].fail("the robot's rule '" + rule.name + "' names joint '" + name +
-                           "', which its model does not have");
-      }
+  auto robot_joint = [&](const std::string& name, const std::string& where) {
+    if (!names.hinge(name)) {
+      root["robot"].fail("the description's " + where + " names joint '" + name +
+                         "', which its model does not have");
     }
+  };
+  for (const auto& rule : world.reactive.constraints) {
+    for (const auto& [name, coefficient] : rule.coefficients)
+      robot_joint(name, "rule '" + rule.name + "'");
+    if (!rule.active_above_joint.empty())
+      robot_joint(rule.active_above_joint, "rule '" + rule.name + "'");
+  }
+  for (const auto& [name, gains] : world.robot.hardware.joint_gains) robot_joint(name, "gains");
+  for (const auto& name : world.robot.hardware.cable_joints) robot_joint(name, "cable joints");
+  for (const auto& [alias, body] : world.robot.bodies) {
+    if (!names.body(body))
+      root["robot"].fail("the description's body '" + alias + "' is '" + body +
+                         "', which its model does not have");
+  }
+  if (const std::string free = names.first_non_hinge(); !free.empty()) {
+    root["robot"].fail("the robot's model has joint '" + free +
+                       "', which is not a hinge (a free root joint is removed with fixed_root "
+                       "in the robot description)");
   }
 }
 
@@ -336,7 +360,7 @@ ExperimentSpec read_spec(const SpecNode& root, const std::string& path,
   try {
     model = robot::load_mjcf(experiments::world_model(world));
   } catch (const std::runtime_error& e) {
-    root[root.has("scene") ? "scene" : "robot"].fail(robot::one_line(e.what()));
+    root[root.has("scene") ? "scene" : "robot"].fail(common::one_line(e.what()));
   }
   const ModelNames names(model);
   check_world(root, spec, names);
@@ -434,11 +458,7 @@ std::string spec_to_yaml(const ExperimentSpec& spec) {
     reactive[parameter.key] = number(reactive::parameter_value(spec.world.reactive, parameter));
   }
   reactive["strict_constraints"] = spec.strict_constraints;
-  YAML::Node rules = constraints_to_yaml(spec.added_constraints);
-  for (size_t i = 0; i < rules.size(); ++i) {
-    rules[i]["offset"] = number(spec.added_constraints[i].offset);
-  }
-  reactive["constraints"] = rules;
+  reactive["constraints"] = constraints_to_yaml(spec.added_constraints);
   root["reactive"] = reactive;
   YAML::Node events(YAML::NodeType::Sequence);
   for (const auto& event : spec.events) {
@@ -520,10 +540,28 @@ ExperimentSpec load_run_spec(const std::string& run_dir, const std::string& robo
     overrides.set.emplace_back("explorer.kind", summary["explorer"].get<std::string>());
   }
   if (summary.contains("imperfection") && summary["imperfection"].is_number()) {
-    overrides.set.emplace_back("imperfection",
-                               std::to_string(summary["imperfection"].get<double>()));
+    overrides.set.emplace_back("imperfection", number_text(summary["imperfection"].get<double>()));
   }
-  return load_experiment_spec(path, overrides);
+  if (summary.contains("schedule") && summary["schedule"].is_string()) {
+    overrides.set.emplace_back("schedule", summary["schedule"].get<std::string>());
+  }
+  if (summary.contains("until_covered") && summary["until_covered"].is_boolean()) {
+    overrides.set.emplace_back("until_covered",
+                               summary["until_covered"].get<bool>() ? "true" : "false");
+  }
+  ExperimentSpec spec = load_experiment_spec(path, overrides);
+  // The run's tie rule: before specs, one for all of a run's agents.
+  const std::string ties = summary.contains("tie_rule") && summary["tie_rule"].is_string()
+                               ? summary["tie_rule"].get<std::string>()
+                               : "";
+  if (!ties.empty()) {
+    try {
+      for (auto& agent : spec.agents) agent.ties = agent::parse_tie_rule(ties);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(summary_path.string() + ": " + e.what());
+    }
+  }
+  return spec;
 }
 
 }  // namespace curious::spec

@@ -1,5 +1,6 @@
 #include "spec/robot_description.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <set>
@@ -100,12 +101,13 @@ YAML::Node constraints_to_yaml(const std::vector<reactive::LinearConstraint>& ru
     YAML::Node item;
     item["name"] = rule.name;
     YAML::Node terms(YAML::NodeType::Map);
-    for (const auto& [joint, coefficient] : rule.coefficients) terms[joint] = coefficient;
+    for (const auto& [joint, coefficient] : rule.coefficients)
+      terms[joint] = number_node(coefficient);
     item["terms"] = terms;
-    item["offset"] = rule.offset;
+    item["offset"] = number_node(rule.offset);
     if (!rule.active_above_joint.empty()) {
       item["active_above"]["joint"] = rule.active_above_joint;
-      item["active_above"]["deg"] = rule.active_above_deg;
+      item["active_above"]["deg"] = number_node(rule.active_above_deg);
     }
     out.push_back(item);
   }
@@ -170,8 +172,16 @@ experiments::RobotDescription load_robot_description(const std::string& given) {
   robot.strict_constraints = read_constraints(root["strict_constraints"]);
   for (const SpecNode& item : root["demo"].items()) {
     item.expect_keys({"part", "what", "attractor_deg"});
-    robot.demo_moves.push_back(
-        {item["part"].text(), item["what"].text(), item["attractor_deg"].numbers(-360.0, 360.0)});
+    experiments::DemoMove move{item["part"].text(), item["what"].text(),
+                               item["attractor_deg"].numbers(-360.0, 360.0)};
+    const auto group = std::find_if(robot.joint_groups.begin(), robot.joint_groups.end(),
+                                    [&](const auto& g) { return g.name == move.part; });
+    if (group == robot.joint_groups.end()) item["part"].fail("no joint group '" + move.part + "'");
+    if (group->joints.size() != move.attractor_deg.size()) {
+      item["attractor_deg"].fail("expected " + std::to_string(group->joints.size()) +
+                                 " angles, one per joint of '" + move.part + "'");
+    }
+    robot.demo_moves.push_back(move);
   }
   const SpecNode camera = root["camera"];
   camera.expect_keys({"lookat_m", "distance_m", "azimuth_deg", "elevation_deg"});

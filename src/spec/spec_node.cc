@@ -1,5 +1,6 @@
 #include "spec/spec_node.h"
 
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -14,13 +15,15 @@ std::string join(const std::vector<std::string>& names) {
   return out;
 }
 
+}  // namespace
+
 std::string number_text(double x) {
-  std::ostringstream out;
-  out << x;
-  return out.str();
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), x);
+  return std::string(buffer, result.ptr);
 }
 
-}  // namespace
+YAML::Node number_node(double x) { return YAML::Node(number_text(x)); }
 
 SpecNode::SpecNode(YAML::Node node, std::string file, std::string kind, std::string key)
     : node_(std::move(node)),

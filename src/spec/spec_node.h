@@ -71,6 +71,11 @@ class SpecNode {
   std::string key_;
 };
 
+// `x` as the shortest text that reads back as the same double, so a written spec is exact
+// and still says 0.1, not 0.10000000000000001.
+YAML::Node number_node(double x);
+std::string number_text(double x);
+
 // Sets `key` (dotted: "reactive.damping", "agents.right_arm.k", "events.0.distance_m") in
 // `root` to `value` parsed as YAML: the --set of the command line. Map keys on the way that
 // do not exist are made (the reader then refuses the unknown ones); a sequence index must

@@ -158,6 +158,45 @@ TEST(Spec, UnknownJointsAndBodiesAreRefused) {
                  {"agents.right_arm.part", "right_leg", "torso"});
 }
 
+TEST(Spec, TheDefaultKMustFitTheLattice) {
+  // 2 levels on 4 joints: 16 states, and the default 2^4 = 16 actions would need 17.
+  expect_refused(edited("default-k.yaml", "[0.25, 0.5, 0.75]", "[0.25, 0.75]"),
+                 {"agents.right_arm", "2^4", "give k"});
+  const fs::path given = edited("given-k.yaml", "[0.25, 0.5, 0.75]", "[0.25, 0.75]\n    k: 8");
+  EXPECT_EQ(load_experiment_spec(given.string()).agents[0].k, 8);
+}
+
+TEST(Spec, AFreeRootMustBeFixed) {
+  // The humanoid's description without its fixed_root: its model keeps the free joint.
+  const fs::path folder = fs::path(testing::TempDir()) / "loose-humanoid";
+  fs::create_directories(folder);
+  std::string description = read_all(default_robots_dir() + "/mujoco-humanoid/robot.yaml");
+  description.replace(description.find("fixed_root: torso"), 17, "");
+  std::ofstream(folder / "robot.yaml") << description;
+  std::string spec = shipped_text("mujoco-humanoid-arm.yaml");
+  spec.replace(spec.find("robot: mujoco-humanoid"), 22, "robot: " + folder.string());
+  expect_refused(write_spec("loose.yaml", spec), {"robot", "'root'", "not a hinge", "fixed_root"});
+}
+
+TEST(Spec, ARunMadeBeforeSpecsIsReadWithItsSummarysSettings) {
+  const fs::path run = fs::path(testing::TempDir()) / "old-run";
+  fs::create_directories(run);
+  std::ofstream(run / "summary.json") << R"({"experiment": "table", "seed": 7,
+    "explorer": "least-tried", "imperfection": 0.5, "tie_rule": "index",
+    "schedule": "async", "until_covered": true})";
+  const ExperimentSpec spec = load_run_spec(run.string());
+  EXPECT_EQ(spec.name, "table");
+  EXPECT_EQ(spec.seed, 7u);
+  EXPECT_EQ(spec.explorer, agent::ExplorerKind::kLeastTried);
+  EXPECT_EQ(spec.world.imperfection, 0.5);
+  EXPECT_EQ(spec.schedule, experiments::Schedule::kAsync);
+  EXPECT_TRUE(spec.until_covered);
+  for (const auto& agent : spec.agents) EXPECT_EQ(agent.ties, agent::TieRule::kIndex);
+  std::ofstream(run / "summary.json") << R"({"experiment": "maze"})";
+  EXPECT_THROW(load_run_spec(run.string()), std::runtime_error);
+  EXPECT_THROW(load_run_spec((run / "missing").string()), std::runtime_error);
+}
+
 TEST(Spec, BrokenFilesAreRefused) {
   expect_refused(write_spec("syntax.yaml", "name: x\nagents: [\n"), {"not valid YAML", "line"});
   expect_refused(write_spec("list.yaml", "- a\n- b\n"), {"expected a map"});
