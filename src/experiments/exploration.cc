@@ -232,6 +232,133 @@ std::uint64_t explorer_seed_for_run(std::uint64_t seed, int agent) {
   return seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(agent) + 1;
 }
 
+namespace {
+
+// The agent's next action from where its part is now, started on the controller.
+void start_next(reactive::ReactiveController& controller, AgentRun& run) {
+  agent::Explorer& explorer = run.agent->explorer();
+  run.action = explorer.choose_action(run.state);
+  run.goal = explorer.space().goal(run.state, run.action);
+  run.action_started_s = controller.robot().time_s();
+  controller.start_action(run.agent->part(), run.agent->attractor_for(run.goal));
+}
+
+// How the control loop ended.
+struct LoopEnd {
+  int transitions = 0;  // of all agents
+  bool interrupted = false;
+};
+
+// Stage 3: the control loop. Every tick, ended actions become transitions; an agent done
+// with its transitions holds its part; the schedule says when the others start again.
+LoopEnd run_loop(reactive::ReactiveController& controller, std::vector<AgentRun>& runs,
+                 const ExplorationOptions& options, RunObserver* observer,
+                 const std::function<double()>& wall_seconds) {
+  const double robot_start_s = controller.robot().time_s();
+  // An agent is done with its N transitions, or (until_covered) at its first full coverage.
+  auto done = [&](const AgentRun& run) {
+    return run.transitions >= options.transitions ||
+           (options.until_covered && run.first_full_coverage.has_value());
+  };
+  for (AgentRun& run : runs) {
+    run.state = run.agent->state_of_robot(controller.positions_deg());
+    run.states_visited.insert(run.state);
+    start_next(controller, run);
+  }
+  PoseRecorder poses(controller, options.out_dir + "/poses.csv", options.pose_interval_s);
+  const int all_transitions = options.transitions * static_cast<int>(runs.size());
+  const int progress_step = std::max(1, all_transitions / 200);
+  LoopEnd end;
+  int finished = 0;
+  while (finished < static_cast<int>(runs.size())) {
+    if (options.stop && options.stop->load()) {
+      end.interrupted = true;
+      break;
+    }
+    const auto ended = controller.tick();
+    poses.record();
+    if (observer) observer->on_tick(controller);
+    for (const reactive::ActionOutcome& outcome : ended) {
+      size_t index = 0;
+      while (runs[index].agent->part() != outcome.part) ++index;
+      AgentRun& run = runs[index];
+      record_transition(run, outcome);
+      ++end.transitions;
+      if (observer)
+        observer->on_transition(static_cast<int>(index), run.transitions, end.transitions);
+      if (options.progress &&
+          (end.transitions % progress_step == 0 || end.transitions == all_transitions)) {
+        draw_progress(end.transitions, all_transitions, wall_seconds());
+      }
+      if (done(run)) {
+        run.finished_s = controller.robot().time_s() - robot_start_s;
+        controller.hold_part(run.agent->part());
+        ++finished;
+      } else if (options.schedule == Schedule::kAsync) {
+        start_next(controller, run);
+      }
+    }
+    if (options.schedule == Schedule::kLockstep) {
+      bool any_running = false;
+      for (const AgentRun& run : runs) {
+        any_running = any_running || controller.action_running(run.agent->part());
+      }
+      if (!any_running) {
+        for (AgentRun& run : runs) {
+          if (!run.finished()) start_next(controller, run);
+        }
+      }
+    }
+  }
+  if (options.progress) {
+    // A run that ends early (until_covered) or is stopped still ends the bar's line.
+    if (end.interrupted)
+      std::fprintf(stderr, "\ninterrupted\n");
+    else if (end.transitions < all_transitions)
+      std::fprintf(stderr, "\n");
+  }
+  poses.flush();
+  return end;
+}
+
+// Stage 5: summary.json, the run's settings and every agent's section.
+nlohmann::json run_summary(const Rig& rig, const std::vector<AgentSpec>& specs,
+                           const std::vector<AgentRun>& runs, nlohmann::json agents,
+                           const ExplorationOptions& options, const LoopEnd& end, double wall_s,
+                           double robot_s) {
+  nlohmann::json summary;
+  summary["experiment"] = options.experiment;
+  summary["explorer"] = agent::explorer_name(options.explorer);
+  summary["seed"] = options.seed;
+  summary["scene"] = rig.world.scene.name;
+  // One rule for the run when its agents share it (every shipped experiment), else "mixed";
+  // each agent's section names its own.
+  std::string tie_rule = agent::tie_rule_name(specs[0].ties);
+  for (const AgentSpec& spec : specs) {
+    if (spec.ties != specs[0].ties) tie_rule = "mixed";
+  }
+  summary["tie_rule"] = tie_rule;
+  summary["tie_seed"] = tie_seed_for_run(options.seed);
+  summary["schedule"] = schedule_name(options.schedule);
+  summary["imperfection"] = rig.world.imperfection;
+  summary["interrupted"] = end.interrupted;
+  summary["until_covered"] = options.until_covered;
+  summary["wall_seconds"] = wall_s;
+  summary["robot_seconds"] = robot_s;
+  if (runs.size() > 1) {
+    summary["transitions"] = options.transitions;  // per agent; each agent's own count below
+    summary["agents"] = agents;
+  } else {
+    summary["transitions"] = runs[0].transitions;
+    for (auto& [key, value] : agents.begin().value().items()) {
+      if (key != "transitions") summary[key] = value;
+    }
+  }
+  return summary;
+}
+
+}  // namespace
+
 ExplorationResult run_exploration(Rig& rig, const std::vector<AgentSpec>& specs,
                                   const ExplorationOptions& options, RunObserver* observer) {
   if (options.transitions <= 0) throw std::invalid_argument("--transitions must be positive");
@@ -249,115 +376,18 @@ ExplorationResult run_exploration(Rig& rig, const std::vector<AgentSpec>& specs,
   auto wall_seconds = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   };
-  auto start_next = [&](AgentRun& run) {
-    agent::Explorer& explorer = run.agent->explorer();
-    run.action = explorer.choose_action(run.state);
-    run.goal = explorer.space().goal(run.state, run.action);
-    run.action_started_s = controller.robot().time_s();
-    controller.start_action(run.agent->part(), run.agent->attractor_for(run.goal));
-  };
-  // An agent is done with its N transitions, or (until_covered) at its first full coverage.
-  auto done = [&](const AgentRun& run) {
-    return run.transitions >= options.transitions ||
-           (options.until_covered && run.first_full_coverage.has_value());
-  };
-  for (AgentRun& run : runs) {
-    run.state = run.agent->state_of_robot(controller.positions_deg());
-    run.states_visited.insert(run.state);
-    start_next(run);
-  }
+  const LoopEnd end = run_loop(controller, runs, options, observer, wall_seconds);
 
-  PoseRecorder poses(controller, options.out_dir + "/poses.csv", options.pose_interval_s);
-  const int all_transitions = options.transitions * static_cast<int>(runs.size());
-  const int progress_step = std::max(1, all_transitions / 200);
-  int total = 0, finished = 0;
-  bool interrupted = false;
-  while (finished < static_cast<int>(runs.size())) {
-    if (options.stop && options.stop->load()) {
-      interrupted = true;
-      break;
-    }
-    const auto ended = controller.tick();
-    poses.record();
-    if (observer) observer->on_tick(controller);
-    for (const reactive::ActionOutcome& outcome : ended) {
-      size_t index = 0;
-      while (runs[index].agent->part() != outcome.part) ++index;
-      AgentRun& run = runs[index];
-      record_transition(run, outcome);
-      ++total;
-      if (observer) observer->on_transition(static_cast<int>(index), run.transitions, total);
-      if (options.progress && (total % progress_step == 0 || total == all_transitions)) {
-        draw_progress(total, all_transitions, wall_seconds());
-      }
-      if (done(run)) {
-        run.finished_s = controller.robot().time_s() - robot_start_s;
-        controller.hold_part(run.agent->part());
-        ++finished;
-      } else if (options.schedule == Schedule::kAsync) {
-        start_next(run);
-      }
-    }
-    if (options.schedule == Schedule::kLockstep) {
-      bool any_running = false;
-      for (const AgentRun& run : runs) {
-        any_running = any_running || controller.action_running(run.agent->part());
-      }
-      if (!any_running) {
-        for (AgentRun& run : runs) {
-          if (!run.finished()) start_next(run);
-        }
-      }
-    }
-  }
-  if (options.progress) {
-    // A run that ends early (until_covered) or is stopped still ends the bar's line.
-    if (interrupted)
-      std::fprintf(stderr, "\ninterrupted\n");
-    else if (total < all_transitions)
-      std::fprintf(stderr, "\n");
-  }
-  poses.flush();
-
-  const double wall_s = wall_seconds();
-  const double robot_s = controller.robot().time_s() - robot_start_s;
   nlohmann::json agents = nlohmann::json::object();
   for (size_t i = 0; i < runs.size(); ++i) {
     nlohmann::json section = finish_agent(runs[i], rig, options);
     if (observer) observer->add_to_summary(static_cast<int>(i), section);
     agents[runs[i].agent->name()] = section;
   }
-
-  nlohmann::json summary;
-  summary["experiment"] = options.experiment;
-  summary["explorer"] = agent::explorer_name(options.explorer);
-  summary["seed"] = options.seed;
-  summary["scene"] = rig.world.scene.name;
-  // One rule for the run when its agents share it (every shipped experiment), else "mixed";
-  // each agent's section names its own.
-  std::string tie_rule = agent::tie_rule_name(specs[0].ties);
-  for (const AgentSpec& spec : specs) {
-    if (spec.ties != specs[0].ties) tie_rule = "mixed";
-  }
-  summary["tie_rule"] = tie_rule;
-  summary["tie_seed"] = tie_seed_for_run(options.seed);
-  summary["schedule"] = schedule_name(options.schedule);
-  summary["imperfection"] = rig.world.imperfection;
-  summary["interrupted"] = interrupted;
-  summary["until_covered"] = options.until_covered;
-  summary["wall_seconds"] = wall_s;
-  summary["robot_seconds"] = robot_s;
-  if (runs.size() > 1) {
-    summary["transitions"] = options.transitions;  // per agent; each agent's own count below
-    summary["agents"] = agents;
-  } else {
-    summary["transitions"] = runs[0].transitions;
-    for (auto& [key, value] : agents.begin().value().items()) {
-      if (key != "transitions") summary[key] = value;
-    }
-  }
+  const nlohmann::json summary = run_summary(rig, specs, runs, agents, options, end, wall_seconds(),
+                                             controller.robot().time_s() - robot_start_s);
   write_file_atomically(options.out_dir + "/summary.json", summary.dump(1) + "\n");
-  return {summary, interrupted};
+  return {summary, end.interrupted};
 }
 
 }  // namespace curious::experiments
