@@ -6,7 +6,8 @@ Usage:
 
 One run: writes that run's figures into RUN_DIR/figures/ (or FIG_DIR).
   single-arm run:  coverage.png (Fig. 4), distributions.png (Fig. 5),
-                   reward_decay.png (Fig. 6), mdp.png (Fig. 7)
+                   reward_decay.png (Fig. 6), mdp.png (Fig. 7); so is any run with one
+                   agent's fields at the top of summary.json (e.g. humanoid-arm)
   table run:       tries_per_agent.png (Fig. 10), interesting_outcomes.png (Fig. 9)
 Several runs: writes comparison figures into FIG_DIR (required; created if its parent
 exists), runs overlaid and coloured by explorer, each seed faint and the median over seeds
@@ -324,10 +325,20 @@ class Run:
         self.robot_seconds = self.rd.field(s, "robot_seconds", "num", ctx)
         # Settings that make runs incomparable; runs before they existed get the defaults.
         self.variant = {key: _whole(s.get(key, default)) for key, _, default in VARIANT_FIELDS}
-        if self.experiment == "single-arm":
+        # The layout, not the name, decides: one agent at the top level (single-arm, or
+        # another one-agent spec such as MuJoCo's humanoid arm, "humanoid-arm"), or several
+        # under "agents" (table).
+        if self.experiment == "single-arm" or (self.experiment != "table" and "agent" in s
+                                               and "agents" not in s):
+            self.kind = "single-arm"
+        elif self.experiment == "table" or "agents" in s:
+            self.kind = "table"
+        else:
+            self.kind = None
+        if self.kind == "single-arm":
             self.agent_name = self.rd.field(s, "agent", "str", ctx)
             self.arm = read_agent(self.rd, s, ctx, need_coverage=True)
-        elif self.experiment == "table":
+        elif self.kind == "table":
             agents = self.rd.field(s, "agents", "dict", ctx)
             if not agents:
                 self.rd.fail("summary.json: 'agents' is empty")
@@ -340,8 +351,8 @@ class Run:
                     self.agents[name]["near_table"], self.agents[name]["near_curve"] = \
                         read_near_table(self.rd, agents[name], actx)
         else:
-            self.rd.fail("summary.json: unknown experiment '%s' (expected 'single-arm' or "
-                         "'table')" % self.experiment)
+            self.rd.fail("summary.json: unknown experiment '%s' (expected 'single-arm', "
+                         "'table', or one agent's fields at the top level)" % self.experiment)
 
     def load_model(self, filename, agent):
         return read_model(self.rd, os.path.join(self.path, filename), filename,
@@ -1087,8 +1098,8 @@ def fig_near_table_compare(runs, out, written):
 
 def comparison_figures(runs, out):
     written = []
-    singles = [r for r in runs if r.experiment == "single-arm"]
-    tables = [r for r in runs if r.experiment == "table"]
+    singles = [r for r in runs if r.kind == "single-arm"]
+    tables = [r for r in runs if r.kind == "table"]
     if singles:
         fig_coverage_compare(singles, out, written)
         fig_first_coverage(singles, out, written)
@@ -1131,7 +1142,7 @@ def main(argv):
         run = runs[0]
         # Each reads and checks everything before writing the first figure.
         out = args.out or os.path.join(run.path, "figures")
-        if run.experiment == "single-arm":
+        if run.kind == "single-arm":
             written = single_arm_figures(run, out)
         else:
             written = table_figures(run, out)

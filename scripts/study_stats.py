@@ -2,17 +2,23 @@
 """Seed statistics of a study (scripts/single_arm_study.sh, scripts/table_study.sh).
 
 Usage:
-    /usr/bin/python3 scripts/study_stats.py single-arm [--cap N] [--json FILE] RUN_DIR...
+    /usr/bin/python3 scripts/study_stats.py single-arm [--cap N] [--experiment NAME] [--json FILE] RUN_DIR...
     /usr/bin/python3 scripts/study_stats.py table [--json FILE] RUN_DIR...
 
 Reads each RUN_DIR/summary.json (docs/run-format.md) and prints markdown tables; --json
 writes the same numbers.  Runs are grouped by what makes them incomparable (tie rule and
-imperfection, and for the table the schedule); within a group, per explorer:
+imperfection, and for the table the schedule); within a group, per explorer.
+Every summary must name the experiment given (default: single-arm or table); --experiment
+names another one-agent spec's runs for single-arm statistics (MuJoCo's humanoid arm:
+--experiment humanoid-arm).
+
 
 single-arm: first full coverage (median, 25th-75th percentile, every seed; a run that
     never covered shows as ">N", N its transitions, and counts as larger than any
-    covered run), the curious/least-tried ratio of medians, wall seconds per 1000
-    transitions, and the state graph's shape.
+    covered run; min-max over seeds), robot time to first full coverage (from
+    summary.json's robot_seconds when the run stopped there, else from its
+    transitions.csv; median, min-max), the curious/least-tried ratio of medians, wall
+    seconds per 1000 transitions, and the state graph's shape.
 table: each arm's near-table share (near_table / that arm's transitions; median,
     quartiles, every seed), the curious-random difference of median shares, and wall
     seconds per run.
@@ -67,7 +73,8 @@ def kinds_name(kinds):
     return " or ".join(names[k] for k in (kinds if isinstance(kinds, tuple) else (kinds,)))
 
 
-def load(run_dir, experiment):
+def load(run_dir, mode, experiment=None):
+    experiment = experiment or mode
     path = os.path.join(run_dir, "summary.json")
     where = f"{run_dir}: summary.json"
     if not os.path.isdir(run_dir):
@@ -97,9 +104,11 @@ def load(run_dir, experiment):
         "imperfection": show_number(s.get("imperfection", "?")),
         "schedule": s.get("schedule", "?"),
     }
-    if experiment == "single-arm":
+    if mode == "single-arm":
         run["first"] = field(s, "first_full_coverage", (int, type(None)), where)
         run["graphs"] = {"arm": s.get("graph")}
+        run["until_covered"] = s.get("until_covered")
+        run["robot_to_coverage"] = robot_time_to(run_dir, s, run["first"])
     else:
         agents = field(s, "agents", dict, where)
         run["shares"] = {}
@@ -118,6 +127,29 @@ def load(run_dir, experiment):
                     raise BadInput(f"{aw}: no transitions")
                 run["shares"][name] = near / n
     return run
+
+
+def robot_time_to(run_dir, s, first):
+    """Robot seconds at the end of transition `first`, or None when unknown: the run's own
+    robot_seconds when it stopped there, else the end of that row of transitions.csv."""
+    if first is None:
+        return None
+    robot = s.get("robot_seconds")
+    if s.get("until_covered") is True and s.get("transitions") == first and \
+            isinstance(robot, (int, float)) and not isinstance(robot, bool):
+        return float(robot)
+    try:
+        with open(os.path.join(run_dir, "transitions.csv")) as f:
+            header = f.readline().strip().split(",")
+            i, start, duration = (header.index(k) for k in ("transition", "start_robot_s",
+                                                            "duration_s"))
+            for line in f:
+                cells = line.strip().split(",")
+                if int(cells[i]) == first:
+                    return float(cells[start]) + float(cells[duration])
+    except (OSError, ValueError, IndexError):
+        pass
+    return None
 
 
 # ------------------------------------------------------------------ statistics
@@ -203,6 +235,18 @@ def show_number(x):
     return f"{x:g}" if isinstance(x, (int, float)) and not isinstance(x, bool) else x
 
 
+def join_names(names):
+    return names[0] if len(names) == 1 else ", ".join(names[:-1]) + " and " + names[-1]
+
+
+def robot_cell(median, known, n):
+    """Robot time to coverage in hours; '-' unless every seed covered and is known."""
+    if median is None or not known:
+        return "-"
+    return f"{median / 3600:.2f} h ({min(known) / 3600:.2f}-{max(known) / 3600:.2f})" + (
+        "" if len(known) == n else f", {n - len(known)} unknown")
+
+
 def show_ratio(x):
     return "∞" if x == INF else f"{x:.3f}"
 
@@ -250,13 +294,26 @@ BOOT_NOTE = ("95 % intervals: percentile bootstrap, " + f"{RESAMPLES:,d}".replac
 
 # ------------------------------------------------------------------ single arm
 
-def single_arm(runs, cap):
-    result = {"experiment": "single-arm", "cap": cap, "groups": []}
-    print("## First full coverage, single arm\n")
+def single_arm(runs, cap, name="single-arm"):
+    result = {"experiment": name, "cap": cap, "groups": []}
+    print("## First full coverage, single arm\n" if name == "single-arm"
+          else f"## First full coverage, {name}\n")
     cap_text = f"at most {cap}" if cap is not None else "up to their length"
-    print(f"Least-tried and random run until covered ({cap_text} transitions); curious "
-          "runs a fixed length. \">N\": not covered within the run's N transitions, "
-          "ranked above every covered run.\n")
+    # Which explorers ran until covered, from the summaries (older ones do not say: the
+    # study's defaults).
+    until = {r["explorer"]: (r["until_covered"] if isinstance(r["until_covered"], bool)
+                             else r["explorer"] != "curious") for r in runs}
+    covered = [e for e in sorted(until, key=explorer_key) if until[e]]
+    fixed = [e for e in sorted(until, key=explorer_key) if not until[e]]
+    parts = []
+    if covered:
+        parts.append(f"{join_names(covered)} run{'s' if len(covered) == 1 else ''} until "
+                     f"covered ({cap_text} transitions)")
+    if fixed:
+        parts.append(f"{join_names(fixed)} run{'s' if len(fixed) == 1 else ''} a fixed length")
+    text = "; ".join(parts)
+    print(text[0].upper() + text[1:] + ". \">N\": not covered within the run's N "
+          "transitions, ranked above every covered run.\n")
     groups = group_runs(runs, ("tie_rule", "imperfection"))
     rows, ratio_rows, graph_table = [], [], []
     for (ties, imp), group_runs_ in groups.items():
@@ -269,18 +326,28 @@ def single_arm(runs, cap):
             medians[explorer] = (values, st["median"], bound)
             speed = [1000 * r["wall_seconds"] / r["transitions"] for r in rs if r["transitions"]]
             speed_median = percentile(speed, 0.5) if speed else None
+            robot = [r["robot_to_coverage"] for r in rs]
+            robot_known = [t for t in robot if t is not None]
+            robot_median = (percentile(robot_known, 0.5)
+                            if robot_known and len(robot_known) == len(rs) else None)
             g["explorers"][explorer] = {
                 "seeds": [r["seed"] for r in rs],
                 "first_full_coverage": [json_count(v, r["transitions"]) for v, r in zip(values, rs)],
                 **{k: json_count(v, bound) for k, v in st.items()},
+                "min": json_count(min(values), bound),
+                "max": json_count(max(values), bound),
                 "wall_seconds_per_1000": speed_median,
+                "robot_seconds_to_coverage": robot,
+                "robot_seconds_to_coverage_median": robot_median,
                 "runs": [r["dir"] for r in rs],
             }
             rows.append([explorer, ties, imp, len(rs), show_count(st["median"], bound),
                          f"{show_count(st['q25'], bound)} to {show_count(st['q75'], bound)}",
                          ", ".join(f"{r['seed']}: {show_count(v, r['transitions'])}"
                                    for v, r in zip(values, rs)),
-                         "-" if speed_median is None else f"{speed_median:.1f}"])
+                         "-" if speed_median is None else f"{speed_median:.1f}",
+                         f"{show_count(min(values), bound)} to {show_count(max(values), bound)}",
+                         robot_cell(robot_median, robot_known, len(rs))])
         if "curious" in medians and "least-tried" in medians:
             (cv, cm, cb), (lv, lm, lb) = medians["curious"], medians["least-tried"]
             ratio = None if INF in (cm, lm) else cm / lm
@@ -299,7 +366,8 @@ def single_arm(runs, cap):
         result["groups"].append(g)
 
     print_table(["explorer", "ties", "imperfection", "seeds", "median", "25-75 %",
-                 "every seed (seed: first full coverage)", "wall s per 1000 transitions"], rows)
+                 "every seed (seed: first full coverage)", "wall s per 1000 transitions",
+                 "min to max", "robot time to coverage: median (min-max)"], rows)
     if ratio_rows:
         print("## Curious / least-tried, ratio of median first full coverage\n")
         print(BOOT_NOTE + "\n")
@@ -394,6 +462,8 @@ def main():
     p.add_argument("runs", nargs="+", metavar="RUN_DIR")
     p.add_argument("--cap", type=int, help="the until-covered cap, for the table's note")
     p.add_argument("--json", help="also write the numbers to this file")
+    p.add_argument("--experiment", dest="name", metavar="NAME",
+                   help="the experiment name the summaries carry (default: the mode's)")
     args = p.parse_args()
     if args.cap is not None and args.experiment != "single-arm":
         fail("--cap is for single-arm studies")
@@ -402,7 +472,8 @@ def main():
     if args.json and not os.path.isdir(os.path.dirname(os.path.abspath(args.json))):
         fail(f"{args.json}: parent directory does not exist")
     try:
-        runs = [load(d.rstrip("/") or "/", args.experiment) for d in args.runs]
+        name = args.name or args.experiment
+        runs = [load(d.rstrip("/") or "/", args.experiment, name) for d in args.runs]
     except BadInput as e:
         fail(str(e))
     seen = {}
@@ -412,7 +483,7 @@ def main():
             fail(f"{r['dir']}: the same run as {seen[key]}")
         seen[key] = r["dir"]
 
-    result = single_arm(runs, args.cap) if args.experiment == "single-arm" else table(runs)
+    result = single_arm(runs, args.cap, name) if args.experiment == "single-arm" else table(runs)
     result["bootstrap"] = {"method": "percentile", "resamples": RESAMPLES,
                            "rng_seed": RNG_SEED, "level": 0.95}
     if args.json:

@@ -33,6 +33,6 @@ hardware:
     - {joints: [right_shoulder1, right_shoulder2, left_shoulder1, left_shoulder2], kp: 250, kd: 5, ki: 500}
     - {joints: [right_elbow, left_elbow], kp: 120, kd: 2, ki: 250}
 
-# How `curious render` frames it: the upper body from its front right (it faces +x), the
-# arms' whole reach in the picture.
+# How `curious render` frames it: the upper body from its front left (it faces +x), the
+# arms' whole reach in the picture; from the right the arm hides the torso.
 camera: {lookat_m: [0.1, 0.0, 1.35], distance_m: 1.9, azimuth_deg: 200, elevation_deg: -15}

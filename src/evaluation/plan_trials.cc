@@ -429,19 +429,37 @@ bool has_agent(const spec::ExperimentSpec& spec, const std::string& name) {
                      [&](const AgentSpec& agent) { return agent.name == name; });
 }
 
+// A shipped experiment's world by its scene ("alone", "table"), for a run of the same robot:
+// a model is planned with on the robot it was learned on.
+spec::ExperimentSpec shipped_world(const std::string& scene, const spec::ExperimentSpec& run_spec,
+                                   const std::string& robots_dir) {
+  if (scene != "alone" && scene != "table") {
+    throw std::invalid_argument("unknown scene '" + scene + "' (known: alone, table)");
+  }
+  spec::ExperimentSpec world =
+      spec::load_experiment_spec(spec::shipped_spec_path(scene), {{}, robots_dir});
+  if (world.world.robot.folder != run_spec.world.robot.folder) {
+    throw std::invalid_argument("--scene " + scene + " is a world of robot '" +
+                                world.world.robot.name + "'; this run's robot is '" +
+                                run_spec.world.robot.name + "'");
+  }
+  return world;
+}
+
 // The world of the trials (PlanTrialOptions::scene), read as the experiments read it.
 spec::ExperimentSpec trial_world(const PlanTrialOptions& options,
                                  const spec::ExperimentSpec& run_spec) {
   const std::string& part = options.disturb_part;
-  std::string scene = options.scene;
-  if (scene.empty()) {
-    if (part.empty() || has_agent(run_spec, part)) return run_spec;
-    scene = "table";
+  if (!options.scene.empty()) return shipped_world(options.scene, run_spec, options.robots_dir);
+  if (part.empty() || has_agent(run_spec, part)) return run_spec;
+  // A disturbing part the run's own experiment lacks: the table experiment's, if it is
+  // this robot's.
+  try {
+    return shipped_world("table", run_spec, options.robots_dir);
+  } catch (const std::invalid_argument&) {
+    throw std::invalid_argument("--disturb " + part + ": the world of '" + run_spec.name +
+                                "' has no such agent");
   }
-  if (scene != "alone" && scene != "table") {
-    throw std::invalid_argument("unknown scene '" + scene + "' (known: alone, table)");
-  }
-  return spec::load_experiment_spec(spec::shipped_spec_path(scene), {{}, options.robots_dir});
 }
 
 // Stage 2, the model and what it says: read and checked before the (slow) rig is made.
@@ -771,18 +789,27 @@ PlannerComparison run_planner_comparison(const ComparisonOptions& options,
   const agent::LoadedModel loaded = load_model_file(path);
   const std::vector<TrialPair> pairs =
       draw_trial_pairs(loaded.model, std::nullopt, options.trials, options.seed);
-  for (const std::string& scene : {options.static_scene, options.disturbed_scene}) {
-    if (!scene.empty() && scene != "alone" && scene != "table") {
-      throw std::invalid_argument("unknown scene '" + scene + "' (known: alone, table)");
+  if (!options.static_scene.empty())
+    shipped_world(options.static_scene, run_spec, options.robots_dir);
+  // The disturbed runs' world: the one asked for, else the run's own if its spec names a
+  // disturbance, else the table experiment's if it is this robot's; none, no disturbed runs.
+  std::string disturbed_scene = options.disturbed_scene;
+  std::string disturbing;
+  if (!disturbed_scene.empty()) {
+    disturbing = shipped_world(disturbed_scene, run_spec, options.robots_dir).disturbance;
+    if (disturbing.empty()) {
+      throw std::invalid_argument("the " + disturbed_scene +
+                                  " experiment names no disturbance agent");
     }
-  }
-  const std::string disturbing =
-      spec::load_experiment_spec(spec::shipped_spec_path(options.disturbed_scene),
-                                 {{}, options.robots_dir})
-          .disturbance;
-  if (disturbing.empty()) {
-    throw std::invalid_argument("the " + options.disturbed_scene +
-                                " experiment names no disturbance agent");
+  } else if (!run_spec.disturbance.empty() && run_spec.disturbance != agent) {
+    disturbing = run_spec.disturbance;
+  } else {
+    try {
+      disturbing = shipped_world("table", run_spec, options.robots_dir).disturbance;
+      disturbed_scene = "table";
+    } catch (const std::invalid_argument&) {
+      // Another robot, and its own experiment disturbs nothing: static runs only.
+    }
   }
   const fs::path out(out_dir);
   std::error_code error;
@@ -799,14 +826,16 @@ PlannerComparison run_planner_comparison(const ComparisonOptions& options,
   comparison.trials = options.trials;
   comparison.seed = options.seed;
   comparison.pairs = pairs;
-  for (const std::string& disturb : {std::string(), disturbing}) {
+  std::vector<std::string> conditions = {std::string()};
+  if (!disturbing.empty()) conditions.push_back(disturbing);
+  for (const std::string& disturb : conditions) {
     for (const Planner planner : {Planner::kMdp, Planner::kGraph, Planner::kPrm}) {
       PlanTrialOptions trial;
       trial.run_dir = options.run_dir;
       trial.agent = agent;
       trial.seed = options.seed;
       trial.planner = planner;
-      trial.scene = disturb.empty() ? options.static_scene : options.disturbed_scene;
+      trial.scene = disturb.empty() ? options.static_scene : disturbed_scene;
       trial.disturb_part = disturb;
       trial.pairs = pairs;
       trial.prm = options.prm;

@@ -180,8 +180,10 @@ struct ComparisonOptions {
   // The static runs' world: empty is the run's own (PlanTrialOptions::scene).
   std::string static_scene;
   // The disturbed runs' world, and the agent in it that disturbs: its spec's
-  // `disturbance` (the table experiment's: its torso).
-  std::string disturbed_scene = "table";
+  // `disturbance`. Empty: the run's own world if its spec names a disturbance, else the
+  // table experiment's (its torso) for a run of that experiment's robot;
+  // else there are no disturbed runs.
+  std::string disturbed_scene;
   PrmTrialOptions prm;
   std::string robots_dir;
   std::string reactive_config_path;
