@@ -251,8 +251,14 @@ void check_agents(const SpecNode& root, const ExperimentSpec& spec) {
 
 void check_events(const SpecNode& root, const ExperimentSpec& spec, const ModelNames& names) {
   const auto items = root["events"].items();
+  std::set<std::pair<std::string, std::string>> seen;
   for (size_t i = 0; i < spec.events.size(); ++i) {
     const auto& event = spec.events[i];
+    // Its count is a key of the agent's section of summary.json: one per agent and name.
+    if (!seen.insert({event.agent, event.name}).second) {
+      items[i]["name"].fail("agent '" + event.agent + "' already counts an event '" + event.name +
+                            "'");
+    }
     bool known = false;
     for (const auto& agent : spec.agents) known = known || agent.name == event.agent;
     if (!known) items[i]["agent"].fail("no agent '" + event.agent + "'");

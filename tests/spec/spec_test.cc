@@ -152,6 +152,9 @@ TEST(Spec, UnknownJointsAndBodiesAreRefused) {
   expect_refused(edited("body.yaml", "bodies: [right_hand, table]", "bodies: [right_hand, desk]",
                         "icub-table.yaml"),
                  {"events.1.bodies.1", "desk"});
+  expect_refused(
+      edited("event-twice.yaml", "agent: left_arm", "agent: right_arm", "icub-table.yaml"),
+      {"events.1.name", "already counts an event 'near_table'"});
   expect_refused(edited("initial.yaml", "r_elbow: 60", "r_elbo: 60", "icub-table.yaml"),
                  {"initial_positions_deg.r_elbo", "no joint"});
   expect_refused(edited("part.yaml", "part: right_arm", "part: right_leg"),
