@@ -459,10 +459,7 @@ std::string spec_to_yaml(const ExperimentSpec& spec) {
   root["until_covered"] = spec.until_covered;
   root["imperfection"] = number(spec.world.imperfection);
   root["pose_interval_s"] = number(spec.pose_interval_s);
-  YAML::Node reactive(YAML::NodeType::Map);
-  for (const auto& parameter : reactive::reactive_parameters()) {
-    reactive[parameter.key] = number(reactive::parameter_value(spec.world.reactive, parameter));
-  }
+  YAML::Node reactive = reactive_parameters_to_yaml(spec.world.reactive);
   reactive["strict_constraints"] = spec.strict_constraints;
   reactive["constraints"] = constraints_to_yaml(spec.added_constraints);
   root["reactive"] = reactive;

@@ -130,7 +130,7 @@ void read_reactive_parameters(const SpecNode& node, reactive::ReactiveConfig& co
 YAML::Node reactive_parameters_to_yaml(const reactive::ReactiveConfig& config) {
   YAML::Node out(YAML::NodeType::Map);
   for (const auto& parameter : reactive::reactive_parameters()) {
-    out[parameter.key] = reactive::parameter_value(config, parameter);
+    out[parameter.key] = number_node(reactive::parameter_value(config, parameter));
   }
   return out;
 }
