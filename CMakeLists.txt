@@ -28,6 +28,8 @@ find_package(nlohmann_json REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
+# Debian's libsqlite3-dev (3.40), for the run database; CMake's FindSQLite3.
+find_package(SQLite3 REQUIRED)
 
 # Where the shipped model files live, so tests and the program find them
 # without being run from a particular directory.

@@ -10,9 +10,12 @@ add_library(curious_experiments
   figure_scripts.cc
   body_events.cc
   graph_study.cc
+  run_database.cc
 )
 target_include_directories(curious_experiments PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_definitions(curious_experiments PRIVATE
   CURIOUS_SOURCE_DIR="${CURIOUS_SOURCE_DIR}")
 target_link_libraries(curious_experiments
   PUBLIC curious_reactive curious_agent curious_planning nlohmann_json::nlohmann_json)
+# The run database (run.sqlite) is this layer's own business.
+target_link_libraries(curious_experiments PRIVATE SQLite::SQLite3)

@@ -1,0 +1,123 @@
+// The run database: DIR/run.sqlite, the single source of truth of one run (issue 11,
+// docs/run-format.md "run.sqlite"). Every ended action is committed to it, with the
+// checkpoint a resume needs, in one transaction; readers (report, status, Python) open it
+// read-only while the run goes on, and a second writer on the same directory is refused by
+// an operating-system lock the kernel releases when the holder dies.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace curious::experiments {
+
+// Every failure of the run database: one line that names the file (or the run directory).
+class RunDatabaseError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// One ended action of one agent.
+struct TransitionRow {
+  std::string agent{};  // the agent's name
+  int n = 0;            // 1-based index of the transition within that agent
+  int state = 0, action = 0, goal = 0;
+  int outcome = 0;                                     // the state the action ended in
+  std::string ending{};                                // how it ended: "settled", "timeout", ...
+  double start_robot_s = 0.0, duration_s = 0.0;        // robot time, seconds
+  double reward = 0.0;                                 // R(s,a) after the observation
+  std::vector<double> start_deg{}, final_deg{};        // the agent's part's joints, degrees
+  std::vector<std::pair<std::string, bool>> events{};  // event name -> it happened; unique names
+
+  bool operator==(const TransitionRow&) const = default;
+};
+
+// The intrinsic reward of every state-action (index s*k+a) of one agent after n transitions.
+struct RewardSnapshot {
+  std::string agent{};
+  int n = 0;  // transitions done; 0 is the start
+  std::vector<double> rewards{};
+
+  bool operator==(const RewardSnapshot&) const = default;
+};
+
+// Every joint's encoder reading at one moment of robot time.
+struct PoseRow {
+  double robot_s = 0.0;
+  std::vector<double> q_deg{};  // degrees
+
+  bool operator==(const PoseRow&) const = default;
+};
+
+// How a writer syncs a commit to the disk. `normal` (SQLite's synchronous=NORMAL in WAL
+// mode): a killed process loses nothing committed, a power cut may lose the last commits
+// but never corrupts the database. `full`: a power cut loses nothing committed either, at
+// the price of an fsync per commit (docs/run-format.md gives both costs).
+enum class RunDatabaseSync { normal, full };
+
+// One open run.sqlite. Move-only; a moved-from object may only be destroyed or assigned to.
+class RunDatabase {
+ public:
+  using Meta = std::vector<std::pair<std::string, std::string>>;
+
+  // Creates DIR/run.sqlite (DIR must exist; refused if the database exists) with the schema
+  // of this build and `meta`, and takes the run directory's lock (DIR/run.lock, flock)
+  // until this object is destroyed. A failed creation leaves no run.sqlite behind.
+  static RunDatabase create(const std::string& dir, const Meta& meta,
+                            RunDatabaseSync sync = RunDatabaseSync::normal);
+  // Opens an existing run to continue it: takes the same lock, then checks the file is a
+  // run database of a schema this build reads and passes SQLite's quick_check.
+  static RunDatabase open_for_writing(const std::string& dir,
+                                      RunDatabaseSync sync = RunDatabaseSync::normal);
+  // Opens read-only, without the lock: a reader never blocks or disturbs a running writer.
+  static RunDatabase open_for_reading(const std::string& dir);
+  // Whether DIR/run.sqlite exists.
+  static bool exists(const std::string& dir);
+
+  RunDatabase(RunDatabase&&) noexcept;
+  RunDatabase& operator=(RunDatabase&&) noexcept;
+  RunDatabase(const RunDatabase&) = delete;
+  RunDatabase& operator=(const RunDatabase&) = delete;
+  ~RunDatabase();
+
+  // The value of a meta key; throws naming the key and the file if there is none.
+  std::string meta(const std::string& key) const;
+  std::optional<std::string> find_meta(const std::string& key) const;
+  // Every meta pair, ordered by key.
+  Meta all_meta() const;
+  void set_meta(const std::string& key, const std::string& value);
+
+  // One transaction: the rows, the reward snapshots, the poses, and the checkpoint, which
+  // replaces the one stored (only the latest is kept; an empty `checkpoint` removes it, for
+  // a robot that has none, so that a stale one never outlives the rows it belonged to).
+  // Either all of it is committed or none of it: on any error (a duplicate (agent, n), a
+  // full disk, ...) the transaction is rolled back, earlier commits stay intact and the
+  // same object can commit again.
+  void commit(const std::vector<TransitionRow>& rows, const std::vector<RewardSnapshot>& snapshots,
+              const std::vector<PoseRow>& poses, const std::string& checkpoint);
+
+  std::vector<TransitionRow> transitions() const;                                // in commit order
+  std::vector<TransitionRow> transitions(const std::string& agent) const;        // ordered by n
+  std::map<std::string, int> transition_counts() const;                          // per agent
+  std::vector<RewardSnapshot> reward_snapshots(const std::string& agent) const;  // by n
+  std::vector<PoseRow> poses() const;             // ordered by robot_s, then commit order
+  std::optional<std::string> checkpoint() const;  // the latest, if any
+  // Wall clock (Unix seconds) of the last commit, if there was one.
+  std::optional<double> last_commit_unix_s() const;
+  // DIR/run.sqlite.
+  const std::string& path() const;
+
+  // The schema version this build writes and reads (PRAGMA user_version).
+  static constexpr int kSchemaVersion = 1;
+
+ private:
+  struct Impl;
+  explicit RunDatabase(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace curious::experiments
