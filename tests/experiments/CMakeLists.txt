@@ -6,3 +6,7 @@ add_test(NAME cli_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<
 include(${CMAKE_CURRENT_SOURCE_DIR}/report.cmake)
 add_test(NAME study_scripts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study_test.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE:curious>)
 add_test(NAME spec_runs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/spec_run_test.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE:curious>)
+
+# The run database (run.sqlite); SQLite itself too, to make foreign and newer files.
+curious_add_test(run_database_test run_database_test.cc)
+target_link_libraries(run_database_test PRIVATE curious_experiments SQLite::SQLite3)
