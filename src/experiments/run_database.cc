@@ -107,7 +107,8 @@ int lock_holder_pid(int fd) {
 
 // Takes DIR/run.lock with flock: per open file description, so a second open in the same
 // process conflicts too, and released by the kernel when the holder dies however it dies.
-// The holder's pid is written into the file so that the refusal can name it.
+// The holder's pid is written into the file so that the refusal can name it. O_CLOEXEC: a
+// program the writer starts (a figure script) does not inherit the lock.
 int take_lock(const std::string& dir) {
   const std::string lock_path = (fs::path(dir) / "run.lock").string();
   const int fd = ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
@@ -124,10 +125,10 @@ int take_lock(const std::string& dir) {
     }
     throw RunDatabaseError("cannot lock '" + lock_path + "': " + std::strerror(error));
   }
-  const std::string pid = std::to_string(getpid()) + "\n";
   // The pid is only for the message: the lock works without it.
-  if (ftruncate(fd, 0) == 0 && pwrite(fd, pid.data(), pid.size(), 0) < 0) {
-  }
+  const std::string pid = std::to_string(getpid()) + "\n";
+  [[maybe_unused]] const bool written =
+      ftruncate(fd, 0) == 0 && pwrite(fd, pid.data(), pid.size(), 0) > 0;
   return fd;
 }
 
@@ -237,6 +238,11 @@ struct RunDatabase::Impl {
                              std::to_string(version) + "; this build reads version " +
                              std::to_string(kSchemaVersion));
     }
+    if (version != kSchemaVersion) {
+      throw RunDatabaseError("run database '" + path +
+                             "' is not a curious run database (schema version " +
+                             std::to_string(version) + ")");
+    }
     sqlite3_stmt* s =
         statement("SELECT count(*) FROM sqlite_schema WHERE type = 'table' AND name = ?");
     for (const char* table : kTables) {
@@ -244,14 +250,13 @@ struct RunDatabase::Impl {
       sqlite3_bind_text(s, 1, table, -1, SQLITE_STATIC);
       const int rc = sqlite3_step(s);
       if (rc != SQLITE_ROW) fail_open(rc, "cannot read its schema");
-      if (version != kSchemaVersion || sqlite3_column_int(s, 0) != 1) {
+      const bool present = sqlite3_column_int(s, 0) == 1;
+      sqlite3_reset(s);
+      if (!present) {
         throw RunDatabaseError("run database '" + path +
-                               "' is not a curious run database (schema version " +
-                               std::to_string(version) + ", table " + table +
-                               (version != kSchemaVersion ? ")" : " missing)"));
+                               "' is not a curious run database (no table " + table + ")");
       }
     }
-    sqlite3_reset(s);
   }
 
   void quick_check() {

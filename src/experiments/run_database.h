@@ -60,6 +60,8 @@ struct PoseRow {
 enum class RunDatabaseSync { normal, full };
 
 // One open run.sqlite. Move-only; a moved-from object may only be destroyed or assigned to.
+// For one thread at a time (its prepared statements are cached); each thread or process
+// that reads opens its own.
 class RunDatabase {
  public:
   using Meta = std::vector<std::pair<std::string, std::string>>;

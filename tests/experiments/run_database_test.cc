@@ -427,6 +427,40 @@ TEST_F(RunDatabaseTest, AForeignSQLiteFileIsNotARunDatabase) {
   EXPECT_EQ(one_line_error([&] { RunDatabase::open_for_writing(dir_); }), expected);
 }
 
+TEST_F(RunDatabaseTest, ARunDatabaseWithoutATableIsNotOne) {
+  make_run(1);
+  RawSqlite(path_).exec("DROP TABLE poses");
+  const std::string expected =
+      "run database '" + path_ + "' is not a curious run database (no table poses)";
+  EXPECT_EQ(one_line_error([&] { RunDatabase::open_for_reading(dir_); }), expected);
+  EXPECT_EQ(one_line_error([&] { RunDatabase::open_for_writing(dir_); }), expected);
+}
+
+int open_file_descriptors() {
+  int count = 0;
+  for ([[maybe_unused]] const auto& entry : fs::directory_iterator("/proc/self/fd")) ++count;
+  return count;
+}
+
+TEST_F(RunDatabaseTest, NothingIsLeftOpen) {
+  make_run(1);  // SQLite's first use opens what it keeps for the process
+  const int before = open_file_descriptors();
+  for (int i = 0; i < 3; ++i) {
+    {
+      RunDatabase writer = RunDatabase::open_for_writing(dir_);
+      writer.commit({row_of("b", i + 1)}, {}, {}, "b");
+      RunDatabase reader = RunDatabase::open_for_reading(dir_);
+      EXPECT_FALSE(reader.transitions().empty());
+      one_line_error([&] { RunDatabase::open_for_writing(dir_); });  // refused: in use
+    }
+    RawSqlite(path_).exec("PRAGMA user_version = 9");
+    one_line_error([&] { RunDatabase::open_for_writing(dir_); });  // refused: newer
+    one_line_error([&] { RunDatabase::open_for_reading(dir_); });
+    RawSqlite(path_).exec("PRAGMA user_version = 1");
+  }
+  EXPECT_EQ(open_file_descriptors(), before);
+}
+
 TEST_F(RunDatabaseTest, ANewerSchemaIsRefused) {
   make_run(1);
   RawSqlite(path_).exec("PRAGMA user_version = 2");
