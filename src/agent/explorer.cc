@@ -12,6 +12,20 @@ Explorer::Explorer(const StateSpace& space, uint64_t seed) : model_(space), rng_
 
 void Explorer::observe(int s, int a, int s_next) { model_.observe(s, a, s_next); }
 
+std::string Explorer::generator_state() const {
+  std::ostringstream out;
+  out << rng_;
+  return out.str();
+}
+
+void Explorer::restore_generator_state(const std::string& state) {
+  std::istringstream in(state);
+  std::mt19937_64 restored;
+  in >> restored;
+  if (!in) throw std::invalid_argument("not the state of an explorer's generator");
+  rng_ = restored;
+}
+
 CuriousExplorer::CuriousExplorer(const StateSpace& space, uint64_t seed,
                                  ValueIterationOptions options)
     : Explorer(space, seed), options_(options) {

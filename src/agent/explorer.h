@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <memory>
 #include <random>
+#include <sstream>
 #include <string>
 #include <string_view>
 
@@ -30,6 +31,12 @@ class Explorer {
 
   const TransitionModel& model() const { return model_; }
   const StateSpace& space() const { return model_.space(); }
+
+  // The generator's whole state, as text, for a checkpoint. The model is not in it: it is
+  // a function of the observations, which a resumed run replays through observe().
+  std::string generator_state() const;
+  // Throws std::invalid_argument for text that is not a generator's state.
+  void restore_generator_state(const std::string& state);
 
  protected:
   Explorer(const StateSpace& space, uint64_t seed);

@@ -20,6 +20,7 @@
 #include "experiments/figure_scripts.h"
 #include "experiments/graph_study.h"
 #include "experiments/physics_bench.h"
+#include "experiments/run_database.h"
 #include "experiments/world.h"
 #include "render/render_run.h"
 #include "spec/experiment_spec.h"
@@ -215,6 +216,7 @@ struct ExploreArgs {
   bool no_progress = false;
   bool until_covered = false;
   std::string reactive_config;
+  std::string resume;           // a run directory to continue
   CLI::App* command = nullptr;  // to ask which flags were given
 };
 
@@ -248,7 +250,14 @@ CLI::App* add_explore(CLI::App& app, ExploreArgs& args) {
       ->check(CLI::Range(0.0, 10.0));
   explore->add_option("--seed", args.seed, "random seed (robot noise and explorer choices)")
       ->check(kSeed);
-  explore->add_option("--out", args.out_dir, "run directory to write")->required();
+  auto* out = explore->add_option("--out", args.out_dir, "run directory to write");
+  explore
+      ->add_option("--resume", args.resume,
+                   "continue the run in DIR from its last checkpoint (to --transitions, if "
+                   "given, else to what it asked for)")
+      ->check(CLI::ExistingDirectory)
+      ->excludes(out)
+      ->excludes(experiment);
   explore->add_flag("--overwrite", args.overwrite, "replace a run already in --out");
   explore
       ->add_option("--samples", args.samples,
@@ -265,20 +274,22 @@ CLI::App* add_explore(CLI::App& app, ExploreArgs& args) {
   return explore;
 }
 
-// Stage 1: the spec, with --set and the usual flags applied to its tree, so that they are
-// checked like the file's own values. The flags override the spec only when given: their
-// defaults are the shipped specs' (curious, 4000 transitions, seed 1).
-spec::ExperimentSpec read_explore_spec(const ExploreArgs& args, const Common& common) {
+// The overrides the flags make in a spec's tree: every given flag, or (`only`) one of them.
+spec::SpecOverrides explore_overrides(const ExploreArgs& args, const char* only,
+                                      const Common& common) {
   spec::SpecOverrides overrides{{}, common.robots_dir};
-  for (const std::string& item : args.set) {
-    const auto eq = item.find('=');
-    if (eq == std::string::npos) {
-      throw std::invalid_argument("--set '" + item + "': expected KEY=VALUE");
+  auto given = [&](const char* flag) {
+    return args.command->count(flag) > 0 && (only == nullptr || std::string(only) == flag);
+  };
+  if (given("--set")) {
+    for (const std::string& item : args.set) {
+      const auto eq = item.find('=');
+      if (eq == std::string::npos) {
+        throw std::invalid_argument("--set '" + item + "': expected KEY=VALUE");
+      }
+      overrides.set.emplace_back(item.substr(0, eq), item.substr(eq + 1));
     }
-    overrides.set.emplace_back(item.substr(0, eq), item.substr(eq + 1));
   }
-  const CLI::App& command = *args.command;
-  auto given = [&](const char* flag) { return command.count(flag) > 0; };
   if (given("--explorer")) overrides.set.emplace_back("explorer.kind", args.explorer);
   if (given("--transitions")) {
     overrides.set.emplace_back("transitions", std::to_string(args.transitions));
@@ -288,19 +299,36 @@ spec::ExperimentSpec read_explore_spec(const ExploreArgs& args, const Common& co
   if (given("--imperfection")) {
     overrides.set.emplace_back("imperfection", spec::number_text(args.imperfection));
   }
-  if (args.until_covered) overrides.set.emplace_back("until_covered", "true");
-  auto spec = spec::load_experiment_spec(
-      args.spec.empty() ? spec::shipped_spec_path(args.experiment) : args.spec, overrides);
+  if (given("--until-covered")) overrides.set.emplace_back("until_covered", "true");
+  return overrides;
+}
+
+// The flags that apply to a spec once read (every given one, or `only`).
+void apply_flags_after_reading(spec::ExperimentSpec& spec, const ExploreArgs& args,
+                               const char* only = nullptr) {
+  auto given = [&](const char* flag) {
+    return args.command->count(flag) > 0 && (only == nullptr || std::string(only) == flag);
+  };
   if (given("--ties")) {
     for (auto& agent : spec.agents) agent.ties = agent::parse_tie_rule(args.ties);
   }
-  if (!args.samples.empty()) {
+  if (given("--samples")) {
     if (spec.agents.size() != 1) {
       throw std::invalid_argument("--samples applies to an experiment of one agent only");
     }
     spec.agents[0].samples_path = std::filesystem::absolute(args.samples).string();
   }
-  apply_reactive_config(spec, args.reactive_config);
+  if (given("--reactive-config")) apply_reactive_config(spec, args.reactive_config);
+}
+
+// Stage 1: the spec, with --set and the usual flags applied to its tree, so that they are
+// checked like the file's own values. The flags override the spec only when given: their
+// defaults are the shipped specs' (curious, 4000 transitions, seed 1).
+spec::ExperimentSpec read_explore_spec(const ExploreArgs& args, const Common& common) {
+  auto spec = spec::load_experiment_spec(
+      args.spec.empty() ? spec::shipped_spec_path(args.experiment) : args.spec,
+      explore_overrides(args, nullptr, common));
+  apply_flags_after_reading(spec, args);
   return spec;
 }
 
@@ -325,10 +353,75 @@ experiments::ExplorationOptions exploration_options(const spec::ExperimentSpec& 
 }
 
 // Stage 3: the rig, the events to count, the run; Ctrl-C ends it with the run written.
+// What a run database records about its run (docs/run-format.md, "meta").
+std::vector<std::pair<std::string, std::string>> run_meta(const spec::ExperimentSpec& spec,
+                                                          const experiments::Rig& rig) {
+  nlohmann::json agents = nlohmann::json::array(), joints = nlohmann::json::array(),
+                 reactive = nlohmann::json::object();
+  for (const auto& agent : spec.agents) agents.push_back(agent.name);
+  for (const auto& joint : rig.robot->joints()) joints.push_back(joint.name);
+  for (const auto& parameter : reactive::reactive_parameters()) {
+    reactive[parameter.key] = reactive::parameter_value(spec.world.reactive, parameter);
+  }
+  return {{"spec", spec::spec_to_yaml(spec)},
+          {"experiment", spec.name},
+          {"explorer", agent::explorer_name(spec.explorer)},
+          {"seed", std::to_string(spec.seed)},
+          {"tie_rule", agent::tie_rule_name(spec.agents[0].ties)},
+          {"transitions", std::to_string(spec.transitions)},
+          {"schedule", experiments::schedule_name(spec.schedule)},
+          {"until_covered", spec.until_covered ? "true" : "false"},
+          {"imperfection", spec::number_text(spec.world.imperfection)},
+          {"model_file", spec.world.robot.mjcf_path},
+          {"reactive_config", reactive.dump()},
+          {"agents", agents.dump()},
+          {"joints", joints.dump()},
+          {"software_version", CURIOUS_VERSION}};
+}
+
+// --resume DIR: the run's own spec, from its database. Only --transitions (to extend it)
+// and flags that change nothing in the result may be given; any other is refused, naming
+// it, unless it says what the run already is.
+spec::ExperimentSpec read_resume_spec(const ExploreArgs& args, const Common& common) {
+  const std::string stored = experiments::RunDatabase::open_for_reading(args.resume).meta("spec");
+  const std::string origin = args.resume + "/run.sqlite";
+  const spec::SpecOverrides none{{}, common.robots_dir};
+  spec::ExperimentSpec spec = spec::load_experiment_spec_text(stored, origin, none);
+  if (!args.spec.empty())
+    throw std::invalid_argument("--resume takes the run's own spec: drop --spec");
+  ExploreArgs given = args;
+  given.spec = "";
+  for (const char* flag : {"--explorer", "--seed", "--schedule", "--imperfection", "--ties",
+                           "--samples", "--reactive-config", "--set", "--until-covered"}) {
+    if (args.command->count(flag) == 0) continue;
+    // The flag alone over the stored spec: if it changes the spec, it contradicts the run.
+    spec::ExperimentSpec changed =
+        spec::load_experiment_spec_text(stored, origin, explore_overrides(args, flag, common));
+    apply_flags_after_reading(changed, args, flag);
+    if (spec::spec_to_yaml(changed) != spec::spec_to_yaml(spec)) {
+      throw std::invalid_argument(std::string("--resume: ") + flag + " contradicts the run in '" +
+                                  args.resume + "' (its settings are in its spec.yaml)");
+    }
+  }
+  if (args.command->count("--transitions")) spec.transitions = args.transitions;
+  return spec;
+}
+
 int run_explore_command(const ExploreArgs& args, const Common& common) {
-  const spec::ExperimentSpec spec = read_explore_spec(args, common);
-  const experiments::ExplorationOptions options = exploration_options(spec, args);
+  const bool resume = !args.resume.empty();
+  if (!resume && args.out_dir.empty()) {
+    throw std::invalid_argument("--out DIR is required (or --resume DIR to continue a run)");
+  }
+  const spec::ExperimentSpec spec =
+      resume ? read_resume_spec(args, common) : read_explore_spec(args, common);
   auto rig = experiments::make_rig(spec.world, spec.seed);
+  experiments::ExplorationOptions options = exploration_options(spec, args);
+  options.meta = run_meta(spec, rig);
+  if (resume) {
+    options.resume = true;
+    options.out_dir = args.resume;
+    options.overwrite = false;
+  }
   std::vector<std::string> agent_names;
   for (const auto& agent : spec.agents) agent_names.push_back(agent.name);
   std::unique_ptr<experiments::BodyEventObserver> events;
@@ -339,7 +432,10 @@ int run_explore_command(const ExploreArgs& args, const Common& common) {
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
   const auto result = experiments::run_exploration(rig, spec.agents, options, events.get());
-  print_exploration(result.summary, spec.events, args.out_dir);
+  if (resume) {
+    std::cout << "resumed after " << result.resumed_from << " committed transitions\n";
+  }
+  print_exploration(result.summary, spec.events, options.out_dir);
   return result.interrupted ? 130 : 0;
 }
 

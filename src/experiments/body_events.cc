@@ -1,5 +1,6 @@
 #include "experiments/body_events.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace curious::experiments {
@@ -51,13 +52,45 @@ void BodyEventObserver::on_tick(const reactive::ReactiveController& controller) 
   }
 }
 
-void BodyEventObserver::on_transition(int agent, int agent_transitions, int /*total*/) {
+TransitionEvents BodyEventObserver::on_transition(int agent, int agent_transitions, int /*total*/) {
+  TransitionEvents happened;
   for (size_t i = 0; i < events_.size(); ++i) {
     if (agent_[i] != agent) continue;
+    happened.emplace_back(events_[i].name, near_now_[i]);
     if (near_now_[i]) ++counts_[i];
     near_now_[i] = false;
     curves_[i].push_back({agent_transitions, counts_[i]});
   }
+  return happened;
+}
+
+void BodyEventObserver::replay_transition(int agent, int agent_transitions,
+                                          const TransitionEvents& events) {
+  for (size_t i = 0; i < events_.size(); ++i) {
+    if (agent_[i] != agent) continue;
+    const auto recorded = std::find_if(events.begin(), events.end(),
+                                       [&](const auto& e) { return e.first == events_[i].name; });
+    if (recorded == events.end()) {
+      throw std::runtime_error("a committed transition of agent " + std::to_string(agent) +
+                               " does not record event '" + events_[i].name + "'");
+    }
+    if (recorded->second) ++counts_[i];
+    curves_[i].push_back({agent_transitions, counts_[i]});
+  }
+}
+
+void BodyEventObserver::save_state(common::StateWriter& out) const {
+  out.tag("body_events");
+  out.put<std::uint64_t>(near_now_.size());
+  for (bool near : near_now_) out.put<int>(near ? 1 : 0);
+}
+
+void BodyEventObserver::restore_state(common::StateReader& in) {
+  in.expect("body_events");
+  if (in.get<std::uint64_t>() != near_now_.size()) {
+    throw common::StateError("checkpoint of another set of events");
+  }
+  for (size_t i = 0; i < near_now_.size(); ++i) near_now_[i] = in.get<int>() == 1;
 }
 
 void BodyEventObserver::add_to_summary(int agent, nlohmann::json& section) const {

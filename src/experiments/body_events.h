@@ -28,9 +28,14 @@ class BodyEventObserver : public RunObserver {
                     const std::vector<EventSpec>& events, const std::vector<std::string>& agents);
 
   void on_tick(const reactive::ReactiveController& controller) override;
-  void on_transition(int agent, int agent_transitions, int total_transitions) override;
+  // The agent's events and whether each happened in the transition that ended.
+  TransitionEvents on_transition(int agent, int agent_transitions, int total_transitions) override;
+  void replay_transition(int agent, int agent_transitions, const TransitionEvents& events) override;
   // Adds `name` (the count) and `name`_curve ([transition, count] after each transition).
   void add_to_summary(int agent, nlohmann::json& section) const override;
+  // Which events have happened in the transitions under way.
+  void save_state(common::StateWriter& out) const override;
+  void restore_state(common::StateReader& in) override;
 
   // The count of event `event` so far.
   int count(int event) const { return counts_.at(static_cast<size_t>(event)); }

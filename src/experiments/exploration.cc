@@ -4,7 +4,7 @@
 
 #include <chrono>
 #include <cstdio>
-#include <fstream>
+#include <filesystem>
 #include <iomanip>
 #include <optional>
 #include <set>
@@ -13,6 +13,7 @@
 
 #include "agent/model_io.h"
 #include "experiments/output_dir.h"
+#include "experiments/run_database.h"
 
 namespace curious::experiments {
 namespace {
@@ -22,11 +23,15 @@ bool is_snapshot(int transitions) {
   return transitions >= 1000 && transitions % 1000 == 0;
 }
 
-// Everything recorded about one agent during a run.
+// Everything recorded about one agent during a run. The counters follow from its
+// transitions, so a resumed run rebuilds them by replaying its committed rows.
 struct AgentRun {
   std::unique_ptr<PartAgent> agent;
   int state = 0, action = 0, goal = 0;
   double action_started_s = 0.0;
+  std::vector<double> start_deg;  // its part's joints when the action under way started
+  // Its transition ended and its next action is not started yet (the schedule decides).
+  bool pending_start = false;
   int transitions = 0;
   int settled = 0, timeouts = 0, deflected = 0;
   std::set<int> states_visited;
@@ -35,27 +40,10 @@ struct AgentRun {
   // Robot time since the run's start at which the agent made its last transition.
   std::optional<double> finished_s;
   nlohmann::json coverage = nlohmann::json::array();
-  std::ofstream transitions_csv;
-  std::ofstream rewards_csv;
-  std::string model_path;
+  std::string suffix;  // "_<agent>" with several agents
 
   bool finished() const { return finished_s.has_value(); }
-
-  void write_reward_snapshot() {
-    const auto rewards = agent->explorer().model().rewards();
-    for (size_t sa = 0; sa < rewards.size(); ++sa) {
-      rewards_csv << transitions << ',' << sa << ',' << std::setprecision(10) << rewards[sa]
-                  << '\n';
-    }
-    rewards_csv.flush();
-  }
 };
-
-std::ofstream open_for_writing(const std::string& path) {
-  std::ofstream out(path, std::ios::trunc);
-  if (!out) throw std::runtime_error("cannot write '" + path + "'");
-  return out;
-}
 
 void draw_progress(int done, int total, double wall_s) {
   const int width = 40;
@@ -91,79 +79,78 @@ std::vector<AgentRun> make_agent_runs(const reactive::ReactiveController& contro
     runs[i].agent =
         std::make_unique<PartAgent>(spec.name, controller, spec.part, spec.learned_joints, space,
                                     options.explorer, seed, options.value_iteration);
+    runs[i].suffix = specs.size() > 1 ? "_" + spec.name : "";
   }
   return runs;
 }
 
-// Stage 2: the per-agent files, with their headers and the first reward snapshot.
-void open_agent_files(std::vector<AgentRun>& runs, const ExplorationOptions& options) {
-  for (AgentRun& run : runs) {
-    const std::string suffix = runs.size() > 1 ? "_" + run.agent->name() : "";
-    run.transitions_csv = open_for_writing(options.out_dir + "/transitions" + suffix + ".csv");
-    run.transitions_csv
-        << "transition,state,action,goal,next_state,start_robot_s,duration_s,end,reward\n";
-    run.rewards_csv = open_for_writing(options.out_dir + "/rewards" + suffix + ".csv");
-    run.rewards_csv << "transition,sa,reward\n";
-    run.model_path = options.out_dir + "/model" + suffix + ".json";
-    run.write_reward_snapshot();
-  }
+RewardSnapshot reward_snapshot(const AgentRun& run) {
+  const auto rewards = run.agent->explorer().model().rewards();
+  return {run.agent->name(), run.transitions, {rewards.begin(), rewards.end()}};
 }
 
-// The robot's pose once per interval of robot time, for pictures of the run (Figure 8).
+// The robot's pose once per interval of robot time, for pictures of the run (Figure 8),
+// kept until the next commit takes them.
 class PoseRecorder {
  public:
-  PoseRecorder(const reactive::ReactiveController& controller, const std::string& path,
-               double interval_s)
-      : controller_(controller), out_(open_for_writing(path)), interval_s_(interval_s) {
-    out_ << "robot_s";
-    for (const auto& spec : controller.robot().joints()) out_ << ',' << spec.name;
-    out_ << '\n' << std::fixed << std::setprecision(2);
-    next_s_ = controller.robot().time_s();
-  }
+  PoseRecorder(const reactive::ReactiveController& controller, double interval_s)
+      : controller_(controller), interval_s_(interval_s), next_s_(controller.robot().time_s()) {}
 
   void record() {
     const double now = controller_.robot().time_s();
     if (now + 1e-9 < next_s_) return;
     next_s_ += interval_s_;
-    out_ << now;
-    for (double q : controller_.positions_deg()) out_ << ',' << q;
-    out_ << '\n';
+    pending_.push_back(
+        {now, {controller_.positions_deg().begin(), controller_.positions_deg().end()}});
   }
-
-  void flush() { out_.flush(); }
+  std::vector<PoseRow> take() { return std::exchange(pending_, {}); }
+  double next_s() const { return next_s_; }
+  void set_next_s(double next_s) { next_s_ = next_s; }
 
  private:
   const reactive::ReactiveController& controller_;
-  std::ofstream out_;
   double interval_s_;
-  double next_s_ = 0.0;
+  double next_s_;
+  std::vector<PoseRow> pending_;
 };
 
-// Stage 3, per ended action: the observation (s, a, s') and everything counted about it.
-void record_transition(AgentRun& run, const reactive::ActionOutcome& outcome) {
+// An observation (s, a, s') and everything counted about it; the same for a transition
+// that just ended and for one a resumed run replays. Returns the reward R(s, a) after it.
+double apply_transition(AgentRun& run, int state, int action, int goal, int next_state,
+                        bool settled) {
   agent::Explorer& explorer = run.agent->explorer();
-  const int next_state = run.agent->state_of_part(outcome.final_deg);
-  explorer.observe(run.state, run.action, next_state);
+  explorer.observe(state, action, next_state);
   ++run.transitions;
-  const bool settled = outcome.end == reactive::ActionEnd::kSettled;
   settled ? ++run.settled : ++run.timeouts;
-  if (next_state != run.goal) ++run.deflected;
-  if (explorer.model().tries(run.state, run.action) == 1) ++run.state_actions_tried;
+  if (next_state != goal) ++run.deflected;
+  if (explorer.model().tries(state, action) == 1) ++run.state_actions_tried;
   run.states_visited.insert(next_state);
   if (!run.first_full_coverage && run.state_actions_tried == explorer.space().num_state_actions()) {
     run.first_full_coverage = run.transitions;
   }
   run.coverage.push_back(
       {run.transitions, static_cast<int>(run.states_visited.size()), run.state_actions_tried});
-  run.transitions_csv << run.transitions << ',' << run.state << ',' << run.action << ',' << run.goal
-                      << ',' << next_state << ',' << std::fixed << std::setprecision(3)
-                      << run.action_started_s << ',' << outcome.duration_s << ','
-                      << (settled ? "settled" : "timeout") << ',' << std::defaultfloat
-                      << std::setprecision(10) << explorer.model().reward(run.state, run.action)
-                      << '\n';
-  if (run.transitions % 100 == 0) run.transitions_csv.flush();
-  if (is_snapshot(run.transitions)) run.write_reward_snapshot();
   run.state = next_state;
+  return explorer.model().reward(state, action);
+}
+
+// Stage 3, per ended action: the observation and the row that records it.
+TransitionRow record_transition(AgentRun& run, const reactive::ActionOutcome& outcome) {
+  TransitionRow row;
+  row.agent = run.agent->name();
+  row.state = run.state;
+  row.action = run.action;
+  row.goal = run.goal;
+  row.outcome = run.agent->state_of_part(outcome.final_deg);
+  const bool settled = outcome.end == reactive::ActionEnd::kSettled;
+  row.ending = settled ? "settled" : "timeout";
+  row.start_robot_s = run.action_started_s;
+  row.duration_s = outcome.duration_s;
+  row.start_deg = run.start_deg;
+  row.final_deg = outcome.final_deg;
+  row.reward = apply_transition(run, row.state, row.action, row.goal, row.outcome, settled);
+  row.n = run.transitions;
+  return row;
 }
 
 nlohmann::json graph_json(const agent::StateSpace& space) {
@@ -174,10 +161,54 @@ nlohmann::json graph_json(const agent::StateSpace& space) {
           {"without_reverse", shape.without_reverse}};
 }
 
-// Stage 4: one agent's model file and its section of summary.json.
-nlohmann::json finish_agent(AgentRun& run, const Rig& rig, const ExplorationOptions& options) {
-  if (!is_snapshot(run.transitions)) run.write_reward_snapshot();
-  run.transitions_csv.flush();
+// The text of the CSV exports, formatted as the run directories always had them.
+std::string transitions_csv(const std::vector<TransitionRow>& rows) {
+  std::ostringstream out;
+  out << "transition,state,action,goal,next_state,start_robot_s,duration_s,end,reward\n";
+  for (const TransitionRow& row : rows) {
+    out << row.n << ',' << row.state << ',' << row.action << ',' << row.goal << ',' << row.outcome
+        << ',' << std::fixed << std::setprecision(3) << row.start_robot_s << ',' << row.duration_s
+        << ',' << row.ending << ',' << std::defaultfloat << std::setprecision(10) << row.reward
+        << '\n';
+  }
+  return out.str();
+}
+
+std::string rewards_csv(const std::vector<RewardSnapshot>& snapshots) {
+  std::ostringstream out;
+  out << "transition,sa,reward\n" << std::setprecision(10);
+  for (const RewardSnapshot& snapshot : snapshots) {
+    for (size_t sa = 0; sa < snapshot.rewards.size(); ++sa) {
+      out << snapshot.n << ',' << sa << ',' << snapshot.rewards[sa] << '\n';
+    }
+  }
+  return out.str();
+}
+
+std::string poses_csv(const reactive::ReactiveController& controller,
+                      const std::vector<PoseRow>& poses) {
+  std::ostringstream out;
+  out << "robot_s";
+  for (const auto& spec : controller.robot().joints()) out << ',' << spec.name;
+  out << '\n' << std::fixed << std::setprecision(2);
+  for (const PoseRow& pose : poses) {
+    out << pose.robot_s;
+    for (double q : pose.q_deg) out << ',' << q;
+    out << '\n';
+  }
+  return out.str();
+}
+
+// Stage 4: one agent's model file, its CSV exports, and its section of summary.json, all
+// from what the database holds (and the model it implies).
+nlohmann::json finish_agent(AgentRun& run, const Rig& rig, const ExplorationOptions& options,
+                            const RunDatabase& database) {
+  const std::string dir = options.out_dir + "/";
+  std::vector<RewardSnapshot> snapshots = database.reward_snapshots(run.agent->name());
+  if (!is_snapshot(run.transitions)) snapshots.push_back(reward_snapshot(run));
+  write_file_atomically(dir + "rewards" + run.suffix + ".csv", rewards_csv(snapshots));
+  write_file_atomically(dir + "transitions" + run.suffix + ".csv",
+                        transitions_csv(database.transitions(run.agent->name())));
   const agent::TransitionModel& model = run.agent->explorer().model();
   nlohmann::json metadata = run.agent->metadata();
   metadata["experiment"] = options.experiment;
@@ -185,7 +216,7 @@ nlohmann::json finish_agent(AgentRun& run, const Rig& rig, const ExplorationOpti
   metadata["seed"] = options.seed;
   metadata["scene"] = rig.world.scene.name;
   metadata["imperfection"] = rig.world.imperfection;
-  agent::save_model(run.model_path, run.agent->name(), model, metadata);
+  agent::save_model(dir + "model" + run.suffix + ".json", run.agent->name(), model, metadata);
 
   nlohmann::json section;
   section["agent"] = run.agent->name();
@@ -234,42 +265,155 @@ std::uint64_t explorer_seed_for_run(std::uint64_t seed, int agent) {
 
 namespace {
 
+// --- checkpoints -------------------------------------------------------------------------
+//
+// What a resume needs at a commit that the committed rows do not give: the robot's and the
+// reactive layer's whole state, every explorer's generator, each agent's action under way
+// (its state, action, goal, start time and start pose), whether it waits to start its next
+// one, when it finished, where the pose recorder is, and the observer's state. The learned
+// models and every counter are the committed transitions replayed (apply_transition).
+
+constexpr int kCheckpointVersion = 1;
+
+std::string make_checkpoint(const reactive::ReactiveController& controller,
+                            const std::vector<AgentRun>& runs, const PoseRecorder& poses,
+                            const RunObserver* observer) {
+  common::StateWriter out;
+  out.tag("exploration");
+  out.put<int>(kCheckpointVersion);
+  common::StateWriter robot;
+  const bool physics = controller.robot().save_state(robot);
+  out.put<int>(physics ? 1 : 0);
+  if (physics) {
+    out.put(robot.data());
+    controller.save_state(out);
+  }
+  out.put<std::uint64_t>(runs.size());
+  for (const AgentRun& run : runs) {
+    out.put(run.agent->explorer().generator_state());
+    out.put<int>(run.state);
+    out.put<int>(run.action);
+    out.put<int>(run.goal);
+    out.put(run.action_started_s);
+    out.put(run.start_deg);
+    out.put<int>(run.pending_start ? 1 : 0);
+    out.put<int>(run.finished_s ? 1 : 0);
+    out.put(run.finished_s.value_or(0.0));
+  }
+  out.put(poses.next_s());
+  common::StateWriter observed;
+  if (observer) observer->save_state(observed);
+  out.put(observed.data());
+  return out.data();
+}
+
+// Puts the run back where the checkpoint was taken. The agents' models and counters must
+// already hold the committed transitions. A robot that cannot restore its state (real
+// hardware) continues from where it is: every agent starts afresh from its current state.
+void restore_checkpoint(const std::string& checkpoint, reactive::ReactiveController& controller,
+                        std::vector<AgentRun>& runs, PoseRecorder& poses, RunObserver* observer) {
+  common::StateReader in(checkpoint);
+  in.expect("exploration");
+  if (in.get<int>() != kCheckpointVersion) {
+    throw common::StateError("checkpoint of another version of this program");
+  }
+  const bool physics = in.get<int>() == 1;
+  const bool restored = physics && [&] {
+    const std::string robot_state = in.get_string();
+    common::StateWriter probe;
+    if (!controller.robot().save_state(probe)) return false;
+    common::StateReader robot_in(robot_state);
+    controller.robot().restore_state(robot_in);
+    controller.restore_state(in);
+    return true;
+  }();
+  if (in.get<std::uint64_t>() != runs.size()) {
+    throw common::StateError("checkpoint of another set of agents");
+  }
+  for (AgentRun& run : runs) {
+    run.agent->explorer().restore_generator_state(in.get_string());
+    run.state = in.get<int>();
+    run.action = in.get<int>();
+    run.goal = in.get<int>();
+    run.action_started_s = in.get<double>();
+    run.start_deg = in.get_vector<double>();
+    run.pending_start = in.get<int>() == 1;
+    const bool finished = in.get<int>() == 1;
+    const double finished_s = in.get<double>();
+    if (finished) run.finished_s = finished_s;
+  }
+  poses.set_next_s(in.get<double>());
+  const std::string observed = in.get_string();
+  if (observer) {
+    common::StateReader observer_in(observed);
+    observer->restore_state(observer_in);
+  }
+  if (!restored) {
+    for (AgentRun& run : runs) {
+      run.state = run.agent->state_of_robot(controller.positions_deg());
+      run.pending_start = !run.finished();
+    }
+  }
+}
+
+// --- the run -----------------------------------------------------------------------------
+
 // The agent's next action from where its part is now, started on the controller.
 void start_next(reactive::ReactiveController& controller, AgentRun& run) {
   agent::Explorer& explorer = run.agent->explorer();
   run.action = explorer.choose_action(run.state);
   run.goal = explorer.space().goal(run.state, run.action);
   run.action_started_s = controller.robot().time_s();
+  run.start_deg.clear();
+  for (int joint : controller.part_joints(run.agent->part())) {
+    run.start_deg.push_back(controller.positions_deg()[static_cast<size_t>(joint)]);
+  }
+  run.pending_start = false;
   controller.start_action(run.agent->part(), run.agent->attractor_for(run.goal));
+}
+
+// After a commit, the schedule starts the agents that wait: async, each as soon as its own
+// transition is committed; lockstep, all together once no part's action is running.
+void start_pending(reactive::ReactiveController& controller, std::vector<AgentRun>& runs,
+                   Schedule schedule) {
+  if (schedule == Schedule::kLockstep) {
+    for (const AgentRun& run : runs) {
+      if (controller.action_running(run.agent->part())) return;
+    }
+    for (AgentRun& run : runs) {
+      if (!run.finished()) run.pending_start = true;
+    }
+  }
+  for (AgentRun& run : runs) {
+    if (run.pending_start && !run.finished()) start_next(controller, run);
+  }
 }
 
 // How the control loop ended.
 struct LoopEnd {
-  int transitions = 0;  // of all agents
+  int transitions = 0;  // of all agents, the resumed run's earlier ones included
   bool interrupted = false;
 };
 
-// Stage 3: the control loop. Every tick, ended actions become transitions; an agent done
-// with its transitions holds its part; the schedule says when the others start again.
+// An agent is done with its N transitions, or (until_covered) at its first full coverage.
+bool done(const AgentRun& run, const ExplorationOptions& options) {
+  return run.transitions >= options.transitions ||
+         (options.until_covered && run.first_full_coverage.has_value());
+}
+
+// Stage 3: the control loop. Every tick, ended actions become transitions; they are
+// committed with a checkpoint before any agent chooses again; an agent done with its
+// transitions holds its part; the schedule says when the others start again.
 LoopEnd run_loop(reactive::ReactiveController& controller, std::vector<AgentRun>& runs,
-                 const ExplorationOptions& options, RunObserver* observer,
+                 RunDatabase& database, PoseRecorder& poses, const ExplorationOptions& options,
+                 RunObserver* observer, double robot_start_s, int transitions_before,
                  const std::function<double()>& wall_seconds) {
-  const double robot_start_s = controller.robot().time_s();
-  // An agent is done with its N transitions, or (until_covered) at its first full coverage.
-  auto done = [&](const AgentRun& run) {
-    return run.transitions >= options.transitions ||
-           (options.until_covered && run.first_full_coverage.has_value());
-  };
-  for (AgentRun& run : runs) {
-    run.state = run.agent->state_of_robot(controller.positions_deg());
-    run.states_visited.insert(run.state);
-    start_next(controller, run);
-  }
-  PoseRecorder poses(controller, options.out_dir + "/poses.csv", options.pose_interval_s);
   const int all_transitions = options.transitions * static_cast<int>(runs.size());
   const int progress_step = std::max(1, all_transitions / 200);
-  LoopEnd end;
+  LoopEnd end{transitions_before, false};
   int finished = 0;
+  for (const AgentRun& run : runs) finished += run.finished() ? 1 : 0;
+  start_pending(controller, runs, options.schedule);
   while (finished < static_cast<int>(runs.size())) {
     if (options.stop && options.stop->load()) {
       end.interrupted = true;
@@ -278,37 +422,34 @@ LoopEnd run_loop(reactive::ReactiveController& controller, std::vector<AgentRun>
     const auto ended = controller.tick();
     poses.record();
     if (observer) observer->on_tick(controller);
+    if (ended.empty()) continue;
+    std::vector<TransitionRow> rows;
+    std::vector<RewardSnapshot> snapshots;
     for (const reactive::ActionOutcome& outcome : ended) {
       size_t index = 0;
       while (runs[index].agent->part() != outcome.part) ++index;
       AgentRun& run = runs[index];
-      record_transition(run, outcome);
+      rows.push_back(record_transition(run, outcome));
       ++end.transitions;
-      if (observer)
-        observer->on_transition(static_cast<int>(index), run.transitions, end.transitions);
+      if (observer) {
+        rows.back().events =
+            observer->on_transition(static_cast<int>(index), run.transitions, end.transitions);
+      }
+      if (is_snapshot(run.transitions)) snapshots.push_back(reward_snapshot(run));
       if (options.progress &&
           (end.transitions % progress_step == 0 || end.transitions == all_transitions)) {
         draw_progress(end.transitions, all_transitions, wall_seconds());
       }
-      if (done(run)) {
+      run.pending_start = true;
+      if (done(run, options)) {
         run.finished_s = controller.robot().time_s() - robot_start_s;
         controller.hold_part(run.agent->part());
         ++finished;
-      } else if (options.schedule == Schedule::kAsync) {
-        start_next(controller, run);
       }
     }
-    if (options.schedule == Schedule::kLockstep) {
-      bool any_running = false;
-      for (const AgentRun& run : runs) {
-        any_running = any_running || controller.action_running(run.agent->part());
-      }
-      if (!any_running) {
-        for (AgentRun& run : runs) {
-          if (!run.finished()) start_next(controller, run);
-        }
-      }
-    }
+    database.commit(rows, snapshots, poses.take(),
+                    make_checkpoint(controller, runs, poses, observer));
+    start_pending(controller, runs, options.schedule);
   }
   if (options.progress) {
     // A run that ends early (until_covered) or is stopped still ends the bar's line.
@@ -317,7 +458,8 @@ LoopEnd run_loop(reactive::ReactiveController& controller, std::vector<AgentRun>
     else if (end.transitions < all_transitions)
       std::fprintf(stderr, "\n");
   }
-  poses.flush();
+  // Poses since the last transition, and where the recorder is, for a later resume.
+  database.commit({}, {}, poses.take(), make_checkpoint(controller, runs, poses, observer));
   return end;
 }
 
@@ -357,6 +499,59 @@ nlohmann::json run_summary(const Rig& rig, const std::vector<AgentSpec>& specs,
   return summary;
 }
 
+// Stage 2 of a new run: the directory, the database with the run's meta, the first reward
+// snapshots and a checkpoint before anything moved, and the extra files.
+RunDatabase create_run(const reactive::ReactiveController& controller, std::vector<AgentRun>& runs,
+                       const PoseRecorder& poses, const ExplorationOptions& options,
+                       const RunObserver* observer) {
+  prepare_run_directory(options.out_dir, options.overwrite);
+  RunDatabase database = RunDatabase::create(options.out_dir, options.meta);
+  for (const auto& [name, contents] : options.extra_files) {
+    write_file_atomically(options.out_dir + "/" + name, contents);
+  }
+  std::vector<RewardSnapshot> snapshots;
+  for (AgentRun& run : runs) {
+    run.state = run.agent->state_of_robot(controller.positions_deg());
+    run.states_visited.insert(run.state);
+    run.pending_start = true;
+    snapshots.push_back(reward_snapshot(run));
+  }
+  database.commit({}, snapshots, {}, make_checkpoint(controller, runs, poses, observer));
+  return database;
+}
+
+// Stage 2 of a resumed run: the committed transitions replayed into the agents (models,
+// counters, the observer's counts), then the last checkpoint. Returns how many there were.
+int replay_run(RunDatabase& database, reactive::ReactiveController& controller,
+               std::vector<AgentRun>& runs, PoseRecorder& poses, RunObserver* observer) {
+  int replayed = 0;
+  for (size_t i = 0; i < runs.size(); ++i) {
+    AgentRun& run = runs[i];
+    run.state = run.agent->state_of_robot(controller.positions_deg());
+    run.states_visited.insert(run.state);
+    for (const TransitionRow& row : database.transitions(run.agent->name())) {
+      if (row.n != run.transitions + 1 || row.state != run.state) {
+        throw RunDatabaseError("run database '" + database.path() + "': transition " +
+                               std::to_string(row.n) + " of agent '" + row.agent +
+                               "' does not follow the one before it");
+      }
+      apply_transition(run, row.state, row.action, row.goal, row.outcome, row.ending == "settled");
+      if (observer) observer->replay_transition(static_cast<int>(i), run.transitions, row.events);
+      ++replayed;
+    }
+  }
+  const std::optional<std::string> checkpoint = database.checkpoint();
+  if (!checkpoint) {
+    throw RunDatabaseError("run database '" + database.path() + "' holds no checkpoint");
+  }
+  try {
+    restore_checkpoint(*checkpoint, controller, runs, poses, observer);
+  } catch (const common::StateError& e) {
+    throw RunDatabaseError("run database '" + database.path() + "': " + e.what());
+  }
+  return replayed;
+}
+
 }  // namespace
 
 ExplorationResult run_exploration(Rig& rig, const std::vector<AgentSpec>& specs,
@@ -365,29 +560,55 @@ ExplorationResult run_exploration(Rig& rig, const std::vector<AgentSpec>& specs,
   if (specs.empty()) throw std::invalid_argument("an exploration needs at least one agent");
   reactive::ReactiveController& controller = *rig.controller;
   std::vector<AgentRun> runs = make_agent_runs(controller, specs, options);
-  prepare_run_directory(options.out_dir, options.overwrite);
-  for (const auto& [name, contents] : options.extra_files) {
-    write_file_atomically(options.out_dir + "/" + name, contents);
-  }
-  open_agent_files(runs, options);
+  // Robot time is counted from the run's start: a new rig's, also when resuming.
+  const double robot_start_s = controller.robot().time_s();
+  PoseRecorder poses(controller, options.pose_interval_s);
+  int before = 0;
+  const bool view = !options.view_of.empty();
+  RunDatabase database = [&] {
+    if (view) {
+      RunDatabase opened = RunDatabase::open_for_reading(options.view_of);
+      before = replay_run(opened, controller, runs, poses, observer);
+      return opened;
+    }
+    if (!options.resume) return create_run(controller, runs, poses, options, observer);
+    RunDatabase opened = RunDatabase::open_for_writing(options.out_dir);
+    for (const auto& [key, value] : options.meta) opened.set_meta(key, value);
+    for (const auto& [name, contents] : options.extra_files) {
+      write_file_atomically(options.out_dir + "/" + name, contents);
+    }
+    // Until it ends again, the directory holds a partial run.
+    std::filesystem::remove(options.out_dir + "/summary.json");
+    before = replay_run(opened, controller, runs, poses, observer);
+    // An agent that was done may have more to do now (a larger --transitions).
+    for (AgentRun& run : runs) {
+      if (run.finished() && !done(run, options)) {
+        run.finished_s.reset();
+        run.pending_start = true;
+      }
+    }
+    return opened;
+  }();
 
   const auto wall_start = std::chrono::steady_clock::now();
-  const double robot_start_s = controller.robot().time_s();
   auto wall_seconds = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   };
-  const LoopEnd end = run_loop(controller, runs, options, observer, wall_seconds);
+  const LoopEnd end = view ? LoopEnd{before, true}
+                           : run_loop(controller, runs, database, poses, options, observer,
+                                      robot_start_s, before, wall_seconds);
 
   nlohmann::json agents = nlohmann::json::object();
   for (size_t i = 0; i < runs.size(); ++i) {
-    nlohmann::json section = finish_agent(runs[i], rig, options);
+    nlohmann::json section = finish_agent(runs[i], rig, options, database);
     if (observer) observer->add_to_summary(static_cast<int>(i), section);
     agents[runs[i].agent->name()] = section;
   }
+  write_file_atomically(options.out_dir + "/poses.csv", poses_csv(controller, database.poses()));
   const nlohmann::json summary = run_summary(rig, specs, runs, agents, options, end, wall_seconds(),
                                              controller.robot().time_s() - robot_start_s);
   write_file_atomically(options.out_dir + "/summary.json", summary.dump(1) + "\n");
-  return {summary, end.interrupted};
+  return {summary, end.interrupted, before};
 }
 
 }  // namespace curious::experiments

@@ -4,7 +4,8 @@
 // action is the schedule (Schedule). Each agent makes its own number of transitions; one
 // that has made them holds its part still, and the run ends when all have.
 //
-// A run directory receives, per agent (suffix "_<agent>" when there are several):
+// A run directory holds run.sqlite, the run database (docs/run-format.md), and, written from
+// it at the end, per agent (suffix "_<agent>" when there are several):
 //   transitions.csv   transition,state,action,goal,next_state,start_robot_s,duration_s,end,reward
 //   rewards.csv       transition,sa,reward: the intrinsic reward of every state-action at
 //                     snapshots 0, 250, 500, 1000, 2000, 3000, ... of that agent's transitions
@@ -21,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "common/state_buffer.h"
 #include "experiments/part_agent.h"
 #include "experiments/world.h"
 
@@ -42,16 +44,29 @@ struct AgentSpec {
   agent::TieRule ties = agent::TieRule::kRandom;
 };
 
+// Events that happened during a transition (name, happened), as its row records them.
+using TransitionEvents = std::vector<std::pair<std::string, bool>>;
+
 // Watches a run tick by tick, for measures an experiment adds (near-table events, say).
+// Its state is part of the run's checkpoints: a resumed run replays the committed
+// transitions' events into it and restores what was under way.
 class RunObserver {
  public:
   virtual ~RunObserver() = default;
   // After every control tick, with the agents whose transitions are under way.
   virtual void on_tick(const reactive::ReactiveController& controller) = 0;
-  // When agent `agent` ends a transition (its count of transitions so far given).
-  virtual void on_transition(int agent, int agent_transitions, int total_transitions) = 0;
+  // When agent `agent` ends a transition (its count of transitions so far given): the
+  // transition's events, for its row.
+  virtual TransitionEvents on_transition(int agent, int agent_transitions,
+                                         int total_transitions) = 0;
+  // A committed transition of a resumed run, with the events its row recorded.
+  virtual void replay_transition(int agent, int agent_transitions,
+                                 const TransitionEvents& events) = 0;
   // Adds the observer's fields to the agent's section of summary.json.
   virtual void add_to_summary(int agent, nlohmann::json& section) const = 0;
+  // What is under way between transitions.
+  virtual void save_state(common::StateWriter& out) const = 0;
+  virtual void restore_state(common::StateReader& in) = 0;
 };
 
 // When agents start their actions, with several agents.
@@ -94,15 +109,31 @@ struct ExplorationOptions {
   // Files written into the run directory with the others (name, contents): the filled
   // spec the run was made from, say.
   std::vector<std::pair<std::string, std::string>> extra_files = {};
+  // The run's configuration for the run database's meta table (key, value), written when
+  // the run is created.
+  std::vector<std::pair<std::string, std::string>> meta = {};
+  // Continue the run in out_dir from its database's last checkpoint, to `transitions` per
+  // agent, instead of starting a new one (run_database.h; docs/run-format.md). The meta
+  // above then replaces the stored values (a larger `transitions`).
+  bool resume = false;
+  // Neither run nor resume: read the run database in `view_of` (read-only, beside a run
+  // that may be going on) and write into out_dir the files a finished run would have, from
+  // the transitions committed so far. For reports of a run in progress.
+  std::string view_of = {};
 };
 
 struct ExplorationResult {
   nlohmann::json summary;
   bool interrupted = false;
+  int resumed_from = 0;  // with resume: the transitions (of all agents) already committed
 };
 
-// Runs the agents on `rig` and writes the run directory. Throws std::runtime_error for
-// an unusable output directory (before anything moves).
+// Runs the agents on `rig` and writes the run directory. Every ended action is committed
+// to the run database (run.sqlite) with a checkpoint before its agent chooses the next
+// one; summary.json, the models and the CSV exports are written from it at the end. With
+// options.resume the run continues from its last checkpoint and ends as it would have
+// without the interruption. Throws std::runtime_error for an unusable output directory or
+// database (before anything moves).
 ExplorationResult run_exploration(Rig& rig, const std::vector<AgentSpec>& agents,
                                   const ExplorationOptions& options,
                                   RunObserver* observer = nullptr);

@@ -1,5 +1,7 @@
 #include "experiments/output_dir.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -19,8 +21,19 @@ bool is_run_file(const fs::path& file) {
   const std::string name = file.filename().string();
   auto starts = [&](const char* prefix) { return name.rfind(prefix, 0) == 0; };
   const std::string ext = file.extension().string();
-  return name == "poses.csv" || (ext == ".json" && starts("model")) ||
+  return name == "poses.csv" || name == "spec.yaml" || starts("run.sqlite") ||
+         (ext == ".json" && starts("model")) ||
          (ext == ".csv" && (starts("transitions") || starts("rewards")));
+}
+
+// Whether another process holds the run's lock (run_database.h): a running run is never
+// removed under it.
+bool in_use(const fs::path& dir) {
+  const int fd = open((dir / "run.lock").c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;
+  const bool held = flock(fd, LOCK_EX | LOCK_NB) != 0;
+  close(fd);
+  return held;
 }
 
 void remove_previous_run(const fs::path& dir) {
@@ -47,6 +60,16 @@ void prepare_run_directory(const std::string& dir, bool overwrite) {
       throw std::runtime_error("output directory '" + dir +
                                "' already holds a run (summary.json); choose another --out "
                                "or pass --overwrite");
+    }
+    if (fs::exists(path / "run.sqlite") && !overwrite) {
+      throw std::runtime_error("output directory '" + dir +
+                               "' holds a partial run (run.sqlite, no summary.json): continue it "
+                               "with --resume " +
+                               dir + ", or pass --overwrite to replace it");
+    }
+    if (overwrite && in_use(path)) {
+      throw std::runtime_error("output directory '" + dir +
+                               "' holds a run in use by another process; it is not replaced");
     }
     if (overwrite && access(dir.c_str(), W_OK | X_OK) == 0) remove_previous_run(path);
   } else {

@@ -6,7 +6,9 @@
 namespace curious::experiments {
 
 // Makes `dir` ready to receive a run: creates it if its parent exists, refuses one that
-// already holds a run (a summary.json) unless `overwrite`, and checks it is writable.
+// already holds a run (a summary.json) or a partial one (a run.sqlite: it names --resume)
+// unless `overwrite`, never replaces a run another process is writing, and checks it is
+// writable.
 // Throws std::runtime_error with a one-line message naming the directory.
 void prepare_run_directory(const std::string& dir, bool overwrite);
 

@@ -329,6 +329,73 @@ std::vector<ActionOutcome> ReactiveController::tick() {
   return ended;
 }
 
+namespace {
+
+void put_names(common::StateWriter& out, const std::set<std::string>& names) {
+  out.put<std::uint64_t>(names.size());
+  for (const auto& name : names) out.put(name);
+}
+
+std::set<std::string> get_names(common::StateReader& in) {
+  std::set<std::string> names;
+  const auto count = in.get<std::uint64_t>();
+  for (std::uint64_t i = 0; i < count; ++i) names.insert(in.get_string());
+  return names;
+}
+
+}  // namespace
+
+void ReactiveController::save_state(common::StateWriter& out) const {
+  out.tag("reactive_controller");
+  out.put(q_);
+  out.put(v_);
+  out.put(a_);
+  out.put(hold_deg_);
+  out.put<std::uint64_t>(parts_.size());
+  for (const Part& part : parts_) {
+    out.put(part.attractor_deg);
+    out.put<int>(part.running ? 1 : 0);
+    const ActionOutcome& o = part.outcome;
+    out.put<int>(o.part);
+    out.put<int>(o.end == ActionEnd::kSettled ? 0 : 1);
+    out.put(o.attractor_deg);
+    out.put(o.final_deg);
+    out.put(o.started_s);
+    out.put(o.duration_s);
+    put_names(out, o.joint_limits);
+    put_names(out, o.constraints);
+    put_names(out, o.fields);
+  }
+}
+
+void ReactiveController::restore_state(common::StateReader& in) {
+  in.expect("reactive_controller");
+  const std::size_t n = q_.size();
+  q_ = in.get_vector<double>(n, "joints");
+  v_ = in.get_vector<double>(n, "joints");
+  a_ = in.get_vector<double>(n, "joints");
+  hold_deg_ = in.get_vector<double>(hold_deg_.size(), "held joints");
+  if (in.get<std::uint64_t>() != parts_.size()) {
+    throw common::StateError("checkpoint of another set of body parts");
+  }
+  for (Part& part : parts_) {
+    part.attractor_deg = in.get_vector<double>(part.joints.size(), "joints of a part");
+    part.running = in.get<int>() == 1;
+    ActionOutcome& o = part.outcome;
+    o.part = in.get<int>();
+    o.end = in.get<int>() == 0 ? ActionEnd::kSettled : ActionEnd::kTimedOut;
+    o.attractor_deg = in.get_vector<double>();
+    o.final_deg = in.get_vector<double>();
+    o.started_s = in.get<double>();
+    o.duration_s = in.get<double>();
+    o.joint_limits = get_names(in);
+    o.constraints = get_names(in);
+    o.fields = get_names(in);
+  }
+  // The geometric model follows the readings, as after the tick the checkpoint was taken.
+  geometry_->set_positions(q_);
+}
+
 ActionOutcome ReactiveController::run_action(int part, std::span<const double> attractor_deg,
                                              std::vector<ActionOutcome>* others) {
   start_action(part, attractor_deg);

@@ -88,6 +88,13 @@ class ReactiveController {
   robot::Robot& robot() { return robot_; }
   const robot::Robot& robot() const { return robot_; }
 
+  // Checkpoints: the integrated velocities (and the last readings and accelerations, for
+  // inspection), every part's attractor and its action under way with what pushed it so
+  // far, and the held joints' attractors. Everything else is recomputed each tick.
+  void save_state(common::StateWriter& out) const;
+  // Throws common::StateError for a checkpoint of another configuration.
+  void restore_state(common::StateReader& in);
+
   // The margin of every enforced rule at q: its value a.q + b in degrees (negative when
   // broken; joint-space distance to the boundary is that over |a|). A conditional rule's
   // margin combines its own and its condition's (degrees until it switches on).

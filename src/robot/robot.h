@@ -13,6 +13,8 @@
 #include <string_view>
 #include <vector>
 
+#include "common/state_buffer.h"
+
 namespace curious::robot {
 
 // What a joint is, as the hardware declares it. Does not change while running.
@@ -73,6 +75,15 @@ class Robot {
 
   // The contacts happening now.
   virtual std::vector<Contact> contacts() const = 0;
+
+  // Checkpoints, for runs that survive a crash. A robot that can give its whole state (a
+  // simulator) writes it and returns true; restore_state() then puts it back so that it
+  // continues exactly as it would have. A real robot cannot: it returns false, and a
+  // resumed run continues from wherever the robot is.
+  virtual bool save_state(common::StateWriter& /*out*/) const { return false; }
+  virtual void restore_state(common::StateReader& /*in*/) {
+    throw RobotError("this robot cannot restore a checkpoint");
+  }
 };
 
 }  // namespace curious::robot

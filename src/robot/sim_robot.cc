@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 #include <thread>
 
 #include "robot/mjcf.h"
@@ -273,6 +274,81 @@ void SimRobot::advance(double seconds) {
                                        std::chrono::duration<double>(data_->time - sim_start_s_));
     std::this_thread::sleep_until(due);
   }
+}
+
+namespace {
+
+void put_array(common::StateWriter& out, const mjtNum* values, int count) {
+  out.put(std::vector<double>(values, values + count));
+}
+
+void get_array(common::StateReader& in, mjtNum* values, int count, const char* what) {
+  const auto stored = in.get_vector<double>(static_cast<std::size_t>(count), what);
+  std::copy(stored.begin(), stored.end(), values);
+}
+
+}  // namespace
+
+bool SimRobot::save_state(common::StateWriter& out) const {
+  const mjModel* m = model_.get();
+  const mjData* d = data_.get();
+  out.tag("sim_robot");
+  out.put(d->time);
+  put_array(out, d->qpos, m->nq);
+  put_array(out, d->qvel, m->nv);
+  put_array(out, d->act, m->na);
+  put_array(out, d->ctrl, m->nu);
+  // The constraint solver starts from it: without it the next step's contact forces differ
+  // in the last bits.
+  put_array(out, d->qacc_warmstart, m->nv);
+  put_array(out, d->qfrc_applied, m->nv);
+  put_array(out, d->xfrc_applied, 6 * m->nbody);
+  out.put<std::uint64_t>(servos_.size());
+  for (const JointServo& servo : servos_) {
+    out.put<int>(servo.mode == Mode::kVelocity ? 1 : 0);
+    out.put(servo.command);
+    out.put(servo.reference_rad);
+    out.put(servo.reference_vel);
+    out.put(servo.integral_nm);
+  }
+  // The standard library writes a generator's and a distribution's whole state as text,
+  // the distribution's cached second deviate included.
+  std::ostringstream generators;
+  generators << rng_ << ' ' << encoder_noise_;
+  out.put(generators.str());
+  return true;
+}
+
+void SimRobot::restore_state(common::StateReader& in) {
+  const mjModel* m = model_.get();
+  mjData* d = data_.get();
+  in.expect("sim_robot");
+  d->time = in.get<double>();
+  get_array(in, d->qpos, m->nq, "joint positions");
+  get_array(in, d->qvel, m->nv, "joint velocities");
+  get_array(in, d->act, m->na, "actuator activations");
+  get_array(in, d->ctrl, m->nu, "controls");
+  std::vector<double> warmstart = in.get_vector<double>(static_cast<std::size_t>(m->nv), "dofs");
+  get_array(in, d->qfrc_applied, m->nv, "applied forces");
+  get_array(in, d->xfrc_applied, 6 * m->nbody, "applied body forces");
+  const auto servos = in.get<std::uint64_t>();
+  if (servos != servos_.size()) throw common::StateError("checkpoint of another robot's servos");
+  for (JointServo& servo : servos_) {
+    servo.mode = in.get<int>() == 1 ? Mode::kVelocity : Mode::kPosition;
+    servo.command = in.get<double>();
+    servo.reference_rad = in.get<double>();
+    servo.reference_vel = in.get<double>();
+    servo.integral_nm = in.get<double>();
+  }
+  std::istringstream generators(in.get_string());
+  generators >> rng_ >> encoder_noise_;
+  if (!generators) throw common::StateError("checkpoint's encoder noise generator is unreadable");
+  // Positions, contacts and the rest follow from the state; the solver's warm start is put
+  // back after, as mj_forward leaves it to the next step.
+  mj_forward(m, d);
+  std::copy(warmstart.begin(), warmstart.end(), d->qacc_warmstart);
+  wall_start_ = std::chrono::steady_clock::now();
+  sim_start_s_ = d->time;
 }
 
 std::vector<Contact> SimRobot::contacts() const {

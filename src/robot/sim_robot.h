@@ -88,6 +88,12 @@ class SimRobot final : public Robot {
   double time_s() const override { return data_->time; }
   double time_step_s() const override { return model_->opt.timestep; }
   std::vector<Contact> contacts() const override;
+  // The physics (time, qpos, qvel, act, ctrl, qacc_warmstart, the applied forces), every
+  // servo's mode, command, reference, velocity reference and integral, and the encoder
+  // noise generator with its cached normal deviate: everything the next step reads.
+  bool save_state(common::StateWriter& out) const override;
+  // Throws common::StateError for a checkpoint of another model.
+  void restore_state(common::StateReader& in) override;
 
   // Puts every joint at `positions_deg` (clamped into range), at rest, holding there.
   void reset(std::span<const double> positions_deg);

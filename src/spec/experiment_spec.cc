@@ -10,6 +10,7 @@
 #include <set>
 
 #include "common/json_file.h"
+#include "experiments/run_database.h"
 #include "robot/mjcf.h"
 #include "spec/robot_description.h"
 
@@ -392,8 +393,9 @@ void flow_style_lists(YAML::Node node) {
 
 }  // namespace
 
-ExperimentSpec load_experiment_spec(const std::string& path, const SpecOverrides& overrides) {
-  SpecNode root = SpecNode::load_file(path, "spec");
+namespace {
+
+ExperimentSpec read_root(SpecNode root, const std::string& path, const SpecOverrides& overrides) {
   if (!root.yaml().IsMap()) root.fail("expected a map of keys (name, robot, agents, ...)");
   for (const auto& [key, value] : overrides.set) {
     try {
@@ -405,6 +407,17 @@ ExperimentSpec load_experiment_spec(const std::string& path, const SpecOverrides
   const std::string robots_dir =
       overrides.robots_dir.empty() ? default_robots_dir() : overrides.robots_dir;
   return read_spec(root, path, robots_dir);
+}
+
+}  // namespace
+
+ExperimentSpec load_experiment_spec(const std::string& path, const SpecOverrides& overrides) {
+  return read_root(SpecNode::load_file(path, "spec"), path, overrides);
+}
+
+ExperimentSpec load_experiment_spec_text(const std::string& text, const std::string& path,
+                                         const SpecOverrides& overrides) {
+  return read_root(SpecNode::parse(text, path, "spec"), path, overrides);
 }
 
 std::string spec_to_yaml(const ExperimentSpec& spec) {
@@ -499,6 +512,11 @@ std::string shipped_spec_path(const std::string& shorthand) {
 ExperimentSpec load_run_spec(const std::string& run_dir, const std::string& robots_dir) {
   if (!fs::is_directory(run_dir)) {
     throw std::runtime_error("run directory '" + run_dir + "' does not exist");
+  }
+  // The run database is the run's record; spec.yaml is a copy of its spec.
+  if (experiments::RunDatabase::exists(run_dir)) {
+    const auto database = experiments::RunDatabase::open_for_reading(run_dir);
+    return load_experiment_spec_text(database.meta("spec"), database.path(), {{}, robots_dir});
   }
   const fs::path stored = fs::path(run_dir) / "spec.yaml";
   if (fs::exists(stored)) return load_experiment_spec(stored.string(), {{}, robots_dir});

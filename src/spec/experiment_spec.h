@@ -57,6 +57,11 @@ struct SpecOverrides {
 // Reads and checks a spec (see the header comment). Throws SpecError.
 ExperimentSpec load_experiment_spec(const std::string& path, const SpecOverrides& overrides = {});
 
+// The same for a spec's text; `path` names it in messages and relative paths resolve from
+// its folder (a run database's stored spec, say).
+ExperimentSpec load_experiment_spec_text(const std::string& text, const std::string& path,
+                                         const SpecOverrides& overrides = {});
+
 // The spec with every default filled in, paths made absolute: what a run stores as
 // spec.yaml. Reading it back gives the same spec.
 std::string spec_to_yaml(const ExperimentSpec& spec);

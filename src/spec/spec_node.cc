@@ -43,6 +43,16 @@ SpecNode SpecNode::load_file(const std::string& path, const std::string& kind) {
   }
 }
 
+SpecNode SpecNode::parse(const std::string& text, const std::string& name,
+                         const std::string& kind) {
+  try {
+    return SpecNode(YAML::Load(text), name, kind);
+  } catch (const YAML::Exception& e) {
+    throw SpecError(kind + " '" + name + "' line " + std::to_string(e.mark.line + 1) +
+                    ": not valid YAML: " + e.msg);
+  }
+}
+
 std::string SpecNode::where() const {
   std::string out = kind_ + " '" + file_ + "'";
   const YAML::Mark mark = node_.IsDefined() ? node_.Mark() : YAML::Mark::null_mark();

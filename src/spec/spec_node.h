@@ -29,6 +29,8 @@ class SpecNode {
 
   // Reads and parses `path`; a missing file or a YAML syntax error is a SpecError.
   static SpecNode load_file(const std::string& path, const std::string& kind);
+  // Parses `text`, which messages call `name` (a file it came from, or stands for).
+  static SpecNode parse(const std::string& text, const std::string& name, const std::string& kind);
 
   [[noreturn]] void fail(const std::string& what) const;
 
