@@ -4,14 +4,17 @@
 
 #include <CLI/CLI.hpp>
 #include <atomic>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 #include <vector>
 
+#include "common/json_file.h"
 #include "evaluation/plan_trials.h"
 #include "evaluation/safety_check.h"
 #include "experiments/body_events.h"
@@ -19,6 +22,7 @@
 #include "experiments/exploration.h"
 #include "experiments/figure_scripts.h"
 #include "experiments/graph_study.h"
+#include "experiments/output_dir.h"
 #include "experiments/physics_bench.h"
 #include "experiments/run_database.h"
 #include "experiments/world.h"
@@ -33,15 +37,6 @@ using namespace curious;
 std::atomic<bool> g_stop{false};
 
 void on_interrupt(int) { g_stop = true; }
-
-int run_report(const std::vector<std::string>& run_dirs, const std::string& out_dir) {
-  std::vector<std::string> args = run_dirs;
-  if (!out_dir.empty()) {
-    args.push_back("--out");
-    args.push_back(out_dir);
-  }
-  return experiments::run_figure_script("report.py", args);
-}
 
 // The world of demo, bench and check-safety: a spec's, or the shipped spec a scene names.
 spec::ExperimentSpec world_spec(const std::string& spec_path, const std::string& scene,
@@ -407,6 +402,63 @@ spec::ExperimentSpec read_resume_spec(const ExploreArgs& args, const Common& com
   return spec;
 }
 
+// A run that ended (not interrupted) and asks for no more transitions than it made.
+bool run_is_complete(const std::string& dir, int transitions) {
+  const std::string summary_path = dir + "/summary.json";
+  if (!std::filesystem::exists(summary_path)) return false;
+  const nlohmann::json summary = common::read_json_file(summary_path, "run summary");
+  const auto asked = experiments::RunDatabase::open_for_reading(dir).meta("transitions");
+  return summary.is_object() && summary.value("interrupted", true) == false &&
+         transitions <= std::stoi(asked);
+}
+
+// The files a finished run has, for a run as its database holds it now (one in progress,
+// or killed), written into `out`: what report and render read. The run is not disturbed.
+void write_run_view(const std::string& dir, const std::string& out, const Common& common) {
+  const spec::ExperimentSpec spec = spec::load_run_spec(dir, common.robots_dir);
+  auto rig = experiments::make_rig(spec.world, spec.seed);
+  ExploreArgs none;
+  experiments::ExplorationOptions options;
+  options.experiment = spec.name;
+  options.explorer = spec.explorer;
+  options.value_iteration = spec.value_iteration;
+  options.transitions = spec.transitions;
+  options.seed = spec.seed;
+  options.schedule = spec.schedule;
+  options.until_covered = spec.until_covered;
+  options.pose_interval_s = spec.pose_interval_s;
+  options.out_dir = out;
+  options.view_of = dir;
+  std::vector<std::string> names;
+  for (const auto& agent : spec.agents) names.push_back(agent.name);
+  std::unique_ptr<experiments::BodyEventObserver> events;
+  if (!spec.events.empty()) {
+    events = std::make_unique<experiments::BodyEventObserver>(*rig.controller, spec.events, names);
+  }
+  std::filesystem::create_directories(out);
+  experiments::run_exploration(rig, spec.agents, options, events.get());
+}
+
+// A run directory whose database has no summary yet: in progress, or killed.
+bool in_progress(const std::string& dir) {
+  return experiments::RunDatabase::exists(dir) &&
+         !std::filesystem::exists(std::filesystem::path(dir) / "summary.json");
+}
+
+// A temporary directory of this process's own, removed when it goes.
+struct TemporaryDirectory {
+  std::string path;
+  TemporaryDirectory() {
+    std::string pattern = (std::filesystem::temp_directory_path() / "curious-view.XXXXXX").string();
+    if (!mkdtemp(pattern.data())) throw std::runtime_error("cannot make a temporary directory");
+    path = pattern;
+  }
+  ~TemporaryDirectory() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path, ignored);
+  }
+};
+
 int run_explore_command(const ExploreArgs& args, const Common& common) {
   const bool resume = !args.resume.empty();
   if (!resume && args.out_dir.empty()) {
@@ -414,6 +466,10 @@ int run_explore_command(const ExploreArgs& args, const Common& common) {
   }
   const spec::ExperimentSpec spec =
       resume ? read_resume_spec(args, common) : read_explore_spec(args, common);
+  if (resume && run_is_complete(args.resume, spec.transitions)) {
+    std::cout << "the run in '" << args.resume << "' is complete; nothing to do\n";
+    return 0;
+  }
   auto rig = experiments::make_rig(spec.world, spec.seed);
   experiments::ExplorationOptions options = exploration_options(spec, args);
   options.meta = run_meta(spec, rig);
@@ -451,6 +507,109 @@ CLI::App* add_report(CLI::App& app, ReportArgs& args) {
   return report;
 }
 
+// report: the figure script on each run; a run in progress is drawn from a view of its
+// database as it is now, its figures in its own figures/ unless --out says otherwise.
+int run_report_command(const ReportArgs& args, const Common& common) {
+  std::vector<std::unique_ptr<TemporaryDirectory>> views;
+  std::vector<std::string> script_args;
+  std::string out_dir = args.out_dir;
+  for (const std::string& dir : args.runs) {
+    if (!in_progress(dir)) {
+      script_args.push_back(dir);
+      continue;
+    }
+    views.push_back(std::make_unique<TemporaryDirectory>());
+    write_run_view(dir, views.back()->path, common);
+    script_args.push_back(views.back()->path);
+    if (out_dir.empty() && args.runs.size() == 1) out_dir = dir + "/figures";
+  }
+  if (!out_dir.empty()) {
+    script_args.push_back("--out");
+    script_args.push_back(out_dir);
+  }
+  return experiments::run_figure_script("report.py", script_args);
+}
+
+struct StatusArgs {
+  std::string run;
+};
+
+CLI::App* add_status(CLI::App& app, StatusArgs& args) {
+  auto* status = app.add_subcommand("status", "how far a run is, also while it is going");
+  status->add_option("run", args.run, "run directory")->required()->check(CLI::ExistingDirectory);
+  return status;
+}
+
+// status: from the database, read-only: a running run is not disturbed.
+int run_status_command(const StatusArgs& args, const Common& common) {
+  const auto database = experiments::RunDatabase::open_for_reading(args.run);
+  const spec::ExperimentSpec spec = spec::load_experiment_spec_text(
+      database.meta("spec"), database.path(), {{}, common.robots_dir});
+  const int asked = std::stoi(database.meta("transitions"));
+  std::string state = "stopped: continue it with curious explore --resume " + args.run;
+  const auto summary_path = std::filesystem::path(args.run) / "summary.json";
+  if (std::filesystem::exists(summary_path)) {
+    const auto summary = common::read_json_file(summary_path.string(), "run summary");
+    state =
+        summary.value("interrupted", false) ? "interrupted: continue it with --resume" : "complete";
+  } else if (experiments::run_directory_in_use(args.run)) {
+    state = "running";
+  }
+  std::cout << args.run << ": " << spec.name << ", " << agent::explorer_name(spec.explorer)
+            << ", seed " << spec.seed << ", " << state << "\n";
+  double robot_s = 0.0;
+  for (const auto& agent : spec.agents) {
+    const auto rows = database.transitions(agent.name);
+    std::set<std::pair<int, int>> tried;
+    for (const auto& row : rows) {
+      tried.insert({row.state, row.action});
+      robot_s = std::max(robot_s, row.start_robot_s + row.duration_s);
+    }
+    const agent::Connectivity connectivity{agent.k, agent.ties, 0};
+    const int dims = static_cast<int>(agent.learned_joints.size());
+    const int total = (agent.samples_path.empty()
+                           ? agent::StateSpace::lattice(dims, agent.lattice, connectivity)
+                           : agent::StateSpace::from_file(agent.samples_path, connectivity))
+                          .num_state_actions();
+    std::cout << "  " << agent.name << ": " << rows.size() << "/" << asked << " transitions, "
+              << tried.size() << "/" << total << " state-actions tried\n";
+  }
+  std::cout << "  robot time " << robot_s << " s";
+  if (const auto last = database.last_commit_unix_s()) {
+    const double now =
+        std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+    std::cout << ", last commit " << static_cast<long>(now - *last) << " s ago";
+  }
+  std::cout << "\n";
+  return 0;
+}
+
+struct ExportArgs {
+  std::string run;
+  std::string out_dir;
+};
+
+CLI::App* add_export(CLI::App& app, ExportArgs& args) {
+  auto* command = app.add_subcommand(
+      "export", "the files of a finished run (summary, models, CSV files) from a run's database");
+  command->add_option("run", args.run, "run directory")->required()->check(CLI::ExistingDirectory);
+  command->add_option("--out", args.out_dir, "where to write them")->required();
+  return command;
+}
+
+int run_export_command(const ExportArgs& args, const Common& common) {
+  if (!experiments::RunDatabase::exists(args.run)) {
+    throw std::runtime_error("run directory '" + args.run + "' holds no run database (run.sqlite)");
+  }
+  if (std::filesystem::exists(args.out_dir) &&
+      std::filesystem::equivalent(args.out_dir, args.run)) {
+    throw std::invalid_argument("--out must be another directory than the run's");
+  }
+  write_run_view(args.run, args.out_dir, common);
+  std::cout << "exported " << args.run << " to " << args.out_dir << "\n";
+  return 0;
+}
+
 struct RenderArgs {
   std::string run;
   std::string out_dir;
@@ -466,13 +625,21 @@ CLI::App* add_render(CLI::App& app, RenderArgs& args) {
 // render: the run's world from its spec, its robot's camera.
 int run_render_command(const RenderArgs& args, const Common& common) {
   const auto world = spec::load_run_spec(args.run, common.robots_dir).world;
+  // A run in progress: its poses so far, from a view of its database.
+  std::unique_ptr<TemporaryDirectory> view;
+  std::string run_dir = args.run, out_dir = args.out_dir;
+  if (in_progress(args.run)) {
+    view = std::make_unique<TemporaryDirectory>();
+    write_run_view(args.run, view->path, common);
+    run_dir = view->path;
+    if (out_dir.empty()) out_dir = args.run + "/figures";
+  }
   std::optional<render::Camera> camera;
   if (const auto& view = world.robot.camera) {
     camera =
         render::Camera{view->lookat_m, view->distance_m, view->azimuth_deg, view->elevation_deg};
   }
-  return render::render_run(args.run, args.out_dir, experiments::world_model(world), camera,
-                            std::cout);
+  return render::render_run(run_dir, out_dir, experiments::world_model(world), camera, std::cout);
 }
 
 struct PlanArgs {
@@ -587,6 +754,8 @@ int main(int argc, char** argv) {
   SafetyArgs safety;
   ExploreArgs explore;
   ReportArgs report;
+  StatusArgs status;
+  ExportArgs export_args;
   RenderArgs render;
   PlanArgs plan;
   CompareArgs compare;
@@ -596,6 +765,8 @@ int main(int argc, char** argv) {
   const auto* safety_command = add_safety(app, safety);
   const auto* explore_command = add_explore(app, explore);
   const auto* report_command = add_report(app, report);
+  const auto* status_command = add_status(app, status);
+  const auto* export_command = add_export(app, export_args);
   const auto* render_command = add_render(app, render);
   const auto* plan_command = add_plan(app, plan);
   const auto* compare_command = add_compare(app, compare);
@@ -618,7 +789,9 @@ int main(int argc, char** argv) {
     if (*bench_command) return run_bench_command(bench, common);
     if (*safety_command) return run_safety_command(safety, common);
     if (*explore_command) return run_explore_command(explore, common);
-    if (*report_command) return run_report(report.runs, report.out_dir);
+    if (*report_command) return run_report_command(report, common);
+    if (*status_command) return run_status_command(status, common);
+    if (*export_command) return run_export_command(export_args, common);
     if (*render_command) return run_render_command(render, common);
     if (*plan_command) return run_plan_command(plan, common);
     if (*compare_command) return run_compare_command(compare, common);

@@ -36,6 +36,12 @@ bool in_use(const fs::path& dir) {
   return held;
 }
 
+}  // namespace
+
+bool run_directory_in_use(const std::string& dir) { return in_use(dir); }
+
+namespace {
+
 void remove_previous_run(const fs::path& dir) {
   fs::remove(dir / "summary.json");
   for (const auto& entry : fs::directory_iterator(dir)) {
