@@ -73,6 +73,10 @@ refuses "expected KEY=VALUE" explore --set transitions --out "$TMP/a"
 refuses "excludes" explore --spec "$SPECS/icub-table.yaml" --experiment table --out "$TMP/a"
 refuses "spec" explore --spec "$TMP/no-such-spec.yaml" --out "$TMP/a"
 refuses "scene" demo --scene kitchen
+refuses "run.sqlite" status "$TMP"
+refuses "run.sqlite" export "$TMP" --out "$TMP/exported"
+refuses "resume" explore --resume "$TMP/nowhere"
+refuses "excludes" explore --resume "$TMP" --out "$TMP/a"
 [ -e "$TMP/a" ] && { echo "FAIL: a refused run created its directory"; failures=$((failures + 1)); }
 
 # A trailing slash names the same directory.
