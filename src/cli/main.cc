@@ -429,6 +429,7 @@ void write_run_view(const std::string& dir, const std::string& out, const Common
   options.pose_interval_s = spec.pose_interval_s;
   options.out_dir = out;
   options.view_of = dir;
+  options.extra_files = {{"spec.yaml", spec::spec_to_yaml(spec)}};
   std::vector<std::string> names;
   for (const auto& agent : spec.agents) names.push_back(agent.name);
   std::unique_ptr<experiments::BodyEventObserver> events;
@@ -664,8 +665,15 @@ CLI::App* add_plan(CLI::App& app, PlanArgs& args) {
   return plan;
 }
 
-// plan: the planner's name becomes its enum here, at the edge; prints the result's JSON.
+// plan: the planner's name becomes its enum here, at the edge; prints the result's JSON. A
+// run in progress is planned with its model as its database holds it now.
 int run_plan_command(PlanArgs args, const Common& common) {
+  std::unique_ptr<TemporaryDirectory> view;
+  if (in_progress(args.options.run_dir)) {
+    view = std::make_unique<TemporaryDirectory>();
+    write_run_view(args.options.run_dir, view->path, common);
+    args.options.run_dir = view->path;
+  }
   args.options.planner = evaluation::parse_planner(args.planner);
   args.options.robots_dir = common.robots_dir;
   std::cout << evaluation::to_json(evaluation::run_plan_trials(args.options)).dump(1) << "\n";
@@ -773,6 +781,9 @@ int main(int argc, char** argv) {
   const auto* graph_command = add_graph(app, graph);
 
   if (!known_command(app, argc, argv)) return 2;
+  // A file-size limit (ulimit -f) would kill the process mid-commit; ignored, the write
+  // fails instead and the run database says "disk full" with every commit intact.
+  std::signal(SIGXFSZ, SIG_IGN);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

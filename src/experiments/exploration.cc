@@ -568,6 +568,9 @@ ExplorationResult run_exploration(Rig& rig, const std::vector<AgentSpec>& specs,
   RunDatabase database = [&] {
     if (view) {
       RunDatabase opened = RunDatabase::open_for_reading(options.view_of);
+      for (const auto& [name, contents] : options.extra_files) {
+        write_file_atomically(options.out_dir + "/" + name, contents);
+      }
       before = replay_run(opened, controller, runs, poses, observer);
       return opened;
     }
