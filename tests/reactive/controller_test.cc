@@ -237,3 +237,35 @@ TEST(ReactiveConfig, MalformedFilesGetOneLineErrors) {
 
 }  // namespace
 }  // namespace curious::reactive
+
+namespace curious::reactive {
+namespace {
+
+TEST(ReactiveController, ARestoredCheckpointContinuesBitForBit) {
+  // Hardware and controller saved in the middle of an action, restored into fresh ones:
+  // the action ends at the same tick in the same place.
+  robot::SimRobot robot(arm_config());
+  ReactiveController controller(robot, reactive_config());
+  controller.start_action(controller.part_index("upper"), std::vector<double>{50.0});
+  for (int tick = 0; tick < 20; ++tick) controller.tick();
+  common::StateWriter checkpoint;
+  ASSERT_TRUE(robot.save_state(checkpoint));
+  controller.save_state(checkpoint);
+  const ActionOutcome expected =
+      controller.run_action(controller.part_index("upper"), std::vector<double>{50.0});
+
+  robot::SimRobot robot2(arm_config());
+  ReactiveController controller2(robot2, reactive_config());
+  common::StateReader in(checkpoint.data());
+  robot2.restore_state(in);
+  controller2.restore_state(in);
+  EXPECT_TRUE(in.at_end());
+  const ActionOutcome restored =
+      controller2.run_action(controller2.part_index("upper"), std::vector<double>{50.0});
+  EXPECT_EQ(restored.final_deg, expected.final_deg);
+  EXPECT_EQ(restored.duration_s, expected.duration_s);
+  EXPECT_EQ(robot2.time_s(), robot.time_s());
+}
+
+}  // namespace
+}  // namespace curious::reactive

@@ -218,3 +218,41 @@ TEST(SimRobot, ActuatorGearScalesTheTorqueLimit) {
 
 }  // namespace
 }  // namespace curious::robot
+
+namespace curious::robot {
+namespace {
+
+TEST(SimRobot, ARestoredCheckpointContinuesBitForBit) {
+  // Moving, with the cable's slack, the integrals and the noise generator all in play.
+  SimRobot original(two_link_config(3));
+  original.command_velocity(0, 40.0);
+  original.command_position(1, 60.0);
+  original.advance(0.4);
+  common::StateWriter checkpoint;
+  ASSERT_TRUE(original.save_state(checkpoint));
+  original.advance(0.6);
+  const std::vector<double> expected_truth = truth(original);
+  const std::vector<double> expected_encoders = encoders(original);
+
+  SimRobot restored(two_link_config(3));  // the same seed, at rest: all of it overwritten
+  common::StateReader in(checkpoint.data());
+  restored.restore_state(in);
+  EXPECT_TRUE(in.at_end());
+  restored.advance(0.6);
+  EXPECT_EQ(truth(restored), expected_truth);
+  EXPECT_EQ(encoders(restored), expected_encoders);
+  EXPECT_EQ(restored.time_s(), original.time_s());
+
+  // A checkpoint cut short, or of another robot, is refused.
+  const std::string cut = checkpoint.data().substr(0, checkpoint.data().size() / 2);
+  common::StateReader short_in(cut);
+  EXPECT_THROW(restored.restore_state(short_in), common::StateError);
+  SimRobotConfig pendulum;
+  pendulum.model_path = kDataDir + "geared_pendulum.xml";
+  SimRobot other(pendulum);
+  common::StateReader other_in(checkpoint.data());
+  EXPECT_THROW(other.restore_state(other_in), common::StateError);
+}
+
+}  // namespace
+}  // namespace curious::robot
