@@ -26,7 +26,10 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 PLANNERS = ["mdp", "graph", "prm"]
 # Okabe-Ito colours; hatching tells the conditions apart in grey too.
-CONDITIONS = [("none", "static", "#0072B2", ""), ("torso", "torso moving", "#E69F00", "//")]
+# The static condition, and the disturbed one: whichever part the run's world disturbs with
+# (the iCub table's torso; the spec's `disturbance`), named from the runs themselves.
+STATIC = ("none", "static", "#0072B2", "")
+DISTURBED_STYLE = ("#E69F00", "//")
 
 
 def fail(path, what):
@@ -67,12 +70,14 @@ def main(argv):
         print("usage: plot_planners.py PLANNERS_JSON OUT_PNG", file=sys.stderr)
         sys.exit(2)
     data, table = load(argv[1])
-    planners = [p for p in PLANNERS if any((p, c[0]) in table for c in CONDITIONS)]
+    disturbing = sorted({d for _, d in table if d != "none"})
+    conditions = [STATIC] + [(d, d + " moving") + DISTURBED_STYLE for d in disturbing]
+    planners = [p for p in PLANNERS if any((p, c[0]) in table for c in conditions)]
     planners += sorted({p for p, _ in table} - set(planners))
 
     fig, (ax_reach, ax_time) = plt.subplots(1, 2, figsize=(9.5, 4.4))
     width = 0.38
-    for i, (disturb, label, colour, hatch) in enumerate(CONDITIONS):
+    for i, (disturb, label, colour, hatch) in enumerate(conditions):
         xs, reach, times = [], [], []
         for j, planner in enumerate(planners):
             run = table.get((planner, disturb))

@@ -347,7 +347,7 @@ class Run:
             for name in order:
                 actx = "summary.json: agents.%s" % name
                 self.agents[name] = read_agent(self.rd, agents[name], actx, need_coverage=False)
-                if "arm" in name:
+                if "near_table" in agents[name]:
                     self.agents[name]["near_table"], self.agents[name]["near_curve"] = \
                         read_near_table(self.rd, agents[name], actx)
         else:

@@ -76,6 +76,16 @@ SimRobot::SimRobot(const SimRobotConfig& config)
       }
     }
     if (actuator < 0) fail("has no motor actuator");
+    // A motor: its force is gain times control, no activation dynamics, no bias. A
+    // position or velocity servo, or a muscle, would turn our torques into something else.
+    if (model_->actuator_dyntype[actuator] != mjDYN_NONE ||
+        model_->actuator_gaintype[actuator] != mjGAIN_FIXED ||
+        model_->actuator_biastype[actuator] != mjBIAS_NONE ||
+        model_->actuator_gainprm[mjNGAIN * actuator] != 1.0) {
+      fail(
+          "is driven by an actuator that is not a <motor> (position, velocity, muscle or "
+          "general with dynamics or bias); the simulated servos need a torque motor");
+    }
 
     JointServo servo;
     servo.qpos_address = model_->jnt_qposadr[j];

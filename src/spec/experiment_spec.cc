@@ -65,6 +65,7 @@ void read_scene(const SpecNode& node, const fs::path& folder, experiments::Scene
 
 std::vector<reactive::BodyPartSpec> read_parts(const SpecNode& node) {
   std::vector<reactive::BodyPartSpec> parts;
+  check_disjoint(node.entries());
   for (const auto& [name, joints] : node.entries()) {
     parts.push_back({name, joints.texts()});
     if (parts.back().joints.empty()) joints.fail("a part needs joints");
@@ -122,6 +123,44 @@ experiments::EventSpec read_event(const SpecNode& node) {
   experiments::EventSpec event;
   if (!node.has("name")) node.fail("an event needs a name");
   event.name = node["name"].text();
+  // Its count becomes a key of the agent's section of summary.json (and, with one agent,
+  // of the summary itself): it may not be one the summary has already.
+  static const std::set<std::string> kSummaryKeys = {"agent",
+                                                     "joints",
+                                                     "k",
+                                                     "tie_rule",
+                                                     "transitions",
+                                                     "finished_robot_s",
+                                                     "graph",
+                                                     "states_total",
+                                                     "state_actions_total",
+                                                     "first_full_coverage",
+                                                     "states_visited",
+                                                     "state_actions_tried",
+                                                     "settled",
+                                                     "timeouts",
+                                                     "deflected",
+                                                     "coverage",
+                                                     "tries",
+                                                     "visits",
+                                                     "experiment",
+                                                     "explorer",
+                                                     "seed",
+                                                     "scene",
+                                                     "tie_seed",
+                                                     "schedule",
+                                                     "imperfection",
+                                                     "interrupted",
+                                                     "until_covered",
+                                                     "wall_seconds",
+                                                     "robot_seconds",
+                                                     "agents"};
+  const bool curve =
+      event.name.size() >= 6 && event.name.compare(event.name.size() - 6, 6, "_curve") == 0;
+  if (kSummaryKeys.count(event.name) || curve || event.name.empty()) {
+    node["name"].fail("'" + event.name +
+                      "' is a key summary.json has already, or ends in _curve; choose another");
+  }
   if (!node.has("agent")) node.fail("an event needs the agent whose transitions it counts");
   event.agent = node["agent"].text();
   const auto bodies = node["bodies"].texts();
@@ -143,6 +182,12 @@ class ModelNames {
   }
   bool body(const std::string& name) const {
     return mj_name2id(model_, mjOBJ_BODY, name.c_str()) >= 0;
+  }
+  bool parent_and_child(const std::string& a, const std::string& b) const {
+    const int ia = mj_name2id(model_, mjOBJ_BODY, a.c_str());
+    const int ib = mj_name2id(model_, mjOBJ_BODY, b.c_str());
+    return ia >= 0 && ib >= 0 &&
+           (model_->body_parentid[ia] == ib || model_->body_parentid[ib] == ia);
   }
   std::string first_non_hinge() const {
     for (int j = 0; j < model_->njnt; ++j) {
@@ -268,6 +313,19 @@ void check_events(const SpecNode& root, const ExperimentSpec& spec, const ModelN
       const std::string& body = b == 0 ? event.body1 : event.body2;
       if (!names.body(body))
         items[i]["bodies"].items()[b].fail("the model has no body '" + body + "'");
+    }
+    // Pairs the collision filter never reports would count 0 whatever happens.
+    const auto& excluded = spec.world.robot.edits.excluded_body_pairs;
+    const bool is_excluded = std::any_of(excluded.begin(), excluded.end(), [&](const auto& p) {
+      return (p.first == event.body1 && p.second == event.body2) ||
+             (p.first == event.body2 && p.second == event.body1);
+    });
+    if (event.body1 == event.body2 || is_excluded ||
+        names.parent_and_child(event.body1, event.body2)) {
+      items[i]["bodies"].fail("'" + event.body1 + "' and '" + event.body2 +
+                              "' are never in contact for the collision filter (one body, an "
+                              "excluded pair, or a parent and its child): the event could not "
+                              "happen");
     }
     if (event.distance_m > spec.world.reactive.envelope_margin_m) {
       items[i]["distance_m"].fail(

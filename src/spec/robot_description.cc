@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <set>
 
 namespace curious::spec {
@@ -68,6 +69,19 @@ std::string robot_description_path(const std::string& reference, const std::stri
                                                            : fs::path(relative_to) / reference;
   if (fs::is_directory(path)) path /= "robot.yaml";
   return fs::absolute(path).lexically_normal().string();
+}
+
+// Each joint in at most one part: a joint two attractors pull has no one place to rest.
+void check_disjoint(const std::vector<std::pair<std::string, SpecNode>>& groups) {
+  std::map<std::string, std::string> owner;
+  for (const auto& [name, joints] : groups) {
+    const auto items = joints.items();
+    for (size_t i = 0; i < items.size(); ++i) {
+      const std::string joint = items[i].text();
+      const auto [it, fresh] = owner.emplace(joint, name);
+      if (!fresh) items[i].fail("joint '" + joint + "' is in '" + it->second + "' already");
+    }
+  }
 }
 
 std::vector<reactive::LinearConstraint> read_constraints(const SpecNode& node) {
@@ -158,6 +172,7 @@ experiments::RobotDescription load_robot_description(const std::string& given) {
     if (bodies.size() != 2) pair.fail("expected a pair of body names");
     robot.edits.excluded_body_pairs.emplace_back(bodies[0], bodies[1]);
   }
+  check_disjoint(root["joint_groups"].entries());
   for (const auto& [name, joints] : root["joint_groups"].entries()) {
     robot.joint_groups.push_back({name, joints.texts()});
     if (robot.joint_groups.back().joints.empty()) joints.fail("a joint group needs joints");

@@ -228,7 +228,8 @@ void set_value(YAML::Node root, const std::string& key, const std::string& value
     const std::string& part = parts[i];
     const bool last = i + 1 == parts.size();
     if (node.IsSequence()) {
-      if (part.find_first_not_of("0123456789") != std::string::npos ||
+      if (part.empty() || part.size() > 9 ||
+          part.find_first_not_of("0123456789") != std::string::npos ||
           std::stoul(part) >= node.size()) {
         throw SpecError("--set: key '" + key + "': '" + part + "' is not an index of the list (0-" +
                         std::to_string(node.size() == 0 ? 0 : node.size() - 1) + ")");

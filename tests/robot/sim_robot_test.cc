@@ -211,6 +211,15 @@ TEST(SimRobot, ActuatorGearScalesTheTorqueLimit) {
   robot.command_position(0, 0.0);
   robot.advance(3.0);
   EXPECT_NEAR(truth(robot)[0], 0.0, 1.0);
+  // A joint driven by a position servo instead of a torque motor is refused.
+  SimRobotConfig servo;
+  servo.model_path = kDataDir + "position_servo.xml";
+  try {
+    SimRobot refused(servo);
+    ADD_FAILURE() << "a position actuator was accepted";
+  } catch (const RobotError& e) {
+    EXPECT_NE(std::string(e.what()).find("not a <motor>"), std::string::npos) << e.what();
+  }
   // A joint named in the gains that the model does not have is a mistake of the config.
   config.joint_gains = {{"knee", {}}};
   EXPECT_THROW(SimRobot{config}, RobotError);

@@ -155,6 +155,16 @@ TEST(Spec, UnknownJointsAndBodiesAreRefused) {
   expect_refused(
       edited("event-twice.yaml", "agent: left_arm", "agent: right_arm", "icub-table.yaml"),
       {"events.1.name", "already counts an event 'near_table'"});
+  expect_refused(edited("event-key.yaml", "name: near_table, agent: left_arm",
+                        "name: seed, agent: left_arm", "icub-table.yaml"),
+                 {"events.0.name", "'seed'", "summary.json"});
+  expect_refused(
+      edited("event-same.yaml", "[left_hand, table]", "[left_hand, left_hand]", "icub-table.yaml"),
+      {"events.0.bodies", "never in contact"});
+  expect_refused(edited("parts.yaml", "scene:\n", "parts: {a: [r_elbow], b: [r_elbow]}\nscene:\n"),
+                 {"parts.b.0", "'r_elbow' is in 'a' already"});
+  expect_refused(shipped_spec_path("single-arm"), {"agents.right_arm.joints", "index"},
+                 {.set = {{"agents.right_arm.joints.99999999999999999999999", "x"}}});
   expect_refused(edited("initial.yaml", "r_elbow: 60", "r_elbo: 60", "icub-table.yaml"),
                  {"initial_positions_deg.r_elbo", "no joint"});
   expect_refused(edited("part.yaml", "part: right_arm", "part: right_leg"),
