@@ -6,7 +6,7 @@ target_link_libraries(planning_bench PRIVATE curious_planning benchmark::benchma
 
 add_executable(physics_bench physics_bench.cc)
 target_link_libraries(physics_bench PRIVATE curious_spec benchmark::benchmark)
-target_compile_definitions(physics_bench PRIVATE CURIOUS_SOURCE_DIR="${CURIOUS_SOURCE_DIR}")
+
 
 add_executable(run_database_bench run_database_bench.cc)
 target_link_libraries(run_database_bench PRIVATE curious_experiments benchmark::benchmark)

@@ -41,7 +41,7 @@ struct CameraView {
 // What a robot is, as data: its model, how to hold it, its joint groups, its hardware's
 // servos and imperfections, the rules the reactive layer enforces on it, and named bodies.
 struct RobotDescription {
-  std::string name;    // "icub"
+  std::string name;    // the folder's name, by convention
   std::string folder;  // the folder it was read from
   std::string mjcf_path;
   // Its own edits to the model (a root fixed to the world, body pairs never in contact);

@@ -1,5 +1,6 @@
 #include "spec/experiment_spec.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -559,10 +560,30 @@ std::string default_experiments_dir() {
 }
 
 std::string shipped_spec_path(const std::string& shorthand) {
-  if (shorthand == "single-arm" || shorthand == "alone") {
-    return default_experiments_dir() + "/icub-single-arm.yaml";
+  // The scene "alone" names the experiment run alone, the single arm's.
+  const std::string name = shorthand == "alone" ? "single-arm" : shorthand;
+  if (name == "single-arm" || name == "table") {
+    // The shipped spec whose name it is: the files are named after their robot, which
+    // this code does not know.
+    std::vector<fs::path> files;
+    for (const auto& entry : fs::directory_iterator(default_experiments_dir())) {
+      if (entry.path().extension() == ".yaml") files.push_back(entry.path());
+    }
+    std::sort(files.begin(), files.end());
+    for (const fs::path& file : files) {
+      try {
+        const YAML::Node root = YAML::LoadFile(file.string());
+        if (root.IsMap() && root["name"] && root["name"].IsScalar() &&
+            root["name"].Scalar() == name) {
+          return file.string();
+        }
+      } catch (const YAML::Exception&) {
+        // Not a spec to look in; a spec named on the command line gets its own error.
+      }
+    }
+    throw std::invalid_argument("no shipped spec in '" + default_experiments_dir() +
+                                "' is named '" + name + "'");
   }
-  if (shorthand == "table") return default_experiments_dir() + "/icub-table.yaml";
   throw std::invalid_argument("unknown experiment '" + shorthand +
                               "' (known: single-arm, table; or a spec file with --spec)");
 }

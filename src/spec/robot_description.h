@@ -14,7 +14,7 @@ namespace curious::spec {
 // tree's robots/.
 std::string default_robots_dir();
 
-// Where a spec's `robot:` value points: a bare name ("icub") is a folder of `robots_dir`;
+// Where a spec's `robot:` value points: a bare name is a folder of `robots_dir`;
 // anything with a '/' is a folder (or its robot.yaml) relative to `relative_to`.
 std::string robot_description_path(const std::string& reference, const std::string& robots_dir,
                                    const std::string& relative_to);

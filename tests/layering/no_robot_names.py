@@ -7,7 +7,7 @@ collects those names from a robot's description and model, with the name fragmen
 are built from ("r_" + "shoulder_pitch"), and looks for them in every string literal of
 every .h/.cc file under the source folder.
 
-    no_robot_names.py ROBOT_FOLDER SOURCE_FOLDER    (exit 1 and one line per finding)
+    no_robot_names.py ROBOT_FOLDER SOURCE_FOLDER...  (exit 1 and one line per finding)
 """
 import pathlib
 import re
@@ -48,13 +48,17 @@ def robot_names(folder):
     for element in root.iter():
         if element.tag in NAMED and element.get("name"):
             names.add(element.get("name"))
+    names.add(re.search(r"^name:\s*(\S+)", description, re.M).group(1))  # the robot's own
     fragments = set()
-    for name in names:
-        match = re.match(r"^([a-z])_(.+)$", name)
-        if match:  # "r_shoulder_pitch": the side prefix and the rest are fragments too
+    # Fragments of the model's names only: a group's "right_arm" leaves "arm", a word.
+    model_names = {e.get("name") for e in root.iter() if e.tag in NAMED and e.get("name")}
+    for name in model_names:
+        match = re.match(r"^(r|l|right|left)_(.+)$", name)
+        if match and len(match.group(2)) >= 4:  # "r_shoulder_pitch": prefix and rest too
             fragments.add(match.group(1) + "_")
             fragments.add(match.group(2))
-    return names, fragments
+            fragments.add("_" + match.group(2))
+    return {n.lower() for n in names}, {f.lower() for f in fragments}
 
 
 def code_of(line):
@@ -70,30 +74,42 @@ def code_of(line):
     return line
 
 
-def findings(names, fragments, source):
-    for path in sorted(pathlib.Path(source).rglob("*")):
-        if path.suffix not in (".h", ".cc"):
-            continue
-        for number, line in enumerate(path.read_text().splitlines(), 1):
-            for literal in LITERAL.findall(code_of(line)):
-                if literal in fragments and literal.endswith("_"):
-                    yield f"{path}:{number}: name fragment \"{literal}\""
-                for token in TOKEN.findall(literal):
-                    if token in names or token in fragments:
-                        yield f"{path}:{number}: \"{token}\" in \"{literal}\""
+CODE = (".h", ".cc", ".hpp", ".cpp", ".py", ".sh")
+
+
+def findings(names, fragments, sources):
+    for source in sources:
+        for path in sorted(pathlib.Path(source).rglob("*")):
+            if path.suffix not in CODE:
+                continue
+            for number, line in enumerate(path.read_text().splitlines(), 1):
+                if path.suffix in (".py", ".sh"):  # comments start with #, strings also '...'
+                    code = line.split("#", 1)[0] if not line.lstrip().startswith("#!") else ""
+                    literals = LITERAL.findall(code) + re.findall(r"'([^'\n]*)'", code)
+                else:
+                    literals = LITERAL.findall(code_of(line))
+                for literal in literals:
+                    lower = literal.lower()
+                    if lower in fragments and (lower.endswith("_") or lower.startswith("_")):
+                        yield f"{path}:{number}: name fragment \"{literal}\""
+                    # Tokens match case-insensitively: "R_SHOULDER_PITCH" is the same name.
+                    for token in TOKEN.findall(lower):
+                        if token in names or token in fragments:
+                            yield f"{path}:{number}: \"{token}\" in \"{literal}\""
 
 
 def main():
-    if len(sys.argv) != 3:
+    if len(sys.argv) < 3:
         sys.exit(__doc__.strip().splitlines()[-1].strip())
     names, fragments = robot_names(sys.argv[1])
-    found = list(findings(names, fragments - {""}, sys.argv[2]))
+    found = list(findings(names, fragments - {""}, sys.argv[2:]))
     for line in found:
         print(line)
     if found:
         print(f"{len(found)} robot names in the generic layers (they belong in {sys.argv[1]})")
         return 1
-    print(f"no robot names in {sys.argv[2]} ({len(names)} names, {len(fragments)} fragments)")
+    print(f"no robot names in {' '.join(sys.argv[2:])} ({len(names)} names, "
+          f"{len(fragments)} fragments)")
     return 0
 
 
