@@ -120,9 +120,9 @@ struct WorldArgs {
 };
 
 void add_world_options(CLI::App* command, WorldArgs& args, const char* what) {
-  command->add_option("--scene", args.scene, "alone or table")
-      ->check(CLI::IsMember({"alone", "table"}));
-  command->add_option("--spec", args.spec, what)->check(CLI::ExistingFile);
+  auto* scene = command->add_option("--scene", args.scene, "alone or table")
+                    ->check(CLI::IsMember({"alone", "table"}));
+  command->add_option("--spec", args.spec, what)->check(CLI::ExistingFile)->excludes(scene);
 }
 
 struct DemoArgs {

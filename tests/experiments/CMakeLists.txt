@@ -10,3 +10,9 @@ add_test(NAME spec_runs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/spec_run_test.s
 # The run database (run.sqlite); SQLite itself too, to make foreign and newer files.
 curious_add_test(run_database_test run_database_test.cc)
 target_link_libraries(run_database_test PRIVATE curious_experiments SQLite::SQLite3)
+
+# Runs that survive SIGKILL (issue 11): killed at random moments, resumed, byte-identical.
+add_test(NAME kill_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_test.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE:curious>)
+# The run database's failures from the command line: corrupt, foreign, second writer,
+# contradicting flags, a full disk.
+add_test(NAME run_db_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_db_cli_test.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE:curious>)
