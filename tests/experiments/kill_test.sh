@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Runs that survive SIGKILL (issue 11): single-arm (300 transitions) and table (60 per
+# agent) are each killed with SIGKILL at 4 random moments and resumed with
+# `explore --resume DIR` each time; no committed transition may be lost, and the resumed
+# run must equal the uninterrupted one byte for byte (transitions*.csv, rewards*.csv,
+# poses.csv, model*.json, and the database's transitions rows). The kill moments come from
+# a fixed seed, printed; KILL_SEED=N reproduces another draw.
+#   bash kill_test.sh SOURCE_DIR PATH_TO_CURIOUS
+set -u
+SOURCE=${1:?usage: kill_test.sh SOURCE_DIR PATH_TO_CURIOUS}
+CURIOUS=${2:?usage: kill_test.sh SOURCE_DIR PATH_TO_CURIOUS}
+SEED=${KILL_SEED:-20261215}
+TMP=$(mktemp -d "${TMPDIR:-/tmp}/kill_test.XXXXXX")
+trap 'rm -rf "$TMP"' EXIT
+# One binary for the whole test, even if the build tree is rebuilt meanwhile.
+cp "$CURIOUS" "$TMP/curious"
+echo "kill-time seed $SEED (KILL_SEED=$SEED bash $0 $SOURCE $CURIOUS reproduces it)"
+failures=0
+/usr/bin/python3 "$SOURCE/tests/experiments/kill_resume.py" "$TMP/curious" "$TMP" \
+  --kills 4 --seed "$SEED" --label single-arm -- --transitions 300 --seed 4 ||
+  failures=$((failures + 1))
+/usr/bin/python3 "$SOURCE/tests/experiments/kill_resume.py" "$TMP/curious" "$TMP" \
+  --kills 4 --seed "$((SEED + 1))" --label table -- --experiment table --transitions 60 --seed 4 ||
+  failures=$((failures + 1))
+if [ "$failures" -ne 0 ]; then
+  echo "kill_test: $failures of 2 experiments failed (kill-time seed $SEED)"
+  exit 1
+fi
+echo "kill_test: ok"
