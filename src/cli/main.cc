@@ -327,9 +327,8 @@ spec::ExperimentSpec read_explore_spec(const ExploreArgs& args, const Common& co
   return spec;
 }
 
-// Stage 2: the exploration's options, the filled spec among the run's files.
-experiments::ExplorationOptions exploration_options(const spec::ExperimentSpec& spec,
-                                                    const ExploreArgs& args) {
+// What the spec says of the exploration itself.
+experiments::ExplorationOptions options_from_spec(const spec::ExperimentSpec& spec) {
   experiments::ExplorationOptions options;
   options.experiment = spec.name;
   options.explorer = spec.explorer;
@@ -339,11 +338,27 @@ experiments::ExplorationOptions exploration_options(const spec::ExperimentSpec& 
   options.schedule = spec.schedule;
   options.until_covered = spec.until_covered;
   options.pose_interval_s = spec.pose_interval_s;
+  options.extra_files = {{"spec.yaml", spec::spec_to_yaml(spec)}};
+  return options;
+}
+
+// The spec's events, counted on the rig's geometric model; none: no observer.
+std::unique_ptr<experiments::BodyEventObserver> event_observer(const spec::ExperimentSpec& spec,
+                                                               const experiments::Rig& rig) {
+  if (spec.events.empty()) return nullptr;
+  std::vector<std::string> names;
+  for (const auto& agent : spec.agents) names.push_back(agent.name);
+  return std::make_unique<experiments::BodyEventObserver>(*rig.controller, spec.events, names);
+}
+
+// Stage 2: the exploration's options, the filled spec among the run's files.
+experiments::ExplorationOptions exploration_options(const spec::ExperimentSpec& spec,
+                                                    const ExploreArgs& args) {
+  experiments::ExplorationOptions options = options_from_spec(spec);
   options.out_dir = args.out_dir;
   options.overwrite = args.overwrite;
   options.progress = !args.no_progress && isatty(STDERR_FILENO);
   options.stop = &g_stop;
-  options.extra_files = {{"spec.yaml", spec::spec_to_yaml(spec)}};
   return options;
 }
 
@@ -428,25 +443,10 @@ bool run_is_complete(const std::string& dir, int transitions) {
 void write_run_view(const std::string& dir, const std::string& out, const Common& common) {
   const spec::ExperimentSpec spec = spec::load_run_spec(dir, common.robots_dir);
   auto rig = experiments::make_rig(spec.world, spec.seed);
-  ExploreArgs none;
-  experiments::ExplorationOptions options;
-  options.experiment = spec.name;
-  options.explorer = spec.explorer;
-  options.value_iteration = spec.value_iteration;
-  options.transitions = spec.transitions;
-  options.seed = spec.seed;
-  options.schedule = spec.schedule;
-  options.until_covered = spec.until_covered;
-  options.pose_interval_s = spec.pose_interval_s;
+  experiments::ExplorationOptions options = options_from_spec(spec);
   options.out_dir = out;
   options.view_of = dir;
-  options.extra_files = {{"spec.yaml", spec::spec_to_yaml(spec)}};
-  std::vector<std::string> names;
-  for (const auto& agent : spec.agents) names.push_back(agent.name);
-  std::unique_ptr<experiments::BodyEventObserver> events;
-  if (!spec.events.empty()) {
-    events = std::make_unique<experiments::BodyEventObserver>(*rig.controller, spec.events, names);
-  }
+  const auto events = event_observer(spec, rig);
   std::filesystem::create_directories(out);
   experiments::run_exploration(rig, spec.agents, options, events.get());
 }
@@ -490,13 +490,7 @@ int run_explore_command(const ExploreArgs& args, const Common& common) {
     options.out_dir = args.resume;
     options.overwrite = false;
   }
-  std::vector<std::string> agent_names;
-  for (const auto& agent : spec.agents) agent_names.push_back(agent.name);
-  std::unique_ptr<experiments::BodyEventObserver> events;
-  if (!spec.events.empty()) {
-    events =
-        std::make_unique<experiments::BodyEventObserver>(*rig.controller, spec.events, agent_names);
-  }
+  const auto events = event_observer(spec, rig);
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
   const auto result = experiments::run_exploration(rig, spec.agents, options, events.get());
