@@ -422,3 +422,72 @@ TEST(Exploration, UntilCoveredStopsEachAgentAndAFinishedAgentHoldsStill) {
 
 }  // namespace
 }  // namespace curious::experiments
+
+namespace curious::experiments {
+namespace {
+
+// A robot that cannot give its state, as real hardware: every call goes to a simulated
+// one, but save_state says no.
+class HardwareLike final : public robot::Robot {
+ public:
+  explicit HardwareLike(robot::Robot& inner) : inner_(inner) {}
+  const std::vector<robot::JointSpec>& joints() const override { return inner_.joints(); }
+  void read_encoders(std::span<double> out) override { inner_.read_encoders(out); }
+  robot::CommandStatus command_velocity(int j, double v) override {
+    return inner_.command_velocity(j, v);
+  }
+  robot::CommandStatus command_position(int j, double q) override {
+    return inner_.command_position(j, q);
+  }
+  void advance(double seconds) override { inner_.advance(seconds); }
+  double time_s() const override { return inner_.time_s(); }
+  double time_step_s() const override { return inner_.time_step_s(); }
+  std::vector<robot::Contact> contacts() const override { return inner_.contacts(); }
+
+ private:
+  robot::Robot& inner_;
+};
+
+// The single-arm world with the reactive layer driving the hardware-like robot.
+struct HardwareRig {
+  Rig rig;
+  std::unique_ptr<HardwareLike> hardware;
+  explicit HardwareRig(std::uint64_t seed) : rig(shipped_rig("single-arm", seed)) {
+    hardware = std::make_unique<HardwareLike>(*rig.robot);
+    reactive::ReactiveConfig config = rig.controller->config();
+    rig.controller = std::make_unique<reactive::ReactiveController>(*hardware, config);
+  }
+};
+
+TEST(Exploration, ARobotWithoutCheckpointsResumesFromTheLog) {
+  // Without the robot's state a resumed run cannot be the uninterrupted one; it keeps
+  // every committed transition, rebuilds the model from them and goes on from wherever
+  // the robot is.
+  const fs::path dir = fresh_dir("run_hardware_resume");
+  ExplorationOptions options;
+  options.experiment = "single-arm";
+  options.transitions = 8;
+  options.seed = 5;
+  options.out_dir = dir.string();
+  const AgentSpec arm = shipped_agent("single-arm", "right_arm");
+  {
+    HardwareRig first(5);
+    run_exploration(first.rig, {arm}, options);
+  }
+  const std::string first_rows = read_all((dir / "transitions.csv").string());
+  options.resume = true;
+  options.transitions = 16;
+  HardwareRig second(5);
+  const auto result = run_exploration(second.rig, {arm}, options);
+  EXPECT_EQ(result.resumed_from, 8);
+  EXPECT_EQ(result.summary["transitions"], 16);
+  const std::string rows = read_all((dir / "transitions.csv").string());
+  EXPECT_EQ(rows.substr(0, first_rows.size()), first_rows) << "the committed rows stay";
+  const auto model = agent::load_model((dir / "model.json").string()).model;
+  int tries = 0;
+  for (int t : model.tries()) tries += t;
+  EXPECT_EQ(tries, 16) << "the model holds the replayed and the new transitions";
+}
+
+}  // namespace
+}  // namespace curious::experiments
