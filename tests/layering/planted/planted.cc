@@ -3,7 +3,7 @@
 const char* kPart = "right_arm";
 const char* side = "r_";  // a fragment, joined later
 std::string joint = std::string(side) + "shoulder_pitch";
-const char* fine = "a // not a comment";  // "torso" in a comment is allowed
-const char* shouted = "R_SHOULDER_PITCH";              // another case, the same name
+const char* fine = "a // not a comment";                      // "torso" in a comment is allowed
+const char* shouted = "R_SHOULDER_PITCH";                     // another case, the same name
 std::string built = std::string(1, 'r') + "_shoulder_pitch";  // a fragment with its underscore
-const char* robot = "icub";                            // the robot's own name
+const char* robot = "icub";                                   // the robot's own name
