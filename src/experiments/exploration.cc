@@ -273,7 +273,7 @@ namespace {
 // one, when it finished, where the pose recorder is, and the observer's state. The learned
 // models and every counter are the committed transitions replayed (apply_transition).
 
-constexpr int kCheckpointVersion = 1;
+constexpr int kCheckpointVersion = 2;  // 2: the reactive state in a blob of its own
 
 std::string make_checkpoint(const reactive::ReactiveController& controller,
                             const std::vector<AgentRun>& runs, const PoseRecorder& poses,
@@ -285,8 +285,11 @@ std::string make_checkpoint(const reactive::ReactiveController& controller,
   const bool physics = controller.robot().save_state(robot);
   out.put<int>(physics ? 1 : 0);
   if (physics) {
+    // Each in a blob of its own, so a reader that cannot restore them can skip them.
     out.put(robot.data());
-    controller.save_state(out);
+    common::StateWriter reactive;
+    controller.save_state(reactive);
+    out.put(reactive.data());
   }
   out.put<std::uint64_t>(runs.size());
   for (const AgentRun& run : runs) {
@@ -318,15 +321,22 @@ void restore_checkpoint(const std::string& checkpoint, reactive::ReactiveControl
     throw common::StateError("checkpoint of another version of this program");
   }
   const bool physics = in.get<int>() == 1;
-  const bool restored = physics && [&] {
+  bool restored = false;
+  if (physics) {
     const std::string robot_state = in.get_string();
-    common::StateWriter probe;
-    if (!controller.robot().save_state(probe)) return false;
+    const std::string reactive_state = in.get_string();
     common::StateReader robot_in(robot_state);
-    controller.robot().restore_state(robot_in);
-    controller.restore_state(in);
-    return true;
-  }();
+    try {
+      controller.robot().restore_state(robot_in);
+      restored = true;
+    } catch (const robot::RobotError&) {
+      // A robot that keeps no state (Robot's default): continue from where it is.
+    }
+    if (restored) {
+      common::StateReader reactive_in(reactive_state);
+      controller.restore_state(reactive_in);
+    }
+  }
   if (in.get<std::uint64_t>() != runs.size()) {
     throw common::StateError("checkpoint of another set of agents");
   }
