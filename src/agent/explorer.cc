@@ -1,5 +1,6 @@
 #include "agent/explorer.h"
 
+#include <sstream>
 #include <stdexcept>
 #include <vector>
 

@@ -558,7 +558,7 @@ int run_status_command(const StatusArgs& args, const Common& common) {
     const auto summary = common::read_json_file(summary_path.string(), "run summary");
     state =
         summary.value("interrupted", false) ? "interrupted: continue it with --resume" : "complete";
-  } else if (experiments::run_directory_in_use(args.run)) {
+  } else if (experiments::RunDatabase::in_use(args.run)) {
     state = "running";
   }
   std::cout << args.run << ": " << spec.name << ", " << agent::explorer_name(spec.explorer)
@@ -571,12 +571,7 @@ int run_status_command(const StatusArgs& args, const Common& common) {
       tried.insert({row.state, row.action});
       robot_s = std::max(robot_s, row.start_robot_s + row.duration_s);
     }
-    const agent::Connectivity connectivity{agent.k, agent.ties, 0};
-    const int dims = static_cast<int>(agent.learned_joints.size());
-    const int total = (agent.samples_path.empty()
-                           ? agent::StateSpace::lattice(dims, agent.lattice, connectivity)
-                           : agent::StateSpace::from_file(agent.samples_path, connectivity))
-                          .num_state_actions();
+    const int total = experiments::state_space_for(agent, spec.seed).num_state_actions();
     std::cout << "  " << agent.name << ": " << rows.size() << "/" << asked << " transitions, "
               << tried.size() << "/" << total << " state-actions tried\n";
   }

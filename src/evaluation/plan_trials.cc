@@ -185,14 +185,9 @@ class TrialBench {
     if (disturber) {
       // The disturbing part's state space is the one its agent explored in that world.
       const AgentSpec& torso = *disturber;
-      const agent::Connectivity connectivity{torso.k, torso.ties, tie_seed_for_run(seed)};
       torso_ = std::make_unique<PartAgent>(
           torso.name, controller_, torso.part, torso.learned_joints,
-          torso.samples_path.empty()
-              ? agent::StateSpace::lattice(static_cast<int>(torso.learned_joints.size()),
-                                           torso.lattice, connectivity)
-              : agent::StateSpace::from_file(torso.samples_path, connectivity),
-          agent::ExplorerKind::kRandom, seed);
+          experiments::state_space_for(torso, seed), agent::ExplorerKind::kRandom, seed);
       // It starts its wandering from its middle state, the PRM is built there.
       const std::vector<double> middle(torso.learned_joints.size(), 0.5);
       torso_state_ = torso_->space().nearest_state(middle);

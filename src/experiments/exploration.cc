@@ -70,11 +70,7 @@ std::vector<AgentRun> make_agent_runs(const reactive::ReactiveController& contro
   std::vector<AgentRun> runs(specs.size());
   for (size_t i = 0; i < specs.size(); ++i) {
     const AgentSpec& spec = specs[i];
-    const agent::Connectivity connectivity{spec.k, spec.ties, tie_seed_for_run(options.seed)};
-    const int dims = static_cast<int>(spec.learned_joints.size());
-    const auto space = spec.samples_path.empty()
-                           ? agent::StateSpace::lattice(dims, spec.lattice, connectivity)
-                           : agent::StateSpace::from_file(spec.samples_path, connectivity);
+    const agent::StateSpace space = state_space_for(spec, options.seed);
     const std::uint64_t seed = explorer_seed_for_run(options.seed, static_cast<int>(i));
     runs[i].agent =
         std::make_unique<PartAgent>(spec.name, controller, spec.part, spec.learned_joints, space,
@@ -256,6 +252,13 @@ Schedule parse_schedule(const std::string& name) {
 std::uint64_t tie_seed_for_run(std::uint64_t seed) {
   // A constant of its own ("ties" in ASCII) keeps this stream apart from the explorers'.
   return mix(seed ^ 0x7469657300000000ull);
+}
+
+agent::StateSpace state_space_for(const AgentSpec& spec, std::uint64_t seed) {
+  const agent::Connectivity connectivity{spec.k, spec.ties, tie_seed_for_run(seed)};
+  const int dims = static_cast<int>(spec.learned_joints.size());
+  return spec.samples_path.empty() ? agent::StateSpace::lattice(dims, spec.lattice, connectivity)
+                                   : agent::StateSpace::from_file(spec.samples_path, connectivity);
 }
 
 std::uint64_t explorer_seed_for_run(std::uint64_t seed, int agent) {
@@ -516,9 +519,6 @@ RunDatabase create_run(const reactive::ReactiveController& controller, std::vect
                        const RunObserver* observer) {
   prepare_run_directory(options.out_dir, options.overwrite);
   RunDatabase database = RunDatabase::create(options.out_dir, options.meta);
-  for (const auto& [name, contents] : options.extra_files) {
-    write_file_atomically(options.out_dir + "/" + name, contents);
-  }
   std::vector<RewardSnapshot> snapshots;
   for (AgentRun& run : runs) {
     run.state = run.agent->state_of_robot(controller.positions_deg());
@@ -578,18 +578,12 @@ ExplorationResult run_exploration(Rig& rig, const std::vector<AgentSpec>& specs,
   RunDatabase database = [&] {
     if (view) {
       RunDatabase opened = RunDatabase::open_for_reading(options.view_of);
-      for (const auto& [name, contents] : options.extra_files) {
-        write_file_atomically(options.out_dir + "/" + name, contents);
-      }
       before = replay_run(opened, controller, runs, poses, observer);
       return opened;
     }
     if (!options.resume) return create_run(controller, runs, poses, options, observer);
     RunDatabase opened = RunDatabase::open_for_writing(options.out_dir);
     for (const auto& [key, value] : options.meta) opened.set_meta(key, value);
-    for (const auto& [name, contents] : options.extra_files) {
-      write_file_atomically(options.out_dir + "/" + name, contents);
-    }
     // Until it ends again, the directory holds a partial run.
     std::filesystem::remove(options.out_dir + "/summary.json");
     before = replay_run(opened, controller, runs, poses, observer);
@@ -602,6 +596,9 @@ ExplorationResult run_exploration(Rig& rig, const std::vector<AgentSpec>& specs,
     }
     return opened;
   }();
+  for (const auto& [name, contents] : options.extra_files) {
+    write_file_atomically(options.out_dir + "/" + name, contents);
+  }
 
   const auto wall_start = std::chrono::steady_clock::now();
   auto wall_seconds = [&] {

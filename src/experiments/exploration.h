@@ -86,6 +86,9 @@ Schedule parse_schedule(const std::string& name);
 // the run's seed alone, apart from every explorer's generator, so every explorer run with
 // one seed gets the same graphs and agents with identical sample sets share one graph.
 std::uint64_t tie_seed_for_run(std::uint64_t seed);
+// The agent's state space in a run with `seed`: its lattice or sample file, its k and tie
+// rule, the tie rule's generator seeded by tie_seed_for_run(seed).
+agent::StateSpace state_space_for(const AgentSpec& spec, std::uint64_t seed);
 // The seed of agent `agent`'s explorer (0 for the first or only agent) in a run.
 std::uint64_t explorer_seed_for_run(std::uint64_t seed, int agent);
 

@@ -1,13 +1,13 @@
 #include "experiments/output_dir.h"
 
-#include <fcntl.h>
-#include <sys/file.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
+
+#include "experiments/run_database.h"
 
 namespace curious::experiments {
 namespace fs = std::filesystem;
@@ -25,22 +25,6 @@ bool is_run_file(const fs::path& file) {
          (ext == ".json" && starts("model")) ||
          (ext == ".csv" && (starts("transitions") || starts("rewards")));
 }
-
-// Whether another process holds the run's lock (run_database.h): a running run is never
-// removed under it.
-bool in_use(const fs::path& dir) {
-  const int fd = open((dir / "run.lock").c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) return false;
-  const bool held = flock(fd, LOCK_EX | LOCK_NB) != 0;
-  close(fd);
-  return held;
-}
-
-}  // namespace
-
-bool run_directory_in_use(const std::string& dir) { return in_use(dir); }
-
-namespace {
 
 void remove_previous_run(const fs::path& dir) {
   fs::remove(dir / "summary.json");
@@ -67,13 +51,13 @@ void prepare_run_directory(const std::string& dir, bool overwrite) {
                                "' already holds a run (summary.json); choose another --out "
                                "or pass --overwrite");
     }
-    if (fs::exists(path / "run.sqlite") && !overwrite) {
+    if (RunDatabase::exists(path.string()) && !overwrite) {
       throw std::runtime_error("output directory '" + dir +
                                "' holds a partial run (run.sqlite, no summary.json): continue it "
                                "with --resume " +
                                dir + ", or pass --overwrite to replace it");
     }
-    if (overwrite && in_use(path)) {
+    if (overwrite && RunDatabase::in_use(path.string())) {
       throw std::runtime_error("output directory '" + dir +
                                "' holds a run in use by another process; it is not replaced");
     }

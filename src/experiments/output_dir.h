@@ -12,9 +12,6 @@ namespace curious::experiments {
 // Throws std::runtime_error with a one-line message naming the directory.
 void prepare_run_directory(const std::string& dir, bool overwrite);
 
-// Whether another process holds the run's lock (run_database.h): it is writing the run.
-bool run_directory_in_use(const std::string& dir);
-
 // Writes `text` to `path` through a temporary file and a rename, so a reader never sees
 // half a file and an interrupted write leaves the old one.
 void write_file_atomically(const std::string& path, const std::string& text);

@@ -557,6 +557,14 @@ RunDatabase::RunDatabase(RunDatabase&&) noexcept = default;
 RunDatabase& RunDatabase::operator=(RunDatabase&&) noexcept = default;
 RunDatabase::~RunDatabase() = default;
 
+bool RunDatabase::in_use(const std::string& dir) {
+  const int fd = ::open((fs::path(dir) / "run.lock").c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;
+  const bool held = flock(fd, LOCK_EX | LOCK_NB) != 0;
+  ::close(fd);
+  return held;
+}
+
 bool RunDatabase::exists(const std::string& dir) {
   std::error_code error;
   return fs::exists(database_path(dir), error);

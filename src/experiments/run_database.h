@@ -79,6 +79,8 @@ class RunDatabase {
   static RunDatabase open_for_reading(const std::string& dir);
   // Whether DIR/run.sqlite exists.
   static bool exists(const std::string& dir);
+  // Whether another process holds DIR's lock: it is writing the run. Takes nothing.
+  static bool in_use(const std::string& dir);
 
   RunDatabase(RunDatabase&&) noexcept;
   RunDatabase& operator=(RunDatabase&&) noexcept;

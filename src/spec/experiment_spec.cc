@@ -42,8 +42,6 @@ std::string absolute_from(const std::string& path, const fs::path& folder) {
   return (p.is_absolute() ? p : folder / p).lexically_normal().string();
 }
 
-YAML::Node number(double x) { return number_node(x); }
-
 // --- the world -------------------------------------------------------------------------
 
 void read_scene(const SpecNode& node, const fs::path& folder, experiments::SceneSpec& scene) {
@@ -500,7 +498,7 @@ std::string spec_to_yaml(const ExperimentSpec& spec) {
   root["scene"] = scene;
   YAML::Node initial(YAML::NodeType::Map);
   for (const auto& [joint, value] : spec.world.initial_positions_deg)
-    initial[joint] = number(value);
+    initial[joint] = number_node(value);
   root["initial_positions_deg"] = initial;
   YAML::Node parts(YAML::NodeType::Map);
   for (const auto& part : spec.world.reactive.parts) parts[part.name] = part.joints;
@@ -511,7 +509,7 @@ std::string spec_to_yaml(const ExperimentSpec& spec) {
     a["part"] = agent.part;
     a["joints"] = agent.learned_joints;
     YAML::Node lattice(YAML::NodeType::Sequence);
-    for (double level : agent.lattice) lattice.push_back(number(level));
+    for (double level : agent.lattice) lattice.push_back(number_node(level));
     a["lattice"] = lattice;
     a["samples"] = agent.samples_path.empty() ? YAML::Node() : YAML::Node(agent.samples_path);
     // The paper's 2^n, said as the number it is.
@@ -522,15 +520,15 @@ std::string spec_to_yaml(const ExperimentSpec& spec) {
   root["agents"] = agents;
   YAML::Node explorer(YAML::NodeType::Map);
   explorer["kind"] = agent::explorer_name(spec.explorer);
-  explorer["gamma"] = number(spec.value_iteration.gamma);
-  explorer["delta"] = number(spec.value_iteration.delta);
+  explorer["gamma"] = number_node(spec.value_iteration.gamma);
+  explorer["delta"] = number_node(spec.value_iteration.delta);
   root["explorer"] = explorer;
   root["transitions"] = spec.transitions;
   root["seed"] = spec.seed;
   root["schedule"] = experiments::schedule_name(spec.schedule);
   root["until_covered"] = spec.until_covered;
-  root["imperfection"] = number(spec.world.imperfection);
-  root["pose_interval_s"] = number(spec.pose_interval_s);
+  root["imperfection"] = number_node(spec.world.imperfection);
+  root["pose_interval_s"] = number_node(spec.pose_interval_s);
   YAML::Node reactive = reactive_parameters_to_yaml(spec.world.reactive);
   reactive["strict_constraints"] = spec.strict_constraints;
   reactive["constraints"] = constraints_to_yaml(spec.added_constraints);
@@ -542,7 +540,7 @@ std::string spec_to_yaml(const ExperimentSpec& spec) {
     e["agent"] = event.agent;
     e["bodies"].push_back(event.body1);
     e["bodies"].push_back(event.body2);
-    e["distance_m"] = number(event.distance_m);
+    e["distance_m"] = number_node(event.distance_m);
     events.push_back(e);
   }
   root["events"] = events;
