@@ -251,8 +251,15 @@ TEST(ReactiveController, ARestoredCheckpointContinuesBitForBit) {
   common::StateWriter checkpoint;
   ASSERT_TRUE(robot.save_state(checkpoint));
   controller.save_state(checkpoint);
-  const ActionOutcome expected =
-      controller.run_action(controller.part_index("upper"), std::vector<double>{50.0});
+  // The action under way runs to its end; it is not started again.
+  auto finish = [](ReactiveController& c) {
+    while (true) {
+      for (const ActionOutcome& outcome : c.tick()) {
+        if (outcome.part == c.part_index("upper")) return outcome;
+      }
+    }
+  };
+  const ActionOutcome expected = finish(controller);
 
   robot::SimRobot robot2(arm_config());
   ReactiveController controller2(robot2, reactive_config());
@@ -260,10 +267,11 @@ TEST(ReactiveController, ARestoredCheckpointContinuesBitForBit) {
   robot2.restore_state(in);
   controller2.restore_state(in);
   EXPECT_TRUE(in.at_end());
-  const ActionOutcome restored =
-      controller2.run_action(controller2.part_index("upper"), std::vector<double>{50.0});
+  ASSERT_TRUE(controller2.action_running(controller2.part_index("upper")));
+  const ActionOutcome restored = finish(controller2);
   EXPECT_EQ(restored.final_deg, expected.final_deg);
   EXPECT_EQ(restored.duration_s, expected.duration_s);
+  EXPECT_EQ(restored.started_s, expected.started_s);
   EXPECT_EQ(robot2.time_s(), robot.time_s());
 }
 

@@ -96,6 +96,11 @@ TEST(Spec, AFilledSpecReadsBackAsItself) {
     const fs::path path = write_spec(std::string("filled-") + name + ".yaml", filled);
     EXPECT_EQ(spec_to_yaml(load_experiment_spec(path.string())), filled) << name;
     EXPECT_NE(filled.find("gamma: 0.9\n"), std::string::npos) << "shortest exact numbers";
+    // Every default written out, not left to be defaulted again on reading.
+    for (const char* key : {"k: ", "ties: ", "lattice: ", "strict_constraints: ", "damping: ",
+                            "action_timeout_s: ", "schedule: ", "pose_interval_s: "}) {
+      EXPECT_NE(filled.find(key), std::string::npos) << key;
+    }
   }
 }
 
