@@ -13,13 +13,13 @@ Explorer::Explorer(const StateSpace& space, uint64_t seed) : model_(space), rng_
 
 void Explorer::observe(int s, int a, int s_next) { model_.observe(s, a, s_next); }
 
-std::string Explorer::generator_state() const {
+std::string Explorer::save_state() const {
   std::ostringstream out;
   out << rng_;
   return out.str();
 }
 
-void Explorer::restore_generator_state(const std::string& state) {
+void Explorer::restore_state(const std::string& state) {
   std::istringstream in(state);
   std::mt19937_64 restored;
   in >> restored;
@@ -121,6 +121,10 @@ std::unique_ptr<Explorer> make_explorer(ExplorerKind kind, const StateSpace& spa
       break;
   }
   return std::make_unique<CuriousExplorer>(space, seed, value_iteration);
+}
+
+int RecordedExplorer::choose_action(int) {
+  throw std::logic_error("explorer '" + name_ + "' is a record of a run; it cannot choose actions");
 }
 
 std::unique_ptr<Explorer> make_explorer(std::string_view name, const StateSpace& space,

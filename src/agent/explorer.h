@@ -31,11 +31,13 @@ class Explorer {
   const TransitionModel& model() const { return model_; }
   const StateSpace& space() const { return model_.space(); }
 
-  // The generator's whole state, as text, for a checkpoint. The model is not in it: it is
-  // a function of the observations, which a resumed run replays through observe().
-  std::string generator_state() const;
-  // Throws std::invalid_argument for text that is not a generator's state.
-  void restore_generator_state(const std::string& state);
+  // What the explorer holds between observations that the observations do not give, as
+  // bytes for a checkpoint: the generator's whole state, and whatever a derived explorer
+  // adds. The model is not in it: it is a function of the observations, which a resumed
+  // run replays through observe().
+  virtual std::string save_state() const;
+  // Throws std::invalid_argument for bytes that are not such a state.
+  virtual void restore_state(const std::string& state);
 
  protected:
   Explorer(const StateSpace& space, uint64_t seed);
@@ -78,6 +80,23 @@ class LeastTriedExplorer : public Explorer {
 
   std::string_view name() const override { return "least-tried"; }
   int choose_action(int state) override;
+};
+
+// An explorer that only takes observations: a run's model rebuilt from its record when
+// the explorer that made the run is not at hand (one written in Python, for a report).
+// It keeps no state and cannot choose: choose_action throws std::logic_error.
+class RecordedExplorer : public Explorer {
+ public:
+  RecordedExplorer(const StateSpace& space, std::string name)
+      : Explorer(space, 0), name_(std::move(name)) {}
+
+  std::string_view name() const override { return name_; }
+  int choose_action(int state) override;
+  std::string save_state() const override { return {}; }
+  void restore_state(const std::string&) override {}
+
+ private:
+  std::string name_;
 };
 
 // The explorers by kind, for options and records; names "curious", "random",

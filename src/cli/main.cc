@@ -29,6 +29,7 @@
 #include "render/render_run.h"
 #include "spec/experiment_spec.h"
 #include "spec/robot_description.h"
+#include "spec/spec_run.h"
 
 namespace {
 
@@ -327,66 +328,15 @@ spec::ExperimentSpec read_explore_spec(const ExploreArgs& args, const Common& co
   return spec;
 }
 
-// What the spec says of the exploration itself.
-experiments::ExplorationOptions options_from_spec(const spec::ExperimentSpec& spec) {
-  experiments::ExplorationOptions options;
-  options.experiment = spec.name;
-  options.explorer = spec.explorer;
-  options.value_iteration = spec.value_iteration;
-  options.transitions = spec.transitions;
-  options.seed = spec.seed;
-  options.schedule = spec.schedule;
-  options.until_covered = spec.until_covered;
-  options.pose_interval_s = spec.pose_interval_s;
-  options.extra_files = {{"spec.yaml", spec::spec_to_yaml(spec)}};
-  return options;
-}
-
-// The spec's events, counted on the rig's geometric model; none: no observer.
-std::unique_ptr<experiments::BodyEventObserver> event_observer(const spec::ExperimentSpec& spec,
-                                                               const experiments::Rig& rig) {
-  if (spec.events.empty()) return nullptr;
-  std::vector<std::string> names;
-  for (const auto& agent : spec.agents) names.push_back(agent.name);
-  return std::make_unique<experiments::BodyEventObserver>(*rig.controller, spec.events, names);
-}
-
 // Stage 2: the exploration's options, the filled spec among the run's files.
-experiments::ExplorationOptions exploration_options(const spec::ExperimentSpec& spec,
-                                                    const ExploreArgs& args) {
-  experiments::ExplorationOptions options = options_from_spec(spec);
+experiments::ExplorationOptions command_line_options(const spec::ExperimentSpec& spec,
+                                                     const ExploreArgs& args) {
+  experiments::ExplorationOptions options = spec::exploration_options(spec);
   options.out_dir = args.out_dir;
   options.overwrite = args.overwrite;
   options.progress = !args.no_progress && isatty(STDERR_FILENO);
   options.stop = &g_stop;
   return options;
-}
-
-// Stage 3: the rig, the events to count, the run; Ctrl-C ends it with the run written.
-// What a run database records about its run (docs/run-format.md, "meta").
-std::vector<std::pair<std::string, std::string>> run_meta(const spec::ExperimentSpec& spec,
-                                                          const experiments::Rig& rig) {
-  nlohmann::json agents = nlohmann::json::array(), joints = nlohmann::json::array(),
-                 reactive = nlohmann::json::object();
-  for (const auto& agent : spec.agents) agents.push_back(agent.name);
-  for (const auto& joint : rig.robot->joints()) joints.push_back(joint.name);
-  for (const auto& parameter : reactive::reactive_parameters()) {
-    reactive[parameter.key] = reactive::parameter_value(spec.world.reactive, parameter);
-  }
-  return {{"spec", spec::spec_to_yaml(spec)},
-          {"experiment", spec.name},
-          {"explorer", agent::explorer_name(spec.explorer)},
-          {"seed", std::to_string(spec.seed)},
-          {"tie_rule", agent::tie_rule_name(spec.agents[0].ties)},
-          {"transitions", std::to_string(spec.transitions)},
-          {"schedule", experiments::schedule_name(spec.schedule)},
-          {"until_covered", spec.until_covered ? "true" : "false"},
-          {"imperfection", spec::number_text(spec.world.imperfection)},
-          {"model_file", spec.world.robot.mjcf_path},
-          {"reactive_config", reactive.dump()},
-          {"agents", agents.dump()},
-          {"joints", joints.dump()},
-          {"software_version", CURIOUS_VERSION}};
 }
 
 // --resume DIR: the run's own spec, from its database. Only --transitions (to extend it)
@@ -443,10 +393,10 @@ bool run_is_complete(const std::string& dir, int transitions) {
 void write_run_view(const std::string& dir, const std::string& out, const Common& common) {
   const spec::ExperimentSpec spec = spec::load_run_spec(dir, common.robots_dir);
   auto rig = experiments::make_rig(spec.world, spec.seed);
-  experiments::ExplorationOptions options = options_from_spec(spec);
+  experiments::ExplorationOptions options = spec::exploration_options(spec);
   options.out_dir = out;
   options.view_of = dir;
-  const auto events = event_observer(spec, rig);
+  const auto events = spec::event_observer(spec, rig);
   std::filesystem::create_directories(out);
   experiments::run_exploration(rig, spec.agents, options, events.get());
 }
@@ -478,19 +428,23 @@ int run_explore_command(const ExploreArgs& args, const Common& common) {
   }
   const spec::ExperimentSpec spec =
       resume ? read_resume_spec(args, common) : read_explore_spec(args, common);
+  if (!spec.external_explorer.empty()) {
+    throw std::invalid_argument("explorer '" + spec.external_explorer +
+                                "' is external (written in Python): run it with curious.explore");
+  }
   if (resume && run_is_complete(args.resume, spec.transitions)) {
     std::cout << "the run in '" << args.resume << "' is complete; nothing to do\n";
     return 0;
   }
   auto rig = experiments::make_rig(spec.world, spec.seed);
-  experiments::ExplorationOptions options = exploration_options(spec, args);
-  options.meta = run_meta(spec, rig);
+  experiments::ExplorationOptions options = command_line_options(spec, args);
+  options.meta = spec::run_meta(spec, rig);
   if (resume) {
     options.resume = true;
     options.out_dir = args.resume;
     options.overwrite = false;
   }
-  const auto events = event_observer(spec, rig);
+  const auto events = spec::event_observer(spec, rig);
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
   const auto result = experiments::run_exploration(rig, spec.agents, options, events.get());
@@ -561,8 +515,8 @@ int run_status_command(const StatusArgs& args, const Common& common) {
   } else if (experiments::RunDatabase::in_use(args.run)) {
     state = "running";
   }
-  std::cout << args.run << ": " << spec.name << ", " << agent::explorer_name(spec.explorer)
-            << ", seed " << spec.seed << ", " << state << "\n";
+  std::cout << args.run << ": " << spec.name << ", " << spec::explorer_label(spec) << ", seed "
+            << spec.seed << ", " << state << "\n";
   double robot_s = 0.0;
   for (const auto& agent : spec.agents) {
     const auto rows = database.transitions(agent.name);

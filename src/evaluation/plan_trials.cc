@@ -173,8 +173,7 @@ class TrialBench {
              const std::vector<std::string>& joints, const std::optional<AgentSpec>& disturber,
              std::uint64_t seed)
       : rig_(std::move(rig)), controller_(*rig_.controller), torso_rng_(seed * 31 + 7) {
-    arm_ = std::make_unique<PartAgent>(agent, controller_, agent, joints, space,
-                                       agent::ExplorerKind::kRandom, seed);
+    arm_ = std::make_unique<PartAgent>(agent, controller_, agent, joints, space);
     const auto& part_joints = controller_.part_joints(arm_->part());
     for (const auto& name : joints) {
       const int robot_index = controller_.robot().joint_index(name);
@@ -185,9 +184,9 @@ class TrialBench {
     if (disturber) {
       // The disturbing part's state space is the one its agent explored in that world.
       const AgentSpec& torso = *disturber;
-      torso_ = std::make_unique<PartAgent>(
-          torso.name, controller_, torso.part, torso.learned_joints,
-          experiments::state_space_for(torso, seed), agent::ExplorerKind::kRandom, seed);
+      torso_ =
+          std::make_unique<PartAgent>(torso.name, controller_, torso.part, torso.learned_joints,
+                                      experiments::state_space_for(torso, seed));
       // It starts its wandering from its middle state, the PRM is built there.
       const std::vector<double> middle(torso.learned_joints.size(), 0.5);
       torso_state_ = torso_->space().nearest_state(middle);

@@ -27,6 +27,7 @@ bool is_snapshot(int transitions) {
 // transitions, so a resumed run rebuilds them by replaying its committed rows.
 struct AgentRun {
   std::unique_ptr<PartAgent> agent;
+  std::unique_ptr<agent::Explorer> explorer;
   int state = 0, action = 0, goal = 0;
   double action_started_s = 0.0;
   std::vector<double> start_deg;  // its part's joints when the action under way started
@@ -72,16 +73,22 @@ std::vector<AgentRun> make_agent_runs(const reactive::ReactiveController& contro
     const AgentSpec& spec = specs[i];
     const agent::StateSpace space = state_space_for(spec, options.seed);
     const std::uint64_t seed = explorer_seed_for_run(options.seed, static_cast<int>(i));
+    runs[i].explorer =
+        options.make_explorer
+            ? options.make_explorer(space, seed, static_cast<int>(i))
+            : agent::make_explorer(options.explorer, space, seed, options.value_iteration);
+    if (!runs[i].explorer) {
+      throw std::invalid_argument("agent '" + spec.name + "': the explorer factory gave none");
+    }
     runs[i].agent =
-        std::make_unique<PartAgent>(spec.name, controller, spec.part, spec.learned_joints, space,
-                                    options.explorer, seed, options.value_iteration);
+        std::make_unique<PartAgent>(spec.name, controller, spec.part, spec.learned_joints, space);
     runs[i].suffix = specs.size() > 1 ? "_" + spec.name : "";
   }
   return runs;
 }
 
 RewardSnapshot reward_snapshot(const AgentRun& run) {
-  const auto rewards = run.agent->explorer().model().rewards();
+  const auto rewards = run.explorer->model().rewards();
   return {run.agent->name(), run.transitions, {rewards.begin(), rewards.end()}};
 }
 
@@ -114,7 +121,7 @@ class PoseRecorder {
 // that just ended and for one a resumed run replays. Returns the reward R(s, a) after it.
 double apply_transition(AgentRun& run, int state, int action, int goal, int next_state,
                         bool settled) {
-  agent::Explorer& explorer = run.agent->explorer();
+  agent::Explorer& explorer = *run.explorer;
   explorer.observe(state, action, next_state);
   ++run.transitions;
   settled ? ++run.settled : ++run.timeouts;
@@ -205,10 +212,10 @@ nlohmann::json finish_agent(AgentRun& run, const Rig& rig, const ExplorationOpti
   write_file_atomically(dir + "rewards" + run.suffix + ".csv", rewards_csv(snapshots));
   write_file_atomically(dir + "transitions" + run.suffix + ".csv",
                         transitions_csv(database.transitions(run.agent->name())));
-  const agent::TransitionModel& model = run.agent->explorer().model();
+  const agent::TransitionModel& model = run.explorer->model();
   nlohmann::json metadata = run.agent->metadata();
   metadata["experiment"] = options.experiment;
-  metadata["explorer"] = agent::explorer_name(options.explorer);
+  metadata["explorer"] = std::string(run.explorer->name());
   metadata["seed"] = options.seed;
   metadata["scene"] = rig.world.scene.name;
   metadata["imperfection"] = rig.world.imperfection;
@@ -296,7 +303,7 @@ std::string make_checkpoint(const reactive::ReactiveController& controller,
   }
   out.put<std::uint64_t>(runs.size());
   for (const AgentRun& run : runs) {
-    out.put(run.agent->explorer().generator_state());
+    out.put(run.explorer->save_state());
     out.put<int>(run.state);
     out.put<int>(run.action);
     out.put<int>(run.goal);
@@ -344,7 +351,7 @@ void restore_checkpoint(const std::string& checkpoint, reactive::ReactiveControl
     throw common::StateError("checkpoint of another set of agents");
   }
   for (AgentRun& run : runs) {
-    run.agent->explorer().restore_generator_state(in.get_string());
+    run.explorer->restore_state(in.get_string());
     run.state = in.get<int>();
     run.action = in.get<int>();
     run.goal = in.get<int>();
@@ -373,7 +380,7 @@ void restore_checkpoint(const std::string& checkpoint, reactive::ReactiveControl
 
 // The agent's next action from where its part is now, started on the controller.
 void start_next(reactive::ReactiveController& controller, AgentRun& run) {
-  agent::Explorer& explorer = run.agent->explorer();
+  agent::Explorer& explorer = *run.explorer;
   run.action = explorer.choose_action(run.state);
   run.goal = explorer.space().goal(run.state, run.action);
   run.action_started_s = controller.robot().time_s();
@@ -483,7 +490,7 @@ nlohmann::json run_summary(const Rig& rig, const std::vector<AgentSpec>& specs,
                            double robot_s) {
   nlohmann::json summary;
   summary["experiment"] = options.experiment;
-  summary["explorer"] = agent::explorer_name(options.explorer);
+  summary["explorer"] = std::string(runs[0].explorer->name());
   summary["seed"] = options.seed;
   summary["scene"] = rig.world.scene.name;
   // One rule for the run when its agents share it (every shipped experiment), else "mixed";

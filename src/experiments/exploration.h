@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "agent/explorer.h"
 #include "common/state_buffer.h"
 #include "experiments/part_agent.h"
 #include "experiments/world.h"
@@ -92,9 +93,17 @@ agent::StateSpace state_space_for(const AgentSpec& spec, std::uint64_t seed);
 // The seed of agent `agent`'s explorer (0 for the first or only agent) in a run.
 std::uint64_t explorer_seed_for_run(std::uint64_t seed, int agent);
 
+// Makes agent `agent`'s explorer on its state space with its seed: an explorer the program
+// does not have (one written in Python, say). It must not return null.
+using ExplorerFactory = std::function<std::unique_ptr<agent::Explorer>(
+    const agent::StateSpace& space, std::uint64_t seed, int agent)>;
+
 struct ExplorationOptions {
   std::string experiment;  // written into summary.json
+  // The built-in explorer of every agent, unless make_explorer is set; summary.json and the
+  // models name the explorer by its name().
   agent::ExplorerKind explorer = agent::ExplorerKind::kCurious;
+  ExplorerFactory make_explorer = {};
   agent::ValueIterationOptions value_iteration = {};  // the curious explorer's
   int transitions = 4000;  // per agent, as in the paper's 18 000 for each of three learners
   std::uint64_t seed = 1;

@@ -7,13 +7,12 @@ namespace curious::experiments {
 
 PartAgent::PartAgent(std::string name, const reactive::ReactiveController& controller,
                      const std::string& part, const std::vector<std::string>& learned_joints,
-                     const agent::StateSpace& space, agent::ExplorerKind explorer,
-                     std::uint64_t seed, const agent::ValueIterationOptions& value_iteration)
-    : name_(std::move(name)), joint_names_(learned_joints) {
+                     agent::StateSpace space)
+    : name_(std::move(name)), joint_names_(learned_joints), space_(std::move(space)) {
   part_ = controller.part_index(part);
-  if (static_cast<int>(learned_joints.size()) != space.dims()) {
+  if (static_cast<int>(learned_joints.size()) != space_.dims()) {
     throw std::invalid_argument("agent '" + name_ + "': " + std::to_string(learned_joints.size()) +
-                                " learned joints but a " + std::to_string(space.dims()) +
+                                " learned joints but a " + std::to_string(space_.dims()) +
                                 "-dimensional state space");
   }
   const auto& part_joints = controller.part_joints(part_);
@@ -33,7 +32,6 @@ PartAgent::PartAgent(std::string name, const reactive::ReactiveController& contr
     lower_deg_.push_back(specs[robot_index].lower_deg);
     upper_deg_.push_back(specs[robot_index].upper_deg);
   }
-  explorer_ = agent::make_explorer(explorer, space, seed, value_iteration);
 }
 
 int PartAgent::state_of(std::span<const double> q_deg, const std::vector<int>& index) const {

@@ -1,4 +1,4 @@
-// A learning agent bound to one body part: the map between the agent's normalised
+// A learning agent's body part: the map between the agent's normalised
 // state space (pure computation, src/agent) and the part's joints in degrees.
 //
 // The agent learns some of the part's joints (the arm's first four, say); the others are
@@ -13,7 +13,6 @@
 #include <string>
 #include <vector>
 
-#include "agent/explorer.h"
 #include "agent/state_space.h"
 #include "reactive/controller.h"
 
@@ -25,14 +24,11 @@ class PartAgent {
   // part's, or the state space's dimension differs from the number of learned joints.
   PartAgent(std::string name, const reactive::ReactiveController& controller,
             const std::string& part, const std::vector<std::string>& learned_joints,
-            const agent::StateSpace& space, agent::ExplorerKind explorer, std::uint64_t seed,
-            const agent::ValueIterationOptions& value_iteration = {});
+            agent::StateSpace space);
 
   const std::string& name() const { return name_; }
   int part() const { return part_; }
-  agent::Explorer& explorer() { return *explorer_; }
-  const agent::Explorer& explorer() const { return *explorer_; }
-  const agent::StateSpace& space() const { return explorer_->space(); }
+  const agent::StateSpace& space() const { return space_; }
   const std::vector<std::string>& learned_joints() const { return joint_names_; }
 
   // The state whose region holds the part's configuration (degrees, the part's joint
@@ -57,7 +53,7 @@ class PartAgent {
   std::vector<int> index_in_robot_;  // learned joint -> robot joint index
   std::vector<double> lower_deg_, upper_deg_;
   std::vector<double> held_deg_;  // the part's attractor template
-  std::unique_ptr<agent::Explorer> explorer_;
+  agent::StateSpace space_;
 };
 
 }  // namespace curious::experiments

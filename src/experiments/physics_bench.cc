@@ -55,8 +55,7 @@ nlohmann::json run_physics_bench(const BenchOptions& options) {
   const AgentSpec& spec = options.agent;
   PartAgent arm(spec.name, controller, spec.part, spec.learned_joints,
                 agent::StateSpace::lattice(static_cast<int>(spec.learned_joints.size()),
-                                           spec.lattice, agent::Connectivity{}),
-                agent::ExplorerKind::kRandom, 1);
+                                           spec.lattice, agent::Connectivity{}));
   std::mt19937_64 rng(1);
   std::uniform_int_distribution<int> any_state(0, arm.space().num_states() - 1);
   const int ticks = std::max(1, options.steps / steps_per_tick);

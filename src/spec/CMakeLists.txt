@@ -5,9 +5,15 @@ add_library(curious_spec
   spec_node.cc
   robot_description.cc
   experiment_spec.cc
+  spec_run.cc
 )
 target_include_directories(curious_spec PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_compile_definitions(curious_spec PRIVATE CURIOUS_SOURCE_DIR="${CURIOUS_SOURCE_DIR}")
+# The version a run database records (meta software_version): the project's, and the
+# commit it was built from when the source is a git checkout.
+execute_process(COMMAND git -C ${CMAKE_SOURCE_DIR} describe --always --dirty
+                OUTPUT_VARIABLE CURIOUS_GIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+target_compile_definitions(curious_spec PRIVATE CURIOUS_SOURCE_DIR="${CURIOUS_SOURCE_DIR}"
+  CURIOUS_VERSION="${PROJECT_VERSION} ${CURIOUS_GIT}")
 target_link_libraries(curious_spec
   PUBLIC curious_experiments yaml-cpp
   PRIVATE curious_common nlohmann_json::nlohmann_json)

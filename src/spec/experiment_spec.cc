@@ -390,10 +390,20 @@ ExperimentSpec read_spec(const SpecNode& root, const std::string& path,
   if (spec.agents.empty()) root["agents"].fail("expected at least one agent: {name: {...}}");
 
   const SpecNode explorer = root["explorer"];
-  explorer.expect_keys({"kind", "gamma", "delta"});
+  explorer.expect_keys({"kind", "name", "gamma", "delta"});
   if (explorer.has("kind")) {
-    spec.explorer =
-        agent::parse_explorer(explorer["kind"].choice({"curious", "random", "least-tried"}));
+    const std::string kind =
+        explorer["kind"].choice({"curious", "random", "least-tried", "external"});
+    if (kind == "external") {
+      if (!explorer.has("name")) explorer.fail("an external explorer needs its name: {name: ...}");
+      spec.external_explorer = explorer["name"].text();
+      if (spec.external_explorer.empty()) explorer["name"].fail("expected a non-empty name");
+    } else {
+      spec.explorer = agent::parse_explorer(kind);
+    }
+  }
+  if (spec.external_explorer.empty() && explorer.has("name")) {
+    explorer["name"].fail("only an external explorer has a name (kind: external)");
   }
   // gamma < 1 for value iteration to converge; delta > 0 for it to stop.
   if (explorer.has("gamma")) spec.value_iteration.gamma = explorer["gamma"].number(0.0, 0.999);
@@ -519,7 +529,12 @@ std::string spec_to_yaml(const ExperimentSpec& spec) {
   }
   root["agents"] = agents;
   YAML::Node explorer(YAML::NodeType::Map);
-  explorer["kind"] = agent::explorer_name(spec.explorer);
+  if (spec.external_explorer.empty()) {
+    explorer["kind"] = agent::explorer_name(spec.explorer);
+  } else {
+    explorer["kind"] = "external";
+    explorer["name"] = spec.external_explorer;
+  }
   explorer["gamma"] = number_node(spec.value_iteration.gamma);
   explorer["delta"] = number_node(spec.value_iteration.delta);
   root["explorer"] = explorer;

@@ -28,6 +28,10 @@ struct ExperimentSpec {
   experiments::WorldSpec world;
   std::vector<experiments::AgentSpec> agents;
   agent::ExplorerKind explorer = agent::ExplorerKind::kCurious;
+  // The name of an explorer the program does not have (kind: external; one written in
+  // Python), which then replaces `explorer`; empty: the built-in one. Only the program that
+  // has it can run the spec; reports read such a run's record (agent::RecordedExplorer).
+  std::string external_explorer;
   agent::ValueIterationOptions value_iteration = {};
   int transitions = 4000;  // per agent
   std::uint64_t seed = 1;
