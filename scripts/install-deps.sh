@@ -14,6 +14,8 @@ packages=(
   libyaml-cpp-dev  # spec files (docs/spec-format.md)
   libtinyxml2-dev  # robot descriptions edited in memory (fixed root, scene additions)
   libmujoco-samples  # MuJoCo's own models, among them the humanoid of experiments/
+  pybind11-dev python3-pybind11 python3-dev  # the Python package (docs/python.md)
+  python3-pytest  # its tests, under /usr/bin/python3
 )
 
 missing=()

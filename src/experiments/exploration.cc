@@ -146,7 +146,7 @@ TransitionRow record_transition(AgentRun& run, const reactive::ActionOutcome& ou
   row.goal = run.goal;
   row.outcome = run.agent->state_of_part(outcome.final_deg);
   const bool settled = outcome.end == reactive::ActionEnd::kSettled;
-  row.ending = settled ? "settled" : "timeout";
+  row.ending = reactive::action_end_name(outcome.end);
   row.start_robot_s = run.action_started_s;
   row.duration_s = outcome.duration_s;
   row.start_deg = run.start_deg;

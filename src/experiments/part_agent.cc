@@ -51,6 +51,12 @@ int PartAgent::state_of_robot(std::span<const double> robot_q_deg) const {
   return state_of(robot_q_deg, index_in_robot_);
 }
 
+std::vector<double> PartAgent::learned_deg(std::span<const double> robot_q_deg) const {
+  std::vector<double> q;
+  for (int index : index_in_robot_) q.push_back(robot_q_deg[index]);
+  return q;
+}
+
 std::vector<double> PartAgent::attractor_for(int state) const {
   std::vector<double> attractor = held_deg_;
   const auto sample = space().sample(state);

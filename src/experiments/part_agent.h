@@ -36,6 +36,8 @@ class PartAgent {
   int state_of_part(std::span<const double> part_q_deg) const;
   // The state of the robot's whole configuration (degrees, the robot's joint order).
   int state_of_robot(std::span<const double> robot_q_deg) const;
+  // The learned joints of the robot's whole configuration (degrees, both).
+  std::vector<double> learned_deg(std::span<const double> robot_q_deg) const;
   // The part's attractor for an action toward `state`: its sample on the learned
   // joints, the held values on the others (degrees, the part's joint order).
   std::vector<double> attractor_for(int state) const;

@@ -6,6 +6,10 @@
 #include <stdexcept>
 
 namespace curious::reactive {
+
+const char* action_end_name(ActionEnd end) {
+  return end == ActionEnd::kSettled ? "settled" : "timeout";
+}
 namespace {
 
 double saturating_spring(const SaturatingSpring& spring, double error) {

@@ -24,6 +24,8 @@
 namespace curious::reactive {
 
 enum class ActionEnd { kSettled, kTimedOut };
+// "settled" or "timeout": how records and Python name an ending.
+const char* action_end_name(ActionEnd end);
 
 // What one action did.
 struct ActionOutcome {

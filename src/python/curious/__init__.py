@@ -1,0 +1,340 @@
+"""curious: a robot learns a Markov model of its configuration space by curiosity.
+
+Python bindings over the C++ layers (docs/python.md). Everything here is a thin layer over
+curious._core: the environment is the C++ rig with its reactive layer, explorations write
+the same run directories as `curious explore`, and the agent layer's classes are the C++
+ones.
+
+Errors: ValueError for bad values and specs, FileNotFoundError for a path that is not
+there, TypeError for a wrong type, curious.Error for everything else; the messages are the
+command line's one-line ones.
+"""
+
+import json
+import math
+import numbers
+import os
+
+import numpy as np
+
+from ._core import (  # noqa: F401  (the public names of the package)
+    Error,
+    StateSpace,
+    TransitionModel,
+    explorer_names,
+    kl_divergence,
+    value_iteration,
+)
+from . import _core
+
+__all__ = [
+    "Env",
+    "MultiAgentEnv",
+    "Error",
+    "Run",
+    "StateSpace",
+    "TransitionModel",
+    "explore",
+    "explorer_names",
+    "kl_divergence",
+    "load_run",
+    "value_iteration",
+]
+
+
+def _spec_value(key, value):
+    """One override as the spec's YAML reads it (--set KEY=VALUE)."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, numbers.Integral):
+        return str(int(value))
+    if isinstance(value, numbers.Real):
+        if not math.isfinite(value):
+            raise ValueError(f"{key}: {value} is not a finite number")
+        return repr(float(value))
+    if isinstance(value, str):
+        return value
+    if isinstance(value, (list, tuple)):
+        return "[" + ", ".join(_spec_value(key, v) for v in value) + "]"
+    raise TypeError(f"{key}: expected a number, a string, a bool or a list, not "
+                    f"{type(value).__name__}")
+
+
+def _overrides(set, options):
+    """--set pairs from `set` (dotted keys) and keyword options (top-level keys)."""
+    if set is None:
+        set = {}
+    if not isinstance(set, dict):
+        raise TypeError(f"set: expected a dict of spec keys, not {type(set).__name__}")
+    pairs = []
+    for key, value in list(set.items()) + list(options.items()):
+        if not isinstance(key, str):
+            raise TypeError(f"set: keys are spec keys (str), not {type(key).__name__}")
+        pairs.append((key, _spec_value(key, value)))
+    return pairs
+
+
+def _check_seed(seed):
+    if isinstance(seed, bool) or not isinstance(seed, numbers.Integral):
+        raise TypeError(f"seed: expected an int, not {type(seed).__name__}")
+    if seed < 0 or seed >= 2**64:
+        raise ValueError(f"seed: {seed} is not in [0, 2^64)")
+    return int(seed)
+
+
+def _check_action(action, what="action"):
+    if isinstance(action, bool) or not isinstance(action, numbers.Integral):
+        raise TypeError(f"{what}: expected an action index (int), not {type(action).__name__}")
+    return int(action)
+
+
+def _robots_dir(robots_dir):
+    if robots_dir is None:
+        return ""
+    if not os.path.isdir(robots_dir):
+        raise FileNotFoundError(f"robots directory '{robots_dir}' does not exist")
+    return os.fspath(robots_dir)
+
+
+class MultiAgentEnv:
+    """The embodied robot with its reactive layer, several agents driven independently.
+
+    `experiment` is a shipped experiment's name ("single-arm", "table") or a spec file;
+    `set` overrides dotted spec keys and keyword options top-level ones, as `curious
+    explore --set` does. Observations, rewards and infos are dicts keyed by agent name.
+
+    step(actions) starts the actions given ({agent: action index}) for agents that are
+    ready, then runs the robot until any agent's action ends, and returns at once:
+    `rewards`, `terminated`, `truncated` and `info["agents"]` hold the agents whose action
+    ended; `info["ready"]` lists every agent ready for its next action.
+    Rewards are intrinsic (Equation 6, nats) from the environment's own model of each
+    agent. Episodes do not terminate; an agent is truncated after `max_transitions`.
+    """
+
+    def __init__(self, experiment="single-arm", seed=1, *, set=None, robots_dir=None,
+                 max_transitions=None, **options):
+        self._seed = _check_seed(seed)
+        self._core = _core._Environment(os.fspath(experiment), self._seed,
+                                        _overrides(set, options), _robots_dir(robots_dir))
+        if max_transitions is not None:
+            max_transitions = _check_action(max_transitions, "max_transitions")
+            if max_transitions < 1:
+                raise ValueError("max_transitions must be positive")
+        self.max_transitions = max_transitions
+        self.agents = [self._core.agent_name(i) for i in range(self._core.num_agents)]
+
+    def _index(self, agent):
+        if not isinstance(agent, str):
+            raise TypeError(f"agents are named by str, not {type(agent).__name__}")
+        return self._core.agent_index(agent)
+
+    def reset(self, seed=None):
+        """Starts afresh: a new robot at the starting pose and fresh optimistic models.
+
+        seed=None uses the last seed again, so reset() repeats the episode exactly."""
+        if seed is not None:
+            self._seed = _check_seed(seed)
+        self._core.reset(self._seed)
+        return self._observations(), {"ready": list(self.agents), "robot_seconds": 0.0}
+
+    def _observations(self):
+        return {name: self._core.observation(i) for i, name in enumerate(self.agents)}
+
+    def step(self, actions):
+        if not isinstance(actions, dict):
+            raise TypeError(f"actions: expected a dict {{agent: action}}, not "
+                            f"{type(actions).__name__}")
+        pairs = [(self._index(agent), _check_action(action, f"action of agent '{agent}'"))
+                 for agent, action in actions.items()]
+        ended = self._core.step(pairs)
+        rewards, terminated, truncated, per_agent = {}, {}, {}, {}
+        for index, info in ended:
+            name = self.agents[index]
+            rewards[name] = info.pop("reward")
+            terminated[name] = False
+            truncated[name] = (self.max_transitions is not None
+                               and self._core.transitions(index) >= self.max_transitions)
+            per_agent[name] = info
+        info = {
+            "agents": per_agent,
+            "ready": [n for i, n in enumerate(self.agents) if self._core.ready(i)],
+            "robot_seconds": self._core.robot_seconds(),
+        }
+        return self._observations(), rewards, terminated, truncated, info
+
+    def space(self, agent):
+        """The agent's StateSpace."""
+        return self._core.space(self._index(agent))
+
+    def model(self, agent):
+        """A copy of the agent's TransitionModel as it is now."""
+        return self._core.model(self._index(agent))
+
+    def joints(self, agent):
+        """The agent's learned joints, in the order of its q_deg."""
+        return list(self._core.learned_joints(self._index(agent)))
+
+
+class Env:
+    """The embodied robot with its reactive layer and one agent (gymnasium-shaped).
+
+    reset(seed=None) -> (obs, info); step(action) -> (obs, reward, terminated, truncated,
+    info). obs: {"state": int, "q_deg": array of the agent's joints (degrees),
+    "num_actions": int}. info: "goal", "ending" (an open list: "settled", "timeout", ...),
+    "robot_seconds" (since reset), "duration_s", "next_state", and what pushed back on the
+    way: "limits" (joints), "constraints" (rule names), "fields" ("body1|body2" pairs).
+    reward: the intrinsic reward of Equation 6 (nats) from the environment's own model.
+    An experiment of several agents raises ValueError: use MultiAgentEnv.
+    """
+
+    def __init__(self, experiment="single-arm", seed=1, *, set=None, robots_dir=None,
+                 max_transitions=None, **options):
+        self._env = MultiAgentEnv(experiment, seed, set=set, robots_dir=robots_dir,
+                                  max_transitions=max_transitions, **options)
+        if len(self._env.agents) != 1:
+            raise ValueError(f"experiment '{experiment}' has {len(self._env.agents)} agents "
+                             f"({', '.join(self._env.agents)}): use curious.MultiAgentEnv")
+        self.agent = self._env.agents[0]
+
+    def reset(self, seed=None):
+        obs, info = self._env.reset(seed)
+        return obs[self.agent], {"robot_seconds": info["robot_seconds"]}
+
+    def step(self, action):
+        obs, rewards, terminated, truncated, info = self._env.step({self.agent: action})
+        step_info = info["agents"][self.agent]
+        step_info["robot_seconds"] = info["robot_seconds"]
+        return (obs[self.agent], rewards[self.agent], terminated[self.agent],
+                truncated[self.agent], step_info)
+
+    @property
+    def space(self):
+        return self._env.space(self.agent)
+
+    @property
+    def model(self):
+        return self._env.model(self.agent)
+
+    @property
+    def joints(self):
+        return self._env.joints(self.agent)
+
+    @property
+    def max_transitions(self):
+        return self._env.max_transitions
+
+
+def explore(experiment="single-arm", explorer=None, transitions=None, seed=None, out=None, *,
+            overwrite=False, resume=False, set=None, robots_dir=None, progress=False,
+            **options):
+    """Runs an exploration and writes its run directory, as `curious explore` does.
+
+    explorer: a built-in one's name (explorer_names()), or an object with
+    choose(state, model) -> action and optionally observe(state, action, next_state),
+    get_state() -> bytes and set_state(bytes) (saved in every checkpoint, so that a
+    resumed run continues as if never stopped), and `name` (else its class's name).
+    None: the spec's. resume=True continues the run in `out` from its last checkpoint;
+    only `transitions` (more of them) may then differ. Ctrl-C stops after the transitions
+    under way and raises KeyboardInterrupt once the run is written. Returns summary.json
+    as a dict.
+    """
+    if out is None:
+        raise ValueError("out: a run directory is required")
+    if explorer is not None and not isinstance(explorer, str) and not hasattr(explorer, "choose"):
+        raise TypeError("explorer: expected a built-in explorer's name or an object with "
+                        "choose(state, model)")
+    if transitions is not None:
+        transitions = _check_action(transitions, "transitions")
+        if transitions < 1:
+            raise ValueError("transitions must be positive")
+    if seed is not None:
+        seed = _check_seed(seed)
+    pairs = _overrides(set, options)
+    summary, interrupted = _core._explore(
+        os.fspath(experiment), explorer,
+        transitions, seed, os.fspath(out), bool(overwrite), bool(resume), pairs,
+        _robots_dir(robots_dir), bool(progress))
+    summary = json.loads(summary)
+    if interrupted:
+        raise KeyboardInterrupt(f"stopped; the run in '{out}' is written: resume it with "
+                                f"curious.explore(out='{out}', resume=True)")
+    return summary
+
+
+class Run:
+    """A run directory as loaded by load_run().
+
+    summary: summary.json as a dict (None for a run in progress).
+    transitions: a numpy structured array of every transition in commit order, fields
+      agent, transition (1-based, per agent), state, action, goal, next_state,
+      start_robot_s, duration_s, ending, reward.
+    configurations: per agent, {"start_deg": (N, joints), "final_deg": (N, joints)}: every
+      joint of its body part (degrees), learned or held, in the part's order.
+    events: per transition, {event name: happened}.
+    models: per agent, its learned TransitionModel; model: the only agent's.
+    """
+
+    def __init__(self, path, summary, transitions, configurations, events, models):
+        self.path = path
+        self.summary = summary
+        self.transitions = transitions
+        self.configurations = configurations
+        self.events = events
+        self.models = models
+
+    @property
+    def agents(self):
+        return list(self.models)
+
+    @property
+    def model(self):
+        if len(self.models) != 1:
+            raise ValueError(f"the run has {len(self.models)} agents: use run.models[name]")
+        return next(iter(self.models.values()))
+
+    def of(self, agent):
+        """The transitions of one agent."""
+        if agent not in self.models:
+            raise ValueError(f"no agent '{agent}' (agents: {', '.join(self.models)})")
+        return self.transitions[self.transitions["agent"] == agent]
+
+
+_TRANSITION_FIELDS = [("agent", "U64"), ("transition", "i4"), ("state", "i4"), ("action", "i4"),
+                      ("goal", "i4"), ("next_state", "i4"), ("start_robot_s", "f8"),
+                      ("duration_s", "f8"), ("ending", "U16"), ("reward", "f8")]
+
+
+def load_run(path, robots_dir=None):
+    """Loads a run directory the CLI or explore() wrote, finished or not (docs/python.md)."""
+    path = os.fspath(path)
+    if not os.path.isdir(path):
+        raise FileNotFoundError(f"run directory '{path}' does not exist")
+    _core._require_path(os.path.join(path, "run.sqlite"), "run database")
+    columns = _core._run_transitions(path)
+    table = np.zeros(len(columns["state"]), dtype=_TRANSITION_FIELDS)
+    for name, _ in _TRANSITION_FIELDS:
+        table[name] = columns[name]
+    summary = None
+    summary_path = os.path.join(path, "summary.json")
+    if os.path.exists(summary_path):
+        with open(summary_path, encoding="utf-8") as f:
+            try:
+                summary = json.load(f)
+            except json.JSONDecodeError as e:
+                raise Error(f"run summary '{summary_path}': not JSON ({e})") from None
+    if summary is not None:
+        names = list(summary["agents"]) if "agents" in summary else [summary["agent"]]
+        models = {}
+        for name in names:
+            file = "model.json" if len(names) == 1 else f"model_{name}.json"
+            models[name] = TransitionModel.load(os.path.join(path, file))
+    else:
+        models = dict(_core._replayed_models(path, _robots_dir(robots_dir)))
+    configurations = {}
+    for name in models:
+        rows = [i for i, a in enumerate(columns["agent"]) if a == name]
+        configurations[name] = {
+            "start_deg": np.array([columns["start_deg"][i] for i in rows]),
+            "final_deg": np.array([columns["final_deg"][i] for i in rows]),
+        }
+    return Run(path, summary, table, configurations, list(columns["events"]), models)

@@ -1,0 +1,165 @@
+"""curious.explore with built-in and Python explorers: the same run directory as the CLI."""
+
+import csv
+import os
+import random
+import subprocess
+
+import pytest
+
+import curious
+
+
+class LowestLeastTried:
+    """Least-tried, ties to the lowest action index: python_reference_run's rule."""
+
+    def choose(self, state, model):
+        tries = [model.tries(state, a) for a in range(model.space.num_actions(state))]
+        return tries.index(min(tries))
+
+
+def transitions(run, file="transitions.csv"):
+    with open(os.path.join(run, file)) as f:
+        return [{k: v for k, v in row.items() if k != "reward"} | {"reward": float(row["reward"])}
+                for row in csv.DictReader(f)]
+
+
+def test_a_python_explorer_gives_the_cpp_explorers_transitions(tmp_path, reference_run_bin):
+    cpp = tmp_path / "cpp"
+    subprocess.run([reference_run_bin, "single-arm", str(cpp), "40", "5"], check=True)
+    summary = curious.explore("single-arm", explorer=LowestLeastTried(), transitions=40, seed=5,
+                              out=str(tmp_path / "py"))
+    assert summary["explorer"] == "LowestLeastTried"
+    assert summary["transitions"] == 40
+    assert transitions(tmp_path / "py") == transitions(cpp)
+    with open(tmp_path / "py" / "model.json") as a, open(cpp / "model.json") as b:
+        assert a.read().replace("LowestLeastTried", "lowest-least-tried") == b.read()
+
+
+def test_built_in_explorer_by_name(tmp_path, curious_bin):
+    out = tmp_path / "run"
+    summary = curious.explore("single-arm", explorer="random", transitions=10, seed=2, out=str(out))
+    assert summary["explorer"] == "random"
+    cli = tmp_path / "cli"
+    subprocess.run([curious_bin, "explore", "--experiment", "single-arm", "--explorer", "random",
+                    "--transitions", "10", "--seed", "2", "--out", str(cli), "--no-progress"],
+                   check=True, capture_output=True)
+    assert transitions(out) == transitions(cli)
+    # The CLI's report and status read it like its own.
+    status = subprocess.run([curious_bin, "status", str(out)], capture_output=True, text=True)
+    assert status.returncode == 0 and "complete" in status.stdout
+
+
+class SeededRandom:
+    """A random explorer whose generator is saved in checkpoints; it can fail on purpose."""
+
+    name = "seeded-random"
+
+    def __init__(self, seed, fail_at=None):
+        self.rng = random.Random(seed)
+        self.fail_at = fail_at
+        self.observed = 0
+
+    def choose(self, state, model):
+        if self.fail_at is not None and self.observed == self.fail_at:
+            raise RuntimeError("stopped on purpose")
+        return self.rng.randrange(model.space.num_actions(state))
+
+    def observe(self, state, action, next_state):
+        self.observed += 1
+
+    def get_state(self):
+        return repr(self.rng.getstate()).encode()
+
+    def set_state(self, state):
+        self.rng.setstate(eval(state.decode()))  # our own repr of a tuple of ints
+
+
+def test_a_stopped_python_run_resumes_as_if_never_stopped(tmp_path, curious_bin):
+    whole = tmp_path / "whole"
+    curious.explore("single-arm", explorer=SeededRandom(4), transitions=24, seed=3, out=str(whole))
+    broken = tmp_path / "broken"
+    with pytest.raises(RuntimeError, match="on purpose"):
+        curious.explore("single-arm", explorer=SeededRandom(4, fail_at=11), transitions=24, seed=3,
+                        out=str(broken))
+    assert not (broken / "summary.json").exists()
+    # A fresh object: its generator comes back from the checkpoint, not from its seed.
+    with pytest.raises(ValueError, match="made by explorer 'seeded-random'"):
+        curious.explore(explorer="random", out=str(broken), resume=True)
+    with pytest.raises(ValueError, match="contradict"):
+        curious.explore(explorer=SeededRandom(4), out=str(broken), resume=True, seed=9)
+    summary = curious.explore(explorer=SeededRandom(999), out=str(broken), resume=True)
+    assert summary["transitions"] == 24
+    assert transitions(broken) == transitions(whole)
+    # The CLI refuses to continue what only Python can.
+    cli = subprocess.run([curious_bin, "explore", "--resume", str(broken), "--transitions", "30"],
+                         capture_output=True, text=True)
+    assert cli.returncode != 0 and "curious.explore" in cli.stderr
+    assert len(cli.stderr.strip().splitlines()) == 1
+
+
+class Returns:
+    def __init__(self, value):
+        self.value = value
+
+    def choose(self, state, model):
+        return self.value
+
+
+@pytest.mark.parametrize("value, error, text", [
+    (99, ValueError, "out of range"), (-1, ValueError, "out of range"),
+    ("0", ValueError, "not an action index"), (None, ValueError, "not an action index"),
+    (0.0, ValueError, "not an action index"),
+])
+def test_an_explorers_bad_choice_raises_and_leaves_a_resumable_run(tmp_path, value, error, text):
+    out = tmp_path / "run"
+    with pytest.raises(error, match=text) as info:
+        curious.explore("single-arm", explorer=Returns(value), transitions=5, out=str(out))
+    assert "\n" not in str(info.value)
+    assert (out / "run.sqlite").exists() and not (out / "summary.json").exists()
+
+
+class Keeps:
+    def choose(self, state, model):
+        self.model = model
+        return 0
+
+
+def test_a_model_kept_after_the_run_raises_instead_of_crashing(tmp_path):
+    keeper = Keeps()
+    curious.explore("single-arm", explorer=keeper, transitions=2, out=str(tmp_path / "run"))
+    with pytest.raises(curious.Error, match="ended"):
+        keeper.model.tries(0, 0)
+
+
+def test_the_model_given_to_choose_is_read_only(tmp_path):
+    class Writes:
+        def choose(self, state, model):
+            model.observe(state, 0, state)
+            return 0
+    with pytest.raises(ValueError, match="read-only"):
+        curious.explore("single-arm", explorer=Writes(), transitions=2, out=str(tmp_path / "r"))
+
+
+@pytest.mark.parametrize("kwargs, error, text", [
+    ({"explorer": object()}, TypeError, "choose"),
+    ({"explorer": "greedy"}, ValueError, "greedy"),
+    ({"transitions": 0}, ValueError, "transitions"),
+    ({"transitions": "5"}, TypeError, "transitions"),
+    ({"out": None}, ValueError, "out"),
+    ({"experiment": "/nonexistent/x.yaml"}, FileNotFoundError, "x.yaml"),
+    ({"resume": True}, FileNotFoundError, "run database"),
+])
+def test_bad_explore_arguments_raise(tmp_path, kwargs, error, text):
+    args = {"experiment": "single-arm", "transitions": 3, "out": str(tmp_path / "new")} | kwargs
+    with pytest.raises(error, match=text):
+        curious.explore(**args)
+
+
+def test_an_existing_run_is_not_overwritten(tmp_path):
+    out = tmp_path / "run"
+    curious.explore("single-arm", explorer="random", transitions=2, out=str(out))
+    before = (out / "transitions.csv").read_text()
+    with pytest.raises(curious.Error):
+        curious.explore("single-arm", explorer="random", transitions=3, out=str(out))
+    assert (out / "transitions.csv").read_text() == before
