@@ -10,3 +10,7 @@ target_link_libraries(physics_bench PRIVATE curious_spec benchmark::benchmark)
 
 add_executable(run_database_bench run_database_bench.cc)
 target_link_libraries(run_database_bench PRIVATE curious_experiments benchmark::benchmark)
+
+# Stepping the environment from C++, against the same from Python (scripts/python_bench.sh).
+add_executable(environment_bench environment_bench.cc)
+target_link_libraries(environment_bench PRIVATE curious_spec)

@@ -33,6 +33,11 @@ refuses "frobnicate" frobnicate
 refuses "transitions" explore --transitions -5 --out "$TMP/a"
 refuses "transitions" explore --transitions nan --out "$TMP/a"
 refuses "explorer" explore --explorer greedy --out "$TMP/a"
+# An explorer written in Python: only curious.explore can run it; a name only with it.
+refuses "curious.explore" explore --experiment single-arm --set explorer.kind=external \
+  --set explorer.name=count-bonus --out "$TMP/a"
+refuses "needs its name" explore --experiment single-arm --set explorer.kind=external --out "$TMP/a"
+refuses "only an external explorer" explore --experiment single-arm --set explorer.name=x --out "$TMP/a"
 refuses "out" explore --transitions 5
 refuses "experiment" explore --experiment maze --out "$TMP/a"
 refuses "parent" explore --transitions 5 --out "$TMP/missing/run"
