@@ -1,5 +1,5 @@
 # Tests of the experiments layer and the command line.
-curious_add_test(experiments_test exploration_test.cc)
+curious_add_test(experiments_test exploration_test.cc environment_test.cc)
 target_link_libraries(experiments_test PRIVATE curious_experiments curious_spec)
 
 add_test(NAME cli_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:curious>)

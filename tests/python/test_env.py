@@ -120,6 +120,7 @@ def test_multi_agent_steps_return_when_any_action_ends():
     # Exactly the ended agents are ready; the others are still moving.
     assert sorted(info["ready"]) == ended
     busy = [a for a in env.agents if a not in ended]
+    assert busy  # seed 1's first actions do not all end on the same tick
     if busy:
         with pytest.raises(ValueError, match="not ready"):
             env.step({busy[0]: 0})
