@@ -3,6 +3,7 @@ add_library(curious_agent
   state_space.cc
   transition_model.cc
   value_iteration.cc
+  incremental_value_iteration.cc
   explorer.cc
   model_io.cc
 )

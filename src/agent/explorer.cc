@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "agent/portable_random.h"
+#include "common/state_buffer.h"
 
 namespace curious::agent {
 Explorer::Explorer(const StateSpace& space, uint64_t seed) : model_(space), rng_(seed) {
@@ -34,16 +35,46 @@ CuriousExplorer::CuriousExplorer(const StateSpace& space, uint64_t seed,
   if (options_.goal_state) {
     throw std::invalid_argument("CuriousExplorer: options must not set a goal_state");
   }
-  value_iteration(model_, model_.rewards(), options_, values_);
+  if (options_.solver == Solver::kIncremental) {
+    incremental_ = std::make_unique<IncrementalValueIteration>(model_, model_.rewards(), options_);
+  } else {
+    value_iteration(model_, model_.rewards(), options_, values_);
+  }
 }
 
 int CuriousExplorer::choose_action(int state) {
-  return greedy_action(space(), values_, state, rng_);
+  return greedy_action(space(), values(), state, rng_);
 }
 
 void CuriousExplorer::observe(int s, int a, int s_next) {
   model_.observe(s, a, s_next);
-  value_iteration(model_, model_.rewards(), options_, values_);
+  if (incremental_) {
+    incremental_->update(model_, model_.rewards(), space().state_action_index(s, a));
+  } else {
+    value_iteration(model_, model_.rewards(), options_, values_);
+  }
+}
+
+std::string CuriousExplorer::save_state() const {
+  // The full solver's values are a function of the model alone: nothing to add, and
+  // checkpoints stay as they were before the incremental solver existed.
+  if (!incremental_) return Explorer::save_state();
+  common::StateWriter out;
+  out.tag("curious-incremental");
+  out.put(Explorer::save_state());
+  out.put<std::uint64_t>(incremental_->digest());
+  return out.data();
+}
+
+void CuriousExplorer::restore_state(const std::string& state) {
+  if (!incremental_) return Explorer::restore_state(state);
+  common::StateReader in(state);
+  in.expect("curious-incremental");
+  Explorer::restore_state(in.get_string());
+  if (in.get<std::uint64_t>() != incremental_->digest()) {
+    throw common::StateError(
+        "the replayed incremental values differ from the checkpoint's (digest)");
+  }
 }
 
 int RandomExplorer::choose_action(int state) {

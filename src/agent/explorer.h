@@ -13,6 +13,7 @@
 #include <string>
 #include <string_view>
 
+#include "agent/incremental_value_iteration.h"
 #include "agent/transition_model.h"
 #include "agent/value_iteration.h"
 
@@ -47,7 +48,7 @@ class Explorer {
 };
 
 // Artificial curiosity: greedy on value iteration over the intrinsic rewards, re-solved
-// after every observation.
+// after every observation (options.solver: in full, or incrementally within its bound).
 class CuriousExplorer : public Explorer {
  public:
   CuriousExplorer(const StateSpace& space, uint64_t seed, ValueIterationOptions options = {});
@@ -55,13 +56,20 @@ class CuriousExplorer : public Explorer {
   std::string_view name() const override { return "curious"; }
   int choose_action(int state) override;
   void observe(int s, int a, int s_next) override;
+  // With the incremental solver, the generator's state and the values' digest: the values
+  // come back by replaying the observations, and the digest checks that they did.
+  std::string save_state() const override;
+  void restore_state(const std::string& state) override;
 
   // The current solution, for inspection.
-  const ValueIterationResult& values() const { return values_; }
+  const ValueIterationResult& values() const {
+    return incremental_ ? incremental_->values() : values_;
+  }
 
  private:
   ValueIterationOptions options_;
-  ValueIterationResult values_;
+  ValueIterationResult values_;  // the full solver's
+  std::unique_ptr<IncrementalValueIteration> incremental_;
 };
 
 // Uniform among the actions of the current state.

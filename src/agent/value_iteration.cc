@@ -36,6 +36,15 @@ void check(const TransitionModel& model, std::span<const double> reward,
 
 }  // namespace
 
+const char* solver_name(Solver solver) { return solver == Solver::kFull ? "full" : "incremental"; }
+
+Solver parse_solver(std::string_view name) {
+  if (name == "full") return Solver::kFull;
+  if (name == "incremental") return Solver::kIncremental;
+  throw std::invalid_argument("unknown solver '" + std::string(name) +
+                              "' (known: full, incremental)");
+}
+
 ValueIterationResult value_iteration(const TransitionModel& model, std::span<const double> reward,
                                      const ValueIterationOptions& options) {
   ValueIterationResult result;

@@ -16,17 +16,32 @@
 #include <optional>
 #include <random>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "agent/transition_model.h"
 
 namespace curious::agent {
 
+// How an explorer keeps its values over many observations (CuriousExplorer).
+// value_iteration() itself always solves in full.
+enum class Solver {
+  // Value iteration from zero after every observation: the paper's Algorithm 3 as written.
+  kFull,
+  // Prioritized sweeping from the previous values (incremental_value_iteration.h), within
+  // its documented bound of the full solve; for large state spaces.
+  kIncremental,
+};
+// "full" or "incremental"; parse_solver throws std::invalid_argument for anything else.
+const char* solver_name(Solver solver);
+Solver parse_solver(std::string_view name);
+
 struct ValueIterationOptions {
   double gamma = 0.9;
   double delta = 0.001;
   int max_sweeps = 10000;
   std::optional<int> goal_state;
+  Solver solver = Solver::kFull;
 };
 
 struct ValueIterationResult {

@@ -212,6 +212,8 @@ struct ExploreArgs {
   bool no_progress = false;
   bool until_covered = false;
   std::string reactive_config;
+  std::string k;                // actions per state of every agent: a number, 2n or 2^n
+  std::string solver = "full";  // the curious explorer's value iteration
   std::string resume;           // a run directory to continue
   CLI::App* command = nullptr;  // to ask which flags were given
 };
@@ -230,6 +232,14 @@ CLI::App* add_explore(CLI::App& app, ExploreArgs& args) {
       ->check(CLI::IsMember({"curious", "random", "least-tried"}));
   explore->add_option("--transitions", args.transitions, "transitions of each agent")
       ->check(kPositive);
+  explore->add_option("--k", args.k,
+                      "actions per state of every agent: a number, 2n or 2^n (the paper's, "
+                      "default)");
+  explore
+      ->add_option("--solver", args.solver,
+                   "the curious explorer's value iteration: full (default; from zero after "
+                   "every transition) or incremental (prioritized sweeping, for large spaces)")
+      ->check(CLI::IsMember({"full", "incremental"}));
   explore
       ->add_option("--ties", args.ties,
                    "how equidistant goals are chosen: random (default), index (lower first), "
@@ -287,6 +297,8 @@ spec::SpecOverrides explore_overrides(const ExploreArgs& args, const char* only,
     }
   }
   if (given("--explorer")) overrides.set.emplace_back("explorer.kind", args.explorer);
+  if (given("--k")) overrides.set.emplace_back("agents.*.k", args.k);
+  if (given("--solver")) overrides.set.emplace_back("explorer.solver", args.solver);
   if (given("--transitions")) {
     overrides.set.emplace_back("transitions", std::to_string(args.transitions));
   }
@@ -351,8 +363,9 @@ spec::ExperimentSpec read_resume_spec(const ExploreArgs& args, const Common& com
     throw std::invalid_argument("--resume takes the run's own spec: drop --spec");
   ExploreArgs given = args;
   given.spec = "";
-  for (const char* flag : {"--explorer", "--seed", "--schedule", "--imperfection", "--ties",
-                           "--samples", "--reactive-config", "--set", "--until-covered"}) {
+  for (const char* flag :
+       {"--explorer", "--k", "--solver", "--seed", "--schedule", "--imperfection", "--ties",
+        "--samples", "--reactive-config", "--set", "--until-covered"}) {
     if (args.command->count(flag) == 0) continue;
     // The flag alone over the stored spec: if it changes the spec, it contradicts the run.
     spec::ExperimentSpec changed =

@@ -103,7 +103,20 @@ experiments::AgentSpec read_agent(const std::string& name, const SpecNode& node,
   if (node.has("k")) {
     const int most = agent.samples_path.empty() ? static_cast<int>(states) - 1 : 1 << 20;
     if (most < 1) node["k"].fail("a state space of one state has no actions");
-    agent.k = node["k"].integer(1, most);
+    // A number, or the rule by the learned joints' count n: the paper's 2^n or the
+    // sparser 2n (one neighbour each way along every joint).
+    const std::string text = node["k"].text();
+    if (text == "2^n") {
+      agent.k = 1 << dims;
+    } else if (text == "2n") {
+      agent.k = 2 * dims;
+    } else {
+      agent.k = node["k"].integer(1, most);
+    }
+    if (agent.k > most) {
+      node["k"].fail("k " + std::to_string(agent.k) + " needs more than " + std::to_string(most) +
+                     " other states");
+    }
   } else if (agent.samples_path.empty() && std::pow(2.0, dims) > states - 1) {
     // The paper's 2^n needs more than 2^n states; a coarse lattice must say its k.
     node.fail("k: the default 2^" + std::to_string(dims) + " needs more than " +
@@ -390,7 +403,11 @@ ExperimentSpec read_spec(const SpecNode& root, const std::string& path,
   if (spec.agents.empty()) root["agents"].fail("expected at least one agent: {name: {...}}");
 
   const SpecNode explorer = root["explorer"];
-  explorer.expect_keys({"kind", "name", "gamma", "delta"});
+  explorer.expect_keys({"kind", "name", "gamma", "delta", "solver"});
+  if (explorer.has("solver")) {
+    spec.value_iteration.solver =
+        agent::parse_solver(explorer["solver"].choice({"full", "incremental"}));
+  }
   if (explorer.has("kind")) {
     const std::string kind =
         explorer["kind"].choice({"curious", "random", "least-tried", "external"});
@@ -537,6 +554,7 @@ std::string spec_to_yaml(const ExperimentSpec& spec) {
   }
   explorer["gamma"] = number_node(spec.value_iteration.gamma);
   explorer["delta"] = number_node(spec.value_iteration.delta);
+  explorer["solver"] = agent::solver_name(spec.value_iteration.solver);
   root["explorer"] = explorer;
   root["transitions"] = spec.transitions;
   root["seed"] = spec.seed;

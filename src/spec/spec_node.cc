@@ -227,6 +227,17 @@ void set_value(YAML::Node root, const std::string& key, const std::string& value
   for (size_t i = 0; i < parts.size(); ++i) {
     const std::string& part = parts[i];
     const bool last = i + 1 == parts.size();
+    if (part == "*") {
+      // Every entry of a map: agents.*.k sets every agent's k.
+      if (last) throw SpecError("--set: key '" + key + "': '*' must be followed by a key");
+      if (!node.IsMap() || node.size() == 0) {
+        throw SpecError("--set: key '" + key + "': '*' is not inside a map with entries");
+      }
+      std::string rest = parts[i + 1];
+      for (size_t j = i + 2; j < parts.size(); ++j) rest += "." + parts[j];
+      for (auto entry : node) set_value(entry.second, rest, value);
+      return;
+    }
     if (node.IsSequence()) {
       if (part.empty() || part.size() > 9 ||
           part.find_first_not_of("0123456789") != std::string::npos ||

@@ -3,6 +3,7 @@ curious_add_test(agent_test
   state_space_test.cc
   transition_model_test.cc
   value_iteration_test.cc
+  incremental_value_iteration_test.cc
   explorer_test.cc
   model_io_test.cc
 )

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Runs that survive SIGKILL (issue 11): single-arm (300 transitions) and table (60 per
-# agent) are each killed with SIGKILL at 4 random moments and resumed with
+# Runs that survive SIGKILL (issue 11): single-arm (300 transitions), table (60 per
+# agent) and single-arm with the incremental solver (200) are each killed with SIGKILL at 4 random moments and resumed with
 # `explore --resume DIR` each time; no committed transition may be lost, and the resumed
 # run must equal the uninterrupted one byte for byte (transitions*.csv, rewards*.csv,
 # poses.csv, model*.json, and the database's transitions rows). The kill moments come from
@@ -22,8 +22,13 @@ failures=0
 /usr/bin/python3 "$SOURCE/tests/experiments/kill_resume.py" "$TMP/curious" "$TMP" \
   --kills 4 --seed "$((SEED + 1))" --label table -- --experiment table --transitions 60 --seed 4 ||
   failures=$((failures + 1))
+# The incremental solver's values come back by replay; the checkpoint's digest checks it.
+/usr/bin/python3 "$SOURCE/tests/experiments/kill_resume.py" "$TMP/curious" "$TMP" \
+  --kills 3 --seed "$((SEED + 2))" --label incremental -- --transitions 200 --seed 5 \
+  --solver incremental --k 2n ||
+  failures=$((failures + 1))
 if [ "$failures" -ne 0 ]; then
-  echo "kill_test: $failures of 2 experiments failed (kill-time seed $SEED)"
+  echo "kill_test: $failures of 3 experiments failed (kill-time seed $SEED)"
   exit 1
 fi
 echo "kill_test: ok"

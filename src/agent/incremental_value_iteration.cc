@@ -1,0 +1,133 @@
+#include "agent/incremental_value_iteration.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+namespace curious::agent {
+
+IncrementalValueIteration::IncrementalValueIteration(const TransitionModel& model,
+                                                     std::span<const double> reward,
+                                                     const ValueIterationOptions& options)
+    : options_(options), k_(model.space().k()) {
+  if (options_.goal_state) {
+    throw std::invalid_argument("IncrementalValueIteration: options must not set a goal_state");
+  }
+  if (!(options_.gamma < 1.0)) {
+    throw std::invalid_argument("IncrementalValueIteration: gamma must be below 1 for its bound");
+  }
+  value_iteration(model, reward, options_, values_);
+  const int m = model.space().num_states();
+  const int n = model.space().num_state_actions();
+  propagated_ = values_.state_values;
+  best_.assign(m, 0);
+  registered_.assign(n, 0);
+  reached_by_.assign(m, {});
+  for (int sa = 0; sa < n; ++sa) register_outcomes(model, sa);
+  // The invariant: Q is the backup of W. Then V = max Q, and whatever is still due is
+  // propagated.
+  for (int sa = 0; sa < n; ++sa) values_.state_action_values[sa] = backup(model, reward, sa);
+  for (int s = 0; s < m; ++s) {
+    const double* q = values_.state_action_values.data() + static_cast<size_t>(s) * k_;
+    best_[s] = static_cast<int>(std::max_element(q, q + k_) - q);
+    values_.state_values[s] = q[best_[s]];
+    const double due = std::abs(values_.state_values[s] - propagated_[s]);
+    if (due >= options_.delta) queue_.emplace_back(due, s);
+  }
+  std::make_heap(queue_.begin(), queue_.end());
+  propagate(model);
+}
+
+double IncrementalValueIteration::bound() const {
+  return 2.0 * options_.gamma * options_.delta / (1.0 - options_.gamma);
+}
+
+double IncrementalValueIteration::backup(const TransitionModel& model,
+                                         std::span<const double> reward, int sa) const {
+  double expected = 0.0;
+  const int total = model.total_count(sa);
+  if (total > 0) {
+    double sum = 0.0;
+    for (const Bin& bin : model.outcomes(sa))
+      sum += bin.count * (options_.gamma * propagated_[bin.state]);
+    expected = sum / total;
+  }
+  return reward[sa] + expected;
+}
+
+void IncrementalValueIteration::register_outcomes(const TransitionModel& model, int sa) {
+  const auto bins = model.outcomes(sa);
+  for (size_t i = registered_[sa]; i < bins.size(); ++i) reached_by_[bins[i].state].push_back(sa);
+  registered_[sa] = static_cast<std::uint32_t>(bins.size());
+}
+
+void IncrementalValueIteration::refresh(int s, int a) {
+  double* q = values_.state_action_values.data() + static_cast<size_t>(s) * k_;
+  double& v = values_.state_values[s];
+  if (q[a] > v) {
+    v = q[a];
+    best_[s] = a;
+  } else if (best_[s] == a && q[a] < v) {
+    best_[s] = static_cast<int>(std::max_element(q, q + k_) - q);
+    v = q[best_[s]];
+  } else {
+    return;
+  }
+  const double due = std::abs(v - propagated_[s]);
+  if (due >= options_.delta) {
+    queue_.emplace_back(due, s);
+    std::push_heap(queue_.begin(), queue_.end());
+  }
+}
+
+void IncrementalValueIteration::propagate(const TransitionModel& model) {
+  last_propagations_ = 0;
+  while (!queue_.empty()) {
+    std::pop_heap(queue_.begin(), queue_.end());
+    const int s = queue_.back().second;
+    queue_.pop_back();
+    const double change = values_.state_values[s] - propagated_[s];
+    // A stale entry: s was propagated since, or has moved back within delta.
+    if (std::abs(change) < options_.delta) continue;
+    propagated_[s] = values_.state_values[s];
+    ++last_propagations_;
+    for (int sa : reached_by_[s]) {
+      int count = 0;
+      for (const Bin& bin : model.outcomes(sa)) {
+        if (bin.state == s) count = bin.count;
+      }
+      values_.state_action_values[sa] += options_.gamma * change * count / model.total_count(sa);
+      refresh(sa / k_, sa % k_);
+    }
+  }
+}
+
+void IncrementalValueIteration::update(const TransitionModel& model, std::span<const double> reward,
+                                       int state_action) {
+  if (state_action < 0 || state_action >= model.space().num_state_actions() ||
+      reward.size() != values_.state_action_values.size()) {
+    throw std::invalid_argument("IncrementalValueIteration: not the model it was made from");
+  }
+  register_outcomes(model, state_action);
+  values_.state_action_values[state_action] = backup(model, reward, state_action);
+  refresh(state_action / k_, state_action % k_);
+  propagate(model);
+}
+
+std::uint64_t IncrementalValueIteration::digest() const {
+  // FNV-1a over the bits of Q and W, which determine everything else.
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  auto add = [&](const std::vector<double>& values) {
+    for (double x : values) {
+      std::uint64_t bits;
+      std::memcpy(&bits, &x, sizeof bits);
+      h = (h ^ bits) * 0x100000001b3ull;
+    }
+  };
+  add(values_.state_action_values);
+  add(propagated_);
+  return h;
+}
+
+}  // namespace curious::agent
