@@ -391,16 +391,6 @@ spec::ExperimentSpec read_resume_spec(const ExploreArgs& args, const Common& com
   return spec;
 }
 
-// A run that ended (not interrupted) and asks for no more transitions than it made.
-bool run_is_complete(const std::string& dir, int transitions) {
-  const std::string summary_path = dir + "/summary.json";
-  if (!std::filesystem::exists(summary_path)) return false;
-  const nlohmann::json summary = common::read_json_file(summary_path, "run summary");
-  const auto asked = experiments::RunDatabase::open_for_reading(dir).meta("transitions");
-  return summary.is_object() && summary.value("interrupted", true) == false &&
-         transitions <= std::stoi(asked);
-}
-
 // The files a finished run has, for a run as its database holds it now (one in progress,
 // or killed), written into `out`: what report and render read. The run is not disturbed.
 void write_run_view(const std::string& dir, const std::string& out, const Common& common) {
@@ -445,7 +435,7 @@ int run_explore_command(const ExploreArgs& args, const Common& common) {
     throw std::invalid_argument("explorer '" + spec.external_explorer +
                                 "' is external (written in Python): run it with curious.explore");
   }
-  if (resume && run_is_complete(args.resume, spec.transitions)) {
+  if (resume && spec::run_is_complete(args.resume, spec.transitions)) {
     std::cout << "the run in '" << args.resume << "' is complete; nothing to do\n";
     return 0;
   }
@@ -519,7 +509,11 @@ int run_status_command(const StatusArgs& args, const Common& common) {
   const spec::ExperimentSpec spec = spec::load_experiment_spec_text(
       database.meta("spec"), database.path(), {{}, common.robots_dir});
   const int asked = std::stoi(database.meta("transitions"));
-  std::string state = "stopped: continue it with curious explore --resume " + args.run;
+  std::string state =
+      spec.external_explorer.empty()
+          ? "stopped: continue it with curious explore --resume " + args.run
+          : "stopped: continue it from Python, curious.explore(explorer=..., out='" + args.run +
+                "', resume=True)";
   const auto summary_path = std::filesystem::path(args.run) / "summary.json";
   if (std::filesystem::exists(summary_path)) {
     const auto summary = common::read_json_file(summary_path.string(), "run summary");

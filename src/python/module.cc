@@ -15,12 +15,15 @@
 #include <csignal>
 #include <filesystem>
 #include <memory>
+#include <mutex>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "agent/model_io.h"
 #include "agent/value_iteration.h"
+#include "common/json_file.h"
 #include "common/state_buffer.h"
 #include "experiments/environment.h"
 #include "experiments/exploration.h"
@@ -145,6 +148,9 @@ class PythonExplorer : public agent::Explorer {
     py::gil_scoped_acquire gil;
     model_ref_ = py::cast(ModelRef(&model_, alive_));
     has_observe_ = py::hasattr(object_, "observe");
+    // A get_state() that fails would fail at the first checkpoint, which is written
+    // with the run directory: try it now, while nothing is written yet.
+    save_state();
   }
   ~PythonExplorer() override {
     *alive_ = false;
@@ -158,13 +164,23 @@ class PythonExplorer : public agent::Explorer {
   int choose_action(int state) override {
     py::gil_scoped_acquire gil;
     const py::object chosen = object_.attr("choose")(state, model_ref_);
-    if (!py::isinstance<py::int_>(chosen) || py::isinstance<py::bool_>(chosen)) {
+    // Any integer (numpy's too: np.argmax gives one), through operator.index; not a bool.
+    PyObject* index = py::isinstance<py::bool_>(chosen) ? nullptr : PyNumber_Index(chosen.ptr());
+    if (index == nullptr) {
+      PyErr_Clear();
       throw std::invalid_argument("explorer '" + name_ + "': choose() returned " +
                                   std::string(py::str(py::type::of(chosen).attr("__name__"))) +
                                   ", not an action index (int)");
     }
-    const long long action = chosen.cast<long long>();
+    int overflow = 0;
+    const long long action = PyLong_AsLongLongAndOverflow(index, &overflow);
+    Py_DECREF(index);
     const int n = space().num_actions(state);
+    if (overflow != 0) {
+      throw std::invalid_argument("explorer '" + name_ + "': choose() returned an action out of " +
+                                  "range [0, " + std::to_string(n) + ") in state " +
+                                  std::to_string(state));
+    }
     if (action < 0 || action >= n) {
       throw std::invalid_argument("explorer '" + name_ + "': choose() returned action " +
                                   std::to_string(action) + ", out of range [0, " +
@@ -174,9 +190,10 @@ class PythonExplorer : public agent::Explorer {
   }
 
   void observe(int s, int a, int s_next) override {
+    // Under the GIL: Python threads may be reading the model lent to choose().
+    py::gil_scoped_acquire gil;
     Explorer::observe(s, a, s_next);
     if (!has_observe_) return;
-    py::gil_scoped_acquire gil;
     object_.attr("observe")(s, a, s_next);
   }
 
@@ -221,23 +238,40 @@ class PythonExplorer : public agent::Explorer {
 // --- Ctrl-C during a run ---------------------------------------------------------------------
 
 std::atomic<bool> g_stop{false};
+std::mutex g_interrupt_mutex;
+int g_explorations = 0;  // under g_interrupt_mutex
+struct sigaction g_previous_interrupt {};
 
-// SIGINT sets g_stop while an exploration runs without the GIL (Python's handler would
-// only run once the run is over); the previous handler is restored after it.
+// SIGINT sets g_stop while explorations run without the GIL, so that the C++ loop stops
+// after the transitions under way; it then calls Python's own handler, which interrupts
+// Python code (an explorer's choose()) with KeyboardInterrupt. Installed by the first of
+// concurrent explorations and restored by the last; a Ctrl-C stops them all.
+void on_interrupt(int signal) {
+  g_stop = true;
+  if (g_previous_interrupt.sa_handler != SIG_DFL && g_previous_interrupt.sa_handler != SIG_IGN &&
+      !(g_previous_interrupt.sa_flags & SA_SIGINFO)) {
+    g_previous_interrupt.sa_handler(signal);
+  }
+}
+
 class StopOnInterrupt {
  public:
   StopOnInterrupt() {
-    struct sigaction action {};
-    action.sa_handler = [](int) { g_stop = true; };
-    sigemptyset(&action.sa_mask);
-    sigaction(SIGINT, &action, &previous_);
+    std::lock_guard<std::mutex> lock(g_interrupt_mutex);
+    if (g_explorations++ == 0) {
+      g_stop = false;
+      struct sigaction action {};
+      action.sa_handler = on_interrupt;
+      sigemptyset(&action.sa_mask);
+      sigaction(SIGINT, &action, &g_previous_interrupt);
+    }
   }
-  ~StopOnInterrupt() { sigaction(SIGINT, &previous_, nullptr); }
+  ~StopOnInterrupt() {
+    std::lock_guard<std::mutex> lock(g_interrupt_mutex);
+    if (--g_explorations == 0) sigaction(SIGINT, &g_previous_interrupt, nullptr);
+  }
   StopOnInterrupt(const StopOnInterrupt&) = delete;
   StopOnInterrupt& operator=(const StopOnInterrupt&) = delete;
-
- private:
-  struct sigaction previous_ {};
 };
 
 // --- specs from Python's arguments ----------------------------------------------------------
@@ -282,6 +316,34 @@ py::dict step_dict(const experiments::AgentStep& step) {
   d["fields"] = step.fields;
   return d;
 }
+
+// The environment for Python: the robot moves without the GIL, so another Python thread
+// could reach the same environment meanwhile; it is refused instead of racing.
+struct PyEnvironment {
+  PyEnvironment(const spec::ExperimentSpec& spec, std::uint64_t seed)
+      : env(spec.world, spec.agents, seed) {}
+
+  // Called with the GIL held, which orders every check against every other.
+  experiments::Environment& idle() {
+    if (busy) {
+      throw std::runtime_error("this environment is stepping or resetting in another thread");
+    }
+    return env;
+  }
+  struct Busy {
+    explicit Busy(PyEnvironment& self) : self(self) {
+      self.idle();
+      self.busy = true;
+    }
+    ~Busy() { self.busy = false; }
+    Busy(const Busy&) = delete;
+    Busy& operator=(const Busy&) = delete;
+    PyEnvironment& self;
+  };
+
+  experiments::Environment env;
+  std::atomic<bool> busy{false};
+};
 
 // --- runs -----------------------------------------------------------------------------------
 
@@ -593,11 +655,9 @@ PYBIND11_MODULE(_core, m) {
           const auto own = model.rewards();
           reward.assign(own.begin(), own.end());
         }
-        agent::ValueIterationResult result;
-        {
-          py::gil_scoped_release release;
-          result = agent::value_iteration(model, reward, {gamma, delta, max_sweeps, goal});
-        }
+        // With the GIL held: another thread may observe() into the same model.
+        const agent::ValueIterationResult result =
+            agent::value_iteration(model, reward, {gamma, delta, max_sweeps, goal});
         py::dict d;
         d["state_action_values"] =
             per_state_action<double>(model.space(), result.state_action_values);
@@ -611,41 +671,50 @@ PYBIND11_MODULE(_core, m) {
       "Algorithm 3 over the model; rewards default to its intrinsic ones (none with a goal)");
 
   // --- the environment ---
-  py::class_<experiments::Environment>(m, "_Environment")
+  py::class_<PyEnvironment>(m, "_Environment")
       .def(py::init([](const std::string& experiment_or_spec, std::uint64_t seed,
                        const std::vector<std::pair<std::string, std::string>>& set,
                        const std::string& robots_dir) {
              const auto spec = read_spec(experiment_or_spec, set, robots_dir);
-             return std::make_unique<experiments::Environment>(spec.world, spec.agents, seed);
+             return std::make_unique<PyEnvironment>(spec, seed);
            }),
            py::arg("experiment"), py::arg("seed"), py::arg("set"), py::arg("robots_dir"))
-      .def("reset", &experiments::Environment::reset, py::arg("seed"),
-           py::call_guard<py::gil_scoped_release>())
-      .def_property_readonly("num_agents", &experiments::Environment::num_agents)
-      .def_property_readonly("seed", &experiments::Environment::seed)
-      .def("agent_name", &experiments::Environment::agent_name)
-      .def("agent_index", &experiments::Environment::agent_index)
-      .def("learned_joints", &experiments::Environment::learned_joints)
-      .def("space", &experiments::Environment::space)
+      .def("reset",
+           [](PyEnvironment& self, std::uint64_t seed) {
+             PyEnvironment::Busy busy(self);
+             py::gil_scoped_release release;
+             self.env.reset(seed);
+           })
+      .def_property_readonly("num_agents",
+                             [](PyEnvironment& self) { return self.idle().num_agents(); })
+      .def("agent_name",
+           [](PyEnvironment& self, int agent) { return self.idle().agent_name(agent); })
+      .def("agent_index", [](PyEnvironment& self,
+                             const std::string& name) { return self.idle().agent_index(name); })
+      .def("learned_joints",
+           [](PyEnvironment& self, int agent) { return self.idle().learned_joints(agent); })
+      .def("space", [](PyEnvironment& self, int agent) { return self.idle().space(agent); })
       .def(
           "model",
-          [](const experiments::Environment& env, int agent) { return ModelRef(env.model(agent)); },
+          [](PyEnvironment& self, int agent) { return ModelRef(self.idle().model(agent)); },
           "a copy of the agent's model as it is now")
-      .def("observation", &observation_dict)
-      .def("ready", &experiments::Environment::ready)
-      .def("transitions", &experiments::Environment::transitions)
-      .def("robot_seconds", &experiments::Environment::robot_seconds)
-      .def("step",
-           [](experiments::Environment& env, const std::vector<std::pair<int, int>>& actions) {
-             std::vector<experiments::AgentStep> steps;
-             {
-               py::gil_scoped_release release;
-               steps = env.step(actions);
-             }
-             py::list out;
-             for (const auto& step : steps) out.append(py::make_tuple(step.agent, step_dict(step)));
-             return out;
-           });
+      .def("observation",
+           [](PyEnvironment& self, int agent) { return observation_dict(self.idle(), agent); })
+      .def("ready", [](PyEnvironment& self, int agent) { return self.idle().ready(agent); })
+      .def("transitions",
+           [](PyEnvironment& self, int agent) { return self.idle().transitions(agent); })
+      .def("robot_seconds", [](PyEnvironment& self) { return self.idle().robot_seconds(); })
+      .def("step", [](PyEnvironment& self, const std::vector<std::pair<int, int>>& actions) {
+        std::vector<experiments::AgentStep> steps;
+        {
+          PyEnvironment::Busy busy(self);
+          py::gil_scoped_release release;
+          steps = self.env.step(actions);
+        }
+        py::list out;
+        for (const auto& step : steps) out.append(py::make_tuple(step.agent, step_dict(step)));
+        return out;
+      });
 
   // --- explorations and runs ---
   m.def(
@@ -713,8 +782,17 @@ PYBIND11_MODULE(_core, m) {
                                           "' has made");
             }
           }
+          if (spec::run_is_complete(out, spec.transitions)) {
+            // As the CLI's "nothing to do": the run is what it was.
+            return py::make_tuple(
+                common::read_json_file(out + "/summary.json", "run summary").dump(), false);
+          }
         } else {
           spec = read_spec(experiment_or_spec, set, robots_dir);
+        }
+        if (!spec.external_explorer.empty() && external.empty()) {
+          throw std::invalid_argument("the spec's explorer '" + spec.external_explorer +
+                                      "' is external: give the object as explorer");
         }
         auto rig = experiments::make_rig(spec.world, spec.seed);
         experiments::ExplorationOptions options = spec::exploration_options(spec);
@@ -734,7 +812,6 @@ PYBIND11_MODULE(_core, m) {
         const auto events = spec::event_observer(spec, rig);
         // Ctrl-C stops the run after the transitions under way, with the run written, as
         // in the CLI; Python's own handler is back before KeyboardInterrupt is raised.
-        g_stop = false;
         options.stop = &g_stop;
         experiments::ExplorationResult result;
         {
@@ -756,6 +833,25 @@ PYBIND11_MODULE(_core, m) {
       },
       py::arg("dir"));
   m.def("_replayed_models", &replayed_models, py::arg("dir"), py::arg("robots_dir"));
+  m.def(
+      "_run_agents",
+      [](const std::string& dir) {
+        require_path(dir + "/run.sqlite", "run database");
+        const std::string text = experiments::RunDatabase::open_for_reading(dir).meta("agents");
+        const nlohmann::json agents = nlohmann::json::parse(text, nullptr, false);
+        std::vector<std::string> names;
+        if (agents.is_array()) {
+          for (const auto& name : agents) {
+            if (name.is_string()) names.push_back(name.get<std::string>());
+          }
+        }
+        if (names.empty() || names.size() != agents.size()) {
+          throw std::runtime_error("run database '" + dir +
+                                   "/run.sqlite': meta 'agents' is not a list of names");
+        }
+        return names;
+      },
+      py::arg("dir"));
   m.def("_require_path", &require_path, py::arg("path"), py::arg("what"));
   m.def("explorer_names", [] {
     std::vector<std::string> names;

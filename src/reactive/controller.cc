@@ -8,7 +8,13 @@
 namespace curious::reactive {
 
 const char* action_end_name(ActionEnd end) {
-  return end == ActionEnd::kSettled ? "settled" : "timeout";
+  switch (end) {
+    case ActionEnd::kSettled:
+      return "settled";
+    case ActionEnd::kTimedOut:
+      return "timeout";
+  }
+  return "unknown";  // unreachable: the switch names every ending, and -Wswitch says so
 }
 namespace {
 

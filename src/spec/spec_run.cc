@@ -1,7 +1,10 @@
 #include "spec/spec_run.h"
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "common/json_file.h"
+#include "experiments/run_database.h"
 #include "reactive/reactive_config.h"
 #include "spec/spec_node.h"
 
@@ -63,6 +66,15 @@ std::vector<std::pair<std::string, std::string>> run_meta(const ExperimentSpec& 
           {"agents", agents.dump()},
           {"joints", joints.dump()},
           {"software_version", software_version()}};
+}
+
+bool run_is_complete(const std::string& dir, int transitions) {
+  const std::string summary_path = dir + "/summary.json";
+  if (!std::filesystem::exists(summary_path)) return false;
+  const nlohmann::json summary = common::read_json_file(summary_path, "run summary");
+  const auto asked = experiments::RunDatabase::open_for_reading(dir).meta("transitions");
+  return summary.is_object() && summary.value("interrupted", true) == false &&
+         transitions <= std::stoi(asked);
 }
 
 const char* software_version() { return CURIOUS_VERSION; }

@@ -74,7 +74,7 @@ def test_truncated_after_max_transitions():
 
 
 @pytest.mark.parametrize("action, error", [
-    (16, ValueError), (-1, ValueError), ("3", TypeError), (1.5, TypeError),
+    (16, ValueError), (-1, ValueError), (2**40, ValueError), ("3", TypeError), (1.5, TypeError),
     (math.nan, TypeError), (True, TypeError), (None, TypeError),
 ])
 def test_bad_actions_raise_and_change_nothing(env, action, error):
@@ -97,6 +97,7 @@ def test_bad_actions_raise_and_change_nothing(env, action, error):
     ({"experiment": "single-arm", "seed": "1"}, TypeError, "seed"),
     ({"experiment": "single-arm", "robots_dir": "/nonexistent"}, FileNotFoundError, "robots"),
     ({"experiment": "table"}, ValueError, "MultiAgentEnv"),
+    ({"experiment": "single-arm", "set": {"seed": 5}}, ValueError, "seed"),
 ])
 def test_bad_construction_raises(kwargs, error, text):
     with pytest.raises(error, match=text) as info:
@@ -121,12 +122,11 @@ def test_multi_agent_steps_return_when_any_action_ends():
     assert sorted(info["ready"]) == ended
     busy = [a for a in env.agents if a not in ended]
     assert busy  # seed 1's first actions do not all end on the same tick
-    if busy:
-        with pytest.raises(ValueError, match="not ready"):
-            env.step({busy[0]: 0})
-        # Nothing given: the robot runs until the next action ends.
-        _, rewards2, _, _, info2 = env.step({})
-        assert set(rewards2) <= set(busy)
+    with pytest.raises(ValueError, match="not ready"):
+        env.step({busy[0]: 0})
+    # Nothing given: the robot runs until the next action ends.
+    _, rewards2, _, _, info2 = env.step({})
+    assert rewards2 and set(rewards2) <= set(busy)
     with pytest.raises(ValueError, match="no agent"):
         env.step({"left_leg": 0})
 

@@ -148,7 +148,8 @@ def test_the_model_given_to_choose_is_read_only(tmp_path):
     ({"transitions": "5"}, TypeError, "transitions"),
     ({"out": None}, ValueError, "out"),
     ({"experiment": "/nonexistent/x.yaml"}, FileNotFoundError, "x.yaml"),
-    ({"resume": True}, FileNotFoundError, "run database"),
+    ({"resume": True, "experiment": None}, FileNotFoundError, "run database"),
+    ({"transitions": 2**40}, ValueError, "out of range"),
 ])
 def test_bad_explore_arguments_raise(tmp_path, kwargs, error, text):
     args = {"experiment": "single-arm", "transitions": 3, "out": str(tmp_path / "new")} | kwargs
@@ -163,3 +164,40 @@ def test_an_existing_run_is_not_overwritten(tmp_path):
     with pytest.raises(curious.Error):
         curious.explore("single-arm", explorer="random", transitions=3, out=str(out))
     assert (out / "transitions.csv").read_text() == before
+
+
+def test_numpy_integers_are_actions(tmp_path):
+    class Argmax:
+        def choose(self, state, model):
+            import numpy as np
+            return np.argmax(-model.tries_array[state])  # an np.int64
+    summary = curious.explore("single-arm", explorer=Argmax(), transitions=3, out=str(tmp_path / "r"))
+    assert summary["transitions"] == 3
+
+
+def test_a_complete_run_is_not_run_again(tmp_path):
+    out = tmp_path / "run"
+    first = curious.explore("single-arm", explorer="random", transitions=3, out=str(out))
+    before = (out / "transitions.csv").stat().st_mtime_ns
+    again = curious.explore(out=str(out), resume=True)
+    assert again == first
+    assert (out / "transitions.csv").stat().st_mtime_ns == before
+    with pytest.raises(ValueError, match="drop experiment"):
+        curious.explore("table", out=str(out), resume=True)
+
+
+def test_an_external_spec_needs_its_object(tmp_path):
+    out = tmp_path / "run"
+    with pytest.raises(ValueError, match="give the object"):
+        curious.explore(set={"explorer.kind": "external", "explorer.name": "zz"}, out=str(out))
+    assert not out.exists()
+
+
+def test_a_failing_get_state_is_refused_before_anything_is_written(tmp_path):
+    class BadState(LowestLeastTried):
+        def get_state(self):
+            return "not bytes"
+    out = tmp_path / "run"
+    with pytest.raises(ValueError, match="bytes"):
+        curious.explore(explorer=BadState(), transitions=3, out=str(out))
+    assert not out.exists()

@@ -82,10 +82,17 @@ def _check_seed(seed):
     return int(seed)
 
 
+def _check_int(value, what, kind="an int"):
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise TypeError(f"{what}: expected {kind}, not {type(value).__name__}")
+    value = int(value)
+    if not -2**31 <= value < 2**31:
+        raise ValueError(f"{what}: {value} is out of range")
+    return value
+
+
 def _check_action(action, what="action"):
-    if isinstance(action, bool) or not isinstance(action, numbers.Integral):
-        raise TypeError(f"{what}: expected an action index (int), not {type(action).__name__}")
-    return int(action)
+    return _check_int(action, what, "an action index (int)")
 
 
 def _robots_dir(robots_dir):
@@ -114,10 +121,13 @@ class MultiAgentEnv:
     def __init__(self, experiment="single-arm", seed=1, *, set=None, robots_dir=None,
                  max_transitions=None, **options):
         self._seed = _check_seed(seed)
+        if "seed" in options or (isinstance(set, dict) and "seed" in set):
+            raise ValueError("seed: give it as the environment's argument (seed=...), "
+                             "which reset(seed) changes")
         self._core = _core._Environment(os.fspath(experiment), self._seed,
                                         _overrides(set, options), _robots_dir(robots_dir))
         if max_transitions is not None:
-            max_transitions = _check_action(max_transitions, "max_transitions")
+            max_transitions = _check_int(max_transitions, "max_transitions")
             if max_transitions < 1:
                 raise ValueError("max_transitions must be positive")
         self.max_transitions = max_transitions
@@ -224,7 +234,7 @@ class Env:
         return self._env.max_transitions
 
 
-def explore(experiment="single-arm", explorer=None, transitions=None, seed=None, out=None, *,
+def explore(experiment=None, explorer=None, transitions=None, seed=None, out=None, *,
             overwrite=False, resume=False, set=None, robots_dir=None, progress=False,
             **options):
     """Runs an exploration and writes its run directory, as `curious explore` does.
@@ -240,11 +250,15 @@ def explore(experiment="single-arm", explorer=None, transitions=None, seed=None,
     """
     if out is None:
         raise ValueError("out: a run directory is required")
+    if resume and experiment is not None:
+        raise ValueError("resume takes the run's own spec: drop experiment")
+    if experiment is None:
+        experiment = "single-arm"
     if explorer is not None and not isinstance(explorer, str) and not hasattr(explorer, "choose"):
         raise TypeError("explorer: expected a built-in explorer's name or an object with "
                         "choose(state, model)")
     if transitions is not None:
-        transitions = _check_action(transitions, "transitions")
+        transitions = _check_int(transitions, "transitions")
         if transitions < 1:
             raise ValueError("transitions must be positive")
     if seed is not None:
@@ -299,9 +313,13 @@ class Run:
         return self.transitions[self.transitions["agent"] == agent]
 
 
-_TRANSITION_FIELDS = [("agent", "U64"), ("transition", "i4"), ("state", "i4"), ("action", "i4"),
-                      ("goal", "i4"), ("next_state", "i4"), ("start_robot_s", "f8"),
-                      ("duration_s", "f8"), ("ending", "U16"), ("reward", "f8")]
+def _transition_fields(columns):
+    """The structured array's fields; the text fields as wide as their longest value."""
+    def width(name):
+        return max([1] + [len(value) for value in columns[name]])
+    return [("agent", f"U{width('agent')}"), ("transition", "i4"), ("state", "i4"),
+            ("action", "i4"), ("goal", "i4"), ("next_state", "i4"), ("start_robot_s", "f8"),
+            ("duration_s", "f8"), ("ending", f"U{width('ending')}"), ("reward", "f8")]
 
 
 def load_run(path, robots_dir=None):
@@ -311,8 +329,9 @@ def load_run(path, robots_dir=None):
         raise FileNotFoundError(f"run directory '{path}' does not exist")
     _core._require_path(os.path.join(path, "run.sqlite"), "run database")
     columns = _core._run_transitions(path)
-    table = np.zeros(len(columns["state"]), dtype=_TRANSITION_FIELDS)
-    for name, _ in _TRANSITION_FIELDS:
+    fields = _transition_fields(columns)
+    table = np.zeros(len(columns["state"]), dtype=fields)
+    for name, _ in fields:
         table[name] = columns[name]
     summary = None
     summary_path = os.path.join(path, "summary.json")
@@ -323,7 +342,7 @@ def load_run(path, robots_dir=None):
             except json.JSONDecodeError as e:
                 raise Error(f"run summary '{summary_path}': not JSON ({e})") from None
     if summary is not None:
-        names = list(summary["agents"]) if "agents" in summary else [summary["agent"]]
+        names = _core._run_agents(path)
         models = {}
         for name in names:
             file = "model.json" if len(names) == 1 else f"model_{name}.json"
