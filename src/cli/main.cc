@@ -17,6 +17,7 @@
 #include "common/json_file.h"
 #include "evaluation/plan_trials.h"
 #include "evaluation/safety_check.h"
+#include "experiments/agent_bench.h"
 #include "experiments/body_events.h"
 #include "experiments/demo.h"
 #include "experiments/exploration.h"
@@ -160,6 +161,36 @@ CLI::App* add_bench(CLI::App& app, BenchArgs& args) {
 int run_bench_command(const BenchArgs& args, const Common& common) {
   const auto spec = world_spec(args.world.spec, args.world.scene, common.robots_dir);
   std::cout << experiments::run_physics_bench({spec.world, spec.agents[0], args.steps}).dump(1)
+            << "\n";
+  return 0;
+}
+
+struct AgentBenchArgs {
+  long long state_actions = 279936;
+  int decisions = 1000;
+  std::string solver = "incremental";
+  std::uint64_t seed = 1;
+};
+
+CLI::App* add_agent_bench(CLI::App& app, AgentBenchArgs& args) {
+  auto* bench = app.add_subcommand(
+      "bench-agent", "the cost of one curious decision on a synthetic model, as JSON");
+  bench
+      ->add_option("--state-actions", args.state_actions,
+                   "size of the state-action space (src/experiments/agent_bench.h: how it "
+                   "becomes states x k)")
+      ->check(CLI::Range(100LL, 100000000LL));
+  bench->add_option("--decisions", args.decisions, "decisions timed")->check(kPositive);
+  bench->add_option("--solver", args.solver, "incremental (default) or full")
+      ->check(CLI::IsMember({"full", "incremental"}));
+  bench->add_option("--seed", args.seed, "seed of the samples and the outcomes")->check(kSeed);
+  return bench;
+}
+
+int run_agent_bench_command(const AgentBenchArgs& args) {
+  std::cout << experiments::run_agent_bench({args.state_actions, args.decisions,
+                                             agent::parse_solver(args.solver), args.seed})
+                   .dump(1)
             << "\n";
   return 0;
 }
@@ -720,6 +751,7 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingDirectory);
   DemoArgs demo;
   BenchArgs bench;
+  AgentBenchArgs agent_bench;
   SafetyArgs safety;
   ExploreArgs explore;
   ReportArgs report;
@@ -731,6 +763,7 @@ int main(int argc, char** argv) {
   GraphArgs graph;
   const auto* demo_command = add_demo(app, demo);
   const auto* bench_command = add_bench(app, bench);
+  const auto* agent_bench_command = add_agent_bench(app, agent_bench);
   const auto* safety_command = add_safety(app, safety);
   const auto* explore_command = add_explore(app, explore);
   const auto* report_command = add_report(app, report);
@@ -759,6 +792,7 @@ int main(int argc, char** argv) {
   try {
     if (*demo_command) return run_demo_command(demo, common);
     if (*bench_command) return run_bench_command(bench, common);
+    if (*agent_bench_command) return run_agent_bench_command(agent_bench);
     if (*safety_command) return run_safety_command(safety, common);
     if (*explore_command) return run_explore_command(explore, common);
     if (*report_command) return run_report_command(report, common);

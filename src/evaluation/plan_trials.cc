@@ -353,7 +353,9 @@ nlohmann::json to_json(const PlanTrialResult& result) {
                     {"steps", run.steps},
                     {"graph_steps", run.graph_steps},
                     {"robot_seconds", run.robot_seconds},
-                    {"plan_wall_ms", run.plan_wall_ms}});
+                    {"plan_wall_ms", run.plan_wall_ms},
+                    {"off_plan_steps",
+                     run.off_plan_steps ? nlohmann::json(*run.off_plan_steps) : nlohmann::json()}});
   }
   nlohmann::json failures = nlohmann::json::array();
   for (const TrialFailure& failure : result.failures) {
@@ -375,6 +377,7 @@ nlohmann::json to_json(const PlanTrialResult& result) {
   j["reach_rate"] = result.reach_rate;
   j["mean_steps"] = or_null(result.mean_steps);
   j["mean_robot_seconds"] = or_null(result.mean_robot_seconds);
+  j["first_attempt_rate"] = or_null(result.first_attempt_rate);
   j["plan_wall_ms"] = result.plan_wall_ms;
   if (result.query_validity_checks) j["query_validity_checks"] = *result.query_validity_checks;
   if (result.disturb_moves) j["torso_moves"] = *result.disturb_moves;
@@ -593,6 +596,7 @@ struct TrialOutcome {
   int final_state = 0;
   std::string reason;              // why it did not reach; empty when it did
   std::uint64_t query_checks = 0;  // the PRM query's validity checks
+  std::optional<int> off_plan_steps;
 };
 
 // Stage 6, one trial: plan from the start, execute until the goal or the step limit.
@@ -625,6 +629,11 @@ TrialOutcome run_trial(TrialBench& bench, const TrialPlanners& planners,
         limit);
     steps = static_cast<int>(run.actions.size());
     final_state = run.states.back();
+    int off_plan = 0;
+    for (size_t i = 0; i < run.actions.size(); ++i) {
+      off_plan += run.states[i + 1] != space.goal(run.states[i], run.actions[i]) ? 1 : 0;
+    }
+    outcome.off_plan_steps = off_plan;
     if (!run.reached_goal) reason = steps >= limit ? "step limit" : "no action from here";
   } else {
     const auto start_deg = sample_deg(space, start, bounds);
@@ -646,7 +655,8 @@ TrialOutcome run_trial(TrialBench& bench, const TrialPlanners& planners,
     }
   }
   const double robot_s = bench.robot_s() - robot_start;
-  outcome.run = {start, goal, final_state == goal, steps, graph_steps, robot_s, plan_ms};
+  outcome.run = {start,   goal,    final_state == goal,   steps, graph_steps,
+                 robot_s, plan_ms, outcome.off_plan_steps};
   return outcome;
 }
 
@@ -656,8 +666,10 @@ void summarise(PlanTrialResult& result, std::uint64_t query_checks, bool prm) {
   const int trials = static_cast<int>(result.runs.size());
   int reached = 0;
   double steps_sum = 0.0, robot_sum = 0.0, plan_ms_sum = 0.0;
+  int first_attempt = 0;
   for (const TrialRun& run : result.runs) {
     plan_ms_sum += run.plan_wall_ms;
+    if (run.reached && run.off_plan_steps == 0) ++first_attempt;
     if (run.reached) {
       ++reached;
       steps_sum += run.steps;
@@ -672,6 +684,7 @@ void summarise(PlanTrialResult& result, std::uint64_t query_checks, bool prm) {
     result.mean_robot_seconds = robot_sum / reached;
   }
   result.plan_wall_ms = plan_ms_sum / trials;
+  if (!prm) result.first_attempt_rate = static_cast<double>(first_attempt) / trials;
   if (prm) result.query_validity_checks = static_cast<double>(query_checks) / trials;
 }
 

@@ -106,6 +106,10 @@ struct TrialRun {
   int graph_steps = 0;       // fewest actions on the graph of intended goals, start to goal
   double robot_seconds = 0;  // simulated time of execution, s
   double plan_wall_ms = 0;   // wall time of the planning query, ms
+  // Discrete planners (mdp, graph): actions that ended elsewhere than their intended goal
+  // state. The goal reached with none is a first-attempt success. Unset for prm, whose
+  // steps aim at configurations, not states.
+  std::optional<int> off_plan_steps;
 };
 
 // A trial that did not reach its goal (JSON: an entry of "failures").
@@ -143,6 +147,9 @@ struct PlanTrialResult {
   // seconds of execution.
   std::optional<double> mean_steps;
   std::optional<double> mean_robot_seconds;
+  // Discrete planners: trials that reached their goal with no step off the plan, over all
+  // trials (TrialRun::off_plan_steps).
+  std::optional<double> first_attempt_rate;
   double plan_wall_ms = 0;  // mean wall time of one planning query, ms
   // prm only: validity checks per query, mean over the trials.
   std::optional<double> query_validity_checks;
@@ -155,10 +162,11 @@ struct PlanTrialResult {
 };
 
 // The JSON object `curious plan` prints: agent, [build], disturb, failures,
-// mean_robot_seconds, mean_steps, model, plan_wall_ms, planner, [query_validity_checks],
+// first_attempt_rate (null for prm), mean_robot_seconds, mean_steps, model, plan_wall_ms,
+// planner, [query_validity_checks],
 // reach_rate, reached, runs, scene, seed, start_redraws, [torso_moves], trials (bracketed:
-// only when set). Runs hold goal, graph_steps, plan_wall_ms, reached, robot_seconds, start,
-// steps; failures hold final_state, goal, reason, start, steps, trial; build holds
+// only when set). Runs hold goal, graph_steps, off_plan_steps (null for prm), plan_wall_ms,
+// reached, robot_seconds, start, steps; failures hold final_state, goal, reason, start, steps, trial; build holds
 // components, edges, validity_checks, vertices, wall_s.
 nlohmann::json to_json(const PlanTrialResult& result);
 

@@ -4,6 +4,7 @@ add_library(curious_experiments
   world.cc
   part_agent.cc
   output_dir.cc
+  agent_bench.cc
   environment.cc
   exploration.cc
   physics_bench.cc

@@ -53,7 +53,8 @@ PlanTrialResult two_trials() {
   result.mean_robot_seconds = 4.25;
   result.plan_wall_ms = 0.125;
   result.start_redraws = 1;
-  result.runs = {{10, 20, true, 3, 2, 4.25, 0.1}, {11, 21, false, 16, 2, 30.5, 0.15}};
+  result.first_attempt_rate = 0.0;
+  result.runs = {{10, 20, true, 3, 2, 4.25, 0.1, 1}, {11, 21, false, 16, 2, 30.5, 0.15, 9}};
   result.failures = {{1, 11, 21, 12, 16, "step limit"}};
   return result;
 }
@@ -61,9 +62,10 @@ PlanTrialResult two_trials() {
 TEST(PlanTrialResultJson, HasExactlyTheDocumentedKeysAndValues) {
   const nlohmann::json j = to_json(two_trials());
   EXPECT_EQ(keys_of(j),
-            (std::set<std::string>{"agent", "disturb", "failures", "mean_robot_seconds",
-                                   "mean_steps", "model", "plan_wall_ms", "planner", "reach_rate",
-                                   "reached", "runs", "scene", "seed", "start_redraws", "trials"}));
+            (std::set<std::string>{"agent", "disturb", "failures", "first_attempt_rate",
+                                   "mean_robot_seconds", "mean_steps", "model", "plan_wall_ms",
+                                   "planner", "reach_rate", "reached", "runs", "scene", "seed",
+                                   "start_redraws", "trials"}));
   EXPECT_EQ(j["planner"], "graph");
   EXPECT_EQ(j["disturb"], "none");
   EXPECT_EQ(j["seed"], 7);
@@ -72,8 +74,10 @@ TEST(PlanTrialResultJson, HasExactlyTheDocumentedKeysAndValues) {
   EXPECT_EQ(j["start_redraws"], 1);
   ASSERT_EQ(j["runs"].size(), 2u);
   EXPECT_EQ(keys_of(j["runs"][1]),
-            (std::set<std::string>{"goal", "graph_steps", "plan_wall_ms", "reached",
-                                   "robot_seconds", "start", "steps"}));
+            (std::set<std::string>{"goal", "graph_steps", "off_plan_steps", "plan_wall_ms",
+                                   "reached", "robot_seconds", "start", "steps"}));
+  EXPECT_EQ(j["runs"][1]["off_plan_steps"], 9);
+  EXPECT_EQ(j["first_attempt_rate"], 0.0);
   EXPECT_EQ(j["runs"][1]["start"], 11);
   EXPECT_EQ(j["runs"][1]["reached"], false);
   EXPECT_EQ(j["runs"][1]["robot_seconds"], 30.5);
