@@ -166,8 +166,8 @@ struct PlanTrialResult {
 // planner, [query_validity_checks],
 // reach_rate, reached, runs, scene, seed, start_redraws, [torso_moves], trials (bracketed:
 // only when set). Runs hold goal, graph_steps, off_plan_steps (null for prm), plan_wall_ms,
-// reached, robot_seconds, start, steps; failures hold final_state, goal, reason, start, steps, trial; build holds
-// components, edges, validity_checks, vertices, wall_s.
+// reached, robot_seconds, start, steps; failures hold final_state, goal, reason, start, steps,
+// trial; build holds components, edges, validity_checks, vertices, wall_s.
 nlohmann::json to_json(const PlanTrialResult& result);
 
 // Runs the trials. Prints nothing.

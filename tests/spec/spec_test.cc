@@ -122,6 +122,28 @@ TEST(Spec, SetOverridesAnyKeyAndIsCheckedLikeTheFile) {
   expect_refused(table, {"events.7", "index"}, {.set = {{"events.7.distance_m", "0.01"}}});
 }
 
+TEST(Spec, KByRuleAndForEveryAgent) {
+  const auto table =
+      load_experiment_spec(shipped_spec_path("table"), {.set = {{"agents.*.k", "2n"}}});
+  for (const auto& agent : table.agents) {
+    EXPECT_EQ(agent.k, 2 * static_cast<int>(agent.learned_joints.size())) << agent.name;
+  }
+  const auto paper = load_experiment_spec(
+      shipped_spec_path("single-arm"),
+      {.set = {{"agents.right_arm.k", "2^n"}, {"explorer.solver", "incremental"}}});
+  EXPECT_EQ(paper.agents[0].k, 16);
+  EXPECT_EQ(paper.value_iteration.solver, agent::Solver::kIncremental);
+  // The filled spec writes the number and the solver, and reads back as itself.
+  const std::string filled = spec_to_yaml(paper);
+  EXPECT_NE(filled.find("k: 16"), std::string::npos);
+  EXPECT_NE(filled.find("solver: incremental"), std::string::npos);
+  EXPECT_EQ(spec_to_yaml(load_experiment_spec_text(filled, "filled.yaml")), filled);
+  const fs::path single = shipped_spec_path("single-arm");
+  expect_refused(single, {"'*' must be followed"}, {.set = {{"agents.*", "3"}}});
+  expect_refused(single, {"not inside a map"}, {.set = {{"seed.*.k", "3"}}});
+  expect_refused(single, {"explorer.solver", "full"}, {.set = {{"explorer.solver", "fast"}}});
+}
+
 TEST(Spec, UnknownKeysAreRefused) {
   expect_refused(edited("unknown-top.yaml", "seed: 1", "sed: 1"), {"sed", "unknown key", "seed"});
   expect_refused(edited("unknown-nested.yaml", "ties: random", "tie: random"),
