@@ -36,7 +36,7 @@ IncrementalValueIteration::IncrementalValueIteration(const TransitionModel& mode
     if (due >= options_.delta) queue_.emplace_back(due, s);
   }
   std::make_heap(queue_.begin(), queue_.end());
-  propagate(model);
+  propagate(model, reward);
 }
 
 double IncrementalValueIteration::bound() const {
@@ -81,9 +81,41 @@ void IncrementalValueIteration::refresh(int s, int a) {
   }
 }
 
-void IncrementalValueIteration::propagate(const TransitionModel& model) {
+void IncrementalValueIteration::sweep(const TransitionModel& model,
+                                      std::span<const double> reward) {
+  queue_.clear();
+  const int m = static_cast<int>(propagated_.size());
+  const int n = static_cast<int>(values_.state_action_values.size());
+  for (;;) {
+    // W is the last sweep's V; the stop is the full solve's rule on this sweep's change,
+    // and leaves every |V - W| below delta, as the queue's stop does.
+    propagated_ = values_.state_values;
+    for (int sa = 0; sa < n; ++sa) values_.state_action_values[sa] = backup(model, reward, sa);
+    double change = 0.0;
+    for (int s = 0; s < m; ++s) {
+      const double* q = values_.state_action_values.data() + static_cast<size_t>(s) * k_;
+      best_[s] = static_cast<int>(std::max_element(q, q + k_) - q);
+      values_.state_values[s] = q[best_[s]];
+      change = std::max(change, std::abs(values_.state_values[s] - propagated_[s]));
+    }
+    ++last_sweeps_;
+    if (change < options_.delta) return;
+  }
+}
+
+void IncrementalValueIteration::propagate(const TransitionModel& model,
+                                          std::span<const double> reward) {
   last_propagations_ = 0;
+  last_sweeps_ = 0;
+  // Small changes propagate through a few states. A change that reaches most of the space
+  // (every value falling as the last untried actions are used up) would take the queue
+  // many passes over each state in steps of delta; past one sweep's worth of work, sweeps
+  // from the current values finish it, so an update never costs much more than a full
+  // solve, and usually far less.
+  const std::size_t budget = values_.state_action_values.size();
+  std::size_t work = 0;
   while (!queue_.empty()) {
+    if (work > budget) return sweep(model, reward);
     std::pop_heap(queue_.begin(), queue_.end());
     const int s = queue_.back().second;
     queue_.pop_back();
@@ -92,6 +124,7 @@ void IncrementalValueIteration::propagate(const TransitionModel& model) {
     if (std::abs(change) < options_.delta) continue;
     propagated_[s] = values_.state_values[s];
     ++last_propagations_;
+    work += reached_by_[s].size();
     for (int sa : reached_by_[s]) {
       int count = 0;
       for (const Bin& bin : model.outcomes(sa)) {
@@ -112,7 +145,7 @@ void IncrementalValueIteration::update(const TransitionModel& model, std::span<c
   register_outcomes(model, state_action);
   values_.state_action_values[state_action] = backup(model, reward, state_action);
   refresh(state_action / k_, state_action % k_);
-  propagate(model);
+  propagate(model, reward);
 }
 
 std::uint64_t IncrementalValueIteration::digest() const {

@@ -9,7 +9,8 @@
 // taking it from the queue sets W = V and adds the change to every state-action that has
 // it as an outcome. The update stops when every |V(s) - W(s)| < delta: the paper's
 // stopping rule (no pending change of delta or more), applied to the changes still to
-// propagate instead of to a whole sweep.
+// propagate instead of to a whole sweep. An update whose changes spread over most of the
+// space ends instead with synchronous sweeps from the current values, under the same rule.
 //
 // The bound (gamma < 1). At the stop, W is within delta of its Bellman backup everywhere,
 // so ||W - V*|| <= delta / (1 - gamma) and ||Q - Q*|| <= gamma delta / (1 - gamma). The
@@ -52,8 +53,10 @@ class IncrementalValueIteration {
   const ValueIterationResult& values() const { return values_; }
   // The guaranteed max |Q - Q_full| after every update (see the header comment).
   double bound() const;
-  // States taken from the queue by the last update.
+  // States taken from the queue by the last update, and the sweeps it ended with (0 but
+  // for an update whose changes reached most of the space).
   int last_propagations() const { return last_propagations_; }
+  int last_sweeps() const { return last_sweeps_; }
   // A hash of every value's bits: equal for the same observations in the same order.
   std::uint64_t digest() const;
 
@@ -64,7 +67,9 @@ class IncrementalValueIteration {
   void refresh(int s, int a);
   // Records the outcomes of sa that are not yet listed as its successors.
   void register_outcomes(const TransitionModel& model, int sa);
-  void propagate(const TransitionModel& model);
+  void propagate(const TransitionModel& model, std::span<const double> reward);
+  // Synchronous sweeps from the current values until the stopping rule holds.
+  void sweep(const TransitionModel& model, std::span<const double> reward);
 
   ValueIterationOptions options_;
   int k_ = 0;
@@ -75,6 +80,7 @@ class IncrementalValueIteration {
   std::vector<std::vector<int>> reached_by_;   // per state s': state-actions with s' an outcome
   std::vector<std::pair<double, int>> queue_;  // a max-heap of (|V - W|, state), lazily pruned
   int last_propagations_ = 0;
+  int last_sweeps_ = 0;
 };
 
 }  // namespace curious::agent

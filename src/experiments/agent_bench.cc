@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <numeric>
 #include <random>
 #include <stdexcept>
 #include <vector>
@@ -104,6 +105,9 @@ nlohmann::json run_agent_bench(const AgentBenchOptions& options) {
           {"decisions", options.decisions},
           {"decision_ms_median", percentile(decision_ms, 0.5)},
           {"decision_ms_p90", percentile(decision_ms, 0.9)},
+          {"decision_ms_mean", std::accumulate(decision_ms.begin(), decision_ms.end(), 0.0) /
+                                   static_cast<double>(decision_ms.size())},
+          {"decision_ms_max", percentile(decision_ms, 1.0)},
           {"setup_ms", setup_ms},
           {"full_solve_ms", percentile(solve_ms, 0.5)},
           {"bytes_per_state_action", (heap_after - heap_before) / n},

@@ -26,6 +26,7 @@ struct AgentBenchOptions {
 };
 
 // state_actions, states, k, dims, solver, decisions, decision_ms_median, decision_ms_p90,
+// decision_ms_mean, decision_ms_max,
 // setup_ms (making the explorer, with its first full solve), full_solve_ms (a solve from
 // zero of the model the decisions made), bytes_per_state_action (heap in use by the
 // state space, the model, the values and the solver's queues: glibc's mallinfo2 before

@@ -44,6 +44,7 @@ double max_gap(const std::vector<double>& a, const std::vector<double>& b) {
 struct Agreement {
   double worst_gap = 0.0;
   int decisive_states = 0;  // states whose best two actions differ by more than 2 bounds
+  int swept_updates = 0;    // updates that ended with sweeps (their changes spread widely)
 };
 
 // After every observation of a long random sequence, the incremental values against a
@@ -65,6 +66,7 @@ Agreement follow_random_sequence(int states, int k, double delta, std::uint64_t 
     const int a = static_cast<int>(rng() % space.k());
     model.observe(s, a, outcome(space, s, a, rng));
     incremental.update(model, model.rewards(), space.state_action_index(s, a));
+    agreement.swept_updates += incremental.last_sweeps() > 0 ? 1 : 0;
     const ValueIterationResult full = value_iteration(model, model.rewards(), options);
     const auto& q = incremental.values().state_action_values;
     const double gap = max_gap(q, full.state_action_values);
@@ -92,6 +94,9 @@ TEST(IncrementalValueIterationTest, StaysWithinItsBoundOfAFullSolveWithThePapers
     // The bound is a worst case; the gaps met are far smaller.
     EXPECT_LT(agreement.worst_gap, 0.018);
     EXPECT_GT(agreement.decisive_states, 0) << "the action check never ran";
+    // Both ways of ending an update were met, and both kept the bound.
+    EXPECT_GT(agreement.swept_updates, 0);
+    EXPECT_LT(agreement.swept_updates, 1500);
   }
 }
 
