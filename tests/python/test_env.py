@@ -136,3 +136,26 @@ def test_nothing_to_move_raises():
     env.reset()
     with pytest.raises(ValueError, match="nothing would move"):
         env.step({})
+
+
+def test_env_makes_the_transitions_an_exploration_makes(tmp_path, reference_run_bin):
+    # The C++ exploration with least-tried, ties to the lowest index, against the same rule
+    # stepped through Env: the same robot, graph and transitions.
+    import csv
+    import subprocess
+    run = tmp_path / "cpp"
+    subprocess.run([reference_run_bin, "single-arm", str(run), "25", "5"], check=True)
+    with open(run / "transitions.csv") as f:
+        expected = [(int(r["state"]), int(r["action"]), int(r["next_state"]), r["end"])
+                    for r in csv.DictReader(f)]
+    env = curious.Env("single-arm", seed=5)
+    obs, _ = env.reset()
+    made = []
+    for _ in range(25):
+        model = env.model
+        tries = [model.tries(obs["state"], a) for a in range(obs["num_actions"])]
+        action = tries.index(min(tries))
+        state = obs["state"]
+        obs, reward, _, _, info = env.step(action)
+        made.append((state, action, obs["state"], info["ending"]))
+    assert made == expected
