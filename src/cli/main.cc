@@ -408,15 +408,7 @@ spec::ExperimentSpec read_resume_spec(const ExploreArgs& args, const Common& com
     }
   }
   if (args.command->count("--transitions")) {
-    // A run is extended, never cut: its committed transitions stay what they are.
-    for (const auto& [agent, count] :
-         experiments::RunDatabase::open_for_reading(args.resume).transition_counts()) {
-      if (args.transitions < count) {
-        throw std::invalid_argument("--resume: --transitions " + std::to_string(args.transitions) +
-                                    " is fewer than the " + std::to_string(count) +
-                                    " transitions agent '" + agent + "' has made");
-      }
-    }
+    spec::check_resume_extends(args.resume, args.transitions, "--transitions");
     spec.transitions = args.transitions;
   }
   return spec;

@@ -773,15 +773,7 @@ PYBIND11_MODULE(_core, m) {
                                         "' (its settings are in its spec.yaml); only "
                                         "transitions may change");
           }
-          for (const auto& [agent, count] :
-               experiments::RunDatabase::open_for_reading(out).transition_counts()) {
-            if (spec.transitions < count) {
-              throw std::invalid_argument("resume: transitions " +
-                                          std::to_string(spec.transitions) + " is fewer than the " +
-                                          std::to_string(count) + " agent '" + agent +
-                                          "' has made");
-            }
-          }
+          spec::check_resume_extends(out, spec.transitions, "transitions");
           if (spec::run_is_complete(out, spec.transitions)) {
             // As the CLI's "nothing to do": the run is what it was.
             return py::make_tuple(

@@ -77,6 +77,17 @@ bool run_is_complete(const std::string& dir, int transitions) {
          transitions <= std::stoi(asked);
 }
 
+void check_resume_extends(const std::string& dir, int transitions, const std::string& what) {
+  for (const auto& [agent, count] :
+       experiments::RunDatabase::open_for_reading(dir).transition_counts()) {
+    if (transitions < count) {
+      throw std::invalid_argument("--resume: " + what + " " + std::to_string(transitions) +
+                                  " is fewer than the " + std::to_string(count) +
+                                  " transitions agent '" + agent + "' has made");
+    }
+  }
+}
+
 const char* software_version() { return CURIOUS_VERSION; }
 
 }  // namespace curious::spec

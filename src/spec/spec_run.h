@@ -35,6 +35,11 @@ std::unique_ptr<experiments::BodyEventObserver> event_observer(const ExperimentS
 // per agent: resuming it to `transitions` has nothing to do.
 bool run_is_complete(const std::string& dir, int transitions);
 
+// A resume to `transitions` per agent extends a run, never cuts it: throws
+// std::invalid_argument naming the agent that has made more. `what` names the argument
+// ("--transitions", "transitions").
+void check_resume_extends(const std::string& dir, int transitions, const std::string& what);
+
 // This build's version, as run databases record it: the project's and its git commit.
 const char* software_version();
 
