@@ -10,9 +10,12 @@ set -euo pipefail
 build=${1:-build}
 out=${2:-runs/agent-bench}
 mkdir -p "$out"
+# PLOT_ONLY=1 draws the curve of the measurements already in OUT_DIR.
+if [ "${PLOT_ONLY:-0}" != 1 ]; then
 : >"$out/agent_bench.jsonl"
 for n in 1000 10000 100000 279936 1000000; do
-  "$build/curious" bench-agent --state-actions "$n" --decisions 5000 | tr -d '\n' >>"$out/agent_bench.jsonl"
+  decisions=$((n < 300000 ? n + n / 5 : 300000))  # from the start through (most of) coverage
+  "$build/curious" bench-agent --state-actions "$n" --decisions "$decisions" | tr -d '\n' >>"$out/agent_bench.jsonl"
   echo >>"$out/agent_bench.jsonl"
 done
 for n in 1000 10000 100000; do
@@ -20,6 +23,7 @@ for n in 1000 10000 100000; do
     >>"$out/agent_bench.jsonl"
   echo >>"$out/agent_bench.jsonl"
 done
+fi
 /usr/bin/python3 - "$out" <<'PY'
 import json, sys
 import matplotlib
@@ -34,6 +38,8 @@ n = [r["state_actions"] for r in inc]
 ax.loglog(n, [r["decision_ms_median"] for r in inc], "o-", label="decision, incremental (median)")
 ax.loglog(n, [r["decision_ms_p90"] for r in inc], "o:", color="C0", alpha=0.6,
           label="decision, incremental (90th percentile)")
+ax.loglog(n, [r["decision_ms_mean"] for r in inc], "o--", color="C3", alpha=0.8,
+          label="decision, incremental (mean)")
 ax.loglog(n, [r["full_solve_ms"] for r in inc], "s-", color="C1", label="one full solve")
 ax.loglog([r["state_actions"] for r in full], [r["decision_ms_median"] for r in full], "^--",
           color="C2", label="decision, full solver (median)")
@@ -46,6 +52,7 @@ fig.savefig(f"{out}/agent_bench.png", dpi=150)
 for r in rows:
     print(f"{r['solver']:12s} N={r['state_actions']:8d} ({r['states']} x {r['k']}): decision "
           f"median {r['decision_ms_median']:.4f} ms, p90 {r['decision_ms_p90']:.4f} ms, "
+          f"mean {r['decision_ms_mean']:.4f} ms, max {r['decision_ms_max']:.1f} ms, "
           f"full solve {r['full_solve_ms']:.2f} ms, {r['bytes_per_state_action']:.1f} B/sa heap, "
           f"{r['rss_bytes_per_state_action']:.1f} B/sa resident")
 PY
