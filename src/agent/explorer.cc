@@ -73,7 +73,8 @@ void CuriousExplorer::restore_state(const std::string& state) {
   Explorer::restore_state(in.get_string());
   if (in.get<std::uint64_t>() != incremental_->digest()) {
     throw common::StateError(
-        "the replayed incremental values differ from the checkpoint's (digest)");
+        "the replayed incremental values differ from the checkpoint's (digest): the run was "
+        "made by a build whose solver computes differently; resume it with that build");
   }
 }
 

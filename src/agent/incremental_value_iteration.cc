@@ -99,7 +99,13 @@ void IncrementalValueIteration::sweep(const TransitionModel& model,
       change = std::max(change, std::abs(values_.state_values[s] - propagated_[s]));
     }
     ++last_sweeps_;
+    // The full solve's cap too: with gamma near 1 and a tiny delta a solve can take
+    // longer than anyone waits. The bound then no longer holds (converged() says so).
     if (change < options_.delta) return;
+    if (last_sweeps_ >= options_.max_sweeps) {
+      converged_ = false;
+      return;
+    }
   }
 }
 
@@ -107,6 +113,7 @@ void IncrementalValueIteration::propagate(const TransitionModel& model,
                                           std::span<const double> reward) {
   last_propagations_ = 0;
   last_sweeps_ = 0;
+  converged_ = true;
   // Small changes propagate through a few states. A change that reaches most of the space
   // (every value falling as the last untried actions are used up) would take the queue
   // many passes over each state in steps of delta; past one sweep's worth of work, sweeps

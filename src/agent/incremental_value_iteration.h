@@ -19,8 +19,11 @@
 //
 //   bound() = 2 gamma delta / (1 - gamma)     (0.018 for gamma 0.9, delta 0.001)
 //
-// of each other after every update. That is a worst case; the measured gaps are far
-// smaller (tests/agent/incremental_value_iteration_test.cc, docs/results.md).
+// of each other after every update. The bound is tight in practice: the full solve starts
+// from zero and stops below Q*, the incremental one starts from the last values, which are
+// above the new ones while rewards decay, and stops above it; gaps of 0.017 are met. Late
+// in a run, when values are small, the two may then pick different actions where theirs
+// are within the bound (docs/results.md).
 //
 // The values depend on the order of the observations, not only on the model they give,
 // and are the same bit for bit for the same sequence: a resumed run replays its
@@ -57,6 +60,9 @@ class IncrementalValueIteration {
   // for an update whose changes reached most of the space).
   int last_propagations() const { return last_propagations_; }
   int last_sweeps() const { return last_sweeps_; }
+  // False when the last update's sweeps ran out of options.max_sweeps before the
+  // stopping rule held; bound() then does not hold.
+  bool converged() const { return converged_; }
   // A hash of every value's bits: equal for the same observations in the same order.
   std::uint64_t digest() const;
 
@@ -81,6 +87,7 @@ class IncrementalValueIteration {
   std::vector<std::pair<double, int>> queue_;  // a max-heap of (|V - W|, state), lazily pruned
   int last_propagations_ = 0;
   int last_sweeps_ = 0;
+  bool converged_ = true;
 };
 
 }  // namespace curious::agent

@@ -179,7 +179,7 @@ CLI::App* add_agent_bench(CLI::App& app, AgentBenchArgs& args) {
       ->add_option("--state-actions", args.state_actions,
                    "size of the state-action space (src/experiments/agent_bench.h: how it "
                    "becomes states x k)")
-      ->check(CLI::Range(100LL, 100000000LL));
+      ->check(CLI::Range(272LL, 10000000LL));
   bench->add_option("--decisions", args.decisions, "decisions timed")->check(kPositive);
   bench->add_option("--solver", args.solver, "incremental (default) or full")
       ->check(CLI::IsMember({"full", "incremental"}));

@@ -51,10 +51,15 @@ double milliseconds_since(std::chrono::steady_clock::time_point start) {
 }  // namespace
 
 nlohmann::json run_agent_bench(const AgentBenchOptions& options) {
-  if (options.state_actions < 100 || options.state_actions > 100'000'000) {
-    throw std::invalid_argument("--state-actions must be in [100, 10^8]");
+  // Below 272 the 16-action space would have no more states than actions; above 10^7
+  // the model would not fit this machine's memory with room to spare (about 1.2 GB).
+  if (options.state_actions < 272 || options.state_actions > 10'000'000) {
+    throw std::invalid_argument("--state-actions must be in [272, 10^7]");
   }
   if (options.decisions < 1) throw std::invalid_argument("--decisions must be positive");
+  // The benchmark's own record of times, made before the measurement so it is not counted.
+  std::vector<double> decision_ms;
+  decision_ms.reserve(options.decisions);
   const double heap_before = heap_bytes();
   const double resident_before = resident_bytes();
 
@@ -67,8 +72,6 @@ nlohmann::json run_agent_bench(const AgentBenchOptions& options) {
 
   std::mt19937_64 world(options.seed * 31 + 7);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::vector<double> decision_ms;
-  decision_ms.reserve(options.decisions);
   int s = 0;
   for (int i = 0; i < options.decisions; ++i) {
     start = std::chrono::steady_clock::now();

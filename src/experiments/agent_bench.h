@@ -31,7 +31,7 @@ struct AgentBenchOptions {
 // zero of the model the decisions made), bytes_per_state_action (heap in use by the
 // state space, the model, the values and the solver's queues: glibc's mallinfo2 before
 // and after), rss_bytes_per_state_action (the growth of resident memory, the same span).
-// Throws std::invalid_argument for N out of [100, 10^8] or decisions < 1.
+// Throws std::invalid_argument for N out of [272, 10^7] or decisions < 1.
 nlohmann::json run_agent_bench(const AgentBenchOptions& options);
 
 }  // namespace curious::experiments

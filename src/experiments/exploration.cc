@@ -324,7 +324,8 @@ std::string make_checkpoint(const reactive::ReactiveController& controller,
 // already hold the committed transitions. A robot that cannot restore its state (real
 // hardware) continues from where it is: every agent starts afresh from its current state.
 void restore_checkpoint(const std::string& checkpoint, reactive::ReactiveController& controller,
-                        std::vector<AgentRun>& runs, PoseRecorder& poses, RunObserver* observer) {
+                        std::vector<AgentRun>& runs, PoseRecorder& poses, RunObserver* observer,
+                        bool restore_explorers) {
   common::StateReader in(checkpoint);
   in.expect("exploration");
   if (in.get<int>() != kCheckpointVersion) {
@@ -351,7 +352,10 @@ void restore_checkpoint(const std::string& checkpoint, reactive::ReactiveControl
     throw common::StateError("checkpoint of another set of agents");
   }
   for (AgentRun& run : runs) {
-    run.explorer->restore_state(in.get_string());
+    // A view never chooses: its explorers' state (generator, the incremental solver's
+    // digest) is not needed, and one made by another build need not match.
+    const std::string explorer_state = in.get_string();
+    if (restore_explorers) run.explorer->restore_state(explorer_state);
     run.state = in.get<int>();
     run.action = in.get<int>();
     run.goal = in.get<int>();
@@ -540,7 +544,8 @@ RunDatabase create_run(const reactive::ReactiveController& controller, std::vect
 // Stage 2 of a resumed run: the committed transitions replayed into the agents (models,
 // counters, the observer's counts), then the last checkpoint. Returns how many there were.
 int replay_run(RunDatabase& database, reactive::ReactiveController& controller,
-               std::vector<AgentRun>& runs, PoseRecorder& poses, RunObserver* observer) {
+               std::vector<AgentRun>& runs, PoseRecorder& poses, RunObserver* observer,
+               bool restore_explorers) {
   int replayed = 0;
   for (size_t i = 0; i < runs.size(); ++i) {
     AgentRun& run = runs[i];
@@ -562,7 +567,7 @@ int replay_run(RunDatabase& database, reactive::ReactiveController& controller,
     throw RunDatabaseError("run database '" + database.path() + "' holds no checkpoint");
   }
   try {
-    restore_checkpoint(*checkpoint, controller, runs, poses, observer);
+    restore_checkpoint(*checkpoint, controller, runs, poses, observer, restore_explorers);
   } catch (const common::StateError& e) {
     throw RunDatabaseError("run database '" + database.path() + "': " + e.what());
   }
@@ -585,7 +590,7 @@ ExplorationResult run_exploration(Rig& rig, const std::vector<AgentSpec>& specs,
   RunDatabase database = [&] {
     if (view) {
       RunDatabase opened = RunDatabase::open_for_reading(options.view_of);
-      before = replay_run(opened, controller, runs, poses, observer);
+      before = replay_run(opened, controller, runs, poses, observer, false);
       return opened;
     }
     if (!options.resume) return create_run(controller, runs, poses, options, observer);
@@ -593,7 +598,7 @@ ExplorationResult run_exploration(Rig& rig, const std::vector<AgentSpec>& specs,
     for (const auto& [key, value] : options.meta) opened.set_meta(key, value);
     // Until it ends again, the directory holds a partial run.
     std::filesystem::remove(options.out_dir + "/summary.json");
-    before = replay_run(opened, controller, runs, poses, observer);
+    before = replay_run(opened, controller, runs, poses, observer, true);
     // An agent that was done may have more to do now (a larger --transitions).
     for (AgentRun& run : runs) {
       if (run.finished() && !done(run, options)) {

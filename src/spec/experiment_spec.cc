@@ -100,6 +100,7 @@ experiments::AgentSpec read_agent(const std::string& name, const SpecNode& node,
   if (states > 1e6) {
     if (agent.samples_path.empty()) node["lattice"].fail("more than a million states");
   }
+  if (node["k"].is_null()) node["k"].fail("expected a whole number, 2n or 2^n, got nothing");
   if (node.has("k")) {
     const int most = agent.samples_path.empty() ? static_cast<int>(states) - 1 : 1 << 20;
     if (most < 1) node["k"].fail("a state space of one state has no actions");
@@ -593,30 +594,28 @@ std::string default_experiments_dir() {
 std::string shipped_spec_path(const std::string& shorthand) {
   // The scene "alone" names the experiment run alone, the single arm's.
   const std::string name = shorthand == "alone" ? "single-arm" : shorthand;
-  if (name == "single-arm" || name == "table") {
-    // The shipped spec whose name it is: the files are named after their robot, which
-    // this code does not know.
-    std::vector<fs::path> files;
-    for (const auto& entry : fs::directory_iterator(default_experiments_dir())) {
-      if (entry.path().extension() == ".yaml") files.push_back(entry.path());
-    }
-    std::sort(files.begin(), files.end());
-    for (const fs::path& file : files) {
-      try {
-        const YAML::Node root = YAML::LoadFile(file.string());
-        if (root.IsMap() && root["name"] && root["name"].IsScalar() &&
-            root["name"].Scalar() == name) {
-          return file.string();
-        }
-      } catch (const YAML::Exception&) {
-        // Not a spec to look in; a spec named on the command line gets its own error.
-      }
-    }
-    throw std::invalid_argument("no shipped spec in '" + default_experiments_dir() +
-                                "' is named '" + name + "'");
+  // The shipped spec whose name it is: the files are named after their robot, which this
+  // code does not know.
+  std::vector<fs::path> files;
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator(default_experiments_dir(), error)) {
+    if (entry.path().extension() == ".yaml") files.push_back(entry.path());
   }
-  throw std::invalid_argument("unknown experiment '" + shorthand +
-                              "' (known: single-arm, table; or a spec file with --spec)");
+  std::sort(files.begin(), files.end());
+  std::string known;
+  for (const fs::path& file : files) {
+    try {
+      const YAML::Node root = YAML::LoadFile(file.string());
+      if (!root.IsMap() || !root["name"] || !root["name"].IsScalar()) continue;
+      if (root["name"].Scalar() == name) return file.string();
+      known += (known.empty() ? "" : ", ") + root["name"].Scalar();
+    } catch (const YAML::Exception&) {
+      // Not a spec to look in; a spec named on the command line gets its own error.
+    }
+  }
+  throw std::invalid_argument("unknown experiment '" + shorthand + "' (shipped in '" +
+                              default_experiments_dir() + "': " + known +
+                              "; or a spec file with --spec)");
 }
 
 ExperimentSpec load_run_spec(const std::string& run_dir, const std::string& robots_dir) {

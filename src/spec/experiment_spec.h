@@ -70,8 +70,9 @@ ExperimentSpec load_experiment_spec_text(const std::string& text, const std::str
 // spec.yaml. Reading it back gives the same spec.
 std::string spec_to_yaml(const ExperimentSpec& spec);
 
-// The shipped spec a shorthand names: "single-arm" (or the scene "alone") and "table".
-// Throws std::invalid_argument for anything else, naming the known ones.
+// The shipped spec whose `name:` is `shorthand` ("single-arm", or the scene "alone";
+// "table", "whole-arm", ...). Throws std::invalid_argument for anything else, naming the
+// known ones.
 std::string shipped_spec_path(const std::string& shorthand);
 // The folder of shipped specs: $CURIOUS_EXPERIMENTS if set, else the source tree's
 // experiments/.

@@ -38,6 +38,8 @@ class SpecNode {
   const std::string& key() const { return key_; }
   const YAML::Node& yaml() const { return node_; }
   bool present() const { return node_.IsDefined() && !node_.IsNull(); }
+  // Given, but with no value (`k:`, `k: ~`, or --set k= ).
+  bool is_null() const { return node_.IsDefined() && node_.IsNull(); }
 
   // A map's value at `key` (absent when it has none, or the value is null).
   SpecNode operator[](const std::string& key) const;

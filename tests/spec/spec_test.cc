@@ -142,6 +142,12 @@ TEST(Spec, KByRuleAndForEveryAgent) {
   expect_refused(single, {"'*' must be followed"}, {.set = {{"agents.*", "3"}}});
   expect_refused(single, {"not inside a map"}, {.set = {{"seed.*.k", "3"}}});
   expect_refused(single, {"explorer.solver", "full"}, {.set = {{"explorer.solver", "fast"}}});
+  expect_refused(single, {"agents.right_arm.k", "2n or 2^n"}, {.set = {{"agents.*.k", ""}}});
+  // Every shipped spec reads, the whole arm's too.
+  const auto whole_arm = load_experiment_spec(shipped_spec_path("whole-arm"));
+  EXPECT_EQ(whole_arm.agents[0].learned_joints.size(), 7u);
+  EXPECT_EQ(whole_arm.agents[0].k, 14);
+  EXPECT_EQ(whole_arm.value_iteration.solver, agent::Solver::kIncremental);
 }
 
 TEST(Spec, UnknownKeysAreRefused) {
