@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "common/shipped.h"
+#include "experiments/agent_bench.h"
 
 namespace curious::experiments {
 namespace {
@@ -79,6 +80,31 @@ TEST(EnvironmentTest, SeveralAgentsReturnAsSoonAsOneActionEnds) {
     }
   }
   EXPECT_THROW(env.agent_index("left_leg"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace curious::experiments
+
+// bench-agent's measurement on a small synthetic space: what it reports and refuses.
+
+namespace curious::experiments {
+namespace {
+
+TEST(AgentBenchTest, ReportsItsSpaceAndMeasuresMemory) {
+  const nlohmann::json j = run_agent_bench({1000, 200, agent::Solver::kIncremental, 1});
+  EXPECT_EQ(j["k"], 16);
+  EXPECT_EQ(j["states"], 63);  // round(1000 / 16)
+  EXPECT_EQ(j["state_actions"], 63 * 16);
+  EXPECT_EQ(j["decisions"], 200);
+  EXPECT_EQ(j["solver"], "incremental");
+  // The model alone holds a goal table and two bins per state-action.
+  EXPECT_GT(j["bytes_per_state_action"].get<double>(), 16.0);
+  EXPECT_LE(j["decision_ms_median"].get<double>(), j["decision_ms_max"].get<double>());
+  const nlohmann::json lattice = run_agent_bench({279936, 1, agent::Solver::kIncremental, 1});
+  EXPECT_EQ(lattice["states"], 2187);
+  EXPECT_EQ(lattice["k"], 128);
+  EXPECT_THROW(run_agent_bench({271, 10, agent::Solver::kFull, 1}), std::invalid_argument);
+  EXPECT_THROW(run_agent_bench({1000, 0, agent::Solver::kFull, 1}), std::invalid_argument);
 }
 
 }  // namespace

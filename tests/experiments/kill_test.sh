@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Runs that survive SIGKILL (issue 11): single-arm (300 transitions), table (60 per
-# agent) and single-arm with the incremental solver (200) are each killed with SIGKILL at 4 random moments and resumed with
+# agent) and single-arm with the incremental solver (200) are each killed with SIGKILL at
+# random moments (4, 4 and 3) and resumed with
 # `explore --resume DIR` each time; no committed transition may be lost, and the resumed
 # run must equal the uninterrupted one byte for byte (transitions*.csv, rewards*.csv,
 # poses.csv, model*.json, and the database's transitions rows). The kill moments come from
