@@ -150,6 +150,17 @@ TEST(PlanTrials, MdpReachesGoalsOnTheStaticArm) {
     EXPECT_LE(run["steps"].get<int>(), 3 * run["graph_steps"].get<int>() + 10);
     EXPECT_GE(run["steps"].get<int>(), run["graph_steps"].get<int>());
   }
+  // First attempts: the reached trials with no step ending off its intended state.
+  int first_attempts = 0;
+  for (const auto& run : result["runs"]) {
+    ASSERT_TRUE(run["off_plan_steps"].is_number_integer());
+    const int off_plan = run["off_plan_steps"].get<int>();
+    EXPECT_GE(off_plan, 0);
+    EXPECT_LE(off_plan, run["steps"].get<int>());
+    first_attempts += run["reached"].get<bool>() && off_plan == 0 ? 1 : 0;
+  }
+  EXPECT_DOUBLE_EQ(result["first_attempt_rate"].get<double>(), first_attempts / 5.0);
+  EXPECT_GE(first_attempts, 1);
 
   // The pairs come from the seed, whichever planner runs them.
   const nlohmann::json graph = to_json(run_plan_trials(trial_options("graph", 5)));
@@ -178,7 +189,10 @@ TEST(PlanTrials, PrmBuildsOnceAndExecutesItsPaths) {
   EXPECT_TRUE(std::isfinite(result["build"]["wall_s"].get<double>()));  // a timing: present
   EXPECT_GT(result["query_validity_checks"].get<double>(), 0.0);
   EXPECT_GE(result["reached"].get<int>(), 2) << result["failures"].dump();
+  // Its steps aim at configurations, not states: no off-plan count.
+  EXPECT_TRUE(result["first_attempt_rate"].is_null());
   for (const auto& run : result["runs"]) {
+    EXPECT_TRUE(run["off_plan_steps"].is_null());
     if (run["reached"]) {
       EXPECT_GE(run["steps"].get<int>(), 1);
     }
