@@ -14,6 +14,7 @@ packages=(
   libyaml-cpp-dev  # spec files (docs/spec-format.md)
   libtinyxml2-dev  # robot descriptions edited in memory (fixed root, scene additions)
   libmujoco-samples  # MuJoCo's own models, among them the humanoid of experiments/
+  clang libfuzzer-14-dev  # scripts/fuzz.sh: the loaders' fuzz harnesses (fuzz/), not the normal build
 )
 
 missing=()

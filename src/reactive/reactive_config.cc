@@ -111,7 +111,10 @@ ReactiveConfig load_reactive_config(const std::string& path, const ReactiveConfi
   const nlohmann::json j = common::read_json_file(path, "reactive config");
   if (!j.is_object()) throw std::runtime_error("reactive config '" + path + "': not an object");
   ReactiveConfig c = base;
-  for (const auto& [key, value] : j.items()) {
+  // Not a structured binding: clang 14 (the fuzz build) cannot capture one in a lambda.
+  for (const auto& item : j.items()) {
+    const std::string& key = item.key();
+    const nlohmann::json& value = item.value();
     const auto& table = reactive_parameters();
     const auto parameter = std::find_if(table.begin(), table.end(),
                                         [&](const ReactiveParameter& p) { return key == p.key; });
