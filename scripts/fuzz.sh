@@ -124,13 +124,13 @@ for h in "${HARNESSES[@]}"; do
     -rss_limit_mb="$RSS_MB" -print_final_stats=1 -artifact_prefix="$findings/" \
     "$corpus" "$SEEDS/$h" >"$log" 2>&1 || status=$?
   executed=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
-  last=$(grep -E '^#[0-9]+' "$log" | tail -1 || true)
+  last=$(grep -a -E '^#[0-9]+' "$log" | tail -1 || true)
   cov=$(sed -n 's/.* cov: \([0-9]*\).*/\1/p' <<<"$last")
   ft=$(sed -n 's/.* ft: \([0-9]*\).*/\1/p' <<<"$last")
   saved=$(sed -n 's/.*Test unit written to \(.*\)$/\1/p' "$log" | tail -1)
   if [ "$status" -ne 0 ] || [ -n "$saved" ]; then
     found=1
-    reason=$(grep -m1 -E '==curious-fuzz== FINDING|ERROR: (AddressSanitizer|LeakSanitizer|libFuzzer)|runtime error:|ALARM: working on the last Unit' "$log" || true)
+    reason=$(grep -a -m1 -E '==curious-fuzz== FINDING|ERROR: (AddressSanitizer|LeakSanitizer|libFuzzer)|runtime error:|ALARM: working on the last Unit' "$log" || true)
     echo "fuzz.sh: FINDING in harness $h (exit $status): ${reason:-see $log}" >&2
     echo "fuzz.sh:   input: ${saved:-none saved; see $log}" >&2
     echo "fuzz.sh:   replay: $FUZZ/fuzz_$h ${saved:-INPUT}" >&2
