@@ -6,6 +6,8 @@
 #include <set>
 #include <sstream>
 
+#include "common/json_file.h"
+
 namespace curious::spec {
 namespace {
 
@@ -24,6 +26,8 @@ std::string number_text(double x) {
 }
 
 YAML::Node number_node(double x) { return YAML::Node(number_text(x)); }
+
+SpecError::SpecError(const std::string& what) : std::runtime_error(common::one_line(what)) {}
 
 SpecNode::SpecNode(YAML::Node node, std::string file, std::string kind, std::string key)
     : node_(std::move(node)),

@@ -16,10 +16,12 @@
 
 namespace curious::spec {
 
-// Every mistake in a spec or a robot description: one line.
+// Every mistake in a spec or a robot description: one line. Messages quote the file's own
+// text (a scalar, yaml-cpp's view of a bad character), which may hold line breaks: they
+// are folded here, once for every message.
 class SpecError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit SpecError(const std::string& what);
 };
 
 class SpecNode {

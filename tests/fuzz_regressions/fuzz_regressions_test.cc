@@ -1,0 +1,77 @@
+// Every input the fuzzers found a loader mishandling (scripts/fuzz.sh, docs/results.md),
+// replayed through the same call the harness made (fuzz/loaders.h) in the normal build: it
+// must be refused with a one-line error, of the type the caller expects, naming the file,
+// and saying what its fix makes it say. Without the fix each one crashes, hangs or throws
+// something else, so these tests fail.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "loaders.h"
+
+namespace curious::fuzz {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Finding {
+  const char* name;      // the test's name
+  Loader loader;         // the harness that found it
+  const char* input;     // under tests/fuzz_regressions/inputs/
+  const char* expected;  // what the error says since the fix
+};
+
+// One line per finding, in the order they were found (docs/results.md describes each).
+const Finding kFindings[] = {
+    // Messages that quoted the file's own line breaks, folded where each error type is made.
+    {"SpecYamlErrorQuotesALineBreak", Loader::kSpec, "spec/yaml-error-line-break.yaml",
+     "line 2: not valid YAML: unknown escape character"},
+    {"RobotDescriptionScalarHoldsACarriageReturn", Loader::kRobotDescription,
+     "robot_description/carriage-return.yaml", "expected a map of name, mjcf"},
+};
+
+class FuzzRegression : public ::testing::TestWithParam<Finding> {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(::testing::TempDir()) /
+           ("fuzz_regression_" + std::string(GetParam().name) + "_" + std::to_string(getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    prepare(GetParam().loader, dir_, CURIOUS_SOURCE_DIR);
+  }
+  void TearDown() override {
+    std::error_code ignored;
+    fs::remove_all(dir_, ignored);
+  }
+
+  fs::path dir_;
+};
+
+std::string read_bytes(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
+}
+
+TEST_P(FuzzRegression, RefusedWithAOneLineError) {
+  const Finding& finding = GetParam();
+  const fs::path input = fs::path(FUZZ_INPUTS_DIR) / finding.input;
+  ASSERT_TRUE(fs::is_regular_file(input)) << input;
+  std::string error;
+  EXPECT_EQ(check(finding.loader, read_bytes(input), dir_, &error), "");
+  EXPECT_NE(error.find(finding.expected), std::string::npos)
+      << "error: '" << error << "', expected it to say '" << finding.expected << "'";
+}
+
+INSTANTIATE_TEST_SUITE_P(Findings, FuzzRegression, ::testing::ValuesIn(kFindings),
+                         [](const ::testing::TestParamInfo<Finding>& info) {
+                           return std::string(info.param.name);
+                         });
+
+}  // namespace
+}  // namespace curious::fuzz
