@@ -17,6 +17,8 @@
 #include <nlohmann/json.hpp>
 #include <unordered_map>
 
+#include "common/json_file.h"
+
 namespace curious::experiments {
 namespace fs = std::filesystem;
 
@@ -551,6 +553,9 @@ struct RunDatabase::Impl {
     if (sqlite3_get_autocommit(db) == 0) sqlite3_exec(db, "ROLLBACK", nullptr, nullptr, nullptr);
   }
 };
+
+RunDatabaseError::RunDatabaseError(const std::string& what)
+    : std::runtime_error(common::one_line(what)) {}
 
 RunDatabase::RunDatabase(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 RunDatabase::RunDatabase(RunDatabase&&) noexcept = default;

@@ -16,9 +16,11 @@
 namespace curious::experiments {
 
 // Every failure of the run database: one line that names the file (or the run directory).
+// SQLite's messages about a damaged file quote its schema's SQL, line breaks and all: they
+// are folded here, once for every message.
 class RunDatabaseError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit RunDatabaseError(const std::string& what);
 };
 
 // One ended action of one agent.

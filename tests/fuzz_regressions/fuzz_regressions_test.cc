@@ -32,6 +32,8 @@ const Finding kFindings[] = {
      "line 2: not valid YAML: unknown escape character"},
     {"RobotDescriptionScalarHoldsACarriageReturn", Loader::kRobotDescription,
      "robot_description/carriage-return.yaml", "expected a map of name, mjcf"},
+    {"RunDatabaseCorruptSchemaQuotesItsSql", Loader::kRunDatabase,
+     "run_database/corrupt-schema.sqlite", "is corrupt (malformed database schema (ite,"},
 };
 
 class FuzzRegression : public ::testing::TestWithParam<Finding> {
