@@ -54,7 +54,7 @@ void read_scene(const SpecNode& node, const fs::path& folder, experiments::Scene
     }
     if (item.has("file")) {
       const std::string file = absolute_from(item["file"].text(), folder);
-      if (!fs::is_regular_file(file)) item["file"].fail("the file '" + file + "' does not exist");
+      if (!is_file(file)) item["file"].fail("the file '" + file + "' does not exist");
       scene.fragment_files.push_back(file);
     } else {
       scene.worldbody_fragments.push_back(item["mjcf"].text());
@@ -89,7 +89,7 @@ experiments::AgentSpec read_agent(const std::string& name, const SpecNode& node,
   }
   if (node.has("samples")) {
     agent.samples_path = absolute_from(node["samples"].text(), folder);
-    if (!fs::is_regular_file(agent.samples_path)) {
+    if (!is_file(agent.samples_path)) {
       node["samples"].fail("the sample file '" + agent.samples_path + "' does not exist");
     }
   }

@@ -67,7 +67,7 @@ std::string robot_description_path(const std::string& reference, const std::stri
   fs::path path = reference.find('/') == std::string::npos ? fs::path(robots_dir) / reference
                   : fs::path(reference).is_absolute()      ? fs::path(reference)
                                                            : fs::path(relative_to) / reference;
-  if (fs::is_directory(path)) path /= "robot.yaml";
+  if (is_folder(path.string())) path /= "robot.yaml";
   return fs::absolute(path).lexically_normal().string();
 }
 
@@ -150,8 +150,7 @@ YAML::Node reactive_parameters_to_yaml(const reactive::ReactiveConfig& config) {
 }
 
 experiments::RobotDescription load_robot_description(const std::string& given) {
-  const std::string path =
-      fs::is_directory(given) ? (fs::path(given) / "robot.yaml").string() : given;
+  const std::string path = is_folder(given) ? (fs::path(given) / "robot.yaml").string() : given;
   const SpecNode root = SpecNode::load_file(path, "robot description");
   root.expect_keys({"name", "mjcf", "fixed_root", "exclude_contacts", "joint_groups", "bodies",
                     "hardware", "reactive", "constraints", "strict_constraints", "demo", "camera"});
@@ -163,7 +162,7 @@ experiments::RobotDescription load_robot_description(const std::string& given) {
   const fs::path mjcf = root["mjcf"].text();
   robot.mjcf_path =
       (mjcf.is_absolute() ? mjcf : fs::path(robot.folder) / mjcf).lexically_normal().string();
-  if (!fs::is_regular_file(robot.mjcf_path)) {
+  if (!is_file(robot.mjcf_path)) {
     root["mjcf"].fail("the model file '" + robot.mjcf_path + "' does not exist");
   }
   if (root.has("fixed_root")) robot.edits.fixed_root_body = root["fixed_root"].text();

@@ -27,6 +27,16 @@ std::string number_text(double x) {
 
 YAML::Node number_node(double x) { return YAML::Node(number_text(x)); }
 
+bool is_file(const std::string& path) {
+  std::error_code error;
+  return std::filesystem::is_regular_file(path, error);
+}
+
+bool is_folder(const std::string& path) {
+  std::error_code error;
+  return std::filesystem::is_directory(path, error);
+}
+
 SpecError::SpecError(const std::string& what) : std::runtime_error(common::one_line(what)) {}
 
 SpecNode::SpecNode(YAML::Node node, std::string file, std::string kind, std::string key)
@@ -36,7 +46,7 @@ SpecNode::SpecNode(YAML::Node node, std::string file, std::string kind, std::str
       key_(std::move(key)) {}
 
 SpecNode SpecNode::load_file(const std::string& path, const std::string& kind) {
-  if (!std::filesystem::is_regular_file(path)) {
+  if (!is_file(path)) {
     throw SpecError(kind + " '" + path + "' does not exist");
   }
   try {

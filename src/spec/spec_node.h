@@ -24,6 +24,12 @@ class SpecError : public std::runtime_error {
   explicit SpecError(const std::string& what);
 };
 
+// Whether `path` is a regular file (a folder), false when it cannot even be looked up: a
+// path a file names may be too long for the system (std::filesystem's own overloads would
+// throw filesystem_error, not a SpecError naming the key).
+bool is_file(const std::string& path);
+bool is_folder(const std::string& path);
+
 class SpecNode {
  public:
   // `kind` names the file in messages ("spec", "robot description").

@@ -34,6 +34,9 @@ const Finding kFindings[] = {
      "robot_description/carriage-return.yaml", "expected a map of name, mjcf"},
     {"RunDatabaseCorruptSchemaQuotesItsSql", Loader::kRunDatabase,
      "run_database/corrupt-schema.sqlite", "is corrupt (malformed database schema (ite,"},
+    // A path longer than the system allows: std::filesystem threw its own error.
+    {"RobotDescriptionModelFileNameTooLong", Loader::kRobotDescription,
+     "robot_description/file-name-too-long.yaml", "key 'mjcf': the model file"},
 };
 
 class FuzzRegression : public ::testing::TestWithParam<Finding> {

@@ -1,0 +1,2 @@
+name: i
+mjcf: icubl.NULLseXXXXXXXXXXXXXXXXXXXXXXXXXXVVa 2 cººººVVVVVVVa 2 cVVVVVVVa 2 cººººººººººººººººººººººººVVVa 2 cººººVVVVVVVa 2 cVVVVVVVa 2 cºººººººººººº 2 cºººººVVVa 2 cººººVVVVVVVa 2 cVVVVVVVa 2 cºººººººººººººººººVVVa 2 cººººVVVVVVVa 2 cºVVVa 2 cººººVVVVVVVa 2 c
