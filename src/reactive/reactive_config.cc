@@ -119,7 +119,12 @@ ReactiveConfig load_reactive_config(const std::string& path, const ReactiveConfi
     const auto parameter = std::find_if(table.begin(), table.end(),
                                         [&](const ReactiveParameter& p) { return key == p.key; });
     if (parameter == table.end() && key != "model_path" && key != "strict_constraints") {
-      throw std::runtime_error("reactive config '" + path + "': unknown key '" + key + "'");
+      // As JSON escapes it: a key may hold line breaks ("a\nb"), and the message stays one
+      // line that still shows which key it was.
+      const std::string escaped =
+          nlohmann::json(key).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+      throw std::runtime_error("reactive config '" + path + "': unknown key '" +
+                               escaped.substr(1, escaped.size() - 2) + "'");
     }
     try {
       if (key == "model_path") {

@@ -37,6 +37,8 @@ const Finding kFindings[] = {
     // A path longer than the system allows: std::filesystem threw its own error.
     {"RobotDescriptionModelFileNameTooLong", Loader::kRobotDescription,
      "robot_description/file-name-too-long.yaml", "key 'mjcf': the model file"},
+    {"ReactiveConfigKeyIsACarriageReturn", Loader::kReactiveConfig,
+     "reactive_config/key-with-line-break.json", "unknown key '\\r'"},
 };
 
 class FuzzRegression : public ::testing::TestWithParam<Finding> {
