@@ -28,8 +28,9 @@ class Reader {
  public:
   explicit Reader(const std::string& source) : source_(source) {}
 
+  // `what` may quote the file's own strings (an unknown tie rule), line breaks and all.
   [[noreturn]] void fail(const std::string& what) const {
-    throw std::runtime_error(source_ + ": " + what);
+    throw std::runtime_error(source_ + ": " + common::one_line(what));
   }
 
   const json& field(const json& object, const char* key, const std::string& where) const {

@@ -39,6 +39,9 @@ const Finding kFindings[] = {
      "robot_description/file-name-too-long.yaml", "key 'mjcf': the model file"},
     {"ReactiveConfigKeyIsACarriageReturn", Loader::kReactiveConfig,
      "reactive_config/key-with-line-break.json", "unknown key '\\r'"},
+    // Found by reading the loader, confirmed with its harness.
+    {"ModelTieRuleHoldsALineBreak", Loader::kModel, "model/tie-rule-line-break.json",
+     "unknown tie rule 'random index'"},
 };
 
 class FuzzRegression : public ::testing::TestWithParam<Finding> {
