@@ -10,6 +10,11 @@ namespace {
 
 using nlohmann::json;
 
+// Far deeper than any file of ours nests (a model: 4 levels). nlohmann parses any depth,
+// but copying or printing a value recurses once per level, and a file of 20 KB of brackets
+// overflows the stack of whoever does.
+constexpr int kMaxJsonDepth = 100;
+
 // " <what>" or nothing, so messages read well with or without a kind.
 std::string kind(std::string_view what) {
   std::string text;
@@ -87,7 +92,13 @@ json read_json_file(const std::string& path, std::string_view what) {
   text << in.rdbuf();
   if (in.bad()) throw std::runtime_error(path + ": cannot read" + kind(what));
   try {
-    return json::parse(text.str());
+    return json::parse(text.str(), [&](int depth, json::parse_event_t, json&) {
+      if (depth > kMaxJsonDepth) {
+        throw std::runtime_error(path + ":" + kind(what) + (what.empty() ? " " : " is ") +
+                                 "nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+      }
+      return true;
+    });
   } catch (const json::exception& e) {  // parse_error, and out_of_range for 1e999
     throw std::runtime_error(path + ":" + kind(what) + (what.empty() ? " " : " is ") +
                              "not valid JSON: " + one_line(e.what()));

@@ -14,7 +14,8 @@ namespace curious::common {
 //   "<path>: cannot open <what> (no such file)" (or "(not a regular file)", or no reason),
 //   "<path>: cannot read <what>",
 //   "<path>: <what> is not valid JSON: <parser's message>" (a syntax error, or a number out
-//   of range such as 1e999).
+//   of range such as 1e999),
+//   "<path>: <what> is nested deeper than 100 levels".
 nlohmann::json read_json_file(const std::string& path, std::string_view what);
 
 // `text` with its line breaks replaced by single spaces, so a message is one line.

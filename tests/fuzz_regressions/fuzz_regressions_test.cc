@@ -42,6 +42,8 @@ const Finding kFindings[] = {
     // Found by reading the loader, confirmed with its harness.
     {"ModelTieRuleHoldsALineBreak", Loader::kModel, "model/tie-rule-line-break.json",
      "unknown tie rule 'random index'"},
+    {"ModelNestedTenThousandDeep", Loader::kModel, "model/nested-10000-deep.json",
+     "model file is nested deeper than 100 levels"},
 };
 
 class FuzzRegression : public ::testing::TestWithParam<Finding> {
