@@ -131,7 +131,8 @@ for h in "${HARNESSES[@]}"; do
   if [ "$status" -ne 0 ] || [ -n "$saved" ]; then
     found=1
     reason=$(grep -a -m1 -E '==curious-fuzz== FINDING|ERROR: (AddressSanitizer|LeakSanitizer|libFuzzer)|runtime error:|ALARM: working on the last Unit' "$log" || true)
-    echo "fuzz.sh: FINDING in harness $h (exit $status): ${reason:-see $log}" >&2
+    echo "fuzz.sh: FINDING in harness $h (exit $status): ${reason:0:400}" >&2
+    echo "fuzz.sh:   log: $log" >&2
     echo "fuzz.sh:   input: ${saved:-none saved; see $log}" >&2
     echo "fuzz.sh:   replay: $FUZZ/fuzz_$h ${saved:-INPUT}" >&2
     summary+=("$h: FINDING, input ${saved:-(none saved)}")
