@@ -46,6 +46,9 @@ const Finding kFindings[] = {
      "model file is nested deeper than 100 levels"},
 };
 
+// A failure names the finding, not the struct's bytes.
+void PrintTo(const Finding& finding, std::ostream* out) { *out << finding.name; }
+
 class FuzzRegression : public ::testing::TestWithParam<Finding> {
  protected:
   void SetUp() override {
