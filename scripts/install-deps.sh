@@ -16,6 +16,7 @@ packages=(
   libmujoco-samples  # MuJoCo's own models, among them the humanoid of experiments/
   pybind11-dev python3-pybind11 python3-dev  # the Python package (docs/python.md)
   python3-pytest  # its tests, under /usr/bin/python3
+  clang libfuzzer-14-dev  # scripts/fuzz.sh: the loaders' fuzz harnesses (fuzz/), not the normal build
 )
 
 missing=()

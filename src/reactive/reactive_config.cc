@@ -111,12 +111,20 @@ ReactiveConfig load_reactive_config(const std::string& path, const ReactiveConfi
   const nlohmann::json j = common::read_json_file(path, "reactive config");
   if (!j.is_object()) throw std::runtime_error("reactive config '" + path + "': not an object");
   ReactiveConfig c = base;
-  for (const auto& [key, value] : j.items()) {
+  // Not a structured binding: clang 14 (the fuzz build) cannot capture one in a lambda.
+  for (const auto& item : j.items()) {
+    const std::string& key = item.key();
+    const nlohmann::json& value = item.value();
     const auto& table = reactive_parameters();
     const auto parameter = std::find_if(table.begin(), table.end(),
                                         [&](const ReactiveParameter& p) { return key == p.key; });
     if (parameter == table.end() && key != "model_path" && key != "strict_constraints") {
-      throw std::runtime_error("reactive config '" + path + "': unknown key '" + key + "'");
+      // As JSON escapes it: a key may hold line breaks ("a\nb"), and the message stays one
+      // line that still shows which key it was.
+      const std::string escaped =
+          nlohmann::json(key).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+      throw std::runtime_error("reactive config '" + path + "': unknown key '" +
+                               escaped.substr(1, escaped.size() - 2) + "'");
     }
     try {
       if (key == "model_path") {

@@ -16,11 +16,19 @@
 
 namespace curious::spec {
 
-// Every mistake in a spec or a robot description: one line.
+// Every mistake in a spec or a robot description: one line. Messages quote the file's own
+// text (a scalar, yaml-cpp's view of a bad character), which may hold line breaks: they
+// are folded here, once for every message.
 class SpecError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit SpecError(const std::string& what);
 };
+
+// Whether `path` is a regular file (a folder), false when it cannot even be looked up: a
+// path a file names may be too long for the system (std::filesystem's own overloads would
+// throw filesystem_error, not a SpecError naming the key).
+bool is_file(const std::string& path);
+bool is_folder(const std::string& path);
 
 class SpecNode {
  public:
