@@ -14,17 +14,7 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 find_package(mujoco REQUIRED)
-# Debian's MuJoCo 2.2.2 package names /usr/include/libqhull_r/ as an include path of
-# mujoco::mujoco, which exists only with libqhull-dev. Its headers do not need it: drop
-# the paths that do not exist rather than install a package nothing uses.
-get_target_property(_mujoco_includes mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
-set(_mujoco_existing_includes)
-foreach(_dir IN LISTS _mujoco_includes)
-  if(EXISTS "${_dir}")
-    list(APPEND _mujoco_existing_includes "${_dir}")
-  endif()
-endforeach()
-set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_mujoco_existing_includes}")
+include(${CMAKE_SOURCE_DIR}/cmake/DebianMujoco.cmake)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(nlohmann_json REQUIRED)
 find_package(GTest REQUIRED)

@@ -21,15 +21,7 @@ add_compile_options(-O1 -g -fno-omit-frame-pointer ${sanitizers} -fsanitize=fuzz
 add_link_options(${sanitizers})
 
 find_package(mujoco REQUIRED)
-# As in the top CMakeLists.txt: Debian's MuJoCo names include paths that do not exist.
-get_target_property(_mujoco_includes mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
-set(_mujoco_existing_includes)
-foreach(_dir IN LISTS _mujoco_includes)
-  if(EXISTS "${_dir}")
-    list(APPEND _mujoco_existing_includes "${_dir}")
-  endif()
-endforeach()
-set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_mujoco_existing_includes}")
+include(${CURIOUS_ROOT}/cmake/DebianMujoco.cmake)
 find_package(nlohmann_json REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -48,7 +40,8 @@ endforeach()
 add_library(curious_loaders STATIC ${sources})
 target_include_directories(curious_loaders PUBLIC "${CURIOUS_ROOT}/src")
 target_include_directories(curious_loaders SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
-target_compile_definitions(curious_loaders PUBLIC CURIOUS_SOURCE_DIR="${CURIOUS_ROOT}")
+target_compile_definitions(curious_loaders PUBLIC CURIOUS_SOURCE_DIR="${CURIOUS_ROOT}"
+  CURIOUS_VERSION="fuzz")  # what a run database would record; the harnesses write none
 target_link_libraries(curious_loaders PUBLIC
   mujoco::mujoco nlohmann_json::nlohmann_json yaml-cpp SQLite::SQLite3 PkgConfig::TINYXML2
   ${OMPL_LIBRARIES} Threads::Threads)
