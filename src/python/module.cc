@@ -569,10 +569,11 @@ PYBIND11_MODULE(_core, m) {
           [](const ModelRef& r, int s, int a) {
             const auto& model = r.get();
             check_state_action(model.space(), s, a);
+            // Zero but for the model's bins: the outcomes never seen have none.
             py::array_t<double> out(model.space().num_states());
             std::fill(out.mutable_data(), out.mutable_data() + out.size(), 0.0);
-            for (int s_next = 0; s_next < model.space().num_states(); ++s_next) {
-              out.mutable_at(s_next) = model.probability(s, a, s_next);
+            for (const auto& bin : model.outcomes(s, a)) {
+              out.mutable_at(bin.state) = model.probability(s, a, bin.state);
             }
             return out;
           },

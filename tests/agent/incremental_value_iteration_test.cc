@@ -42,7 +42,6 @@ double max_gap(const std::vector<double>& a, const std::vector<double>& b) {
 }
 
 struct Agreement {
-  double worst_gap = 0.0;
   int decisive_states = 0;  // states whose best two actions differ by more than 2 bounds
   int swept_updates = 0;    // updates that ended with sweeps (their changes spread widely)
 };
@@ -71,7 +70,6 @@ Agreement follow_random_sequence(int states, int k, double delta, std::uint64_t 
     const auto& q = incremental.values().state_action_values;
     const double gap = max_gap(q, full.state_action_values);
     EXPECT_LE(gap, incremental.bound()) << "observation " << i;
-    agreement.worst_gap = std::max(agreement.worst_gap, gap);
     for (int state = 0; state < space.num_states(); ++state) {
       const auto begin = full.state_action_values.begin() + space.state_action_index(state, 0);
       std::vector<double> row(begin, begin + space.k());
