@@ -108,6 +108,20 @@ const CLI::Validator kSeed(
     },
     "SEED");
 
+// CLI11 validator: a file to write, in a directory that exists (checked before any work).
+const CLI::Validator kNewFilePath(
+    [](std::string& text) -> std::string {
+      const std::filesystem::path path(text);
+      if (text.empty() || std::filesystem::is_directory(path))
+        return "'" + text + "' is a directory";
+      const auto parent = path.parent_path();
+      if (!parent.empty() && !std::filesystem::is_directory(parent)) {
+        return "directory '" + parent.string() + "' does not exist";
+      }
+      return "";
+    },
+    "FILE");
+
 // --- one struct of arguments, one function that declares them, one that runs, per command.
 
 // Options every command shares.
@@ -200,6 +214,7 @@ struct SafetyArgs {
   int attractors = 100;
   std::uint64_t seed = 1;
   std::string reactive_config;
+  std::string trace_csv;
 };
 
 CLI::App* add_safety(CLI::App& app, SafetyArgs& args) {
@@ -212,6 +227,10 @@ CLI::App* add_safety(CLI::App& app, SafetyArgs& args) {
       ->add_option("--reactive-config", args.reactive_config,
                    "JSON overriding the reactive defaults")
       ->check(CLI::ExistingFile);
+  safety
+      ->add_option("--trace", args.trace_csv,
+                   "CSV of the forces and motion of the first action that times out")
+      ->check(kNewFilePath);
   return safety;
 }
 
@@ -223,7 +242,16 @@ int run_safety_command(const SafetyArgs& args, const Common& common) {
   evaluation::SafetyCheckOptions options;
   options.attractors = args.attractors;
   options.seed = args.seed;
-  std::cout << evaluation::to_json(evaluation::run_safety_check(rig, options)).dump(1) << "\n";
+  options.trace_first_timeout = !args.trace_csv.empty();
+  const auto result = evaluation::run_safety_check(rig, options);
+  if (options.trace_first_timeout) {
+    if (result.trace.rows.empty()) {
+      std::cerr << "check-safety: no action timed out; " << args.trace_csv << " not written\n";
+    } else {
+      experiments::write_file_atomically(args.trace_csv, evaluation::to_csv(result.trace));
+    }
+  }
+  std::cout << evaluation::to_json(result).dump(1) << "\n";
   return 0;
 }
 

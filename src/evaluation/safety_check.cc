@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <stdexcept>
 
@@ -28,6 +29,70 @@ nlohmann::json to_json(const SafetyCheckResult& result) {
   };
 }
 
+std::string to_csv(const ActionTrace& trace) {
+  static const char* kColumns[] = {"q_deg",        "v_deg_s",     "a_deg_s2", "attractor",
+                                   "joint_limits", "constraints", "fields"};
+  std::string csv = "t_s,field_contacts,deepest_overlap_m,pairs";
+  for (const auto& joint : trace.joints) {
+    for (const char* column : kColumns) csv += "," + joint + "." + column;
+  }
+  csv += "\n";
+  char buffer[64];
+  auto put = [&](double value) {
+    std::snprintf(buffer, sizeof buffer, ",%.9g", value);
+    csv += buffer;
+  };
+  for (const ActionTraceRow& row : trace.rows) {
+    std::snprintf(buffer, sizeof buffer, "%.6f,%d,%.9g,", row.t_s, row.field_contacts,
+                  row.deepest_overlap_m);
+    csv += buffer + row.pairs;
+    for (size_t j = 0; j < trace.joints.size(); ++j) {
+      for (const auto* values : {&row.q_deg, &row.v_deg_s, &row.a_deg_s2, &row.attractor,
+                                 &row.joint_limits, &row.constraints, &row.fields}) {
+        put((*values)[j]);
+      }
+    }
+    csv += "\n";
+  }
+  return csv;
+}
+
+namespace {
+
+// The row of the tick just run for `part`, read from the controller after tick().
+ActionTraceRow trace_row(const reactive::ReactiveController& controller, int part,
+                         double started_s) {
+  ActionTraceRow row;
+  const auto& forces = controller.forces();
+  const auto q = controller.positions_deg();
+  const auto v = controller.velocities_deg_s();
+  std::uint64_t part_mask = 0;
+  for (int joint : controller.part_joints(part)) {
+    const auto j = static_cast<size_t>(joint);
+    row.q_deg.push_back(q[j]);
+    row.v_deg_s.push_back(v[j]);
+    row.a_deg_s2.push_back(controller.accelerations_deg_s2()[j]);
+    row.attractor.push_back(forces.attractor[j]);
+    row.joint_limits.push_back(forces.joint_limits[j]);
+    row.constraints.push_back(forces.constraints[j]);
+    row.fields.push_back(forces.fields[j]);
+    part_mask |= std::uint64_t{1} << std::min(joint, 63);
+  }
+  for (const auto& contact : controller.geometric_model().field_contacts()) {
+    if (!(contact.joint_mask & part_mask)) continue;
+    ++row.field_contacts;
+    row.deepest_overlap_m = std::max(row.deepest_overlap_m, contact.overlap_m);
+    const auto& geometry = controller.geometric_model();
+    if (!row.pairs.empty()) row.pairs += ' ';
+    row.pairs += geometry.body_name(contact.body1) + "|" + geometry.body_name(contact.body2);
+  }
+  // The readings are of the tick's start, one period before the robot's clock now.
+  row.t_s = controller.robot().time_s() - controller.period_s() - started_s;
+  return row;
+}
+
+}  // namespace
+
 SafetyCheckResult run_safety_check(experiments::Rig& rig, const SafetyCheckOptions& options) {
   if (options.attractors <= 0) throw std::invalid_argument("--attractors must be positive");
   reactive::ReactiveController& controller = *rig.controller;
@@ -42,6 +107,11 @@ SafetyCheckResult run_safety_check(experiments::Rig& rig, const SafetyCheckOptio
   double worst_joint_excess_deg = 0.0, worst_constraint_excess_deg = 0.0, deepest_m = 0.0;
   std::string worst_joint, worst_constraint, deepest_pair;
   std::vector<double> q(specs.size());
+  ActionTrace trace;
+  std::vector<std::vector<ActionTraceRow>> rows(static_cast<size_t>(parts));
+  std::vector<double> started_s(static_cast<size_t>(parts), 0.0);
+  std::vector<std::vector<double>> attractors(static_cast<size_t>(parts));
+  const bool tracing = options.trace_first_timeout;
   const auto wall_start = std::chrono::steady_clock::now();
 
   while (fired < options.attractors) {
@@ -65,11 +135,36 @@ SafetyCheckResult run_safety_check(experiments::Rig& rig, const SafetyCheckOptio
       }
       controller.start_action(part, attractor);
       ++fired;
+      if (tracing && trace.rows.empty()) {
+        rows[static_cast<size_t>(part)].clear();
+        started_s[static_cast<size_t>(part)] = robot.time_s();
+        attractors[static_cast<size_t>(part)] = attractor;
+      }
     }
     bool any_running = true;
     while (any_running) {
-      for (const auto& outcome : controller.tick()) {
+      std::vector<int> traced;
+      if (tracing && trace.rows.empty()) {
+        for (int p = 0; p < parts; ++p) {
+          if (controller.action_running(p)) traced.push_back(p);
+        }
+      }
+      const auto ended = controller.tick();
+      for (int p : traced) {
+        rows[static_cast<size_t>(p)].push_back(
+            trace_row(controller, p, started_s[static_cast<size_t>(p)]));
+      }
+      for (const auto& outcome : ended) {
         outcome.end == reactive::ActionEnd::kSettled ? ++settled : ++timeouts;
+        if (tracing && trace.rows.empty() && outcome.end == reactive::ActionEnd::kTimedOut) {
+          const auto p = static_cast<size_t>(outcome.part);
+          trace.part = controller.part_name(outcome.part);
+          for (int joint : controller.part_joints(outcome.part)) {
+            trace.joints.push_back(specs[static_cast<size_t>(joint)].name);
+          }
+          trace.attractor_deg = attractors[p];
+          trace.rows = std::move(rows[p]);
+        }
       }
       robot.true_positions(q);
       for (size_t j = 0; j < specs.size(); ++j) {
@@ -110,7 +205,8 @@ SafetyCheckResult run_safety_check(experiments::Rig& rig, const SafetyCheckOptio
           wall_s,
           robot.time_s(),
           {worst_joint, worst_joint_excess_deg, worst_constraint, worst_constraint_excess_deg,
-           deepest_pair}};
+           deepest_pair},
+          std::move(trace)};
 }
 
 }  // namespace curious::evaluation

@@ -24,7 +24,30 @@ struct SafetyCheckOptions {
   double beyond_range_fraction = 0.5;
   double joint_limit_tolerance_deg = 0.5;
   double constraint_tolerance_deg = 1.0;
+  // Keep the per-tick trace of the first action that times out (SafetyCheckResult::trace):
+  // what the design notes plot to see why a part does not settle.
+  bool trace_first_timeout = false;
 };
+
+// One control tick of one part's action, its joints in the part's order. Forces are the
+// controller's terms (ForceTerms); field_contacts and deepest_overlap_m are of the
+// envelopes that push this part.
+struct ActionTraceRow {
+  double t_s = 0.0;  // robot time since the action started
+  std::vector<double> q_deg, v_deg_s, a_deg_s2, attractor, joint_limits, constraints, fields;
+  int field_contacts = 0;
+  double deepest_overlap_m = 0.0;
+  std::string pairs;  // "body1|body2" of each of those contacts, separated by spaces
+};
+struct ActionTrace {
+  std::string part;
+  std::vector<std::string> joints;
+  std::vector<double> attractor_deg;
+  std::vector<ActionTraceRow> rows;
+};
+// The trace as CSV: t_s, field_contacts, deepest_overlap_m, pairs, then per joint J the columns
+// J.q_deg, J.v_deg_s, J.a_deg_s2, J.attractor, J.joint_limits, J.constraints, J.fields.
+std::string to_csv(const ActionTrace& trace);
 
 // The worst case of each kind seen during the check (JSON: "worst").
 struct SafetyWorst {
@@ -47,6 +70,7 @@ struct SafetyCheckResult {
   double wall_seconds = 0.0;        // wall-clock time of the check, s
   double robot_seconds = 0.0;       // the robot's simulated time when the check ended, s
   SafetyWorst worst;
+  ActionTrace trace;  // empty unless options.trace_first_timeout and an action timed out
 };
 
 // The JSON object `curious check-safety` prints: attractors, constraint_violations,

@@ -84,6 +84,7 @@ class ReactiveController {
   // Latest encoder readings (degrees, robot order) and the latest force terms.
   std::span<const double> positions_deg() const { return q_; }
   std::span<const double> velocities_deg_s() const { return v_; }
+  std::span<const double> accelerations_deg_s2() const { return a_; }
   const ForceTerms& forces() const { return forces_; }
   const GeometricModel& geometric_model() const { return *geometry_; }
   double period_s() const { return 1.0 / config_.control_rate_hz; }

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "robot/contact_distance.h"
 #include "robot/mjcf.h"
 
 namespace curious::reactive {
@@ -68,12 +69,13 @@ void GeometricModel::set_positions(std::span<const double> q_deg) {
     // An envelope reaching into another body (robot or obstacle), as in the original
     // layer: one envelope's depth, not two envelopes meeting.
     if (!robot_geom_[c.geom1] && !robot_geom_[c.geom2]) continue;
-    const double overlap = envelope_margin_m_ - c.dist;
+    const double distance = robot::contact_distance(model_, data_, c);
+    const double overlap = envelope_margin_m_ - distance;
     if (overlap <= 0.0) continue;
     FieldContact contact;
     contact.body1 = model_->geom_bodyid[c.geom1];
     contact.body2 = model_->geom_bodyid[c.geom2];
-    contact.distance_m = c.dist;
+    contact.distance_m = distance;
     contact.overlap_m = overlap;
     for (int k = 0; k < 3; ++k) {
       contact.normal[k] = c.frame[k];

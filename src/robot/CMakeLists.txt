@@ -3,6 +3,7 @@ add_library(curious_robot
   robot.cc
   mjcf.cc
   sim_robot.cc
+  contact_distance.cc
 )
 target_include_directories(curious_robot PUBLIC ${CMAKE_SOURCE_DIR}/src)
 find_package(PkgConfig REQUIRED)

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <thread>
 
+#include "robot/contact_distance.h"
 #include "robot/mjcf.h"
 
 namespace curious::robot {
@@ -365,10 +366,11 @@ std::vector<Contact> SimRobot::contacts() const {
   std::vector<Contact> result;
   for (int i = 0; i < data_->ncon; ++i) {
     const mjContact& contact = data_->contact[i];
-    if (contact.dist > 0.0) continue;
+    const double distance = contact_distance(model_.get(), data_.get(), contact);
+    if (distance > 0.0) continue;
     const char* body1 = mj_id2name(model_.get(), mjOBJ_BODY, model_->geom_bodyid[contact.geom1]);
     const char* body2 = mj_id2name(model_.get(), mjOBJ_BODY, model_->geom_bodyid[contact.geom2]);
-    result.push_back({body1 ? body1 : "", body2 ? body2 : "", -contact.dist});
+    result.push_back({body1 ? body1 : "", body2 ? body2 : "", -distance});
   }
   return result;
 }
