@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
@@ -215,6 +216,7 @@ struct SafetyArgs {
   std::uint64_t seed = 1;
   std::string reactive_config;
   std::string trace_csv;
+  evaluation::TraceSelection trace_of = evaluation::TraceSelection::kFirstTimeout;
 };
 
 CLI::App* add_safety(CLI::App& app, SafetyArgs& args) {
@@ -229,8 +231,15 @@ CLI::App* add_safety(CLI::App& app, SafetyArgs& args) {
       ->check(CLI::ExistingFile);
   safety
       ->add_option("--trace", args.trace_csv,
-                   "CSV of the forces and motion of the first action that times out")
+                   "CSV of the forces and motion of one action (--trace-of)")
       ->check(kNewFilePath);
+  const std::map<std::string, evaluation::TraceSelection> trace_of = {
+      {"timeout", evaluation::TraceSelection::kFirstTimeout},
+      {"deepest", evaluation::TraceSelection::kDeepestContact}};
+  safety
+      ->add_option("--trace-of", args.trace_of,
+                   "which action --trace writes: timeout (the first) or deepest (contact)")
+      ->transform(CLI::CheckedTransformer(trace_of, CLI::ignore_case));
   return safety;
 }
 
@@ -242,11 +251,14 @@ int run_safety_command(const SafetyArgs& args, const Common& common) {
   evaluation::SafetyCheckOptions options;
   options.attractors = args.attractors;
   options.seed = args.seed;
-  options.trace_first_timeout = !args.trace_csv.empty();
+  options.trace = args.trace_csv.empty() ? evaluation::TraceSelection::kNone : args.trace_of;
   const auto result = evaluation::run_safety_check(rig, options);
-  if (options.trace_first_timeout) {
+  if (!args.trace_csv.empty()) {
     if (result.trace.rows.empty()) {
-      std::cerr << "check-safety: no action timed out; " << args.trace_csv << " not written\n";
+      std::cerr << "check-safety: no action "
+                << (args.trace_of == evaluation::TraceSelection::kFirstTimeout ? "timed out"
+                                                                               : "made contact")
+                << "; " << args.trace_csv << " not written\n";
     } else {
       experiments::write_file_atomically(args.trace_csv, evaluation::to_csv(result.trace));
     }

@@ -14,6 +14,7 @@ nlohmann::json to_json(const SafetyCheckResult& result) {
   return {
       {"attractors", result.attractors},
       {"settled", result.settled},
+      {"blocked", result.blocked},
       {"timeouts", result.timeouts},
       {"joint_limit_violations", result.joint_limit_violations},
       {"constraint_violations", result.constraint_violations},
@@ -102,16 +103,22 @@ SafetyCheckResult run_safety_check(experiments::Rig& rig, const SafetyCheckOptio
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const int parts = controller.part_count();
 
-  int fired = 0, settled = 0, timeouts = 0;
+  int fired = 0, settled = 0, blocked = 0, timeouts = 0;
   long joint_violations = 0, constraint_violations = 0;
   double worst_joint_excess_deg = 0.0, worst_constraint_excess_deg = 0.0, deepest_m = 0.0;
   std::string worst_joint, worst_constraint, deepest_pair;
   std::vector<double> q(specs.size());
+  // What the trace needs of each part's action under way.
+  struct Recording {
+    std::vector<ActionTraceRow> rows;
+    std::vector<double> attractor;
+    double started_s = 0.0;
+    double deepest_m = 0.0;  // the check's deepest contact when it happened during this action
+  };
+  std::vector<Recording> recordings(static_cast<size_t>(parts));
   ActionTrace trace;
-  std::vector<std::vector<ActionTraceRow>> rows(static_cast<size_t>(parts));
-  std::vector<double> started_s(static_cast<size_t>(parts), 0.0);
-  std::vector<std::vector<double>> attractors(static_cast<size_t>(parts));
-  const bool tracing = options.trace_first_timeout;
+  double trace_depth_m = 0.0;
+  const bool tracing = options.trace != TraceSelection::kNone;
   const auto wall_start = std::chrono::steady_clock::now();
 
   while (fired < options.attractors) {
@@ -135,36 +142,36 @@ SafetyCheckResult run_safety_check(experiments::Rig& rig, const SafetyCheckOptio
       }
       controller.start_action(part, attractor);
       ++fired;
-      if (tracing && trace.rows.empty()) {
-        rows[static_cast<size_t>(part)].clear();
-        started_s[static_cast<size_t>(part)] = robot.time_s();
-        attractors[static_cast<size_t>(part)] = attractor;
-      }
+      if (tracing) recordings[static_cast<size_t>(part)] = {{}, attractor, robot.time_s(), 0.0};
     }
     bool any_running = true;
     while (any_running) {
       std::vector<int> traced;
-      if (tracing && trace.rows.empty()) {
-        for (int p = 0; p < parts; ++p) {
-          if (controller.action_running(p)) traced.push_back(p);
-        }
+      for (int p = 0; tracing && p < parts; ++p) {
+        if (controller.action_running(p)) traced.push_back(p);
       }
       const auto ended = controller.tick();
       for (int p : traced) {
-        rows[static_cast<size_t>(p)].push_back(
-            trace_row(controller, p, started_s[static_cast<size_t>(p)]));
+        Recording& recording = recordings[static_cast<size_t>(p)];
+        recording.rows.push_back(trace_row(controller, p, recording.started_s));
       }
       for (const auto& outcome : ended) {
-        outcome.end == reactive::ActionEnd::kSettled ? ++settled : ++timeouts;
-        if (tracing && trace.rows.empty() && outcome.end == reactive::ActionEnd::kTimedOut) {
-          const auto p = static_cast<size_t>(outcome.part);
-          trace.part = controller.part_name(outcome.part);
-          for (int joint : controller.part_joints(outcome.part)) {
-            trace.joints.push_back(specs[static_cast<size_t>(joint)].name);
-          }
-          trace.attractor_deg = attractors[p];
-          trace.rows = std::move(rows[p]);
+        const bool timed_out = outcome.end == reactive::ActionEnd::kTimedOut;
+        if (timed_out) ++timeouts;
+        if (outcome.end == reactive::ActionEnd::kBlocked) ++blocked;
+        if (outcome.end == reactive::ActionEnd::kSettled) ++settled;
+        Recording& recording = recordings[static_cast<size_t>(outcome.part)];
+        const bool keep =
+            (options.trace == TraceSelection::kFirstTimeout && timed_out && trace.rows.empty()) ||
+            (options.trace == TraceSelection::kDeepestContact &&
+             recording.deepest_m > trace_depth_m);
+        if (!keep) continue;
+        trace = {
+            controller.part_name(outcome.part), {}, recording.attractor, std::move(recording.rows)};
+        for (int joint : controller.part_joints(outcome.part)) {
+          trace.joints.push_back(specs[static_cast<size_t>(joint)].name);
         }
+        trace_depth_m = recording.deepest_m;
       }
       robot.true_positions(q);
       for (size_t j = 0; j < specs.size(); ++j) {
@@ -188,6 +195,7 @@ SafetyCheckResult run_safety_check(experiments::Rig& rig, const SafetyCheckOptio
         if (contact.depth_m > deepest_m) {
           deepest_m = contact.depth_m;
           deepest_pair = contact.body1 + "|" + contact.body2;
+          for (int p : traced) recordings[static_cast<size_t>(p)].deepest_m = deepest_m;
         }
       }
       any_running = false;
@@ -198,6 +206,7 @@ SafetyCheckResult run_safety_check(experiments::Rig& rig, const SafetyCheckOptio
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return {fired,
           settled,
+          blocked,
           timeouts,
           joint_violations,
           constraint_violations,

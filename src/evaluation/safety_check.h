@@ -16,6 +16,14 @@
 
 namespace curious::evaluation {
 
+// Which action's per-tick trace the check keeps (SafetyCheckResult::trace): what the
+// design notes plot to see why a part does not settle, or how a body got into another.
+enum class TraceSelection {
+  kNone,
+  kFirstTimeout,    // the first action that timed out
+  kDeepestContact,  // an action under way when the check's deepest contact happened
+};
+
 struct SafetyCheckOptions {
   int attractors = 100;
   std::uint64_t seed = 1;
@@ -24,9 +32,7 @@ struct SafetyCheckOptions {
   double beyond_range_fraction = 0.5;
   double joint_limit_tolerance_deg = 0.5;
   double constraint_tolerance_deg = 1.0;
-  // Keep the per-tick trace of the first action that times out (SafetyCheckResult::trace):
-  // what the design notes plot to see why a part does not settle.
-  bool trace_first_timeout = false;
+  TraceSelection trace = TraceSelection::kNone;
 };
 
 // One control tick of one part's action, its joints in the part's order. Forces are the
@@ -62,6 +68,7 @@ struct SafetyWorst {
 struct SafetyCheckResult {
   int attractors = 0;  // attractors fired
   int settled = 0;     // actions that ended settled
+  int blocked = 0;     // actions that came to rest pushed back, short of their attractor
   int timeouts = 0;    // actions that ended by timing out
   // Control ticks x joints (or rules) beyond their tolerance, counted on the true state.
   long joint_limit_violations = 0;
@@ -70,10 +77,10 @@ struct SafetyCheckResult {
   double wall_seconds = 0.0;        // wall-clock time of the check, s
   double robot_seconds = 0.0;       // the robot's simulated time when the check ended, s
   SafetyWorst worst;
-  ActionTrace trace;  // empty unless options.trace_first_timeout and an action timed out
+  ActionTrace trace;  // empty unless options.trace selects an action that happened
 };
 
-// The JSON object `curious check-safety` prints: attractors, constraint_violations,
+// The JSON object `curious check-safety` prints: attractors, blocked, constraint_violations,
 // joint_limit_violations, max_penetration_mm, robot_seconds, settled, timeouts,
 // wall_seconds, worst {constraint, constraint_excess_deg, joint, joint_excess_deg,
 // penetration_pair}.

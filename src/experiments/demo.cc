@@ -40,7 +40,7 @@ int run_demo(Rig& rig, std::ostream& out) {
     const auto outcome = controller.run_action(part, move.attractor_deg);
     if (outcome.end == reactive::ActionEnd::kTimedOut) ++timeouts;
     out << move.part << ": " << move.what << " -> "
-        << (outcome.end == reactive::ActionEnd::kSettled ? "settled" : "timed out") << " after "
+        << reactive::action_end_name(outcome.end) << " after "
         << outcome.duration_s << " s\n  attractor";
     for (double a : outcome.attractor_deg) out << ' ' << a;
     out << "\n  reached  ";

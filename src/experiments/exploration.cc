@@ -34,7 +34,7 @@ struct AgentRun {
   // Its transition ended and its next action is not started yet (the schedule decides).
   bool pending_start = false;
   int transitions = 0;
-  int settled = 0, timeouts = 0, deflected = 0;
+  int settled = 0, blocked = 0, timeouts = 0, deflected = 0;
   std::set<int> states_visited;
   int state_actions_tried = 0;
   std::optional<int> first_full_coverage;
@@ -120,11 +120,21 @@ class PoseRecorder {
 // An observation (s, a, s') and everything counted about it; the same for a transition
 // that just ended and for one a resumed run replays. Returns the reward R(s, a) after it.
 double apply_transition(AgentRun& run, int state, int action, int goal, int next_state,
-                        bool settled) {
+                        reactive::ActionEnd end) {
   agent::Explorer& explorer = *run.explorer;
   explorer.observe(state, action, next_state);
   ++run.transitions;
-  settled ? ++run.settled : ++run.timeouts;
+  switch (end) {
+    case reactive::ActionEnd::kSettled:
+      ++run.settled;
+      break;
+    case reactive::ActionEnd::kBlocked:
+      ++run.blocked;
+      break;
+    case reactive::ActionEnd::kTimedOut:
+      ++run.timeouts;
+      break;
+  }
   if (next_state != goal) ++run.deflected;
   if (explorer.model().tries(state, action) == 1) ++run.state_actions_tried;
   run.states_visited.insert(next_state);
@@ -145,13 +155,12 @@ TransitionRow record_transition(AgentRun& run, const reactive::ActionOutcome& ou
   row.action = run.action;
   row.goal = run.goal;
   row.outcome = run.agent->state_of_part(outcome.final_deg);
-  const bool settled = outcome.end == reactive::ActionEnd::kSettled;
   row.ending = reactive::action_end_name(outcome.end);
   row.start_robot_s = run.action_started_s;
   row.duration_s = outcome.duration_s;
   row.start_deg = run.start_deg;
   row.final_deg = outcome.final_deg;
-  row.reward = apply_transition(run, row.state, row.action, row.goal, row.outcome, settled);
+  row.reward = apply_transition(run, row.state, row.action, row.goal, row.outcome, outcome.end);
   row.n = run.transitions;
   return row;
 }
@@ -236,6 +245,7 @@ nlohmann::json finish_agent(AgentRun& run, const Rig& rig, const ExplorationOpti
   section["states_visited"] = run.states_visited.size();
   section["state_actions_tried"] = run.state_actions_tried;
   section["settled"] = run.settled;
+  section["blocked"] = run.blocked;
   section["timeouts"] = run.timeouts;
   section["deflected"] = run.deflected;
   section["coverage"] = run.coverage;
@@ -557,7 +567,13 @@ int replay_run(RunDatabase& database, reactive::ReactiveController& controller,
                                std::to_string(row.n) + " of agent '" + row.agent +
                                "' does not follow the one before it");
       }
-      apply_transition(run, row.state, row.action, row.goal, row.outcome, row.ending == "settled");
+      const auto end = reactive::action_end_from_name(row.ending);
+      if (!end) {
+        throw RunDatabaseError("run database '" + database.path() + "': transition " +
+                               std::to_string(row.n) + " of agent '" + row.agent +
+                               "' has an unknown ending '" + row.ending + "'");
+      }
+      apply_transition(run, row.state, row.action, row.goal, row.outcome, *end);
       if (observer) observer->replay_transition(static_cast<int>(i), run.transitions, row.events);
       ++replayed;
     }

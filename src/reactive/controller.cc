@@ -11,10 +11,19 @@ const char* action_end_name(ActionEnd end) {
   switch (end) {
     case ActionEnd::kSettled:
       return "settled";
+    case ActionEnd::kBlocked:
+      return "blocked";
     case ActionEnd::kTimedOut:
       return "timeout";
   }
   return "unknown";  // unreachable: the switch names every ending, and -Wswitch says so
+}
+
+std::optional<ActionEnd> action_end_from_name(const std::string& name) {
+  for (const ActionEnd end : {ActionEnd::kSettled, ActionEnd::kBlocked, ActionEnd::kTimedOut}) {
+    if (name == action_end_name(end)) return end;
+  }
+  return std::nullopt;
 }
 namespace {
 
@@ -83,6 +92,7 @@ ReactiveController::ReactiveController(robot::Robot& robot, const ReactiveConfig
 
   q_.assign(n, 0.0);
   v_.assign(n, 0.0);
+  v_next_.assign(n, 0.0);
   a_.assign(n, 0.0);
   for (auto* terms : {&forces_.attractor, &forces_.joint_limits, &forces_.constraints,
                       &forces_.fields, &forces_.total}) {
@@ -225,7 +235,11 @@ void ReactiveController::compute_forces() {
   }
 
   geometry_->set_positions(q_);
-  geometry_->add_field_forces(config_.field_max_force, forces_.fields, v_, config_.field_damping);
+  springs_ = &geometry_->field_springs(config_.field_max_force, config_.field_barrier_m,
+                                       config_.field_damping);
+  for (const auto& spring : *springs_) {
+    for (size_t i = 0; i < n; ++i) forces_.fields[i] += spring.force * spring.direction[i];
+  }
   keep_fields_off_hard_limits();
 
   for (size_t i = 0; i < n; ++i) {
@@ -238,14 +252,20 @@ void ReactiveController::keep_fields_off_hard_limits() {
   // Joint limits and the linear rules protect the robot's own mechanics (the shoulder
   // cables); a collision field may push a body away from the table but never into them.
   // Within a rule's or a limit's band, the part of the field force pointing into it is
-  // removed: the body escapes the obstacle along the other joints instead.
+  // faded out, from all of it at the band's edge to none at the boundary: the body
+  // escapes the obstacle along the other joints instead. Faded, not cut: a cut at the
+  // edge switches the field's push on and off as a part pressed against an obstacle
+  // moves in and out of the band, and it chatters there until it times out
+  // (docs/design-notes.md, "Contact").
   const auto& specs = robot_.joints();
   const double joint_band = config_.joint_limit_band_deg;
   for (size_t i = 0; i < specs.size(); ++i) {
-    if (q_[i] - specs[i].lower_deg < joint_band)
-      forces_.fields[i] = std::max(0.0, forces_.fields[i]);
-    if (specs[i].upper_deg - q_[i] < joint_band)
-      forces_.fields[i] = std::min(0.0, forces_.fields[i]);
+    const double above_lower = q_[i] - specs[i].lower_deg;
+    const double below_upper = specs[i].upper_deg - q_[i];
+    if (above_lower < joint_band && forces_.fields[i] < 0.0)
+      forces_.fields[i] *= std::max(0.0, above_lower / joint_band);
+    if (below_upper < joint_band && forces_.fields[i] > 0.0)
+      forces_.fields[i] *= std::max(0.0, below_upper / joint_band);
   }
   for (size_t r = 0; r < rules_.size(); ++r) {
     const Rule& rule = rules_[r];
@@ -265,12 +285,67 @@ void ReactiveController::keep_fields_off_hard_limits() {
       norm_sq += condition_component * condition_component;
     }
     if (along >= 0.0 || norm_sq == 0.0) continue;
+    const double removed = 1.0 - std::max(0.0, m.margin / config_.constraint_band_deg);
     for (const auto& [joint, coefficient] : rule.coefficients) {
-      forces_.fields[joint] -= along * component(coefficient) / norm_sq;
+      forces_.fields[joint] -= removed * along * component(coefficient) / norm_sq;
     }
     if (rule.active_above_joint >= 0) {
-      forces_.fields[rule.active_above_joint] -= along * condition_component / norm_sq;
+      forces_.fields[rule.active_above_joint] -= removed * along * condition_component / norm_sq;
     }
+  }
+}
+
+void ReactiveController::integrate_fields_implicitly(double dt) {
+  // The explicit step above took the fields' force at this tick's configuration. An
+  // envelope is a stiff spring, though: a few contacts along one direction reach
+  // thousands of force units per degree, beyond what a 50 Hz explicit step can carry
+  // (stable only while k dt^2 / M stays below about 1 with this damping), and a part
+  // pressed onto the table then oscillates in the field until it times out
+  // (docs/design-notes.md, "Contact"). So the springs' stiffness K and damping D are
+  // taken at the end of the step instead, linearised along each spring's direction u:
+  //   (M + dt D + dt^2 K) v' = M v_explicit,  D and K sums of  w u u^T,
+  // which is stable for any stiffness and has the same equilibria (v' = 0 where the
+  // forces balance). Without contacts nothing changes.
+  const size_t n = v_.size();
+  matrix_.assign(n * n, 0.0);
+  for (size_t i = 0; i < n; ++i) matrix_[i * n + i] = 1.0;
+  for (const auto& spring : *springs_) {
+    const double weight = (dt * spring.damping + dt * dt * spring.stiffness) / config_.mass;
+    const auto& u = spring.direction;
+    for (size_t i = 0; i < n; ++i) {
+      if (u[i] == 0.0) continue;
+      for (size_t j = 0; j < n; ++j) matrix_[i * n + j] += weight * u[i] * u[j];
+    }
+  }
+  // Cholesky in place (the matrix is the identity plus positive semidefinite terms), then
+  // the two triangular solves on v_next_.
+  for (size_t j = 0; j < n; ++j) {
+    double diagonal = matrix_[j * n + j];
+    for (size_t k = 0; k < j; ++k) diagonal -= matrix_[j * n + k] * matrix_[j * n + k];
+    const double pivot = std::sqrt(diagonal);
+    matrix_[j * n + j] = pivot;
+    for (size_t i = j + 1; i < n; ++i) {
+      double value = matrix_[i * n + j];
+      for (size_t k = 0; k < j; ++k) value -= matrix_[i * n + k] * matrix_[j * n + k];
+      matrix_[i * n + j] = value / pivot;
+    }
+  }
+  std::vector<double>& x = v_next_;
+  const std::vector<double> explicit_v = x;
+  for (size_t i = 0; i < n; ++i) {
+    for (size_t k = 0; k < i; ++k) x[i] -= matrix_[i * n + k] * x[k];
+    x[i] /= matrix_[i * n + i];
+  }
+  for (size_t i = n; i-- > 0;) {
+    for (size_t k = i + 1; k < n; ++k) x[i] -= matrix_[k * n + i] * x[k];
+    x[i] /= matrix_[i * n + i];
+  }
+  // What the springs' response did is part of the fields' force, so the terms still add
+  // up to M a + C v.
+  for (size_t i = 0; i < n; ++i) {
+    const double response = config_.mass * (x[i] - explicit_v[i]) / dt;
+    forces_.fields[i] += response;
+    forces_.total[i] += response;
   }
 }
 
@@ -280,20 +355,27 @@ std::vector<ActionOutcome> ReactiveController::tick() {
   compute_forces();
   const size_t n = q_.size();
   for (size_t i = 0; i < n; ++i) {
-    a_[i] = (-config_.damping * v_[i] + forces_.total[i]) / config_.mass;
-    v_[i] = std::clamp(v_[i] + a_[i] * dt, -config_.max_velocity_deg_s, config_.max_velocity_deg_s);
+    v_next_[i] = v_[i] + dt * (-config_.damping * v_[i] + forces_.total[i]) / config_.mass;
+  }
+  if (!springs_->empty()) integrate_fields_implicitly(dt);
+  for (size_t i = 0; i < n; ++i) {
+    a_[i] = (v_next_[i] - v_[i]) / dt;
+    v_[i] = std::clamp(v_next_[i], -config_.max_velocity_deg_s, config_.max_velocity_deg_s);
     robot_.command_velocity(static_cast<int>(i), v_[i]);
   }
 
-  // Note what pushed back on each running action before time moves on.
+  // Note what pushed back on each running action before time moves on, and whether
+  // anything pushes it now.
   for (Part& part : parts_) {
     if (!part.running) continue;
+    part.pushed = false;
     std::uint64_t part_mask = 0;
     for (int joint : part.joints) {
       const auto& spec = robot_.joints()[joint];
       if (q_[joint] - spec.lower_deg < config_.joint_limit_band_deg ||
           spec.upper_deg - q_[joint] < config_.joint_limit_band_deg) {
         part.outcome.joint_limits.insert(spec.name);
+        part.pushed = true;
       }
       part_mask |= std::uint64_t{1} << std::min(joint, 63);
     }
@@ -302,6 +384,7 @@ std::vector<ActionOutcome> ReactiveController::tick() {
       for (const auto& [joint, coefficient] : rules_[r].coefficients) {
         if (part_of_joint_[joint] == part.outcome.part && coefficient != 0.0) {
           part.outcome.constraints.insert(constraint_names_[r]);
+          part.pushed = true;
           break;
         }
       }
@@ -311,6 +394,7 @@ std::vector<ActionOutcome> ReactiveController::tick() {
       if (c.joint_mask & part_mask) {
         part.outcome.fields.insert(geometry_->body_name(c.body1) + "|" +
                                    geometry_->body_name(c.body2));
+        part.pushed = true;
       }
     }
   }
@@ -330,10 +414,20 @@ std::vector<ActionOutcome> ReactiveController::tick() {
     const bool timed_out = duration >= config_.action_timeout_s - 1e-9;
     if (!still && !timed_out) continue;
     part.running = false;
-    part.outcome.end = still ? ActionEnd::kSettled : ActionEnd::kTimedOut;
     part.outcome.duration_s = duration;
     part.outcome.final_deg.clear();
-    for (int joint : part.joints) part.outcome.final_deg.push_back(q_[joint]);
+    double farthest_deg = 0.0;
+    for (size_t i = 0; i < part.joints.size(); ++i) {
+      part.outcome.final_deg.push_back(q_[part.joints[i]]);
+      farthest_deg = std::max(farthest_deg, std::abs(q_[part.joints[i]] - part.attractor_deg[i]));
+    }
+    if (!still) {
+      part.outcome.end = ActionEnd::kTimedOut;
+    } else if (part.pushed && farthest_deg > config_.blocked_distance_deg) {
+      part.outcome.end = ActionEnd::kBlocked;
+    } else {
+      part.outcome.end = ActionEnd::kSettled;
+    }
     ended.push_back(part.outcome);
   }
   return ended;
@@ -344,6 +438,31 @@ namespace {
 void put_names(common::StateWriter& out, const std::set<std::string>& names) {
   out.put<std::uint64_t>(names.size());
   for (const auto& name : names) out.put(name);
+}
+
+// Checkpoints name endings by number: 0 and 1 as before kBlocked existed.
+int end_code(ActionEnd end) {
+  switch (end) {
+    case ActionEnd::kSettled:
+      return 0;
+    case ActionEnd::kTimedOut:
+      return 1;
+    case ActionEnd::kBlocked:
+      return 2;
+  }
+  return 0;  // unreachable: the switch names every ending, and -Wswitch says so
+}
+
+ActionEnd end_from_code(int code) {
+  switch (code) {
+    case 0:
+      return ActionEnd::kSettled;
+    case 1:
+      return ActionEnd::kTimedOut;
+    case 2:
+      return ActionEnd::kBlocked;
+  }
+  throw common::StateError("checkpoint names an unknown action ending " + std::to_string(code));
 }
 
 std::set<std::string> get_names(common::StateReader& in) {
@@ -367,7 +486,7 @@ void ReactiveController::save_state(common::StateWriter& out) const {
     out.put<int>(part.running ? 1 : 0);
     const ActionOutcome& o = part.outcome;
     out.put<int>(o.part);
-    out.put<int>(o.end == ActionEnd::kSettled ? 0 : 1);
+    out.put<int>(end_code(o.end));
     out.put(o.attractor_deg);
     out.put(o.final_deg);
     out.put(o.started_s);
@@ -393,7 +512,7 @@ void ReactiveController::restore_state(common::StateReader& in) {
     part.running = in.get<int>() == 1;
     ActionOutcome& o = part.outcome;
     o.part = in.get<int>();
-    o.end = in.get<int>() == 0 ? ActionEnd::kSettled : ActionEnd::kTimedOut;
+    o.end = end_from_code(in.get<int>());
     o.attractor_deg = in.get_vector<double>();
     o.final_deg = in.get_vector<double>();
     o.started_s = in.get<double>();

@@ -23,9 +23,16 @@
 
 namespace curious::reactive {
 
-enum class ActionEnd { kSettled, kTimedOut };
-// "settled" or "timeout": how records and Python name an ending.
+// How an action ended. kBlocked: the part met the settle thresholds while something pushed
+// it back (a field, a rule's or a joint limit's band) with some joint farther than
+// ReactiveConfig::blocked_distance_deg from its attractor: it rests against an obstacle or
+// a rule. kSettled: it came to rest otherwise, at or near its attractor. kTimedOut: it
+// did neither within the timeout.
+enum class ActionEnd { kSettled, kBlocked, kTimedOut };
+// "settled", "blocked" or "timeout": how records and Python name an ending.
 const char* action_end_name(ActionEnd end);
+// The ending a record names; nullopt for a name that is none of them.
+std::optional<ActionEnd> action_end_from_name(const std::string& name);
 
 // What one action did.
 struct ActionOutcome {
@@ -110,6 +117,7 @@ class ReactiveController {
     std::vector<int> joints;
     std::vector<double> attractor_deg;
     bool running = false;
+    bool pushed = false;  // a field, a rule's or a limit's band acts on it this tick
     ActionOutcome outcome;
   };
   struct Rule {
@@ -128,6 +136,9 @@ class ReactiveController {
   RuleMargin rule_margin(const Rule& rule, std::span<const double> q) const;
   void compute_forces();
   void keep_fields_off_hard_limits();
+  // Replaces v_next_ (the explicit step's velocities) with the step that takes the field
+  // springs' stiffness and damping at its end.
+  void integrate_fields_implicitly(double dt);
 
   robot::Robot& robot_;
   ReactiveConfig config_;
@@ -140,6 +151,10 @@ class ReactiveController {
   std::vector<RuleMargin> rule_margins_;  // of the current tick, one per rule
   std::vector<double> q_, v_, a_;
   ForceTerms forces_;
+  // Per tick, recomputed: the field springs (owned by geometry_), the step's velocities
+  // before the clamp, and the implicit step's matrix.
+  const std::vector<GeometricModel::FieldSpring>* springs_ = nullptr;
+  std::vector<double> v_next_, matrix_;
 };
 
 }  // namespace curious::reactive

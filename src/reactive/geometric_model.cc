@@ -81,53 +81,65 @@ void GeometricModel::set_positions(std::span<const double> q_deg) {
       contact.normal[k] = c.frame[k];
       contact.point[k] = c.pos[k];
     }
-    contacts_.push_back(contact);
+    // One field per pair of bodies, at its deepest contact, as in the original layer's
+    // closest points. MuJoCo lists a box face resting on another as up to four corner
+    // contacts: summed, their push would grow fourfold, and jump, as the face tilts flat,
+    // and a palm pressed onto the table oscillates (docs/design-notes.md, "Contact").
+    auto same_pair = [&](const FieldContact& other) {
+      return (other.body1 == contact.body1 && other.body2 == contact.body2) ||
+             (other.body1 == contact.body2 && other.body2 == contact.body1);
+    };
+    const auto known = std::find_if(contacts_.begin(), contacts_.end(), same_pair);
+    if (known == contacts_.end()) {
+      contacts_.push_back(contact);
+    } else if (contact.overlap_m > known->overlap_m) {
+      *known = contact;
+    }
   }
 }
 
-double GeometricModel::add_field_forces(double force_at_contact, std::span<double> out,
-                                        std::span<const double> velocity_deg_s, double damping) {
-  if (out.size() != joint_qpos_.size()) {
-    throw std::invalid_argument("geometric model: field forces need one entry per joint");
-  }
-  double largest = 0.0;
+const std::vector<GeometricModel::FieldSpring>& GeometricModel::field_springs(
+    double force_at_contact, double barrier_m, double damping) {
+  springs_.clear();
   const int nv = model_->nv;
-  direction_.resize(out.size());
+  const size_t joints = joint_qpos_.size();
   for (FieldContact& c : contacts_) {
     c.joint_mask = 0;
     mj_jac(model_, data_, jacobian1_.data(), nullptr, c.point, c.body1);
     mj_jac(model_, data_, jacobian2_.data(), nullptr, c.point, c.body2);
-    std::fill(direction_.begin(), direction_.end(), 0.0);
+    FieldSpring spring;
+    spring.direction.assign(joints, 0.0);
     double norm_sq = 0.0;
     for (int dof = 0; dof < nv; ++dof) {
       const int joint = dof_to_joint_[dof];
       if (joint < 0) continue;
-      // Body2 is pushed along +normal, body1 along -normal: (J2 - J1)^T n.
+      // Body2 is pushed along +normal, body1 along -normal: (J2 - J1)^T n, the rate at
+      // which this joint opens the gap (m/rad).
       double along = 0.0;
       for (int k = 0; k < 3; ++k) {
         along += (jacobian2_[k * nv + dof] - jacobian1_[k * nv + dof]) * c.normal[k];
       }
-      direction_[joint] = along;
+      spring.direction[static_cast<size_t>(joint)] = along;
       norm_sq += along * along;
       if (along != 0.0) c.joint_mask |= std::uint64_t{1} << std::min(joint, 63);
     }
     if (norm_sq < 1e-12) continue;  // no joint of ours can change this distance
-    const double magnitude = force_at_contact * c.overlap_m / envelope_margin_m_;
-    largest = std::max(largest, magnitude);
     const double norm = std::sqrt(norm_sq);
-    double approach_deg_s = 0.0;  // velocity along the unit direction
-    if (velocity_deg_s.size() == out.size()) {
-      for (size_t joint = 0; joint < out.size(); ++joint) {
-        approach_deg_s += direction_[joint] / norm * velocity_deg_s[joint];
-      }
-    }
-    // Shared among the contacts, so that many contacts along one direction do not add up
-    // to a damping the explicit integration cannot carry.
-    const double share = damping / static_cast<double>(contacts_.size());
-    const double scale = (magnitude - share * approach_deg_s) / norm;
-    for (size_t joint = 0; joint < out.size(); ++joint) out[joint] += direction_[joint] * scale;
+    for (double& component : spring.direction) component /= norm;
+    // f(d) = F (b / e) (e - d) / (d + b) for the gap d: 0 at the envelope's edge, F
+    // where the bodies touch, and steeper toward it the smaller b; b -> infinity is the
+    // original layer's linear ramp F (e - d) / e. Past d = -b/2 (deep in) it stops
+    // rising, so that it stays finite.
+    const double e = envelope_margin_m_, b = barrier_m;
+    const double d = std::max(c.distance_m, -0.5 * b);
+    spring.force = force_at_contact * (b / e) * (e - d) / (d + b);
+    // One degree along u opens the gap by norm * pi / 180 metres.
+    spring.stiffness =
+        force_at_contact * (b / e) * (e + b) / ((d + b) * (d + b)) * norm * kRadPerDeg;
+    spring.damping = damping / static_cast<double>(contacts_.size());
+    springs_.push_back(std::move(spring));
   }
-  return largest;
+  return springs_;
 }
 
 std::string GeometricModel::body_name(int body) const {

@@ -31,7 +31,7 @@ struct FieldContact {
   double normal[3] = {0, 0, 0};  // from body1 toward body2
   double point[3] = {0, 0, 0};   // where, root frame
   // Bit j set: this contact's field pushes joint j (the constructor's order; joints past
-  // 63 share bit 63). Set by add_field_forces.
+  // 63 share bit 63). Set by field_springs.
   std::uint64_t joint_mask = 0;
 };
 
@@ -52,15 +52,22 @@ class GeometricModel {
   // The envelope overlaps at the current configuration.
   const std::vector<FieldContact>& field_contacts() const { return contacts_; }
 
-  // Joint forces (per joint, the constructor's order) of the collision fields: each
-  // overlap o pushes the two bodies apart along the direction (J2 - J1)^T n in joint
-  // space (J in m/rad, n the contact normal), with magnitude force_at_contact * o / e
-  // (e the envelope: force_at_contact where the bodies touch). Adds into `out`; returns
-  // the largest magnitude applied.
-  // With `velocity_deg_s` given, each contact also damps the motion along its direction
-  // by `damping` (force per deg/s), so a body does not bounce on an envelope.
-  double add_field_forces(double force_at_contact, std::span<double> out,
-                          std::span<const double> velocity_deg_s = {}, double damping = 0.0);
+  // The collision fields at the current configuration, one spring per envelope overlap:
+  // it pushes the two bodies apart along the unit joint-space direction u of
+  // (J2 - J1)^T n (J in m/rad, n the contact normal), with force
+  // force_at_contact * o / e (o the overlap, e the envelope: force_at_contact where the
+  // bodies touch). `stiffness` is how fast that force grows per degree moved against u,
+  // and `damping` (force per deg/s along u) is `damping` shared among the springs, so
+  // that many contacts along one direction do not add up to more. The controller applies
+  // them (ReactiveController::tick); sets each contact's joint_mask.
+  struct FieldSpring {
+    std::vector<double> direction;  // unit, one entry per joint
+    double force = 0.0;             // along direction, joint-space force units
+    double stiffness = 0.0;         // force per degree, >= 0
+    double damping = 0.0;           // force per deg/s, >= 0
+  };
+  const std::vector<FieldSpring>& field_springs(double force_at_contact, double barrier_m,
+                                                double damping);
 
   std::string body_name(int body) const;
   // The id of a named body (as in FieldContact), -1 when the model has none.
@@ -77,7 +84,8 @@ class GeometricModel {
   std::vector<int> dof_to_joint_;  // robot joint index of each model dof, -1 if none
   std::vector<char> robot_geom_;   // whether a geom belongs to a body that moves
   std::vector<FieldContact> contacts_;
-  std::vector<double> jacobian1_, jacobian2_, direction_;
+  std::vector<FieldSpring> springs_;
+  std::vector<double> jacobian1_, jacobian2_;
 };
 
 }  // namespace curious::reactive

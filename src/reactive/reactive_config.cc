@@ -24,12 +24,14 @@ const std::vector<ReactiveParameter>& reactive_parameters() {
       {"constraint_max_force", [](ReactiveConfig& c) -> double& { return c.constraint_max_force; }},
       {"envelope_margin_m", [](ReactiveConfig& c) -> double& { return c.envelope_margin_m; }},
       {"field_max_force", [](ReactiveConfig& c) -> double& { return c.field_max_force; }},
+      {"field_barrier_m", [](ReactiveConfig& c) -> double& { return c.field_barrier_m; }},
       {"field_damping", [](ReactiveConfig& c) -> double& { return c.field_damping; }},
       {"settle_velocity_deg_s",
        [](ReactiveConfig& c) -> double& { return c.settle_velocity_deg_s; }},
       {"settle_acceleration_deg_s2",
        [](ReactiveConfig& c) -> double& { return c.settle_acceleration_deg_s2; }},
       {"action_timeout_s", [](ReactiveConfig& c) -> double& { return c.action_timeout_s; }},
+      {"blocked_distance_deg", [](ReactiveConfig& c) -> double& { return c.blocked_distance_deg; }},
   };
   return table;
 }
@@ -58,6 +60,8 @@ void validate(const ReactiveConfig& c) {
     throw std::invalid_argument("reactive config: envelope_margin_m must be at most 0.1 (metres)");
   }
   positive(c.field_max_force, "field_max_force");
+  positive(c.field_barrier_m, "field_barrier_m");
+  positive(c.blocked_distance_deg, "blocked_distance_deg");
   if (!std::isfinite(c.field_damping) || c.field_damping < 0.0) {
     throw std::invalid_argument("reactive config: field_damping must be finite and >= 0");
   }

@@ -68,19 +68,33 @@ struct ReactiveConfig {
 
   // Collision fields: every geom of the robot carries an envelope `envelope_margin_m`
   // thick. Where an envelope reaches into a body it may collide with (robot-robot or
-  // robot-obstacle), the two are pushed apart. The direction in joint space is the
-  // original layer's: the contact normal mapped through the Jacobian transpose. The
-  // magnitude is set in joint-space units, like the other forces, rising linearly from 0
-  // at the envelope's edge to `field_max_force` where the bodies touch, and on beyond:
-  // an operational-space force through J^T would be weak at short lever arms (the wrist
-  // near the table) and lose to the attractor.
+  // robot-obstacle), the two are pushed apart, one field per pair of bodies at its
+  // deepest contact. The direction in joint space is the original layer's: the contact
+  // normal mapped through the Jacobian transpose. The magnitude is set in joint-space
+  // units, like the other forces: for a gap d it is
+  //     f(d) = field_max_force * (b / e) * (e - d) / (d + b),   e the envelope, b the barrier,
+  // 0 at the envelope's edge and field_max_force where the bodies touch. An operational-
+  // space force through J^T would be weak at short lever arms (the wrist near the table)
+  // and lose to the attractor.
   // 2 cm, like the original's 5 cm envelope around a 2.6 cm link; a wider one would
   // reach the chest from the shoulder root at ordinary poses (2.4 cm away).
   double envelope_margin_m = 0.02;
-  double field_max_force = 3000.0;
-  // Extra damping along each active field's direction (force per deg/s): an envelope is
-  // a stiff spring (a few degrees deep), and without it a part pressed onto the table by
-  // another part's motion keeps bouncing and never settles.
+  // Where the bodies touch the field must beat every attractor that can push along one
+  // contact's direction: the attractor saturates at 1000 per joint, and a hand on the
+  // table moves with up to 10 joints (torso and arm), up to 1000 sqrt(10) = 3200 along
+  // it. 6000 is about twice that. The original layer's linear ramp to 3000 (b -> infinity)
+  // let a hand pressed by a leaning torso 2.5 mm into the table.
+  double field_max_force = 6000.0;
+  // b, metres: how the field rises across the envelope. 5 mm, a quarter of the envelope,
+  // keeps its outer half softer than the linear ramp (1000 against 1500 at mid-envelope)
+  // and makes it 4 times steeper where the bodies touch. Measured against 1e9 (linear),
+  // 10 mm and 2.5 mm in docs/design-notes.md, "Contact".
+  double field_barrier_m = 0.005;
+  // Damping along each active field's direction (force per deg/s), shared among the
+  // fields: an envelope is a stiff spring (a few degrees deep), and without it a part
+  // pressed onto the table by another part's motion keeps bouncing. The controller
+  // integrates it, and the fields' stiffness, implicitly (controller.cc), so that
+  // neither can make the 50 Hz loop oscillate.
   double field_damping = 50.0;
 
   // Actions end when every joint of the part is slower than `settle_velocity_deg_s`
@@ -90,6 +104,12 @@ struct ReactiveConfig {
   double settle_velocity_deg_s = 1.0;
   double settle_acceleration_deg_s2 = 100.0;
   double action_timeout_s = 20.0;
+  // An action that settles while a field, a rule's band or a joint limit's band pushes
+  // the part, with some joint farther than this from its attractor, ends `blocked`: it
+  // rests against something short of its goal. 2 degrees is four times the half degree
+  // within which a free attractor settles (above), so a free arrival is never called
+  // blocked.
+  double blocked_distance_deg = 2.0;
 
   std::vector<BodyPartSpec> parts;
 };

@@ -151,6 +151,7 @@ experiments::EventSpec read_event(const SpecNode& node) {
                                                      "states_visited",
                                                      "state_actions_tried",
                                                      "settled",
+                                                     "blocked",
                                                      "timeouts",
                                                      "deflected",
                                                      "coverage",

@@ -149,9 +149,9 @@ TEST(SafetyCheckResultJson, HasExactlyTheDocumentedKeys) {
   result.worst = {"r_elbow", 0.1, "r_cable_1", 1.25, "r_hand|table"};
   const nlohmann::json j = to_json(result);
   EXPECT_EQ(keys_of(j),
-            (std::set<std::string>{"attractors", "constraint_violations", "joint_limit_violations",
-                                   "max_penetration_mm", "robot_seconds", "settled", "timeouts",
-                                   "wall_seconds", "worst"}));
+            (std::set<std::string>{"attractors", "blocked", "constraint_violations",
+                                   "joint_limit_violations", "max_penetration_mm", "robot_seconds",
+                                   "settled", "timeouts", "wall_seconds", "worst"}));
   EXPECT_EQ(keys_of(j["worst"]),
             (std::set<std::string>{"constraint", "constraint_excess_deg", "joint",
                                    "joint_excess_deg", "penetration_pair"}));

@@ -68,7 +68,9 @@ TEST(Exploration, RunDirectoryHoldsAConsistentRun) {
   const auto visits = summary["visits"].get<std::vector<int>>();
   EXPECT_EQ(std::accumulate(tries.begin(), tries.end(), 0), 40);
   EXPECT_EQ(std::accumulate(visits.begin(), visits.end(), 0), 40);
-  EXPECT_EQ(summary["settled"].get<int>() + summary["timeouts"].get<int>(), 40);
+  EXPECT_EQ(summary["settled"].get<int>() + summary["blocked"].get<int>() +
+                summary["timeouts"].get<int>(),
+            40);
   // The curious agent tries only new state-actions this early (the paper's Figure 4).
   EXPECT_EQ(summary["coverage"][39][2], 40);
   EXPECT_GT(summary["robot_seconds"].get<double>(), 40 * 1.0);

@@ -62,7 +62,7 @@ TEST(Reactive, JointLimitForcePushesOffTheLimit) {
   ReactiveController controller(robot, reactive_config());
   const double beyond[] = {200.0};  // far past the elbow's upper limit of 120
   const ActionOutcome outcome = controller.run_action(controller.part_index("lower"), beyond);
-  EXPECT_EQ(outcome.end, ActionEnd::kSettled);
+  EXPECT_EQ(outcome.end, ActionEnd::kBlocked) << "it rests in the limit's band, 80 degrees short";
   EXPECT_LT(true_position(robot, 1), 120.0);
   EXPECT_GT(true_position(robot, 1), 110.0);  // it went as far as the band lets it
   EXPECT_EQ(outcome.joint_limits.count("elbow"), 1u);
@@ -128,7 +128,7 @@ TEST(Reactive, CollisionFieldKeepsTheArmOffTheWall) {
     }
     for (const auto& contact : robot.contacts()) deepest = std::max(deepest, contact.depth_m);
   }
-  EXPECT_EQ(outcome.end, ActionEnd::kSettled);
+  EXPECT_EQ(outcome.end, ActionEnd::kBlocked) << "it rests against the wall's field";
   // The field deflects the motion: the shoulder gives way or the elbow stops short.
   const double deflection =
       std::max(std::abs(true_position(robot, 0)), std::abs(true_position(robot, 1) - (-110.0)));

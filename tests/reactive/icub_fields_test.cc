@@ -58,6 +58,43 @@ TEST(IcubFields, LeaningOverTheTableKeepsTheHandOffIt) {
   EXPECT_TRUE(names_pair(lean.fields, "r_", "table"));
 }
 
+// Issue 14: hands low over the table, then the torso leans past where they meet it, its
+// attractor far beyond: the hands are pressed onto the table by the torso's pull. Each
+// of these four cases timed out (20 s) before the fields were integrated implicitly, one
+// per body pair and rising as a barrier. Now the torso comes to rest on the fields'
+// equilibrium, blocked, with a hand near the table and not in it.
+struct PressCase {
+  std::vector<double> arms, torso;
+};
+
+class HandsPressedOntoTheTable : public ::testing::TestWithParam<PressCase> {};
+
+TEST_P(HandsPressedOntoTheTable, TheTorsoComesToRestBlockedWithAHandOnTheTable) {
+  Icub icub("table");
+  icub.run("right_arm", GetParam().arms);
+  icub.run("left_arm", GetParam().arms);
+  const auto [press, depth] = icub.run("torso", GetParam().torso);
+  EXPECT_EQ(press.end, ActionEnd::kBlocked) << "it rests on the table, short of its attractor";
+  EXPECT_LT(press.duration_s, icub.controller->config().action_timeout_s - 1.0);
+  EXPECT_LT(depth, 0.001) << "a body went into another by " << depth * 1000 << " mm";
+  const auto& model = icub.controller->geometric_model();
+  double hand_to_table = 1.0;
+  for (const auto& contact : model.field_contacts()) {
+    const std::string pair = model.body_name(contact.body1) + "|" + model.body_name(contact.body2);
+    if (pair.find("hand") != std::string::npos && pair.find("table") != std::string::npos) {
+      hand_to_table = std::min(hand_to_table, contact.distance_m);
+    }
+  }
+  EXPECT_LT(hand_to_table, 0.02) << "a hand rests within 2 cm of the table top";
+}
+
+INSTANTIATE_TEST_SUITE_P(LeaningTorso, HandsPressedOntoTheTable,
+                         ::testing::Values(PressCase{{-42.8, 40.2, 21.5, 37.8, 0, 0, 0},
+                                                     {60, 0, 0}},
+                                           PressCase{{-30, 30, 40, 80, 0, -40, 0}, {50, -20, 40}},
+                                           PressCase{{-30, 30, 40, 80, 0, -40, 0}, {70, -30, 30}},
+                                           PressCase{{-70, 20, 0, 20, 0, 0, 0}, {50, -20, 40}}));
+
 TEST(IcubFields, OneArmIsKeptOffTheOther) {
   Icub icub("single-arm");
   // Both arms raised forward and turned in: without the fields the forearms intersect.

@@ -190,7 +190,7 @@ class Env:
 
     reset(seed=None) -> (obs, info); step(action) -> (obs, reward, terminated, truncated,
     info). obs: {"state": int, "q_deg": array of the agent's joints (degrees),
-    "num_actions": int}. info: "goal", "ending" (an open list: "settled", "timeout", ...),
+    "num_actions": int}. info: "goal", "ending" (an open list: "settled", "blocked", "timeout", ...),
     "robot_seconds" (since reset), "duration_s", "next_state", and what pushed back on the
     way: "limits" (joints), "constraints" (rule names), "fields" ("body1|body2" pairs).
     reward: the intrinsic reward of Equation 6 (nats) from the environment's own model.
