@@ -216,7 +216,7 @@ struct SafetyArgs {
   std::uint64_t seed = 1;
   std::string reactive_config;
   std::string trace_csv;
-  evaluation::TraceSelection trace_of = evaluation::TraceSelection::kFirstTimeout;
+  std::string trace_of = "timeout";
 };
 
 CLI::App* add_safety(CLI::App& app, SafetyArgs& args) {
@@ -233,13 +233,11 @@ CLI::App* add_safety(CLI::App& app, SafetyArgs& args) {
       ->add_option("--trace", args.trace_csv,
                    "CSV of the forces and motion of one action (--trace-of)")
       ->check(kNewFilePath);
-  const std::map<std::string, evaluation::TraceSelection> trace_of = {
-      {"timeout", evaluation::TraceSelection::kFirstTimeout},
-      {"deepest", evaluation::TraceSelection::kDeepestContact}};
   safety
       ->add_option("--trace-of", args.trace_of,
-                   "which action --trace writes: timeout (the first) or deepest (contact)")
-      ->transform(CLI::CheckedTransformer(trace_of, CLI::ignore_case));
+                   "which action --trace writes: timeout (the first), deepest (contact), or the "
+                   "number of an attractor (from 1)")
+      ->check(CLI::IsMember({"timeout", "deepest"}) | kPositive);
   return safety;
 }
 
@@ -247,18 +245,34 @@ CLI::App* add_safety(CLI::App& app, SafetyArgs& args) {
 int run_safety_command(const SafetyArgs& args, const Common& common) {
   auto spec = world_spec(args.world.spec, args.world.scene, common.robots_dir);
   apply_reactive_config(spec, args.reactive_config);
-  auto rig = experiments::make_rig(spec.world, args.seed);
   evaluation::SafetyCheckOptions options;
   options.attractors = args.attractors;
   options.seed = args.seed;
-  options.trace = args.trace_csv.empty() ? evaluation::TraceSelection::kNone : args.trace_of;
+  if (!args.trace_csv.empty()) {
+    if (args.trace_of == "timeout") {
+      options.trace = evaluation::TraceSelection::kFirstTimeout;
+    } else if (args.trace_of == "deepest") {
+      options.trace = evaluation::TraceSelection::kDeepestContact;
+    } else {
+      options.trace = evaluation::TraceSelection::kAction;
+      const long long number = std::stoll(args.trace_of);  // kPositive checked it
+      if (number > args.attractors) {
+        std::cerr << "curious: --trace-of " << args.trace_of << " is beyond --attractors "
+                  << args.attractors << "\n";
+        return 2;
+      }
+      options.trace_action = static_cast<int>(number);
+    }
+  }
+  auto rig = experiments::make_rig(spec.world, args.seed);
   const auto result = evaluation::run_safety_check(rig, options);
   if (!args.trace_csv.empty()) {
     if (result.trace.rows.empty()) {
-      std::cerr << "check-safety: no action "
-                << (args.trace_of == evaluation::TraceSelection::kFirstTimeout ? "timed out"
-                                                                               : "made contact")
-                << "; " << args.trace_csv << " not written\n";
+      std::cerr << "check-safety: no action to trace ("
+                << (options.trace == evaluation::TraceSelection::kFirstTimeout
+                        ? "none timed out"
+                        : "no body touched another")
+                << "); " << args.trace_csv << " not written\n";
     } else {
       experiments::write_file_atomically(args.trace_csv, evaluation::to_csv(result.trace));
     }

@@ -31,8 +31,8 @@ nlohmann::json to_json(const SafetyCheckResult& result) {
 }
 
 std::string to_csv(const ActionTrace& trace) {
-  static const char* kColumns[] = {"q_deg",        "v_deg_s",     "a_deg_s2", "attractor",
-                                   "joint_limits", "constraints", "fields"};
+  static const char* kColumns[] = {"attractor_deg", "q_deg",        "v_deg_s",     "a_deg_s2",
+                                   "attractor",     "joint_limits", "constraints", "fields"};
   std::string csv = "t_s,field_contacts,deepest_overlap_m,pairs";
   for (const auto& joint : trace.joints) {
     for (const char* column : kColumns) csv += "," + joint + "." + column;
@@ -48,6 +48,7 @@ std::string to_csv(const ActionTrace& trace) {
                   row.deepest_overlap_m);
     csv += buffer + row.pairs;
     for (size_t j = 0; j < trace.joints.size(); ++j) {
+      put(trace.attractor_deg[j]);
       for (const auto* values : {&row.q_deg, &row.v_deg_s, &row.a_deg_s2, &row.attractor,
                                  &row.joint_limits, &row.constraints, &row.fields}) {
         put((*values)[j]);
@@ -114,6 +115,7 @@ SafetyCheckResult run_safety_check(experiments::Rig& rig, const SafetyCheckOptio
     std::vector<double> attractor;
     double started_s = 0.0;
     double deepest_m = 0.0;  // the check's deepest contact when it happened during this action
+    int number = 0;          // in firing order, from 1
   };
   std::vector<Recording> recordings(static_cast<size_t>(parts));
   ActionTrace trace;
@@ -142,7 +144,8 @@ SafetyCheckResult run_safety_check(experiments::Rig& rig, const SafetyCheckOptio
       }
       controller.start_action(part, attractor);
       ++fired;
-      if (tracing) recordings[static_cast<size_t>(part)] = {{}, attractor, robot.time_s(), 0.0};
+      if (tracing)
+        recordings[static_cast<size_t>(part)] = {{}, attractor, robot.time_s(), 0.0, fired};
     }
     bool any_running = true;
     while (any_running) {
@@ -163,6 +166,8 @@ SafetyCheckResult run_safety_check(experiments::Rig& rig, const SafetyCheckOptio
         Recording& recording = recordings[static_cast<size_t>(outcome.part)];
         const bool keep =
             (options.trace == TraceSelection::kFirstTimeout && timed_out && trace.rows.empty()) ||
+            (options.trace == TraceSelection::kAction &&
+             recording.number == options.trace_action) ||
             (options.trace == TraceSelection::kDeepestContact &&
              recording.deepest_m > trace_depth_m);
         if (!keep) continue;

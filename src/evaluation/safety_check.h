@@ -22,6 +22,7 @@ enum class TraceSelection {
   kNone,
   kFirstTimeout,    // the first action that timed out
   kDeepestContact,  // an action under way when the check's deepest contact happened
+  kAction,          // the attractor numbered SafetyCheckOptions::trace_action (from 1)
 };
 
 struct SafetyCheckOptions {
@@ -33,6 +34,10 @@ struct SafetyCheckOptions {
   double joint_limit_tolerance_deg = 0.5;
   double constraint_tolerance_deg = 1.0;
   TraceSelection trace = TraceSelection::kNone;
+  // With kAction: the attractor's number in firing order. The attractors drawn depend on
+  // the seed alone, never on how earlier actions went, so a number names the same
+  // attractor in every version of the reactive layer (its starting pose may differ).
+  int trace_action = 1;
 };
 
 // One control tick of one part's action, its joints in the part's order. Forces are the
@@ -52,7 +57,8 @@ struct ActionTrace {
   std::vector<ActionTraceRow> rows;
 };
 // The trace as CSV: t_s, field_contacts, deepest_overlap_m, pairs, then per joint J the columns
-// J.q_deg, J.v_deg_s, J.a_deg_s2, J.attractor, J.joint_limits, J.constraints, J.fields.
+// J.attractor_deg (the action's q*, the same on every row), J.q_deg, J.v_deg_s, J.a_deg_s2,
+// and the force terms J.attractor, J.joint_limits, J.constraints, J.fields.
 std::string to_csv(const ActionTrace& trace);
 
 // The worst case of each kind seen during the check (JSON: "worst").

@@ -50,6 +50,13 @@ echo '{ "damping": ' >"$TMP/bad.json"
 refuses "not valid JSON" check-safety --attractors 3 --reactive-config "$TMP/bad.json"
 echo '{ "dampnig": 3 }' >"$TMP/key.json"
 refuses "dampnig" check-safety --attractors 3 --reactive-config "$TMP/key.json"
+echo '{ "field_barrier_m": 0 }' >"$TMP/barrier.json"
+refuses "field_barrier_m" check-safety --attractors 3 --reactive-config "$TMP/barrier.json"
+refuses "does not exist" check-safety --attractors 3 --trace "$TMP/missing/trace.csv"
+refuses "directory" check-safety --attractors 3 --trace "$TMP"
+refuses "trace-of" check-safety --attractors 3 --trace "$TMP/t.csv" --trace-of worst
+refuses "beyond --attractors" check-safety --attractors 3 --trace "$TMP/t.csv" --trace-of 4
+[ -e "$TMP/t.csv" ] && { echo "FAIL: a refused --trace wrote its file"; failures=$((failures + 1)); }
 mkdir -p "$TMP/robots/icub"
 cp "$(dirname "$0")/../../robots/icub/robot.yaml" "$TMP/robots/icub/"
 echo '<mujoco><worldbody>' >"$TMP/robots/icub/icub_upper_body.xml"
