@@ -127,6 +127,13 @@ for d in random foreign pages; do
   [ -e "$TMP/$d/summary.json" ] && fail "$d: a summary.json was written"
 done
 
+# --- a transition whose ending is none of settled, blocked, timeout ------------------------
+partial_run "$TMP/ending" 60 "${RUN[@]}"
+$PY -c "import sqlite3, sys; c = sqlite3.connect(sys.argv[1]); c.execute(\"UPDATE transitions SET ending = 'stuck' WHERE n = 3\"); c.commit()" "$TMP/ending/run.sqlite"
+before=$(sha256sum <"$TMP/ending/run.sqlite")
+refuses "unknown ending 'stuck'" explore --resume "$TMP/ending" --no-progress
+[ "$(sha256sum <"$TMP/ending/run.sqlite")" = "$before" ] || fail "ending: run.sqlite was changed"
+
 # --- explore --out on a killed partial run, without --overwrite -----------------------------
 partial_run "$TMP/partial" 100 --transitions 2000 --seed 4
 before=$(dump "$TMP/partial")
