@@ -5,12 +5,14 @@
 # timeouts, violations and the deepest penetration, with the wall time. A benchmark, not
 # a test (it takes tens of minutes): docs/results.md keeps its table.
 #   bash scripts/safety_soak.sh [--per-scene N] [--seeds "LIST"] [--jobs J] BUILD_DIR OUT_DIR
-# Defaults: 50 000 attractors per scene, split evenly over seeds 1-5, 2 jobs at a time.
+# Defaults: 50 000 attractors per scene, split evenly over seeds 11-15 (rounded up per
+# seed), 2 jobs at a time. The seeds are not those the field's parameters were chosen on
+# (1, 2) or checked on (7): docs/design-notes.md, "Contact".
 # Writes OUT_DIR/SCENE-seedS.json (check-safety's output), OUT_DIR/soak.md and soak.json.
 # Exit: 0, 1 when a check failed or found a violation, 2 on bad arguments.
 set -euo pipefail
 per_scene=50000
-seeds="1 2 3 4 5"
+seeds="11 12 13 14 15"
 jobs=2
 positional=()
 usage() { echo "safety_soak: $1 (usage: bash scripts/safety_soak.sh [--per-scene N] [--seeds LIST] [--jobs J] BUILD_DIR OUT_DIR)" >&2; exit 2; }
@@ -44,15 +46,19 @@ status=0
 parallel --jobs "$jobs" --halt never < "$manifest" || status=1
 wall=$(( $(date +%s) - start ))
 
-/usr/bin/python3 - "$out" "$wall" "$jobs" <<'PY' || status=1
+/usr/bin/python3 - "$out" "$wall" "$jobs" "${seed_list[@]}" <<'PY' || status=1
 import json, pathlib, sys
 out, wall, jobs = pathlib.Path(sys.argv[1]), int(sys.argv[2]), int(sys.argv[3])
-rows, total = [], {}
+seeds = sys.argv[4:]
+rows = []
 for scene in ("alone", "table"):
-    runs = sorted(out.glob(f"{scene}-seed*.json"))
-    results = [json.loads(p.read_text()) for p in runs if p.stat().st_size]
-    if len(results) != len(runs):
-        sys.exit(f"safety_soak: a check of scene {scene} wrote nothing; see the manifest")
+    results = []
+    for seed in seeds:  # the files this soak's manifest wrote, no others
+        path = out / f"{scene}-seed{seed}.json"
+        try:
+            results.append(json.loads(path.read_text()))
+        except (OSError, ValueError) as error:
+            sys.exit(f"safety_soak: {path}: no check-safety result ({error.__class__.__name__})")
     row = {"scene": scene, "checks": len(results)}
     for key in ("attractors", "settled", "blocked", "timeouts", "joint_limit_violations",
                 "constraint_violations", "wall_seconds"):
@@ -64,7 +70,7 @@ for scene in ("alone", "table"):
 summary = {"rows": rows, "wall_seconds": wall, "jobs": jobs}
 (out / "soak.json").write_text(json.dumps(summary, indent=1) + "\n")
 lines = ["| scene | attractors | settled | blocked | timeouts | joint-limit violations | "
-         "constraint violations | deepest penetration | CPU time of the checks |",
+         "constraint violations | deepest penetration | summed wall time of its checks |",
          "|---|---|---|---|---|---|---|---|---|"]
 for r in rows:
     pair = f" ({r['penetration_pair']})" if r["penetration_pair"] else ""

@@ -113,8 +113,8 @@ const CLI::Validator kSeed(
 const CLI::Validator kNewFilePath(
     [](std::string& text) -> std::string {
       const std::filesystem::path path(text);
-      if (text.empty() || std::filesystem::is_directory(path))
-        return "'" + text + "' is a directory";
+      if (text.empty()) return "needs a file name";
+      if (std::filesystem::is_directory(path)) return "'" + text + "' is a directory";
       const auto parent = path.parent_path();
       if (!parent.empty() && !std::filesystem::is_directory(parent)) {
         return "directory '" + parent.string() + "' does not exist";
@@ -237,7 +237,8 @@ CLI::App* add_safety(CLI::App& app, SafetyArgs& args) {
       ->add_option("--trace-of", args.trace_of,
                    "which action --trace writes: timeout (the first), deepest (contact), or the "
                    "number of an attractor (from 1)")
-      ->check(CLI::IsMember({"timeout", "deepest"}) | kPositive);
+      ->check(CLI::IsMember({"timeout", "deepest"}) | kPositive)
+      ->needs("--trace");
   return safety;
 }
 
@@ -268,7 +269,7 @@ int run_safety_command(const SafetyArgs& args, const Common& common) {
   const auto result = evaluation::run_safety_check(rig, options);
   if (!args.trace_csv.empty()) {
     if (result.trace.rows.empty()) {
-      std::cerr << "check-safety: no action to trace ("
+      std::cerr << "curious: no action to trace ("
                 << (options.trace == evaluation::TraceSelection::kFirstTimeout
                         ? "none timed out"
                         : "no body touched another")

@@ -241,8 +241,11 @@ void ReactiveController::compute_forces() {
     for (size_t i = 0; i < n; ++i) forces_.fields[i] += spring.force * spring.direction[i];
   }
   keep_fields_off_hard_limits();
+  sum_forces();
+}
 
-  for (size_t i = 0; i < n; ++i) {
+void ReactiveController::sum_forces() {
+  for (size_t i = 0; i < forces_.total.size(); ++i) {
     forces_.total[i] =
         forces_.attractor[i] + forces_.joint_limits[i] + forces_.constraints[i] + forces_.fields[i];
   }
@@ -304,9 +307,13 @@ void ReactiveController::integrate_fields_implicitly(double dt) {
   // (docs/design-notes.md, "Contact"). So the springs' stiffness K and damping D are
   // taken at the end of the step instead, linearised along each spring's direction u:
   //   (M + dt D + dt^2 K) v' = M v_explicit,  D and K sums of  w u u^T,
-  // which is stable for any stiffness and has the same equilibria (v' = 0 where the
-  // forces balance). Without contacts nothing changes.
+  // which, for the controller's own linearised model, is stable for any stiffness and
+  // has the same equilibria (v' = 0 where the forces balance). The robot's lag behind
+  // its commands is not in that model. Adds the response to forces_.fields.
   const size_t n = v_.size();
+  for (size_t i = 0; i < n; ++i) {
+    v_next_[i] = v_[i] + dt * (-config_.damping * v_[i] + forces_.total[i]) / config_.mass;
+  }
   matrix_.assign(n * n, 0.0);
   for (size_t i = 0; i < n; ++i) matrix_[i * n + i] = 1.0;
   for (const auto& spring : *springs_) {
@@ -340,13 +347,12 @@ void ReactiveController::integrate_fields_implicitly(double dt) {
     for (size_t k = i + 1; k < n; ++k) x[i] -= matrix_[k * n + i] * x[k];
     x[i] /= matrix_[i * n + i];
   }
-  // What the springs' response did is part of the fields' force, so the terms still add
-  // up to M a + C v.
-  for (size_t i = 0; i < n; ++i) {
-    const double response = config_.mass * (x[i] - explicit_v[i]) / dt;
-    forces_.fields[i] += response;
-    forces_.total[i] += response;
-  }
+  // What the springs' response does is part of the fields' force, so the terms still
+  // add up to M a + C v. It is not faded off the limits and rules as the springs' own
+  // push is (keep_fields_off_hard_limits): it only resists motion along u, never drives
+  // it, and fading it too let bodies be pressed through the field into the rules (162
+  // rule and 35 joint-limit violations in check-safety's table scene, seed 7).
+  for (size_t i = 0; i < n; ++i) forces_.fields[i] += config_.mass * (x[i] - explicit_v[i]) / dt;
 }
 
 std::vector<ActionOutcome> ReactiveController::tick() {
@@ -354,13 +360,13 @@ std::vector<ActionOutcome> ReactiveController::tick() {
   robot_.read_encoders(q_);
   compute_forces();
   const size_t n = q_.size();
-  for (size_t i = 0; i < n; ++i) {
-    v_next_[i] = v_[i] + dt * (-config_.damping * v_[i] + forces_.total[i]) / config_.mass;
+  if (!springs_->empty()) {
+    integrate_fields_implicitly(dt);
+    sum_forces();
   }
-  if (!springs_->empty()) integrate_fields_implicitly(dt);
   for (size_t i = 0; i < n; ++i) {
-    a_[i] = (v_next_[i] - v_[i]) / dt;
-    v_[i] = std::clamp(v_next_[i], -config_.max_velocity_deg_s, config_.max_velocity_deg_s);
+    a_[i] = (-config_.damping * v_[i] + forces_.total[i]) / config_.mass;
+    v_[i] = std::clamp(v_[i] + a_[i] * dt, -config_.max_velocity_deg_s, config_.max_velocity_deg_s);
     robot_.command_velocity(static_cast<int>(i), v_[i]);
   }
 

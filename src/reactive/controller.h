@@ -135,9 +135,10 @@ class ReactiveController {
   };
   RuleMargin rule_margin(const Rule& rule, std::span<const double> q) const;
   void compute_forces();
+  void sum_forces();  // forces_.total from the terms
   void keep_fields_off_hard_limits();
-  // Replaces v_next_ (the explicit step's velocities) with the step that takes the field
-  // springs' stiffness and damping at its end.
+  // Adds to forces_.fields the springs' response when their stiffness and damping are
+  // taken at the end of the step (implicitly) rather than at its start.
   void integrate_fields_implicitly(double dt);
 
   robot::Robot& robot_;

@@ -64,6 +64,7 @@ void GeometricModel::set_positions(std::span<const double> q_deg) {
   mj_collision(model_, data_);
 
   contacts_.clear();
+  listed_distance_.clear();
   for (int i = 0; i < data_->ncon; ++i) {
     const mjContact& c = data_->contact[i];
     // An envelope reaching into another body (robot or obstacle), as in the original
@@ -89,11 +90,20 @@ void GeometricModel::set_positions(std::span<const double> q_deg) {
       return (other.body1 == contact.body1 && other.body2 == contact.body2) ||
              (other.body1 == contact.body2 && other.body2 == contact.body1);
     };
+    // The corrected distance of a box face is its deepest corner's for every corner
+    // (robot/contact_distance.h), so equal distances are ranked by MuJoCo's own, which
+    // keeps the corners' order: the field acts at the corner that is deepest.
     const auto known = std::find_if(contacts_.begin(), contacts_.end(), same_pair);
     if (known == contacts_.end()) {
       contacts_.push_back(contact);
-    } else if (contact.overlap_m > known->overlap_m) {
+      listed_distance_.push_back(c.dist);
+      continue;
+    }
+    double& known_listed = listed_distance_[static_cast<size_t>(known - contacts_.begin())];
+    if (contact.overlap_m > known->overlap_m ||
+        (contact.overlap_m == known->overlap_m && c.dist < known_listed)) {
       *known = contact;
+      known_listed = c.dist;
     }
   }
 }
@@ -133,9 +143,15 @@ const std::vector<GeometricModel::FieldSpring>& GeometricModel::field_springs(
     const double e = envelope_margin_m_, b = barrier_m;
     const double d = std::max(c.distance_m, -0.5 * b);
     spring.force = force_at_contact * (b / e) * (e - d) / (d + b);
-    // One degree along u opens the gap by norm * pi / 180 metres.
-    spring.stiffness =
-        force_at_contact * (b / e) * (e + b) / ((d + b) * (d + b)) * norm * kRadPerDeg;
+    // -df/dd, and one degree along u opens the gap by norm * pi / 180 metres. Zero where
+    // the force stops rising.
+    spring.stiffness = c.distance_m < -0.5 * b ? 0.0
+                                               : force_at_contact * (b / e) * (e + b) /
+                                                     ((d + b) * (d + b)) * norm * kRadPerDeg;
+    // Shared among the fields, so that several along one direction damp it no more than
+    // one does. The implicit step would carry more, but measured on the table scene the
+    // undivided damping let bodies in deeper (0.51 and 0.61 mm against 0.30 and 0.40 on
+    // check-safety's seeds 1 and 2), within the noise of a maximum but not better.
     spring.damping = damping / static_cast<double>(contacts_.size());
     springs_.push_back(std::move(spring));
   }

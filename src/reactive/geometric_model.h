@@ -52,18 +52,19 @@ class GeometricModel {
   // The envelope overlaps at the current configuration.
   const std::vector<FieldContact>& field_contacts() const { return contacts_; }
 
-  // The collision fields at the current configuration, one spring per envelope overlap:
-  // it pushes the two bodies apart along the unit joint-space direction u of
-  // (J2 - J1)^T n (J in m/rad, n the contact normal), with force
-  // force_at_contact * o / e (o the overlap, e the envelope: force_at_contact where the
-  // bodies touch). `stiffness` is how fast that force grows per degree moved against u,
-  // and `damping` (force per deg/s along u) is `damping` shared among the springs, so
-  // that many contacts along one direction do not add up to more. The controller applies
-  // them (ReactiveController::tick); sets each contact's joint_mask.
+  // The collision fields at the current configuration, one spring per pair of bodies
+  // (field_contacts()): it pushes the two bodies apart along the unit joint-space
+  // direction u of (J2 - J1)^T n (J in m/rad, n the contact normal) with force
+  //     f(d) = force_at_contact * (b / e) * (e - d) / (d + b)
+  // for the gap d (e the envelope, b = barrier_m): 0 at the envelope's edge,
+  // force_at_contact where the bodies touch, held constant past d = -b/2. `stiffness` is
+  // -df/dd per degree moved along u, and `damping` (force per deg/s along u) is
+  // `damping` shared among the fields. The controller applies them
+  // (ReactiveController::tick); sets each contact's joint_mask.
   struct FieldSpring {
     std::vector<double> direction;  // unit, one entry per joint
     double force = 0.0;             // along direction, joint-space force units
-    double stiffness = 0.0;         // force per degree, >= 0
+    double stiffness = 0.0;         // force per degree against u, >= 0
     double damping = 0.0;           // force per deg/s, >= 0
   };
   const std::vector<FieldSpring>& field_springs(double force_at_contact, double barrier_m,
@@ -84,6 +85,7 @@ class GeometricModel {
   std::vector<int> dof_to_joint_;  // robot joint index of each model dof, -1 if none
   std::vector<char> robot_geom_;   // whether a geom belongs to a body that moves
   std::vector<FieldContact> contacts_;
+  std::vector<double> listed_distance_;  // MuJoCo's own distance of each of contacts_
   std::vector<FieldSpring> springs_;
   std::vector<double> jacobian1_, jacobian2_;
 };

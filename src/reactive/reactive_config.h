@@ -86,15 +86,15 @@ struct ReactiveConfig {
   // let a hand pressed by a leaning torso 2.5 mm into the table.
   double field_max_force = 6000.0;
   // b, metres: how the field rises across the envelope. 5 mm, a quarter of the envelope,
-  // keeps its outer half softer than the linear ramp (1000 against 1500 at mid-envelope)
-  // and makes it 4 times steeper where the bodies touch. Measured against 1e9 (linear),
+  // keeps its outer half softer than the old linear ramp to 3000 (1000 against 1500 at
+  // mid-envelope); where the bodies touch its slope F (e + b) / (e b) is 5 times that of a
+  // linear ramp to the same F, 10 times the old one's. Measured against 1e9 (linear),
   // 10 mm and 2.5 mm in docs/design-notes.md, "Contact".
   double field_barrier_m = 0.005;
-  // Damping along each active field's direction (force per deg/s), shared among the
-  // fields: an envelope is a stiff spring (a few degrees deep), and without it a part
-  // pressed onto the table by another part's motion keeps bouncing. The controller
-  // integrates it, and the fields' stiffness, implicitly (controller.cc), so that
-  // neither can make the 50 Hz loop oscillate.
+  // Damping along each active field's direction (force per deg/s): an envelope is a stiff
+  // spring (a few degrees deep), and without it a part pressed onto the table by another
+  // part's motion keeps bouncing. Shared among the fields acting at once. The controller
+  // integrates it, and the fields' stiffness, implicitly (controller.cc).
   double field_damping = 50.0;
 
   // Actions end when every joint of the part is slower than `settle_velocity_deg_s`

@@ -56,6 +56,9 @@ refuses "does not exist" check-safety --attractors 3 --trace "$TMP/missing/trace
 refuses "directory" check-safety --attractors 3 --trace "$TMP"
 refuses "trace-of" check-safety --attractors 3 --trace "$TMP/t.csv" --trace-of worst
 refuses "beyond --attractors" check-safety --attractors 3 --trace "$TMP/t.csv" --trace-of 4
+refuses "trace" check-safety --attractors 3 --trace-of 2
+echo '{ "blocked_distance_deg": -1 }' >"$TMP/blocked.json"
+refuses "blocked_distance_deg" check-safety --attractors 3 --reactive-config "$TMP/blocked.json"
 [ -e "$TMP/t.csv" ] && { echo "FAIL: a refused --trace wrote its file"; failures=$((failures + 1)); }
 mkdir -p "$TMP/robots/icub"
 cp "$(dirname "$0")/../../robots/icub/robot.yaml" "$TMP/robots/icub/"

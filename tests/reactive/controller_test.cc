@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "common/state_buffer.h"
+#include "reactive/geometric_model.h"
 #include "robot/sim_robot.h"
 
 namespace curious::reactive {
@@ -273,6 +275,62 @@ TEST(ReactiveController, ARestoredCheckpointContinuesBitForBit) {
   EXPECT_EQ(restored.duration_s, expected.duration_s);
   EXPECT_EQ(restored.started_s, expected.started_s);
   EXPECT_EQ(robot2.time_s(), robot.time_s());
+}
+
+TEST(ReactiveController, ABlockedEndingSurvivesItsCheckpoint) {
+  // Checkpoints name endings by number; blocked is the newest, 2. Saved after an action
+  // ended blocked, restored, and saved again: the same bytes.
+  robot::SimRobot robot(arm_config());
+  ReactiveController controller(robot, reactive_config());
+  const double beyond[] = {200.0};
+  ASSERT_EQ(controller.run_action(controller.part_index("lower"), beyond).end, ActionEnd::kBlocked);
+  common::StateWriter first;
+  controller.save_state(first);
+
+  robot::SimRobot robot2(arm_config());
+  ReactiveController controller2(robot2, reactive_config());
+  common::StateReader in(first.data());
+  controller2.restore_state(in);
+  common::StateWriter second;
+  controller2.save_state(second);
+  EXPECT_EQ(second.data(), first.data());
+}
+
+// The field's law on the two-link arm and its wall, from the geometric model alone:
+// f(d) = F (b/e)(e - d)/(d + b), and the stiffness the controller integrates is its slope
+// per degree along the field's direction.
+TEST(GeometricModelFields, TheBarrierLawAndItsStiffness) {
+  GeometricModel model(robot::MjcfSource{kData + "two_link_arm.xml", ""}, {"shoulder", "elbow"},
+                       0.02);
+  const double F = 6000.0, b = 0.005, e = 0.02;
+  // Find a pose with the arm inside the wall's envelope, short of touching it.
+  std::vector<double> q = {0.0, 0.0};
+  while (q[1] > -120.0) {
+    model.set_positions(q);
+    const auto& contacts = model.field_contacts();
+    if (contacts.size() == 1 && contacts[0].distance_m > 0.002 && contacts[0].distance_m < 0.012)
+      break;
+    q[1] -= 0.1;
+  }
+  ASSERT_EQ(model.field_contacts().size(), 1u) << "one field per pair of bodies";
+  const double d = model.field_contacts()[0].distance_m;
+  ASSERT_GT(d, 0.0);
+  const auto springs = model.field_springs(F, b, 50.0);
+  ASSERT_EQ(springs.size(), 1u);
+  EXPECT_NEAR(springs[0].force, F * (b / e) * (e - d) / (d + b), 1e-9);
+  EXPECT_EQ(springs[0].damping, 50.0) << "one field has all of the damping";
+  // Move a small step along u (degrees): the force must fall by stiffness times it.
+  const double step = 1e-3;
+  std::vector<double> moved = q;
+  for (size_t j = 0; j < q.size(); ++j) moved[j] += step * springs[0].direction[j];
+  model.set_positions(moved);
+  const double moved_force = model.field_springs(F, b, 50.0)[0].force;
+  EXPECT_NEAR((springs[0].force - moved_force) / step, springs[0].stiffness,
+              1e-3 * springs[0].stiffness);
+  // At the envelope's edge it is zero, and the linear law is its b -> infinity limit.
+  model.set_positions(q);
+  const auto linear = model.field_springs(3000.0, 1e9, 0.0);
+  EXPECT_NEAR(linear[0].force, 3000.0 * (e - d) / e, 1e-3);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "robot/mjcf.h"
 
@@ -67,6 +68,20 @@ TEST(ContactDistance, ABoxCornerOverABoxIsTheTrueGapWhereMujocoHalvesIt) {
     // The reason for the function: MuJoCo's own figure is half (if a later MuJoCo fixes
     // this, the correction is a no-op and this line says so).
     EXPECT_NEAR(listed, gap / 2, 1e-4) << "MuJoCo's box-box distance at gap " << gap;
+  }
+}
+
+TEST(ContactDistance, DoesNotDependOnWhichBoxIsListedFirst) {
+  Scene scene(
+      "<geom type='box' size='0.0325 0.0345 0.011' euler='5 3 0' margin='0.02' "
+      "gap='0.02'/>");
+  scene.place(0.007, lowest_corner_below_origin(scene));
+  ASSERT_GT(scene.data->ncon, 0);
+  for (int i = 0; i < scene.data->ncon; ++i) {
+    mjContact swapped = scene.data->contact[i];
+    std::swap(swapped.geom1, swapped.geom2);
+    for (int k = 0; k < 3; ++k) swapped.frame[k] = -swapped.frame[k];  // still from geom1
+    EXPECT_NEAR(contact_distance(scene.model.get(), scene.data, swapped), 0.007, 1e-6);
   }
 }
 
