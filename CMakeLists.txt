@@ -40,6 +40,7 @@ add_subdirectory(src/experiments)
 add_subdirectory(src/spec)
 add_subdirectory(src/evaluation)
 add_subdirectory(src/render)
+add_subdirectory(src/viewer)
 add_subdirectory(src/cli)
 add_subdirectory(src/python)
 

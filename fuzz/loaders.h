@@ -137,7 +137,7 @@ inline void load(Loader loader, std::string_view bytes, const std::filesystem::p
         database.transitions(agent);
         database.reward_snapshots(agent);
       }
-      database.poses();
+      database.trajectory();
       database.checkpoint();
       database.last_commit_unix_s();
       return;

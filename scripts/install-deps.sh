@@ -17,6 +17,9 @@ packages=(
   pybind11-dev python3-pybind11 python3-dev  # the Python package (docs/python.md)
   python3-pytest  # its tests, under /usr/bin/python3
   clang libfuzzer-14-dev  # scripts/fuzz.sh: the loaders' fuzz harnesses (fuzz/), not the normal build
+  libglfw3-dev  # the live viewer (--view)
+  xvfb xauth  # a display for the viewer's test
+  ffmpeg  # curious render --video encodes through a pipe; ffprobe checks it in the tests
 )
 
 missing=()

@@ -8,12 +8,16 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
+#include "cli/run_replay.h"
 #include "common/json_file.h"
 #include "evaluation/plan_trials.h"
 #include "evaluation/safety_check.h"
@@ -28,9 +32,11 @@
 #include "experiments/run_database.h"
 #include "experiments/world.h"
 #include "render/render_run.h"
+#include "render/video.h"
 #include "spec/experiment_spec.h"
 #include "spec/robot_description.h"
 #include "spec/spec_run.h"
+#include "viewer/viewer.h"
 
 namespace {
 
@@ -130,20 +136,45 @@ void add_world_options(CLI::App* command, WorldArgs& args, const char* what) {
 struct DemoArgs {
   WorldArgs world;
   bool real_time = false;
+  bool view = false;
 };
 
 CLI::App* add_demo(CLI::App& app, DemoArgs& args) {
   auto* demo = app.add_subcommand("demo", "move each body part through part of its range");
   add_world_options(demo, args.world, "a spec file: its robot and scene");
   demo->add_flag("--real-time", args.real_time, "pace simulated time with the wall clock");
+  demo->add_flag("--view", args.view,
+                 "watch it in a window (a display is needed; with --real-time as fast as life)");
   return demo;
 }
 
+std::vector<std::pair<std::string, std::string>> touching(
+    const reactive::ReactiveController& controller);
+std::unique_ptr<viewer::Viewer> open_viewer(const experiments::Rig& rig, const std::string& title);
+
 int run_demo_command(const DemoArgs& args, const Common& common) {
+  if (args.view) viewer::require_display();
   const auto world = world_spec(args.world.spec, args.world.scene, common.robots_dir).world;
   auto rig = experiments::make_rig(
       world, 1, args.real_time ? robot::Pacing::kRealTime : robot::Pacing::kAsFastAsPossible);
-  return experiments::run_demo(rig, std::cout) == 0 ? 0 : 1;
+  if (!args.view) return experiments::run_demo(rig, std::cout) == 0 ? 0 : 1;
+  const auto window = open_viewer(rig, "demo");
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+  const int timeouts = experiments::run_demo(
+      rig, std::cout,
+      [&](const reactive::ReactiveController& controller, const experiments::DemoMove& move) {
+        viewer::FrameInfo info;
+        info.ghosts.push_back(
+            {controller.part_joints(controller.part_index(move.part)), move.attractor_deg});
+        std::ostringstream time;
+        time << std::fixed << std::setprecision(1) << controller.robot().time_s() << " s";
+        info.labels = "robot time\n" + move.part;
+        info.values = time.str() + "\n" + move.what;
+        return window->update(controller.positions_deg(), touching(controller), info) && !g_stop;
+      });
+  if (g_stop || window->closed()) return 130;
+  return timeouts == 0 ? 0 : 1;
 }
 
 struct BenchArgs {
@@ -246,6 +277,7 @@ struct ExploreArgs {
   std::string k;                // actions per state of every agent: a number, 2n or 2^n
   std::string solver = "full";  // the curious explorer's value iteration
   std::string resume;           // a run directory to continue
+  bool view = false;            // the live viewer
   CLI::App* command = nullptr;  // to ask which flags were given
 };
 
@@ -302,6 +334,8 @@ CLI::App* add_explore(CLI::App& app, ExploreArgs& args) {
                    "configuration per line)")
       ->check(CLI::ExistingFile);
   explore->add_flag("--no-progress", args.no_progress, "no progress bar even on a terminal");
+  explore->add_flag("--view", args.view,
+                    "watch it in a window (a display is needed); closing it stops the run");
   explore->add_flag("--until-covered", args.until_covered,
                     "stop once every state-action was tried (--transitions is then a cap)");
   explore
@@ -447,7 +481,32 @@ struct TemporaryDirectory {
   }
 };
 
+// The pairs of bodies whose envelopes overlap now, by name.
+std::vector<std::pair<std::string, std::string>> touching(
+    const reactive::ReactiveController& controller) {
+  std::vector<std::pair<std::string, std::string>> pairs;
+  const auto& geometry = controller.geometric_model();
+  for (const auto& contact : geometry.field_contacts()) {
+    pairs.emplace_back(geometry.body_name(contact.body1), geometry.body_name(contact.body2));
+  }
+  return pairs;
+}
+
+std::vector<std::string> joint_names(const robot::Robot& robot) {
+  std::vector<std::string> names;
+  for (const auto& joint : robot.joints()) names.push_back(joint.name);
+  return names;
+}
+
+std::unique_ptr<viewer::Viewer> open_viewer(const experiments::Rig& rig, const std::string& title) {
+  return std::make_unique<viewer::Viewer>(experiments::world_model(rig.world),
+                                          joint_names(*rig.robot), rig.world.robot.camera,
+                                          "curious: " + title);
+}
+
 int run_explore_command(const ExploreArgs& args, const Common& common) {
+  // Before anything runs: no spec read, no directory touched.
+  if (args.view) viewer::require_display();
   const bool resume = !args.resume.empty();
   if (!resume && args.out_dir.empty()) {
     throw std::invalid_argument("--out DIR is required (or --resume DIR to continue a run)");
@@ -471,6 +530,33 @@ int run_explore_command(const ExploreArgs& args, const Common& common) {
     options.overwrite = false;
   }
   const auto events = spec::event_observer(spec, rig);
+  std::unique_ptr<viewer::Viewer> window;
+  if (args.view) {
+    window = open_viewer(rig, spec.name);
+    options.watch = [&](const reactive::ReactiveController& controller,
+                        const std::vector<experiments::AgentProgress>& agents) {
+      viewer::FrameInfo info;
+      std::vector<render::AgentCaption> captions;
+      for (const auto& agent : agents) {
+        if (agent.under_way) {
+          info.ghosts.push_back({controller.part_joints(agent.part), agent.attractor_deg});
+        }
+        captions.push_back({.agent = agent.name,
+                            .started = agent.transitions > 0 || agent.under_way,
+                            .n = agent.transitions + (agent.under_way ? 1 : 0),
+                            .state = agent.state,
+                            .goal = agent.goal,
+                            .under_way = agent.under_way,
+                            .last_ending = agent.last_ending,
+                            .state_actions_tried = agent.state_actions_tried,
+                            .state_actions_total = agent.state_actions_total});
+      }
+      std::tie(info.labels, info.values) =
+          render::caption_text(controller.robot().time_s(), captions);
+      // Closing the window is Ctrl-C: the loop stops at the next tick and writes the run.
+      if (!window->update(controller.positions_deg(), touching(controller), info)) g_stop = true;
+    };
+  }
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
   const auto result = experiments::run_exploration(rig, spec.agents, options, events.get());
@@ -598,33 +684,84 @@ int run_export_command(const ExportArgs& args, const Common& common) {
 struct RenderArgs {
   std::string run;
   std::string out_dir;
+  std::string video;
+  render::VideoOptions video_options;
+  double from_s = 0.0, to_s = 0.0, speed = 0.0;
+  CLI::App* command = nullptr;
 };
 
 CLI::App* add_render(CLI::App& app, RenderArgs& args) {
-  auto* render = app.add_subcommand("render", "pictures of a run: snapshots and a pose composite");
+  auto* render = app.add_subcommand(
+      "render", "pictures of a run (snapshots and a pose composite), or a video of it");
   render->add_option("run", args.run, "run directory")->required();
   render->add_option("--out", args.out_dir, "figure directory (default: RUN/figures)");
+  auto* video =
+      render->add_option("--video", args.video,
+                         "write an MP4 of the run replayed from its trajectory instead (ffmpeg)");
+  render->add_option("--from", args.from_s, "video: robot time to start at, s (default: the start)")
+      ->needs(video);
+  render->add_option("--to", args.to_s, "video: robot time to end at, s (default: the end)")
+      ->needs(video);
+  render
+      ->add_option("--speed", args.speed,
+                   "video: robot seconds per second of video (default: the whole span in at "
+                   "most a minute, never slower than real time)")
+      ->needs(video);
+  render->add_option("--fps", args.video_options.fps, "video: frames per second (default 30)")
+      ->needs(video);
+  render->add_option("--width", args.video_options.width, "video: width in pixels, even")
+      ->needs(video);
+  render->add_option("--height", args.video_options.height, "video: height in pixels, even")
+      ->needs(video);
+  args.command = render;
   return render;
 }
 
-// render: the run's world from its spec, its robot's camera.
-int run_render_command(const RenderArgs& args, const Common& common) {
-  const auto world = spec::load_run_spec(args.run, common.robots_dir).world;
-  // A run in progress: its poses so far, from a view of its database.
-  std::unique_ptr<TemporaryDirectory> view;
-  std::string run_dir = args.run, out_dir = args.out_dir;
-  if (in_progress(args.run)) {
-    view = std::make_unique<TemporaryDirectory>();
-    write_run_view(args.run, view->path, common);
-    run_dir = view->path;
-    if (out_dir.empty()) out_dir = args.run + "/figures";
-  }
-  std::optional<render::Camera> camera;
+std::optional<render::Camera> robot_camera(const experiments::WorldSpec& world) {
   if (const auto& view = world.robot.camera) {
-    camera =
-        render::Camera{view->lookat_m, view->distance_m, view->azimuth_deg, view->elevation_deg};
+    return render::Camera{view->lookat_m, view->distance_m, view->azimuth_deg, view->elevation_deg};
   }
-  return render::render_run(run_dir, out_dir, experiments::world_model(world), camera, std::cout);
+  return std::nullopt;
+}
+
+// render --video: every input checked (the path, the times against the trajectory, the
+// speed) before the renderer and ffmpeg start.
+int run_render_video(const RenderArgs& args, const spec::ExperimentSpec& spec) {
+  render::check_video_path(args.video);
+  const cli::RunReplay replay = cli::read_run_replay(args.run, spec);
+  render::VideoOptions options = args.video_options;
+  if (args.command->count("--from")) options.from_s = args.from_s;
+  if (args.command->count("--to")) options.to_s = args.to_s;
+  if (args.command->count("--speed")) options.speed = args.speed;
+  const render::VideoPlan plan = render::plan_video(replay.trajectory, options);
+  const auto model = experiments::world_model(spec.world);
+  render::Renderer renderer(model, options.width, options.height, 1);
+  const render::Camera camera = robot_camera(spec.world).value_or(renderer.framing());
+  std::cout << "video of robot time " << plan.from_s << " s to " << plan.to_s << " s at "
+            << plan.speed << "x: " << plan.frames << " frames, " << plan.video_s() << " s at "
+            << plan.fps << " fps\n"
+            << std::flush;
+  render::write_video(renderer, replay.trajectory, render::Captions(replay.transitions), camera,
+                      plan, args.video, std::cout);
+  std::cout << args.video << "\n";
+  return 0;
+}
+
+// render: the run's world from its spec, its robot's camera; the trajectory from its run
+// database (a run in progress too: readers never disturb the writer).
+int run_render_command(const RenderArgs& args, const Common& common) {
+  const auto spec = spec::load_run_spec(args.run, common.robots_dir);
+  if (!args.video.empty()) return run_render_video(args, spec);
+  const auto& world = spec.world;
+  const std::optional<render::Camera> camera = robot_camera(world);
+  if (!experiments::RunDatabase::exists(args.run)) {
+    return render::render_run(args.run, args.out_dir, experiments::world_model(world), camera,
+                              std::cout);
+  }
+  const cli::RunReplay replay = cli::read_run_replay(args.run, spec);
+  return render::render_trajectory(replay.trajectory,
+                                   args.out_dir.empty() ? args.run + "/figures" : args.out_dir,
+                                   experiments::world_model(world), camera, std::cout);
 }
 
 struct PlanArgs {

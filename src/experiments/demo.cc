@@ -1,6 +1,7 @@
 #include "experiments/demo.h"
 
 #include <iomanip>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,7 +30,7 @@ std::vector<DemoMove> default_moves(const reactive::ReactiveController& controll
 
 }  // namespace
 
-int run_demo(Rig& rig, std::ostream& out) {
+int run_demo(Rig& rig, std::ostream& out, const DemoWatcher& watch) {
   reactive::ReactiveController& controller = *rig.controller;
   const std::vector<DemoMove> moves =
       rig.world.robot.demo_moves.empty() ? default_moves(controller) : rig.world.robot.demo_moves;
@@ -37,7 +38,23 @@ int run_demo(Rig& rig, std::ostream& out) {
   out << std::fixed << std::setprecision(1);
   for (const DemoMove& move : moves) {
     const int part = controller.part_index(move.part);
-    const auto outcome = controller.run_action(part, move.attractor_deg);
+    std::optional<reactive::ActionOutcome> ended;
+    if (!watch) {
+      ended = controller.run_action(part, move.attractor_deg);
+    } else {
+      // run_action's loop, with the watcher told after every tick.
+      controller.start_action(part, move.attractor_deg);
+      while (!ended) {
+        for (reactive::ActionOutcome& outcome : controller.tick()) {
+          if (outcome.part == part) ended = std::move(outcome);
+        }
+        if (!watch(controller, move)) {
+          out << "interrupted during " << move.part << ": " << move.what << "\n";
+          return timeouts;
+        }
+      }
+    }
+    const reactive::ActionOutcome& outcome = *ended;
     if (outcome.end == reactive::ActionEnd::kTimedOut) ++timeouts;
     out << move.part << ": " << move.what << " -> "
         << (outcome.end == reactive::ActionEnd::kSettled ? "settled" : "timed out") << " after "

@@ -40,6 +40,7 @@ struct AgentRun {
   std::optional<int> first_full_coverage;
   // Robot time since the run's start at which the agent made its last transition.
   std::optional<double> finished_s;
+  std::string last_ending;  // of its last transition, for a watcher
   nlohmann::json coverage = nlohmann::json::array();
   std::string suffix;  // "_<agent>" with several agents
 
@@ -92,12 +93,14 @@ RewardSnapshot reward_snapshot(const AgentRun& run) {
   return {run.agent->name(), run.transitions, {rewards.begin(), rewards.end()}};
 }
 
-// The robot's pose once per interval of robot time, for pictures of the run (Figure 8),
-// kept until the next commit takes them.
+// The trajectory: every joint once per interval of robot time, so that a run can be
+// replayed as motion (videos, the Figure-8 composite), kept until the next commit takes
+// them, in the same transaction as the transitions. The next sample's time is in the
+// checkpoint: a resumed run samples at the same ticks as an uninterrupted one.
 class PoseRecorder {
  public:
-  PoseRecorder(const reactive::ReactiveController& controller, double interval_s)
-      : controller_(controller), interval_s_(interval_s), next_s_(controller.robot().time_s()) {}
+  PoseRecorder(const reactive::ReactiveController& controller, double rate_hz)
+      : controller_(controller), interval_s_(1.0 / rate_hz), next_s_(controller.robot().time_s()) {}
 
   void record() {
     const double now = controller_.robot().time_s();
@@ -125,6 +128,7 @@ double apply_transition(AgentRun& run, int state, int action, int goal, int next
   explorer.observe(state, action, next_state);
   ++run.transitions;
   settled ? ++run.settled : ++run.timeouts;
+  run.last_ending = settled ? "settled" : "timeout";
   if (next_state != goal) ++run.deflected;
   if (explorer.model().tries(state, action) == 1) ++run.state_actions_tried;
   run.states_visited.insert(next_state);
@@ -184,20 +188,6 @@ std::string rewards_csv(const std::vector<RewardSnapshot>& snapshots) {
     for (size_t sa = 0; sa < snapshot.rewards.size(); ++sa) {
       out << snapshot.n << ',' << sa << ',' << snapshot.rewards[sa] << '\n';
     }
-  }
-  return out.str();
-}
-
-std::string poses_csv(const reactive::ReactiveController& controller,
-                      const std::vector<PoseRow>& poses) {
-  std::ostringstream out;
-  out << "robot_s";
-  for (const auto& spec : controller.robot().joints()) out << ',' << spec.name;
-  out << '\n' << std::fixed << std::setprecision(2);
-  for (const PoseRow& pose : poses) {
-    out << pose.robot_s;
-    for (double q : pose.q_deg) out << ',' << q;
-    out << '\n';
   }
   return out.str();
 }
@@ -413,6 +403,26 @@ void start_pending(reactive::ReactiveController& controller, std::vector<AgentRu
   }
 }
 
+void watch(const reactive::ReactiveController& controller, const std::vector<AgentRun>& runs,
+           const RunWatcher& watcher) {
+  std::vector<AgentProgress> agents;
+  agents.reserve(runs.size());
+  for (const AgentRun& run : runs) {
+    const agent::StateSpace& space = run.explorer->space();
+    agents.push_back({.name = run.agent->name(),
+                      .part = run.agent->part(),
+                      .transitions = run.transitions,
+                      .state = run.state,
+                      .goal = run.goal,
+                      .under_way = controller.action_running(run.agent->part()),
+                      .attractor_deg = run.agent->attractor_for(run.goal),
+                      .last_ending = run.last_ending,
+                      .state_actions_tried = run.state_actions_tried,
+                      .state_actions_total = space.num_state_actions()});
+  }
+  watcher(controller, agents);
+}
+
 // How the control loop ended.
 struct LoopEnd {
   int transitions = 0;  // of all agents, the resumed run's earlier ones included
@@ -446,6 +456,7 @@ LoopEnd run_loop(reactive::ReactiveController& controller, std::vector<AgentRun>
     const auto ended = controller.tick();
     poses.record();
     if (observer) observer->on_tick(controller);
+    if (options.watch) watch(controller, runs, options.watch);
     if (ended.empty()) continue;
     std::vector<TransitionRow> rows;
     std::vector<RewardSnapshot> snapshots;
@@ -580,11 +591,14 @@ ExplorationResult run_exploration(Rig& rig, const std::vector<AgentSpec>& specs,
                                   const ExplorationOptions& options, RunObserver* observer) {
   if (options.transitions <= 0) throw std::invalid_argument("--transitions must be positive");
   if (specs.empty()) throw std::invalid_argument("an exploration needs at least one agent");
+  if (!(options.trajectory_hz >= 0.01 && options.trajectory_hz <= 1000.0)) {
+    throw std::invalid_argument("trajectory_hz must be within [0.01, 1000]");
+  }
   reactive::ReactiveController& controller = *rig.controller;
   std::vector<AgentRun> runs = make_agent_runs(controller, specs, options);
   // Robot time is counted from the run's start: a new rig's, also when resuming.
   const double robot_start_s = controller.robot().time_s();
-  PoseRecorder poses(controller, options.pose_interval_s);
+  PoseRecorder poses(controller, options.trajectory_hz);
   int before = 0;
   const bool view = !options.view_of.empty();
   RunDatabase database = [&] {
@@ -626,7 +640,6 @@ ExplorationResult run_exploration(Rig& rig, const std::vector<AgentSpec>& specs,
     if (observer) observer->add_to_summary(static_cast<int>(i), section);
     agents[runs[i].agent->name()] = section;
   }
-  write_file_atomically(options.out_dir + "/poses.csv", poses_csv(controller, database.poses()));
   const nlohmann::json summary = run_summary(rig, specs, runs, agents, options, end, wall_seconds(),
                                              controller.robot().time_s() - robot_start_s);
   write_file_atomically(options.out_dir + "/summary.json", summary.dump(1) + "\n");

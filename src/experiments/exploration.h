@@ -10,8 +10,8 @@
 //   rewards.csv       transition,sa,reward: the intrinsic reward of every state-action at
 //                     snapshots 0, 250, 500, 1000, 2000, 3000, ... of that agent's transitions
 //   model.json        the learned model (docs/model-format.md)
-// and summary.json (see docs/run-format.md), options.extra_files (spec.yaml), and poses.csv:
-// robot_s and every joint's encoder reading (degrees), once per second of robot time.
+// and summary.json (see docs/run-format.md) and options.extra_files (spec.yaml). The
+// trajectory (every joint at trajectory_hz of robot time) stays in the database only.
 #pragma once
 
 #include <atomic>
@@ -98,6 +98,22 @@ std::uint64_t explorer_seed_for_run(std::uint64_t seed, int agent);
 using ExplorerFactory = std::function<std::unique_ptr<agent::Explorer>(
     const agent::StateSpace& space, std::uint64_t seed, int agent)>;
 
+// What a watcher of a run (the live viewer) is told of one agent after every tick.
+struct AgentProgress {
+  std::string name;
+  int part = -1;  // the reactive controller's part
+  int transitions = 0;
+  int state = 0, goal = 0;            // of the transition under way, or the last one
+  bool under_way = false;             // a transition is under way
+  std::vector<double> attractor_deg;  // its goal's attractor, the part's joints' order
+  std::string last_ending;            // "settled", "timeout", "" before the first
+  int state_actions_tried = 0, state_actions_total = 0;
+};
+// Called after every control tick with every agent's progress. It holds nothing of the run
+// (nothing of it is in the checkpoint) and changes nothing in it.
+using RunWatcher = std::function<void(const reactive::ReactiveController& controller,
+                                      const std::vector<AgentProgress>& agents)>;
+
 struct ExplorationOptions {
   std::string experiment;  // written into summary.json
   // The built-in explorer of every agent, unless make_explorer is set; summary.json and the
@@ -114,10 +130,13 @@ struct ExplorationOptions {
   // An agent stops once it has tried each of its state-actions (then `transitions` is a
   // cap): how the paper's comparison of explorers measures coverage time.
   bool until_covered = false;
-  double pose_interval_s = 1.0;  // robot time between rows of poses.csv
+  // Samples of every joint per second of robot time in the run database's trajectory (at
+  // most one per control tick), so that a run can be replayed as motion.
+  double trajectory_hz = 10.0;
   // Set from outside (a signal handler) to stop after the transitions under way; the
   // run is then written out with "interrupted": true.
   const std::atomic<bool>* stop = nullptr;
+  RunWatcher watch = {};
   // Files written into the run directory with the others (name, contents): the filled
   // spec the run was made from, say.
   std::vector<std::pair<std::string, std::string>> extra_files = {};

@@ -15,6 +15,7 @@
 #include <cstring>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <string_view>
 #include <unordered_map>
 
 #include "common/json_file.h"
@@ -27,7 +28,8 @@ namespace {
 // 'CURI' in PRAGMA application_id: what tells our files from other SQLite databases.
 constexpr int kApplicationId = 0x43555249;
 
-// Schema version 1. Vectors of doubles (joint angles, reward snapshots) are BLOBs of
+// Schema version 2 (1 had a table `poses`, once a second, where 2 has `trajectory`, at the
+// spec's trajectory_hz). Vectors of doubles (joint angles, reward snapshots) are BLOBs of
 // little-endian IEEE-754 doubles, 8 bytes each, rather than JSON text: they round-trip
 // bit for bit (a resumed run must give identical rows, and NaN, infinities and -0 survive),
 // cost no formatting or parsing on the commit path, and a reward snapshot of 1296 values
@@ -63,7 +65,7 @@ CREATE TABLE rewards (
   rewards BLOB NOT NULL,
   PRIMARY KEY (agent, n)
 );
-CREATE TABLE poses (
+CREATE TABLE trajectory (
   robot_s REAL NOT NULL,
   q_deg   BLOB NOT NULL
 );
@@ -78,8 +80,13 @@ CREATE TABLE progress (
 );
 )sql";
 
-constexpr const char* kTables[] = {"meta",  "transitions", "rewards",
-                                   "poses", "checkpoints", "progress"};
+constexpr const char* kTables[] = {"meta",       "transitions", "rewards",
+                                   "trajectory", "checkpoints", "progress"};
+// Version 1 is still read, its once-a-second poses as the trajectory; it is not continued,
+// since a resumed run would mix two rates in one table.
+constexpr int kOldestReadableVersion = 1;
+
+const char* trajectory_table(int version) { return version == 1 ? "poses" : "trajectory"; }
 
 std::string encode_doubles(const std::vector<double>& values) {
   std::string bytes(values.size() * 8, '\0');
@@ -154,6 +161,7 @@ struct RunDatabase::Impl {
   sqlite3* db = nullptr;
   int lock_fd = -1;
   bool read_only = false;
+  int version = RunDatabase::kSchemaVersion;
   bool committing = false;      // within commit(): disk errors are reported as such
   std::size_t commit_rows = 0;  // the transitions of the commit, for its error message
   std::unordered_map<std::string, StatementPtr> statements;
@@ -240,14 +248,17 @@ struct RunDatabase::Impl {
                              std::to_string(version) + "; this build reads version " +
                              std::to_string(kSchemaVersion));
     }
-    if (version != kSchemaVersion) {
+    if (version < kOldestReadableVersion) {
       throw RunDatabaseError("run database '" + path +
                              "' is not a curious run database (schema version " +
                              std::to_string(version) + ")");
     }
+    this->version = version;
     sqlite3_stmt* s =
         statement("SELECT count(*) FROM sqlite_schema WHERE type = 'table' AND name = ?");
-    for (const char* table : kTables) {
+    for (const char* listed : kTables) {
+      const char* table =
+          std::string_view(listed) == "trajectory" ? trajectory_table(version) : listed;
       sqlite3_reset(s);
       sqlite3_bind_text(s, 1, table, -1, SQLITE_STATIC);
       const int rc = sqlite3_step(s);
@@ -453,7 +464,7 @@ struct RunDatabase::Impl {
   }
 
   void insert_poses(const std::vector<PoseRow>& poses) {
-    sqlite3_stmt* s = statement("INSERT INTO poses (robot_s, q_deg) VALUES (?, ?)");
+    sqlite3_stmt* s = statement("INSERT INTO trajectory (robot_s, q_deg) VALUES (?, ?)");
     for (const PoseRow& pose : poses) {
       sqlite3_reset(s);
       sqlite3_bind_double(s, 1, pose.robot_s);
@@ -629,6 +640,13 @@ RunDatabase RunDatabase::open_for_writing(const std::string& dir, RunDatabaseSyn
   }
   impl->open(SQLITE_OPEN_READWRITE);
   impl->check();
+  if (impl->version != kSchemaVersion) {
+    throw RunDatabaseError("run database '" + impl->path + "' has schema version " +
+                           std::to_string(impl->version) +
+                           " (poses once a second, made before trajectories); this build "
+                           "reads it but continues only version " +
+                           std::to_string(kSchemaVersion));
+  }
   impl->quick_check();
   impl->configure_writer(sync);
   return RunDatabase(std::move(impl));
@@ -648,6 +666,8 @@ RunDatabase RunDatabase::open_for_reading(const std::string& dir) {
 }
 
 const std::string& RunDatabase::path() const { return impl_->path; }
+
+int RunDatabase::schema_version() const { return impl_->version; }
 
 std::optional<std::string> RunDatabase::find_meta(const std::string& key) const {
   sqlite3_stmt* s = impl_->statement("SELECT value FROM meta WHERE key = ?");
@@ -740,13 +760,17 @@ std::vector<RewardSnapshot> RunDatabase::reward_snapshots(const std::string& age
   return snapshots;
 }
 
-std::vector<PoseRow> RunDatabase::poses() const {
+std::vector<PoseRow> RunDatabase::trajectory() const {
   std::vector<PoseRow> poses;
-  impl_->for_each_row(impl_->statement("SELECT robot_s, q_deg FROM poses ORDER BY robot_s, rowid"),
-                      "poses", [&](sqlite3_stmt* r) {
-                        poses.push_back({.robot_s = sqlite3_column_double(r, 0),
-                                         .q_deg = impl_->column_doubles(r, 1, "q_deg")});
-                      });
+  impl_->for_each_row(
+      impl_->statement(impl_->version == 1
+                           ? "SELECT robot_s, q_deg FROM poses ORDER BY robot_s, rowid"
+                           : "SELECT robot_s, q_deg FROM trajectory "
+                             "ORDER BY robot_s, rowid"),
+      "trajectory", [&](sqlite3_stmt* r) {
+        poses.push_back({.robot_s = sqlite3_column_double(r, 0),
+                         .q_deg = impl_->column_doubles(r, 1, "q_deg")});
+      });
   return poses;
 }
 

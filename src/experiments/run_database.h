@@ -47,7 +47,7 @@ struct RewardSnapshot {
   bool operator==(const RewardSnapshot&) const = default;
 };
 
-// Every joint's encoder reading at one moment of robot time.
+// Every joint's encoder reading at one moment of robot time: one sample of the trajectory.
 struct PoseRow {
   double robot_s = 0.0;
   std::vector<double> q_deg{};  // degrees
@@ -97,7 +97,8 @@ class RunDatabase {
   Meta all_meta() const;
   void set_meta(const std::string& key, const std::string& value);
 
-  // One transaction: the rows, the reward snapshots, the poses, and the checkpoint, which
+  // One transaction: the rows, the reward snapshots, the trajectory's samples since the last
+  // commit, and the checkpoint, which
   // replaces the one stored (only the latest is kept; an empty `checkpoint` removes it, for
   // a robot that has none, so that a stale one never outlives the rows it belonged to).
   // Either all of it is committed or none of it: on any error (a duplicate (agent, n), a
@@ -110,15 +111,20 @@ class RunDatabase {
   std::vector<TransitionRow> transitions(const std::string& agent) const;        // ordered by n
   std::map<std::string, int> transition_counts() const;                          // per agent
   std::vector<RewardSnapshot> reward_snapshots(const std::string& agent) const;  // by n
-  std::vector<PoseRow> poses() const;             // ordered by robot_s, then commit order
+  // Every joint at the spec's trajectory_hz of robot time (a version-1 database: its poses,
+  // once a second), ordered by robot_s, then commit order.
+  std::vector<PoseRow> trajectory() const;
   std::optional<std::string> checkpoint() const;  // the latest, if any
   // Wall clock (Unix seconds) of the last commit, if there was one.
   std::optional<double> last_commit_unix_s() const;
   // DIR/run.sqlite.
   const std::string& path() const;
 
-  // The schema version this build writes and reads (PRAGMA user_version).
-  static constexpr int kSchemaVersion = 1;
+  // The schema version this build writes and continues (PRAGMA user_version); it reads
+  // version 1 too.
+  static constexpr int kSchemaVersion = 2;
+  // The schema version of this open database.
+  int schema_version() const;
 
  private:
   struct Impl;

@@ -9,6 +9,8 @@ add_library(curious_render
   composite.cc
   png.cc
   render_run.cc
+  trajectory.cc
+  video.cc
 )
 target_include_directories(curious_render PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_include_directories(curious_render PRIVATE ${OSMESA_INCLUDE_DIR})

@@ -1,6 +1,6 @@
 // The `curious render DIR [--out FIGDIR]` command: pictures of a finished exploration run
-// from its world's model (the caller reads it from the run's spec) and poses.csv (joint
-// angles in degrees, one row per second of robot time).
+// from its world's model (the caller reads it from the run's spec) and its trajectory (the
+// run database's, or the poses.csv of a run made before the database).
 #pragma once
 
 #include <optional>
@@ -8,6 +8,7 @@
 #include <string>
 
 #include "render/renderer.h"
+#include "render/trajectory.h"
 #include "robot/mjcf.h"
 
 namespace curious::render {
@@ -31,5 +32,12 @@ struct RenderRunOptions {
 int render_run(const std::string& run_dir, const std::string& out_dir,
                const robot::MjcfSource& model, const std::optional<Camera>& camera,
                std::ostream& out, const RenderRunOptions& options = {});
+
+// The same pictures of a trajectory (a run database's), into out_dir. Throws
+// std::runtime_error (one line) for an empty trajectory or one whose joints the model
+// does not have (check_trajectory).
+int render_trajectory(const Trajectory& trajectory, const std::string& out_dir,
+                      const robot::MjcfSource& model, const std::optional<Camera>& camera,
+                      std::ostream& out, const RenderRunOptions& options = {});
 
 }  // namespace curious::render

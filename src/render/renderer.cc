@@ -87,6 +87,9 @@ struct Renderer::State {
 
   // The last drawing, at buffer size, rows bottom-up as OpenGL reads them.
   std::vector<unsigned char> drawn_rgb;
+  // The same with a caption over it, when it has one: where the two differ the caption
+  // is drawn, also over the background, whose depth the caption leaves cleared.
+  std::vector<unsigned char> captioned_rgb;
   std::vector<float> drawn_depth;
   // Depth of the scene without the robot for `static_camera`: where a pose's depth is
   // nearer, the robot is in front of everything else.
@@ -101,8 +104,10 @@ struct Renderer::State {
     }
   }
 
-  // Draws the scene for the current mj_forward'ed data into drawn_rgb and drawn_depth.
-  void draw(const Camera& camera, bool with_robot) {
+  // Draws the scene for the current mj_forward'ed data into drawn_rgb and drawn_depth, and
+  // with a caption into captioned_rgb (else it is emptied).
+  void draw(const Camera& camera, bool with_robot, const std::string* labels = nullptr,
+            const std::string* values = nullptr) {
     mjvCamera view;
     mjv_defaultCamera(&view);
     view.type = mjCAMERA_FREE;
@@ -126,6 +131,13 @@ struct Renderer::State {
     mjr_setBuffer(mjFB_OFFSCREEN, &context);
     mjr_render(viewport, &scene, &context);
     mjr_readPixels(drawn_rgb.data(), drawn_depth.data(), viewport, &context);
+    captioned_rgb.clear();
+    if (labels != nullptr) {
+      mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, labels->c_str(), values->c_str(),
+                  &context);
+      captioned_rgb.resize(drawn_rgb.size());
+      mjr_readPixels(captioned_rgb.data(), nullptr, viewport, &context);
+    }
   }
 
   void ensure_static_depth(const Camera& camera) {
@@ -156,10 +168,15 @@ struct Renderer::State {
           for (int j = 0; j < n; ++j) {
             const std::size_t sample = drawn_row * static_cast<std::size_t>(buffer_width) +
                                        static_cast<std::size_t>(col * n + j);
-            const bool empty = drawn_depth[sample] >= kClearedDepth;
+            const bool captioned = !captioned_rgb.empty() &&
+                                   (captioned_rgb[3 * sample] != drawn_rgb[3 * sample] ||
+                                    captioned_rgb[3 * sample + 1] != drawn_rgb[3 * sample + 1] ||
+                                    captioned_rgb[3 * sample + 2] != drawn_rgb[3 * sample + 2]);
+            const bool empty = drawn_depth[sample] >= kClearedDepth && !captioned;
             const bool is_robot = frame != nullptr && drawn_depth[sample] < static_depth[sample];
+            const unsigned char* drawn = captioned ? captioned_rgb.data() : drawn_rgb.data();
             for (int c = 0; c < 3; ++c) {
-              const float value = empty ? kBackgroundRgb[c] : drawn_rgb[3 * sample + c];
+              const float value = empty ? kBackgroundRgb[c] : drawn[3 * sample + c];
               all[c] += value;
               if (is_robot) robot[c] += value;
             }
@@ -249,7 +266,10 @@ Renderer::Renderer(const robot::MjcfSource& model, int width, int height, int su
   s.make_current();
 
   mjr_defaultContext(&s.context);
-  mjr_makeContext(s.model, &s.context, mjFONTSCALE_100);
+  // The caption's font scales with the drawing, so that it keeps its size in the picture.
+  const int font_scale = std::min(
+      300, 50 * static_cast<int>(std::lround(2.0 * supersampling * std::max(1.0, height / 600.0))));
+  mjr_makeContext(s.model, &s.context, font_scale);
   s.mjr_made = true;
   mjr_setBuffer(mjFB_OFFSCREEN, &s.context);
   if (s.context.currentBuffer != mjFB_OFFSCREEN) {
@@ -303,7 +323,17 @@ Image Renderer::render(const JointPose& pose_deg, const Camera& camera) {
   return render_frame(pose_deg, camera).image;
 }
 
-Frame Renderer::render_frame(const JointPose& pose_deg, const Camera& camera) {
+Image Renderer::render_captioned(const JointPose& pose_deg, const Camera& camera,
+                                 const std::string& labels, const std::string& values) {
+  State& s = *state_;
+  set_pose(pose_deg, camera);
+  s.draw(camera, true, &labels, &values);
+  Image image;
+  s.downsample(image, nullptr);
+  return image;
+}
+
+void Renderer::set_pose(const JointPose& pose_deg, const Camera& camera) {
   State& s = *state_;
   // Check the whole pose before touching the data, so a bad pose changes nothing.
   std::vector<std::pair<int, double>> qpos_rad;
@@ -324,7 +354,11 @@ Frame Renderer::render_frame(const JointPose& pose_deg, const Camera& camera) {
   mj_resetData(s.model, s.data);
   for (const auto& [address, value] : qpos_rad) s.data->qpos[address] = value;
   mj_forward(s.model, s.data);
+}
 
+Frame Renderer::render_frame(const JointPose& pose_deg, const Camera& camera) {
+  State& s = *state_;
+  set_pose(pose_deg, camera);
   s.ensure_static_depth(camera);
   s.draw(camera, true);
   Frame frame;

@@ -80,6 +80,11 @@ class Renderer {
   // the joint for an unknown joint name or a non-finite angle; nothing is drawn then.
   Image render(const JointPose& pose_deg, const Camera& camera);
 
+  // As render(), with text over the picture's top left corner in MuJoCo's overlay font, as
+  // its viewer draws it: `labels` and `values` are two columns, lines apart by '\n'.
+  Image render_captioned(const JointPose& pose_deg, const Camera& camera, const std::string& labels,
+                         const std::string& values);
+
   // As render(), with the robot's coverage of each pixel.
   Frame render_frame(const JointPose& pose_deg, const Camera& camera);
 
@@ -95,6 +100,10 @@ class Renderer {
   static constexpr std::uint8_t kBackgroundRgb[3] = {242, 242, 242};
 
  private:
+  // Checks the pose and the camera, then puts the model in the pose; nothing changes when
+  // either is bad.
+  void set_pose(const JointPose& pose_deg, const Camera& camera);
+
   struct State;
   std::unique_ptr<State> state_;
 };

@@ -20,22 +20,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::vector<std::string> kTopKeys = {"name",
-                                           "robot",
-                                           "scene",
-                                           "initial_positions_deg",
-                                           "parts",
-                                           "agents",
-                                           "explorer",
-                                           "transitions",
-                                           "seed",
-                                           "schedule",
-                                           "until_covered",
-                                           "imperfection",
-                                           "pose_interval_s",
-                                           "reactive",
-                                           "events",
-                                           "disturbance"};
+const std::vector<std::string> kTopKeys = {
+    "name",          "robot",           "scene",         "initial_positions_deg",
+    "parts",         "agents",          "explorer",      "transitions",
+    "seed",          "schedule",        "until_covered", "imperfection",
+    "trajectory_hz", "pose_interval_s", "reactive",      "events",
+    "disturbance"};
 
 std::string absolute_from(const std::string& path, const fs::path& folder) {
   const fs::path p(path);
@@ -432,8 +422,13 @@ ExperimentSpec read_spec(const SpecNode& root, const std::string& path,
     spec.schedule = experiments::parse_schedule(root["schedule"].choice({"lockstep", "async"}));
   }
   if (root.has("until_covered")) spec.until_covered = root["until_covered"].boolean();
+  // pose_interval_s is what specs of runs made before trajectories say (once a second).
+  if (root.has("trajectory_hz") && root.has("pose_interval_s")) {
+    root["pose_interval_s"].fail("give trajectory_hz or pose_interval_s, not both");
+  }
+  if (root.has("trajectory_hz")) spec.trajectory_hz = root["trajectory_hz"].number(0.01, 1000.0);
   if (root.has("pose_interval_s")) {
-    spec.pose_interval_s = root["pose_interval_s"].number(0.01, 3600.0);
+    spec.trajectory_hz = 1.0 / root["pose_interval_s"].number(0.01, 3600.0);
   }
   for (const SpecNode& item : root["events"].items()) spec.events.push_back(read_event(item));
   if (root.has("disturbance")) {
@@ -562,7 +557,7 @@ std::string spec_to_yaml(const ExperimentSpec& spec) {
   root["schedule"] = experiments::schedule_name(spec.schedule);
   root["until_covered"] = spec.until_covered;
   root["imperfection"] = number_node(spec.world.imperfection);
-  root["pose_interval_s"] = number_node(spec.pose_interval_s);
+  root["trajectory_hz"] = number_node(spec.trajectory_hz);
   YAML::Node reactive = reactive_parameters_to_yaml(spec.world.reactive);
   reactive["strict_constraints"] = spec.strict_constraints;
   reactive["constraints"] = constraints_to_yaml(spec.added_constraints);

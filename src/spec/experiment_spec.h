@@ -37,7 +37,7 @@ struct ExperimentSpec {
   std::uint64_t seed = 1;
   experiments::Schedule schedule = experiments::Schedule::kLockstep;
   bool until_covered = false;
-  double pose_interval_s = 1.0;
+  double trajectory_hz = 10.0;  // samples of every joint per second of robot time
   std::vector<experiments::EventSpec> events;
   // The agent whose part, moving on its own, disturbs the others' plans when planners are
   // tried in this world with a disturbance (curious plan --disturb, compare-planners);

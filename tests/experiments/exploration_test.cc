@@ -15,6 +15,7 @@
 #include "agent/model_io.h"
 #include "common/shipped.h"
 #include "experiments/graph_study.h"
+#include "experiments/run_database.h"
 
 namespace curious::experiments {
 namespace {
@@ -386,34 +387,34 @@ TEST(Exploration, UntilCoveredStopsEachAgentAndAFinishedAgentHoldsStill) {
   const double arm_done = a["finished_robot_s"].get<double>();
   ASSERT_LT(torso_done + 20.0, arm_done) << "the test needs the torso to finish well first";
 
-  // poses.csv: robot_s, then every joint; the torso's joints stay where they were held.
-  std::ifstream csv(dir / "poses.csv");
-  std::string line;
-  std::getline(csv, line);
+  // The trajectory: every joint in the robot's order; the torso's joints stay where they
+  // were held.
   std::vector<int> torso_columns;
-  {
-    std::stringstream header(line);
-    std::string name;
-    for (int column = 0; std::getline(header, name, ','); ++column) {
-      if (name.rfind("torso_", 0) == 0) torso_columns.push_back(column);
-    }
+  const auto& joints = rig.robot->joints();
+  for (size_t j = 0; j < joints.size(); ++j) {
+    if (joints[j].name.rfind("torso_", 0) == 0) torso_columns.push_back(static_cast<int>(j));
   }
   ASSERT_EQ(torso_columns.size(), 3u);
-  // A fresh rig's robot time starts at 0, so poses' robot_s and finished_robot_s agree.
+  const std::vector<PoseRow> trajectory = RunDatabase::open_for_reading(dir.string()).trajectory();
+  // At the spec's 10 Hz: consecutive samples a tenth of a second of robot time apart.
+  ASSERT_GT(trajectory.size(), 100u);
+  EXPECT_NEAR(trajectory[1].robot_s - trajectory[0].robot_s, 0.1, 0.021);
+  // A fresh rig's robot time starts at 0, so the trajectory's robot_s and finished_robot_s
+  // agree.
   std::vector<double> lowest(3, 1e9), highest(3, -1e9);
   int rows_after = 0;
-  while (std::getline(csv, line)) {
-    std::vector<double> row;
-    std::stringstream fields(line);
-    for (std::string field; std::getline(fields, field, ',');) row.push_back(std::stod(field));
+  for (const PoseRow& row : trajectory) {
+    ASSERT_EQ(row.q_deg.size(), joints.size());
     // Two seconds after it finished, the last action's settling is over.
-    if (row[0] < torso_done + 2.0) continue;
+    if (row.robot_s < torso_done + 2.0) continue;
     for (int i = 0; i < 3; ++i) {
-      lowest[i] = std::min(lowest[i], row[torso_columns[i]]);
-      highest[i] = std::max(highest[i], row[torso_columns[i]]);
+      lowest[i] = std::min(lowest[i], row.q_deg[static_cast<size_t>(torso_columns[i])]);
+      highest[i] = std::max(highest[i], row.q_deg[static_cast<size_t>(torso_columns[i])]);
     }
     ++rows_after;
   }
+  // No end-pose file any more: the trajectory lives in the database only.
+  EXPECT_FALSE(fs::exists(dir / "poses.csv"));
   EXPECT_GT(rows_after, 10);
   // Encoder noise is 0.1 deg; the arm's motion nudges the torso through the fields and
   // its servos by a few tenths of a degree at most.

@@ -18,8 +18,9 @@ Steps:
   3. after each kill: the committed transitions the reader saw before the kill are all
      still there; every row committed before the previous kill is still there, unchanged
      (all of its columns); the count of rows never decreases;
-  4. at the end: the resumed run's `transitions` rows equal the uninterrupted run's, and
-     every transitions*.csv, rewards*.csv, poses.csv and model*.json is byte-identical.
+  4. at the end: the resumed run's `transitions` and `trajectory` rows equal the
+     uninterrupted run's (the trajectory's joint vectors bit for bit), and every
+     transitions*.csv, rewards*.csv and model*.json is byte-identical.
 Prints one line per kill and a summary line `RESULT kills=K lost=N identical=yes|no`; exits
 non-zero on any failure.
 """
@@ -65,6 +66,15 @@ def rows(run_dir):
         con.close()
 
 
+def trajectory(run_dir):
+    """The trajectory's rows in order, (robot_s, q_deg bytes): compared bit for bit."""
+    con = connect(run_dir)
+    try:
+        return list(con.execute("SELECT robot_s, q_deg FROM trajectory ORDER BY robot_s, rowid"))
+    finally:
+        con.close()
+
+
 def asked_rows(run_dir):
     con = connect(run_dir)
     try:
@@ -77,7 +87,7 @@ def asked_rows(run_dir):
 
 def output_files(run_dir):
     names = []
-    for pattern in ("transitions*.csv", "rewards*.csv", "poses.csv", "model*.json"):
+    for pattern in ("transitions*.csv", "rewards*.csv", "model*.json"):
         names += [os.path.basename(p) for p in glob.glob(os.path.join(run_dir, pattern))]
     return sorted(names)
 
@@ -181,8 +191,18 @@ def main():
         differ = sorted(k for k in set(final) | set(reference) if final.get(k) != reference.get(k))
         fail(f"transitions rows differ from the uninterrupted run's: {len(differ)} rows, "
              f"e.g. {differ[:3]} ({len(final)} rows, the uninterrupted run {len(reference)})")
-    names = output_files(ref)
+    samples, reference_samples = trajectory(killed), trajectory(ref)
     identical = True
+    if not reference_samples:
+        identical = False
+        fail("the uninterrupted run recorded no trajectory")
+    if samples != reference_samples:
+        identical = False
+        first = next((i for i, (a, b) in enumerate(zip(samples, reference_samples)) if a != b),
+                     min(len(samples), len(reference_samples)))
+        fail(f"trajectory rows differ from the uninterrupted run's from row {first} "
+             f"({len(samples)} rows, the uninterrupted run {len(reference_samples)})")
+    names = output_files(ref)
     if names != output_files(killed):
         identical = False
         fail(f"other files: {names} against {output_files(killed)}")
@@ -192,7 +212,8 @@ def main():
             identical = False
             fail(f"{name} differs from the uninterrupted run's (cmp {a} {b})")
     identical = identical and final == reference
-    print(f"{label}: compared {len(final)} transitions rows and {len(names)} files: "
+    print(f"{label}: compared {len(final)} transitions rows, {len(samples)} trajectory rows "
+          f"and {len(names)} files: "
           f"{', '.join(names)}", flush=True)
     print(f"RESULT {label}: kills={kills} lost={lost} identical={'yes' if identical else 'no'} "
           f"uninterrupted_s={ref_seconds:.1f} seed={args.seed}", flush=True)

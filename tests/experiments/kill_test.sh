@@ -4,7 +4,7 @@
 # random moments (4, 4 and 3) and resumed with
 # `explore --resume DIR` each time; no committed transition may be lost, and the resumed
 # run must equal the uninterrupted one byte for byte (transitions*.csv, rewards*.csv,
-# poses.csv, model*.json, and the database's transitions rows). The kill moments come from
+# model*.json, and the database's transitions and trajectory rows). The kill moments come from
 # a fixed seed, printed; KILL_SEED=N reproduces another draw.
 #   bash kill_test.sh SOURCE_DIR PATH_TO_CURIOUS
 set -u

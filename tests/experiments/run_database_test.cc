@@ -176,9 +176,9 @@ TEST_F(RunDatabaseTest, EveryTableRoundTrips) {
                                          {.agent = "torso", .n = 3, .rewards = {}}}));
   EXPECT_EQ(db.reward_snapshots("left"),
             (std::vector<RewardSnapshot>{{.agent = "left", .n = 2, .rewards = {-1}}}));
-  EXPECT_EQ(db.poses(), (std::vector<PoseRow>{{.robot_s = 0.0, .q_deg = {0, 0, 0, 0}},
-                                              {.robot_s = 0.5, .q_deg = {5, 6, 7, 8}},
-                                              {.robot_s = 1.0, .q_deg = {1, 2, 3, 4}}}));
+  EXPECT_EQ(db.trajectory(), (std::vector<PoseRow>{{.robot_s = 0.0, .q_deg = {0, 0, 0, 0}},
+                                                   {.robot_s = 0.5, .q_deg = {5, 6, 7, 8}},
+                                                   {.robot_s = 1.0, .q_deg = {1, 2, 3, 4}}}));
   EXPECT_EQ(db.checkpoint(), "second");
   ASSERT_TRUE(db.last_commit_unix_s().has_value());
   EXPECT_GE(*db.last_commit_unix_s(), before);
@@ -210,7 +210,7 @@ TEST_F(RunDatabaseTest, DoublesRoundTripBitForBit) {
   EXPECT_EQ(bits(db.transitions()[0].start_deg), bits(odd));
   EXPECT_EQ(db.transitions()[0].reward, 0.1 + 0.2);
   EXPECT_EQ(bits(db.reward_snapshots("a")[0].rewards), bits(odd));
-  EXPECT_EQ(bits(db.poses()[0].q_deg), bits(odd));
+  EXPECT_EQ(bits(db.trajectory()[0].q_deg), bits(odd));
 }
 
 TEST_F(RunDatabaseTest, OnlyTheLatestCheckpointIsKept) {
@@ -260,7 +260,7 @@ TEST_F(RunDatabaseTest, AReaderSeesCommitsAndNeverBlocksTheWriter) {
   EXPECT_EQ(python.integer("SELECT count(*) FROM transitions"), 3);
   EXPECT_EQ(reader.transitions("a").size(), 3u);
   EXPECT_EQ(reader.checkpoint(), "3");
-  EXPECT_EQ(reader.poses().size(), 1u);
+  EXPECT_EQ(reader.trajectory().size(), 1u);
   // A reader cannot write, and says so.
   expect_one_line_with(one_line_error([&] { reader.commit({row_of("a", 4)}, {}, {}, "4"); }),
                        "run database '" + path_ + "' is open for reading only");
@@ -429,9 +429,9 @@ TEST_F(RunDatabaseTest, AForeignSQLiteFileIsNotARunDatabase) {
 
 TEST_F(RunDatabaseTest, ARunDatabaseWithoutATableIsNotOne) {
   make_run(1);
-  RawSqlite(path_).exec("DROP TABLE poses");
+  RawSqlite(path_).exec("DROP TABLE trajectory");
   const std::string expected =
-      "run database '" + path_ + "' is not a curious run database (no table poses)";
+      "run database '" + path_ + "' is not a curious run database (no table trajectory)";
   EXPECT_EQ(one_line_error([&] { RunDatabase::open_for_reading(dir_); }), expected);
   EXPECT_EQ(one_line_error([&] { RunDatabase::open_for_writing(dir_); }), expected);
 }
@@ -456,18 +456,41 @@ TEST_F(RunDatabaseTest, NothingIsLeftOpen) {
     RawSqlite(path_).exec("PRAGMA user_version = 9");
     one_line_error([&] { RunDatabase::open_for_writing(dir_); });  // refused: newer
     one_line_error([&] { RunDatabase::open_for_reading(dir_); });
-    RawSqlite(path_).exec("PRAGMA user_version = 1");
+    RawSqlite(path_).exec("PRAGMA user_version = 2");
   }
   EXPECT_EQ(open_file_descriptors(), before);
 }
 
 TEST_F(RunDatabaseTest, ANewerSchemaIsRefused) {
   make_run(1);
-  RawSqlite(path_).exec("PRAGMA user_version = 2");
+  RawSqlite(path_).exec("PRAGMA user_version = 3");
   const std::string expected =
-      "run database '" + path_ + "' has schema version 2; this build reads version 1";
+      "run database '" + path_ + "' has schema version 3; this build reads version 2";
   EXPECT_EQ(one_line_error([&] { RunDatabase::open_for_reading(dir_); }), expected);
   EXPECT_EQ(one_line_error([&] { RunDatabase::open_for_writing(dir_); }), expected);
+}
+
+// A run made before trajectories (schema 1, its poses once a second) is still read, its
+// poses as the trajectory, but not continued.
+TEST_F(RunDatabaseTest, AVersionOneRunIsReadButNotContinued) {
+  {
+    RunDatabase db = create();
+    db.commit({row_of("a", 1)}, {},
+              {{.robot_s = 0.0, .q_deg = {1, 2}}, {.robot_s = 1.0, .q_deg = {3, 4}}}, "c");
+  }
+  {
+    RawSqlite raw(path_);
+    raw.exec("ALTER TABLE trajectory RENAME TO poses");
+    raw.exec("PRAGMA user_version = 1");
+  }
+  RunDatabase reader = RunDatabase::open_for_reading(dir_);
+  EXPECT_EQ(reader.schema_version(), 1);
+  EXPECT_EQ(reader.trajectory(), (std::vector<PoseRow>{{.robot_s = 0.0, .q_deg = {1, 2}},
+                                                       {.robot_s = 1.0, .q_deg = {3, 4}}}));
+  EXPECT_EQ(one_line_error([&] { RunDatabase::open_for_writing(dir_); }),
+            "run database '" + path_ +
+                "' has schema version 1 (poses once a second, made before trajectories); this "
+                "build reads it but continues only version 2");
 }
 
 TEST_F(RunDatabaseTest, MissingDatabasesAndDirectoriesAreNamed) {
@@ -521,7 +544,7 @@ TEST_F(RunDatabaseTest, ADuplicateTransitionIsRefusedAndNothingOfItsCommitStored
   expect_one_line_with(one_line_error([&] { db.commit({twice}, {}, {}, "bad"); }),
                        "transition a #2: event 'touch' twice");
   EXPECT_EQ(db.transitions(), std::vector<TransitionRow>{row_of("a", 1)});
-  EXPECT_TRUE(db.poses().empty());
+  EXPECT_TRUE(db.trajectory().empty());
   EXPECT_EQ(db.checkpoint(), "1");
   // The same object goes on.
   db.commit({row_of("a", 2)}, {}, {}, "2");
@@ -574,7 +597,7 @@ TEST_F(RunDatabaseTest, AFullDiskLosesNothingCommitted) {
     }
     EXPECT_EQ(db.transitions(), expected) << "recovers " << recovers;
     EXPECT_EQ(db.checkpoint(), recovers ? "small 8" : "small 6");
-    EXPECT_EQ(db.poses().size(), recovers ? 1u : 0u);
+    EXPECT_EQ(db.trajectory().size(), recovers ? 1u : 0u);
     // And a writer continues it.
     RunDatabase writer = RunDatabase::open_for_writing(dir_);
     writer.commit({row_of("a", 9)}, {}, {}, "9");

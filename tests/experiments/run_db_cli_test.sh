@@ -43,6 +43,15 @@ for row in con.execute("SELECT agent, n, state, action, goal, outcome, ending, s
 PY
 }
 count() { dump "$1" 2>/dev/null | wc -l; }
+# The trajectory's rows, bit for bit (hex of the joint vectors).
+dump_trajectory() {
+  $PY - "$1/run.sqlite" <<'PY'
+import sqlite3, sys
+con = sqlite3.connect(f"file:{sys.argv[1]}?mode=ro", uri=True)
+for row in con.execute("SELECT robot_s, hex(q_deg) FROM trajectory ORDER BY robot_s, rowid"):
+    print(*row)
+PY
+}
 # Waits until DIR's database holds at least N transitions (or PID ended); 0 if it does.
 wait_for() {
   local dir=$1 n=$2 pid=$3
@@ -83,12 +92,13 @@ refuses() {
 # same_as_reference DIR WHAT: DIR's files and transitions rows equal the uninterrupted run's.
 same_as_reference() {
   local dir=$1 what=$2 name ok=1
-  for file in "$TMP/ref"/transitions*.csv "$TMP/ref"/rewards*.csv "$TMP/ref/poses.csv" "$TMP/ref"/model*.json; do
+  for file in "$TMP/ref"/transitions*.csv "$TMP/ref"/rewards*.csv "$TMP/ref"/model*.json; do
     name=$(basename "$file")
     cmp -s "$file" "$dir/$name" || { fail "$what: $name differs from the uninterrupted run's"; ok=0; }
   done
   [ "$(dump "$dir")" = "$(dump "$TMP/ref")" ] || { fail "$what: transitions rows differ from the uninterrupted run's"; ok=0; }
-  [ "$ok" -eq 1 ] && echo "ok: $what: files and transitions rows equal the uninterrupted run's"
+  [ "$(dump_trajectory "$dir")" = "$(dump_trajectory "$TMP/ref")" ] || { fail "$what: trajectory rows differ from the uninterrupted run's"; ok=0; }
+  [ "$ok" -eq 1 ] && echo "ok: $what: files, transitions and trajectory rows equal the uninterrupted run's"
 }
 
 "$C" explore --no-progress "${RUN[@]}" --out "$TMP/ref" >/dev/null 2>"$TMP/err" ||

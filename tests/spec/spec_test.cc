@@ -98,7 +98,7 @@ TEST(Spec, AFilledSpecReadsBackAsItself) {
     EXPECT_NE(filled.find("gamma: 0.9\n"), std::string::npos) << "shortest exact numbers";
     // Every default written out, not left to be defaulted again on reading.
     for (const char* key : {"k: ", "ties: ", "lattice: ", "strict_constraints: ", "damping: ",
-                            "action_timeout_s: ", "schedule: ", "pose_interval_s: "}) {
+                            "action_timeout_s: ", "schedule: ", "trajectory_hz: "}) {
       EXPECT_NE(filled.find(key), std::string::npos) << key;
     }
   }
