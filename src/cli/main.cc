@@ -278,6 +278,7 @@ struct ExploreArgs {
   std::string solver = "full";  // the curious explorer's value iteration
   std::string resume;           // a run directory to continue
   bool view = false;            // the live viewer
+  bool real_time = false;       // paced by the wall clock, to watch it
   CLI::App* command = nullptr;  // to ask which flags were given
 };
 
@@ -336,6 +337,8 @@ CLI::App* add_explore(CLI::App& app, ExploreArgs& args) {
   explore->add_flag("--no-progress", args.no_progress, "no progress bar even on a terminal");
   explore->add_flag("--view", args.view,
                     "watch it in a window (a display is needed); closing it stops the run");
+  explore->add_flag("--real-time", args.real_time,
+                    "pace robot time with the wall clock (to watch it; the result is the same)");
   explore->add_flag("--until-covered", args.until_covered,
                     "stop once every state-action was tried (--transitions is then a cap)");
   explore
@@ -521,7 +524,9 @@ int run_explore_command(const ExploreArgs& args, const Common& common) {
     std::cout << "the run in '" << args.resume << "' is complete; nothing to do\n";
     return 0;
   }
-  auto rig = experiments::make_rig(spec.world, spec.seed);
+  auto rig = experiments::make_rig(
+      spec.world, spec.seed,
+      args.real_time ? robot::Pacing::kRealTime : robot::Pacing::kAsFastAsPossible);
   experiments::ExplorationOptions options = command_line_options(spec, args);
   options.meta = spec::run_meta(spec, rig);
   if (resume) {

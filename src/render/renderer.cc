@@ -52,6 +52,32 @@ void list_hinge_joints(const mjModel* model, std::vector<std::string>& names,
   }
 }
 
+// The longest line of `text` in the context's normal font, in pixels.
+int text_width(const mjrContext& context, const std::string& text) {
+  int widest = 0, width = 0;
+  for (const char c : text) {
+    if (c == '\n') {
+      widest = std::max(widest, width);
+      width = 0;
+    } else if (c > 0) {
+      width += context.charWidth[static_cast<int>(c)];
+    }
+  }
+  return std::max(widest, width);
+}
+
+// Where mjr_overlay puts a two-column caption at the top left, with a margin around it.
+mjrRect caption_box(const mjrContext& context, const std::string& labels, const std::string& values,
+                    const mjrRect& viewport) {
+  const int lines = 1 + static_cast<int>(std::max(std::count(labels.begin(), labels.end(), '\n'),
+                                                  std::count(values.begin(), values.end(), '\n')));
+  const int h = context.charHeight;
+  const int width = text_width(context, labels) + text_width(context, values) + 2 * h;
+  const int height = lines * h + h / 2 + h / 4;
+  return {viewport.left, viewport.bottom + viewport.height - height,
+          std::min(width, viewport.width), height};
+}
+
 Image blank_image(int width, int height) {
   Image image;
   image.width = width;
@@ -133,6 +159,10 @@ struct Renderer::State {
     mjr_readPixels(drawn_rgb.data(), drawn_depth.data(), viewport, &context);
     captioned_rgb.clear();
     if (labels != nullptr) {
+      // MuJoCo's caption is white, and its own shade is lost over a cleared background:
+      // a dark box of our own behind it keeps it readable over the light one.
+      const mjrRect box = caption_box(context, *labels, *values, viewport);
+      mjr_rectangle(box, 0.12f, 0.12f, 0.14f, 0.78f);
       mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, labels->c_str(), values->c_str(),
                   &context);
       captioned_rgb.resize(drawn_rgb.size());

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -14,10 +15,15 @@ namespace {
 constexpr double kRadPerDeg = mjPI / 180.0;
 constexpr double kFrameInterval_s = 1.0 / 30.0;
 constexpr int kMaxSceneGeoms = 2000;
-// The ghost: the robot's moving geoms again, light blue and mostly transparent.
-constexpr float kGhostRgba[4] = {0.35f, 0.65f, 1.0f, 0.28f};
-// A body whose envelope touches something.
-constexpr float kTouchingRgba[4] = {1.0f, 0.35f, 0.1f, 1.0f};
+// The ghost: the robot's moving geoms again, green (no part of the robot is) and mostly
+// transparent.
+constexpr float kGhostRgba[4] = {0.3f, 0.95f, 0.35f, 0.3f};
+// Software OpenGL (Mesa under Xvfb) may take tens of milliseconds a frame: frames are
+// spaced so that drawing takes at most a quarter of the wall time, and the run goes on
+// faster than real time.
+constexpr double kMaxDrawingShare = 0.25;
+// A body whose envelope touches something, in a colour of its own.
+constexpr float kTouchingRgba[4] = {1.0f, 0.85f, 0.0f, 1.0f};  // yellow: no part of a robot is
 
 std::string g_glfw_error;
 void on_glfw_error(int, const char* description) { g_glfw_error = description; }
@@ -51,6 +57,7 @@ struct Viewer::State {
   std::vector<bool> geom_moves;
   bool closed = false;
   std::chrono::steady_clock::time_point last_frame{};
+  double frame_interval_s = kFrameInterval_s;
   // The mouse, as MuJoCo's sample viewer tracks it.
   bool left = false, right = false, middle = false;
   double last_x = 0.0, last_y = 0.0;
@@ -107,6 +114,13 @@ struct Viewer::State {
       for (int i = before; i < scene.ngeom; ++i) {
         mjvGeom geom = scene.geoms[i];
         if (geom.objtype != mjOBJ_GEOM || !geom_moves[geom.objid]) continue;
+        // Only what the attractor would move: a geom where the robot already is would
+        // only tint it.
+        const mjtNum* at = ghost->geom_xpos + 3 * geom.objid;
+        const mjtNum* now = data->geom_xpos + 3 * geom.objid;
+        const mjtNum apart =
+            std::abs(at[0] - now[0]) + std::abs(at[1] - now[1]) + std::abs(at[2] - now[2]);
+        if (apart < 2e-3) continue;
         std::copy(std::begin(kGhostRgba), std::end(kGhostRgba), geom.rgba);
         geom.segid = -1;
         scene.geoms[kept++] = geom;
@@ -146,6 +160,13 @@ Viewer::Viewer(const robot::MjcfSource& source, const std::vector<std::string>& 
     const int joint = mj_name2id(s.model, mjOBJ_JOINT, name.c_str());
     if (joint < 0) throw std::runtime_error("viewer: joint '" + name + "' is not in the model");
     s.joint_qpos.push_back(s.model->jnt_qposadr[joint]);
+  }
+  // As the offscreen renderer lights it: MuJoCo's default headlight leaves the robot nearly
+  // black where the scene has no light of its own.
+  const bool scene_has_lights = s.model->nlight > 0;
+  for (int c = 0; c < 3; ++c) {
+    s.model->vis.headlight.ambient[c] = scene_has_lights ? 0.25f : 0.35f;
+    s.model->vis.headlight.diffuse[c] = scene_has_lights ? 0.6f : 0.75f;
   }
   s.geom_moves.resize(static_cast<std::size_t>(s.model->ngeom));
   for (int g = 0; g < s.model->ngeom; ++g) {
@@ -212,7 +233,7 @@ bool Viewer::update(std::span<const double> q_deg,
   State& s = *state_;
   if (s.closed) return false;
   const auto now = std::chrono::steady_clock::now();
-  if (std::chrono::duration<double>(now - s.last_frame).count() < kFrameInterval_s) return true;
+  if (std::chrono::duration<double>(now - s.last_frame).count() < s.frame_interval_s) return true;
   s.last_frame = now;
   glfwPollEvents();
   if (glfwWindowShouldClose(s.window)) {
@@ -225,6 +246,9 @@ bool Viewer::update(std::span<const double> q_deg,
   }
   mj_kinematics(s.model, s.data);
   s.draw(touching, info);
+  const double drawing_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - now).count();
+  s.frame_interval_s = std::max(kFrameInterval_s, drawing_s / kMaxDrawingShare);
   return true;
 }
 

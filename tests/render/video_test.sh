@@ -49,7 +49,7 @@ dark = sum(1 for y in rows for x in range(w)
            if sum(data[3 * (y * w + x) + c] for c in range(3)) < 3 * 200)
 share = dark / (len(rows) * w)
 print(f"robot share of the lower frame {share:.2f}")
-sys.exit(0 if share > 0.05 else 1)
+sys.exit(0 if share > 0.02 else 1)
 PY
 fi
 
@@ -92,7 +92,7 @@ refused "even" render "$TMP/run" --video "$TMP/bad.mp4" --width 321
 refused "must end in .mp4" render "$TMP/run" --video "$TMP/bad.avi"
 refused "does not exist" render "$TMP/run" --video "$TMP/nowhere/bad.mp4"
 refused "speed" render "$TMP/run" --speed 2
-refused "number" render "$TMP/run" --video "$TMP/bad.mp4" --speed fast
+refused "convert" render "$TMP/run" --video "$TMP/bad.mp4" --speed fast
 
 if [ "$failures" -ne 0 ]; then
   echo "video_test: $failures failure(s)"

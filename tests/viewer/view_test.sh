@@ -55,29 +55,17 @@ for n in $(seq 91 120); do
 done
 [ -n "$display" ] || { echo "FAIL: cannot start Xvfb: $(cat "$TMP/xvfb.log")"; exit 1; }
 
-# In real time the demo lasts long enough to be photographed while it moves.
+# In real time the demo lasts about a minute: it is photographed while it moves.
 DISPLAY=$display "$C" demo --view --real-time >"$TMP/demo.out" 2>"$TMP/demo.err" &
 demo_pid=$!
+sleep 6
 shot="$TMP/shot.png"
-took=0
-for _ in $(seq 60); do
-  sleep 0.5
-  kill -0 "$demo_pid" 2>/dev/null || break
-  # Once the window has drawn a few frames, a screenshot of its part of the display.
-  if [ "$took" -eq 0 ] && [ "$(grep -c . "$TMP/demo.out")" -ge 1 ]; then
-    ffmpeg -v error -y -f x11grab -video_size 1280x800 -i "$display" -frames:v 1 "$shot" && took=1
-    break
-  fi
-done
-if [ "$took" -eq 0 ]; then
-  # The demo prints only when a move ends: photograph after a few seconds instead.
-  sleep 3
-  ffmpeg -v error -y -f x11grab -video_size 1280x800 -i "$display" -frames:v 1 "$shot" && took=1
-fi
+# The window is 1280x800 at the display's top left corner.
+ffmpeg -v error -y -f x11grab -video_size 1280x800 -i "$display" -frames:v 1 "$shot" ||
+  fail "no screenshot of $display"
 if ! kill -0 "$demo_pid" 2>/dev/null; then
-  fail "the demo ended before the screenshot (exit $(wait "$demo_pid"; echo $?)): $(cat "$TMP/demo.err")"
+  fail "the demo had ended before the screenshot: $(cat "$TMP/demo.err")"
 fi
-[ "$took" -eq 1 ] || fail "no screenshot of $display"
 [ -n "${SHOT:-}" ] && [ -f "$shot" ] && cp "$shot" "$SHOT"
 if [ -f "$shot" ]; then
   ffmpeg -v error -y -i "$shot" -f rawvideo -pix_fmt rgb24 "$TMP/shot.rgb"
@@ -86,29 +74,45 @@ import sys
 data = open(sys.argv[1], "rb").read()
 w, h = int(sys.argv[2]), int(sys.argv[3])
 assert len(data) == w * h * 3, len(data)
-# MuJoCo's viewer draws the robot lit, over its dark default background (black to deep
-# blue); an empty window, or one that never drew, is uniformly dark. The robot is what is
-# bright and unsaturated (its white and grey shells) in the middle of the window.
-def pixel(x, y):
-    i = 3 * (y * w + x)
-    return data[i], data[i + 1], data[i + 2]
-bright = 0
-total = 0
+# MuJoCo's viewer clears to black; the caption is at the top and the help line at the
+# bottom. Between them, an empty window or one that never drew is black; the lit robot is
+# not, and it is in the middle.
+lit = total = 0
 for y in range(h // 6, h - h // 8, 2):
     for x in range(w // 6, w - w // 6, 2):
-        r, g, b = pixel(x, y)
+        i = 3 * (y * w + x)
         total += 1
-        if min(r, g, b) > 90 and max(r, g, b) - min(r, g, b) < 60:
-            bright += 1
-share = bright / total
-print(f"robot-like share of the window's middle: {share:.3f}")
-sys.exit(0 if share > 0.02 else 1)
+        lit += max(data[i], data[i + 1], data[i + 2]) > 60
+share = lit / total
+print(f"lit share of the window's middle: {share:.3f}")
+sys.exit(0 if share > 0.03 else 1)
 PY
 fi
-# Closing the demo (SIGTERM, as closing the window does through the same stop flag) ends it.
+# SIGTERM sets the same stop flag closing the window does: the demo ends at the next tick.
 kill -TERM "$demo_pid" 2>/dev/null
-wait "$demo_pid" 2>/dev/null
+wait "$demo_pid"
+code=$?
 demo_pid=
+[ "$code" -eq 130 ] || fail "the stopped demo exited $code, not 130: $(cat "$TMP/demo.err")"
+grep -q "^interrupted during" "$TMP/demo.out" || fail "the stopped demo does not say so: $(tail -2 "$TMP/demo.out")"
+
+# explore --view: the run goes on while watched; stopped as a closed window stops it, the
+# run is written, marked interrupted.
+DISPLAY=$display "$C" explore --experiment single-arm --transitions 2000 --no-progress --view \
+  --out "$TMP/watched" >"$TMP/explore.out" 2>"$TMP/explore.err" &
+demo_pid=$!
+sleep 8
+kill -TERM "$demo_pid" 2>/dev/null
+wait "$demo_pid"
+code=$?
+demo_pid=
+if [ "$code" -ne 130 ]; then
+  fail "the watched run exited $code, not 130: $(cat "$TMP/explore.err")"
+elif ! grep -q '"interrupted": true' "$TMP/watched/summary.json"; then
+  fail "the watched run's summary does not say interrupted"
+else
+  echo "ok: explore --view stopped and written: $(head -1 "$TMP/explore.out")"
+fi
 
 if [ "$failures" -ne 0 ]; then
   echo "view_test: $failures failure(s)"
