@@ -71,7 +71,8 @@ strict_constraints:
 # How `curious render` frames it: in front of the robot and to its right (+y), a little
 # above the head, so the right arm is on the viewer's left; both arms over their whole
 # range, their reach over the table and the table top are all in the picture.
-camera: {lookat_m: [-0.18, 0.0, 0.08], distance_m: 1.4, azimuth_deg: -40, elevation_deg: -22}
+camera: {lookat_m: [-0.18, 0.0, 0.08], distance_m: 1.4, azimuth_deg: -40, elevation_deg: -22,
+         front_azimuth_deg: 0}  # the robot faces -x: a camera looking along +x sees its front
 
 # What `curious demo` shows (degrees, the part's joints in order).
 demo:

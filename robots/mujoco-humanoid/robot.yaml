@@ -35,4 +35,5 @@ hardware:
 
 # How `curious render` frames it: the upper body from its front left (it faces +x), the
 # arms' whole reach in the picture; from the right the arm hides the torso.
-camera: {lookat_m: [0.1, 0.0, 1.35], distance_m: 1.9, azimuth_deg: 200, elevation_deg: -15}
+camera: {lookat_m: [0.1, 0.0, 1.35], distance_m: 1.9, azimuth_deg: 200, elevation_deg: -15,
+         front_azimuth_deg: 180}  # it faces +x

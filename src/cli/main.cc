@@ -692,6 +692,10 @@ struct RenderArgs {
   std::string video;
   render::VideoOptions video_options;
   double from_s = 0.0, to_s = 0.0, speed = 0.0;
+  int width = 0, height = 0;
+  std::string views = "perspective,front,side,top";
+  bool transparent = false, no_floor = false;
+  int poses = 200;
   CLI::App* command = nullptr;
 };
 
@@ -714,19 +718,55 @@ CLI::App* add_render(CLI::App& app, RenderArgs& args) {
       ->needs(video);
   render->add_option("--fps", args.video_options.fps, "video: frames per second (default 30)")
       ->needs(video);
-  render->add_option("--width", args.video_options.width, "video: width in pixels, even")
-      ->needs(video);
-  render->add_option("--height", args.video_options.height, "video: height in pixels, even")
-      ->needs(video);
+  render->add_option("--width", args.width,
+                     "width in pixels (default 1024 for pictures, 960 for a video, even)");
+  render->add_option("--height", args.height,
+                     "height in pixels (default 768 for pictures, 720 for a video, even)");
+  render
+      ->add_option("--views", args.views,
+                   "pictures: views fitted to the robot and its workspace, of perspective, "
+                   "front, side, top (default: all)")
+      ->excludes(video);
+  render
+      ->add_flag("--transparent", args.transparent, "pictures: a transparent background, no floor")
+      ->excludes(video);
+  render->add_flag("--no-floor", args.no_floor, "no floor and no shadows");
+  render->add_option("--poses", args.poses, "pictures: poses in each composite (default 200)")
+      ->check(kPositive)
+      ->excludes(video);
   args.command = render;
   return render;
 }
 
-std::optional<render::Camera> robot_camera(const experiments::WorldSpec& world) {
-  if (const auto& view = world.robot.camera) {
-    return render::Camera{view->lookat_m, view->distance_m, view->azimuth_deg, view->elevation_deg};
+// The views `--views` names, their directions from the robot description's camera: its
+// own for the perspective, its front's for the others.
+std::vector<render::ViewDirection> view_directions(const std::string& names,
+                                                   const experiments::WorldSpec& world) {
+  const auto& camera = world.robot.camera;
+  const double azimuth = camera ? camera->azimuth_deg : -40.0;
+  const double elevation = camera ? camera->elevation_deg : -22.0;
+  const double front = camera ? camera->front_azimuth_deg : 0.0;
+  std::vector<render::ViewDirection> views;
+  std::stringstream list(names);
+  for (std::string name; std::getline(list, name, ',');) {
+    if (name == "perspective") {
+      views.push_back({name, azimuth, elevation});
+    } else if (name == "front") {
+      views.push_back({name, front, -8.0});
+    } else if (name == "side") {
+      views.push_back({name, front - 90.0, -8.0});
+    } else if (name == "top") {
+      views.push_back({name, front, -89.0});
+    } else {
+      throw std::invalid_argument("--views: unknown view '" + name +
+                                  "' (known: perspective, front, side, top)");
+    }
+    for (std::size_t i = 0; i + 1 < views.size(); ++i) {
+      if (views[i].name == name) throw std::invalid_argument("--views: '" + name + "' twice");
+    }
   }
-  return std::nullopt;
+  if (views.empty()) throw std::invalid_argument("--views: no view named");
+  return views;
 }
 
 // render --video: every input checked (the path, the times against the trajectory, the
@@ -735,13 +775,32 @@ int run_render_video(const RenderArgs& args, const spec::ExperimentSpec& spec) {
   render::check_video_path(args.video);
   const cli::RunReplay replay = cli::read_run_replay(args.run, spec);
   render::VideoOptions options = args.video_options;
+  if (args.command->count("--width")) options.width = args.width;
+  if (args.command->count("--height")) options.height = args.height;
   if (args.command->count("--from")) options.from_s = args.from_s;
   if (args.command->count("--to")) options.to_s = args.to_s;
   if (args.command->count("--speed")) options.speed = args.speed;
   const render::VideoPlan plan = render::plan_video(replay.trajectory, options);
   const auto model = experiments::world_model(spec.world);
   render::Renderer renderer(model, options.width, options.height, 1);
-  const render::Camera camera = robot_camera(spec.world).value_or(renderer.framing());
+  // Framed to what the clip shows: the robot over its span of the run, and its workspace.
+  std::vector<render::JointPose> shown;
+  for (std::size_t i = 0; i < replay.trajectory.size(); ++i) {
+    const double t = replay.trajectory.robot_s[i];
+    if (t >= plan.from_s && t <= plan.to_s) shown.push_back(replay.trajectory.sample(i));
+  }
+  if (shown.empty()) shown.push_back(replay.trajectory.pose_at(plan.from_s));
+  std::vector<render::JointPose> sampled;
+  const std::size_t step = std::max<std::size_t>(1, shown.size() / 400);
+  for (std::size_t i = 0; i < shown.size(); i += step) sampled.push_back(shown[i]);
+  const render::Bounds bounds = renderer.workspace(sampled);
+  render::RenderStyle style;
+  style.floor = !args.no_floor;
+  style.shadow_lights = 2;  // a video's frames: soft enough, and each light is a pass
+  renderer.set_style(style, bounds);
+  const auto direction = view_directions("perspective", spec.world).front();
+  const render::Camera camera =
+      renderer.fit(bounds, direction.azimuth_deg, direction.elevation_deg);
   std::cout << "video of robot time " << plan.from_s << " s to " << plan.to_s << " s at "
             << plan.speed << "x: " << plan.frames << " frames, " << plan.video_s() << " s at "
             << plan.fps << " fps\n"
@@ -758,15 +817,20 @@ int run_render_command(const RenderArgs& args, const Common& common) {
   const auto spec = spec::load_run_spec(args.run, common.robots_dir);
   if (!args.video.empty()) return run_render_video(args, spec);
   const auto& world = spec.world;
-  const std::optional<render::Camera> camera = robot_camera(world);
-  if (!experiments::RunDatabase::exists(args.run)) {
-    return render::render_run(args.run, args.out_dir, experiments::world_model(world), camera,
-                              std::cout);
+  render::RenderRunOptions options;
+  if (args.command->count("--width")) options.width = args.width;
+  if (args.command->count("--height")) options.height = args.height;
+  if (options.width < 16 || options.height < 16 || options.width > 2048 || options.height > 2048) {
+    throw std::invalid_argument("a picture's width and height must be within 16..2048");
   }
+  options.views = view_directions(args.views, world);
+  options.style.floor = !args.no_floor;
+  options.style.transparent = args.transparent;
+  options.max_composite_poses = args.poses;
+  const std::string out_dir = args.out_dir.empty() ? args.run + "/figures" : args.out_dir;
   const cli::RunReplay replay = cli::read_run_replay(args.run, spec);
-  return render::render_trajectory(replay.trajectory,
-                                   args.out_dir.empty() ? args.run + "/figures" : args.out_dir,
-                                   experiments::world_model(world), camera, std::cout);
+  return render::render_trajectory(replay.trajectory, out_dir, experiments::world_model(world),
+                                   std::nullopt, std::cout, options);
 }
 
 struct PlanArgs {

@@ -36,6 +36,9 @@ struct CameraView {
   double distance_m = 1.0;
   double azimuth_deg = 0.0;
   double elevation_deg = 0.0;
+  // The azimuth of a camera that faces the robot's front: where `curious render`'s front,
+  // side and top views look from.
+  double front_azimuth_deg = 0.0;
 };
 
 // What a robot is, as data: its model, how to hold it, its joint groups, its hardware's

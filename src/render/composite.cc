@@ -31,6 +31,10 @@ Image composite(Renderer& renderer, const std::vector<JointPose>& poses_deg, con
   const Image background = renderer.render_without_robot(camera);
   const std::size_t pixels = background.pixel_count();
   std::vector<float> picture(background.rgb.begin(), background.rgb.end());
+  // With a transparent background, the robot's own opacity over it, accumulated as the
+  // colour is, to give the picture's alpha.
+  const bool transparent = !background.alpha.empty();
+  std::vector<float> robot_alpha(transparent ? pixels : 0, 0.0f);
 
   for (const JointPose& pose : poses_deg) {
     const Frame frame = renderer.render_frame(pose, camera);
@@ -41,6 +45,7 @@ Image composite(Renderer& renderer, const std::vector<JointPose>& poses_deg, con
       for (std::size_t c = 3 * p; c < 3 * p + 3; ++c) {
         picture[c] += weight * (frame.robot_rgb.rgb[c] - picture[c]);
       }
+      if (transparent) robot_alpha[p] += weight * (1.0f - robot_alpha[p]);
     }
   }
 
@@ -50,6 +55,24 @@ Image composite(Renderer& renderer, const std::vector<JointPose>& poses_deg, con
   result.rgb.resize(3 * pixels);
   for (std::size_t c = 0; c < picture.size(); ++c) {
     result.rgb[c] = static_cast<std::uint8_t>(std::lround(std::clamp(picture[c], 0.0f, 255.0f)));
+  }
+  if (transparent) {
+    result.alpha.resize(pixels);
+    for (std::size_t p = 0; p < pixels; ++p) {
+      const float scene = background.alpha[p] / 255.0f;
+      const float robot = robot_alpha[p];
+      const float total = scene + (1.0f - scene) * robot;
+      result.alpha[p] = static_cast<std::uint8_t>(std::lround(255.0f * total));
+      if (scene == 0.0f && robot > 0.0f) {
+        // Over nothing, the colour is the robot's alone: the blend started from the
+        // background colour, which the transparent picture must not keep.
+        for (std::size_t c = 3 * p; c < 3 * p + 3; ++c) {
+          const float bg = static_cast<float>(background.rgb[c]);
+          result.rgb[c] = static_cast<std::uint8_t>(
+              std::lround(std::clamp((picture[c] - (1.0f - robot) * bg) / robot, 0.0f, 255.0f)));
+        }
+      }
+    }
   }
   return result;
 }

@@ -13,6 +13,9 @@ struct Image {
   int width = 0;
   int height = 0;
   std::vector<std::uint8_t> rgb;
+  // Opacity per pixel (0 transparent, 255 opaque), for pictures with a transparent
+  // background; empty: opaque everywhere.
+  std::vector<std::uint8_t> alpha;
 
   std::size_t pixel_count() const {
     return static_cast<std::size_t>(width) * static_cast<std::size_t>(height);

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
+#include <vector>
 
 namespace curious::render {
 
@@ -13,7 +14,8 @@ namespace curious::render {
 // longjmp, so no setjmp is needed around C++ objects.
 
 void write_png(const Image& image, const std::string& path) {
-  if (image.width <= 0 || image.height <= 0 || image.rgb.size() != 3 * image.pixel_count()) {
+  if (image.width <= 0 || image.height <= 0 || image.rgb.size() != 3 * image.pixel_count() ||
+      (!image.alpha.empty() && image.alpha.size() != image.pixel_count())) {
     throw std::runtime_error("cannot write '" + path + "': image is " +
                              std::to_string(image.width) + "x" + std::to_string(image.height) +
                              " with " + std::to_string(image.rgb.size()) + " bytes");
@@ -28,9 +30,20 @@ void write_png(const Image& image, const std::string& path) {
   png.version = PNG_IMAGE_VERSION;
   png.width = static_cast<png_uint_32>(image.width);
   png.height = static_cast<png_uint_32>(image.height);
-  png.format = PNG_FORMAT_RGB;
+  // With an alpha channel, RGBA: the background transparent where nothing was drawn.
+  std::vector<std::uint8_t> rgba;
+  if (!image.alpha.empty()) {
+    rgba.resize(4 * image.pixel_count());
+    for (std::size_t p = 0; p < image.pixel_count(); ++p) {
+      for (std::size_t c = 0; c < 3; ++c) rgba[4 * p + c] = image.rgb[3 * p + c];
+      rgba[4 * p + 3] = image.alpha[p];
+    }
+  }
+  png.format = image.alpha.empty() ? PNG_FORMAT_RGB : PNG_FORMAT_RGBA;
   const int ok =
-      png_image_write_to_stdio(&png, file, 0, image.rgb.data(), 3 * image.width, nullptr);
+      image.alpha.empty()
+          ? png_image_write_to_stdio(&png, file, 0, image.rgb.data(), 3 * image.width, nullptr)
+          : png_image_write_to_stdio(&png, file, 0, rgba.data(), 4 * image.width, nullptr);
   const std::string message = png.message;
   png_image_free(&png);
   const bool closed = std::fclose(file) == 0;

@@ -1,4 +1,5 @@
-// PNG files of RGB8 images (8 bits per channel, no alpha), via libpng.
+// PNG files of RGB8 images (8 bits per channel; RGBA when the image has an alpha channel),
+// via libpng.
 #pragma once
 
 #include <string>

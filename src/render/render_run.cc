@@ -67,22 +67,36 @@ int render_trajectory(const Trajectory& trajectory, const std::string& out_dir,
   }
 
   Renderer renderer(model, options.width, options.height);
-  const Camera camera = view ? *view : renderer.framing();
   const std::size_t rows = trajectory.size();
   auto write = [&](const Image& image, const std::string& name) {
     const std::string path = (figures / name).string();
     write_png(image, path);
     out << path << "\n";
   };
-  write(renderer.render(trajectory.sample(rows - 1), camera), "snapshot.png");
-  write(renderer.render(trajectory.sample(0), camera), "snapshot_first.png");
-
+  // The trajectory's samples are evenly spaced in robot time, and so are these: the
+  // composite is densest where the robot spent its time.
   std::vector<JointPose> sampled;
   for (const std::size_t row :
        evenly_spaced(rows, static_cast<std::size_t>(options.max_composite_poses))) {
     sampled.push_back(trajectory.sample(row));
   }
-  write(composite(renderer, sampled, camera), "composite.png");
+  const Bounds bounds = renderer.workspace(sampled);
+  renderer.set_style(options.style, bounds);
+  if (options.views.empty()) {
+    const Camera camera = view ? *view : renderer.framing();
+    write(renderer.render(trajectory.sample(rows - 1), camera), "snapshot.png");
+    write(renderer.render(trajectory.sample(0), camera), "snapshot_first.png");
+    write(composite(renderer, sampled, camera), "composite.png");
+    return 0;
+  }
+  for (const ViewDirection& direction : options.views) {
+    const Camera camera = renderer.fit(bounds, direction.azimuth_deg, direction.elevation_deg);
+    const bool main = direction.name == "perspective";
+    const std::string suffix = main ? "" : "_" + direction.name;
+    write(renderer.render(trajectory.sample(rows - 1), camera), "snapshot" + suffix + ".png");
+    if (main) write(renderer.render(trajectory.sample(0), camera), "snapshot_first.png");
+    write(composite(renderer, sampled, camera), "composite" + suffix + ".png");
+  }
   return 0;
 }
 

@@ -13,9 +13,22 @@
 
 namespace curious::render {
 
+// A direction to look at the workspace from (Camera's convention); the distance and the
+// lookat are fitted (Renderer::fit).
+struct ViewDirection {
+  std::string name;  // "perspective" names the files as before; others are suffixes
+  double azimuth_deg = 0.0, elevation_deg = 0.0;
+};
+
 struct RenderRunOptions {
   int width = 1024;
   int height = 768;
+  // Empty: one picture of each kind through the given camera (or Renderer::framing()), as
+  // before. Else one of each per direction, fitted to the robot and its workspace over
+  // the run: snapshot.png, snapshot_first.png and composite.png for "perspective",
+  // snapshot_NAME.png and composite_NAME.png for the others.
+  std::vector<ViewDirection> views;
+  RenderStyle style;
   // The composite samples at most this many poses, evenly over the run, first and last
   // included: beyond a few hundred the cloud only gets more opaque.
   int max_composite_poses = 200;

@@ -108,6 +108,8 @@ struct Renderer::State {
   mjvOption option;
   std::vector<std::string> joint_names;
   std::vector<int> joint_ids;  // parallel to joint_names
+  RenderStyle style;
+  Bounds style_bounds;
   // Geoms on bodies that joints move: what "the robot" is.
   std::vector<bool> geom_moves;
 
@@ -133,7 +135,7 @@ struct Renderer::State {
   // Draws the scene for the current mj_forward'ed data into drawn_rgb and drawn_depth, and
   // with a caption into captioned_rgb (else it is emptied).
   void draw(const Camera& camera, bool with_robot, const std::string* labels = nullptr,
-            const std::string* values = nullptr) {
+            const std::string* values = nullptr, bool shadows = true) {
     mjvCamera view;
     mjv_defaultCamera(&view);
     view.type = mjCAMERA_FREE;
@@ -145,6 +147,7 @@ struct Renderer::State {
 
     make_current();
     mjv_updateScene(model, data, &option, nullptr, &view, mjCAT_ALL, &scene);
+    if (style.floor && !style.transparent) add_floor_and_lights(shadows, camera.elevation_deg);
     if (!with_robot) {
       int kept = 0;
       for (int i = 0; i < scene.ngeom; ++i) {
@@ -170,9 +173,66 @@ struct Renderer::State {
     }
   }
 
+  // The floor: a plane just under the workspace, wide enough to fill any view's ground,
+  // and the shadow lights above the workspace's front, a little apart from each other so
+  // that their shadows' edges blend into a penumbra.
+  void add_floor_and_lights(bool shadows, double elevation_deg) {
+    const Bounds& b = style_bounds;
+    const double size = 3.0 * std::max({b.upper[0] - b.lower[0], b.upper[1] - b.lower[1],
+                                        b.upper[2] - b.lower[2], 0.5});
+    const mjtNum center[3] = {0.5 * (b.lower[0] + b.upper[0]), 0.5 * (b.lower[1] + b.upper[1]),
+                              b.lower[2] - 1e-3};
+    if (scene.ngeom < scene.maxgeom) {
+      mjvGeom& floor = scene.geoms[scene.ngeom++];
+      const mjtNum half[3] = {size, size, 0.05};
+      const mjtNum identity[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+      // Light grey once lit by the headlight and the shadow lights together.
+      const float rgba[4] = {0.56f, 0.56f, 0.55f, 1.0f};
+      mjv_initGeom(&floor, mjGEOM_PLANE, half, center, identity, rgba);
+      floor.category = mjCAT_STATIC;
+      floor.objtype = mjOBJ_UNKNOWN;
+      floor.objid = -1;
+      floor.reflectance = 0.0f;
+      floor.shininess = 0.0f;
+      floor.specular = 0.0f;
+      // Seen at a grazing angle the headlight hardly lights the floor, from above it lights
+      // it fully: light of its own, as much as the headlight leaves out, keeps it about the
+      // same light grey from the front as from above.
+      floor.emission =
+          static_cast<float>(0.45 * (1.0 - std::abs(std::sin(elevation_deg * kRadPerDeg))));
+    }
+    const int lights = std::clamp(style.shadow_lights, 1, 8);
+    const double height = 3.0 * std::max(b.upper[2] - b.lower[2], 0.5);
+    for (int i = 0; i < lights && scene.nlight < mjMAXLIGHT; ++i) {
+      mjvLight& light = scene.lights[scene.nlight++];
+      light = mjvLight{};
+      const double angle = 2.0 * mjPI * i / lights;
+      const double spread = 0.025 * height;  // the lights' circle: the penumbra's width
+      light.pos[0] = static_cast<float>(center[0] + spread * std::cos(angle) - 0.3 * height);
+      light.pos[1] = static_cast<float>(center[1] + spread * std::sin(angle) + 0.2 * height);
+      light.pos[2] = static_cast<float>(b.upper[2] + height);
+      float dir[3] = {static_cast<float>(center[0]) - light.pos[0],
+                      static_cast<float>(center[1]) - light.pos[1],
+                      static_cast<float>(center[2]) - light.pos[2]};
+      const float norm = std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
+      for (int k = 0; k < 3; ++k) light.dir[k] = dir[k] / norm;
+      light.directional = 1;
+      light.castshadow = shadows ? 1 : 0;
+      light.headlight = 0;
+      for (int k = 0; k < 3; ++k) {
+        light.diffuse[k] = 0.5f / static_cast<float>(lights);
+        light.specular[k] = 0.1f / static_cast<float>(lights);
+        light.ambient[k] = 0.0f;
+      }
+      light.attenuation[0] = 1.0f;
+      light.cutoff = 90.0f;
+      light.exponent = 0.0f;
+    }
+  }
+
   void ensure_static_depth(const Camera& camera) {
     if (has_static_depth && same_camera(camera, static_camera)) return;
-    draw(camera, false);
+    draw(camera, false, nullptr, nullptr, false);
     static_depth = drawn_depth;
     static_camera = camera;
     has_static_depth = true;
@@ -182,6 +242,7 @@ struct Renderer::State {
   // colour where nothing was drawn. With `frame`, also the robot's coverage and colour.
   void downsample(Image& image, Frame* frame) const {
     image = blank_image(width, height);
+    if (style.transparent) image.alpha.assign(image.pixel_count(), 0);
     if (frame != nullptr) {
       frame->robot_coverage.assign(image.pixel_count(), 0.0f);
       frame->robot_rgb = blank_image(width, height);
@@ -193,6 +254,7 @@ struct Renderer::State {
         float all[3] = {0, 0, 0};
         float robot[3] = {0, 0, 0};
         int robot_samples = 0;
+        int drawn_samples = 0;
         for (int k = 0; k < n; ++k) {
           const std::size_t drawn_row = static_cast<std::size_t>(buffer_height - 1 - (row * n + k));
           for (int j = 0; j < n; ++j) {
@@ -211,12 +273,23 @@ struct Renderer::State {
               if (is_robot) robot[c] += value;
             }
             robot_samples += is_robot ? 1 : 0;
+            drawn_samples += empty ? 0 : 1;
           }
         }
         const std::size_t pixel = static_cast<std::size_t>(row) * static_cast<std::size_t>(width) +
                                   static_cast<std::size_t>(col);
         for (int c = 0; c < 3; ++c) {
           image.rgb[3 * pixel + c] = static_cast<std::uint8_t>(std::lround(all[c] / samples));
+        }
+        if (!image.alpha.empty() && drawn_samples > 0) {
+          // Transparent: the colour of what was drawn alone, its coverage as the opacity.
+          const float covered = static_cast<float>(drawn_samples);
+          for (int c = 0; c < 3; ++c) {
+            const float background = kBackgroundRgb[c] * (samples - covered);
+            image.rgb[3 * pixel + c] = static_cast<std::uint8_t>(
+                std::lround(std::clamp((all[c] - background) / covered, 0.0f, 255.0f)));
+          }
+          image.alpha[pixel] = static_cast<std::uint8_t>(std::lround(255.0f * covered / samples));
         }
         if (frame != nullptr && robot_samples > 0) {
           frame->robot_coverage[pixel] = static_cast<float>(robot_samples) / samples;
@@ -329,6 +402,144 @@ Camera Renderer::framing() const {
   return camera;
 }
 
+Bounds Renderer::workspace(const std::vector<JointPose>& poses_deg) {
+  State& s = *state_;
+  const mjModel* m = s.model;
+  Bounds bounds;
+  bool any = false;
+  auto include = [&](const mjtNum* center, const mjtNum* rotation, const mjtNum* half) {
+    for (int corner = 0; corner < 8; ++corner) {
+      std::array<double, 3> point;
+      for (int k = 0; k < 3; ++k) {
+        point[k] = center[k];
+        for (int j = 0; j < 3; ++j) {
+          point[k] += rotation[3 * k + j] * ((corner >> j) & 1 ? half[j] : -half[j]);
+        }
+      }
+      bounds.corners.push_back(point);
+    }
+    for (int k = 0; k < 3; ++k) {
+      // The extent along world axis k of a box with these half sizes and this rotation.
+      const double reach = std::abs(rotation[3 * k]) * half[0] +
+                           std::abs(rotation[3 * k + 1]) * half[1] +
+                           std::abs(rotation[3 * k + 2]) * half[2];
+      const double lo = center[k] - reach, hi = center[k] + reach;
+      bounds.lower[k] = any ? std::min(bounds.lower[k], lo) : lo;
+      bounds.upper[k] = any ? std::max(bounds.upper[k], hi) : hi;
+    }
+    any = true;
+  };
+  auto include_geoms = [&](bool moving) {
+    for (int g = 0; g < m->ngeom; ++g) {
+      if (s.geom_moves[g] != moving || m->geom_type[g] == mjGEOM_PLANE) continue;
+      if (m->geom_rgba[4 * g + 3] == 0.0f) continue;  // invisible: not in the picture
+      mjtNum half[3];
+      const mjtNum* size = m->geom_size + 3 * g;
+      switch (m->geom_type[g]) {
+        case mjGEOM_BOX:
+        case mjGEOM_ELLIPSOID:
+          for (int k = 0; k < 3; ++k) half[k] = size[k];
+          break;
+        case mjGEOM_CAPSULE:
+          half[0] = half[1] = size[0];
+          half[2] = size[1] + size[0];
+          break;
+        case mjGEOM_CYLINDER:
+          half[0] = half[1] = size[0];
+          half[2] = size[1];
+          break;
+        default:  // spheres, meshes: their bounding sphere
+          half[0] = half[1] = half[2] = m->geom_rbound[g];
+      }
+      include(s.data->geom_xpos + 3 * g, s.data->geom_xmat + 9 * g, half);
+    }
+  };
+  mj_resetData(s.model, s.data);
+  mj_kinematics(s.model, s.data);
+  include_geoms(false);
+  for (const JointPose& pose : poses_deg) {
+    set_pose(pose, Camera{});
+    include_geoms(true);
+  }
+  if (!any) {
+    for (int k = 0; k < 3; ++k) {
+      bounds.lower[k] = m->stat.center[k] - m->stat.extent;
+      bounds.upper[k] = m->stat.center[k] + m->stat.extent;
+    }
+  }
+  return bounds;
+}
+
+Camera Renderer::fit(const Bounds& bounds, double azimuth_deg, double elevation_deg,
+                     double fovy_deg) const {
+  Camera camera;
+  camera.azimuth_deg = azimuth_deg;
+  camera.elevation_deg = std::clamp(elevation_deg, -89.0, 89.0);
+  camera.fovy_deg = fovy_deg;
+  const double az = azimuth_deg * kRadPerDeg, el = camera.elevation_deg * kRadPerDeg;
+  // MuJoCo's free camera looks along f from lookat - distance * f, its up in the plane of f
+  // and z.
+  const double f[3] = {std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)};
+  double r[3] = {f[1], -f[0], 0.0};
+  const double rn = std::hypot(r[0], r[1]);
+  for (double& v : r) v /= rn;
+  const double u[3] = {r[1] * f[2] - r[2] * f[1], r[2] * f[0] - r[0] * f[2],
+                       r[0] * f[1] - r[1] * f[0]};
+  const double tan_y = std::tan(0.5 * fovy_deg * kRadPerDeg);
+  const double tan_x = tan_y * state_->width / state_->height;
+  std::array<double, 3> center;
+  for (int k = 0; k < 3; ++k) center[k] = 0.5 * (bounds.lower[k] + bounds.upper[k]);
+  // The corners in the camera's frame, then the distance at which every corner is within
+  // the frame; then the lookat moved so that the corners' picture is centred, twice, as
+  // moving it changes what fits.
+  constexpr double kMargin = 1.06;
+  double distance = 0.0;
+  for (int pass = 0; pass < 4; ++pass) {
+    double needed = 0.0;
+    double lo_x = 1e9, hi_x = -1e9, lo_y = 1e9, hi_y = -1e9;
+    std::vector<std::array<double, 3>> box;
+    if (bounds.corners.empty()) {
+      for (int corner = 0; corner < 8; ++corner) {
+        std::array<double, 3> point;
+        for (int k = 0; k < 3; ++k)
+          point[k] = (corner >> k) & 1 ? bounds.upper[k] : bounds.lower[k];
+        box.push_back(point);
+      }
+    }
+    for (const auto& point : bounds.corners.empty() ? box : bounds.corners) {
+      double p[3];
+      for (int k = 0; k < 3; ++k) p[k] = point[k] - center[k];
+      const double x = p[0] * r[0] + p[1] * r[1] + p[2] * r[2];
+      const double y = p[0] * u[0] + p[1] * u[1] + p[2] * u[2];
+      const double z = p[0] * f[0] + p[1] * f[1] + p[2] * f[2];
+      needed =
+          std::max({needed, kMargin * std::abs(x) / tan_x - z, kMargin * std::abs(y) / tan_y - z});
+      if (distance > 0.0) {
+        const double depth = distance + z;
+        lo_x = std::min(lo_x, x / depth);
+        hi_x = std::max(hi_x, x / depth);
+        lo_y = std::min(lo_y, y / depth);
+        hi_y = std::max(hi_y, y / depth);
+      }
+    }
+    if (distance > 0.0) {
+      const double shift_x = 0.5 * (lo_x + hi_x) * distance;
+      const double shift_y = 0.5 * (lo_y + hi_y) * distance;
+      for (int k = 0; k < 3; ++k) center[k] += shift_x * r[k] + shift_y * u[k];
+    }
+    distance = std::max(needed, 1e-3);
+  }
+  camera.lookat_m = center;
+  camera.distance_m = distance;
+  return camera;
+}
+
+void Renderer::set_style(const RenderStyle& style, const Bounds& bounds) {
+  state_->style = style;
+  state_->style_bounds = bounds;
+  state_->has_static_depth = false;
+}
+
 std::vector<std::string> hinge_joint_names(const robot::MjcfSource& source) {
   mjModel* model = load_model(source);
   std::vector<std::string> names;
@@ -350,7 +561,12 @@ bool Renderer::has_joint(const std::string& name) const {
 }
 
 Image Renderer::render(const JointPose& pose_deg, const Camera& camera) {
-  return render_frame(pose_deg, camera).image;
+  State& s = *state_;
+  set_pose(pose_deg, camera);
+  s.draw(camera, true);
+  Image image;
+  s.downsample(image, nullptr);
+  return image;
 }
 
 Image Renderer::render_captioned(const JointPose& pose_deg, const Camera& camera,
@@ -390,7 +606,9 @@ Frame Renderer::render_frame(const JointPose& pose_deg, const Camera& camera) {
   State& s = *state_;
   set_pose(pose_deg, camera);
   s.ensure_static_depth(camera);
-  s.draw(camera, true);
+  // A frame is for compositing, where the robot's shadow is left out anyway (see
+  // composite.h): no shadow passes, the same lighting.
+  s.draw(camera, true, nullptr, nullptr, false);
   Frame frame;
   s.downsample(frame.image, &frame);
   return frame;

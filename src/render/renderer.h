@@ -36,6 +36,24 @@ struct Camera {
   double fovy_deg = 45.0;
 };
 
+// An axis-aligned box in the world frame, metres.
+struct Bounds {
+  std::array<double, 3> lower = {0, 0, 0}, upper = {0, 0, 0};
+  // The corners of every geom's box in every pose the bounds were taken over: a camera is
+  // fitted to these, much tighter than to the one box around them all.
+  std::vector<std::array<double, 3>> corners;
+};
+
+// How pictures look beyond the model itself.
+struct RenderStyle {
+  // A floor just under the lowest thing in the workspace (Renderer::workspace), lit by a
+  // light from above that casts soft shadows (several shadow lights a little apart).
+  bool floor = false;
+  // The background left transparent (Image::alpha); no floor then.
+  bool transparent = false;
+  int shadow_lights = 4;  // 1..8; more give softer shadow edges and cost a pass each
+};
+
 // A picture of a pose together with which of its pixels show the robot, for compositing.
 // All three are width x height, top row first.
 struct Frame {
@@ -95,6 +113,18 @@ class Renderer {
   // A camera that frames the whole model from its front right and a little above, from
   // MuJoCo's own measure of the model's extent: for robots whose description has none.
   Camera framing() const;
+
+  // The box that holds the robot in each of `poses_deg` (its geoms' extents) and what no
+  // joint moves (a table; not planes, which are unbounded): the workspace a picture shows.
+  // Throws std::invalid_argument for a bad pose, as render().
+  Bounds workspace(const std::vector<JointPose>& poses_deg);
+  // The camera looking from `azimuth_deg`, `elevation_deg` (Camera's convention) that
+  // fits `bounds` into the picture with a small margin, centred: the robot and its
+  // workspace fill the frame. The floor's height goes with the bounds (set_style).
+  Camera fit(const Bounds& bounds, double azimuth_deg, double elevation_deg,
+             double fovy_deg = 45.0) const;
+  // Applies to every later picture; the floor stands at `bounds`' lower z.
+  void set_style(const RenderStyle& style, const Bounds& bounds);
 
   // The colour of pixels where nothing is drawn.
   static constexpr std::uint8_t kBackgroundRgb[3] = {242, 242, 242};

@@ -198,7 +198,8 @@ experiments::RobotDescription load_robot_description(const std::string& given) {
     robot.demo_moves.push_back(move);
   }
   const SpecNode camera = root["camera"];
-  camera.expect_keys({"lookat_m", "distance_m", "azimuth_deg", "elevation_deg"});
+  camera.expect_keys(
+      {"lookat_m", "distance_m", "azimuth_deg", "elevation_deg", "front_azimuth_deg"});
   if (camera.present()) {
     experiments::CameraView view;
     const auto lookat = camera["lookat_m"].numbers(-1e3, 1e3);
@@ -207,6 +208,9 @@ experiments::RobotDescription load_robot_description(const std::string& given) {
     view.distance_m = camera["distance_m"].number(1e-3, 1e3);
     view.azimuth_deg = camera["azimuth_deg"].number(-360.0, 360.0);
     view.elevation_deg = camera["elevation_deg"].number(-90.0, 90.0);
+    view.front_azimuth_deg = camera.has("front_azimuth_deg")
+                                 ? camera["front_azimuth_deg"].number(-360.0, 360.0)
+                                 : view.azimuth_deg;
     robot.camera = view;
   }
   return robot;
