@@ -3,7 +3,7 @@
 # run of 1000 transitions per agent (3000 in all), each killed with SIGKILL at 20 random
 # moments and resumed each time with `explore --resume DIR`; prints, per experiment, the
 # kills, the committed transitions lost (must be 0) and whether every transitions*.csv,
-# rewards*.csv, poses.csv and model*.json (and every transitions row) equals the
+# rewards*.csv and model*.json (and every transitions and trajectory row) equals the
 # uninterrupted run's with the same seed.
 #   bash scripts/kill_bench.sh [PATH_TO_CURIOUS] [KILLS]      (KILL_SEED=N: another draw)
 set -u
