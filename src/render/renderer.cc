@@ -178,6 +178,17 @@ struct Renderer::State {
   // that their shadows' edges blend into a penumbra.
   void add_floor_and_lights(bool shadows, double elevation_deg) {
     const Bounds& b = style_bounds;
+    // A scene with lights of its own (the table's) is lit enough already: ours add half.
+    const float share = model->nlight > 0 ? 0.5f : 1.0f;
+    // Looking down, the headlight and the scene's top lights fall square on the floor and
+    // the table top and wash them out: dimmed by as much as the camera looks down.
+    const float down = static_cast<float>(std::abs(std::sin(elevation_deg * kRadPerDeg)));
+    for (int i = 0; i < scene.nlight; ++i) {
+      for (int k = 0; k < 3; ++k) {
+        scene.lights[i].diffuse[k] *= 1.0f - 0.55f * down;
+        scene.lights[i].specular[k] *= 1.0f - 0.9f * down;
+      }
+    }
     const double size = 3.0 * std::max({b.upper[0] - b.lower[0], b.upper[1] - b.lower[1],
                                         b.upper[2] - b.lower[2], 0.5});
     const mjtNum center[3] = {0.5 * (b.lower[0] + b.upper[0]), 0.5 * (b.lower[1] + b.upper[1]),
@@ -199,7 +210,7 @@ struct Renderer::State {
       // it fully: light of its own, as much as the headlight leaves out, keeps it about the
       // same light grey from the front as from above.
       floor.emission =
-          static_cast<float>(0.45 * (1.0 - std::abs(std::sin(elevation_deg * kRadPerDeg))));
+          share * static_cast<float>(0.45 * (1.0 - std::abs(std::sin(elevation_deg * kRadPerDeg))));
     }
     const int lights = std::clamp(style.shadow_lights, 1, 8);
     const double height = 3.0 * std::max(b.upper[2] - b.lower[2], 0.5);
@@ -220,8 +231,8 @@ struct Renderer::State {
       light.castshadow = shadows ? 1 : 0;
       light.headlight = 0;
       for (int k = 0; k < 3; ++k) {
-        light.diffuse[k] = 0.5f / static_cast<float>(lights);
-        light.specular[k] = 0.1f / static_cast<float>(lights);
+        light.diffuse[k] = share * 0.5f / static_cast<float>(lights);
+        light.specular[k] = share * 0.1f / static_cast<float>(lights);
         light.ambient[k] = 0.0f;
       }
       light.attenuation[0] = 1.0f;

@@ -84,8 +84,8 @@ TEST(Trajectory, ChecksNameWhatIsWrong) {
 Trajectory long_trajectory(double seconds) {
   Trajectory t;
   t.joint_names = {"r_elbow"};
-  for (double s = 0.0; s <= seconds + 1e-9; s += 0.1) {
-    t.robot_s.push_back(s);
+  for (int i = 0; i <= static_cast<int>(std::lround(seconds * 10)); ++i) {
+    t.robot_s.push_back(i / 10.0);
     t.q_deg.push_back({30.0});
   }
   return t;
@@ -142,10 +142,26 @@ TEST(VideoPlan, BadOptionsAreOneLineErrors) {
 
 TEST(Captions, TellTheTransitionUnderWayAndTheLastEnding) {
   const Captions captions({
-      {.agent = "arm", .n = 1, .state = 4, .goal = 5, .outcome = 5, .ending = "settled",
-       .start_s = 0.0, .duration_s = 2.0, .state_actions_tried = 1, .state_actions_total = 16},
-      {.agent = "arm", .n = 2, .state = 5, .goal = 7, .outcome = 6, .ending = "timeout",
-       .start_s = 2.0, .duration_s = 20.0, .state_actions_tried = 2, .state_actions_total = 16},
+      {.agent = "arm",
+       .n = 1,
+       .state = 4,
+       .goal = 5,
+       .outcome = 5,
+       .ending = "settled",
+       .start_s = 0.0,
+       .duration_s = 2.0,
+       .state_actions_tried = 1,
+       .state_actions_total = 16},
+      {.agent = "arm",
+       .n = 2,
+       .state = 5,
+       .goal = 7,
+       .outcome = 6,
+       .ending = "timeout",
+       .start_s = 2.0,
+       .duration_s = 20.0,
+       .state_actions_tried = 2,
+       .state_actions_total = 16},
   });
   const auto [labels, during_first] = captions.at(1.0);
   EXPECT_EQ(labels, "robot time\narm");
@@ -160,25 +176,28 @@ TEST(Captions, TellTheTransitionUnderWayAndTheLastEnding) {
             "state-actions (holding)");
 }
 
-// The share of a picture's rows and columns between the first and last that differ from
-// the background: how much of the frame the drawing spans.
-std::pair<double, double> span(const Image& image) {
-  int top = image.height, bottom = -1, left = image.width, right = -1;
-  for (int row = 0; row < image.height; ++row) {
-    for (int col = 0; col < image.width; ++col) {
-      const std::size_t p = 3 * (static_cast<std::size_t>(row) * image.width + col);
-      bool background = true;
-      for (int c = 0; c < 3; ++c) background &= image.rgb[p + c] == Renderer::kBackgroundRgb[c];
-      if (background) continue;
-      top = std::min(top, row);
-      bottom = std::max(bottom, row);
-      left = std::min(left, col);
-      right = std::max(right, col);
+// The share of the pictures' rows and columns between the first and last that differ from
+// the background in any of them: how much of the frame the drawings span together.
+std::pair<double, double> span(const std::vector<Image>& images) {
+  const Image& first = images.front();
+  int top = first.height, bottom = -1, left = first.width, right = -1;
+  for (const Image& image : images) {
+    for (int row = 0; row < image.height; ++row) {
+      for (int col = 0; col < image.width; ++col) {
+        const std::size_t p = 3 * (static_cast<std::size_t>(row) * image.width + col);
+        bool background = true;
+        for (int c = 0; c < 3; ++c) background &= image.rgb[p + c] == Renderer::kBackgroundRgb[c];
+        if (background) continue;
+        top = std::min(top, row);
+        bottom = std::max(bottom, row);
+        left = std::min(left, col);
+        right = std::max(right, col);
+      }
     }
   }
   if (bottom < 0) return {0.0, 0.0};
-  return {static_cast<double>(right - left + 1) / image.width,
-          static_cast<double>(bottom - top + 1) / image.height};
+  return {static_cast<double>(right - left + 1) / first.width,
+          static_cast<double>(bottom - top + 1) / first.height};
 }
 
 const JointPose kArmsDown = {
@@ -191,9 +210,10 @@ TEST(Framing, TheFittedCameraFillsTheFrameWithTheRobotFromEveryView) {
   for (const auto& [azimuth, elevation] :
        std::vector<std::pair<double, double>>{{-40, -22}, {0, -8}, {-90, -8}, {0, -89}}) {
     const Camera camera = renderer.fit(bounds, azimuth, elevation);
-    const auto [wide, high] = span(renderer.render(kArmsDown, camera));
-    // The robot in one of the poses spans most of the frame one way or the other; the
-    // other pose, the rest of the workspace.
+    const auto [wide, high] =
+        span({renderer.render(kArmsDown, camera), renderer.render(kRightArmUp, camera)});
+    // The robot in the poses the workspace was taken over spans most of the frame one way
+    // or the other, and is not cut by its edges.
     EXPECT_GT(std::max(wide, high), 0.75) << azimuth << " " << elevation;
     EXPECT_LT(std::max(wide, high), 1.0) << "cut at the edge: " << azimuth << " " << elevation;
   }
