@@ -728,9 +728,9 @@ CLI::App* add_render(CLI::App& app, RenderArgs& args) {
                    "front, side, top (default: all)")
       ->excludes(video);
   render
-      ->add_flag("--transparent", args.transparent, "pictures: a transparent background, no floor")
+      ->add_flag("--transparent", args.transparent, "pictures: a transparent background, no ground")
       ->excludes(video);
-  render->add_flag("--no-floor", args.no_floor, "no floor and no shadows");
+  render->add_flag("--no-ground", args.no_floor, "no ground plane and no shadows");
   render->add_option("--poses", args.poses, "pictures: poses in each composite (default 200)")
       ->check(kPositive)
       ->excludes(video);
