@@ -26,6 +26,8 @@ RunReplay read_run_replay(const std::string& run_dir, const spec::ExperimentSpec
     return replay;
   }
   const auto database = experiments::RunDatabase::open_for_reading(run_dir);
+  // Pictures of a damaged run would hide the damage: refused as a resume refuses it.
+  database.check_integrity();
   // The database's vectors are in the robot's joint order: the robot tells their names.
   const experiments::Rig rig = experiments::make_rig(spec.world, spec.seed);
   for (const auto& joint : rig.robot->joints()) replay.trajectory.joint_names.push_back(joint.name);

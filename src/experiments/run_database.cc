@@ -669,6 +669,8 @@ const std::string& RunDatabase::path() const { return impl_->path; }
 
 int RunDatabase::schema_version() const { return impl_->version; }
 
+void RunDatabase::check_integrity() const { impl_->quick_check(); }
+
 std::optional<std::string> RunDatabase::find_meta(const std::string& key) const {
   sqlite3_stmt* s = impl_->statement("SELECT value FROM meta WHERE key = ?");
   impl_->bind_text(s, 1, key);

@@ -125,6 +125,10 @@ class RunDatabase {
   static constexpr int kSchemaVersion = 2;
   // The schema version of this open database.
   int schema_version() const;
+  // SQLite's quick_check, as a continued run gets it: throws RunDatabaseError "... is corrupt
+  // (quick_check: ...)". For a reader that reads only some tables (render), which would
+  // otherwise not meet the damage.
+  void check_integrity() const;
 
  private:
   struct Impl;

@@ -15,7 +15,7 @@ namespace {
 constexpr double kRadPerDeg = mjPI / 180.0;
 constexpr double kFrameInterval_s = 1.0 / 30.0;
 constexpr int kMaxSceneGeoms = 2000;
-// The ghost: the robot's moving geoms again, green (no part of the robot is) and mostly
+// The ghost: the robot's moving geoms again, green (unlike the shipped robots) and mostly
 // transparent.
 constexpr float kGhostRgba[4] = {0.3f, 0.95f, 0.35f, 0.3f};
 // Software OpenGL (Mesa under Xvfb) may take tens of milliseconds a frame: frames are
@@ -23,7 +23,7 @@ constexpr float kGhostRgba[4] = {0.3f, 0.95f, 0.35f, 0.3f};
 // faster than real time.
 constexpr double kMaxDrawingShare = 0.25;
 // A body whose envelope touches something, in a colour of its own.
-constexpr float kTouchingRgba[4] = {1.0f, 0.85f, 0.0f, 1.0f};  // yellow: no part of a robot is
+constexpr float kTouchingRgba[4] = {1.0f, 0.85f, 0.0f, 1.0f};  // yellow, unlike the shipped robots
 
 std::string g_glfw_error;
 void on_glfw_error(int, const char* description) { g_glfw_error = description; }
