@@ -94,6 +94,26 @@ refused "does not exist" render "$TMP/run" --video "$TMP/nowhere/bad.mp4"
 refused "speed" render "$TMP/run" --speed 2
 refused "convert" render "$TMP/run" --video "$TMP/bad.mp4" --speed fast
 
+# A run made before trajectories (schema 1, its poses once a second in a table `poses`) is
+# still read: a video of it; continuing it is refused in one line.
+cp -r "$TMP/run" "$TMP/old"
+rm -f "$TMP/old/run.lock" "$TMP/old/summary.json"
+$PY - "$TMP/old/run.sqlite" <<'PY'
+import sqlite3, sys
+con = sqlite3.connect(sys.argv[1])
+con.execute("ALTER TABLE trajectory RENAME TO poses")
+con.execute("DELETE FROM poses WHERE rowid % 10 != 1")  # once a second
+con.execute("PRAGMA user_version = 1")
+con.commit()
+PY
+if "$C" render "$TMP/old" --video "$TMP/old.mp4" --width 160 --height 120 >"$TMP/out" 2>"$TMP/err"; then
+  echo "ok: a schema-1 run renders: $(ffprobe -v error -show_entries format=duration -of csv=p=0 "$TMP/old.mp4") s"
+else
+  fail "a schema-1 run does not render: $(cat "$TMP/err")"
+fi
+rm -f "$TMP/bad.mp4"
+refused "schema version 1" explore --resume "$TMP/old" --no-progress
+
 if [ "$failures" -ne 0 ]; then
   echo "video_test: $failures failure(s)"
   exit 1
