@@ -86,6 +86,34 @@ void BM_CommitWithRewardSnapshot(benchmark::State& state) {
 }
 BENCHMARK(BM_CommitWithRewardSnapshot)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
+// A commit with the trajectory's samples since the last one (issue 17): arg 0 of them, of
+// the iCub's 17 joints, and a 16 KB checkpoint as an exploration's. The single-arm run at
+// 10 Hz commits about 28 per transition (11 206 s of robot time over 4000 transitions).
+void BM_CommitWithTrajectory(benchmark::State& state) {
+  const std::string checkpoint = random_bytes(16384);
+  const fs::path dir =
+      fs::temp_directory_path() / ("run_database_bench_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  {
+    RunDatabase db = RunDatabase::create(dir.string(), {{"experiment", "bench"}});
+    std::vector<PoseRow> samples(static_cast<std::size_t>(state.range(0)));
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      samples[i] = {.robot_s = 0.1 * static_cast<double>(i), .q_deg = std::vector<double>(17, 1.5)};
+    }
+    int n = 0;
+    for (auto _ : state) db.commit({arm_row(++n)}, {}, samples, checkpoint);
+  }
+  fs::remove_all(dir);
+}
+BENCHMARK(BM_CommitWithTrajectory)
+    ->ArgNames({"samples"})
+    ->Arg(0)
+    ->Arg(28)
+    ->Unit(benchmark::kMicrosecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+
 }  // namespace
 
 BENCHMARK_MAIN();
