@@ -18,7 +18,7 @@ packages=(
   python3-pytest  # its tests, under /usr/bin/python3
   clang libfuzzer-14-dev  # scripts/fuzz.sh: the loaders' fuzz harnesses (fuzz/), not the normal build
   libglfw3-dev  # the live viewer (--view)
-  xvfb xauth  # a display for the viewer's test
+  xvfb xauth python3-xlib  # a display for the viewer's test, and its close button (tests/viewer)
   ffmpeg  # curious render --video encodes through a pipe; ffprobe checks it in the tests
 )
 

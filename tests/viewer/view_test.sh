@@ -96,13 +96,22 @@ demo_pid=
 [ "$code" -eq 130 ] || fail "the stopped demo exited $code, not 130: $(cat "$TMP/demo.err")"
 grep -q "^interrupted during" "$TMP/demo.out" || fail "the stopped demo does not say so: $(tail -2 "$TMP/demo.out")"
 
-# explore --view: the run goes on while watched; stopped as a closed window stops it, the
-# run is written, marked interrupted.
-DISPLAY=$display "$C" explore --experiment single-arm --transitions 2000 --no-progress --view \
+# explore --view: the run goes on while watched; closing its window (the message a window
+# manager sends for the close button) stops it as Ctrl-C does: the run is written, marked
+# interrupted, and can be continued.
+DISPLAY=$display "$C" explore --experiment single-arm --transitions 4000 --no-progress --view \
   --out "$TMP/watched" >"$TMP/explore.out" 2>"$TMP/explore.err" &
 demo_pid=$!
 sleep 8
-kill -TERM "$demo_pid" 2>/dev/null
+$PY "$(dirname "$0")/close_window.py" "$display" "curious: " || fail "no window to close"
+for _ in $(seq 100); do
+  kill -0 "$demo_pid" 2>/dev/null || break
+  sleep 0.1
+done
+if kill -0 "$demo_pid" 2>/dev/null; then
+  fail "the watched run goes on 10 s after its window was closed"
+  kill -TERM "$demo_pid"
+fi
 wait "$demo_pid"
 code=$?
 demo_pid=
@@ -110,8 +119,10 @@ if [ "$code" -ne 130 ]; then
   fail "the watched run exited $code, not 130: $(cat "$TMP/explore.err")"
 elif ! grep -q '"interrupted": true' "$TMP/watched/summary.json"; then
   fail "the watched run's summary does not say interrupted"
+elif ! "$C" status "$TMP/watched" >/dev/null 2>&1; then
+  fail "status of the closed run fails"
 else
-  echo "ok: explore --view stopped and written: $(head -1 "$TMP/explore.out")"
+  echo "ok: explore --view closed and written: $(head -1 "$TMP/explore.out")"
 fi
 
 if [ "$failures" -ne 0 ]; then
