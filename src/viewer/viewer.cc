@@ -219,7 +219,8 @@ Viewer::Viewer(const robot::MjcfSource& source, const std::vector<std::string>& 
   });
   glfwSetScrollCallback(s.window, [](GLFWwindow* w, double, double dy) {
     State& st = *static_cast<State*>(glfwGetWindowUserPointer(w));
-    mjv_moveCamera(st.model, mjMOUSE_ZOOM, 0.0, -0.05 * dy, &st.scene, &st.camera);
+    // The wheel forward (dy > 0) zooms in, as in MuJoCo's viewer.
+    mjv_moveCamera(st.model, mjMOUSE_ZOOM, 0.0, 0.05 * dy, &st.scene, &st.camera);
   });
 }
 

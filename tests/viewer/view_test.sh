@@ -67,9 +67,10 @@ if ! kill -0 "$demo_pid" 2>/dev/null; then
   fail "the demo had ended before the screenshot: $(cat "$TMP/demo.err")"
 fi
 [ -n "${SHOT:-}" ] && [ -f "$shot" ] && cp "$shot" "$SHOT"
-if [ -f "$shot" ]; then
-  ffmpeg -v error -y -i "$shot" -f rawvideo -pix_fmt rgb24 "$TMP/shot.rgb"
-  $PY - "$TMP/shot.rgb" 1280 800 <<'PY' || fail "the screenshot does not show the robot"
+# lit SHOT: the share of the window's middle that is lit (the robot), printed.
+lit() {
+  ffmpeg -v error -y -i "$1" -f rawvideo -pix_fmt rgb24 "$TMP/shot.rgb"
+  $PY - "$TMP/shot.rgb" 1280 800 <<'PY'
 import sys
 data = open(sys.argv[1], "rb").read()
 w, h = int(sys.argv[2]), int(sys.argv[3])
@@ -83,10 +84,23 @@ for y in range(h // 6, h - h // 8, 2):
         i = 3 * (y * w + x)
         total += 1
         lit += max(data[i], data[i + 1], data[i + 2]) > 60
-share = lit / total
-print(f"lit share of the window's middle: {share:.3f}")
-sys.exit(0 if share > 0.03 else 1)
+print(f"{lit / total:.3f}")
 PY
+}
+if [ -f "$shot" ]; then
+  before=$(lit "$shot")
+  echo "lit share of the window's middle: $before"
+  $PY -c "import sys; sys.exit(0 if float(sys.argv[1]) > 0.03 else 1)" "$before" ||
+    fail "the screenshot does not show the robot"
+  # The wheel zooms in, as in MuJoCo's viewer: the robot grows in the window.
+  $PY "$(dirname "$0")/x11.py" "$display" scroll 12 640 400 >/dev/null || fail "cannot scroll"
+  sleep 1
+  ffmpeg -v error -y -f x11grab -video_size 1280x800 -i "$display" -frames:v 1 "$TMP/zoomed.png"
+  [ -n "${SHOT:-}" ] && cp "$TMP/zoomed.png" "${SHOT%.png}-zoomed.png"
+  after=$(lit "$TMP/zoomed.png")
+  echo "after 12 clicks of the wheel: $after"
+  $PY -c "import sys; sys.exit(0 if float(sys.argv[2]) > 1.5 * float(sys.argv[1]) else 1)" \
+    "$before" "$after" || fail "the wheel did not zoom in ($before -> $after)"
 fi
 # SIGTERM sets the same stop flag closing the window does: the demo ends at the next tick.
 kill -TERM "$demo_pid" 2>/dev/null
@@ -103,7 +117,7 @@ DISPLAY=$display "$C" explore --experiment single-arm --transitions 4000 --no-pr
   --out "$TMP/watched" >"$TMP/explore.out" 2>"$TMP/explore.err" &
 demo_pid=$!
 sleep 8
-$PY "$(dirname "$0")/close_window.py" "$display" "curious: " || fail "no window to close"
+$PY "$(dirname "$0")/x11.py" "$display" close "curious: " || fail "no window to close"
 for _ in $(seq 100); do
   kill -0 "$demo_pid" 2>/dev/null || break
   sleep 0.1
