@@ -1,6 +1,6 @@
 // The `curious render DIR [--out FIGDIR]` command: pictures of a finished exploration run
-// from its world's model (the caller reads it from the run's spec) and poses.csv (joint
-// angles in degrees, one row per second of robot time).
+// from its world's model (the caller reads it from the run's spec) and its trajectory (the
+// run database's, or the poses.csv of a run made before the database).
 #pragma once
 
 #include <optional>
@@ -8,13 +8,27 @@
 #include <string>
 
 #include "render/renderer.h"
+#include "render/trajectory.h"
 #include "robot/mjcf.h"
 
 namespace curious::render {
 
+// A direction to look at the workspace from (Camera's convention); the distance and the
+// lookat are fitted (Renderer::fit).
+struct ViewDirection {
+  std::string name;  // "perspective" names the files as before; others are suffixes
+  double azimuth_deg = 0.0, elevation_deg = 0.0;
+};
+
 struct RenderRunOptions {
   int width = 1024;
   int height = 768;
+  // Empty: one picture of each kind through the given camera (or Renderer::framing()), as
+  // before. Else one of each per direction, fitted to the robot and its workspace over
+  // the run: snapshot.png, snapshot_first.png and composite.png for "perspective",
+  // snapshot_NAME.png and composite_NAME.png for the others.
+  std::vector<ViewDirection> views;
+  RenderStyle style;
   // The composite samples at most this many poses, evenly over the run, first and last
   // included: beyond a few hundred the cloud only gets more opaque.
   int max_composite_poses = 200;
@@ -31,5 +45,12 @@ struct RenderRunOptions {
 int render_run(const std::string& run_dir, const std::string& out_dir,
                const robot::MjcfSource& model, const std::optional<Camera>& camera,
                std::ostream& out, const RenderRunOptions& options = {});
+
+// The same pictures of a trajectory (a run database's), into out_dir. Throws
+// std::runtime_error (one line) for an empty trajectory or one whose joints the model
+// does not have (check_trajectory).
+int render_trajectory(const Trajectory& trajectory, const std::string& out_dir,
+                      const robot::MjcfSource& model, const std::optional<Camera>& camera,
+                      std::ostream& out, const RenderRunOptions& options = {});
 
 }  // namespace curious::render
