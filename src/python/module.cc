@@ -827,6 +827,31 @@ PYBIND11_MODULE(_core, m) {
       py::arg("dir"));
   m.def("_replayed_models", &replayed_models, py::arg("dir"), py::arg("robots_dir"));
   m.def(
+      "_run_trajectory",
+      [](const std::string& dir) {
+        require_path(dir + "/run.sqlite", "run database");
+        const auto rows = experiments::RunDatabase::open_for_reading(dir).trajectory();
+        const size_t joints = rows.empty() ? 0 : rows.front().q_deg.size();
+        py::array_t<double> robot_s(static_cast<py::ssize_t>(rows.size()));
+        py::array_t<double> q_deg({rows.size(), joints});
+        auto t = robot_s.mutable_unchecked<1>();
+        auto q = q_deg.mutable_unchecked<2>();
+        for (size_t i = 0; i < rows.size(); ++i) {
+          if (rows[i].q_deg.size() != joints) {
+            throw std::runtime_error("run database '" + dir + "/run.sqlite': trajectory sample " +
+                                     std::to_string(i + 1) + " has " +
+                                     std::to_string(rows[i].q_deg.size()) + " joints, not " +
+                                     std::to_string(joints));
+          }
+          t(static_cast<py::ssize_t>(i)) = rows[i].robot_s;
+          for (size_t j = 0; j < joints; ++j) {
+            q(static_cast<py::ssize_t>(i), static_cast<py::ssize_t>(j)) = rows[i].q_deg[j];
+          }
+        }
+        return py::make_tuple(robot_s, q_deg);
+      },
+      py::arg("dir"));
+  m.def(
       "_run_agents",
       [](const std::string& dir) {
         require_path(dir + "/run.sqlite", "run database");

@@ -32,6 +32,18 @@ def test_load_run_matches_the_clis_files(cli_run):
     np.testing.assert_array_equal(run.model.tries_array.ravel(), run.summary["tries"])
 
 
+def test_load_run_gives_the_trajectory_at_its_rate(cli_run):
+    run = curious.load_run(cli_run)
+    t, q = run.trajectory["robot_s"], run.trajectory["q_deg"]
+    assert t.ndim == 1 and q.ndim == 2 and q.shape[0] == len(t) > 10
+    # 10 Hz of robot time (the default trajectory_hz), from the first tick to the run's end.
+    assert 0.0 < t[0] < 0.1
+    np.testing.assert_allclose(np.diff(t[1:]), 0.1, atol=1e-6)
+    assert abs(t[-1] - run.summary["robot_seconds"]) < 0.1 + 1e-6
+    # Every joint of the robot, more than the arm's seven, and moving.
+    assert q.shape[1] > 7 and np.ptp(q, axis=0).max() > 5.0
+
+
 def test_a_run_in_progress_has_its_model_replayed(cli_run, tmp_path):
     copy = tmp_path / "copy"
     shutil.copytree(cli_run, copy)

@@ -286,15 +286,20 @@ class Run:
       joint of its body part (degrees), learned or held, in the part's order.
     events: per transition, {event name: happened}.
     models: per agent, its learned TransitionModel; model: the only agent's.
+    trajectory: {"robot_s": (N,), "q_deg": (N, joints)}: every joint of the robot, in the
+      robot interface's order, at the spec's trajectory_hz of robot time (a run made
+      before trajectories: its poses, once a second).
     """
 
-    def __init__(self, path, summary, transitions, configurations, events, models):
+    def __init__(self, path, summary, transitions, configurations, events, models,
+                 trajectory):
         self.path = path
         self.summary = summary
         self.transitions = transitions
         self.configurations = configurations
         self.events = events
         self.models = models
+        self.trajectory = trajectory
 
     @property
     def agents(self):
@@ -356,4 +361,7 @@ def load_run(path, robots_dir=None):
             "start_deg": np.array([columns["start_deg"][i] for i in rows]),
             "final_deg": np.array([columns["final_deg"][i] for i in rows]),
         }
-    return Run(path, summary, table, configurations, list(columns["events"]), models)
+    robot_s, q_deg = _core._run_trajectory(path)
+    trajectory = {"robot_s": robot_s, "q_deg": q_deg}
+    return Run(path, summary, table, configurations, list(columns["events"]), models,
+               trajectory)
