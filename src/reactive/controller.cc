@@ -235,9 +235,9 @@ void ReactiveController::compute_forces() {
   }
 
   geometry_->set_positions(q_);
-  springs_ = &geometry_->field_springs(config_.field_max_force, config_.field_barrier_m,
-                                       config_.field_damping);
-  for (const auto& spring : *springs_) {
+  springs_ = geometry_->field_springs(config_.field_max_force, config_.field_barrier_m,
+                                      config_.field_damping);
+  for (const auto& spring : springs_) {
     for (size_t i = 0; i < n; ++i) forces_.fields[i] += spring.force * spring.direction[i];
   }
   keep_fields_off_hard_limits();
@@ -316,7 +316,7 @@ void ReactiveController::integrate_fields_implicitly(double dt) {
   }
   matrix_.assign(n * n, 0.0);
   for (size_t i = 0; i < n; ++i) matrix_[i * n + i] = 1.0;
-  for (const auto& spring : *springs_) {
+  for (const auto& spring : springs_) {
     const double weight = (dt * spring.damping + dt * dt * spring.stiffness) / config_.mass;
     const auto& u = spring.direction;
     for (size_t i = 0; i < n; ++i) {
@@ -360,7 +360,7 @@ std::vector<ActionOutcome> ReactiveController::tick() {
   robot_.read_encoders(q_);
   compute_forces();
   const size_t n = q_.size();
-  if (!springs_->empty()) {
+  if (!springs_.empty()) {
     integrate_fields_implicitly(dt);
     sum_forces();
   }

@@ -154,7 +154,7 @@ class ReactiveController {
   ForceTerms forces_;
   // Per tick, recomputed: the field springs (owned by geometry_), the step's velocities
   // before the clamp, and the implicit step's matrix.
-  const std::vector<GeometricModel::FieldSpring>* springs_ = nullptr;
+  std::span<const GeometricModel::FieldSpring> springs_;
   std::vector<double> v_next_, matrix_;
 };
 

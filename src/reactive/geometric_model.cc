@@ -108,16 +108,20 @@ void GeometricModel::set_positions(std::span<const double> q_deg) {
   }
 }
 
-const std::vector<GeometricModel::FieldSpring>& GeometricModel::field_springs(
-    double force_at_contact, double barrier_m, double damping) {
-  springs_.clear();
+std::span<const GeometricModel::FieldSpring> GeometricModel::field_springs(double force_at_contact,
+                                                                           double barrier_m,
+                                                                           double damping) {
+  // The springs' vectors are kept from tick to tick, so that this, which runs every
+  // control tick, allocates nothing once it has seen as many contacts.
+  size_t used = 0;
   const int nv = model_->nv;
   const size_t joints = joint_qpos_.size();
   for (FieldContact& c : contacts_) {
     c.joint_mask = 0;
     mj_jac(model_, data_, jacobian1_.data(), nullptr, c.point, c.body1);
     mj_jac(model_, data_, jacobian2_.data(), nullptr, c.point, c.body2);
-    FieldSpring spring;
+    if (used == springs_.size()) springs_.emplace_back();
+    FieldSpring& spring = springs_[used];
     spring.direction.assign(joints, 0.0);
     double norm_sq = 0.0;
     for (int dof = 0; dof < nv; ++dof) {
@@ -153,9 +157,9 @@ const std::vector<GeometricModel::FieldSpring>& GeometricModel::field_springs(
     // undivided damping let bodies in deeper (0.51 and 0.61 mm against 0.30 and 0.40 on
     // check-safety's seeds 1 and 2), within the noise of a maximum but not better.
     spring.damping = damping / static_cast<double>(contacts_.size());
-    springs_.push_back(std::move(spring));
+    ++used;
   }
-  return springs_;
+  return {springs_.data(), used};
 }
 
 std::string GeometricModel::body_name(int body) const {

@@ -67,8 +67,9 @@ class GeometricModel {
     double stiffness = 0.0;         // force per degree against u, >= 0
     double damping = 0.0;           // force per deg/s, >= 0
   };
-  const std::vector<FieldSpring>& field_springs(double force_at_contact, double barrier_m,
-                                                double damping);
+  // Valid until the next call.
+  std::span<const FieldSpring> field_springs(double force_at_contact, double barrier_m,
+                                             double damping);
 
   std::string body_name(int body) const;
   // The id of a named body (as in FieldContact), -1 when the model has none.

@@ -315,7 +315,8 @@ TEST(GeometricModelFields, TheBarrierLawAndItsStiffness) {
   ASSERT_EQ(model.field_contacts().size(), 1u) << "one field per pair of bodies";
   const double d = model.field_contacts()[0].distance_m;
   ASSERT_GT(d, 0.0);
-  const auto springs = model.field_springs(F, b, 50.0);
+  const auto view = model.field_springs(F, b, 50.0);  // valid until the next call: copied
+  const std::vector<GeometricModel::FieldSpring> springs(view.begin(), view.end());
   ASSERT_EQ(springs.size(), 1u);
   EXPECT_NEAR(springs[0].force, F * (b / e) * (e - d) / (d + b), 1e-9);
   EXPECT_EQ(springs[0].damping, 50.0) << "one field has all of the damping";

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <limits>
 
+#include "common/error_of.h"
 #include "render/composite.h"
 #include "render/png.h"
 
@@ -74,15 +75,7 @@ Renderer& table_renderer() {
   return renderer;
 }
 
-template <typename Error, typename Call>
-std::string error_of(Call call) {
-  try {
-    call();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using testing_support::error_of;
 
 TEST(Renderer, RobotShowsAgainstTheSceneWithoutIt) {
   Renderer& renderer = table_renderer();

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <string>
 
+#include "common/error_of.h"
 #include "render/renderer.h"
 #include "render/trajectory.h"
 #include "render/video.h"
@@ -36,15 +37,7 @@ double angle(const JointPose& pose, const std::string& joint) {
   return 0.0;
 }
 
-template <typename Error, typename Call>
-std::string error_of(Call call) {
-  try {
-    call();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using testing_support::error_of;
 
 TEST(Trajectory, PosesBetweenSamplesAreLinearAndOutsideThemClamped) {
   const Trajectory t = elbow_trajectory();
