@@ -907,6 +907,11 @@ CLI::App* add_plan(CLI::App& app, PlanArgs& args) {
       ->check(CLI::IsMember({"alone", "table"}));
   plan->add_option("--disturb", o.disturb_part,
                    "an agent of the world whose part moves on its own meanwhile");
+  plan->add_option("--off-plan-cost", o.off_plan_cost,
+                   "mdp: cost of the learned chance of ending off the plan (0: none)")
+      ->check(CLI::Range(0.0, 100.0));
+  plan->add_flag("!--hold-obstacles", o.obstacles_move,
+                 "keep the scene's moving bodies where its model puts them");
   return plan;
 }
 
@@ -933,19 +938,29 @@ struct CompareArgs {
 CLI::App* add_compare(CLI::App& app, CompareArgs& args) {
   auto* compare = app.add_subcommand("compare-planners", "mdp, graph and PRM on the same pairs");
   auto& o = args.options;
-  compare->add_option("--model", o.run_dir, "run directory holding the model")->required();
+  compare->add_option("--model", o.run_dirs,
+                      "run directory holding the model; repeat for models of other seeds")
+      ->required();
   compare->add_option("--agent", o.agent, "an agent of the run (default: its first)");
-  compare->add_option("--trials", o.trials, "start/goal pairs")->check(kPositive);
+  compare->add_option("--trials", o.trials, "start/goal pairs per model")->check(kPositive);
+  compare->add_option("--off-plan-costs", o.off_plan_costs,
+                      "mdp also at these off-plan costs, for the trade-off figure")
+      ->check(CLI::Range(0.0, 100.0))
+      ->delimiter(',');
   compare->add_option("--seed", o.seed, "random seed")->check(kSeed);
   compare->add_option("--out", args.out_dir, "directory for planners.md, .json, .png")->required();
   return compare;
 }
 
-// compare-planners: writes planners.md, .json and .png in the output directory.
+// compare-planners: writes planners.md, .json and the figures in the output directory; says
+// which scenarios did not apply.
 int run_compare_command(CompareArgs args, const Common& common) {
   args.options.robots_dir = common.robots_dir;
-  evaluation::run_planner_comparison(args.options, args.out_dir);
-  std::cout << "wrote " << args.out_dir << "/planners.md, planners.json, planners.png\n";
+  const evaluation::PlannerComparison comparison =
+      evaluation::run_planner_comparison(args.options, args.out_dir);
+  for (const std::string& why : comparison.skipped) std::cerr << "skipped " << why << "\n";
+  std::cout << "wrote " << args.out_dir
+            << "/planners.md, planners.json, planners.png, planner_tradeoff.png\n";
   return 0;
 }
 

@@ -12,7 +12,9 @@
 
 #include "agent/model_io.h"
 #include "common/json_file.h"
+#include "evaluation/paired_tests.h"
 #include "evaluation/plan_validity.h"
+#include "experiments/body_events.h"
 #include "experiments/exploration.h"
 #include "experiments/figure_scripts.h"
 #include "experiments/output_dir.h"
@@ -171,9 +173,13 @@ class TrialBench {
  public:
   TrialBench(Rig rig, const agent::StateSpace& space, const std::string& agent,
              const std::vector<std::string>& joints, const std::optional<AgentSpec>& disturber,
-             std::uint64_t seed)
+             const std::vector<experiments::EventSpec>& events, std::uint64_t seed)
       : rig_(std::move(rig)), controller_(*rig_.controller), torso_rng_(seed * 31 + 7) {
     arm_ = std::make_unique<PartAgent>(agent, controller_, agent, joints, space);
+    if (!events.empty()) {
+      events_ = std::make_unique<experiments::BodyEventObserver>(controller_, events,
+                                                                 std::vector<std::string>{agent});
+    }
     const auto& part_joints = controller_.part_joints(arm_->part());
     for (const auto& name : joints) {
       const int robot_index = controller_.robot().joint_index(name);
@@ -199,6 +205,8 @@ class TrialBench {
   const PartAgent& arm() const { return *arm_; }
   const std::vector<int>& learned_robot_joints() const { return learned_robot_; }
   int arm_state() const { return arm_->state_of_robot(controller_.positions_deg()); }
+  // The arm's learned joints as the encoders read them, degrees, the model's order.
+  std::vector<double> learned_deg() const { return arm_->learned_deg(controller_.positions_deg()); }
   double robot_s() const { return controller_.robot().time_s(); }
   // Torso actions started while the workspace was disturbed.
   int torso_moves() const { return torso_moves_; }
@@ -222,18 +230,32 @@ class TrialBench {
     return attractor;
   }
 
-  // Runs one arm action; with `wander` the torso keeps moving meanwhile. Returns the arm's
-  // state at the end.
-  int act(const std::vector<double>& attractor, bool wander) {
+  // What one arm action did.
+  struct Step {
+    int state = 0;  // the arm's state at the end
+    reactive::ActionEnd end = reactive::ActionEnd::kSettled;
+    bool contact = false;  // one of the world's events (the hand near the table) happened
+  };
+
+  // Runs one arm action; with `wander` the torso keeps moving meanwhile.
+  Step act(const std::vector<double>& attractor, bool wander) {
     if (wander && torso_ && !controller_.action_running(torso_->part())) start_torso_move();
     controller_.start_action(arm_->part(), attractor);
     while (true) {
-      for (const reactive::ActionOutcome& outcome : controller_.tick()) {
+      const std::vector<reactive::ActionOutcome> outcomes = controller_.tick();
+      if (events_) events_->on_tick(controller_);
+      for (const reactive::ActionOutcome& outcome : outcomes) {
         if (torso_ && outcome.part == torso_->part()) {
           torso_state_ = torso_->state_of_part(outcome.final_deg);
           if (wander) start_torso_move();
         } else if (outcome.part == arm_->part()) {
-          return arm_->state_of_part(outcome.final_deg);
+          Step step{arm_->state_of_part(outcome.final_deg), outcome.end, false};
+          if (events_) {
+            for (const auto& [name, happened] : events_->on_transition(0, 0, 0)) {
+              step.contact = step.contact || happened;
+            }
+          }
+          return step;
         }
       }
     }
@@ -272,17 +294,9 @@ class TrialBench {
   std::mt19937_64 torso_rng_;
   std::vector<int> learned_robot_;
   std::vector<int> learned_in_part_;
+  std::unique_ptr<experiments::BodyEventObserver> events_;  // the world's events of the arm
 };
 
-std::vector<double> sample_deg(const agent::StateSpace& space, int state,
-                               const std::vector<planning::JointInterval>& bounds) {
-  const auto sample = space.sample(state);
-  std::vector<double> q(sample.size());
-  for (size_t i = 0; i < q.size(); ++i) {
-    q[i] = bounds[i].low_deg + sample[i] * (bounds[i].high_deg - bounds[i].low_deg);
-  }
-  return q;
-}
 
 }  // namespace
 
@@ -332,61 +346,6 @@ Planner parse_planner(const std::string& name) {
   throw std::invalid_argument("unknown planner '" + name + "' (known: mdp, graph, prm)");
 }
 
-nlohmann::json to_json(const PlanTrialResult& result) {
-  nlohmann::json j;
-  if (result.build) {
-    const PrmBuildStats& b = *result.build;
-    j["build"] = {{"validity_checks", b.validity_checks},
-                  {"wall_s", b.wall_s},
-                  {"vertices", b.vertices},
-                  {"edges", b.edges},
-                  {"components", b.components}};
-  }
-  const auto or_null = [](const std::optional<double>& value) {
-    return value ? nlohmann::json(*value) : nlohmann::json();
-  };
-  nlohmann::json runs = nlohmann::json::array();
-  for (const TrialRun& run : result.runs) {
-    runs.push_back({{"start", run.start},
-                    {"goal", run.goal},
-                    {"reached", run.reached},
-                    {"steps", run.steps},
-                    {"graph_steps", run.graph_steps},
-                    {"robot_seconds", run.robot_seconds},
-                    {"plan_wall_ms", run.plan_wall_ms},
-                    {"off_plan_steps",
-                     run.off_plan_steps ? nlohmann::json(*run.off_plan_steps) : nlohmann::json()}});
-  }
-  nlohmann::json failures = nlohmann::json::array();
-  for (const TrialFailure& failure : result.failures) {
-    failures.push_back({{"trial", failure.trial},
-                        {"start", failure.start},
-                        {"goal", failure.goal},
-                        {"final_state", failure.final_state},
-                        {"steps", failure.steps},
-                        {"reason", failure.reason}});
-  }
-  j["planner"] = planner_name(result.planner);
-  j["agent"] = result.agent;
-  j["model"] = result.model;
-  j["scene"] = result.scene;
-  j["disturb"] = result.disturb_part.empty() ? "none" : result.disturb_part;
-  j["seed"] = result.seed;
-  j["trials"] = result.trials;
-  j["reached"] = result.reached;
-  j["reach_rate"] = result.reach_rate;
-  j["mean_steps"] = or_null(result.mean_steps);
-  j["mean_robot_seconds"] = or_null(result.mean_robot_seconds);
-  j["first_attempt_rate"] = or_null(result.first_attempt_rate);
-  j["plan_wall_ms"] = result.plan_wall_ms;
-  if (result.query_validity_checks) j["query_validity_checks"] = *result.query_validity_checks;
-  if (result.disturb_moves) j["torso_moves"] = *result.disturb_moves;
-  j["start_redraws"] = result.start_redraws;
-  j["failures"] = std::move(failures);
-  j["runs"] = std::move(runs);
-  return j;
-}
-
 namespace {
 
 // The stages of run_plan_trials, in the order it runs them. Each is a stage because it
@@ -419,6 +378,7 @@ struct TrialSetup {
   experiments::WorldSpec world;
   std::optional<AgentSpec> disturber;
   std::vector<TrialPair> pairs;
+  std::vector<experiments::EventSpec> events;  // the world's events of the planned agent
 };
 
 bool has_agent(const spec::ExperimentSpec& spec, const std::string& name) {
@@ -464,7 +424,7 @@ TrialSetup resolve_setup(const PlanTrialOptions& options) {
   const spec::ExperimentSpec run_spec = read_run_spec(options.run_dir, options.robots_dir);
   const std::string agent = options.agent.empty() ? run_spec.agents.at(0).name : options.agent;
   const std::string path = find_model_file(options.run_dir, agent);
-  TrialSetup setup{agent, path, load_model_file(path), {}, std::nullopt, {}};
+  TrialSetup setup{agent, path, load_model_file(path), {}, std::nullopt, {}, {}};
   const agent::LoadedModel& loaded = setup.loaded;
   const agent::StateSpace& space = loaded.space();
   const std::optional<int> fixed_goal = parse_goal(options.goal, space.num_states());
@@ -486,6 +446,10 @@ TrialSetup resolve_setup(const PlanTrialOptions& options) {
         options.reactive_config_path, world.world.reactive, world.world.robot.strict_constraints);
   }
   setup.world = world.world;
+  if (!options.obstacles_move) setup.world.scene.moving_bodies.clear();
+  for (const experiments::EventSpec& event : world.events) {
+    if (event.agent == agent) setup.events.push_back(event);
+  }
 
   setup.pairs = options.pairs.empty()
                     ? draw_trial_pairs(loaded.model, fixed_goal, options.trials, options.seed)
@@ -518,7 +482,7 @@ TrialBench make_bench(const PlanTrialOptions& options, const TrialSetup& setup) 
   const std::vector<std::string> joints =
       checked_joints(setup.loaded, setup.path, setup.agent, *rig.controller);
   return TrialBench(std::move(rig), setup.loaded.space(), setup.agent, joints, setup.disturber,
-                    options.seed);
+                    setup.events, options.seed);
 }
 
 // The learned joints' ranges (degrees), in the model's order: the PRM's box and the map
@@ -531,7 +495,8 @@ std::vector<planning::JointInterval> joint_bounds(const agent::LoadedModel& load
   return bounds;
 }
 
-// The planner under test: a discrete one, or the PRM with its validity check.
+// The planner under test (a discrete one, or the PRM), and the validity check that both
+// the PRM and the fair goals use.
 struct TrialPlanners {
   std::unique_ptr<planning::DiscretePlanner> discrete;
   std::unique_ptr<PartValidity> validity;
@@ -540,18 +505,22 @@ struct TrialPlanners {
 };
 
 // Stage 4, the planner: the PRM is built here, once, before any trial, with the other
-// joints where the bench holds them; its build cost is part of the result.
+// joints where the bench holds them and the moving bodies where they are; its build cost is
+// part of the result.
 TrialPlanners make_planners(const PlanTrialOptions& options, const TrialSetup& setup,
                             TrialBench& bench, const std::vector<planning::JointInterval>& bounds) {
   TrialPlanners planners;
+  planners.validity = std::make_unique<PartValidity>(
+      experiments::world_model(setup.world), bench.controller(), bench.arm().part(),
+      bench.learned_robot_joints(), bench.held_configuration(), options.prm.clearance_m);
+  planners.validity->set_moving_bodies(bench.controller().robot().moving_obstacles());
   if (options.planner == Planner::kMdp) {
-    planners.discrete = std::make_unique<planning::MdpPlanner>(setup.loaded.model);
+    planning::MdpPlannerOptions mdp;
+    mdp.off_plan_cost = options.off_plan_cost;
+    planners.discrete = std::make_unique<planning::MdpPlanner>(setup.loaded.model, mdp);
   } else if (options.planner == Planner::kGraph) {
     planners.discrete = std::make_unique<planning::GraphPlanner>(setup.loaded.space());
   } else {
-    planners.validity = std::make_unique<PartValidity>(
-        experiments::world_model(setup.world), bench.controller(), bench.arm().part(),
-        bench.learned_robot_joints(), bench.held_configuration(), options.prm.clearance_m);
     planning::PrmOptions prm_options;
     // OMPL's seed generator refuses 0.
     prm_options.seed = static_cast<std::uint32_t>(options.seed % 0xFFFFFFFFull) + 1;
@@ -578,7 +547,7 @@ int reach_start(TrialBench& bench, const PlanTrialOptions& options, const std::v
   for (int draw = 0;; ++draw) {
     int state = -1;
     for (int attempt = 0; attempt < options.start_attempts && state != start; ++attempt) {
-      state = bench.act(bench.arm().attractor_for(start), false);
+      state = bench.act(bench.arm().attractor_for(start), false).state;
     }
     if (state == start) return start;
     if (draw == options.start_redraws) {
@@ -594,104 +563,280 @@ int reach_start(TrialBench& bench, const PlanTrialOptions& options, const std::v
 struct TrialOutcome {
   TrialRun run;
   int final_state = 0;
-  std::string reason;              // why it did not reach; empty when it did
-  std::uint64_t query_checks = 0;  // the PRM query's validity checks
-  std::optional<int> off_plan_steps;
+  std::uint64_t query_checks = 0;  // the PRM queries' validity checks
+  int queries = 0;                 // planning queries made
 };
 
+// The steps of one trial and what they did, for every planner alike.
+struct StepCounter {
+  TrialBench& bench;
+  bool wander;
+  TrialRun& run;
+  // One action toward `attractor`, meant to end in `intended`; returns the state it ended in.
+  int step(const std::vector<double>& attractor, int intended) {
+    const TrialBench::Step done = bench.act(attractor, wander);
+    ++run.steps;
+    run.off_plan_steps += done.state != intended ? 1 : 0;
+    run.contacts += done.contact ? 1 : 0;
+    run.timeouts += done.end == reactive::ActionEnd::kTimedOut ? 1 : 0;
+    return done.state;
+  }
+};
+
+// The discrete planners: closed loop on states. Actions into the goal state aim at the
+// goal's configuration (its sample, or the fair goal that replaces an invalid one).
+void execute_discrete(const TrialPlanners& planners, const agent::StateSpace& space,
+                      TrialBench& bench, StepCounter& counter, int start, int goal,
+                      const std::vector<double>& goal_attractor, int limit,
+                      TrialOutcome& outcome) {
+  const auto plan_start = Clock::now();
+  planners.discrete->plan(goal);
+  outcome.run.plan_wall_ms += ms_since(plan_start);
+  outcome.queries = 1;
+  const planning::Execution run = planning::execute_plan(
+      *planners.discrete, start,
+      [&](int state, int action) {
+        const int intended = space.goal(state, action);
+        return counter.step(
+            intended == goal ? goal_attractor : bench.arm().attractor_for(intended), intended);
+      },
+      limit);
+  outcome.final_state = run.states.back();
+  if (!run.reached_goal) {
+    outcome.run.cause = outcome.run.steps >= limit ? "step limit" : "no action from here";
+  }
+}
+
+// The PRM: a path from the arm's measured configuration to the goal's, its waypoints sent
+// one by one; a step that ends off the plan starts a new query from where the arm is.
+void execute_prm(const TrialPlanners& planners, const PlanTrialOptions& options,
+                 const agent::StateSpace& space,
+                 const std::vector<planning::JointInterval>& bounds, TrialBench& bench,
+                 StepCounter& counter, int start, int goal, const std::vector<double>& goal_deg,
+                 int limit, TrialOutcome& outcome) {
+  auto state_of = [&](const std::vector<double>& q_deg) {
+    std::vector<double> x(q_deg.size());
+    for (size_t i = 0; i < x.size(); ++i) {
+      x[i] = (q_deg[i] - bounds[i].low_deg) / (bounds[i].high_deg - bounds[i].low_deg);
+    }
+    return space.nearest_state(x);
+  };
+  int state = start;
+  while (state != goal) {
+    if (outcome.run.steps >= limit) {
+      outcome.run.cause = "step limit";
+      break;
+    }
+    const auto plan_start = Clock::now();
+    const planning::PrmQueryResult query =
+        planners.prm->plan(bench.learned_deg(), goal_deg, options.prm.query_time_limit_s);
+    outcome.run.plan_wall_ms += ms_since(plan_start);
+    outcome.query_checks += query.validity_checks;
+    outcome.run.replans += outcome.queries > 0 ? 1 : 0;
+    ++outcome.queries;
+    if (!query.found()) {
+      outcome.run.cause = std::string("prm: ") + planning::to_string(query.status);
+      break;
+    }
+    bool on_plan = true;
+    for (size_t w = 1; w < query.waypoints_deg.size() && on_plan && state != goal; ++w) {
+      if (outcome.run.steps >= limit) break;
+      const int intended = state_of(query.waypoints_deg[w]);
+      state = counter.step(bench.attractor_at(query.waypoints_deg[w]), intended);
+      on_plan = state == intended;
+    }
+    // A path that ended on plan ends in the goal's region, so the loop ends; one that went
+    // off plan is planned again.
+  }
+  outcome.final_state = state;
+}
+
 // Stage 6, one trial: plan from the start, execute until the goal or the step limit.
-// The planner differs (closed loop on states, or open loop on the PRM's waypoints); the
-// limit and the measures do not.
+// The planner differs (closed loop on states, or the PRM's waypoints replanned when a step
+// goes wrong); the limit and the measures do not.
 TrialOutcome run_trial(TrialBench& bench, const TrialPlanners& planners,
                        planning::GraphPlanner& distances, const agent::StateSpace& space,
                        const std::vector<planning::JointInterval>& bounds,
-                       const PlanTrialOptions& options, int start, int goal) {
-  const bool disturb = !options.disturb_part.empty();
+                       const PlanTrialOptions& options, int start, int goal,
+                       const GoalConfiguration& goal_configuration) {
   distances.plan(goal);
   const int graph_steps = distances.steps_to_goal()[start];
   const int limit = 3 * std::max(graph_steps, 0) + 10;
   const double robot_start = bench.robot_s();
-  int steps = 0;
   TrialOutcome outcome;
-  int& final_state = outcome.final_state;
-  std::string& reason = outcome.reason;
-  final_state = start;
-  double plan_ms = 0.0;
+  outcome.final_state = start;
+  outcome.run.start = start;
+  outcome.run.goal = goal;
+  outcome.run.graph_steps = graph_steps;
+  outcome.run.goal_projected = goal_configuration.projected;
+  StepCounter counter{bench, !options.disturb_part.empty() && options.obstacles_move, outcome.run};
   if (planners.discrete) {
-    const auto plan_start = Clock::now();
-    planners.discrete->plan(goal);
-    plan_ms = ms_since(plan_start);
-    const planning::Execution run = planning::execute_plan(
-        *planners.discrete, start,
-        [&](int state, int action) {
-          return bench.act(bench.arm().attractor_for(space.goal(state, action)), disturb);
-        },
-        limit);
-    steps = static_cast<int>(run.actions.size());
-    final_state = run.states.back();
-    int off_plan = 0;
-    for (size_t i = 0; i < run.actions.size(); ++i) {
-      off_plan += run.states[i + 1] != space.goal(run.states[i], run.actions[i]) ? 1 : 0;
-    }
-    outcome.off_plan_steps = off_plan;
-    if (!run.reached_goal) reason = steps >= limit ? "step limit" : "no action from here";
+    // An unprojected goal is aimed at as every other state is, at its sample.
+    const std::vector<double> goal_attractor = goal_configuration.projected
+                                                   ? bench.attractor_at(goal_configuration.q_deg)
+                                                   : bench.arm().attractor_for(goal);
+    execute_discrete(planners, space, bench, counter, start, goal, goal_attractor, limit,
+                     outcome);
   } else {
-    const auto start_deg = sample_deg(space, start, bounds);
-    const auto goal_deg = sample_deg(space, goal, bounds);
-    const auto plan_start = Clock::now();
-    const planning::PrmQueryResult query =
-        planners.prm->plan(start_deg, goal_deg, options.prm.query_time_limit_s);
-    plan_ms = ms_since(plan_start);
-    outcome.query_checks = query.validity_checks;
-    if (!query.found()) {
-      reason = std::string("prm: ") + planning::to_string(query.status);
-    } else {
-      for (size_t w = 1; w < query.waypoints_deg.size() && final_state != goal; ++w) {
-        if (steps >= limit) break;
-        final_state = bench.act(bench.attractor_at(query.waypoints_deg[w]), disturb);
-        ++steps;
-      }
-      if (final_state != goal) reason = steps >= limit ? "step limit" : "path ended elsewhere";
-    }
+    execute_prm(planners, options, space, bounds, bench, counter, start, goal,
+                goal_configuration.q_deg, limit, outcome);
   }
-  const double robot_s = bench.robot_s() - robot_start;
-  outcome.run = {start,   goal,    final_state == goal,   steps, graph_steps,
-                 robot_s, plan_ms, outcome.off_plan_steps};
+  outcome.run.reached = outcome.final_state == goal;
+  if (outcome.run.reached) outcome.run.cause.clear();
+  outcome.run.first_attempt = outcome.run.reached && outcome.run.off_plan_steps == 0;
+  outcome.run.robot_seconds = bench.robot_s() - robot_start;
   return outcome;
 }
 
-// Stage 7, the summary: means over the trials, in trial order (so the sums, and the
-// printed numbers, are the same as when they were summed while running).
-void summarise(PlanTrialResult& result, std::uint64_t query_checks, bool prm) {
+// The q-th quantile (0..1) of sorted values, linearly between order statistics.
+double quantile(const std::vector<double>& sorted, double q) {
+  const double at = q * static_cast<double>(sorted.size() - 1);
+  const size_t low = static_cast<size_t>(at);
+  const size_t high = std::min(low + 1, sorted.size() - 1);
+  return sorted[low] + (at - static_cast<double>(low)) * (sorted[high] - sorted[low]);
+}
+
+// Stage 7, the summary: counts and means over the trials, in trial order (so the sums, and
+// the printed numbers, are the same as when they were summed while running).
+void summarise(PlanTrialResult& result, std::uint64_t query_checks, int queries, bool prm) {
   const int trials = static_cast<int>(result.runs.size());
-  int reached = 0;
+  int reached = 0, steps = 0, off_plan = 0;
   double steps_sum = 0.0, robot_sum = 0.0, plan_ms_sum = 0.0;
-  int first_attempt = 0;
+  std::vector<double> robot_times;
+  result.first_attempt_success = 0;
+  result.contacts = result.trials_with_contact = result.timeouts = result.replans = 0;
+  result.goals_projected = 0;
+  result.failures.clear();
   for (const TrialRun& run : result.runs) {
     plan_ms_sum += run.plan_wall_ms;
-    if (run.reached && run.off_plan_steps == 0) ++first_attempt;
+    steps += run.steps;
+    off_plan += run.off_plan_steps;
+    result.first_attempt_success += run.first_attempt ? 1 : 0;
+    result.contacts += run.contacts;
+    result.trials_with_contact += run.contacts > 0 ? 1 : 0;
+    result.timeouts += run.timeouts;
+    result.replans += run.replans;
+    result.goals_projected += run.goal_projected ? 1 : 0;
     if (run.reached) {
       ++reached;
       steps_sum += run.steps;
       robot_sum += run.robot_seconds;
+      robot_times.push_back(run.robot_seconds);
+    } else {
+      ++result.failures[run.cause];
     }
   }
   result.trials = trials;
   result.reached = reached;
-  result.reach_rate = static_cast<double>(reached) / trials;
+  result.reach_rate = trials > 0 ? static_cast<double>(reached) / trials : 0.0;
+  result.first_attempt_rate =
+      trials > 0 ? static_cast<double>(result.first_attempt_success) / trials : 0.0;
+  result.off_plan_step_share.reset();
+  if (steps > 0) result.off_plan_step_share = static_cast<double>(off_plan) / steps;
+  result.mean_steps.reset();
+  result.mean_robot_seconds.reset();
+  result.robot_seconds_quartiles.reset();
   if (reached > 0) {
     result.mean_steps = steps_sum / reached;
     result.mean_robot_seconds = robot_sum / reached;
+    std::sort(robot_times.begin(), robot_times.end());
+    result.robot_seconds_quartiles = std::array<double, 3>{
+        quantile(robot_times, 0.25), quantile(robot_times, 0.5), quantile(robot_times, 0.75)};
   }
-  result.plan_wall_ms = plan_ms_sum / trials;
-  if (!prm) result.first_attempt_rate = static_cast<double>(first_attempt) / trials;
-  if (prm) result.query_validity_checks = static_cast<double>(query_checks) / trials;
+  result.plan_wall_ms = queries > 0 ? plan_ms_sum / queries : 0.0;
+  if (prm) result.query_validity_checks = queries > 0 ? static_cast<double>(query_checks) / queries : 0.0;
+}
+
+std::string scenario_of(const PlanTrialOptions& options, const experiments::WorldSpec& world) {
+  if (!options.disturb_part.empty()) return "wandering-" + options.disturb_part;
+  if (options.obstacles_move && !world.scene.moving_bodies.empty()) return "moving-obstacles";
+  return "static";
 }
 
 }  // namespace
 
+nlohmann::json to_json(const PlanTrialResult& result) {
+  nlohmann::json j;
+  if (result.build) {
+    const PrmBuildStats& b = *result.build;
+    j["build"] = {{"validity_checks", b.validity_checks},
+                  {"wall_s", b.wall_s},
+                  {"vertices", b.vertices},
+                  {"edges", b.edges},
+                  {"components", b.components}};
+  }
+  const auto or_null = [](const std::optional<double>& value) {
+    return value ? nlohmann::json(*value) : nlohmann::json();
+  };
+  nlohmann::json runs = nlohmann::json::array();
+  for (const TrialRun& run : result.runs) {
+    runs.push_back({{"pair", run.pair},
+                    {"start", run.start},
+                    {"goal", run.goal},
+                    {"reached", run.reached},
+                    {"first_attempt", run.first_attempt},
+                    {"steps", run.steps},
+                    {"off_plan_steps", run.off_plan_steps},
+                    {"replans", run.replans},
+                    {"contacts", run.contacts},
+                    {"timeouts", run.timeouts},
+                    {"goal_projected", run.goal_projected},
+                    {"graph_steps", run.graph_steps},
+                    {"robot_seconds", run.robot_seconds},
+                    {"plan_wall_ms", run.plan_wall_ms},
+                    {"cause", run.cause}});
+  }
+  nlohmann::json failed = nlohmann::json::array();
+  for (const TrialFailure& failure : result.failed_trials) {
+    failed.push_back({{"trial", failure.trial},
+                      {"start", failure.start},
+                      {"goal", failure.goal},
+                      {"final_state", failure.final_state},
+                      {"steps", failure.steps},
+                      {"cause", failure.cause}});
+  }
+  nlohmann::json failures = nlohmann::json::object();
+  for (const auto& [cause, count] : result.failures) failures[cause] = count;
+  j["planner"] = planner_name(result.planner);
+  if (result.planner == Planner::kMdp) j["off_plan_cost"] = result.off_plan_cost;
+  j["agent"] = result.agent;
+  j["model"] = result.model;
+  j["scene"] = result.scene;
+  j["scenario"] = result.scenario;
+  j["disturb"] = result.disturb_part.empty() ? "none" : result.disturb_part;
+  j["seed"] = result.seed;
+  j["trials"] = result.trials;
+  j["reached"] = result.reached;
+  j["reach_rate"] = result.reach_rate;
+  j["first_attempt_success"] = result.first_attempt_success;
+  j["first_attempt_rate"] = result.first_attempt_rate;
+  j["off_plan_step_share"] = or_null(result.off_plan_step_share);
+  j["mean_steps"] = or_null(result.mean_steps);
+  j["mean_robot_seconds"] = or_null(result.mean_robot_seconds);
+  j["robot_seconds_quartiles"] =
+      result.robot_seconds_quartiles ? nlohmann::json(*result.robot_seconds_quartiles)
+                                     : nlohmann::json();
+  j["contacts"] = result.contacts;
+  j["trials_with_contact"] = result.trials_with_contact;
+  j["timeouts"] = result.timeouts;
+  j["replans"] = result.replans;
+  j["goals_projected"] = result.goals_projected;
+  j["goals_skipped"] = result.goals_skipped;
+  j["failures"] = std::move(failures);
+  j["plan_wall_ms"] = result.plan_wall_ms;
+  if (result.query_validity_checks) j["query_validity_checks"] = *result.query_validity_checks;
+  if (result.disturb_moves) j["torso_moves"] = *result.disturb_moves;
+  j["start_redraws"] = result.start_redraws;
+  j["failed_trials"] = std::move(failed);
+  j["runs"] = std::move(runs);
+  return j;
+}
+
 PlanTrialResult run_plan_trials(const PlanTrialOptions& options) {
   check_options(options);
+  if (!(options.off_plan_cost >= 0.0 && options.off_plan_cost <= 100.0)) {
+    throw std::invalid_argument("--off-plan-cost must be in [0, 100]");
+  }
   const TrialSetup setup = resolve_setup(options);
   const agent::StateSpace& space = setup.loaded.space();
   TrialBench bench = make_bench(options, setup);
@@ -701,43 +846,50 @@ PlanTrialResult run_plan_trials(const PlanTrialOptions& options) {
 
   PlanTrialResult result;
   result.planner = options.planner;
+  result.off_plan_cost = options.off_plan_cost;
   result.agent = setup.agent;
   result.model = setup.path;
   result.scene = setup.world.scene.name;
+  result.scenario = scenario_of(options, setup.world);
   result.disturb_part = options.disturb_part;
   result.seed = options.seed;
   result.build = planners.build;
+  // Fair goals, decided before any trial and so the same for every planner: the world is
+  // where the bench put it, the validity check the PRM's.
+  std::map<int, std::optional<GoalConfiguration>> goals;
+  for (const TrialPair& pair : setup.pairs) {
+    if (!goals.count(pair.goal)) {
+      goals[pair.goal] = nearest_valid_in_region(space, pair.goal, bounds, *planners.validity);
+    }
+  }
   std::uint64_t query_checks = 0;
+  int queries = 0;
   const std::vector<int> visited = visited_states(setup.loaded.model);
   for (size_t t = 0; t < setup.pairs.size(); ++t) {
+    const std::optional<GoalConfiguration>& goal_configuration = goals.at(setup.pairs[t].goal);
+    if (!goal_configuration) {
+      ++result.goals_skipped;
+      continue;
+    }
     const int start = reach_start(bench, options, visited, t, setup.pairs[t], result.start_redraws);
     const int goal = setup.pairs[t].goal;
-    const TrialOutcome outcome =
-        run_trial(bench, planners, distances, space, bounds, options, start, goal);
+    TrialOutcome outcome = run_trial(bench, planners, distances, space, bounds, options, start,
+                                     goal, *goal_configuration);
+    outcome.run.pair = static_cast<int>(t);
     query_checks += outcome.query_checks;
+    queries += outcome.queries;
     if (!outcome.run.reached) {
-      result.failures.push_back({static_cast<int>(t), start, goal, outcome.final_state,
-                                 outcome.run.steps, outcome.reason});
+      result.failed_trials.push_back({static_cast<int>(result.runs.size()), start, goal,
+                                      outcome.final_state, outcome.run.steps, outcome.run.cause});
     }
     result.runs.push_back(outcome.run);
   }
-  summarise(result, query_checks, planners.prm != nullptr);
+  if (result.runs.empty()) {
+    throw std::runtime_error("no trial could be run: no goal's region has a valid configuration");
+  }
+  summarise(result, query_checks, queries, planners.prm != nullptr);
   if (!options.disturb_part.empty()) result.disturb_moves = bench.torso_moves();
   return result;
-}
-
-nlohmann::json to_json(const PlannerComparison& comparison) {
-  nlohmann::json j;
-  j["model"] = comparison.model;
-  j["agent"] = comparison.agent;
-  j["trials"] = comparison.trials;
-  j["seed"] = comparison.seed;
-  nlohmann::json pair_list = nlohmann::json::array();
-  for (const TrialPair& pair : comparison.pairs) pair_list.push_back({pair.start, pair.goal});
-  j["pairs"] = pair_list;
-  j["runs"] = nlohmann::json::array();
-  for (const PlanTrialResult& run : comparison.runs) j["runs"].push_back(to_json(run));
-  return j;
 }
 
 namespace {
@@ -752,71 +904,293 @@ std::string number_or_dash(const std::optional<double>& value, int digits) {
   return value ? fixed(*value, digits) : "-";
 }
 
-std::string scene_label(const PlanTrialResult& run) {
-  return run.scene + (run.disturb_part.empty() ? " (static)" : " + moving " + run.disturb_part);
+std::string planner_label(Planner planner, double off_plan_cost) {
+  std::string label = planner_name(planner);
+  if (planner == Planner::kMdp && off_plan_cost > 0.0) {
+    std::ostringstream cost;
+    cost << off_plan_cost;
+    label += " (cost " + cost.str() + ")";
+  }
+  return label;
 }
 
-std::string markdown_table(const PlannerComparison& comparison) {
+// "min-max" of the per-model values, as percentages or plain numbers.
+std::string spread(const std::vector<double>& values, double scale, int digits) {
+  if (values.empty()) return "-";
+  const auto [low, high] = std::minmax_element(values.begin(), values.end());
+  return fixed(scale * *low, digits) + "-" + fixed(scale * *high, digits);
+}
+
+std::string causes(const std::map<std::string, int>& failures) {
+  std::string text;
+  for (const auto& [cause, count] : failures) {
+    text += (text.empty() ? "" : ", ") + cause + " " + std::to_string(count);
+  }
+  return text.empty() ? "-" : text;
+}
+
+std::string markdown_tables(const PlannerComparison& comparison) {
   std::ostringstream md;
   md << "# Planners on the same start/goal pairs\n\n"
-     << "Model: `" << comparison.model << "`, agent " << comparison.agent << ", "
-     << comparison.trials << " pairs from seed " << comparison.seed
-     << ". Steps and robot time are means over the trials that reached; "
-     << "plan time is the mean wall time of one query.\n\n"
-     << "| planner | scene | reach rate | mean steps | mean robot time (s) | plan time per query "
-        "(ms) |\n"
-     << "|---|---|---|---|---|---|\n";
-  for (const PlanTrialResult& run : comparison.runs) {
-    md << "| " << planner_name(run.planner) << " | " << scene_label(run) << " | " << run.reached
-       << "/" << run.trials << " (" << fixed(100.0 * run.reach_rate, 0) << " %) | "
-       << number_or_dash(run.mean_steps, 2) << " | " << number_or_dash(run.mean_robot_seconds, 1)
-       << " | " << fixed(run.plan_wall_ms, 3) << " |\n";
+     << "Agent " << comparison.agent << "; " << comparison.models.size() << " model(s), "
+     << comparison.trials << " pairs each from seed " << comparison.seed << ":";
+  for (const ModelComparison& model : comparison.models) md << " `" << model.model << "`";
+  md << ".\n\nFirst attempt: reached with no step off the plan (per model: min-max). Off plan: "
+        "the share of steps that ended elsewhere than the state they aimed at. Steps and robot "
+        "time: over the trials that reached (robot time: median and quartiles). Contacts: steps "
+        "during which one of the world's events happened (the hand near the table or the box). "
+        "Goals projected: invalid goal samples replaced by the nearest valid configuration in "
+        "their region, for every planner alike.\n\n";
+  std::string scenario;
+  for (const PlannerSummary& summary : comparison.summaries) {
+    if (summary.scenario != scenario) {
+      scenario = summary.scenario;
+      md << "\n## " << scenario << "\n\n"
+         << "| planner | reached | first attempt | per model | off plan | mean steps | "
+            "robot time (s) | contacts | timeouts | replans | goals projected | failures |\n"
+         << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    }
+    const PlanTrialResult& r = summary.pooled;
+    const std::string robot =
+        r.robot_seconds_quartiles
+            ? fixed((*r.robot_seconds_quartiles)[1], 1) + " (" +
+                  fixed((*r.robot_seconds_quartiles)[0], 1) + "-" +
+                  fixed((*r.robot_seconds_quartiles)[2], 1) + ")"
+            : "-";
+    md << "| " << planner_label(summary.planner, summary.off_plan_cost) << " | " << r.reached
+       << "/" << r.trials << " | " << fixed(100.0 * r.first_attempt_rate, 0) << " % | "
+       << spread(summary.first_attempt_rate, 100.0, 0) << " % | "
+       << (r.off_plan_step_share ? fixed(100.0 * *r.off_plan_step_share, 1) + " %" : "-")
+       << " | " << number_or_dash(r.mean_steps, 2) << " | " << robot << " | " << r.contacts
+       << " | " << r.timeouts << " | " << r.replans << " | " << r.goals_projected << " | "
+       << causes(r.failures) << " |\n";
   }
-  md << "\nPRM build cost (once per scene, before any query):\n\n"
-     << "| scene | validity checks | wall time (s) | vertices | edges | components |\n"
-     << "|---|---|---|---|---|---|\n";
-  for (const PlanTrialResult& run : comparison.runs) {
-    if (!run.build) continue;
-    const PrmBuildStats& b = *run.build;
-    md << "| " << scene_label(run) << " | " << b.validity_checks << " | " << fixed(b.wall_s, 2)
-       << " | " << b.vertices << " | " << b.edges << " | " << b.components << " |\n";
+  if (!comparison.tests.empty()) {
+    md << "\n## Paired tests on the shared pairs\n\n"
+       << "McNemar (exact) on first-attempt success over every pair; Wilcoxon signed-rank "
+          "(exact) on robot time over the pairs both reached, difference first - second.\n\n"
+       << "| scenario | first | second | pairs | only first / only second | McNemar p | both "
+          "reached | median difference (s) | Wilcoxon p |\n"
+       << "|---|---|---|---|---|---|---|---|---|\n";
+    for (const PairedComparison& t : comparison.tests) {
+      md << "| " << t.scenario << " | " << planner_name(t.first) << " | "
+         << planner_name(t.second) << " | " << t.pairs << " | " << t.first_attempt.only_first
+         << " / " << t.first_attempt.only_second << " | " << fixed(t.first_attempt.p_value, 4)
+         << " | " << t.both_reached << " | " << fixed(t.robot_seconds.median_difference, 2)
+         << " | " << fixed(t.robot_seconds.p_value, 4) << " |\n";
+    }
+  }
+  md << "\n## PRM build cost (once per model and scenario, before any query)\n\n"
+     << "| model | scenario | validity checks | wall time (s) | vertices | edges | components |\n"
+     << "|---|---|---|---|---|---|---|\n";
+  for (const ModelComparison& model : comparison.models) {
+    for (const PlanTrialResult& run : model.runs) {
+      if (!run.build) continue;
+      const PrmBuildStats& b = *run.build;
+      md << "| `" << model.run_dir << "` | " << run.scenario << " | " << b.validity_checks
+         << " | " << fixed(b.wall_s, 2) << " | " << b.vertices << " | " << b.edges << " | "
+         << b.components << " |\n";
+    }
+  }
+  if (!comparison.skipped.empty()) {
+    md << "\nSkipped:\n\n";
+    for (const std::string& why : comparison.skipped) md << "- " << why << "\n";
   }
   return md.str();
 }
 
+// One scenario of a comparison: how its trials run.
+struct Scenario {
+  std::string disturb;          // the wandering agent, or empty
+  bool obstacles_move = false;  // the scene's moving bodies move
+};
+
+// The scenarios that apply to a run's world, and why the others do not.
+std::vector<Scenario> scenarios_of(const spec::ExperimentSpec& run_spec, const std::string& agent,
+                                   std::vector<std::string>& skipped) {
+  std::vector<Scenario> scenarios = {{"", false}};
+  if (!run_spec.disturbance.empty() && run_spec.disturbance != agent) {
+    scenarios.push_back({run_spec.disturbance, false});
+  } else {
+    skipped.push_back("wandering: the run's experiment '" + run_spec.name +
+                      "' names no disturbance agent besides '" + agent + "'");
+  }
+  if (!run_spec.world.scene.moving_bodies.empty()) {
+    scenarios.push_back({"", true});
+  } else {
+    skipped.push_back("moving-obstacles: the run's scene '" + run_spec.world.scene.name +
+                      "' has no moving bodies");
+  }
+  return scenarios;
+}
+
+// Every model's result for one planner, cost and scenario, as one result: the trials in
+// model order, counts summed, means over all trials.
+PlannerSummary pool(const std::vector<const PlanTrialResult*>& parts) {
+  PlannerSummary summary;
+  const PlanTrialResult& first = *parts.front();
+  summary.planner = first.planner;
+  summary.off_plan_cost = first.off_plan_cost;
+  summary.scenario = first.scenario;
+  PlanTrialResult& pooled = summary.pooled;
+  pooled.planner = first.planner;
+  pooled.off_plan_cost = first.off_plan_cost;
+  pooled.agent = first.agent;
+  pooled.model = parts.size() == 1 ? first.model : "(pooled)";
+  pooled.scene = first.scene;
+  pooled.scenario = first.scenario;
+  pooled.disturb_part = first.disturb_part;
+  pooled.seed = first.seed;
+  std::uint64_t checks = 0;
+  double plan_ms = 0.0;
+  int queries = 0;
+  for (const PlanTrialResult* part : parts) {
+    for (const TrialRun& run : part->runs) pooled.runs.push_back(run);
+    for (TrialFailure failure : part->failed_trials) pooled.failed_trials.push_back(failure);
+    pooled.goals_skipped += part->goals_skipped;
+    pooled.start_redraws += part->start_redraws;
+    summary.reach_rate.push_back(part->reach_rate);
+    summary.first_attempt_rate.push_back(part->first_attempt_rate);
+    summary.off_plan_step_share.push_back(part->off_plan_step_share);
+    summary.mean_robot_seconds.push_back(part->mean_robot_seconds);
+    plan_ms += part->plan_wall_ms * static_cast<double>(part->runs.size());
+    if (part->query_validity_checks) {
+      checks += static_cast<std::uint64_t>(*part->query_validity_checks *
+                                           static_cast<double>(part->runs.size()));
+    }
+    queries += static_cast<int>(part->runs.size());
+  }
+  summarise(pooled, 0, 0, false);
+  pooled.plan_wall_ms = queries > 0 ? plan_ms / queries : 0.0;
+  if (first.planner == Planner::kPrm && queries > 0) {
+    pooled.query_validity_checks = static_cast<double>(checks) / queries;
+  }
+  return summary;
+}
+
+// Two planners' pooled trials, matched by model and pair.
+PairedComparison paired(const PlannerSummary& a, const PlannerSummary& b) {
+  PairedComparison test;
+  test.scenario = a.scenario;
+  test.first = a.planner;
+  test.second = b.planner;
+  std::vector<bool> first_ok, second_ok;
+  std::vector<double> first_s, second_s;
+  // Runs are in model order, each model's in pair order; a pair one planner skipped the
+  // other skipped too (fair goals are decided before any trial, the same for both).
+  const size_t n = std::min(a.pooled.runs.size(), b.pooled.runs.size());
+  for (size_t i = 0; i < n; ++i) {
+    const TrialRun& x = a.pooled.runs[i];
+    const TrialRun& y = b.pooled.runs[i];
+    if (x.pair != y.pair || x.goal != y.goal) {
+      throw std::logic_error("paired test: the planners' trials are not on the same pairs");
+    }
+    first_ok.push_back(x.first_attempt);
+    second_ok.push_back(y.first_attempt);
+    if (x.reached && y.reached) {
+      first_s.push_back(x.robot_seconds);
+      second_s.push_back(y.robot_seconds);
+    }
+  }
+  test.pairs = static_cast<int>(n);
+  test.both_reached = static_cast<int>(first_s.size());
+  test.first_attempt = mcnemar_exact(first_ok, second_ok);
+  test.robot_seconds = wilcoxon_signed_rank(first_s, second_s);
+  return test;
+}
+
+nlohmann::json per_model_json(const PlannerSummary& summary) {
+  const auto list = [](const std::vector<std::optional<double>>& values) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& v : values) out.push_back(v ? nlohmann::json(*v) : nlohmann::json());
+    return out;
+  };
+  return {{"reach_rate", summary.reach_rate},
+          {"first_attempt_rate", summary.first_attempt_rate},
+          {"off_plan_step_share", list(summary.off_plan_step_share)},
+          {"mean_robot_seconds", list(summary.mean_robot_seconds)}};
+}
+
 }  // namespace
+
+nlohmann::json to_json(const PlannerComparison& comparison) {
+  nlohmann::json j;
+  j["agent"] = comparison.agent;
+  j["trials"] = comparison.trials;
+  j["seed"] = comparison.seed;
+  j["models"] = nlohmann::json::array();
+  for (const ModelComparison& model : comparison.models) {
+    nlohmann::json pair_list = nlohmann::json::array();
+    for (const TrialPair& pair : model.pairs) pair_list.push_back({pair.start, pair.goal});
+    nlohmann::json runs = nlohmann::json::array();
+    for (const PlanTrialResult& run : model.runs) runs.push_back(to_json(run));
+    j["models"].push_back(
+        {{"run_dir", model.run_dir}, {"model", model.model}, {"pairs", pair_list}, {"runs", runs}});
+  }
+  j["runs"] = nlohmann::json::array();
+  for (const PlannerSummary& summary : comparison.summaries) {
+    nlohmann::json run = to_json(summary.pooled);
+    run.erase("runs");
+    run.erase("failed_trials");
+    run["models"] = summary.reach_rate.size();
+    run["per_model"] = per_model_json(summary);
+    j["runs"].push_back(std::move(run));
+  }
+  j["tests"] = nlohmann::json::array();
+  for (const PairedComparison& t : comparison.tests) {
+    j["tests"].push_back({{"scenario", t.scenario},
+                          {"first", planner_name(t.first)},
+                          {"second", planner_name(t.second)},
+                          {"pairs", t.pairs},
+                          {"both_reached", t.both_reached},
+                          {"mcnemar",
+                           {{"only_first", t.first_attempt.only_first},
+                            {"only_second", t.first_attempt.only_second},
+                            {"p_value", t.first_attempt.p_value}}},
+                          {"wilcoxon_robot_seconds",
+                           {{"pairs", t.robot_seconds.pairs},
+                            {"positive_rank_sum", t.robot_seconds.positive_rank_sum},
+                            {"median_difference_s", t.robot_seconds.median_difference},
+                            {"p_value", t.robot_seconds.p_value}}}});
+  }
+  j["skipped"] = comparison.skipped;
+  return j;
+}
 
 PlannerComparison run_planner_comparison(const ComparisonOptions& options,
                                          const std::string& out_dir) {
   if (out_dir.empty()) throw std::invalid_argument("--out: no output directory given");
-  // Everything that can be refused is refused before anything runs.
-  const spec::ExperimentSpec run_spec = read_run_spec(options.run_dir, options.robots_dir);
-  const std::string agent = options.agent.empty() ? run_spec.agents.at(0).name : options.agent;
-  const std::string path = find_model_file(options.run_dir, agent);
-  const agent::LoadedModel loaded = load_model_file(path);
-  const std::vector<TrialPair> pairs =
-      draw_trial_pairs(loaded.model, std::nullopt, options.trials, options.seed);
-  if (!options.static_scene.empty())
-    shipped_world(options.static_scene, run_spec, options.robots_dir);
-  // The disturbed runs' world: the one asked for, else the run's own if its spec names a
-  // disturbance, else the table experiment's if it is this robot's; none, no disturbed runs.
-  std::string disturbed_scene = options.disturbed_scene;
-  std::string disturbing;
-  if (!disturbed_scene.empty()) {
-    disturbing = shipped_world(disturbed_scene, run_spec, options.robots_dir).disturbance;
-    if (disturbing.empty()) {
-      throw std::invalid_argument("the " + disturbed_scene +
-                                  " experiment names no disturbance agent");
+  if (options.run_dirs.empty()) throw std::invalid_argument("--model: no run directory given");
+  if (options.trials < 1) throw std::invalid_argument("--trials must be a whole number >= 1");
+  for (double cost : options.off_plan_costs) {
+    if (!(cost > 0.0 && cost <= 100.0)) {
+      throw std::invalid_argument("--off-plan-costs: each cost must be in (0, 100]");
     }
-  } else if (!run_spec.disturbance.empty() && run_spec.disturbance != agent) {
-    disturbing = run_spec.disturbance;
-  } else {
-    try {
-      disturbing = shipped_world("table", run_spec, options.robots_dir).disturbance;
-      disturbed_scene = "table";
-    } catch (const std::invalid_argument&) {
-      // Another robot, and its own experiment disturbs nothing: static runs only.
+  }
+  // Everything that can be refused is refused before anything runs: every model, and the
+  // scenarios, which must be the same for all (they are one experiment's seeds).
+  PlannerComparison comparison;
+  comparison.trials = options.trials;
+  comparison.seed = options.seed;
+  std::vector<Scenario> scenarios;
+  std::string experiment;
+  for (const std::string& run_dir : options.run_dirs) {
+    const spec::ExperimentSpec run_spec = read_run_spec(run_dir, options.robots_dir);
+    if (comparison.agent.empty()) {
+      comparison.agent = options.agent.empty() ? run_spec.agents.at(0).name : options.agent;
+      experiment = run_spec.name;
+      scenarios = scenarios_of(run_spec, comparison.agent, comparison.skipped);
+    } else if (run_spec.name != experiment) {
+      throw std::invalid_argument("--model " + run_dir + ": a run of experiment '" +
+                                  run_spec.name + "', the first is of '" + experiment +
+                                  "'; compare models of one experiment");
     }
+    ModelComparison model;
+    model.run_dir = run_dir;
+    model.model = find_model_file(run_dir, comparison.agent);
+    const agent::LoadedModel loaded = load_model_file(model.model);
+    model.pairs = draw_trial_pairs(loaded.model, std::nullopt, options.trials, options.seed);
+    comparison.models.push_back(std::move(model));
   }
   const fs::path out(out_dir);
   std::error_code error;
@@ -827,37 +1201,51 @@ PlannerComparison run_planner_comparison(const ComparisonOptions& options,
     }
   }
 
-  PlannerComparison comparison;
-  comparison.model = path;
-  comparison.agent = agent;
-  comparison.trials = options.trials;
-  comparison.seed = options.seed;
-  comparison.pairs = pairs;
-  std::vector<std::string> conditions = {std::string()};
-  if (!disturbing.empty()) conditions.push_back(disturbing);
-  for (const std::string& disturb : conditions) {
-    for (const Planner planner : {Planner::kMdp, Planner::kGraph, Planner::kPrm}) {
-      PlanTrialOptions trial;
-      trial.run_dir = options.run_dir;
-      trial.agent = agent;
-      trial.seed = options.seed;
-      trial.planner = planner;
-      trial.scene = disturb.empty() ? options.static_scene : disturbed_scene;
-      trial.disturb_part = disturb;
-      trial.pairs = pairs;
-      trial.prm = options.prm;
-      trial.robots_dir = options.robots_dir;
-      trial.reactive_config_path = options.reactive_config_path;
-      comparison.runs.push_back(run_plan_trials(trial));
+  // The planners, mdp at each cost after the three.
+  std::vector<std::pair<Planner, double>> planners = {
+      {Planner::kMdp, 0.0}, {Planner::kGraph, 0.0}, {Planner::kPrm, 0.0}};
+  for (double cost : options.off_plan_costs) planners.push_back({Planner::kMdp, cost});
+  for (ModelComparison& model : comparison.models) {
+    for (const Scenario& scenario : scenarios) {
+      for (const auto& [planner, cost] : planners) {
+        PlanTrialOptions trial;
+        trial.run_dir = model.run_dir;
+        trial.agent = comparison.agent;
+        trial.seed = options.seed;
+        trial.planner = planner;
+        trial.off_plan_cost = cost;
+        trial.disturb_part = scenario.disturb;
+        trial.obstacles_move = scenario.obstacles_move;
+        trial.pairs = model.pairs;
+        trial.prm = options.prm;
+        trial.robots_dir = options.robots_dir;
+        trial.reactive_config_path = options.reactive_config_path;
+        model.runs.push_back(run_plan_trials(trial));
+      }
     }
+  }
+  // Pooled per planner and scenario, in the runs' order; then the paired tests.
+  const size_t per_model = comparison.models.front().runs.size();
+  for (size_t r = 0; r < per_model; ++r) {
+    std::vector<const PlanTrialResult*> parts;
+    for (const ModelComparison& model : comparison.models) parts.push_back(&model.runs[r]);
+    comparison.summaries.push_back(pool(parts));
+  }
+  for (size_t s = 0; s < scenarios.size(); ++s) {
+    const PlannerSummary* base = &comparison.summaries[s * planners.size()];
+    comparison.tests.push_back(paired(base[0], base[1]));  // mdp, graph
+    comparison.tests.push_back(paired(base[0], base[2]));  // mdp, prm
+    comparison.tests.push_back(paired(base[1], base[2]));  // graph, prm
   }
 
   // The edge: JSON and Markdown files.
   write_file_atomically((out / "planners.json").string(), to_json(comparison).dump(1) + "\n");
-  write_file_atomically((out / "planners.md").string(), markdown_table(comparison));
+  write_file_atomically((out / "planners.md").string(), markdown_tables(comparison));
   if (!options.python.empty()) {
     const int status = run_figure_script(
-        "plot_planners.py", {(out / "planners.json").string(), (out / "planners.png").string()},
+        "plot_planners.py",
+        {(out / "planners.json").string(), (out / "planners.png").string(),
+         (out / "planner_tradeoff.png").string()},
         options.python);
     if (status != 0) {
       throw std::runtime_error("scripts/plot_planners.py failed (exit " + std::to_string(status) +

@@ -2,25 +2,39 @@
 // simulated iCub through the reactive layer, side by side with the planners it is compared
 // with:
 //   - "mdp":   value iteration on the learned model, reward 1 at the goal, the intrinsic
-//              reward dropped; closed loop: the policy is asked again in whatever state each
-//              action ends in.
+//              reward dropped, optionally a cost on the learned chance of ending off the
+//              plan (planning::MdpPlannerOptions::off_plan_cost, the risk-averse knob);
+//              closed loop: the policy is asked again in whatever state each action ends in.
 //   - "graph": fewest actions on the graph of intended goals (the same states, nothing
 //              learned); closed loop like mdp.
 //   - "prm":   OMPL's PRM over the agent's learned joints (the joints' ranges of the model
 //              file, degrees), checked with the reactive layer's geometry, joint ranges and
-//              linear rules (plan_validity.h), built once and reused; open loop: the path is
-//              planned from the start state's sample to the goal state's and its waypoints are
-//              sent as successive attractors.
+//              linear rules (plan_validity.h), built once per world and reused. Its path is
+//              planned from the arm's measured configuration and its waypoints are sent as
+//              successive attractors; when a step ends off the plan it plans again from
+//              where the arm is (the time counts).
 // A trial moves the arm to a start state (an action to its sample, a few times if needed; a
 // start that cannot be reached is redrawn), plans, and executes until the arm's state is the
-// goal or the step limit (3 x the graph distance + 10 actions) passes. With a disturbing
-// part (today the torso) that part moves between random neighbouring states of its 3-D
-// lattice during execution, as the torso agent does in the table experiment, so the
-// workspace is not static.
+// goal or the step limit (3 x the graph distance + 10 actions) passes.
+//
+// Fair goals, for every planner alike: a goal whose sample PRM's validity check refuses is
+// replaced by the nearest valid configuration in its Voronoi region
+// (nearest_valid_in_region); the discrete planners' actions into the goal state aim there
+// too. A goal whose region has no valid configuration is skipped by every planner.
+//
+// Off plan, for every planner alike: a step whose end state is not the state it aimed at
+// (the intended goal of a discrete action; the state of a PRM waypoint). A first-attempt
+// success reaches the goal with no step off the plan.
+//
+// Scenarios: "static" (the run's own world, every obstacle still), "wandering-PART" (the
+// world's disturbance agent, the table experiment's torso, moves between random
+// neighbouring states of its lattice during execution, as it does while the arms explore)
+// and "moving-obstacles" (the scene's moving bodies move as they did while exploring).
 //
 // What this header offers: run_plan_trials (one planner, typed options in, a typed
-// PlanTrialResult out), draw_trial_pairs, run_planner_comparison (all planners on the same
-// pairs, files written), and to_json for the results: JSON only at the edges.
+// PlanTrialResult out), draw_trial_pairs, run_planner_comparison (every planner on the same
+// pairs, on one or more models, in every scenario that applies, with paired tests, files
+// written), and to_json for the results: JSON only at the edges.
 //
 // Units: joint angles in degrees; robot time in seconds of simulated time; planning time in
 // milliseconds of wall-clock time (PRM build time in seconds). Invalid options, missing or
@@ -28,13 +42,16 @@
 // message.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "agent/transition_model.h"
+#include "evaluation/paired_tests.h"
 #include "experiments/figure_scripts.h"
 
 namespace curious::evaluation {
@@ -84,8 +101,13 @@ struct PlanTrialOptions {
   // disturbing part the run's own experiment lacks, the table experiment's.
   std::string scene;
   // The agent of that world whose part moves on its own during execution, between random
-  // neighbouring states of its state space; empty: none, the workspace is static.
+  // neighbouring states of its state space; empty: none.
   std::string disturb_part;
+  // Whether the scene's moving bodies move during the trials; false holds them where the
+  // scene's model file puts them (the moving box: its first place).
+  bool obstacles_move = true;
+  // mdp only: the risk-averse knob, planning::MdpPlannerOptions::off_plan_cost.
+  double off_plan_cost = 0.0;
   // Start/goal pairs to use instead of drawing them from the seed (trials is then their
   // number); for comparing planners on the same pairs.
   std::vector<TrialPair> pairs;
@@ -99,28 +121,34 @@ struct PlanTrialOptions {
 
 // One trial as it ran (JSON: an entry of "runs").
 struct TrialRun {
+  int pair = 0;              // index of its start/goal pair
   int start = 0;             // the start state, after any redraw
   int goal = 0;              // the goal state
   bool reached = false;      // the arm's state was the goal when execution stopped
+  bool first_attempt = false;  // reached with no step off the plan
   int steps = 0;             // actions executed
+  int off_plan_steps = 0;    // steps that ended elsewhere than the state they aimed at
+  int replans = 0;           // prm: queries after the first
+  int contacts = 0;          // steps during which one of the world's events happened
+  int timeouts = 0;          // steps that timed out
+  bool goal_projected = false;  // the goal's sample was invalid (fair goals)
   int graph_steps = 0;       // fewest actions on the graph of intended goals, start to goal
   double robot_seconds = 0;  // simulated time of execution, s
-  double plan_wall_ms = 0;   // wall time of the planning query, ms
-  // Discrete planners (mdp, graph): actions that ended elsewhere than their intended goal
-  // state. The goal reached with none is a first-attempt success. Unset for prm, whose
-  // steps aim at configurations, not states.
-  std::optional<int> off_plan_steps;
+  double plan_wall_ms = 0;   // wall time of every planning query of the trial, ms
+  std::string cause;         // why it did not reach (TrialFailure::cause); empty if it did
 };
 
-// A trial that did not reach its goal (JSON: an entry of "failures").
+// A trial that did not reach its goal (JSON: an entry of "failed_trials").
 struct TrialFailure {
   int trial = 0;        // index of the trial in runs
   int start = 0;        // state index
   int goal = 0;         // state index
   int final_state = 0;  // where the arm ended
   int steps = 0;        // actions executed
-  std::string reason;   // "step limit", "no action from here", "path ended elsewhere",
-                        // or "prm: <query status>"
+  // "step limit" (execution: arrived nowhere within the limit), "no action from here"
+  // (planning: the model knows no way from where the arm is), "prm: <query status>"
+  // (planning: the first query or a replanning one found no path).
+  std::string cause;
 };
 
 // The PRM's build cost, once per run before any query (JSON: "build").
@@ -135,39 +163,53 @@ struct PrmBuildStats {
 // What run_plan_trials measured. JSON keys (to_json) are the field names unless noted.
 struct PlanTrialResult {
   Planner planner = Planner::kMdp;  // JSON: planner_name
+  double off_plan_cost = 0.0;       // mdp's knob (JSON only for mdp)
   std::string agent;
   std::string model;         // the model file's path
-  std::string scene;         // the scene's name: "alone" or "table"
+  std::string scene;         // the scene's name: "alone", "table", "moving-box", ...
+  std::string scenario;      // "static", "wandering-PART" or "moving-obstacles"
   std::string disturb_part;  // JSON "disturb": the part's name, or "none" when empty
   std::uint64_t seed = 0;
   int trials = 0;         // trials run (runs.size())
   int reached = 0;        // trials that reached their goal
   double reach_rate = 0;  // reached / trials
+  int first_attempt_success = 0;  // trials reached with no step off the plan
+  double first_attempt_rate = 0;  // first_attempt_success / trials
+  // Off-plan steps over all steps of all trials (JSON null when no step was taken).
+  std::optional<double> off_plan_step_share;
   // Means over the trials that reached (JSON null when none did): actions, and simulated
-  // seconds of execution.
+  // seconds of execution; and the quartiles of the latter (JSON "robot_seconds_quartiles").
   std::optional<double> mean_steps;
   std::optional<double> mean_robot_seconds;
-  // Discrete planners: trials that reached their goal with no step off the plan, over all
-  // trials (TrialRun::off_plan_steps).
-  std::optional<double> first_attempt_rate;
+  std::optional<std::array<double, 3>> robot_seconds_quartiles;
+  int contacts = 0;             // steps with an event of the world (near the table, the box)
+  int trials_with_contact = 0;  // trials with at least one
+  int timeouts = 0;             // steps that timed out
+  int replans = 0;              // prm's queries after each trial's first
+  int goals_projected = 0;      // trials whose goal sample was invalid (fair goals)
+  int goals_skipped = 0;        // pairs skipped: no valid configuration in the goal's region
+  // Trials that did not reach, by cause (TrialFailure::cause); they add up to
+  // trials - reached.
+  std::map<std::string, int> failures;
   double plan_wall_ms = 0;  // mean wall time of one planning query, ms
   // prm only: validity checks per query, mean over the trials.
   std::optional<double> query_validity_checks;
   // With a disturbing part only: its actions started (JSON "torso_moves").
   std::optional<int> disturb_moves;
   int start_redraws = 0;  // starts replaced because the arm could not reach them
-  std::vector<TrialFailure> failures;
+  std::vector<TrialFailure> failed_trials;
   std::vector<TrialRun> runs;
   std::optional<PrmBuildStats> build;  // prm only
 };
 
-// The JSON object `curious plan` prints: agent, [build], disturb, failures,
-// first_attempt_rate (null for prm), mean_robot_seconds, mean_steps, model, plan_wall_ms,
-// planner, [query_validity_checks],
-// reach_rate, reached, runs, scene, seed, start_redraws, [torso_moves], trials (bracketed:
-// only when set). Runs hold goal, graph_steps, off_plan_steps (null for prm), plan_wall_ms,
-// reached, robot_seconds, start, steps; failures hold final_state, goal, reason, start, steps,
-// trial; build holds components, edges, validity_checks, vertices, wall_s.
+// The JSON object `curious plan` prints: the fields above by their names (bracketed ones
+// only when set): agent, [build], contacts, disturb, failed_trials, failures (cause ->
+// count), first_attempt_rate, first_attempt_success, goals_projected, goals_skipped,
+// mean_robot_seconds, mean_steps, model, [off_plan_cost], off_plan_step_share,
+// plan_wall_ms, planner, [query_validity_checks], reach_rate, reached, replans,
+// robot_seconds_quartiles, runs, scenario, scene, seed, start_redraws, timeouts,
+// [torso_moves], trials, trials_with_contact. Runs hold TrialRun's fields; failed_trials
+// TrialFailure's; build PrmBuildStats's.
 nlohmann::json to_json(const PlanTrialResult& result);
 
 // Runs the trials. Prints nothing.
@@ -181,17 +223,14 @@ std::vector<TrialPair> draw_trial_pairs(const agent::TransitionModel& model,
                                         std::optional<int> goal, int trials, std::uint64_t seed);
 
 struct ComparisonOptions {
-  std::string run_dir;
-  std::string agent;  // empty: the run's first agent
-  int trials = 50;
+  // Run directories, one model each (the same agent in each): the pairs are drawn from
+  // each model with the same seed, and the paired tests pool the pairs of all of them.
+  std::vector<std::string> run_dirs;
+  std::string agent;  // empty: the first run's first agent
+  int trials = 50;    // pairs per model
   std::uint64_t seed = 1;
-  // The static runs' world: empty is the run's own (PlanTrialOptions::scene).
-  std::string static_scene;
-  // The disturbed runs' world, and the agent in it that disturbs: its spec's
-  // `disturbance`. Empty: the run's own world if its spec names a disturbance, else the
-  // table experiment's (its torso) for a run of that experiment's robot;
-  // else there are no disturbed runs.
-  std::string disturbed_scene;
+  // mdp with these off-plan costs besides 0, for the trade-off figure (each in [0, 100]).
+  std::vector<double> off_plan_costs;
   PrmTrialOptions prm;
   std::string robots_dir;
   std::string reactive_config_path;
@@ -200,23 +239,57 @@ struct ComparisonOptions {
   std::string python = experiments::kFigurePython;  // "" skips the figure
 };
 
-// Every planner on the same pairs, static and disturbed.
-struct PlannerComparison {
-  std::string model;  // the model file's path
-  std::string agent;
-  int trials = 0;  // pairs
-  std::uint64_t seed = 0;
-  std::vector<TrialPair> pairs;       // JSON: [[start, goal], ...]
-  std::vector<PlanTrialResult> runs;  // mdp, graph, prm static, then the same disturbed
+// One model's share of a comparison.
+struct ModelComparison {
+  std::string run_dir;
+  std::string model;               // the model file's path
+  std::vector<TrialPair> pairs;    // JSON: [[start, goal], ...]
+  std::vector<PlanTrialResult> runs;  // every planner in every scenario that applies
 };
 
-// What planners.json holds: agent, model, pairs, runs (to_json of each), seed, trials.
+// Planners on one scenario's pooled pairs, and on each model, side by side.
+struct PlannerSummary {
+  Planner planner = Planner::kMdp;
+  double off_plan_cost = 0.0;
+  std::string scenario;
+  PlanTrialResult pooled;  // every model's trials as one result (its runs in model order)
+  // Per model, in ComparisonOptions::run_dirs' order (JSON "per_model").
+  std::vector<double> reach_rate, first_attempt_rate;
+  std::vector<std::optional<double>> off_plan_step_share, mean_robot_seconds;
+};
+
+// Two planners on the same pairs of one scenario: McNemar on first-attempt success over
+// every pair, Wilcoxon on robot time over the pairs both reached.
+struct PairedComparison {
+  std::string scenario;
+  Planner first = Planner::kMdp, second = Planner::kGraph;
+  int pairs = 0;
+  int both_reached = 0;
+  McNemarResult first_attempt;
+  WilcoxonResult robot_seconds;  // differences first - second, s
+};
+
+struct PlannerComparison {
+  std::string agent;
+  int trials = 0;  // pairs per model
+  std::uint64_t seed = 0;
+  std::vector<ModelComparison> models;
+  std::vector<PlannerSummary> summaries;  // JSON "runs": one per planner (and cost), scenario
+  std::vector<PairedComparison> tests;
+  // Scenarios that did not apply, each with why (printed by the CLI).
+  std::vector<std::string> skipped;
+};
+
+// What planners.json holds: agent, models ([{run_dir, model, pairs, runs}]), runs (one per
+// planner and scenario, pooled over the models: to_json of the pooled result, with
+// per_model), seed, skipped, tests, trials.
 nlohmann::json to_json(const PlannerComparison& comparison);
 
-// Runs mdp, graph and prm on the same start/goal pairs (drawn once from the seed), static
-// and disturbed, and writes out_dir/planners.json (to_json of the result),
-// out_dir/planners.md (the table) and out_dir/planners.png (scripts/plot_planners.py).
-// Creates out_dir if its parent exists.
+// Runs mdp, graph and prm (and mdp at each extra off-plan cost) on the same start/goal pairs
+// of each model, in each scenario that applies to the runs' world, and writes
+// out_dir/planners.json (to_json of the result), out_dir/planners.md (the tables) and, with
+// a python, out_dir/planners.png and out_dir/planner_tradeoff.png
+// (scripts/plot_planners.py). Creates out_dir if its parent exists.
 PlannerComparison run_planner_comparison(const ComparisonOptions& options,
                                          const std::string& out_dir);
 

@@ -1,6 +1,7 @@
 #include "evaluation/plan_validity.h"
 
 #include <cmath>
+#include <random>
 #include <stdexcept>
 
 namespace curious::evaluation {
@@ -89,6 +90,93 @@ std::string PartValidity::why_invalid(std::span<const double> q_deg) const {
     }
   }
   return "";
+}
+
+void PartValidity::set_moving_bodies(std::span<const robot::ObstaclePosition> obstacles) {
+  for (const robot::ObstaclePosition& obstacle : obstacles) {
+    const int mocap = geometry_->moving_body(obstacle.body);
+    if (mocap < 0) {
+      throw std::invalid_argument("validity check: the model has no moving body '" +
+                                  obstacle.body + "'");
+    }
+    geometry_->set_moving_body_position(mocap, obstacle.position_m);
+  }
+}
+
+namespace {
+
+// The search's directions: the lattice ones in lexicographic order, then the drawn ones.
+std::vector<std::vector<double>> search_directions(int dims) {
+  std::vector<std::vector<double>> directions;
+  int combos = 1;
+  for (int d = 0; d < dims; ++d) combos *= 3;
+  for (int c = 0; c < combos; ++c) {
+    std::vector<double> u(static_cast<size_t>(dims));
+    double norm = 0.0;
+    for (int d = 0, rest = c; d < dims; ++d, rest /= 3) {
+      u[static_cast<size_t>(dims - 1 - d)] = rest % 3 - 1.0;
+    }
+    for (double x : u) norm += x * x;
+    if (norm == 0.0) continue;
+    for (double& x : u) x /= std::sqrt(norm);
+    directions.push_back(std::move(u));
+  }
+  // Uniform on the sphere by rejection from the cube, from the generator's bits (the
+  // standard's distributions differ between libraries).
+  std::mt19937_64 rng(0x60A15);
+  for (int drawn = 0; drawn < 64;) {
+    std::vector<double> u(static_cast<size_t>(dims));
+    double norm = 0.0;
+    for (double& x : u) {
+      x = 2.0 * (static_cast<double>(rng() >> 11) * 0x1.0p-53) - 1.0;
+      norm += x * x;
+    }
+    if (norm > 1.0 || norm < 1e-6) continue;
+    for (double& x : u) x /= std::sqrt(norm);
+    directions.push_back(std::move(u));
+    ++drawn;
+  }
+  return directions;
+}
+
+}  // namespace
+
+std::optional<GoalConfiguration> nearest_valid_in_region(
+    const agent::StateSpace& space, int state, const std::vector<planning::JointInterval>& bounds,
+    const planning::ConfigurationValidity& validity) {
+  const int dims = space.dims();
+  if (static_cast<int>(bounds.size()) != dims) {
+    throw std::invalid_argument("nearest_valid_in_region: " + std::to_string(bounds.size()) +
+                                " joint ranges for a " + std::to_string(dims) + "-D state space");
+  }
+  if (state < 0 || state >= space.num_states()) {
+    throw std::invalid_argument("nearest_valid_in_region: no state " + std::to_string(state));
+  }
+  const auto sample = space.sample(state);
+  std::vector<double> x(sample.begin(), sample.end()), q(static_cast<size_t>(dims));
+  auto to_deg = [&] {
+    for (int d = 0; d < dims; ++d) {
+      q[d] = bounds[d].low_deg + x[d] * (bounds[d].high_deg - bounds[d].low_deg);
+    }
+  };
+  to_deg();
+  if (validity.is_valid(q)) return GoalConfiguration{q, false, 0.0};
+  const std::vector<std::vector<double>> directions = search_directions(dims);
+  constexpr double kShell = 0.005;
+  for (int shell = 1; shell <= 100; ++shell) {
+    const double r = shell * kShell;
+    for (const auto& u : directions) {
+      bool inside = true;
+      for (int d = 0; d < dims; ++d) {
+        x[d] = sample[d] + r * u[d];
+        inside = inside && x[d] >= 0.0 && x[d] <= 1.0;
+      }
+      if (!inside || space.nearest_state(x) != state) continue;
+      to_deg();
+      if (validity.is_valid(q)) return GoalConfiguration{q, true, r};
+    }
+  }
+  return std::nullopt;
 }
 
 }  // namespace curious::evaluation

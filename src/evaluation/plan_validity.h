@@ -12,10 +12,12 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "agent/state_space.h"
 #include "planning/prm_planner.h"
 #include "reactive/controller.h"
 #include "reactive/geometric_model.h"
@@ -44,6 +46,10 @@ class PartValidity final : public planning::ConfigurationValidity {
   // Changes where the other joints are held (robot order, whole configuration).
   void set_held(std::span<const double> held_deg);
   std::span<const double> held() const { return held_deg_; }
+  // Puts the world's moving bodies where `obstacles` says (robot::Robot::moving_obstacles):
+  // the check is of a snapshot of the world, as a roadmap is built in one. Throws
+  // std::invalid_argument for a body the model has not as a moving one.
+  void set_moving_bodies(std::span<const robot::ObstaclePosition> obstacles);
 
  private:
   // The whole configuration with the learned joints at q_deg, in q_.
@@ -57,5 +63,31 @@ class PartValidity final : public planning::ConfigurationValidity {
   std::vector<char> part_body_;  // per geometric-model body: moves with the part's joints
   mutable std::vector<double> q_;
 };
+
+// Fair goals (issue 13): a goal state whose sample the validity check refuses (a cable
+// rule broken, the hand in the table) is replaced, for every planner alike, by the nearest
+// configuration inside the state's Voronoi region that it accepts. The search, in the
+// state space's normalised coordinates (each joint's range scaled to [0, 1], the metric
+// the regions are drawn in):
+//   - the sample itself, if valid;
+//   - else shells of radius r = 0.005, 0.010, ... up to 0.5 around the sample, each tried
+//     along a fixed set of directions: the 3^n - 1 lattice directions ({-1, 0, 1}^n,
+//     normalised) and 64 more drawn uniformly on the sphere from a fixed seed;
+//   - a point counts when it lies inside [0, 1]^n, in the state's region (its nearest
+//     sample is the state's, ties as StateSpace::nearest_state breaks them) and is valid.
+// The first shell with such a point gives the answer, its first direction in that order:
+// the nearest valid configuration to within one shell (0.005 of each joint's range, under
+// a degree on the iCub's arm) and the directions' spacing.
+struct GoalConfiguration {
+  std::vector<double> q_deg;  // the learned joints, degrees, the bounds' order
+  bool projected = false;     // false: the sample itself
+  double distance = 0.0;      // from the sample, normalised units
+};
+
+// std::nullopt when no point of the region passes. `bounds` maps normalised coordinates to
+// degrees, one per dimension of `space`.
+std::optional<GoalConfiguration> nearest_valid_in_region(
+    const agent::StateSpace& space, int state, const std::vector<planning::JointInterval>& bounds,
+    const planning::ConfigurationValidity& validity);
 
 }  // namespace curious::evaluation

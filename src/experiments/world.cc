@@ -29,6 +29,7 @@ Rig make_rig(const WorldSpec& world, std::uint64_t seed, robot::Pacing pacing) {
   robot_config.cable_compliance_scale = world.imperfection;
   robot_config.friction_scale = world.imperfection;
   robot_config.initial_positions_deg = world.initial_positions_deg;
+  robot_config.moving_bodies = world.scene.moving_bodies;
 
   Rig rig;
   rig.world = world;

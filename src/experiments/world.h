@@ -73,6 +73,10 @@ struct SceneSpec {
   std::string name = "alone";               // for the record: summary.json and the model's metadata
   std::vector<std::string> fragment_files;  // files with a <mujoco> root (robot/mjcf.h)
   std::vector<std::string> worldbody_fragments;  // MJCF elements added to <worldbody>
+  // Bodies of the additions that move on their own between places (robot/moving_body.h):
+  // the simulated world moves them, and the reactive layer sees them where the robot's
+  // perception reports them.
+  std::vector<robot::MovingBodySpec> moving_bodies;
 };
 
 struct WorldSpec {

@@ -51,6 +51,12 @@ struct MdpPlannerOptions {
   // leave two routes within delta of each other ordered wrongly.
   double delta = 1e-6;
   int max_sweeps = 10000;
+  // The risk-averse knob (issue 13): every action is charged off_plan_cost times the
+  // learned probability that it ends elsewhere than its intended goal state,
+  //   R(s,a) = T(s,a,goal) - off_plan_cost * (1 - T(s,a,goal(s,a))),
+  // so a larger cost trades longer paths for actions whose outcome is predictable. 0 is
+  // the paper's planner (reward only for reaching the goal). In [0, 100].
+  double off_plan_cost = 0.0;
 };
 
 class MdpPlanner final : public DiscretePlanner {
@@ -64,10 +70,12 @@ class MdpPlanner final : public DiscretePlanner {
 
   // Per state, the best action, or -1 at the goal and where the goal cannot be reached.
   std::span<const int> policy() const { return policy_; }
-  // Per state, the discounted probability of reaching the goal by following the policy: an
-  // action that reaches it directly with probability p is worth p, each further step
-  // multiplies by gamma. 0 where the model knows no way to the goal (or where it is so many
-  // steps away that its value stays below delta before the solve converges), 0 at the goal.
+  // Per state, with off_plan_cost 0, the discounted probability of reaching the goal by
+  // following the policy: an action that reaches it directly with probability p is worth
+  // p, each further step multiplies by gamma. 0 where the model knows no way to the goal
+  // (or where it is so many steps away that its value stays below delta before the solve
+  // converges), 0 at the goal. With a cost, that probability less the discounted costs;
+  // where the goal can be reached is still decided without the cost.
   std::span<const double> values() const { return solution_.state_values; }
   // The value iteration behind the current plan (sweeps, convergence, V(s,a)).
   const agent::ValueIterationResult& solution() const { return solution_; }
@@ -77,6 +85,8 @@ class MdpPlanner final : public DiscretePlanner {
   MdpPlannerOptions options_;
   std::optional<int> goal_;
   agent::ValueIterationResult solution_;
+  agent::ValueIterationResult reachable_;  // the solve without the cost, when there is one
+  std::vector<double> reward_;             // -off_plan_cost * P(off plan), per state-action
   std::vector<int> policy_;
 };
 

@@ -52,6 +52,16 @@ ReactiveController::ReactiveController(robot::Robot& robot, const ReactiveConfig
   for (const auto& spec : specs) names.push_back(spec.name);
   geometry_ = std::make_unique<GeometricModel>(
       robot::MjcfSource{config_.model_path, config_.model_text}, names, config_.envelope_margin_m);
+  for (const robot::ObstaclePosition& obstacle : robot_.moving_obstacles()) {
+    const int mocap = geometry_->moving_body(obstacle.body);
+    if (mocap < 0) {
+      throw std::invalid_argument("reactive config: the robot reports a moving obstacle '" +
+                                  obstacle.body +
+                                  "' that the layer's model has not as a mocap body");
+    }
+    obstacle_mocap_.push_back(mocap);
+  }
+  sync_moving_obstacles();
 
   auto joint_of = [&](const std::string& name, const std::string& where) {
     for (size_t i = 0; i < n; ++i) {
@@ -234,6 +244,7 @@ void ReactiveController::compute_forces() {
     }
   }
 
+  sync_moving_obstacles();
   geometry_->set_positions(q_);
   springs_ = geometry_->field_springs(config_.field_max_force, config_.field_barrier_m,
                                       config_.field_damping);
@@ -528,7 +539,18 @@ void ReactiveController::restore_state(common::StateReader& in) {
     o.fields = get_names(in);
   }
   // The geometric model follows the readings, as after the tick the checkpoint was taken.
+  sync_moving_obstacles();
   geometry_->set_positions(q_);
+}
+
+void ReactiveController::sync_moving_obstacles() {
+  const auto obstacles = robot_.moving_obstacles();
+  if (obstacles.size() != obstacle_mocap_.size()) {
+    throw std::logic_error("the robot's moving obstacles changed while it ran");
+  }
+  for (size_t i = 0; i < obstacles.size(); ++i) {
+    geometry_->set_moving_body_position(obstacle_mocap_[i], obstacles[i].position_m);
+  }
 }
 
 ActionOutcome ReactiveController::run_action(int part, std::span<const double> attractor_deg,

@@ -144,6 +144,10 @@ class ReactiveController {
   robot::Robot& robot_;
   ReactiveConfig config_;
   std::unique_ptr<GeometricModel> geometry_;
+  // The geometric model's mocap index of each of the robot's moving obstacles, in its order.
+  std::vector<int> obstacle_mocap_;
+  // Puts the robot's moving obstacles where its perception reports them.
+  void sync_moving_obstacles();
   std::vector<Part> parts_;
   std::vector<int> part_of_joint_;  // -1 for joints no part owns (held where they are)
   std::vector<double> hold_deg_;    // attractor of joints no part owns

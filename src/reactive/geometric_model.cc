@@ -52,6 +52,18 @@ GeometricModel::~GeometricModel() {
   mj_deleteModel(model_);
 }
 
+int GeometricModel::moving_body(const std::string& name) const {
+  const int body = mj_name2id(model_, mjOBJ_BODY, name.c_str());
+  return body < 0 ? -1 : model_->body_mocapid[body];
+}
+
+void GeometricModel::set_moving_body_position(int mocap, const double position_m[3]) {
+  if (mocap < 0 || mocap >= model_->nmocap) {
+    throw std::invalid_argument("geometric model: no moving body " + std::to_string(mocap));
+  }
+  for (int c = 0; c < 3; ++c) data_->mocap_pos[3 * mocap + c] = position_m[c];
+}
+
 void GeometricModel::set_positions(std::span<const double> q_deg) {
   if (q_deg.size() != joint_qpos_.size()) {
     throw std::invalid_argument("geometric model: expected " + std::to_string(joint_qpos_.size()) +

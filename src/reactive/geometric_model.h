@@ -74,6 +74,11 @@ class GeometricModel {
   std::string body_name(int body) const;
   // The id of a named body (as in FieldContact), -1 when the model has none.
   int body_id(const std::string& name) const;
+  // The mocap index of a body that moves on its own (an obstacle the robot's perception
+  // reports, robot::Robot::moving_obstacles), -1 when `name` is no such body.
+  int moving_body(const std::string& name) const;
+  // Where that body is now, root frame, metres; takes effect at the next set_positions.
+  void set_moving_body_position(int mocap, const double position_m[3]);
   // Position of a named site, root frame, metres; throws for an unknown site.
   void site_position(const std::string& site, double out[3]) const;
   const mjModel* model() const { return model_; }

@@ -4,6 +4,7 @@ add_library(curious_robot
   mjcf.cc
   sim_robot.cc
   contact_distance.cc
+  moving_body.cc
 )
 target_include_directories(curious_robot PUBLIC ${CMAKE_SOURCE_DIR}/src)
 find_package(PkgConfig REQUIRED)

@@ -32,6 +32,13 @@ struct Contact {
   double depth_m = 0.0;  // penetration depth, metres, >= 0
 };
 
+// Where the robot's perception puts an obstacle that moves on its own (a simulator: exactly;
+// a real robot: from its vision). World frame, metres.
+struct ObstaclePosition {
+  std::string body;  // the obstacle's body in the robot's model of its surroundings
+  double position_m[3] = {0, 0, 0};
+};
+
 // Whether a command was applied as given or clamped into what the hardware accepts.
 enum class CommandStatus { kApplied, kClamped };
 
@@ -75,6 +82,9 @@ class Robot {
 
   // The contacts happening now.
   virtual std::vector<Contact> contacts() const = 0;
+  // The obstacles that move on their own, where they are now; the same bodies in the same
+  // order for the robot's whole life. None by default.
+  virtual std::span<const ObstaclePosition> moving_obstacles() const { return {}; }
 
   // Checkpoints, for runs that survive a crash. A robot that can give its whole state (a
   // simulator) writes it and returns true; restore_state() then puts it back so that it

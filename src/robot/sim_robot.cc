@@ -137,6 +137,25 @@ SimRobot::SimRobot(const SimRobotConfig& config)
   };
   for (const auto& [joint, gains] : config.joint_gains) check_named(joint, "the servo gains");
   for (const auto& joint : config.cable_joints) check_named(joint, "the cable joints");
+  for (size_t i = 0; i < config.moving_bodies.size(); ++i) {
+    const MovingBodySpec& moving = config.moving_bodies[i];
+    try {
+      check_moving_body(moving);
+    } catch (const std::invalid_argument& e) {
+      throw RobotError(e.what());
+    }
+    const int body = mj_name2id(model_.get(), mjOBJ_BODY, moving.body.c_str());
+    if (body < 0) throw RobotError("model '" + path + "' has no body '" + moving.body + "'");
+    if (model_->body_mocapid[body] < 0) {
+      throw RobotError("model '" + path + "': body '" + moving.body +
+                       "' moves on its own, so it must be a mocap body (<body mocap=\"true\">)");
+    }
+    // A stream of its own per body, apart from the encoders': the same seed's noise with or
+    // without a box.
+    motions_.emplace_back(moving, config.seed * 0x9E3779B97F4A7C15ull + 0xB0C5 + i);
+    motion_mocap_.push_back(model_->body_mocapid[body]);
+    obstacles_.push_back({moving.body, {0, 0, 0}});
+  }
   std::vector<double> start(servos_.size(), 0.0);
   for (const auto& [name, value] : config.initial_positions_deg) {
     if (!std::isfinite(value)) throw RobotError("initial position of '" + name + "' is not finite");
@@ -156,6 +175,7 @@ void SimRobot::reset(std::span<const double> positions_deg) {
     }
   }
   mj_resetData(model_.get(), data_.get());
+  place_moving_bodies();
   for (size_t i = 0; i < servos_.size(); ++i) {
     JointServo& servo = servos_[i];
     const double q = std::clamp(positions_deg[i] * kRadPerDeg, servo.lower_rad, servo.upper_rad);
@@ -263,8 +283,22 @@ void SimRobot::update_servo(JointServo& servo) {
   data_->ctrl[servo.actuator] = torque / servo.gear;
 }
 
+void SimRobot::place_moving_bodies() {
+  for (size_t i = 0; i < motions_.size(); ++i) {
+    const auto& p = motions_[i].position();
+    for (int c = 0; c < 3; ++c) {
+      data_->mocap_pos[3 * motion_mocap_[i] + c] = p[c];
+      obstacles_[i].position_m[c] = p[c];
+    }
+  }
+}
+
 void SimRobot::step() {
   for (JointServo& servo : servos_) update_servo(servo);
+  if (!motions_.empty()) {
+    for (MovingBodyMotion& motion : motions_) motion.step(model_->opt.timestep);
+    place_moving_bodies();
+  }
   mj_step(model_.get(), data_.get());
 }
 
@@ -327,6 +361,8 @@ bool SimRobot::save_state(common::StateWriter& out) const {
   std::ostringstream generators;
   generators << rng_ << ' ' << encoder_noise_;
   out.put(generators.str());
+  // Only with moving bodies, so the checkpoints of a world without any read as before.
+  for (const MovingBodyMotion& motion : motions_) motion.save_state(out);
   return true;
 }
 
@@ -354,6 +390,8 @@ void SimRobot::restore_state(common::StateReader& in) {
   std::istringstream generators(in.get_string());
   generators >> rng_ >> encoder_noise_;
   if (!generators) throw common::StateError("checkpoint's encoder noise generator is unreadable");
+  for (MovingBodyMotion& motion : motions_) motion.restore_state(in);
+  place_moving_bodies();
   // Positions, contacts and the rest follow from the state; the solver's warm start is put
   // back after, as mj_forward leaves it to the next step.
   mj_forward(m, d);

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "robot/mjcf.h"
+#include "robot/moving_body.h"
 #include "robot/robot.h"
 
 namespace curious::robot {
@@ -69,6 +70,9 @@ struct SimRobotConfig {
   double friction_scale = 1.0;
   // Starting pose by joint name, degrees; joints not named start at 0 clamped into range.
   std::vector<std::pair<std::string, double>> initial_positions_deg = {};
+  // Obstacles of the scene that move on their own (mocap bodies of the model), each with
+  // its own generator from `seed`, so a box's motion does not change the encoder noise.
+  std::vector<MovingBodySpec> moving_bodies = {};
 };
 
 class SimRobot final : public Robot {
@@ -88,9 +92,11 @@ class SimRobot final : public Robot {
   double time_s() const override { return data_->time; }
   double time_step_s() const override { return model_->opt.timestep; }
   std::vector<Contact> contacts() const override;
+  std::span<const ObstaclePosition> moving_obstacles() const override { return obstacles_; }
   // The physics (time, qpos, qvel, act, ctrl, qacc_warmstart, the applied forces), every
   // servo's mode, command, reference, velocity reference and integral, and the encoder
-  // noise generator with its cached normal deviate: everything the next step reads.
+  // noise generator with its cached normal deviate, and each moving body's motion:
+  // everything the next step reads.
   bool save_state(common::StateWriter& out) const override;
   // Throws common::StateError for a checkpoint of another model.
   void restore_state(common::StateReader& in) override;
@@ -134,6 +140,8 @@ class SimRobot final : public Robot {
   CommandStatus command(int joint, Mode mode, double value, double lower, double upper,
                         const char* what);
   void update_servo(JointServo& servo);
+  // Puts each moving body's mocap where its motion is, and reports it in obstacles_.
+  void place_moving_bodies();
 
   SimRobotConfig config_;
   MjModelPtr model_;
@@ -142,6 +150,9 @@ class SimRobot final : public Robot {
   std::vector<JointServo> servos_;
   std::mt19937_64 rng_;
   std::normal_distribution<double> encoder_noise_;
+  std::vector<MovingBodyMotion> motions_;
+  std::vector<int> motion_mocap_;  // each motion's mocap index in the model
+  std::vector<ObstaclePosition> obstacles_;
   std::chrono::steady_clock::time_point wall_start_;
   double sim_start_s_ = 0.0;
 };

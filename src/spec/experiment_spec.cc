@@ -34,8 +34,37 @@ std::string absolute_from(const std::string& path, const fs::path& folder) {
 
 // --- the world -------------------------------------------------------------------------
 
+// A body of the scene's additions that moves between places (robot/moving_body.h).
+robot::MovingBodySpec read_moving_body(const SpecNode& node) {
+  node.expect_keys({"body", "places_m", "mean_dwell_s", "speed_m_s"});
+  robot::MovingBodySpec moving;
+  moving.body = node["body"].text();
+  for (const SpecNode& place : node["places_m"].items()) {
+    const std::vector<double> xyz = place.numbers(-100.0, 100.0);
+    if (xyz.size() != 3) place.fail("a place is [x, y, z] in metres");
+    moving.places_m.push_back({xyz[0], xyz[1], xyz[2]});
+  }
+  // A day's wait at most, and no faster than a thrown ball: beyond either it is a typo.
+  if (node.has("mean_dwell_s")) moving.mean_dwell_s = node["mean_dwell_s"].number(0.01, 86400.0);
+  if (node.has("speed_m_s")) moving.speed_m_s = node["speed_m_s"].number(0.001, 10.0);
+  try {
+    robot::check_moving_body(moving);
+  } catch (const std::invalid_argument& e) {
+    node.fail(e.what());
+  }
+  return moving;
+}
+
 void read_scene(const SpecNode& node, const fs::path& folder, experiments::SceneSpec& scene) {
-  node.expect_keys({"name", "add"});
+  node.expect_keys({"name", "add", "moving"});
+  for (const SpecNode& item : node["moving"].items()) {
+    scene.moving_bodies.push_back(read_moving_body(item));
+    for (size_t i = 0; i + 1 < scene.moving_bodies.size(); ++i) {
+      if (scene.moving_bodies[i].body == scene.moving_bodies.back().body) {
+        item["body"].fail("body '" + scene.moving_bodies.back().body + "' moves twice");
+      }
+    }
+  }
   if (node.has("name")) scene.name = node["name"].text();
   for (const SpecNode& item : node["add"].items()) {
     item.expect_keys({"file", "mjcf"});
@@ -451,6 +480,15 @@ ExperimentSpec read_spec(const SpecNode& root, const std::string& path,
     root[root.has("scene") ? "scene" : "robot"].fail(common::one_line(e.what()));
   }
   const ModelNames names(model);
+  for (size_t i = 0; i < world.scene.moving_bodies.size(); ++i) {
+    const std::string& body = world.scene.moving_bodies[i].body;
+    const int id = mj_name2id(model.get(), mjOBJ_BODY, body.c_str());
+    const SpecNode where = root["scene"]["moving"].items()[i]["body"];
+    if (id < 0) where.fail("the world's model has no body '" + body + "'");
+    if (model->body_mocapid[id] < 0) {
+      where.fail("body '" + body + "' must be a mocap body (<body mocap=\"true\">) to move");
+    }
+  }
   check_world(root, spec, names);
   check_agents(root, spec);
   check_events(root, spec, names);
@@ -519,6 +557,25 @@ std::string spec_to_yaml(const ExperimentSpec& spec) {
     add.push_back(item);
   }
   scene["add"] = add;
+  if (!spec.world.scene.moving_bodies.empty()) {
+    YAML::Node moving(YAML::NodeType::Sequence);
+    for (const auto& body : spec.world.scene.moving_bodies) {
+      YAML::Node item;
+      item["body"] = body.body;
+      YAML::Node places(YAML::NodeType::Sequence);
+      for (const auto& place : body.places_m) {
+        YAML::Node xyz(YAML::NodeType::Sequence);
+        for (double x : place) xyz.push_back(number_node(x));
+        xyz.SetStyle(YAML::EmitterStyle::Flow);
+        places.push_back(xyz);
+      }
+      item["places_m"] = places;
+      item["mean_dwell_s"] = number_node(body.mean_dwell_s);
+      item["speed_m_s"] = number_node(body.speed_m_s);
+      moving.push_back(item);
+    }
+    scene["moving"] = moving;
+  }
   root["scene"] = scene;
   YAML::Node initial(YAML::NodeType::Map);
   for (const auto& [joint, value] : spec.world.initial_positions_deg)

@@ -189,14 +189,25 @@ TEST(PlanTrials, PrmBuildsOnceAndExecutesItsPaths) {
   EXPECT_TRUE(std::isfinite(result["build"]["wall_s"].get<double>()));  // a timing: present
   EXPECT_GT(result["query_validity_checks"].get<double>(), 0.0);
   EXPECT_GE(result["reached"].get<int>(), 2) << result["failures"].dump();
-  // Its steps aim at configurations, not states: no off-plan count.
-  EXPECT_TRUE(result["first_attempt_rate"].is_null());
+  // Its steps aim at waypoints: off plan when one ends elsewhere than the waypoint's state,
+  // and then it plans again from where the arm is.
+  int first_attempts = 0;
   for (const auto& run : result["runs"]) {
-    EXPECT_TRUE(run["off_plan_steps"].is_null());
+    const int off_plan = run["off_plan_steps"].get<int>();
+    EXPECT_LE(off_plan, run["steps"].get<int>());
     if (run["reached"]) {
       EXPECT_GE(run["steps"].get<int>(), 1);
+      // Each off-plan step that was not the last one asked for a new path.
+      EXPECT_LE(run["replans"].get<int>(), off_plan);
     }
+    EXPECT_EQ(run["first_attempt"].get<bool>(), run["reached"].get<bool>() && off_plan == 0);
+    first_attempts += run["first_attempt"].get<bool>() ? 1 : 0;
   }
+  EXPECT_EQ(result["first_attempt_success"].get<int>(), first_attempts);
+  // Failures by cause add up to the trials that did not reach.
+  int failed = 0;
+  for (const auto& [cause, count] : result["failures"].items()) failed += count.get<int>();
+  EXPECT_EQ(failed, result["trials"].get<int>() - result["reached"].get<int>());
 }
 
 TEST(PlanTrials, TorsoDisturbsTheTable) {
@@ -344,33 +355,90 @@ TEST(PlannerComparison, WritesTableJsonAndFigure) {
   const fs::path out = fresh_dir("comparison");
   fs::remove_all(out);
   ComparisonOptions options;
-  options.run_dir = arm_run().string();
+  options.run_dirs = {arm_run().string()};
   options.trials = 2;
   options.seed = 2;
   options.prm = small_prm();
-  const nlohmann::json comparison = to_json(run_planner_comparison(options, out.string()));
-  ASSERT_EQ(comparison["runs"].size(), 6u);
-  const auto pairs = comparison["pairs"];
-  for (const auto& run : comparison["runs"]) {
+  const PlannerComparison result = run_planner_comparison(options, out.string());
+  const nlohmann::json comparison = to_json(result);
+  // A model learned alone: only the static scenario applies, and the others say why not.
+  ASSERT_EQ(comparison["runs"].size(), 3u);
+  ASSERT_EQ(result.skipped.size(), 2u);
+  EXPECT_NE(result.skipped[0].find("wandering"), std::string::npos);
+  EXPECT_NE(result.skipped[1].find("moving-obstacles"), std::string::npos);
+  const auto& model = comparison["models"][0];
+  const auto pairs = model["pairs"];
+  for (const auto& run : model["runs"]) {
     ASSERT_EQ(run["runs"].size(), 2u);
+    EXPECT_EQ(run["scenario"], "static");
     for (size_t t = 0; t < 2; ++t) {
       // Starts can be redrawn only when unreachable; none is here.
       EXPECT_EQ(run["runs"][t]["start"], pairs[t][0]);
       EXPECT_EQ(run["runs"][t]["goal"], pairs[t][1]);
     }
   }
-  EXPECT_EQ(comparison["runs"][0]["disturb"], "none");
-  EXPECT_EQ(comparison["runs"][3]["disturb"], "torso");
-  EXPECT_EQ(comparison["runs"][3]["scene"], "table");
-  for (const char* file : {"planners.md", "planners.json", "planners.png"}) {
+  for (const auto& run : comparison["runs"]) {
+    for (const char* key : {"planner", "scenario", "trials", "reached", "first_attempt_success",
+                            "off_plan_step_share", "goals_projected", "failures"}) {
+      EXPECT_TRUE(run.contains(key)) << key;
+    }
+    EXPECT_FALSE(run["failures"].contains("total"));
+  }
+  ASSERT_EQ(comparison["tests"].size(), 3u);
+  EXPECT_EQ(comparison["tests"][0]["first"], "mdp");
+  EXPECT_EQ(comparison["tests"][0]["second"], "graph");
+  EXPECT_EQ(comparison["tests"][0]["pairs"], 2);
+  for (const char* file : {"planners.md", "planners.json", "planners.png", "planner_tradeoff.png"}) {
     EXPECT_TRUE(fs::exists(out / file)) << file;
   }
   std::ifstream md(out / "planners.md");
   std::stringstream text;
   text << md.rdbuf();
-  EXPECT_NE(text.str().find("| mdp | alone (static) |"), std::string::npos) << text.str();
-  EXPECT_NE(text.str().find("| prm | table + moving torso |"), std::string::npos);
+  EXPECT_NE(text.str().find("## static"), std::string::npos) << text.str();
+  EXPECT_NE(text.str().find("| mdp | "), std::string::npos) << text.str();
+  EXPECT_NE(text.str().find("McNemar"), std::string::npos);
   EXPECT_NE(text.str().find("validity checks"), std::string::npos);
+}
+
+// A model of the moving box's world: the static scenario holds the box still, the
+// moving-obstacles one lets it move, and mdp runs again at each extra off-plan cost.
+TEST(PlannerComparison, TheMovingBoxScenarioAndTheKnob) {
+  const fs::path run = fresh_dir("box_run");
+  nlohmann::json metadata = arm_metadata(shipped_agent("single-arm", "right_arm"));
+  metadata["experiment"] = "moving-box";
+  metadata["scene"] = "moving-box";
+  agent::save_model((run / "model.json").string(), "right_arm", all_succeed(4), metadata);
+  const fs::path out = fresh_dir("box_comparison");
+  ComparisonOptions options;
+  options.run_dirs = {run.string(), run.string()};  // the same model twice: pooled pairs
+  options.trials = 2;
+  options.seed = 3;
+  options.off_plan_costs = {0.5};
+  options.prm = small_prm();
+  options.python.clear();
+  const PlannerComparison result = run_planner_comparison(options, out.string());
+  ASSERT_EQ(result.summaries.size(), 8u);  // mdp, graph, prm, mdp at 0.5; two scenarios
+  EXPECT_EQ(result.summaries[0].scenario, "static");
+  EXPECT_EQ(result.summaries[4].scenario, "moving-obstacles");
+  EXPECT_EQ(result.summaries[7].planner, Planner::kMdp);
+  EXPECT_DOUBLE_EQ(result.summaries[7].off_plan_cost, 0.5);
+  EXPECT_EQ(result.summaries[0].pooled.trials, 4);  // two models' pairs
+  EXPECT_EQ(result.summaries[0].reach_rate.size(), 2u);
+  ASSERT_EQ(result.skipped.size(), 1u);  // no disturbance agent
+  EXPECT_EQ(result.tests.size(), 6u);
+  for (const PlannerSummary& summary : result.summaries) {
+    int failed = 0;
+    for (const auto& [cause, count] : summary.pooled.failures) failed += count;
+    EXPECT_EQ(failed, summary.pooled.trials - summary.pooled.reached);
+  }
+  // Models of different experiments are not pooled.
+  options.run_dirs = {run.string(), arm_run().string()};
+  try {
+    run_planner_comparison(options, out.string());
+    ADD_FAILURE() << "models of two experiments were compared";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("compare models of one experiment"), std::string::npos);
+  }
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // results become (the keys `curious plan`, `check-safety` and planners.json have always had).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -45,47 +46,89 @@ PlanTrialResult two_trials() {
   result.agent = "right_arm";
   result.model = "run/model.json";
   result.scene = "alone";
+  result.scenario = "static";
   result.seed = 7;
   result.trials = 2;
   result.reached = 1;
   result.reach_rate = 0.5;
+  result.first_attempt_success = 0;
+  result.first_attempt_rate = 0.0;
+  result.off_plan_step_share = 10.0 / 19.0;
   result.mean_steps = 3.0;
   result.mean_robot_seconds = 4.25;
+  result.robot_seconds_quartiles = std::array<double, 3>{4.25, 4.25, 4.25};
+  result.contacts = 2;
+  result.trials_with_contact = 1;
   result.plan_wall_ms = 0.125;
   result.start_redraws = 1;
-  result.first_attempt_rate = 0.0;
-  result.runs = {{10, 20, true, 3, 2, 4.25, 0.1, 1}, {11, 21, false, 16, 2, 30.5, 0.15, 9}};
-  result.failures = {{1, 11, 21, 12, 16, "step limit"}};
+  result.goals_projected = 1;
+  TrialRun reached;
+  reached.start = 10;
+  reached.goal = 20;
+  reached.reached = true;
+  reached.steps = 3;
+  reached.off_plan_steps = 1;
+  reached.graph_steps = 2;
+  reached.robot_seconds = 4.25;
+  reached.plan_wall_ms = 0.1;
+  TrialRun failed = reached;
+  failed.pair = 1;
+  failed.start = 11;
+  failed.goal = 21;
+  failed.reached = false;
+  failed.steps = 16;
+  failed.off_plan_steps = 9;
+  failed.contacts = 2;
+  failed.goal_projected = true;
+  failed.robot_seconds = 30.5;
+  failed.cause = "step limit";
+  result.runs = {reached, failed};
+  result.failed_trials = {{1, 11, 21, 12, 16, "step limit"}};
+  result.failures = {{"step limit", 1}};
   return result;
 }
 
 TEST(PlanTrialResultJson, HasExactlyTheDocumentedKeysAndValues) {
   const nlohmann::json j = to_json(two_trials());
   EXPECT_EQ(keys_of(j),
-            (std::set<std::string>{"agent", "disturb", "failures", "first_attempt_rate",
-                                   "mean_robot_seconds", "mean_steps", "model", "plan_wall_ms",
-                                   "planner", "reach_rate", "reached", "runs", "scene", "seed",
-                                   "start_redraws", "trials"}));
+            (std::set<std::string>{
+                "agent", "contacts", "disturb", "failed_trials", "failures",
+                "first_attempt_rate", "first_attempt_success", "goals_projected",
+                "goals_skipped", "mean_robot_seconds", "mean_steps", "model",
+                "off_plan_step_share", "plan_wall_ms", "planner", "reach_rate", "reached",
+                "replans", "robot_seconds_quartiles", "runs", "scenario", "scene", "seed",
+                "start_redraws", "timeouts", "trials", "trials_with_contact"}));
   EXPECT_EQ(j["planner"], "graph");
+  EXPECT_EQ(j["scenario"], "static");
   EXPECT_EQ(j["disturb"], "none");
   EXPECT_EQ(j["seed"], 7);
   EXPECT_EQ(j["reach_rate"], 0.5);
   EXPECT_EQ(j["mean_steps"], 3.0);
   EXPECT_EQ(j["start_redraws"], 1);
+  EXPECT_EQ(j["goals_projected"], 1);
+  EXPECT_EQ(j["failures"], nlohmann::json::parse(R"({"step limit": 1})"));
+  EXPECT_EQ(j["robot_seconds_quartiles"], nlohmann::json::parse("[4.25, 4.25, 4.25]"));
   ASSERT_EQ(j["runs"].size(), 2u);
   EXPECT_EQ(keys_of(j["runs"][1]),
-            (std::set<std::string>{"goal", "graph_steps", "off_plan_steps", "plan_wall_ms",
-                                   "reached", "robot_seconds", "start", "steps"}));
+            (std::set<std::string>{"cause", "contacts", "first_attempt", "goal",
+                                   "goal_projected", "graph_steps", "off_plan_steps", "pair",
+                                   "plan_wall_ms", "reached", "replans", "robot_seconds",
+                                   "start", "steps", "timeouts"}));
   EXPECT_EQ(j["runs"][1]["off_plan_steps"], 9);
   EXPECT_EQ(j["first_attempt_rate"], 0.0);
   EXPECT_EQ(j["runs"][1]["start"], 11);
   EXPECT_EQ(j["runs"][1]["reached"], false);
+  EXPECT_EQ(j["runs"][1]["cause"], "step limit");
   EXPECT_EQ(j["runs"][1]["robot_seconds"], 30.5);
-  ASSERT_EQ(j["failures"].size(), 1u);
-  EXPECT_EQ(keys_of(j["failures"][0]),
-            (std::set<std::string>{"final_state", "goal", "reason", "start", "steps", "trial"}));
-  EXPECT_EQ(j["failures"][0]["reason"], "step limit");
-  EXPECT_EQ(j["failures"][0]["final_state"], 12);
+  ASSERT_EQ(j["failed_trials"].size(), 1u);
+  EXPECT_EQ(keys_of(j["failed_trials"][0]),
+            (std::set<std::string>{"cause", "final_state", "goal", "start", "steps", "trial"}));
+  EXPECT_EQ(j["failed_trials"][0]["final_state"], 12);
+  // mdp carries its knob.
+  PlanTrialResult mdp = two_trials();
+  mdp.planner = Planner::kMdp;
+  mdp.off_plan_cost = 0.3;
+  EXPECT_EQ(to_json(mdp)["off_plan_cost"], 0.3);
 }
 
 TEST(PlanTrialResultJson, OptionalPartsAppearOnlyWhenSet) {
@@ -118,22 +161,39 @@ TEST(PlanTrialResultJson, OptionalPartsAppearOnlyWhenSet) {
   EXPECT_EQ(j["build"]["wall_s"], 1.5);
 }
 
-TEST(PlannerComparisonJson, HoldsThePairsAndEveryRun) {
+TEST(PlannerComparisonJson, HoldsEachModelsPairsThePooledRunsAndTheTests) {
   PlannerComparison comparison;
-  comparison.model = "run/model.json";
   comparison.agent = "right_arm";
   comparison.trials = 2;
   comparison.seed = 3;
-  comparison.pairs = {{10, 20}, {11, 21}};
-  comparison.runs = {two_trials(), two_trials()};
+  comparison.models = {{"run", "run/model.json", {{10, 20}, {11, 21}}, {two_trials()}}};
+  PlannerSummary summary;
+  summary.planner = Planner::kGraph;
+  summary.scenario = "static";
+  summary.pooled = two_trials();
+  summary.reach_rate = {0.5};
+  summary.first_attempt_rate = {0.0};
+  summary.off_plan_step_share = {std::nullopt};
+  summary.mean_robot_seconds = {4.25};
+  comparison.summaries = {summary};
+  PairedComparison test;
+  test.scenario = "static";
+  test.pairs = 2;
+  test.first_attempt = {1, 0, 1.0};
+  comparison.tests = {test};
+  comparison.skipped = {"moving-obstacles: no moving bodies"};
   const nlohmann::json j = to_json(comparison);
-  EXPECT_EQ(keys_of(j),
-            (std::set<std::string>{"agent", "model", "pairs", "runs", "seed", "trials"}));
-  EXPECT_EQ(j["pairs"], nlohmann::json::parse("[[10, 20], [11, 21]]"));
-  ASSERT_EQ(j["runs"].size(), 2u);
+  EXPECT_EQ(keys_of(j), (std::set<std::string>{"agent", "models", "runs", "seed", "skipped",
+                                               "tests", "trials"}));
+  EXPECT_EQ(j["models"][0]["pairs"], nlohmann::json::parse("[[10, 20], [11, 21]]"));
+  EXPECT_EQ(j["models"][0]["runs"][0]["runs"].size(), 2u);
+  ASSERT_EQ(j["runs"].size(), 1u);
   EXPECT_EQ(j["runs"][0]["planner"], "graph");
-  EXPECT_EQ(j["runs"][0]["seed"], 7);
-  EXPECT_EQ(j["runs"][1]["runs"].size(), 2u);
+  EXPECT_FALSE(j["runs"][0].contains("runs"));  // the trials are the models'
+  EXPECT_TRUE(j["runs"][0]["per_model"]["off_plan_step_share"][0].is_null());
+  EXPECT_EQ(j["tests"][0]["mcnemar"]["only_first"], 1);
+  EXPECT_EQ(j["tests"][0]["first"], "mdp");
+  EXPECT_EQ(j["skipped"].size(), 1u);
 }
 
 TEST(SafetyCheckResultJson, HasExactlyTheDocumentedKeys) {

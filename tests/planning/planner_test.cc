@@ -92,6 +92,99 @@ TEST(PlannerTest, MdpAlsoTakesTheShortcutOnceItIsReliableEnough) {
   EXPECT_EQ(mdp.next_action(Shortcut::kS), Shortcut::kShortcut);
 }
 
+// The shortcut at 50 %: retrying it is worth 0.5 / (1 - 0.9 * 0.5) = 0.909, more than the
+// detour's 0.9, so the paper's planner (no off-plan cost) takes it. A cost c on the
+// chance of ending off the plan makes it 0.909 (1 - c), less than 0.9 from c = 0.01 on.
+Shortcut coin_flip_shortcut() {
+  Shortcut f;
+  f.model = hand_made(f.space, {{{Shortcut::kA, 10}},
+                                {{Shortcut::kG, 5}, {Shortcut::kS, 5}},
+                                {{Shortcut::kS, 10}},
+                                {{Shortcut::kG, 10}},
+                                {{Shortcut::kA, 10}},
+                                {{Shortcut::kS, 10}}});
+  return f;
+}
+
+TEST(PlannerTest, TheOffPlanCostMovesTheMdpFromTheShortcutToTheDetour) {
+  const Shortcut f = coin_flip_shortcut();
+  MdpPlanner plain(f.model);
+  plain.plan(Shortcut::kG);
+  EXPECT_EQ(plain.next_action(Shortcut::kS), Shortcut::kShortcut);
+  EXPECT_NEAR(plain.values()[Shortcut::kS], 0.5 / 0.55, 1e-5);
+
+  MdpPlanner averse(f.model, {.off_plan_cost = 0.05});
+  averse.plan(Shortcut::kG);
+  EXPECT_EQ(averse.next_action(Shortcut::kS), Shortcut::kToA);
+  EXPECT_NEAR(averse.values()[Shortcut::kS], 0.9, 1e-5);  // the detour is never off plan
+  EXPECT_EQ(averse.next_action(Shortcut::kA), 1);
+
+  // Back again: the same cost does not make it refuse a shortcut that is reliable enough.
+  Shortcut reliable_enough = f;
+  reliable_enough.model = hand_made(f.space, {{{Shortcut::kA, 10}},
+                                              {{Shortcut::kG, 99}, {Shortcut::kS, 1}},
+                                              {{Shortcut::kS, 10}},
+                                              {{Shortcut::kG, 10}},
+                                              {{Shortcut::kA, 10}},
+                                              {{Shortcut::kS, 10}}});
+  MdpPlanner averse_again(reliable_enough.model, {.off_plan_cost = 0.05});
+  averse_again.plan(Shortcut::kG);
+  EXPECT_EQ(averse_again.next_action(Shortcut::kS), Shortcut::kShortcut);
+}
+
+TEST(PlannerTest, ACostNeverHidesAReachableGoal) {
+  // Every way to G is risky here, and a large cost makes every value negative: the
+  // planner must still head for the goal, not report it unreachable.
+  Shortcut f;
+  f.model = hand_made(f.space, {{{Shortcut::kA, 1}, {Shortcut::kS, 9}},
+                                {{Shortcut::kG, 1}, {Shortcut::kS, 9}},
+                                {{Shortcut::kS, 10}},
+                                {{Shortcut::kG, 1}, {Shortcut::kA, 9}},
+                                {{Shortcut::kA, 10}},
+                                {{Shortcut::kS, 10}}});
+  MdpPlanner averse(f.model, {.off_plan_cost = 50.0});
+  averse.plan(Shortcut::kG);
+  EXPECT_LT(averse.values()[Shortcut::kS], 0.0);
+  EXPECT_TRUE(averse.next_action(Shortcut::kS).has_value());
+  EXPECT_TRUE(averse.next_action(Shortcut::kA).has_value());
+  EXPECT_THROW(MdpPlanner(f.model, {.off_plan_cost = -1.0}), std::invalid_argument);
+  EXPECT_THROW(MdpPlanner(f.model, {.off_plan_cost = 101.0}), std::invalid_argument);
+}
+
+// Executed on the hand-built model's own outcomes, the planners' measures come out as the
+// model says: the detour reaches on the first plan every time, the shortcut half the time.
+TEST(PlannerTest, OnTheKnownModelTheDetourIsNeverOffPlanAndTheShortcutOftenIs) {
+  const Shortcut f;  // the shortcut at 30 %
+  MdpPlanner mdp(f.model);
+  GraphPlanner graph(f.space);
+  mdp.plan(Shortcut::kG);
+  graph.plan(Shortcut::kG);
+  std::mt19937_64 rng(5);
+  auto act = [&](int state, int action) {
+    const int goal = f.space.goal(state, action);
+    return std::bernoulli_distribution(f.model.probability(state, action, goal))(rng) ? goal
+                                                                                      : state;
+  };
+  int first_attempt[2] = {0, 0}, steps[2] = {0, 0};
+  const DiscretePlanner* planners[2] = {&mdp, &graph};
+  for (int trial = 0; trial < 1000; ++trial) {
+    for (int p = 0; p < 2; ++p) {
+      const Execution run = execute_plan(*planners[p], Shortcut::kS, act, 100);
+      ASSERT_TRUE(run.reached_goal);
+      bool on_plan = true;
+      for (size_t i = 0; i < run.actions.size(); ++i) {
+        on_plan = on_plan && run.states[i + 1] == f.space.goal(run.states[i], run.actions[i]);
+      }
+      first_attempt[p] += on_plan ? 1 : 0;
+      steps[p] += static_cast<int>(run.actions.size());
+    }
+  }
+  EXPECT_EQ(first_attempt[0], 1000);
+  EXPECT_EQ(steps[0], 2000);
+  EXPECT_NEAR(first_attempt[1], 300, 50);   // 30 % first time; 3 sigma is 43
+  EXPECT_NEAR(steps[1], 1000 / 0.3, 300);  // a geometric number of tries, mean 3.33
+}
+
 TEST(PlannerTest, BothReachEveryGoalOnAReliableLatticeInTheFewestActions) {
   const StateSpace space = StateSpace::lattice(4);  // 81 states, 16 actions each
   const TransitionModel model = reliable(space);

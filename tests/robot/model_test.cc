@@ -420,6 +420,42 @@ TEST(TableScene, LeaningForwardBringsSeveralLatticePosesOntoTheTable) {
   }
 }
 
+// The moving box's world (experiments/icub-moving-box.yaml), its places as the spec says.
+TEST(MovingBoxScene, OnePlaceIsOutOfReachAndTheOtherInTheMiddleOfTheLattice) {
+  ModelPtr m = load(curious::robot::compose_mjcf(
+      kRobotXml,
+      {.fragment_files = {std::string(CURIOUS_SOURCE_DIR) + "/scenes/moving_box.xml"}}));
+  ASSERT_TRUE(m);
+  DataPtr d(mj_makeData(m.get()));
+  const int body = mj_name2id(m.get(), mjOBJ_BODY, "moving_box");
+  ASSERT_GE(body, 0);
+  const int mocap = m->body_mocapid[body];
+  ASSERT_GE(mocap, 0);
+  const int geom = mj_name2id(m.get(), mjOBJ_GEOM, "moving_box_geom");
+  ASSERT_GE(geom, 0);
+  m->geom_margin[geom] = 0.02;  // the events' distance
+  auto poses_at = [&](std::array<double, 3> place) {
+    int touching = 0;
+    for (int k = 0; k < 81; ++k) {
+      set_lattice_pose(m.get(), d.get(), "r_", k, 0.0);
+      for (int c = 0; c < 3; ++c) d->mocap_pos[3 * mocap + c] = place[c];
+      mj_forward(m.get(), d.get());
+      if (contacts_with(m.get(), d.get(), "r_", "moving_box_geom") > 0) ++touching;
+    }
+    return touching;
+  };
+  // The first place: no lattice pose of the right arm comes within 2 cm.
+  EXPECT_EQ(poses_at({-0.664, 0.305, 0.232}), 0);
+  // The second, in the middle: the middle pose and some around it, not most of them.
+  const int touching = poses_at({-0.264, 0.305, 0.232});
+  EXPECT_GE(touching, 3);
+  EXPECT_LE(touching, 40);
+  set_lattice_pose(m.get(), d.get(), "r_", 40, 0.0);
+  for (int c = 0; c < 3; ++c) d->mocap_pos[3 * mocap + c] = std::array{-0.264, 0.305, 0.232}[c];
+  mj_forward(m.get(), d.get());
+  EXPECT_GT(contacts_with(m.get(), d.get(), "r_", "moving_box_geom"), 0);
+}
+
 TEST(RobotModel, ModelFileIsWhatTheGeneratorWrites) {
   const std::string python = "/usr/bin/python3";
   if (std::system((python + " -c 'import numpy' >/dev/null 2>&1").c_str()) != 0) {
