@@ -1,6 +1,6 @@
 # The single arm of the paper's first experiment with an obstacle its state does not
-# include (issue 13): a box moves on its own between a place out of the right arm's reach
-# and the middle of its workspace, waiting at each for a random time (exponential, mean
+# include (issue 13): a box (a 26 cm cube, scenes/moving_box.xml says why that size) moves
+# on its own between a place out of the right arm's reach and the middle of its workspace, waiting at each for a random time (exponential, mean
 # 20 s of robot time, about eight of the arm's actions), travelling between them at
 # 0.2 m/s. The reactive layer sees the box through its envelopes, where the robot's
 # perception reports it, as it sees the table. Actions into the middle of the lattice

@@ -341,8 +341,9 @@ CLI::App* add_explore(CLI::App& app, ExploreArgs& args) {
   auto* explore = app.add_subcommand("explore", "run an exploration experiment");
   args.command = explore;
   auto* experiment =
-      explore->add_option("--experiment", args.experiment, "single-arm or table (shipped specs)")
-          ->check(CLI::IsMember({"single-arm", "table"}));
+      explore->add_option("--experiment", args.experiment,
+                          "single-arm, table or moving-box (shipped specs)")
+          ->check(CLI::IsMember({"single-arm", "table", "moving-box"}));
   explore->add_option("--spec", args.spec, "a spec file (docs/spec-format.md)")
       ->check(CLI::ExistingFile)
       ->excludes(experiment);

@@ -446,10 +446,23 @@ TEST(MovingBoxScene, OnePlaceIsOutOfReachAndTheOtherInTheMiddleOfTheLattice) {
   };
   // The first place: no lattice pose of the right arm comes within 2 cm.
   EXPECT_EQ(poses_at({-0.664, 0.305, 0.232}), 0);
-  // The second, in the middle: the middle pose and some around it, not most of them.
+  // The second, in the middle: the middle pose and many around it (65 of 81 when it was
+  // sized), but not all, so that there are ways around it.
   const int touching = poses_at({-0.264, 0.305, 0.232});
   EXPECT_GE(touching, 3);
-  EXPECT_LE(touching, 40);
+  EXPECT_LE(touching, 75);
+  // At either place the box is clear of the torso and the head, whatever the arm does.
+  for (const std::array<double, 3> place : {std::array{-0.664, 0.305, 0.232},
+                                            std::array{-0.264, 0.305, 0.232}}) {
+    mj_resetData(m.get(), d.get());
+    for (int c = 0; c < 3; ++c) d->mocap_pos[3 * mocap + c] = place[c];
+    mj_forward(m.get(), d.get());
+    for (int i = 0; i < d->ncon; ++i) {
+      const int other = d->contact[i].geom1 == geom ? d->contact[i].geom2 : d->contact[i].geom1;
+      if (d->contact[i].geom1 != geom && d->contact[i].geom2 != geom) continue;
+      EXPECT_FALSE(is_torso_geom(m.get(), other)) << geom_name(m.get(), other);
+    }
+  }
   set_lattice_pose(m.get(), d.get(), "r_", 40, 0.0);
   for (int c = 0; c < 3; ++c) d->mocap_pos[3 * mocap + c] = std::array{-0.264, 0.305, 0.232}[c];
   mj_forward(m.get(), d.get());
