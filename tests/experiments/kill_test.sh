@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Runs that survive SIGKILL (issue 11): single-arm (300 transitions), table (60 per
-# agent) and single-arm with the incremental solver (200) are each killed with SIGKILL at
-# random moments (4, 4 and 3) and resumed with
+# agent), single-arm with the incremental solver (200) and the moving box (200: the box's
+# motion is in the checkpoint, issue 13) are each killed with SIGKILL at random moments
+# (4, 4, 3 and 3) and resumed with
 # `explore --resume DIR` each time; no committed transition may be lost, and the resumed
 # run must equal the uninterrupted one byte for byte (transitions*.csv, rewards*.csv,
 # model*.json, and the database's transitions and trajectory rows). The kill moments come from
@@ -28,8 +29,12 @@ failures=0
   --kills 3 --seed "$((SEED + 2))" --label incremental -- --transitions 200 --seed 5 \
   --solver incremental --k 2n ||
   failures=$((failures + 1))
+/usr/bin/python3 "$SOURCE/tests/experiments/kill_resume.py" "$TMP/curious" "$TMP" \
+  --kills 3 --seed "$((SEED + 3))" --label moving-box -- --experiment moving-box \
+  --transitions 200 --seed 6 ||
+  failures=$((failures + 1))
 if [ "$failures" -ne 0 ]; then
-  echo "kill_test: $failures of 3 experiments failed (kill-time seed $SEED)"
+  echo "kill_test: $failures of 4 experiments failed (kill-time seed $SEED)"
   exit 1
 fi
 echo "kill_test: ok"

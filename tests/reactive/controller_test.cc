@@ -336,3 +336,44 @@ TEST(GeometricModelFields, TheBarrierLawAndItsStiffness) {
 
 }  // namespace
 }  // namespace curious::reactive
+
+namespace curious::reactive {
+namespace {
+
+// A box that moves on its own comes to rest 1.5 cm beside the lower link: the layer knows
+// where it is only from the robot's perception, and its field must push the arm away.
+TEST(Reactive, SeesAMovingObstacleWhereThePerceptionPutsItAndKeepsClear) {
+  robot::SimRobotConfig config = arm_config();
+  config.model_path = kData + "two_link_arm_box.xml";
+  config.moving_bodies = {{"box", {{0.45, 0.6, 1.0}, {0.45, 0.075, 1.0}}, 1.0, 0.5}};
+  robot::SimRobot robot(config);
+  ReactiveConfig reactive = reactive_config();
+  reactive.model_path = kData + "two_link_arm_box.xml";
+  ReactiveController controller(robot, reactive);
+  const int box = controller.geometric_model().body_id("box");
+  ASSERT_GE(box, 0);
+  const double hold[] = {0.0};
+  controller.start_action(controller.part_index("upper"), hold);
+  controller.start_action(controller.part_index("lower"), hold);
+  bool seen = false;
+  double pushed = 0.0;  // the farthest the shoulder went away from the box, degrees
+  while (robot.time_s() < 8.0) {
+    controller.tick();
+    for (const FieldContact& c : controller.geometric_model().field_contacts()) {
+      seen = seen || c.body1 == box || c.body2 == box;
+    }
+    pushed = std::min(pushed, true_position(robot, 0));
+    for (int part = 0; part < 2; ++part) {
+      if (!controller.action_running(part)) controller.start_action(part, hold);
+    }
+  }
+  EXPECT_TRUE(seen) << "the box never came within the envelope";
+  // The box is at +y of the arm: the field turns the shoulder toward -y.
+  EXPECT_LT(pushed, -0.5);
+  // The layer refuses a robot whose moving obstacle its own model lacks as a moving body.
+  ReactiveConfig blind = reactive_config();  // the model without the box
+  EXPECT_THROW(ReactiveController(robot, blind), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace curious::reactive

@@ -4,9 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 #include <vector>
+
+#include "common/state_buffer.h"
 
 namespace curious::robot {
 namespace {
@@ -261,6 +265,163 @@ TEST(SimRobot, ARestoredCheckpointContinuesBitForBit) {
   SimRobot other(pendulum);
   common::StateReader other_in(checkpoint.data());
   EXPECT_THROW(other.restore_state(other_in), common::StateError);
+}
+
+}  // namespace
+}  // namespace curious::robot
+
+namespace curious::robot {
+namespace {
+
+MovingBodySpec box_motion() {
+  return {"box", {{0.45, 0.6, 1.0}, {0.45, 0.075, 1.0}}, 1.0, 0.5};
+}
+
+TEST(MovingBody, WaitsTravelsAtItsSpeedAndWaitsAgain) {
+  MovingBodyMotion motion(box_motion(), 9);
+  EXPECT_EQ(motion.position(), (std::array<double, 3>{0.45, 0.6, 1.0}));
+  const double dt = 0.002;
+  int waited = 0;
+  while (!motion.travelling()) {
+    motion.step(dt);
+    ++waited;
+    ASSERT_LT(waited, 1000000);
+  }
+  EXPECT_EQ(motion.target(), 1);
+  // Travelling: 0.5 m/s, so 1 mm per step, straight toward the other place.
+  const double y = motion.position()[1];
+  motion.step(dt);
+  EXPECT_NEAR(y - motion.position()[1], 0.001, 1e-12);
+  EXPECT_DOUBLE_EQ(motion.position()[0], 0.45);
+  int travel = 1;
+  while (motion.travelling()) {
+    motion.step(dt);
+    ++travel;
+  }
+  EXPECT_NEAR(travel, 0.525 / 0.001, 2.0);
+  EXPECT_EQ(motion.position(), (std::array<double, 3>{0.45, 0.075, 1.0}));
+  EXPECT_EQ(motion.target(), 1);
+}
+
+TEST(MovingBody, WaitsAreExponentialWithTheirMean) {
+  // Many waits at 1 kHz steps: their mean is the spec's (standard error 1/sqrt(n) of it).
+  MovingBodySpec spec = box_motion();
+  spec.speed_m_s = 1000.0;  // arrives in one step
+  MovingBodyMotion motion(spec, 4);
+  const double dt = 0.001;
+  int waits = 0, steps = 0, long_waits = 0, steps_this_wait = 0;
+  int target = motion.target();
+  while (waits < 2000) {
+    motion.step(dt);
+    ++steps_this_wait;
+    if (motion.target() != target) {  // a wait ended and it went to the other place
+      target = motion.target();
+      ++waits;
+      steps += steps_this_wait;
+      long_waits += steps_this_wait * dt > 2.0 ? 1 : 0;  // P = e^-2 = 0.135
+      steps_this_wait = 0;
+    }
+  }
+  EXPECT_NEAR(steps * dt / waits, 1.0, 0.08);
+  EXPECT_NEAR(long_waits / 2000.0, std::exp(-2.0), 0.03);
+}
+
+TEST(MovingBody, ACheckpointContinuesItAndBadSpecsAreRefused) {
+  MovingBodyMotion original(box_motion(), 5);
+  for (int i = 0; i < 1500; ++i) original.step(0.002);
+  common::StateWriter out;
+  original.save_state(out);
+  MovingBodyMotion restored(box_motion(), 99);  // another seed: all of it overwritten
+  common::StateReader in(out.data());
+  restored.restore_state(in);
+  for (int i = 0; i < 5000; ++i) {
+    ASSERT_EQ(original.step(0.002), restored.step(0.002)) << "step " << i;
+  }
+  MovingBodySpec other = box_motion();
+  other.body = "crate";
+  MovingBodyMotion wrong(other, 5);
+  common::StateReader again(out.data());
+  EXPECT_THROW(wrong.restore_state(again), common::StateError);
+
+  auto refused = [](MovingBodySpec spec) {
+    try {
+      check_moving_body(spec);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  MovingBodySpec one_place = box_motion();
+  one_place.places_m.pop_back();
+  EXPECT_EQ(refused(one_place), "moving body 'box' needs at least two places");
+  MovingBodySpec same = box_motion();
+  same.places_m[1] = same.places_m[0];
+  EXPECT_EQ(refused(same), "moving body 'box': places 0 and 1 are the same");
+  MovingBodySpec still = box_motion();
+  still.speed_m_s = 0.0;
+  EXPECT_EQ(refused(still), "moving body 'box': speed_m_s must be finite and > 0");
+  MovingBodySpec never = box_motion();
+  never.mean_dwell_s = std::nan("");
+  EXPECT_EQ(refused(never), "moving body 'box': mean_dwell_s must be finite and > 0");
+}
+
+SimRobotConfig box_config(std::uint64_t seed = 7) {
+  SimRobotConfig config = two_link_config(seed);
+  config.model_path = kDataDir + "two_link_arm_box.xml";
+  config.moving_bodies = {box_motion()};
+  return config;
+}
+
+TEST(SimRobot, MovesItsMovingBodiesReportsThemAndCheckpointsThem) {
+  SimRobot robot(box_config());
+  ASSERT_EQ(robot.moving_obstacles().size(), 1u);
+  EXPECT_EQ(robot.moving_obstacles()[0].body, "box");
+  EXPECT_DOUBLE_EQ(robot.moving_obstacles()[0].position_m[1], 0.6);
+  const int mocap = robot.model()->body_mocapid[mj_name2id(robot.model(), mjOBJ_BODY, "box")];
+  double lowest = 1.0;
+  for (int i = 0; i < 5000; ++i) {  // 10 s: it waits 1 s on average, travels 1.05 s
+    robot.advance(0.002);
+    lowest = std::min(lowest, robot.moving_obstacles()[0].position_m[1]);
+    ASSERT_DOUBLE_EQ(robot.data()->mocap_pos[3 * mocap + 1],
+                     robot.moving_obstacles()[0].position_m[1]);
+  }
+  EXPECT_DOUBLE_EQ(lowest, 0.075) << "it reached its second place";
+
+  common::StateWriter checkpoint;
+  ASSERT_TRUE(robot.save_state(checkpoint));
+  SimRobot restored(box_config());
+  common::StateReader in(checkpoint.data());
+  restored.restore_state(in);
+  EXPECT_TRUE(in.at_end());
+  for (int i = 0; i < 3000; ++i) {
+    robot.advance(0.002);
+    restored.advance(0.002);
+    ASSERT_EQ(robot.moving_obstacles()[0].position_m[1],
+              restored.moving_obstacles()[0].position_m[1]);
+  }
+  EXPECT_EQ(truth(restored), truth(robot));
+  // The box moves on a stream of its own: the encoders' noise is the box-free robot's.
+  SimRobot plain(two_link_config());
+  SimRobot boxed(box_config());
+  EXPECT_EQ(encoders(plain), encoders(boxed));
+}
+
+TEST(SimRobot, AMovingBodyMustBeAMocapBodyOfTheModel) {
+  SimRobotConfig config = box_config();
+  config.moving_bodies[0].body = "crate";
+  try {
+    SimRobot robot(config);
+    ADD_FAILURE() << "an unknown body was accepted";
+  } catch (const RobotError& e) {
+    EXPECT_NE(std::string(e.what()).find("has no body 'crate'"), std::string::npos) << e.what();
+  }
+  config.moving_bodies[0].body = "wall";
+  try {
+    SimRobot robot(config);
+    ADD_FAILURE() << "a body that is not a mocap body was accepted";
+  } catch (const RobotError& e) {
+    EXPECT_NE(std::string(e.what()).find("must be a mocap body"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
