@@ -1,17 +1,23 @@
 #!/usr/bin/python3
-"""The planner comparison's figure: reach rate and planning time per planner, static vs disturbed.
+"""The planner comparison's figures (issue 13).
 
 Usage:
-    /usr/bin/python3 scripts/plot_planners.py OUT/planners.json OUT/planners.png
+    /usr/bin/python3 scripts/plot_planners.py OUT/planners.json OUT/planners.png [OUT/planner_tradeoff.png]
 
-Reads what `curious compare-planners` writes (planners.json: a "runs" list, one object per
-planner and condition, each with planner, scene, disturb, trials, reached, reach_rate,
-plan_wall_ms and, for prm, build.wall_s) and draws two panels side by side:
-  left:  reach rate (%) per planner, a bar for the static scene and one with the torso moving;
-  right: planning time of one query (ms, log scale) the same way, with the PRM's one-off
-         build time marked for comparison.
+Reads what `curious compare-planners` writes: planners.json's "runs" list, one object per
+planner (mdp at each off-plan cost) and scenario, pooled over the models, each with planner,
+off_plan_cost (mdp), scenario, trials, reach_rate, first_attempt_rate, off_plan_step_share,
+mean_steps, robot_seconds_quartiles and per_model (first_attempt_rate per model).
+
+planners.png, one panel per measure, a group of bars per scenario, a bar per planner (mdp at
+cost 0): first-attempt success and reach rate (%, with each model's value as a dot), the
+share of steps off the plan (%), and robot time to arrival (median, quartiles as a bar).
+
+planner_tradeoff.png, one panel per scenario: first-attempt success against mean steps to
+arrival, mdp at each off-plan cost joined in order of cost (the risk-averse knob), graph and
+prm as single points; bars span the models' values.
+
 Bad input prints one line `plot_planners: <file>: <what is wrong>` on stderr and exits 2.
-
 Run with Debian's /usr/bin/python3 (matplotlib); standard library and matplotlib only.
 """
 
@@ -24,17 +30,17 @@ matplotlib.use("Agg")
 
 import matplotlib.pyplot as plt  # noqa: E402
 
-PLANNERS = ["mdp", "graph", "prm"]
-# Okabe-Ito colours; hatching tells the conditions apart in grey too.
-# The static condition, and the disturbed one: whichever part the run's world disturbs with
-# (the iCub table's torso; the spec's `disturbance`), named from the runs themselves.
-STATIC = ("none", "static", "#0072B2", "")
-DISTURBED_STYLE = ("#E69F00", "//")
+# Okabe-Ito colours, one per planner; markers tell them apart in grey too.
+STYLE = {"mdp": ("#0072B2", "o"), "graph": ("#E69F00", "s"), "prm": ("#009E73", "^")}
 
 
 def fail(path, what):
     print(f"plot_planners: {path}: {what}", file=sys.stderr)
     sys.exit(2)
+
+
+def number_or_none(value):
+    return None if value is None else float(value)
 
 
 def load(path):
@@ -48,86 +54,136 @@ def load(path):
     runs = data.get("runs") if isinstance(data, dict) else None
     if not isinstance(runs, list) or not runs:
         fail(path, 'no "runs" list')
-    table = {}
+    rows = []
     for run in runs:
         try:
-            key = (str(run["planner"]), str(run["disturb"]))
-            table[key] = {
-                "scene": str(run["scene"]),
-                "reach_rate": float(run["reach_rate"]),
-                "reached": int(run["reached"]),
+            quartiles = run.get("robot_seconds_quartiles")
+            rows.append({
+                "planner": str(run["planner"]),
+                "cost": float(run.get("off_plan_cost", 0.0)),
+                "scenario": str(run["scenario"]),
                 "trials": int(run["trials"]),
-                "plan_wall_ms": float(run["plan_wall_ms"]),
-                "build_s": float(run["build"]["wall_s"]) if "build" in run else None,
-            }
+                "reach": 100.0 * float(run["reach_rate"]),
+                "first": 100.0 * float(run["first_attempt_rate"]),
+                "off_plan": None if run["off_plan_step_share"] is None
+                else 100.0 * float(run["off_plan_step_share"]),
+                "steps": number_or_none(run["mean_steps"]),
+                "robot": None if quartiles is None else [float(q) for q in quartiles],
+                "first_per_model": [100.0 * float(v)
+                                    for v in run["per_model"]["first_attempt_rate"]],
+                "reach_per_model": [100.0 * float(v) for v in run["per_model"]["reach_rate"]],
+            })
         except (KeyError, TypeError, ValueError) as e:
             fail(path, f"a run lacks a usable field ({e})")
-    return data, table
+    return data, rows
+
+
+def scenarios_of(rows):
+    seen = []
+    for row in rows:
+        if row["scenario"] not in seen:
+            seen.append(row["scenario"])
+    return seen
+
+
+def measures_figure(data, rows, out):
+    scenarios = scenarios_of(rows)
+    base = [r for r in rows if r["cost"] == 0.0]
+    planners = [p for p in STYLE if any(r["planner"] == p for r in base)]
+    fig, axes = plt.subplots(2, 2, figsize=(10, 7.2))
+    panels = [("first", "first-attempt success (%)", "first_per_model"),
+              ("reach", "goals reached (%)", "reach_per_model"),
+              ("off_plan", "steps off the plan (%)", None),
+              ("robot", "robot time to arrival (s)", None)]
+    width = 0.8 / max(len(planners), 1)
+    for ax, (key, label, per_model) in zip(axes.flat, panels):
+        for j, planner in enumerate(planners):
+            colour, marker = STYLE[planner]
+            for i, scenario in enumerate(scenarios):
+                row = next((r for r in base if r["planner"] == planner
+                            and r["scenario"] == scenario), None)
+                if row is None or row[key] is None:
+                    continue
+                x = i + (j - (len(planners) - 1) / 2) * width
+                if key == "robot":
+                    q1, median, q3 = row["robot"]
+                    ax.bar(x, q3 - q1, width, bottom=q1, color=colour, alpha=0.35,
+                           edgecolor="black", linewidth=0.5)
+                    ax.plot([x - width / 2, x + width / 2], [median, median], color="black")
+                else:
+                    ax.bar(x, row[key], width, color=colour, edgecolor="black", linewidth=0.5,
+                           label=planner if i == 0 else None)
+                    if per_model:
+                        ax.plot([x] * len(row[per_model]), row[per_model], marker, ms=3,
+                                color="black", linestyle="none")
+        ax.set_xticks(range(len(scenarios)))
+        ax.set_xticklabels(scenarios, fontsize=8)
+        ax.set_ylabel(label)
+        ax.spines["top"].set_visible(False)
+        ax.spines["right"].set_visible(False)
+    axes[0][0].legend(fontsize=8, frameon=False)
+    axes[0][0].set_ylim(0, 105)
+    axes[0][1].set_ylim(0, 105)
+    axes[1][1].set_title("median, quartiles shaded", fontsize=8)
+    models = len(data.get("models", [])) or 1
+    trials = max(r["trials"] for r in rows)
+    fig.suptitle(f"planners on {data.get('agent', 'the arm')}'s learned models: {models} "
+                 f"model(s), {trials} trials per planner and scenario; dots: each model",
+                 fontsize=10)
+    fig.tight_layout(rect=(0, 0, 1, 0.95))
+    save(fig, out)
+
+
+def tradeoff_figure(rows, out):
+    scenarios = scenarios_of(rows)
+    fig, axes = plt.subplots(1, len(scenarios), figsize=(4.4 * len(scenarios), 4.2),
+                             squeeze=False)
+    for ax, scenario in zip(axes[0], scenarios):
+        here = [r for r in rows if r["scenario"] == scenario and r["steps"] is not None]
+        mdp = sorted((r for r in here if r["planner"] == "mdp"), key=lambda r: r["cost"])
+        colour, marker = STYLE["mdp"]
+        ax.plot([r["steps"] for r in mdp], [r["first"] for r in mdp], "-", color=colour,
+                marker=marker, label="mdp, off-plan cost c")
+        for r in mdp:
+            low, high = min(r["first_per_model"]), max(r["first_per_model"])
+            ax.plot([r["steps"]] * 2, [low, high], color=colour, linewidth=0.8)
+            ax.annotate(f"c={r['cost']:g}", (r["steps"], r["first"]), textcoords="offset points",
+                        xytext=(4, 4), fontsize=7)
+        for planner in ("graph", "prm"):
+            for r in (r for r in here if r["planner"] == planner):
+                colour, marker = STYLE[planner]
+                ax.plot(r["steps"], r["first"], marker, color=colour, ms=8, label=planner)
+                low, high = min(r["first_per_model"]), max(r["first_per_model"])
+                ax.plot([r["steps"]] * 2, [low, high], color=colour, linewidth=0.8)
+        ax.set_title(scenario, fontsize=9)
+        ax.set_xlabel("mean steps to arrival")
+        ax.set_ylabel("first-attempt success (%)")
+        ax.spines["top"].set_visible(False)
+        ax.spines["right"].set_visible(False)
+        ax.legend(fontsize=7, frameon=False)
+    fig.suptitle("path length against first-attempt success: the risk-averse knob "
+                 "(bars: the models' range)", fontsize=10)
+    fig.tight_layout(rect=(0, 0, 1, 0.93))
+    save(fig, out)
+
+
+def save(fig, out):
+    try:
+        fig.savefig(out, dpi=150)
+    except OSError as e:
+        fail(out, f"cannot write ({e.strerror})")
+    plt.close(fig)
+    print(out)
 
 
 def main(argv):
-    if len(argv) != 3:
-        print("usage: plot_planners.py PLANNERS_JSON OUT_PNG", file=sys.stderr)
+    if len(argv) not in (3, 4):
+        print("usage: plot_planners.py PLANNERS_JSON OUT_PNG [TRADEOFF_PNG]", file=sys.stderr)
         sys.exit(2)
-    data, table = load(argv[1])
-    disturbing = sorted({d for _, d in table if d != "none"})
-    conditions = [STATIC] + [(d, d + " moving") + DISTURBED_STYLE for d in disturbing]
-    planners = [p for p in PLANNERS if any((p, c[0]) in table for c in conditions)]
-    planners += sorted({p for p, _ in table} - set(planners))
-
-    fig, (ax_reach, ax_time) = plt.subplots(1, 2, figsize=(9.5, 4.4))
-    width = 0.38
-    for i, (disturb, label, colour, hatch) in enumerate(conditions):
-        xs, reach, times = [], [], []
-        for j, planner in enumerate(planners):
-            run = table.get((planner, disturb))
-            if run is None:
-                continue
-            xs.append(j + (i - 0.5) * width)
-            reach.append(100.0 * run["reach_rate"])
-            times.append(max(run["plan_wall_ms"], 1e-4))
-        if not xs:
-            continue
-        scene = next(r["scene"] for (p, d), r in table.items() if d == disturb)
-        name = f"{scene}, {label}"
-        bars = ax_reach.bar(xs, reach, width, color=colour, hatch=hatch, edgecolor="black",
-                            linewidth=0.6, label=name)
-        for bar, value in zip(bars, reach):
-            ax_reach.annotate(f"{value:.0f}", (bar.get_x() + bar.get_width() / 2, value),
-                              ha="center", va="bottom", fontsize=8)
-        ax_time.bar(xs, times, width, color=colour, hatch=hatch, edgecolor="black",
-                    linewidth=0.6, label=name)
-
-    builds = [(d, r["build_s"]) for (p, d), r in table.items() if p == "prm" and r["build_s"]]
-    top = max([r["plan_wall_ms"] for r in table.values()] + [1000.0 * b for _, b in builds])
-    for disturb, build_s in builds:
-        style = "--" if disturb == "none" else ":"
-        ax_time.axhline(1000.0 * build_s, color="#D55E00", linestyle=style, linewidth=1.2,
-                        label=f"PRM build, {'static' if disturb == 'none' else 'torso moving'}"
-                              f" ({build_s:.1f} s, once)")
-
-    for ax in (ax_reach, ax_time):
-        ax.set_xticks(range(len(planners)))
-        ax.set_xticklabels(planners)
-        ax.spines["top"].set_visible(False)
-        ax.spines["right"].set_visible(False)
-    ax_reach.set_ylim(0, 112)
-    ax_reach.set_ylabel("goals reached (%)")
-    trials = max(r["trials"] for r in table.values())
-    ax_reach.set_title(f"reach rate, {trials} start/goal pairs")
-    ax_time.set_yscale("log")
-    ax_time.set_ylim(top=top * 20.0)
-    ax_time.set_ylabel("wall time (ms)")
-    ax_time.set_title("planning time per query")
-    handles, labels = ax_time.get_legend_handles_labels()
-    fig.legend(handles, labels, loc="lower center", ncol=2, fontsize=8, frameon=False)
-    fig.suptitle(f"planners on {data.get('agent', 'the arm')}'s learned model", fontsize=10)
-    fig.tight_layout(rect=(0, 0.12, 1, 1))
-    try:
-        fig.savefig(argv[2], dpi=150)
-    except OSError as e:
-        fail(argv[2], f"cannot write ({e.strerror})")
-    print(argv[2])
+    data, rows = load(argv[1])
+    measures_figure(data, rows, argv[2])
+    if len(argv) == 4:
+        tradeoff_figure(rows, argv[3])
 
 
 if __name__ == "__main__":

@@ -3,6 +3,7 @@
 // naming the file, the key and what was expected.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -39,9 +40,9 @@ fs::path edited(const std::string& name, const std::string& from, const std::str
   const auto at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from;
   if (at != std::string::npos) text.replace(at, from.size(), to);
-  const std::string scene = "../scenes/table.xml";
-  if (const auto s = text.find(scene); s != std::string::npos) {
-    text.replace(s, scene.size(), std::string(CURIOUS_SOURCE_DIR) + "/scenes/table.xml");
+  const std::string scenes = "../scenes/";
+  if (const auto s = text.find(scenes); s != std::string::npos) {
+    text.replace(s, scenes.size(), std::string(CURIOUS_SOURCE_DIR) + "/scenes/");
   }
   return write_spec(name, text);
 }
@@ -90,7 +91,7 @@ TEST(Spec, TheShippedTableSpecHasThreeAgentsAndCountsHandsNearTheTable) {
 }
 
 TEST(Spec, AFilledSpecReadsBackAsItself) {
-  for (const char* name : {"single-arm", "table"}) {
+  for (const char* name : {"single-arm", "table", "moving-box"}) {
     const ExperimentSpec spec = load_experiment_spec(shipped_spec_path(name));
     const std::string filled = spec_to_yaml(spec);
     const fs::path path = write_spec(std::string("filled-") + name + ".yaml", filled);
@@ -202,6 +203,36 @@ TEST(Spec, UnknownJointsAndBodiesAreRefused) {
                  {"initial_positions_deg.r_elbo", "no joint"});
   expect_refused(edited("part.yaml", "part: right_arm", "part: right_leg"),
                  {"agents.right_arm.part", "right_leg", "torso"});
+}
+
+TEST(Spec, TheMovingBoxSpecMovesItsBoxAndEveryMistakeIsOneLine) {
+  const ExperimentSpec spec = load_experiment_spec(shipped_spec_path("moving-box"));
+  ASSERT_EQ(spec.world.scene.moving_bodies.size(), 1u);
+  const robot::MovingBodySpec& box = spec.world.scene.moving_bodies[0];
+  EXPECT_EQ(box.body, "moving_box");
+  ASSERT_EQ(box.places_m.size(), 2u);
+  EXPECT_EQ(box.places_m[1], (std::array<double, 3>{-0.264, 0.305, 0.232}));
+  EXPECT_DOUBLE_EQ(box.mean_dwell_s, 20.0);
+  EXPECT_DOUBLE_EQ(box.speed_m_s, 0.2);
+  const char* file = "icub-moving-box.yaml";
+  expect_refused(edited("box-unknown.yaml", "body: moving_box", "body: crate", file),
+                 {"scene.moving.0.body", "no body 'crate'"});
+  expect_refused(edited("box-not-mocap.yaml", "body: moving_box", "body: r_hand", file),
+                 {"scene.moving.0.body", "must be a mocap body"});
+  expect_refused(edited("box-one-place.yaml", "[[-0.664, 0.305, 0.232], [-0.264, 0.305, 0.232]]",
+                        "[[-0.664, 0.305, 0.232]]", file),
+                 {"scene.moving.0", "at least two places"});
+  expect_refused(edited("box-2d.yaml", "[-0.264, 0.305, 0.232]]", "[-0.264, 0.305]]", file),
+                 {"scene.moving.0.places_m.1", "[x, y, z]"});
+  expect_refused(edited("box-speed.yaml", "speed_m_s: 0.2", "speed_m_s: 0", file),
+                 {"scene.moving.0.speed_m_s", "[0.001, 10]"});
+  expect_refused(edited("box-key.yaml", "speed_m_s: 0.2", "speed: 0.2", file),
+                 {"scene.moving.0", "unknown key", "speed"});
+  expect_refused(edited("box-twice.yaml", "      speed_m_s: 0.2\n",
+                        "      speed_m_s: 0.2\n    - {body: moving_box, places_m: [[0, 0, 1], "
+                        "[0, 0, 2]]}\n",
+                        file),
+                 {"scene.moving.1.body", "moves twice"});
 }
 
 TEST(Spec, TheDefaultKMustFitTheLattice) {
