@@ -22,6 +22,7 @@
 #include "agent/model_io.h"
 #include "common/shipped.h"
 #include "evaluation/plan_validity.h"
+#include "planning/prm_planner.h"
 #include "experiments/exploration.h"
 #include "experiments/part_agent.h"
 #include "experiments/world.h"
@@ -349,6 +350,65 @@ TEST(PartValidity, RejectsRulesRangesAndContacts) {
   EXPECT_GT(contacts, 0);
   EXPECT_GT(rules, 0);
   EXPECT_GT(valid, 1000);
+}
+
+// Valid where the first joint is at least `from_deg`: a wall in joint space.
+class ValidFrom final : public planning::ConfigurationValidity {
+ public:
+  explicit ValidFrom(double from_deg) : from_deg_(from_deg) {}
+  bool is_valid(std::span<const double> q_deg) const override { return q_deg[0] >= from_deg_; }
+
+ private:
+  double from_deg_;
+};
+
+TEST(FairGoals, TheSearchFindsTheNearestValidPointInsideTheRegion) {
+  const agent::StateSpace space = agent::StateSpace::lattice(2);  // samples 0.25/0.5/0.75
+  const std::vector<planning::JointInterval> bounds = {{0.0, 100.0}, {-50.0, 50.0}};
+  // State 0's sample is at 25 deg; valid from 30 deg: 0.05 away along the first joint,
+  // inside its region (the boundary is at 37.5 deg).
+  const ValidFrom wall(30.0);
+  const auto found = nearest_valid_in_region(space, 0, bounds, wall);
+  ASSERT_TRUE(found.has_value());
+  EXPECT_TRUE(found->projected);
+  EXPECT_TRUE(wall.is_valid(found->q_deg));
+  EXPECT_GE(found->distance, 0.05);
+  EXPECT_LE(found->distance, 0.05 + 0.005);  // within one shell of the true nearest
+  std::vector<double> x = {found->q_deg[0] / 100.0, (found->q_deg[1] + 50.0) / 100.0};
+  EXPECT_EQ(space.nearest_state(x), 0);
+  // A valid sample is its own answer.
+  const auto itself = nearest_valid_in_region(space, 8, bounds, wall);
+  ASSERT_TRUE(itself.has_value());
+  EXPECT_FALSE(itself->projected);
+  EXPECT_DOUBLE_EQ(itself->q_deg[0], 75.0);
+  // Valid only beyond the region's boundary: nothing in the region passes.
+  EXPECT_FALSE(nearest_valid_in_region(space, 0, bounds, ValidFrom(40.0)).has_value());
+  EXPECT_THROW(nearest_valid_in_region(space, 0, {bounds[0]}, wall), std::invalid_argument);
+  EXPECT_THROW(nearest_valid_in_region(space, 9, bounds, wall), std::invalid_argument);
+}
+
+// On the iCub the states whose samples break the cable rule (24-26 of the 4-D lattice,
+// docs/results.md) get a valid configuration of their own region.
+TEST(FairGoals, TheCableRulesStatesGetAValidConfigurationOfTheirOwn) {
+  const ArmValidity alone = arm_validity("single-arm");
+  const agent::StateSpace space = agent::StateSpace::lattice(4);
+  std::vector<planning::JointInterval> bounds;
+  for (int joint : alone.joints) {
+    const auto& s = alone.rig.robot->joints()[joint];
+    bounds.push_back({s.lower_deg, s.upper_deg});
+  }
+  int projected = 0;
+  for (int state = 0; state < space.num_states(); ++state) {
+    const auto found = nearest_valid_in_region(space, state, bounds, *alone.validity);
+    ASSERT_TRUE(found.has_value()) << "state " << state;
+    EXPECT_EQ(alone.validity->why_invalid(found->q_deg), "") << "state " << state;
+    projected += found->projected ? 1 : 0;
+    if (state >= 24 && state <= 26) {
+      EXPECT_TRUE(found->projected) << "state " << state;
+    }
+  }
+  EXPECT_GE(projected, 3);
+  EXPECT_LE(projected, 10);
 }
 
 TEST(PlannerComparison, WritesTableJsonAndFigure) {
