@@ -102,6 +102,16 @@ else
   echo "FAIL: --out DIR/ with a trailing slash:"; cat "$TMP/err"; failures=$((failures + 1))
 fi
 
+# Planning on that run: the knob and the models are checked before anything moves.
+refuses "off-plan-cost" plan --model "$TMP/slash" --off-plan-cost -1
+refuses "off-plan-cost" plan --model "$TMP/slash" --off-plan-cost 101
+refuses "off-plan-costs" compare-planners --model "$TMP/slash" --off-plan-costs 0.1,x --out "$TMP/c"
+refuses "off-plan-costs" compare-planners --model "$TMP/slash" --off-plan-costs 0 --out "$TMP/c"
+refuses "model" compare-planners --out "$TMP/c"
+refuses "not a run directory" compare-planners --model "$TMP/slash" --model "$TMP/nowhere" \
+  --out "$TMP/c"
+[ -e "$TMP/c" ] && { echo "FAIL: a refused comparison created its directory"; failures=$((failures + 1)); }
+
 if [ "$failures" -ne 0 ]; then
   echo "$failures failed"; exit 1
 fi
