@@ -39,6 +39,11 @@ out = opt("--out")
 if cmd == "report":
     os.makedirs(out, exist_ok=True)
     sys.exit(0)
+if cmd == "compare-planners":
+    os.makedirs(out, exist_ok=True)
+    with open(os.path.join(out, "planners.md"), "w") as f:
+        f.write("| mdp | fake |\n")
+    sys.exit(0)
 if os.environ.get("FAKE_FAIL_SEED") == opt("--seed"):
     sys.exit(1)
 if os.path.isdir(out) and "--overwrite" in args:
@@ -414,6 +419,34 @@ if bash "$TABLE" --seeds 1 --schedules async --ties index --transitions 5 \
   fi
 else
   fail "real table study: $(tail -c 1500 "$TMP/err"; cat "$TMP"/real-table/logs/*.log 2>/dev/null | head -5)"
+fi
+
+# ---------------------------------------------------------------- the planner study
+PLANNERS="$SRC/scripts/planner_study.sh"
+usage_error "planner study: unknown experiment" "$PLANNERS" --experiments maze "$FAKE" "$TMP/bad-out"
+usage_error "planner study: a cost that is no number" "$PLANNERS" --costs "0.1 x" "$FAKE" "$TMP/bad-out"
+usage_error "planner study: trials 0" "$PLANNERS" --trials 0 "$FAKE" "$TMP/bad-out"
+: >"$FAKE_CALLS"
+if bash "$PLANNERS" --seeds 2 --experiments moving-box --trials 7 "$FAKE" "$TMP/planners" \
+  >"$TMP/out" 2>"$TMP/err"; then
+  explores=$(grep -c '^explore ' "$FAKE_CALLS")
+  compare=$(grep '^compare-planners ' "$FAKE_CALLS")
+  if ((explores == 2)) && [[ $compare == *"--model $TMP/planners/moving-box/curious-seed1 --model $TMP/planners/moving-box/curious-seed2 "* ]] &&
+    [[ $compare == *"--trials 7 "* && $compare == *"--off-plan-costs 0.1,0.3,1,3"* ]] &&
+    grep -q "| mdp | fake |" "$TMP/out"; then
+    pass "planner study: two explorations, one comparison of both models"
+  else
+    fail "planner study: $explores explorations, comparison '$compare'"
+  fi
+  : >"$FAKE_CALLS"
+  bash "$PLANNERS" --seeds 2 --experiments moving-box "$FAKE" "$TMP/planners" >/dev/null 2>&1
+  if ! grep -q '^explore ' "$FAKE_CALLS"; then
+    pass "planner study: finished explorations are not run again"
+  else
+    fail "planner study: explored again: $(cat "$FAKE_CALLS")"
+  fi
+else
+  fail "planner study: $(tail -c 800 "$TMP/err")"
 fi
 
 if ((failures)); then
