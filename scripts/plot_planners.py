@@ -11,7 +11,8 @@ mean_steps, robot_seconds_quartiles and per_model (first_attempt_rate per model)
 
 planners.png, one panel per measure, a group of bars per scenario, a bar per planner (mdp at
 cost 0): first-attempt success and reach rate (%, with each model's value as a dot), the
-share of steps off the plan (%), and robot time to arrival (median, quartiles as a bar).
+share of steps off the plan (%), contacts per trial, and robot time to arrival (median,
+quartiles as a bar).
 
 planner_tradeoff.png, one panel per scenario: first-attempt success against mean steps to
 arrival, mdp at each off-plan cost joined in order of cost (the risk-averse knob), graph and
@@ -68,6 +69,7 @@ def load(path):
                 "off_plan": None if run["off_plan_step_share"] is None
                 else 100.0 * float(run["off_plan_step_share"]),
                 "steps": number_or_none(run["mean_steps"]),
+                "contacts": float(run["contacts"]) / max(int(run["trials"]), 1),
                 "robot": None if quartiles is None else [float(q) for q in quartiles],
                 "first_per_model": [100.0 * float(v)
                                     for v in run["per_model"]["first_attempt_rate"]],
@@ -90,11 +92,13 @@ def measures_figure(data, rows, out):
     scenarios = scenarios_of(rows)
     base = [r for r in rows if r["cost"] == 0.0]
     planners = [p for p in STYLE if any(r["planner"] == p for r in base)]
-    fig, axes = plt.subplots(2, 2, figsize=(10, 7.2))
+    fig, axes = plt.subplots(2, 3, figsize=(14, 7.2))
     panels = [("first", "first-attempt success (%)", "first_per_model"),
               ("reach", "goals reached (%)", "reach_per_model"),
               ("off_plan", "steps off the plan (%)", None),
+              ("contacts", "contacts per trial (steps near an obstacle)", None),
               ("robot", "robot time to arrival (s)", None)]
+    axes[1][2].axis("off")
     width = 0.8 / max(len(planners), 1)
     for ax, (key, label, per_model) in zip(axes.flat, panels):
         for j, planner in enumerate(planners):
@@ -125,6 +129,9 @@ def measures_figure(data, rows, out):
     axes[0][0].set_ylim(0, 105)
     axes[0][1].set_ylim(0, 105)
     axes[1][1].set_title("median, quartiles shaded", fontsize=8)
+    axes[0][2].set_title("pooled over every trial's steps", fontsize=8)
+    axes[1][0].set_title("the world's events: the hand within 2 cm of the table or box",
+                         fontsize=8)
     models = len(data.get("models", [])) or 1
     trials = max(r["trials"] for r in rows)
     fig.suptitle(f"planners on {data.get('agent', 'the arm')}'s learned models: {models} "
@@ -155,6 +162,8 @@ def tradeoff_figure(rows, out):
                 ax.plot(r["steps"], r["first"], marker, color=colour, ms=8, label=planner)
                 low, high = min(r["first_per_model"]), max(r["first_per_model"])
                 ax.plot([r["steps"]] * 2, [low, high], color=colour, linewidth=0.8)
+        lowest = min([min(r["first_per_model"]) for r in here] or [0.0])
+        ax.set_ylim(max(0.0, lowest - 5.0), 101.0)
         ax.set_title(scenario, fontsize=9)
         ax.set_xlabel("mean steps to arrival")
         ax.set_ylabel("first-attempt success (%)")
