@@ -10,7 +10,7 @@
 #   --experiments "LIST"   of table moving-box (default both)
 #   --transitions N        transitions of each agent (default 18000, the table study's)
 #   --trials N             start/goal pairs per model (default 100)
-#   --costs "LIST"         mdp's extra off-plan costs for the trade-off (default "0.1 0.3 1 3")
+#   --costs "LIST"         mdp's extra off-plan costs for the trade-off (default "0.3 1 3 10")
 #   --jobs N               explorations at a time (default: the number of cores)
 # Runs: OUT_DIR/EXPERIMENT/curious-seedS (a finished run is not run again, so the same
 # command with more seeds extends the study); comparisons: OUT_DIR/planners-EXPERIMENT/
@@ -27,7 +27,7 @@ SEED_SPEC=3
 experiments_spec="table moving-box"
 transitions=18000
 trials=100
-costs_spec="0.1 0.3 1 3"
+costs_spec="0.3 1 3 10"
 MODE=run
 positional=()
 while (($#)); do
@@ -52,6 +52,9 @@ split_words "$costs_spec"
 costs=()
 for c in "${WORDS[@]}"; do
   [[ $c =~ ^[0-9]+(\.[0-9]+)?$ ]] || usage_error "--costs: '$c' is not a number"
+  # compare-planners' range, checked before hours of exploring rather than after.
+  awk -v c="$c" 'BEGIN { exit !(c > 0 && c <= 100) }' ||
+    usage_error "--costs: '$c' is not in (0, 100]"
   costs+=("$c")
 done
 

@@ -32,6 +32,18 @@ void check(const TransitionModel& model, std::span<const double> reward,
     throw std::invalid_argument("value_iteration: goal_state " +
                                 std::to_string(*options.goal_state) + " out of range");
   }
+  if (!options.action_factor.empty()) {
+    if (options.action_factor.size() != static_cast<size_t>(space.num_state_actions())) {
+      throw std::invalid_argument("value_iteration: action_factor has " +
+                                  std::to_string(options.action_factor.size()) +
+                                  " entries, expected one per state-action");
+    }
+    for (double f : options.action_factor) {
+      if (!(f > 0.0 && f <= 1.0)) {
+        throw std::invalid_argument("value_iteration: every action_factor must be in (0, 1]");
+      }
+    }
+  }
 }
 
 }  // namespace
@@ -88,7 +100,8 @@ void value_iteration(const TransitionModel& model, std::span<const double> rewar
         for (const Bin& bin : model.outcomes(sa)) sum += bin.count * worth[bin.state];
         expected = sum / total;
       }
-      const double value = (reward.empty() ? 0.0 : reward[sa]) + expected;
+      double value = (reward.empty() ? 0.0 : reward[sa]) + expected;
+      if (!options.action_factor.empty()) value *= options.action_factor[sa];
       max_change = std::max(max_change, std::abs(value - q[sa]));
       q[sa] = value;
     }

@@ -7,6 +7,8 @@
 // The reward is a vector over state-actions in StateSpace's dense index, so callers can pass
 // the intrinsic reward (TransitionModel::rewards()) or an external one.
 //
+// With options.action_factor, each V(s,a) is multiplied by its factor.
+//
 // Goal mode (options.goal_state set): the goal is absorbing with V(goal) = 0, and reaching
 // it earns 1, i.e. the reward used is reward(s,a) + T(s,a,goal) (reward may be empty, meaning
 // zeros). The greedy policy then heads for the goal along the path most likely to get there.
@@ -42,6 +44,11 @@ struct ValueIterationOptions {
   int max_sweeps = 10000;
   std::optional<int> goal_state;
   Solver solver = Solver::kFull;
+  // Empty, or one factor in (0, 1] per state-action (dense index) that multiplies V(s,a)
+  // as a whole: V(s,a) = f(s,a) (R(s,a) + gamma sum T V). A discount of the action's own,
+  // which a goal-seeking planner uses to trust unreliable actions less while every value
+  // stays positive where the goal can be reached (planning::MdpPlannerOptions).
+  std::span<const double> action_factor;
 };
 
 struct ValueIterationResult {

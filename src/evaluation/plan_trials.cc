@@ -363,6 +363,9 @@ void check_options(const PlanTrialOptions& options) {
   if (options.pairs.empty() && options.trials < 1) {
     throw std::invalid_argument("--trials must be a whole number >= 1");
   }
+  if (options.planner != Planner::kMdp && options.off_plan_cost != 0.0) {
+    throw std::invalid_argument("--off-plan-cost applies to the mdp planner only");
+  }
   if (options.start_attempts < 1 || options.start_redraws < 0) {
     throw std::invalid_argument("start_attempts must be >= 1 and start_redraws >= 0");
   }
@@ -446,7 +449,13 @@ TrialSetup resolve_setup(const PlanTrialOptions& options) {
         options.reactive_config_path, world.world.reactive, world.world.robot.strict_constraints);
   }
   setup.world = world.world;
-  if (!options.obstacles_move) setup.world.scene.moving_bodies.clear();
+  if (!options.obstacles_move) {
+    if (setup.world.scene.moving_bodies.empty()) {
+      throw std::invalid_argument("--hold-obstacles: the world of '" + world.name +
+                                  "' has no moving bodies");
+    }
+    setup.world.scene.moving_bodies.clear();
+  }
   for (const experiments::EventSpec& event : world.events) {
     if (event.agent == agent) setup.events.push_back(event);
   }
@@ -669,7 +678,7 @@ TrialOutcome run_trial(TrialBench& bench, const TrialPlanners& planners,
   outcome.run.goal = goal;
   outcome.run.graph_steps = graph_steps;
   outcome.run.goal_projected = goal_configuration.projected;
-  StepCounter counter{bench, !options.disturb_part.empty() && options.obstacles_move, outcome.run};
+  StepCounter counter{bench, !options.disturb_part.empty(), outcome.run};
   if (planners.discrete) {
     // An unprojected goal is aimed at as every other state is, at its sample.
     const std::vector<double> goal_attractor = goal_configuration.projected
@@ -743,8 +752,11 @@ void summarise(PlanTrialResult& result, std::uint64_t query_checks, int queries,
     result.robot_seconds_quartiles = std::array<double, 3>{
         quantile(robot_times, 0.25), quantile(robot_times, 0.5), quantile(robot_times, 0.75)};
   }
+  result.queries = queries;
   result.plan_wall_ms = queries > 0 ? plan_ms_sum / queries : 0.0;
-  if (prm) result.query_validity_checks = queries > 0 ? static_cast<double>(query_checks) / queries : 0.0;
+  if (prm) {
+    result.query_validity_checks = queries > 0 ? static_cast<double>(query_checks) / queries : 0.0;
+  }
 }
 
 std::string scenario_of(const PlanTrialOptions& options, const experiments::WorldSpec& world) {
@@ -824,6 +836,7 @@ nlohmann::json to_json(const PlanTrialResult& result) {
   j["goals_skipped"] = result.goals_skipped;
   j["failures"] = std::move(failures);
   j["plan_wall_ms"] = result.plan_wall_ms;
+  j["queries"] = result.queries;
   if (result.query_validity_checks) j["query_validity_checks"] = *result.query_validity_checks;
   if (result.disturb_moves) j["torso_moves"] = *result.disturb_moves;
   j["start_redraws"] = result.start_redraws;
@@ -938,7 +951,7 @@ std::string markdown_tables(const PlannerComparison& comparison) {
   md << ".\n\nFirst attempt: reached with no step off the plan (per model: min-max). Off plan: "
         "the share of steps that ended elsewhere than the state they aimed at. Steps and robot "
         "time: over the trials that reached (robot time: median and quartiles). Contacts: steps "
-        "during which one of the world's events happened (the hand near the table or the box). "
+        "during which one of the world's events happened (the spec's events: bodies near each other). "
         "Goals projected: invalid goal samples replaced by the nearest valid configuration in "
         "their region, for every planner alike.\n\n";
   std::string scenario;
@@ -972,12 +985,18 @@ std::string markdown_tables(const PlannerComparison& comparison) {
        << "| scenario | first | second | pairs | only first / only second | McNemar p | both "
           "reached | median difference (s) | Wilcoxon p |\n"
        << "|---|---|---|---|---|---|---|---|---|\n";
+    int unpaired = 0;
+    for (const PairedComparison& t : comparison.tests) unpaired += t.unpaired;
     for (const PairedComparison& t : comparison.tests) {
       md << "| " << t.scenario << " | " << planner_name(t.first) << " | "
          << planner_name(t.second) << " | " << t.pairs << " | " << t.first_attempt.only_first
          << " / " << t.first_attempt.only_second << " | " << fixed(t.first_attempt.p_value, 4)
          << " | " << t.both_reached << " | " << fixed(t.robot_seconds.median_difference, 2)
          << " | " << fixed(t.robot_seconds.p_value, 4) << " |\n";
+    }
+    if (unpaired > 0) {
+      md << "\n" << unpaired << " trial(s) left out of the tests above: the two planners' "
+         << "starts differ (a start one of them could not reach was redrawn).\n";
     }
   }
   md << "\n## PRM build cost (once per model and scenario, before any query)\n\n"
@@ -1041,11 +1060,14 @@ PlannerSummary pool(const std::vector<const PlanTrialResult*>& parts) {
   pooled.scenario = first.scenario;
   pooled.disturb_part = first.disturb_part;
   pooled.seed = first.seed;
-  std::uint64_t checks = 0;
-  double plan_ms = 0.0;
+  double checks = 0.0, plan_ms = 0.0;
   int queries = 0;
-  for (const PlanTrialResult* part : parts) {
-    for (const TrialRun& run : part->runs) pooled.runs.push_back(run);
+  for (size_t model = 0; model < parts.size(); ++model) {
+    const PlanTrialResult* part = parts[model];
+    for (const TrialRun& run : part->runs) {
+      pooled.runs.push_back(run);
+      summary.run_model.push_back(static_cast<int>(model));
+    }
     for (TrialFailure failure : part->failed_trials) pooled.failed_trials.push_back(failure);
     pooled.goals_skipped += part->goals_skipped;
     pooled.start_redraws += part->start_redraws;
@@ -1053,18 +1075,15 @@ PlannerSummary pool(const std::vector<const PlanTrialResult*>& parts) {
     summary.first_attempt_rate.push_back(part->first_attempt_rate);
     summary.off_plan_step_share.push_back(part->off_plan_step_share);
     summary.mean_robot_seconds.push_back(part->mean_robot_seconds);
-    plan_ms += part->plan_wall_ms * static_cast<double>(part->runs.size());
-    if (part->query_validity_checks) {
-      checks += static_cast<std::uint64_t>(*part->query_validity_checks *
-                                           static_cast<double>(part->runs.size()));
-    }
-    queries += static_cast<int>(part->runs.size());
+    // Means per query, weighted by each part's queries.
+    plan_ms += part->plan_wall_ms * part->queries;
+    if (part->query_validity_checks) checks += *part->query_validity_checks * part->queries;
+    queries += part->queries;
   }
   summarise(pooled, 0, 0, false);
+  pooled.queries = queries;
   pooled.plan_wall_ms = queries > 0 ? plan_ms / queries : 0.0;
-  if (first.planner == Planner::kPrm && queries > 0) {
-    pooled.query_validity_checks = static_cast<double>(checks) / queries;
-  }
+  if (first.planner == Planner::kPrm && queries > 0) pooled.query_validity_checks = checks / queries;
   return summary;
 }
 
@@ -1078,12 +1097,19 @@ PairedComparison paired(const PlannerSummary& a, const PlannerSummary& b) {
   std::vector<double> first_s, second_s;
   // Runs are in model order, each model's in pair order; a pair one planner skipped the
   // other skipped too (fair goals are decided before any trial, the same for both).
-  const size_t n = std::min(a.pooled.runs.size(), b.pooled.runs.size());
+  if (a.pooled.runs.size() != b.pooled.runs.size()) {
+    throw std::logic_error("paired test: the planners ran different numbers of trials");
+  }
+  const size_t n = a.pooled.runs.size();
   for (size_t i = 0; i < n; ++i) {
     const TrialRun& x = a.pooled.runs[i];
     const TrialRun& y = b.pooled.runs[i];
-    if (x.pair != y.pair || x.goal != y.goal) {
+    if (a.run_model[i] != b.run_model[i] || x.pair != y.pair || x.goal != y.goal) {
       throw std::logic_error("paired test: the planners' trials are not on the same pairs");
+    }
+    if (x.start != y.start) {
+      ++test.unpaired;
+      continue;
     }
     first_ok.push_back(x.first_attempt);
     second_ok.push_back(y.first_attempt);
@@ -1092,7 +1118,7 @@ PairedComparison paired(const PlannerSummary& a, const PlannerSummary& b) {
       second_s.push_back(y.robot_seconds);
     }
   }
-  test.pairs = static_cast<int>(n);
+  test.pairs = static_cast<int>(first_ok.size());
   test.both_reached = static_cast<int>(first_s.size());
   test.first_attempt = mcnemar_exact(first_ok, second_ok);
   test.robot_seconds = wilcoxon_signed_rank(first_s, second_s);
@@ -1142,6 +1168,7 @@ nlohmann::json to_json(const PlannerComparison& comparison) {
                           {"first", planner_name(t.first)},
                           {"second", planner_name(t.second)},
                           {"pairs", t.pairs},
+                          {"unpaired", t.unpaired},
                           {"both_reached", t.both_reached},
                           {"mcnemar",
                            {{"only_first", t.first_attempt.only_first},
@@ -1174,12 +1201,22 @@ PlannerComparison run_planner_comparison(const ComparisonOptions& options,
   comparison.seed = options.seed;
   std::vector<Scenario> scenarios;
   std::string experiment;
+  bool moving_bodies = false;
+  std::vector<fs::path> seen;
   for (const std::string& run_dir : options.run_dirs) {
+    std::error_code error;
+    const fs::path canonical = fs::weakly_canonical(run_dir, error);
+    if (std::find(seen.begin(), seen.end(), canonical) != seen.end()) {
+      throw std::invalid_argument("--model " + run_dir +
+                                  ": given twice; its pairs would count twice in the tests");
+    }
+    seen.push_back(canonical);
     const spec::ExperimentSpec run_spec = read_run_spec(run_dir, options.robots_dir);
     if (comparison.agent.empty()) {
       comparison.agent = options.agent.empty() ? run_spec.agents.at(0).name : options.agent;
       experiment = run_spec.name;
       scenarios = scenarios_of(run_spec, comparison.agent, comparison.skipped);
+      moving_bodies = !run_spec.world.scene.moving_bodies.empty();
     } else if (run_spec.name != experiment) {
       throw std::invalid_argument("--model " + run_dir + ": a run of experiment '" +
                                   run_spec.name + "', the first is of '" + experiment +
@@ -1215,7 +1252,8 @@ PlannerComparison run_planner_comparison(const ComparisonOptions& options,
         trial.planner = planner;
         trial.off_plan_cost = cost;
         trial.disturb_part = scenario.disturb;
-        trial.obstacles_move = scenario.obstacles_move;
+        // Only a world with moving bodies has any to hold still.
+        trial.obstacles_move = scenario.obstacles_move || !moving_bodies;
         trial.pairs = model.pairs;
         trial.prm = options.prm;
         trial.robots_dir = options.robots_dir;

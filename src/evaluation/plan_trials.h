@@ -191,8 +191,11 @@ struct PlanTrialResult {
   // Trials that did not reach, by cause (TrialFailure::cause); they add up to
   // trials - reached.
   std::map<std::string, int> failures;
-  double plan_wall_ms = 0;  // mean wall time of one planning query, ms
-  // prm only: validity checks per query, mean over the trials.
+  // Mean wall time of one planning query, ms, over `queries` queries (prm's replanning
+  // included). Robot time does not include it: the robot waits while a planner plans.
+  double plan_wall_ms = 0;
+  int queries = 0;
+  // prm only: validity checks per query, mean over the queries.
   std::optional<double> query_validity_checks;
   // With a disturbing part only: its actions started (JSON "torso_moves").
   std::optional<int> disturb_moves;
@@ -206,7 +209,7 @@ struct PlanTrialResult {
 // only when set): agent, [build], contacts, disturb, failed_trials, failures (cause ->
 // count), first_attempt_rate, first_attempt_success, goals_projected, goals_skipped,
 // mean_robot_seconds, mean_steps, model, [off_plan_cost], off_plan_step_share,
-// plan_wall_ms, planner, [query_validity_checks], reach_rate, reached, replans,
+// plan_wall_ms, planner, queries, [query_validity_checks], reach_rate, reached, replans,
 // robot_seconds_quartiles, runs, scenario, scene, seed, start_redraws, timeouts,
 // [torso_moves], trials, trials_with_contact. Runs hold TrialRun's fields; failed_trials
 // TrialFailure's; build PrmBuildStats's.
@@ -253,17 +256,21 @@ struct PlannerSummary {
   double off_plan_cost = 0.0;
   std::string scenario;
   PlanTrialResult pooled;  // every model's trials as one result (its runs in model order)
+  std::vector<int> run_model;  // the model (index into models) of each of pooled.runs
   // Per model, in ComparisonOptions::run_dirs' order (JSON "per_model").
   std::vector<double> reach_rate, first_attempt_rate;
   std::vector<std::optional<double>> off_plan_step_share, mean_robot_seconds;
 };
 
 // Two planners on the same pairs of one scenario: McNemar on first-attempt success over
-// every pair, Wilcoxon on robot time over the pairs both reached.
+// every pair, Wilcoxon on robot time over the pairs both reached. A trial counts as paired
+// when both planners ran it on the same model, pair and start; a start redrawn for one
+// planner and not the other (the arm could not get there) leaves the pair out.
 struct PairedComparison {
   std::string scenario;
   Planner first = Planner::kMdp, second = Planner::kGraph;
   int pairs = 0;
+  int unpaired = 0;  // trials left out: their starts differ
   int both_reached = 0;
   McNemarResult first_attempt;
   WilcoxonResult robot_seconds;  // differences first - second, s

@@ -1,5 +1,6 @@
 #include "planning/planner.h"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -56,28 +57,23 @@ void MdpPlanner::plan(int goal_state) {
   vi.goal_state = goal_state;
   // An empty reward in goal mode is "reaching the goal earns 1, nothing else counts": the
   // intrinsic reward that drove exploration is dropped.
-  agent::value_iteration(model_, {}, vi, solution_);
-  const agent::ValueIterationResult* reachable = &solution_;
   if (options_.off_plan_cost > 0.0) {
-    // Where the goal can be reached is the cost-free solve's answer: with a cost, values
-    // may be negative where the goal is reachable, and the cost must not hide a way there.
-    std::swap(solution_, reachable_);
-    reachable = &reachable_;
-    reward_.assign(static_cast<size_t>(space.num_state_actions()), 0.0);
+    factor_.assign(static_cast<size_t>(space.num_state_actions()), 1.0);
     for (int s = 0; s < space.num_states(); ++s) {
       for (int a = 0; a < space.num_actions(s); ++a) {
-        const double on_plan = model_.probability(s, a, space.goal(s, a));
-        reward_[space.state_action_index(s, a)] = -options_.off_plan_cost * (1.0 - on_plan);
+        const double off_plan = 1.0 - model_.probability(s, a, space.goal(s, a));
+        factor_[space.state_action_index(s, a)] = std::exp(-options_.off_plan_cost * off_plan);
       }
     }
-    agent::value_iteration(model_, reward_, vi, solution_);
+    vi.action_factor = factor_;
   }
+  agent::value_iteration(model_, {}, vi, solution_);
 
   const int m = space.num_states();
   const int k = space.k();
   policy_.assign(m, -1);
   for (int s = 0; s < m; ++s) {
-    if (s == goal_state || !(reachable->state_values[s] > 0.0)) continue;
+    if (s == goal_state || !(solution_.state_values[s] > 0.0)) continue;
     const double* q = solution_.state_action_values.data() + space.state_action_index(s, 0);
     int best = 0;
     // Within 1e-12 counts as a tie (as in agent::greedy_action); the first such action wins.

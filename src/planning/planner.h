@@ -51,11 +51,14 @@ struct MdpPlannerOptions {
   // leave two routes within delta of each other ordered wrongly.
   double delta = 1e-6;
   int max_sweeps = 10000;
-  // The risk-averse knob (issue 13): every action is charged off_plan_cost times the
-  // learned probability that it ends elsewhere than its intended goal state,
-  //   R(s,a) = T(s,a,goal) - off_plan_cost * (1 - T(s,a,goal(s,a))),
-  // so a larger cost trades longer paths for actions whose outcome is predictable. 0 is
-  // the paper's planner (reward only for reaching the goal). In [0, 100].
+  // The risk-averse knob (issue 13): every action's value is discounted by its learned
+  // chance q(s,a) = 1 - T(s,a,goal(s,a)) of ending elsewhere than its intended goal state,
+  //   V(s,a) = exp(-off_plan_cost * q(s,a)) (T(s,a,goal) + gamma sum_{s'} T(s,a,s') V(s')),
+  // so a larger cost trades longer paths for actions whose outcome is predictable. 0 is the
+  // paper's planner (reward only for reaching the goal). A discount rather than a
+  // subtracted cost, so that values stay positive wherever the goal can be reached: with a
+  // cost, a loop of reliable actions (worth 0) could beat every risky way to the goal, and
+  // the arm would never arrive. In [0, 100].
   double off_plan_cost = 0.0;
 };
 
@@ -70,12 +73,11 @@ class MdpPlanner final : public DiscretePlanner {
 
   // Per state, the best action, or -1 at the goal and where the goal cannot be reached.
   std::span<const int> policy() const { return policy_; }
-  // Per state, with off_plan_cost 0, the discounted probability of reaching the goal by
-  // following the policy: an action that reaches it directly with probability p is worth
-  // p, each further step multiplies by gamma. 0 where the model knows no way to the goal
-  // (or where it is so many steps away that its value stays below delta before the solve
-  // converges), 0 at the goal. With a cost, that probability less the discounted costs;
-  // where the goal can be reached is still decided without the cost.
+  // Per state, the discounted probability of reaching the goal by following the policy: an
+  // action that reaches it directly with probability p is worth p, each further step
+  // multiplies by gamma (and each action by its off-plan discount). 0 where the model knows
+  // no way to the goal (or where it is so many steps away that its value stays below delta
+  // before the solve converges), 0 at the goal.
   std::span<const double> values() const { return solution_.state_values; }
   // The value iteration behind the current plan (sweeps, convergence, V(s,a)).
   const agent::ValueIterationResult& solution() const { return solution_; }
@@ -85,8 +87,7 @@ class MdpPlanner final : public DiscretePlanner {
   MdpPlannerOptions options_;
   std::optional<int> goal_;
   agent::ValueIterationResult solution_;
-  agent::ValueIterationResult reachable_;  // the solve without the cost, when there is one
-  std::vector<double> reward_;             // -off_plan_cost * P(off plan), per state-action
+  std::vector<double> factor_;  // exp(-off_plan_cost * P(off plan)), per state-action
   std::vector<int> policy_;
 };
 

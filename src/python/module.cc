@@ -657,8 +657,12 @@ PYBIND11_MODULE(_core, m) {
           reward.assign(own.begin(), own.end());
         }
         // With the GIL held: another thread may observe() into the same model.
-        const agent::ValueIterationResult result =
-            agent::value_iteration(model, reward, {gamma, delta, max_sweeps, goal});
+        agent::ValueIterationOptions options;
+        options.gamma = gamma;
+        options.delta = delta;
+        options.max_sweeps = max_sweeps;
+        options.goal_state = goal;
+        const agent::ValueIterationResult result = agent::value_iteration(model, reward, options);
         py::dict d;
         d["state_action_values"] =
             per_state_action<double>(model.space(), result.state_action_values);

@@ -43,6 +43,27 @@ TEST(ValueIterationTest, DeterministicCycleMatchesClosedForm) {
   EXPECT_LT(coarse.state_values[0], v0);  // from V = 0 upwards, with positive rewards
 }
 
+TEST(ValueIterationTest, ActionFactorsScaleEachValueAsAWhole) {
+  // The same cycle with factors f0, f1: V0 = f0 (1 + g V1), V1 = f1 g V0
+  //   =>  V0 = f0 / (1 - f0 f1 g^2).
+  const StateSpace space = StateSpace::from_samples({{0.0}, {1.0}}, 1);
+  const TransitionModel model = hand_made(space, {{{1, 1}}, {{0, 3}}});
+  const std::vector<double> reward = {1.0, 0.0};
+  const std::vector<double> factor = {0.5, 0.8};
+  ValueIterationOptions options;
+  options.delta = 1e-12;
+  options.action_factor = factor;
+  const ValueIterationResult result = value_iteration(model, reward, options);
+  const double v0 = 0.5 / (1.0 - 0.5 * 0.8 * 0.81);
+  EXPECT_NEAR(result.state_values[0], v0, 1e-9);
+  EXPECT_NEAR(result.state_values[1], 0.8 * 0.9 * v0, 1e-9);
+  const std::vector<double> zero = {0.0, 1.0}, short_list = {1.0};
+  options.action_factor = zero;
+  EXPECT_THROW(value_iteration(model, reward, options), std::invalid_argument);
+  options.action_factor = short_list;
+  EXPECT_THROW(value_iteration(model, reward, options), std::invalid_argument);
+}
+
 // Policy evaluation by solving (I - g P) V = R, 3 states, Gaussian elimination.
 std::array<double, 3> evaluate(const std::array<std::array<double, 3>, 3>& p,
                                const std::array<double, 3>& r, double g) {

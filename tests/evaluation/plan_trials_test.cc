@@ -224,6 +224,16 @@ TEST(PlanTrials, TorsoDisturbsTheTable) {
   EXPECT_NE(error_of(options).find("has no such agent"), std::string::npos);
 }
 
+TEST(PlanTrials, TheKnobIsMdpsAndHoldingNeedsSomethingToHold) {
+  PlanTrialOptions options = trial_options("graph", 1);
+  options.off_plan_cost = 0.5;
+  EXPECT_NE(error_of(options).find("--off-plan-cost applies to the mdp planner only"),
+            std::string::npos);
+  options = trial_options("mdp", 1);
+  options.obstacles_move = false;  // the single arm's world has no moving bodies
+  EXPECT_NE(error_of(options).find("has no moving bodies"), std::string::npos);
+}
+
 TEST(PlanTrials, ClearErrors) {
   auto expect_error = [](const PlanTrialOptions& options, const std::string& fragment) {
     const std::string message = error_of(options);
@@ -460,6 +470,32 @@ TEST(PlannerComparison, WritesTableJsonAndFigure) {
   EXPECT_NE(text.str().find("validity checks"), std::string::npos);
 }
 
+// A model of the table's world: the wandering scenario applies, and the torso does wander.
+TEST(PlannerComparison, TheTorsoWandersInTheTablesWanderingScenario) {
+  const fs::path run = fresh_dir("table_run");
+  nlohmann::json metadata = arm_metadata(shipped_agent("single-arm", "right_arm"));
+  metadata["experiment"] = "table";
+  metadata["scene"] = "table";
+  agent::save_model((run / "model_right_arm.json").string(), "right_arm", all_succeed(4),
+                    metadata);
+  ComparisonOptions options;
+  options.run_dirs = {run.string()};
+  options.agent = "right_arm";
+  options.trials = 2;
+  options.seed = 4;
+  options.prm = small_prm();
+  options.python.clear();
+  const PlannerComparison result = run_planner_comparison(options, fresh_dir("table_cmp").string());
+  ASSERT_EQ(result.summaries.size(), 6u);
+  EXPECT_EQ(result.summaries[3].scenario, "wandering-torso");
+  ASSERT_EQ(result.models[0].runs.size(), 6u);
+  for (size_t r = 3; r < 6; ++r) {
+    ASSERT_TRUE(result.models[0].runs[r].disturb_moves.has_value());
+    EXPECT_GT(*result.models[0].runs[r].disturb_moves, 0) << "the torso must have moved";
+  }
+  EXPECT_FALSE(result.models[0].runs[0].disturb_moves.has_value());
+}
+
 // A model of the moving box's world: the static scenario holds the box still, the
 // moving-obstacles one lets it move, and mdp runs again at each extra off-plan cost.
 TEST(PlannerComparison, TheMovingBoxScenarioAndTheKnob) {
@@ -468,9 +504,12 @@ TEST(PlannerComparison, TheMovingBoxScenarioAndTheKnob) {
   metadata["experiment"] = "moving-box";
   metadata["scene"] = "moving-box";
   agent::save_model((run / "model.json").string(), "right_arm", all_succeed(4), metadata);
+  // The same model in a second directory: two models' pairs, pooled.
+  const fs::path twin = fresh_dir("box_run_twin");
+  fs::copy_file(run / "model.json", twin / "model.json");
   const fs::path out = fresh_dir("box_comparison");
   ComparisonOptions options;
-  options.run_dirs = {run.string(), run.string()};  // the same model twice: pooled pairs
+  options.run_dirs = {run.string(), twin.string()};
   options.trials = 2;
   options.seed = 3;
   options.off_plan_costs = {0.5};
@@ -490,6 +529,14 @@ TEST(PlannerComparison, TheMovingBoxScenarioAndTheKnob) {
     int failed = 0;
     for (const auto& [cause, count] : summary.pooled.failures) failed += count;
     EXPECT_EQ(failed, summary.pooled.trials - summary.pooled.reached);
+  }
+  // The same directory twice would count its pairs twice.
+  options.run_dirs = {run.string(), run.string() + "/"};
+  try {
+    run_planner_comparison(options, out.string());
+    ADD_FAILURE() << "a model given twice was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("given twice"), std::string::npos) << e.what();
   }
   // Models of different experiments are not pooled.
   options.run_dirs = {run.string(), arm_run().string()};

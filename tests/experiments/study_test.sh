@@ -426,13 +426,14 @@ PLANNERS="$SRC/scripts/planner_study.sh"
 usage_error "planner study: unknown experiment" "$PLANNERS" --experiments maze "$FAKE" "$TMP/bad-out"
 usage_error "planner study: a cost that is no number" "$PLANNERS" --costs "0.1 x" "$FAKE" "$TMP/bad-out"
 usage_error "planner study: trials 0" "$PLANNERS" --trials 0 "$FAKE" "$TMP/bad-out"
+usage_error "planner study: a cost of 0" "$PLANNERS" --costs "0 1" "$FAKE" "$TMP/bad-out"
 : >"$FAKE_CALLS"
 if bash "$PLANNERS" --seeds 2 --experiments moving-box --trials 7 "$FAKE" "$TMP/planners" \
   >"$TMP/out" 2>"$TMP/err"; then
   explores=$(grep -c '^explore ' "$FAKE_CALLS")
   compare=$(grep '^compare-planners ' "$FAKE_CALLS")
   if ((explores == 2)) && [[ $compare == *"--model $TMP/planners/moving-box/curious-seed1 --model $TMP/planners/moving-box/curious-seed2 "* ]] &&
-    [[ $compare == *"--trials 7 "* && $compare == *"--off-plan-costs 0.1,0.3,1,3"* ]] &&
+    [[ $compare == *"--trials 7 "* && $compare == *"--off-plan-costs 0.3,1,3,10"* ]] &&
     grep -q "| mdp | fake |" "$TMP/out"; then
     pass "planner study: two explorations, one comparison of both models"
   else

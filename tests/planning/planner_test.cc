@@ -93,8 +93,8 @@ TEST(PlannerTest, MdpAlsoTakesTheShortcutOnceItIsReliableEnough) {
 }
 
 // The shortcut at 50 %: retrying it is worth 0.5 / (1 - 0.9 * 0.5) = 0.909, more than the
-// detour's 0.9, so the paper's planner (no off-plan cost) takes it. A cost c on the
-// chance of ending off the plan makes it 0.909 (1 - c), less than 0.9 from c = 0.01 on.
+// detour's 0.9, so the paper's planner (no off-plan cost) takes it. The off-plan discount
+// d = exp(-c / 2) makes it 0.5 d / (1 - 0.45 d), less than 0.9 from c = 0.011 on.
 Shortcut coin_flip_shortcut() {
   Shortcut f;
   f.model = hand_made(f.space, {{{Shortcut::kA, 10}},
@@ -132,21 +132,32 @@ TEST(PlannerTest, TheOffPlanCostMovesTheMdpFromTheShortcutToTheDetour) {
   EXPECT_EQ(averse_again.next_action(Shortcut::kS), Shortcut::kShortcut);
 }
 
-TEST(PlannerTest, ACostNeverHidesAReachableGoal) {
-  // Every way to G is risky here, and a large cost makes every value negative: the
-  // planner must still head for the goal, not report it unreachable.
+TEST(PlannerTest, ACostNeverMakesALoopOfReliableActionsBeatTheGoal) {
+  // Every way into G is risky (S -> G 10 %, A -> G 50 %), and S <-> A is a loop of sure
+  // actions. A subtracted cost would make every way to G worth less than the loop's 0; the
+  // discount keeps them positive, so even at a large cost the arm still arrives.
   Shortcut f;
-  f.model = hand_made(f.space, {{{Shortcut::kA, 1}, {Shortcut::kS, 9}},
+  f.model = hand_made(f.space, {{{Shortcut::kA, 10}},
                                 {{Shortcut::kG, 1}, {Shortcut::kS, 9}},
                                 {{Shortcut::kS, 10}},
-                                {{Shortcut::kG, 1}, {Shortcut::kA, 9}},
+                                {{Shortcut::kG, 5}, {Shortcut::kA, 5}},
                                 {{Shortcut::kA, 10}},
                                 {{Shortcut::kS, 10}}});
-  MdpPlanner averse(f.model, {.off_plan_cost = 50.0});
+  MdpPlanner averse(f.model, {.off_plan_cost = 3.0});
   averse.plan(Shortcut::kG);
-  EXPECT_LT(averse.values()[Shortcut::kS], 0.0);
-  EXPECT_TRUE(averse.next_action(Shortcut::kS).has_value());
-  EXPECT_TRUE(averse.next_action(Shortcut::kA).has_value());
+  EXPECT_GT(averse.values()[Shortcut::kS], 0.0);
+  EXPECT_GT(averse.values()[Shortcut::kA], 0.0);
+  EXPECT_EQ(averse.next_action(Shortcut::kA), 1);  // A -> G, the less risky way in
+  std::mt19937_64 rng(8);
+  auto act = [&](int state, int action) {
+    const int goal = f.space.goal(state, action);
+    return std::bernoulli_distribution(f.model.probability(state, action, goal))(rng)
+               ? goal
+               : (state == Shortcut::kA && goal == Shortcut::kG ? Shortcut::kA : state);
+  };
+  for (int trial = 0; trial < 200; ++trial) {
+    EXPECT_TRUE(execute_plan(averse, Shortcut::kS, act, 200).reached_goal) << trial;
+  }
   EXPECT_THROW(MdpPlanner(f.model, {.off_plan_cost = -1.0}), std::invalid_argument);
   EXPECT_THROW(MdpPlanner(f.model, {.off_plan_cost = 101.0}), std::invalid_argument);
 }
