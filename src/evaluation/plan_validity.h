@@ -75,9 +75,11 @@ class PartValidity final : public planning::ConfigurationValidity {
 //     normalised) and 64 more drawn uniformly on the sphere from a fixed seed;
 //   - a point counts when it lies inside [0, 1]^n, in the state's region (its nearest
 //     sample is the state's, ties as StateSpace::nearest_state breaks them) and is valid.
-// The first shell with such a point gives the answer, its first direction in that order:
-// the nearest valid configuration to within one shell (0.005 of each joint's range, under
-// a degree on the iCub's arm) and the directions' spacing.
+// The first shell with such a point gives the answer, its first direction in that order.
+// It is approximate: the nearest among the points searched, within one shell (0.005 of
+// each joint's range, under a degree on the iCub's arm) of the nearest along those
+// directions; in 4-D, 144 directions leave wide gaps between them, so a nearer valid point
+// off them can exist.
 struct GoalConfiguration {
   std::vector<double> q_deg;  // the learned joints, degrees, the bounds' order
   bool projected = false;     // false: the sample itself

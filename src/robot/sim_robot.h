@@ -102,6 +102,7 @@ class SimRobot final : public Robot {
   void restore_state(common::StateReader& in) override;
 
   // Puts every joint at `positions_deg` (clamped into range), at rest, holding there.
+  // Moving bodies stay where their motion has them; it is not reset.
   void reset(std::span<const double> positions_deg);
 
   // The true joint positions, degrees, without encoder noise: for tests and recording,

@@ -400,10 +400,15 @@ TEST(SimRobot, MovesItsMovingBodiesReportsThemAndCheckpointsThem) {
               restored.moving_obstacles()[0].position_m[1]);
   }
   EXPECT_EQ(truth(restored), truth(robot));
-  // The box moves on a stream of its own: the encoders' noise is the box-free robot's.
+  // The box moves on a stream of its own: the encoders' noise is the box-free robot's,
+  // reading after reading, while the box is still far from the arm.
   SimRobot plain(two_link_config());
   SimRobot boxed(box_config());
-  EXPECT_EQ(encoders(plain), encoders(boxed));
+  for (int i = 0; i < 50; ++i) {
+    EXPECT_EQ(encoders(plain), encoders(boxed)) << "reading " << i;
+    plain.advance(0.002);
+    boxed.advance(0.002);
+  }
 }
 
 TEST(SimRobot, AMovingBodyMustBeAMocapBodyOfTheModel) {
