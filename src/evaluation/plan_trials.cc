@@ -946,7 +946,8 @@ std::string markdown_tables(const PlannerComparison& comparison) {
   std::ostringstream md;
   md << "# Planners on the same start/goal pairs\n\n"
      << "Agent " << comparison.agent << "; " << comparison.models.size() << " model(s), "
-     << comparison.trials << " pairs each from seed " << comparison.seed << ":";
+     << comparison.trials << " pairs each, model i's pairs and world from seed "
+     << comparison.seed << " + i:";
   for (const ModelComparison& model : comparison.models) md << " `" << model.model << "`";
   md << ".\n\nFirst attempt: reached with no step off the plan (per model: min-max). Off plan: "
         "the share of steps that ended elsewhere than the state they aimed at. Steps and robot "
@@ -1150,8 +1151,11 @@ nlohmann::json to_json(const PlannerComparison& comparison) {
     for (const TrialPair& pair : model.pairs) pair_list.push_back({pair.start, pair.goal});
     nlohmann::json runs = nlohmann::json::array();
     for (const PlanTrialResult& run : model.runs) runs.push_back(to_json(run));
-    j["models"].push_back(
-        {{"run_dir", model.run_dir}, {"model", model.model}, {"pairs", pair_list}, {"runs", runs}});
+    j["models"].push_back({{"run_dir", model.run_dir},
+                           {"model", model.model},
+                           {"seed", model.seed},
+                           {"pairs", pair_list},
+                           {"runs", runs}});
   }
   j["runs"] = nlohmann::json::array();
   for (const PlannerSummary& summary : comparison.summaries) {
@@ -1226,7 +1230,10 @@ PlannerComparison run_planner_comparison(const ComparisonOptions& options,
     model.run_dir = run_dir;
     model.model = find_model_file(run_dir, comparison.agent);
     const agent::LoadedModel loaded = load_model_file(model.model);
-    model.pairs = draw_trial_pairs(loaded.model, std::nullopt, options.trials, options.seed);
+    // Each model its own pairs and world seed: the models are replicates, and a planner
+    // that ignores the model (prm) must not see the same trials once per model.
+    model.seed = options.seed + comparison.models.size();
+    model.pairs = draw_trial_pairs(loaded.model, std::nullopt, options.trials, model.seed);
     comparison.models.push_back(std::move(model));
   }
   const fs::path out(out_dir);
@@ -1248,7 +1255,7 @@ PlannerComparison run_planner_comparison(const ComparisonOptions& options,
         PlanTrialOptions trial;
         trial.run_dir = model.run_dir;
         trial.agent = comparison.agent;
-        trial.seed = options.seed;
+        trial.seed = model.seed;
         trial.planner = planner;
         trial.off_plan_cost = cost;
         trial.disturb_part = scenario.disturb;

@@ -226,8 +226,9 @@ std::vector<TrialPair> draw_trial_pairs(const agent::TransitionModel& model,
                                         std::optional<int> goal, int trials, std::uint64_t seed);
 
 struct ComparisonOptions {
-  // Run directories, one model each (the same agent in each): the pairs are drawn from
-  // each model with the same seed, and the paired tests pool the pairs of all of them.
+  // Run directories, one model each (the same agent in each). Model i (from 0) has its own
+  // pairs and world from seed + i, so the models are replicates; the paired tests pool
+  // the pairs of all of them.
   std::vector<std::string> run_dirs;
   std::string agent;  // empty: the first run's first agent
   int trials = 50;    // pairs per model
@@ -246,6 +247,7 @@ struct ComparisonOptions {
 struct ModelComparison {
   std::string run_dir;
   std::string model;               // the model file's path
+  std::uint64_t seed = 0;          // of its pairs and its trials' world
   std::vector<TrialPair> pairs;    // JSON: [[start, goal], ...]
   std::vector<PlanTrialResult> runs;  // every planner in every scenario that applies
 };
@@ -287,7 +289,7 @@ struct PlannerComparison {
   std::vector<std::string> skipped;
 };
 
-// What planners.json holds: agent, models ([{run_dir, model, pairs, runs}]), runs (one per
+// What planners.json holds: agent, models ([{run_dir, model, seed, pairs, runs}]), runs (one per
 // planner and scenario, pooled over the models: to_json of the pooled result, with
 // per_model), seed, skipped, tests, trials.
 nlohmann::json to_json(const PlannerComparison& comparison);

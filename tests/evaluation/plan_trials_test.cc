@@ -523,6 +523,10 @@ TEST(PlannerComparison, TheMovingBoxScenarioAndTheKnob) {
   EXPECT_DOUBLE_EQ(result.summaries[7].off_plan_cost, 0.5);
   EXPECT_EQ(result.summaries[0].pooled.trials, 4);  // two models' pairs
   EXPECT_EQ(result.summaries[0].reach_rate.size(), 2u);
+  // Each model its own seed, so its own pairs: the same file twice is two replicates.
+  EXPECT_EQ(result.models[0].seed, 3u);
+  EXPECT_EQ(result.models[1].seed, 4u);
+  EXPECT_NE(result.models[0].pairs, result.models[1].pairs);
   ASSERT_EQ(result.skipped.size(), 1u);  // no disturbance agent
   EXPECT_EQ(result.tests.size(), 6u);
   for (const PlannerSummary& summary : result.summaries) {

@@ -166,7 +166,7 @@ TEST(PlannerComparisonJson, HoldsEachModelsPairsThePooledRunsAndTheTests) {
   comparison.agent = "right_arm";
   comparison.trials = 2;
   comparison.seed = 3;
-  comparison.models = {{"run", "run/model.json", {{10, 20}, {11, 21}}, {two_trials()}}};
+  comparison.models = {{"run", "run/model.json", 3, {{10, 20}, {11, 21}}, {two_trials()}}};
   PlannerSummary summary;
   summary.planner = Planner::kGraph;
   summary.scenario = "static";
@@ -186,6 +186,7 @@ TEST(PlannerComparisonJson, HoldsEachModelsPairsThePooledRunsAndTheTests) {
   EXPECT_EQ(keys_of(j), (std::set<std::string>{"agent", "models", "runs", "seed", "skipped",
                                                "tests", "trials"}));
   EXPECT_EQ(j["models"][0]["pairs"], nlohmann::json::parse("[[10, 20], [11, 21]]"));
+  EXPECT_EQ(j["models"][0]["seed"], 3);
   EXPECT_EQ(j["models"][0]["runs"][0]["runs"].size(), 2u);
   ASSERT_EQ(j["runs"].size(), 1u);
   EXPECT_EQ(j["runs"][0]["planner"], "graph");
