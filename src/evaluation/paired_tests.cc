@@ -28,15 +28,15 @@ McNemarResult mcnemar_exact(const std::vector<bool>& first, const std::vector<bo
   return result;
 }
 
-WilcoxonResult wilcoxon_signed_rank(std::span<const double> first,
-                                    std::span<const double> second) {
+WilcoxonResult wilcoxon_signed_rank(std::span<const double> first, std::span<const double> second) {
   if (first.size() != second.size()) {
     throw std::invalid_argument("wilcoxon_signed_rank: the two lists differ in length");
   }
   std::vector<double> all, differences;
   for (size_t i = 0; i < first.size(); ++i) {
     const double d = first[i] - second[i];
-    if (!std::isfinite(d)) throw std::invalid_argument("wilcoxon_signed_rank: a value is not finite");
+    if (!std::isfinite(d))
+      throw std::invalid_argument("wilcoxon_signed_rank: a value is not finite");
     all.push_back(d);
     if (d != 0.0) differences.push_back(d);
   }

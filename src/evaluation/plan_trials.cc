@@ -297,7 +297,6 @@ class TrialBench {
   std::unique_ptr<experiments::BodyEventObserver> events_;  // the world's events of the arm
 };
 
-
 }  // namespace
 
 std::vector<TrialPair> draw_trial_pairs(const agent::TransitionModel& model,
@@ -596,8 +595,7 @@ struct StepCounter {
 // goal's configuration (its sample, or the fair goal that replaces an invalid one).
 void execute_discrete(const TrialPlanners& planners, const agent::StateSpace& space,
                       TrialBench& bench, StepCounter& counter, int start, int goal,
-                      const std::vector<double>& goal_attractor, int limit,
-                      TrialOutcome& outcome) {
+                      const std::vector<double>& goal_attractor, int limit, TrialOutcome& outcome) {
   const auto plan_start = Clock::now();
   planners.discrete->plan(goal);
   outcome.run.plan_wall_ms += ms_since(plan_start);
@@ -606,8 +604,8 @@ void execute_discrete(const TrialPlanners& planners, const agent::StateSpace& sp
       *planners.discrete, start,
       [&](int state, int action) {
         const int intended = space.goal(state, action);
-        return counter.step(
-            intended == goal ? goal_attractor : bench.arm().attractor_for(intended), intended);
+        return counter.step(intended == goal ? goal_attractor : bench.arm().attractor_for(intended),
+                            intended);
       },
       limit);
   outcome.final_state = run.states.back();
@@ -619,10 +617,9 @@ void execute_discrete(const TrialPlanners& planners, const agent::StateSpace& sp
 // The PRM: a path from the arm's measured configuration to the goal's, its waypoints sent
 // one by one; a step that ends off the plan starts a new query from where the arm is.
 void execute_prm(const TrialPlanners& planners, const PlanTrialOptions& options,
-                 const agent::StateSpace& space,
-                 const std::vector<planning::JointInterval>& bounds, TrialBench& bench,
-                 StepCounter& counter, int start, int goal, const std::vector<double>& goal_deg,
-                 int limit, TrialOutcome& outcome) {
+                 const agent::StateSpace& space, const std::vector<planning::JointInterval>& bounds,
+                 TrialBench& bench, StepCounter& counter, int start, int goal,
+                 const std::vector<double>& goal_deg, int limit, TrialOutcome& outcome) {
   auto state_of = [&](const std::vector<double>& q_deg) {
     std::vector<double> x(q_deg.size());
     for (size_t i = 0; i < x.size(); ++i) {
@@ -684,8 +681,7 @@ TrialOutcome run_trial(TrialBench& bench, const TrialPlanners& planners,
     const std::vector<double> goal_attractor = goal_configuration.projected
                                                    ? bench.attractor_at(goal_configuration.q_deg)
                                                    : bench.arm().attractor_for(goal);
-    execute_discrete(planners, space, bench, counter, start, goal, goal_attractor, limit,
-                     outcome);
+    execute_discrete(planners, space, bench, counter, start, goal, goal_attractor, limit, outcome);
   } else {
     execute_prm(planners, options, space, bounds, bench, counter, start, goal,
                 goal_configuration.q_deg, limit, outcome);
@@ -825,8 +821,8 @@ nlohmann::json to_json(const PlanTrialResult& result) {
   j["off_plan_step_share"] = or_null(result.off_plan_step_share);
   j["mean_steps"] = or_null(result.mean_steps);
   j["mean_robot_seconds"] = or_null(result.mean_robot_seconds);
-  j["robot_seconds_quartiles"] =
-      result.robot_seconds_quartiles ? nlohmann::json(*result.robot_seconds_quartiles)
+  j["robot_seconds_quartiles"] = result.robot_seconds_quartiles
+                                     ? nlohmann::json(*result.robot_seconds_quartiles)
                                      : nlohmann::json();
   j["contacts"] = result.contacts;
   j["trials_with_contact"] = result.trials_with_contact;
@@ -946,13 +942,14 @@ std::string markdown_tables(const PlannerComparison& comparison) {
   std::ostringstream md;
   md << "# Planners on the same start/goal pairs\n\n"
      << "Agent " << comparison.agent << "; " << comparison.models.size() << " model(s), "
-     << comparison.trials << " pairs each, model i's pairs and world from seed "
-     << comparison.seed << " + i:";
+     << comparison.trials << " pairs each, model i's pairs and world from seed " << comparison.seed
+     << " + i:";
   for (const ModelComparison& model : comparison.models) md << " `" << model.model << "`";
   md << ".\n\nFirst attempt: reached with no step off the plan (per model: min-max). Off plan: "
         "the share of steps that ended elsewhere than the state they aimed at. Steps and robot "
         "time: over the trials that reached (robot time: median and quartiles). Contacts: steps "
-        "during which one of the world's events happened (the spec's events: bodies near each other). "
+        "during which one of the world's events happened (the spec's events: bodies near each "
+        "other). "
         "Goals projected: invalid goal samples replaced by the nearest valid configuration in "
         "their region, for every planner alike.\n\n";
   std::string scenario;
@@ -965,18 +962,17 @@ std::string markdown_tables(const PlannerComparison& comparison) {
          << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     }
     const PlanTrialResult& r = summary.pooled;
-    const std::string robot =
-        r.robot_seconds_quartiles
-            ? fixed((*r.robot_seconds_quartiles)[1], 1) + " (" +
-                  fixed((*r.robot_seconds_quartiles)[0], 1) + "-" +
-                  fixed((*r.robot_seconds_quartiles)[2], 1) + ")"
-            : "-";
-    md << "| " << planner_label(summary.planner, summary.off_plan_cost) << " | " << r.reached
-       << "/" << r.trials << " | " << fixed(100.0 * r.first_attempt_rate, 0) << " % | "
+    const std::string robot = r.robot_seconds_quartiles
+                                  ? fixed((*r.robot_seconds_quartiles)[1], 1) + " (" +
+                                        fixed((*r.robot_seconds_quartiles)[0], 1) + "-" +
+                                        fixed((*r.robot_seconds_quartiles)[2], 1) + ")"
+                                  : "-";
+    md << "| " << planner_label(summary.planner, summary.off_plan_cost) << " | " << r.reached << "/"
+       << r.trials << " | " << fixed(100.0 * r.first_attempt_rate, 0) << " % | "
        << spread(summary.first_attempt_rate, 100.0, 0) << " % | "
-       << (r.off_plan_step_share ? fixed(100.0 * *r.off_plan_step_share, 1) + " %" : "-")
-       << " | " << number_or_dash(r.mean_steps, 2) << " | " << robot << " | " << r.contacts
-       << " | " << r.timeouts << " | " << r.replans << " | " << r.goals_projected << " | "
+       << (r.off_plan_step_share ? fixed(100.0 * *r.off_plan_step_share, 1) + " %" : "-") << " | "
+       << number_or_dash(r.mean_steps, 2) << " | " << robot << " | " << r.contacts << " | "
+       << r.timeouts << " | " << r.replans << " | " << r.goals_projected << " | "
        << causes(r.failures) << " |\n";
   }
   if (!comparison.tests.empty()) {
@@ -989,14 +985,15 @@ std::string markdown_tables(const PlannerComparison& comparison) {
     int unpaired = 0;
     for (const PairedComparison& t : comparison.tests) unpaired += t.unpaired;
     for (const PairedComparison& t : comparison.tests) {
-      md << "| " << t.scenario << " | " << planner_name(t.first) << " | "
+      md << "| " << t.scenario << " | " << planner_label(t.first, t.first_cost) << " | "
          << planner_name(t.second) << " | " << t.pairs << " | " << t.first_attempt.only_first
          << " / " << t.first_attempt.only_second << " | " << fixed(t.first_attempt.p_value, 4)
-         << " | " << t.both_reached << " | " << fixed(t.robot_seconds.median_difference, 2)
-         << " | " << fixed(t.robot_seconds.p_value, 4) << " |\n";
+         << " | " << t.both_reached << " | " << fixed(t.robot_seconds.median_difference, 2) << " | "
+         << fixed(t.robot_seconds.p_value, 4) << " |\n";
     }
     if (unpaired > 0) {
-      md << "\n" << unpaired << " trial(s) left out of the tests above: the two planners' "
+      md << "\n"
+         << unpaired << " trial(s) left out of the tests above: the two planners' "
          << "starts differ (a start one of them could not reach was redrawn).\n";
     }
   }
@@ -1007,9 +1004,9 @@ std::string markdown_tables(const PlannerComparison& comparison) {
     for (const PlanTrialResult& run : model.runs) {
       if (!run.build) continue;
       const PrmBuildStats& b = *run.build;
-      md << "| `" << model.run_dir << "` | " << run.scenario << " | " << b.validity_checks
-         << " | " << fixed(b.wall_s, 2) << " | " << b.vertices << " | " << b.edges << " | "
-         << b.components << " |\n";
+      md << "| `" << model.run_dir << "` | " << run.scenario << " | " << b.validity_checks << " | "
+         << fixed(b.wall_s, 2) << " | " << b.vertices << " | " << b.edges << " | " << b.components
+         << " |\n";
     }
   }
   if (!comparison.skipped.empty()) {
@@ -1084,7 +1081,8 @@ PlannerSummary pool(const std::vector<const PlanTrialResult*>& parts) {
   summarise(pooled, 0, 0, false);
   pooled.queries = queries;
   pooled.plan_wall_ms = queries > 0 ? plan_ms / queries : 0.0;
-  if (first.planner == Planner::kPrm && queries > 0) pooled.query_validity_checks = checks / queries;
+  if (first.planner == Planner::kPrm && queries > 0)
+    pooled.query_validity_checks = checks / queries;
   return summary;
 }
 
@@ -1093,6 +1091,7 @@ PairedComparison paired(const PlannerSummary& a, const PlannerSummary& b) {
   PairedComparison test;
   test.scenario = a.scenario;
   test.first = a.planner;
+  test.first_cost = a.off_plan_cost;
   test.second = b.planner;
   std::vector<bool> first_ok, second_ok;
   std::vector<double> first_s, second_s;
@@ -1170,6 +1169,7 @@ nlohmann::json to_json(const PlannerComparison& comparison) {
   for (const PairedComparison& t : comparison.tests) {
     j["tests"].push_back({{"scenario", t.scenario},
                           {"first", planner_name(t.first)},
+                          {"first_off_plan_cost", t.first_cost},
                           {"second", planner_name(t.second)},
                           {"pairs", t.pairs},
                           {"unpaired", t.unpaired},
@@ -1222,8 +1222,8 @@ PlannerComparison run_planner_comparison(const ComparisonOptions& options,
       scenarios = scenarios_of(run_spec, comparison.agent, comparison.skipped);
       moving_bodies = !run_spec.world.scene.moving_bodies.empty();
     } else if (run_spec.name != experiment) {
-      throw std::invalid_argument("--model " + run_dir + ": a run of experiment '" +
-                                  run_spec.name + "', the first is of '" + experiment +
+      throw std::invalid_argument("--model " + run_dir + ": a run of experiment '" + run_spec.name +
+                                  "', the first is of '" + experiment +
                                   "'; compare models of one experiment");
     }
     ModelComparison model;
@@ -1281,17 +1281,20 @@ PlannerComparison run_planner_comparison(const ComparisonOptions& options,
     comparison.tests.push_back(paired(base[0], base[1]));  // mdp, graph
     comparison.tests.push_back(paired(base[0], base[2]));  // mdp, prm
     comparison.tests.push_back(paired(base[1], base[2]));  // graph, prm
+    // The knob: mdp at each extra cost against graph.
+    for (size_t c = 3; c < planners.size(); ++c)
+      comparison.tests.push_back(paired(base[c], base[1]));
   }
 
   // The edge: JSON and Markdown files.
   write_file_atomically((out / "planners.json").string(), to_json(comparison).dump(1) + "\n");
   write_file_atomically((out / "planners.md").string(), markdown_tables(comparison));
   if (!options.python.empty()) {
-    const int status = run_figure_script(
-        "plot_planners.py",
-        {(out / "planners.json").string(), (out / "planners.png").string(),
-         (out / "planner_tradeoff.png").string()},
-        options.python);
+    const int status =
+        run_figure_script("plot_planners.py",
+                          {(out / "planners.json").string(), (out / "planners.png").string(),
+                           (out / "planner_tradeoff.png").string()},
+                          options.python);
     if (status != 0) {
       throw std::runtime_error("scripts/plot_planners.py failed (exit " + std::to_string(status) +
                                "); planners.md and planners.json are written in '" + out_dir + "'");

@@ -121,21 +121,21 @@ struct PlanTrialOptions {
 
 // One trial as it ran (JSON: an entry of "runs").
 struct TrialRun {
-  int pair = 0;              // index of its start/goal pair
-  int start = 0;             // the start state, after any redraw
-  int goal = 0;              // the goal state
-  bool reached = false;      // the arm's state was the goal when execution stopped
-  bool first_attempt = false;  // reached with no step off the plan
-  int steps = 0;             // actions executed
-  int off_plan_steps = 0;    // steps that ended elsewhere than the state they aimed at
-  int replans = 0;           // prm: queries after the first
-  int contacts = 0;          // steps during which one of the world's events happened
-  int timeouts = 0;          // steps that timed out
+  int pair = 0;                 // index of its start/goal pair
+  int start = 0;                // the start state, after any redraw
+  int goal = 0;                 // the goal state
+  bool reached = false;         // the arm's state was the goal when execution stopped
+  bool first_attempt = false;   // reached with no step off the plan
+  int steps = 0;                // actions executed
+  int off_plan_steps = 0;       // steps that ended elsewhere than the state they aimed at
+  int replans = 0;              // prm: queries after the first
+  int contacts = 0;             // steps during which one of the world's events happened
+  int timeouts = 0;             // steps that timed out
   bool goal_projected = false;  // the goal's sample was invalid (fair goals)
-  int graph_steps = 0;       // fewest actions on the graph of intended goals, start to goal
-  double robot_seconds = 0;  // simulated time of execution, s
-  double plan_wall_ms = 0;   // wall time of every planning query of the trial, ms
-  std::string cause;         // why it did not reach (TrialFailure::cause); empty if it did
+  int graph_steps = 0;          // fewest actions on the graph of intended goals, start to goal
+  double robot_seconds = 0;     // simulated time of execution, s
+  double plan_wall_ms = 0;      // wall time of every planning query of the trial, ms
+  std::string cause;            // why it did not reach (TrialFailure::cause); empty if it did
 };
 
 // A trial that did not reach its goal (JSON: an entry of "failed_trials").
@@ -170,9 +170,9 @@ struct PlanTrialResult {
   std::string scenario;      // "static", "wandering-PART" or "moving-obstacles"
   std::string disturb_part;  // JSON "disturb": the part's name, or "none" when empty
   std::uint64_t seed = 0;
-  int trials = 0;         // trials run (runs.size())
-  int reached = 0;        // trials that reached their goal
-  double reach_rate = 0;  // reached / trials
+  int trials = 0;                 // trials run (runs.size())
+  int reached = 0;                // trials that reached their goal
+  double reach_rate = 0;          // reached / trials
   int first_attempt_success = 0;  // trials reached with no step off the plan
   double first_attempt_rate = 0;  // first_attempt_success / trials
   // Off-plan steps over all steps of all trials (JSON null when no step was taken).
@@ -246,9 +246,9 @@ struct ComparisonOptions {
 // One model's share of a comparison.
 struct ModelComparison {
   std::string run_dir;
-  std::string model;               // the model file's path
-  std::uint64_t seed = 0;          // of its pairs and its trials' world
-  std::vector<TrialPair> pairs;    // JSON: [[start, goal], ...]
+  std::string model;                  // the model file's path
+  std::uint64_t seed = 0;             // of its pairs and its trials' world
+  std::vector<TrialPair> pairs;       // JSON: [[start, goal], ...]
   std::vector<PlanTrialResult> runs;  // every planner in every scenario that applies
 };
 
@@ -257,7 +257,7 @@ struct PlannerSummary {
   Planner planner = Planner::kMdp;
   double off_plan_cost = 0.0;
   std::string scenario;
-  PlanTrialResult pooled;  // every model's trials as one result (its runs in model order)
+  PlanTrialResult pooled;      // every model's trials as one result (its runs in model order)
   std::vector<int> run_model;  // the model (index into models) of each of pooled.runs
   // Per model, in ComparisonOptions::run_dirs' order (JSON "per_model").
   std::vector<double> reach_rate, first_attempt_rate;
@@ -271,6 +271,7 @@ struct PlannerSummary {
 struct PairedComparison {
   std::string scenario;
   Planner first = Planner::kMdp, second = Planner::kGraph;
+  double first_cost = 0.0;  // the first's off-plan cost, when it is mdp (JSON: first_off_plan_cost)
   int pairs = 0;
   int unpaired = 0;  // trials left out: their starts differ
   int both_reached = 0;

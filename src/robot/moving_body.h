@@ -22,7 +22,7 @@
 namespace curious::robot {
 
 struct MovingBodySpec {
-  std::string body;  // a mocap body of the model (<body mocap="true">)
+  std::string body;                             // a mocap body of the model (<body mocap="true">)
   std::vector<std::array<double, 3>> places_m;  // at least two, world frame
   double mean_dwell_s = 20.0;                   // mean wait at a place, > 0
   double speed_m_s = 0.2;                       // travel speed between places, > 0

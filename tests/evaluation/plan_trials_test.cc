@@ -22,10 +22,10 @@
 #include "agent/model_io.h"
 #include "common/shipped.h"
 #include "evaluation/plan_validity.h"
-#include "planning/prm_planner.h"
 #include "experiments/exploration.h"
 #include "experiments/part_agent.h"
 #include "experiments/world.h"
+#include "planning/prm_planner.h"
 
 namespace curious::evaluation {
 namespace {
@@ -458,7 +458,8 @@ TEST(PlannerComparison, WritesTableJsonAndFigure) {
   EXPECT_EQ(comparison["tests"][0]["first"], "mdp");
   EXPECT_EQ(comparison["tests"][0]["second"], "graph");
   EXPECT_EQ(comparison["tests"][0]["pairs"], 2);
-  for (const char* file : {"planners.md", "planners.json", "planners.png", "planner_tradeoff.png"}) {
+  for (const char* file :
+       {"planners.md", "planners.json", "planners.png", "planner_tradeoff.png"}) {
     EXPECT_TRUE(fs::exists(out / file)) << file;
   }
   std::ifstream md(out / "planners.md");
@@ -476,8 +477,7 @@ TEST(PlannerComparison, TheTorsoWandersInTheTablesWanderingScenario) {
   nlohmann::json metadata = arm_metadata(shipped_agent("single-arm", "right_arm"));
   metadata["experiment"] = "table";
   metadata["scene"] = "table";
-  agent::save_model((run / "model_right_arm.json").string(), "right_arm", all_succeed(4),
-                    metadata);
+  agent::save_model((run / "model_right_arm.json").string(), "right_arm", all_succeed(4), metadata);
   ComparisonOptions options;
   options.run_dirs = {run.string()};
   options.agent = "right_arm";
@@ -528,7 +528,9 @@ TEST(PlannerComparison, TheMovingBoxScenarioAndTheKnob) {
   EXPECT_EQ(result.models[1].seed, 4u);
   EXPECT_NE(result.models[0].pairs, result.models[1].pairs);
   ASSERT_EQ(result.skipped.size(), 1u);  // no disturbance agent
-  EXPECT_EQ(result.tests.size(), 6u);
+  ASSERT_EQ(result.tests.size(), 8u);    // per scenario: the three, and mdp at 0.5 vs graph
+  EXPECT_DOUBLE_EQ(result.tests[3].first_cost, 0.5);
+  EXPECT_EQ(result.tests[3].second, Planner::kGraph);
   for (const PlannerSummary& summary : result.summaries) {
     int failed = 0;
     for (const auto& [cause, count] : summary.pooled.failures) failed += count;
