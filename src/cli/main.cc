@@ -340,10 +340,10 @@ struct ExploreArgs {
 CLI::App* add_explore(CLI::App& app, ExploreArgs& args) {
   auto* explore = app.add_subcommand("explore", "run an exploration experiment");
   args.command = explore;
-  auto* experiment =
-      explore->add_option("--experiment", args.experiment,
-                          "single-arm, table or moving-box (shipped specs)")
-          ->check(CLI::IsMember({"single-arm", "table", "moving-box"}));
+  auto* experiment = explore
+                         ->add_option("--experiment", args.experiment,
+                                      "single-arm, table or moving-box (shipped specs)")
+                         ->check(CLI::IsMember({"single-arm", "table", "moving-box"}));
   explore->add_option("--spec", args.spec, "a spec file (docs/spec-format.md)")
       ->check(CLI::ExistingFile)
       ->excludes(experiment);
@@ -939,13 +939,15 @@ struct CompareArgs {
 CLI::App* add_compare(CLI::App& app, CompareArgs& args) {
   auto* compare = app.add_subcommand("compare-planners", "mdp, graph and PRM on the same pairs");
   auto& o = args.options;
-  compare->add_option("--model", o.run_dirs,
-                      "run directory holding the model; repeat for models of other seeds")
+  compare
+      ->add_option("--model", o.run_dirs,
+                   "run directory holding the model; repeat for models of other seeds")
       ->required();
   compare->add_option("--agent", o.agent, "an agent of the run (default: its first)");
   compare->add_option("--trials", o.trials, "start/goal pairs per model")->check(kPositive);
-  compare->add_option("--off-plan-costs", o.off_plan_costs,
-                      "mdp also at these off-plan costs, for the trade-off figure")
+  compare
+      ->add_option("--off-plan-costs", o.off_plan_costs,
+                   "mdp also at these off-plan costs, for the trade-off figure")
       ->check(CLI::Range(0.0, 100.0))
       ->delimiter(',');
   compare->add_option("--seed", o.seed, "random seed")->check(kSeed);

@@ -96,8 +96,8 @@ void PartValidity::set_moving_bodies(std::span<const robot::ObstaclePosition> ob
   for (const robot::ObstaclePosition& obstacle : obstacles) {
     const int mocap = geometry_->moving_body(obstacle.body);
     if (mocap < 0) {
-      throw std::invalid_argument("validity check: the model has no moving body '" +
-                                  obstacle.body + "'");
+      throw std::invalid_argument("validity check: the model has no moving body '" + obstacle.body +
+                                  "'");
     }
     geometry_->set_moving_body_position(mocap, obstacle.position_m);
   }

@@ -90,14 +90,33 @@ PlanTrialResult two_trials() {
 
 TEST(PlanTrialResultJson, HasExactlyTheDocumentedKeysAndValues) {
   const nlohmann::json j = to_json(two_trials());
-  EXPECT_EQ(keys_of(j),
-            (std::set<std::string>{
-                "agent", "contacts", "disturb", "failed_trials", "failures",
-                "first_attempt_rate", "first_attempt_success", "goals_projected",
-                "goals_skipped", "mean_robot_seconds", "mean_steps", "model",
-                "off_plan_step_share", "plan_wall_ms", "planner", "reach_rate", "reached",
-                "replans", "robot_seconds_quartiles", "runs", "scenario", "scene", "seed",
-                "start_redraws", "timeouts", "trials", "trials_with_contact"}));
+  EXPECT_EQ(keys_of(j), (std::set<std::string>{"agent",
+                                               "contacts",
+                                               "disturb",
+                                               "failed_trials",
+                                               "failures",
+                                               "first_attempt_rate",
+                                               "first_attempt_success",
+                                               "goals_projected",
+                                               "goals_skipped",
+                                               "mean_robot_seconds",
+                                               "mean_steps",
+                                               "model",
+                                               "off_plan_step_share",
+                                               "plan_wall_ms",
+                                               "planner",
+                                               "reach_rate",
+                                               "reached",
+                                               "replans",
+                                               "robot_seconds_quartiles",
+                                               "runs",
+                                               "scenario",
+                                               "scene",
+                                               "seed",
+                                               "start_redraws",
+                                               "timeouts",
+                                               "trials",
+                                               "trials_with_contact"}));
   EXPECT_EQ(j["planner"], "graph");
   EXPECT_EQ(j["scenario"], "static");
   EXPECT_EQ(j["disturb"], "none");
@@ -109,11 +128,11 @@ TEST(PlanTrialResultJson, HasExactlyTheDocumentedKeysAndValues) {
   EXPECT_EQ(j["failures"], nlohmann::json::parse(R"({"step limit": 1})"));
   EXPECT_EQ(j["robot_seconds_quartiles"], nlohmann::json::parse("[4.25, 4.25, 4.25]"));
   ASSERT_EQ(j["runs"].size(), 2u);
-  EXPECT_EQ(keys_of(j["runs"][1]),
-            (std::set<std::string>{"cause", "contacts", "first_attempt", "goal",
-                                   "goal_projected", "graph_steps", "off_plan_steps", "pair",
-                                   "plan_wall_ms", "reached", "replans", "robot_seconds",
-                                   "start", "steps", "timeouts"}));
+  EXPECT_EQ(
+      keys_of(j["runs"][1]),
+      (std::set<std::string>{"cause", "contacts", "first_attempt", "goal", "goal_projected",
+                             "graph_steps", "off_plan_steps", "pair", "plan_wall_ms", "reached",
+                             "replans", "robot_seconds", "start", "steps", "timeouts"}));
   EXPECT_EQ(j["runs"][1]["off_plan_steps"], 9);
   EXPECT_EQ(j["first_attempt_rate"], 0.0);
   EXPECT_EQ(j["runs"][1]["start"], 11);

@@ -192,7 +192,7 @@ TEST(PlannerTest, OnTheKnownModelTheDetourIsNeverOffPlanAndTheShortcutOftenIs) {
   }
   EXPECT_EQ(first_attempt[0], 1000);
   EXPECT_EQ(steps[0], 2000);
-  EXPECT_NEAR(first_attempt[1], 300, 50);   // 30 % first time; 3 sigma is 43
+  EXPECT_NEAR(first_attempt[1], 300, 50);  // 30 % first time; 3 sigma is 43
   EXPECT_NEAR(steps[1], 1000 / 0.3, 300);  // a geometric number of tries, mean 3.33
 }
 

@@ -423,8 +423,7 @@ TEST(TableScene, LeaningForwardBringsSeveralLatticePosesOntoTheTable) {
 // The moving box's world (experiments/icub-moving-box.yaml), its places as the spec says.
 TEST(MovingBoxScene, OnePlaceIsOutOfReachAndTheOtherInTheMiddleOfTheLattice) {
   ModelPtr m = load(curious::robot::compose_mjcf(
-      kRobotXml,
-      {.fragment_files = {std::string(CURIOUS_SOURCE_DIR) + "/scenes/moving_box.xml"}}));
+      kRobotXml, {.fragment_files = {std::string(CURIOUS_SOURCE_DIR) + "/scenes/moving_box.xml"}}));
   ASSERT_TRUE(m);
   DataPtr d(mj_makeData(m.get()));
   const int body = mj_name2id(m.get(), mjOBJ_BODY, "moving_box");
@@ -452,8 +451,8 @@ TEST(MovingBoxScene, OnePlaceIsOutOfReachAndTheOtherInTheMiddleOfTheLattice) {
   EXPECT_GE(touching, 3);
   EXPECT_LE(touching, 75);
   // At either place the box is clear of the torso and the head, whatever the arm does.
-  for (const std::array<double, 3> place : {std::array{-0.664, 0.305, 0.232},
-                                            std::array{-0.264, 0.305, 0.232}}) {
+  for (const std::array<double, 3> place :
+       {std::array{-0.664, 0.305, 0.232}, std::array{-0.264, 0.305, 0.232}}) {
     mj_resetData(m.get(), d.get());
     for (int c = 0; c < 3; ++c) d->mocap_pos[3 * mocap + c] = place[c];
     mj_forward(m.get(), d.get());

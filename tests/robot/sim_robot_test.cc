@@ -273,9 +273,7 @@ TEST(SimRobot, ARestoredCheckpointContinuesBitForBit) {
 namespace curious::robot {
 namespace {
 
-MovingBodySpec box_motion() {
-  return {"box", {{0.45, 0.6, 1.0}, {0.45, 0.075, 1.0}}, 1.0, 0.5};
-}
+MovingBodySpec box_motion() { return {"box", {{0.45, 0.6, 1.0}, {0.45, 0.075, 1.0}}, 1.0, 0.5}; }
 
 TEST(MovingBody, WaitsTravelsAtItsSpeedAndWaitsAgain) {
   MovingBodyMotion motion(box_motion(), 9);
