@@ -5,6 +5,7 @@ add_library(curious_agent
   value_iteration.cc
   incremental_value_iteration.cc
   explorer.cc
+  state_growth.cc
   model_io.cc
 )
 target_include_directories(curious_agent PUBLIC ${CMAKE_SOURCE_DIR}/src)

@@ -14,6 +14,8 @@ Explorer::Explorer(const StateSpace& space, uint64_t seed) : model_(space), rng_
 
 void Explorer::observe(int s, int a, int s_next) { model_.observe(s, a, s_next); }
 
+void Explorer::grow_to(TransitionModel grown) { model_ = std::move(grown); }
+
 std::string Explorer::save_state() const {
   std::ostringstream out;
   out << rng_;
@@ -50,6 +52,17 @@ void CuriousExplorer::observe(int s, int a, int s_next) {
   model_.observe(s, a, s_next);
   if (incremental_) {
     incremental_->update(model_, model_.rewards(), space().state_action_index(s, a));
+  } else {
+    value_iteration(model_, model_.rewards(), options_, values_);
+  }
+}
+
+void CuriousExplorer::grow_to(TransitionModel grown) {
+  Explorer::grow_to(std::move(grown));
+  // Solved afresh on the grown model, as at the start: the same transitions give the same
+  // values, so a resumed run replays them.
+  if (incremental_) {
+    incremental_ = std::make_unique<IncrementalValueIteration>(model_, model_.rewards(), options_);
   } else {
     value_iteration(model_, model_.rewards(), options_, values_);
   }
@@ -157,6 +170,16 @@ std::unique_ptr<Explorer> make_explorer(ExplorerKind kind, const StateSpace& spa
 
 int RecordedExplorer::choose_action(int) {
   throw std::logic_error("explorer '" + name_ + "' is a record of a run; it cannot choose actions");
+}
+
+std::optional<GrowthEvent> observe_and_grow(Explorer& explorer, StateGrowth& growth, int s, int a,
+                                            int s_next, std::span<const double> start,
+                                            std::span<const double> final) {
+  explorer.observe(s, a, s_next);
+  std::optional<TransitionModel> grown;
+  std::optional<GrowthEvent> event = growth.observe(explorer.model(), s, a, start, final, grown);
+  if (grown) explorer.grow_to(std::move(*grown));
+  return event;
 }
 
 std::unique_ptr<Explorer> make_explorer(std::string_view name, const StateSpace& space,

@@ -9,11 +9,14 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <random>
+#include <span>
 #include <string>
 #include <string_view>
 
 #include "agent/incremental_value_iteration.h"
+#include "agent/state_growth.h"
 #include "agent/transition_model.h"
 #include "agent/value_iteration.h"
 
@@ -28,6 +31,10 @@ class Explorer {
   virtual int choose_action(int state) = 0;
   // Tells the explorer what trying (s, a) did; updates its model.
   virtual void observe(int s, int a, int s_next);
+  // The state space grew (state_growth.h): `grown` replaces the model, which it extends,
+  // and whatever the explorer derives from the model follows (the curious explorer solves
+  // its values afresh).
+  virtual void grow_to(TransitionModel grown);
 
   const TransitionModel& model() const { return model_; }
   const StateSpace& space() const { return model_.space(); }
@@ -56,6 +63,7 @@ class CuriousExplorer : public Explorer {
   std::string_view name() const override { return "curious"; }
   int choose_action(int state) override;
   void observe(int s, int a, int s_next) override;
+  void grow_to(TransitionModel grown) override;
   // With the incremental solver, the generator's state and the values' digest: the values
   // come back by replaying the observations, and the digest checks that they did.
   std::string save_state() const override;
@@ -121,6 +129,14 @@ std::unique_ptr<Explorer> make_explorer(ExplorerKind kind, const StateSpace& spa
 // transitions until every state-action was tried once, or -1 if not within `limit`.
 // What a state graph alone does to an explorer, with no robot.
 int transitions_to_cover_ideal(Explorer& explorer, int limit, int start = 0);
+
+// One real transition with growth: `explorer` observes (s, a, s_next), `growth` keeps it
+// (start and final configurations normalised) and, when its criterion holds, the explorer
+// takes the grown model. Returns the growth event, if there was one; the state that holds
+// `final` is then explorer.space().nearest_state(final), which may be the new one.
+std::optional<GrowthEvent> observe_and_grow(Explorer& explorer, StateGrowth& growth, int s, int a,
+                                            int s_next, std::span<const double> start,
+                                            std::span<const double> final);
 
 // make_explorer(parse_explorer(name), space, seed).
 std::unique_ptr<Explorer> make_explorer(std::string_view name, const StateSpace& space,

@@ -10,7 +10,7 @@ namespace curious::agent {
 IncrementalValueIteration::IncrementalValueIteration(const TransitionModel& model,
                                                      std::span<const double> reward,
                                                      const ValueIterationOptions& options)
-    : options_(options), k_(model.space().k()) {
+    : options_(options) {
   if (options_.goal_state) {
     throw std::invalid_argument("IncrementalValueIteration: options must not set a goal_state");
   }
@@ -18,8 +18,15 @@ IncrementalValueIteration::IncrementalValueIteration(const TransitionModel& mode
     throw std::invalid_argument("IncrementalValueIteration: gamma must be below 1 for its bound");
   }
   value_iteration(model, reward, options_, values_);
-  const int m = model.space().num_states();
-  const int n = model.space().num_state_actions();
+  const StateSpace& space = model.space();
+  const int m = space.num_states();
+  const int n = space.num_state_actions();
+  offsets_.resize(m + 1);
+  for (int s = 0; s < m; ++s) offsets_[s] = space.state_action_index(s, 0);
+  offsets_[m] = n;
+  state_of_.resize(n);
+  for (int s = 0; s < m; ++s)
+    std::fill(state_of_.begin() + offsets_[s], state_of_.begin() + offsets_[s + 1], s);
   propagated_ = values_.state_values;
   best_.assign(m, 0);
   registered_.assign(n, 0);
@@ -29,9 +36,8 @@ IncrementalValueIteration::IncrementalValueIteration(const TransitionModel& mode
   // propagated.
   for (int sa = 0; sa < n; ++sa) values_.state_action_values[sa] = backup(model, reward, sa);
   for (int s = 0; s < m; ++s) {
-    const double* q = values_.state_action_values.data() + static_cast<size_t>(s) * k_;
-    best_[s] = static_cast<int>(std::max_element(q, q + k_) - q);
-    values_.state_values[s] = q[best_[s]];
+    best_[s] = best_action(s);
+    values_.state_values[s] = values_.state_action_values[offsets_[s] + best_[s]];
     const double due = std::abs(values_.state_values[s] - propagated_[s]);
     if (due >= options_.delta) queue_.emplace_back(due, s);
   }
@@ -62,14 +68,21 @@ void IncrementalValueIteration::register_outcomes(const TransitionModel& model, 
   registered_[sa] = static_cast<std::uint32_t>(bins.size());
 }
 
-void IncrementalValueIteration::refresh(int s, int a) {
-  double* q = values_.state_action_values.data() + static_cast<size_t>(s) * k_;
+int IncrementalValueIteration::best_action(int s) const {
+  const double* q = values_.state_action_values.data() + offsets_[s];
+  return static_cast<int>(std::max_element(q, q + (offsets_[s + 1] - offsets_[s])) - q);
+}
+
+void IncrementalValueIteration::refresh(int sa) {
+  const int s = state_of_[sa];
+  const int a = sa - offsets_[s];
+  const double* q = values_.state_action_values.data() + offsets_[s];
   double& v = values_.state_values[s];
   if (q[a] > v) {
     v = q[a];
     best_[s] = a;
   } else if (best_[s] == a && q[a] < v) {
-    best_[s] = static_cast<int>(std::max_element(q, q + k_) - q);
+    best_[s] = best_action(s);
     v = q[best_[s]];
   } else {
     return;
@@ -93,9 +106,8 @@ void IncrementalValueIteration::sweep(const TransitionModel& model,
     for (int sa = 0; sa < n; ++sa) values_.state_action_values[sa] = backup(model, reward, sa);
     double change = 0.0;
     for (int s = 0; s < m; ++s) {
-      const double* q = values_.state_action_values.data() + static_cast<size_t>(s) * k_;
-      best_[s] = static_cast<int>(std::max_element(q, q + k_) - q);
-      values_.state_values[s] = q[best_[s]];
+      best_[s] = best_action(s);
+      values_.state_values[s] = values_.state_action_values[offsets_[s] + best_[s]];
       change = std::max(change, std::abs(values_.state_values[s] - propagated_[s]));
     }
     ++last_sweeps_;
@@ -138,7 +150,7 @@ void IncrementalValueIteration::propagate(const TransitionModel& model,
         if (bin.state == s) count = bin.count;
       }
       values_.state_action_values[sa] += options_.gamma * change * count / model.total_count(sa);
-      refresh(sa / k_, sa % k_);
+      refresh(sa);
     }
   }
 }
@@ -151,7 +163,7 @@ void IncrementalValueIteration::update(const TransitionModel& model, std::span<c
   }
   register_outcomes(model, state_action);
   values_.state_action_values[state_action] = backup(model, reward, state_action);
-  refresh(state_action / k_, state_action % k_);
+  refresh(state_action);
   propagate(model, reward);
 }
 

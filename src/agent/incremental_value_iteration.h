@@ -69,8 +69,11 @@ class IncrementalValueIteration {
  private:
   // Q(s,a) from W, exactly as the full solve's sweep computes it.
   double backup(const TransitionModel& model, std::span<const double> reward, int sa) const;
-  // Keeps V(s) = max_a Q(s,a) after Q(s, a) changed, and queues s if it is due.
-  void refresh(int s, int a);
+  // Keeps V(s) = max_a Q(s,a) after Q(s, a) changed (sa its dense index), and queues s
+  // if it is due.
+  void refresh(int sa);
+  // argmax_a Q(s,a), the first of equals.
+  int best_action(int s) const;
   // Records the outcomes of sa that are not yet listed as its successors.
   void register_outcomes(const TransitionModel& model, int sa);
   void propagate(const TransitionModel& model, std::span<const double> reward);
@@ -78,7 +81,8 @@ class IncrementalValueIteration {
   void sweep(const TransitionModel& model, std::span<const double> reward);
 
   ValueIterationOptions options_;
-  int k_ = 0;
+  std::vector<int> offsets_;   // per state + 1: where its state-actions begin (StateSpace's)
+  std::vector<int> state_of_;  // per state-action: its state
   ValueIterationResult values_;
   std::vector<double> propagated_;             // W, per state
   std::vector<int> best_;                      // argmax_a Q(s,a), per state

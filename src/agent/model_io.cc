@@ -17,8 +17,12 @@ namespace {
 
 constexpr const char* kFormat = "curious-model";
 // Version 2 stores each state's goal list, which is authoritative, and how it was made;
-// version 1 files (goals implied by the samples with index ties) are still read.
+// version 1 files (goals implied by the samples with index ties) are still read. Version 3
+// is a grown space's (issue 16): states added after `initial_states`, and goal lists (so
+// state-actions per state) that may be longer than k. A space that did not grow is still
+// written as version 2, byte for byte as before growth existed.
 constexpr int kVersion = 2;
+constexpr int kGrownVersion = 3;
 
 using nlohmann::json;
 
@@ -99,8 +103,9 @@ std::string dump_state_action(const json& entry) {
 std::string format_model(const json& j) {
   std::ostringstream out;
   out << "{\n";
-  for (const char* key :
-       {"format", "version", "agent", "dims", "k", "tie_rule", "tie_seed", "metadata"}) {
+  for (const char* key : {"format", "version", "agent", "dims", "k", "initial_states", "tie_rule",
+                          "tie_seed", "metadata"}) {
+    if (!j.contains(key)) continue;  // initial_states: version 3 only
     out << "  \"" << key << "\": " << j.at(key).dump() << ",\n";
   }
   for (const char* key : {"samples", "goals"}) {
@@ -163,10 +168,12 @@ json model_to_json(const std::string& agent, const TransitionModel& model, const
   const StateSpace& space = model.space();
   json j;
   j["format"] = kFormat;
-  j["version"] = kVersion;
+  const bool grown = space.states_added() > 0;
+  j["version"] = grown ? kGrownVersion : kVersion;
   j["agent"] = agent;
   j["dims"] = space.dims();
   j["k"] = space.k();
+  if (grown) j["initial_states"] = space.initial_states();
   j["tie_rule"] = tie_rule_name(space.tie_rule());
   j["tie_seed"] = space.tie_seed();
   j["metadata"] = metadata;
@@ -210,9 +217,9 @@ LoadedModel model_from_json(const json& j, const std::string& source) {
     read.fail("format is " + format.dump() + ", expected \"" + kFormat + "\"");
   }
   const int version = read.integer(j, "version");
-  if (version != 1 && version != kVersion) {
+  if (version < 1 || version > kGrownVersion) {
     read.fail("unsupported version " + std::to_string(version) + " (this build reads 1 to " +
-              std::to_string(kVersion) + ")");
+              std::to_string(kGrownVersion) + ")");
   }
   const json& agent = read.typed(j, "agent", json::value_t::string);
   const int dims = read.integer(j, "dims");
@@ -238,10 +245,13 @@ LoadedModel model_from_json(const json& j, const std::string& source) {
     samples.push_back(std::move(coordinates));
   }
   std::optional<StateSpace> space;
+  const int initial_states = version == kGrownVersion ? read.integer(j, "initial_states")
+                                                      : static_cast<int>(samples.size());
   try {
-    space = version == 1 ? StateSpace::from_samples(samples, Connectivity{k, TieRule::kIndex, 0})
-                         : StateSpace::from_goals(samples, read_goals(read, j, samples.size()),
-                                                  read_connectivity(read, j, k));
+    space = version == 1
+                ? StateSpace::from_samples(samples, Connectivity{k, TieRule::kIndex, 0})
+                : StateSpace::from_grown_goals(samples, read_goals(read, j, samples.size()),
+                                               read_connectivity(read, j, k), initial_states);
   } catch (const std::invalid_argument& e) {
     read.fail(std::string("bad state space: ") + e.what());
   }
@@ -251,7 +261,7 @@ LoadedModel model_from_json(const json& j, const std::string& source) {
   if (state_actions.size() != n) {
     read.fail("'state_actions' has " + std::to_string(state_actions.size()) +
               " entries, expected " + std::to_string(n) + " (" +
-              std::to_string(space->num_states()) + " states x k = " + std::to_string(k) + ")");
+              std::to_string(space->num_states()) + " states' actions)");
   }
   std::vector<std::vector<Bin>> outcomes(n);
   std::vector<int> tries(n);

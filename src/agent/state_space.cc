@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -164,6 +165,7 @@ StateSpace StateSpace::without_goals(const std::vector<std::vector<double>>& sam
   StateSpace space;
   space.dims_ = static_cast<int>(dims);
   space.num_states_ = m;
+  space.initial_states_ = m;
   space.k_ = k;
   space.tie_rule_ = provenance.ties;
   space.tie_seed_ = provenance.tie_seed;
@@ -182,6 +184,8 @@ StateSpace StateSpace::without_goals(const std::vector<std::vector<double>>& sam
     }
   }
   space.goals_.resize(static_cast<size_t>(m) * k);
+  space.offsets_.resize(m + 1);
+  for (int s = 0; s <= m; ++s) space.offsets_[s] = s * k;
   return space;
 }
 
@@ -221,26 +225,42 @@ StateSpace StateSpace::from_samples(const std::vector<std::vector<double>>& samp
 StateSpace StateSpace::from_goals(const std::vector<std::vector<double>>& samples,
                                   const std::vector<std::vector<int>>& goals,
                                   const Connectivity& connectivity) {
+  return from_grown_goals(samples, goals, connectivity, static_cast<int>(samples.size()));
+}
+
+StateSpace StateSpace::from_grown_goals(const std::vector<std::vector<double>>& samples,
+                                        const std::vector<std::vector<int>>& goals,
+                                        const Connectivity& connectivity, int initial_states) {
   const int m = static_cast<int>(samples.size());
   if (goals.size() != samples.size()) {
     throw std::invalid_argument("StateSpace: " + std::to_string(goals.size()) + " goal lists for " +
                                 std::to_string(m) + " samples");
   }
   if (goals.empty()) throw std::invalid_argument("StateSpace: no samples");
-  const int k = static_cast<int>(goals[0].size());
+  if (initial_states < 1 || initial_states > m) {
+    throw std::invalid_argument("StateSpace: " + std::to_string(initial_states) +
+                                " initial states of " + std::to_string(m));
+  }
+  // Grown, state 0 may have gained actions: k is then the recorded one.
+  const bool grown = initial_states < m;
+  const int k = grown && connectivity.k != -1 ? connectivity.k : static_cast<int>(goals[0].size());
   if (connectivity.k != -1 && connectivity.k != k) {
     throw std::invalid_argument("StateSpace: k = " + std::to_string(connectivity.k) +
                                 " but state 0 has " + std::to_string(k) + " goals");
   }
   StateSpace space = without_goals(samples, k, connectivity);  // checks k in [1, m-1]
+  space.initial_states_ = initial_states;
+  space.goals_.clear();
   for (int s = 0; s < m; ++s) {
     const auto& list = goals[s];
     const std::string where = "StateSpace: state " + std::to_string(s) + " ";
-    if (static_cast<int>(list.size()) != k) {
-      throw std::invalid_argument(where + "has " + std::to_string(list.size()) +
-                                  " goals, state 0 has " + std::to_string(k));
+    const int n = static_cast<int>(list.size());
+    if (grown ? n < k : n != k) {
+      throw std::invalid_argument(
+          where + "has " + std::to_string(n) + " goals, " +
+          (grown ? "fewer than k = " + std::to_string(k) : "state 0 has " + std::to_string(k)));
     }
-    for (int a = 0; a < k; ++a) {
+    for (int a = 0; a < n; ++a) {
       const int g = list[a];
       if (g < 0 || g >= m) {
         throw std::invalid_argument(where + "goal " + std::to_string(g) + " out of range [0, " +
@@ -250,8 +270,9 @@ StateSpace StateSpace::from_goals(const std::vector<std::vector<double>>& sample
       if (std::find(list.begin(), list.begin() + a, g) != list.begin() + a) {
         throw std::invalid_argument(where + "lists goal " + std::to_string(g) + " twice");
       }
-      space.goals_[static_cast<size_t>(s) * k + a] = g;
+      space.goals_.push_back(g);
     }
+    space.offsets_[s + 1] = space.offsets_[s] + n;
   }
   return space;
 }
@@ -326,7 +347,13 @@ int StateSpace::num_actions(int s) const {
     throw std::invalid_argument("StateSpace: state " + std::to_string(s) + " out of range [0, " +
                                 std::to_string(num_states_) + ")");
   }
-  return k_;
+  return offsets_[s + 1] - offsets_[s];
+}
+
+int StateSpace::max_actions() const {
+  int most = 0;
+  for (int s = 0; s < num_states_; ++s) most = std::max(most, offsets_[s + 1] - offsets_[s]);
+  return most;
 }
 
 std::span<const double> StateSpace::sample(int s) const {
@@ -337,12 +364,12 @@ std::span<const double> StateSpace::sample(int s) const {
 int StateSpace::goal(int s, int a) const { return goals_[state_action_index(s, a)]; }
 
 int StateSpace::state_action_index(int s, int a) const {
-  num_actions(s);  // validates s
-  if (a < 0 || a >= k_) {
+  const int n = num_actions(s);  // validates s
+  if (a < 0 || a >= n) {
     throw std::invalid_argument("StateSpace: action " + std::to_string(a) + " out of range [0, " +
-                                std::to_string(k_) + ")");
+                                std::to_string(n) + ")");
   }
-  return s * k_ + a;
+  return offsets_[s] + a;
 }
 
 int StateSpace::nearest_state(std::span<const double> point) const {
@@ -368,15 +395,72 @@ int StateSpace::nearest_state(std::span<const double> point) const {
   return best;
 }
 
+std::vector<int> StateSpace::add_state(std::span<const double> new_sample) {
+  const std::vector<double> point(new_sample.begin(), new_sample.end());
+  if (std::string problem = sample_problem(point, dims_); !problem.empty()) {
+    throw std::invalid_argument("StateSpace::add_state: sample " + problem);
+  }
+  const int x = num_states_;
+  for (int j = 0; j < x; ++j) {
+    if (std::equal(point.begin(), point.end(), sample(j).begin())) {
+      throw std::invalid_argument("StateSpace::add_state: the sample equals state " +
+                                  std::to_string(j) + "'s");
+    }
+  }
+  // Who gains: a state with the new sample no farther than its k-th nearest other one.
+  std::vector<int> gained;
+  std::vector<double> distance(x);
+  for (int j = 0; j < x; ++j) {
+    for (int i = 0; i < x; ++i) distance[i] = squared_distance(sample(j), sample(i));
+    distance[j] = std::numeric_limits<double>::infinity();
+    std::nth_element(distance.begin(), distance.begin() + (k_ - 1), distance.end());
+    const double kth = distance[k_ - 1];
+    const double to_new = squared_distance(sample(j), point);
+    if (to_new < kth || ties_with(to_new, kth)) gained.push_back(j);
+  }
+  std::vector<int> in_degree(x + 1, 0);
+  for (int g : goals_) ++in_degree[g];
+
+  samples_.insert(samples_.end(), point.begin(), point.end());
+  ++num_states_;
+  distance.resize(num_states_);
+  for (int j = 0; j < num_states_; ++j) distance[j] = squared_distance(point, sample(j));
+  // A generator of the new state's own: the same samples and seed give the same goals
+  // whatever else drew from the space's seed.
+  std::mt19937_64 rng(tie_seed_ ^ (0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(x + 1)));
+  std::vector<int> order;
+  std::vector<int> new_goals(k_);
+  nearest_goals(x, k_, distance, tie_rule_, rng, order, new_goals.data(), [&](int j) {
+    if (tie_rule_ == TieRule::kBalanced) return in_degree[j];
+    if (tie_rule_ != TieRule::kReciprocal) return 1;
+    return std::binary_search(gained.begin(), gained.end(), j) ? 0 : 1;
+  });
+
+  std::vector<int> goals;
+  std::vector<int> offsets(num_states_ + 1, 0);
+  goals.reserve(goals_.size() + gained.size() + k_);
+  for (int s = 0; s < x; ++s) {
+    goals.insert(goals.end(), goals_.begin() + offsets_[s], goals_.begin() + offsets_[s + 1]);
+    if (std::binary_search(gained.begin(), gained.end(), s)) goals.push_back(x);
+    offsets[s + 1] = static_cast<int>(goals.size());
+  }
+  goals.insert(goals.end(), new_goals.begin(), new_goals.end());
+  offsets[num_states_] = static_cast<int>(goals.size());
+  goals_ = std::move(goals);
+  offsets_ = std::move(offsets);
+  return gained;
+}
+
 GraphShape StateSpace::graph_shape() const {
   std::vector<int> in_degree(num_states_, 0);
   for (int g : goals_) ++in_degree[g];
   GraphShape shape;
   for (int s = 0; s < num_states_; ++s) {
-    for (int a = 0; a < k_; ++a) {
+    for (int a = 0; a < num_actions(s); ++a) {
       const int g = goal(s, a);
-      const auto back = goals_.begin() + static_cast<size_t>(g) * k_;
-      if (std::find(back, back + k_, s) == back + k_) ++shape.without_reverse;
+      const auto back = goals_.begin() + offsets_[g];
+      const auto back_end = goals_.begin() + offsets_[g + 1];
+      if (std::find(back, back_end, s) == back_end) ++shape.without_reverse;
     }
   }
   std::vector<int> sorted = in_degree;

@@ -11,8 +11,12 @@
 //   - Which of several equidistant candidates fill a state's last places is the tie rule
 //     (TieRule). On a lattice this decides the graph's shape: an interior 4-D state has 8
 //     axis neighbours and 24 equidistant diagonal ones for its remaining 8 places.
-//   - State-actions have a dense index s * k + a (state_action_index), the index every
-//     per-state-action vector in this layer uses.
+//   - A grown space (add_state, issue 16) appends states after the initial ones; a state
+//     that gains an action to a new state gets it after its k others, so a state may have
+//     more than k actions and existing action indices never change.
+//   - State-actions have a dense index (state_action_index): state s's actions are
+//     offset(s) .. offset(s) + num_actions(s) - 1, states in order; s * k + a for a space
+//     that has not grown. Every per-state-action vector in this layer uses it.
 // Invalid arguments throw std::invalid_argument with a one-line message.
 #pragma once
 
@@ -90,6 +94,12 @@ class StateSpace {
   static StateSpace from_goals(const std::vector<std::vector<double>>& samples,
                                const std::vector<std::vector<int>>& goals,
                                const Connectivity& connectivity);
+  // A grown space's (a saved model's): states from `initial_states` on were added; every
+  // state has at least `connectivity.k` goals (exactly k when none was added, as
+  // from_goals). Throws std::invalid_argument.
+  static StateSpace from_grown_goals(const std::vector<std::vector<double>>& samples,
+                                     const std::vector<std::vector<int>>& goals,
+                                     const Connectivity& connectivity, int initial_states);
 
   // A sample set from a text file: one sample per line, whitespace-separated normalised
   // coordinates; '#' starts a comment; blank lines are ignored. Problems throw
@@ -101,10 +111,16 @@ class StateSpace {
 
   int dims() const { return dims_; }
   int num_states() const { return num_states_; }
+  // Actions of state s: k, or more for a state that gained actions to added states.
   int num_actions(int s) const;
-  int num_state_actions() const { return num_states_ * k_; }
-  // Actions per state; the same for every state.
+  int num_state_actions() const { return offsets_.back(); }
+  // The k of the k-nearest rule: every state's first k actions, all of a new state's.
   int k() const { return k_; }
+  // The most actions any state has (k unless the space grew).
+  int max_actions() const;
+  // States made by the rule (lattice, samples); those from initial_states() on were added.
+  int initial_states() const { return initial_states_; }
+  int states_added() const { return num_states_ - initial_states_; }
   // How the goal lists were made.
   TieRule tie_rule() const { return tie_rule_; }
   std::uint64_t tie_seed() const { return tie_seed_; }
@@ -120,6 +136,15 @@ class StateSpace {
 
   GraphShape graph_shape() const;
 
+  // Adds a state with `sample` (issue 16) as state num_states(). Its k actions go to its k
+  // nearest samples by the space's tie rule (its generator seeded from tie_seed and the
+  // new index, so the result depends on the samples alone); every state that now has the
+  // new one among its k nearest (no farther than its k-th nearest other sample, ties
+  // included) gains an action to it, appended. Returns those states in index order.
+  // Throws std::invalid_argument for a sample of the wrong size, outside [0,1] or equal to
+  // one there is.
+  std::vector<int> add_state(std::span<const double> sample);
+
  private:
   StateSpace() = default;
   // Checked samples and k (-1: 2^dims), the goal table sized but not filled; the rule
@@ -129,11 +154,13 @@ class StateSpace {
 
   int dims_ = 0;
   int num_states_ = 0;
+  int initial_states_ = 0;
   int k_ = 0;
   TieRule tie_rule_ = TieRule::kRandom;
   std::uint64_t tie_seed_ = 0;
   std::vector<double> samples_;  // num_states_ x dims_, row-major
-  std::vector<int> goals_;       // num_states_ x k_, row-major
+  std::vector<int> goals_;       // by dense state-action index
+  std::vector<int> offsets_;     // num_states_ + 1: state s's actions begin at offsets_[s]
 };
 
 }  // namespace curious::agent

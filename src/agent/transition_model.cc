@@ -1,5 +1,6 @@
 #include "agent/transition_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -93,12 +94,70 @@ TransitionModel::TransitionModel(StateSpace space, std::vector<std::vector<Bin>>
 
 void TransitionModel::initialise_optimistic() {
   for (int s = 0; s < space_.num_states(); ++s) {
-    for (int a = 0; a < space_.num_actions(s); ++a) {
-      const int sa = space_.state_action_index(s, a);
-      update_distribution(sa, s);
-      update_distribution(sa, space_.goal(s, a));
+    for (int a = 0; a < space_.num_actions(s); ++a) initialise_optimistic(s, a);
+  }
+}
+
+void TransitionModel::initialise_optimistic(int s, int a) {
+  const int sa = space_.state_action_index(s, a);
+  update_distribution(sa, s);
+  update_distribution(sa, space_.goal(s, a));
+}
+
+TransitionModel TransitionModel::grown_to(StateSpace grown) const {
+  const int m = space_.num_states();
+  bool extends =
+      grown.dims() == space_.dims() && grown.num_states() >= m && grown.k() == space_.k();
+  for (int s = 0; extends && s < m; ++s) {
+    extends = grown.num_actions(s) >= space_.num_actions(s) &&
+              std::equal(space_.sample(s).begin(), space_.sample(s).end(), grown.sample(s).begin());
+    for (int a = 0; extends && a < space_.num_actions(s); ++a) {
+      extends = grown.goal(s, a) == space_.goal(s, a);
     }
   }
+  if (!extends) {
+    throw std::invalid_argument("TransitionModel::grown_to: not a space grown from this one's");
+  }
+  TransitionModel model(std::move(grown));
+  const StateSpace& space = model.space_;
+  for (int s = 0; s < space.num_states(); ++s) {
+    for (int a = 0; a < space.num_actions(s); ++a) {
+      if (s >= m || a >= space_.num_actions(s)) {
+        model.initialise_optimistic(s, a);
+        continue;
+      }
+      const int from = space_.state_action_index(s, a);
+      const int to = space.state_action_index(s, a);
+      model.outcomes_[to] = outcomes_[from];
+      model.totals_[to] = totals_[from];
+      model.rewards_[to] = rewards_[from];
+      model.tries_[to] = tries_[from];
+    }
+  }
+  std::copy(visits_.begin(), visits_.end(), model.visits_.begin());
+  return model;
+}
+
+void TransitionModel::recount(int s, int a, std::span<const int> outcomes) {
+  const int sa = space_.state_action_index(s, a);
+  for (int s_next : outcomes) check_state(s_next);
+  outcomes_[sa].clear();
+  totals_[sa] = 0;
+  rewards_[sa] = 0.0;
+  initialise_optimistic(s, a);
+  for (int s_next : outcomes) update_distribution(sa, s_next);
+  tries_[sa] = static_cast<int>(outcomes.size());
+}
+
+void TransitionModel::move_visit(int from, int to) {
+  check_state(from);
+  check_state(to);
+  if (visits_[from] < 1) {
+    throw std::invalid_argument("TransitionModel::move_visit: state " + std::to_string(from) +
+                                " has no visit to move");
+  }
+  --visits_[from];
+  ++visits_[to];
 }
 
 double TransitionModel::observe(int s, int a, int s_next) {

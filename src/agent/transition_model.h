@@ -51,6 +51,16 @@ class TransitionModel {
 
   const StateSpace& space() const { return space_; }
 
+  // Growing the state space (state_growth.h). This model on `grown`, a space made from
+  // this one's by StateSpace::add_state: every state-action keeps its data, the new ones
+  // start as Algorithm 2 does. Throws std::invalid_argument for another space.
+  TransitionModel grown_to(StateSpace grown) const;
+  // Recounts (s, a) from scratch: Algorithm 2's start, then `outcomes` observed in order;
+  // its tries become their number. Visits are not touched (move_visit is).
+  void recount(int s, int a, std::span<const int> outcomes);
+  // One real transition's outcome moved from `from` to `to` by re-binning.
+  void move_visit(int from, int to);
+
   // T(s, a, s'), 0 for outcomes never seen (and for a state-action with no bins).
   double probability(int s, int a, int s_next) const;
   // The non-empty bins of T(s, a), in the order first seen.
@@ -71,6 +81,8 @@ class TransitionModel {
  private:
   // Algorithm 1 on the distribution and reward alone.
   double update_distribution(int state_action, int s_next);
+  // Algorithm 2's two pseudo-observations of (s, a): stayed in s, then reached its goal.
+  void initialise_optimistic(int s, int a);
   void check_state(int s) const;
 
   StateSpace space_;

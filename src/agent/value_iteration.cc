@@ -57,7 +57,6 @@ void value_iteration(const TransitionModel& model, std::span<const double> rewar
   check(model, reward, options);
   const StateSpace& space = model.space();
   const int m = space.num_states();
-  const int k = space.k();
   const int n = space.num_state_actions();
   const int goal = options.goal_state.value_or(-1);
 
@@ -94,8 +93,8 @@ void value_iteration(const TransitionModel& model, std::span<const double> rewar
     }
 
     for (int s = 0; s < m; ++s) {
-      const double* qs = q + static_cast<size_t>(s) * k;
-      v[s] = *std::max_element(qs, qs + k);
+      const double* qs = q + space.state_action_index(s, 0);
+      v[s] = *std::max_element(qs, qs + space.num_actions(s));
     }
     if (goal >= 0) v[goal] = 0.0;
     ++result.sweeps;

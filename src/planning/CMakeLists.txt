@@ -7,6 +7,7 @@ find_package(ompl REQUIRED)
 add_library(curious_planning
   planner.cc
   prm_planner.cc
+  target_plan.cc
 )
 target_include_directories(curious_planning PUBLIC ${CMAKE_SOURCE_DIR}/src)
 # OMPL stays out of the public headers, so its include paths are private; SYSTEM keeps its

@@ -56,14 +56,13 @@ void MdpPlanner::plan(int goal_state) {
   agent::value_iteration(model_, {}, vi, solution_);
 
   const int m = space.num_states();
-  const int k = space.k();
   policy_.assign(m, -1);
   for (int s = 0; s < m; ++s) {
     if (s == goal_state || !(solution_.state_values[s] > 0.0)) continue;
     const double* q = solution_.state_action_values.data() + space.state_action_index(s, 0);
     int best = 0;
     // Within 1e-12 counts as a tie (as in agent::greedy_action); the first such action wins.
-    for (int a = 1; a < k; ++a) {
+    for (int a = 1; a < space.num_actions(s); ++a) {
       if (q[a] > q[best] + 1e-12) best = a;
     }
     policy_[s] = best;

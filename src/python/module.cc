@@ -102,6 +102,12 @@ void check_state_action(const agent::StateSpace& space, int s, int a) {
 // A per-state-action vector as a (states, k) array.
 template <typename T>
 py::array_t<T> per_state_action(const agent::StateSpace& space, std::span<const T> values) {
+  // A grown space's states may have more than k actions: no rectangle holds them.
+  if (space.max_actions() != space.k()) {
+    throw std::invalid_argument("a grown state space has " + std::to_string(space.k()) + " to " +
+                                std::to_string(space.max_actions()) +
+                                " actions per state; read it per state");
+  }
   py::array_t<T> out({space.num_states(), space.k()});
   std::copy(values.begin(), values.end(), out.mutable_data());
   return out;

@@ -6,5 +6,6 @@ curious_add_test(agent_test
   incremental_value_iteration_test.cc
   explorer_test.cc
   model_io_test.cc
+  state_growth_test.cc
 )
 target_link_libraries(agent_test PRIVATE curious_agent)

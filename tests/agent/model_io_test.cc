@@ -163,7 +163,13 @@ TEST_F(ModelIoTest, ErrorsNameTheFileAndTheProblemOnOneLine) {
       {error_of(path("absent.json")), "cannot open"},
       {error_after([](json& j) { j["format"] = "something-else"; }), "format"},
       {error_after([](json& j) { j.erase("format"); }), "missing field 'format'"},
-      {error_after([](json& j) { j["version"] = 3; }), "unsupported version 3"},
+      {error_after([](json& j) { j["version"] = 4; }), "unsupported version 4"},
+      {error_after([](json& j) { j["version"] = 3; }), "missing field 'initial_states'"},
+      {error_after([](json& j) {
+         j["version"] = 3;
+         j["initial_states"] = 0;
+       }),
+       "0 initial states of 27"},
       {error_after([](json& j) { j.erase("goals"); }), "missing field 'goals'"},
       {error_after([](json& j) { j["goals"].erase(3); }), "'goals' has 26 lists"},
       {error_after([](json& j) { j["goals"][3][0] = 3; }), "has itself as a goal"},

@@ -1,0 +1,180 @@
+#include "agent/state_growth.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+
+#include "common/state_buffer.h"
+
+namespace curious::agent {
+namespace {
+
+double distance(std::span<const double> a, std::span<const double> b) {
+  double sum = 0.0;
+  for (size_t i = 0; i < a.size(); ++i) sum += (a[i] - b[i]) * (a[i] - b[i]);
+  return std::sqrt(sum);
+}
+
+// Kept transitions per state-action of `space`, in the order they were made.
+std::vector<std::vector<int>> rows_per_state_action(const StateSpace& space,
+                                                    std::span<const KeptTransition> kept) {
+  std::vector<std::vector<int>> rows(space.num_state_actions());
+  for (size_t i = 0; i < kept.size(); ++i) {
+    rows[space.state_action_index(kept[i].state, kept[i].action)].push_back(static_cast<int>(i));
+  }
+  return rows;
+}
+
+}  // namespace
+
+void validate(const GrowthOptions& options) {
+  if (options.max_states < 0) {
+    throw std::invalid_argument("growth: max_states must be >= 0 (0: twice the initial states)");
+  }
+  if (!(options.min_spacing > 0.0 && options.min_spacing <= 1.0)) {
+    throw std::invalid_argument("growth: min_spacing must be within (0, 1] (normalised)");
+  }
+  if (options.min_support < 1) throw std::invalid_argument("growth: min_support must be >= 1");
+  if (!(options.cluster_radius >= 0.0 && options.cluster_radius <= 1.0)) {
+    throw std::invalid_argument("growth: cluster_radius must be within [0, 1] (normalised)");
+  }
+}
+
+TransitionModel count_afresh(const StateSpace& space, std::span<const KeptTransition> kept) {
+  TransitionModel model(space);
+  model.initialise_optimistic();
+  for (const KeptTransition& row : kept) {
+    model.observe(row.state, row.action, space.nearest_state(row.final));
+  }
+  return model;
+}
+
+StateGrowth::StateGrowth(const StateSpace& space, const GrowthOptions& options)
+    : options_(options), dims_(space.dims()) {
+  validate(options_);
+  max_states_ = options_.max_states == 0 ? 2 * space.num_states() : options_.max_states;
+  if (max_states_ < space.num_states()) {
+    throw std::invalid_argument("growth: max_states " + std::to_string(max_states_) +
+                                " is below the space's " + std::to_string(space.num_states()) +
+                                " states");
+  }
+  kept_of_.resize(space.num_state_actions());
+  for (int s = 0; s < space.num_states(); ++s) {
+    const auto sample = space.sample(s);
+    samples_.insert(samples_.end(), sample.begin(), sample.end());
+  }
+}
+
+std::optional<GrowthEvent> StateGrowth::observe(const TransitionModel& model, int s, int a,
+                                                std::span<const double> start,
+                                                std::span<const double> final,
+                                                std::optional<TransitionModel>& grown) {
+  const StateSpace& space = model.space();
+  if (static_cast<int>(start.size()) != dims_ || static_cast<int>(final.size()) != dims_) {
+    throw std::invalid_argument("StateGrowth::observe: configurations must have " +
+                                std::to_string(dims_) + " coordinates");
+  }
+  if (space.num_states() * dims_ != static_cast<int>(samples_.size())) {
+    throw std::invalid_argument("StateGrowth::observe: not the model this grower grew");
+  }
+  const int sa = space.state_action_index(s, a);
+  KeptTransition row{s, a, {}, {}};
+  for (double x : start) row.start.push_back(std::clamp(x, 0.0, 1.0));
+  for (double x : final) row.final.push_back(std::clamp(x, 0.0, 1.0));
+  kept_.push_back(std::move(row));
+  kept_of_[sa].push_back(static_cast<int>(kept_.size()) - 1);
+  grown.reset();
+  if (space.num_states() >= max_states_) return std::nullopt;
+
+  // The cluster: this state-action's final configurations near the newest one.
+  const std::vector<double>& newest = kept_.back().final;
+  std::vector<double> mean(dims_, 0.0);
+  int support = 0;
+  for (int i : kept_of_[sa]) {
+    if (distance(kept_[i].final, newest) > options_.cluster_radius) continue;
+    for (int d = 0; d < dims_; ++d) mean[d] += kept_[i].final[d];
+    ++support;
+  }
+  if (support < options_.min_support) return std::nullopt;
+  for (double& x : mean) x /= support;
+  const int nearest = space.nearest_state(mean);
+  const double nearest_distance = distance(mean, space.sample(nearest));
+  if (nearest_distance < options_.min_spacing) return std::nullopt;
+
+  GrowthEvent event;
+  event.transition = static_cast<int>(kept_.size());
+  event.from_state = s;
+  event.from_action = a;
+  event.from_goal = space.goal(s, a);
+  event.support = support;
+  event.nearest_state = nearest;
+  event.nearest_distance = nearest_distance;
+  event.sample = mean;
+
+  StateSpace bigger = space;
+  event.gained = bigger.add_state(mean);
+  const int x = bigger.num_states() - 1;
+  event.state = x;
+  for (int b = 0; b < bigger.num_actions(x); ++b) event.goals.push_back(bigger.goal(x, b));
+  TransitionModel model_grown = model.grown_to(bigger);
+
+  // Re-binning: only x can take a final configuration from its old state (a tie keeps the
+  // lower index), so the transitions that move are those now nearest x.
+  std::vector<std::vector<int>> rows = rows_per_state_action(bigger, kept_);
+  for (const std::vector<int>& of : rows) {
+    bool moved = false;
+    for (int i : of) {
+      if (bigger.nearest_state(kept_[i].final) != x) continue;
+      model_grown.move_visit(space.nearest_state(kept_[i].final), x);
+      ++event.rebinned_transitions;
+      moved = true;
+    }
+    if (!moved) continue;
+    std::vector<int> outcomes;
+    for (int i : of) outcomes.push_back(bigger.nearest_state(kept_[i].final));
+    model_grown.recount(kept_[of.front()].state, kept_[of.front()].action, outcomes);
+    ++event.recounted_state_actions;
+  }
+  kept_of_ = std::move(rows);
+  samples_.insert(samples_.end(), mean.begin(), mean.end());
+  grown.emplace(std::move(model_grown));
+  events_.push_back(event);
+  return event;
+}
+
+std::uint64_t StateGrowth::digest() const {
+  std::uint64_t h = 0xcbf29ce484222325ull;  // FNV-1a
+  const auto add = [&h](std::uint64_t bits) { h = (h ^ bits) * 0x100000001b3ull; };
+  for (double x : samples_) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &x, sizeof bits);
+    add(bits);
+  }
+  add(kept_.size());
+  return h;
+}
+
+std::string StateGrowth::save_state() const {
+  common::StateWriter out;
+  out.tag("growth");
+  out.put(samples_);
+  out.put<std::uint64_t>(digest());
+  return out.data();
+}
+
+void StateGrowth::restore_state(const std::string& state) const {
+  common::StateReader in(state);
+  in.expect("growth");
+  const std::vector<double> samples = in.get_vector<double>();
+  const auto digest_stored = in.get<std::uint64_t>();
+  if (samples != samples_ || digest_stored != digest()) {
+    throw common::StateError(
+        "the replayed transitions grew another state space than the checkpoint's (" +
+        std::to_string(samples.size() / std::max(dims_, 1)) + " states stored, " +
+        std::to_string(samples_.size() / std::max(dims_, 1)) + " replayed)");
+  }
+}
+
+}  // namespace curious::agent

@@ -1,0 +1,117 @@
+// Growing the state space (the paper's section 4.3, issue 16): the agent adds a state
+// where its experience shows that the lattice is blind, keeping the model the one that
+// counting its transitions afresh into the grown space would give.
+//
+// The criterion, a *repeatable miss*: after an observation of (s, a), the final
+// configurations of that state-action's kept transitions that lie within
+// `cluster_radius` of the newest one are its cluster. When the cluster holds at least
+// `min_support` of them and its mean is at least `min_spacing` from every sample, a new
+// state is added with the mean as its sample (docs/design-notes.md says why). Growth stops
+// at `max_states`.
+//
+// When a state x is added (StateSpace::add_state): x's actions go to its k nearest by the
+// tie rule, every state that now has x among its k nearest gains an action to x (appended
+// after its others, so existing action indices stay), and the new state-actions start
+// optimistic (Algorithm 2). Past transitions whose final configuration now lies in x's
+// region are re-binned: their state-actions are recounted from the kept outcomes, which
+// gives exactly count_afresh() of the kept transitions into the grown space. The start
+// state of a kept transition is never re-binned: it names the state-action that was
+// tried, and its configuration is kept for the record and the event log.
+//
+// Pure computation on normalised coordinates, like the rest of the agent layer.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "agent/transition_model.h"
+
+namespace curious::agent {
+
+struct GrowthOptions {
+  // The most states the space may have, the initial ones included; 0 means twice the
+  // initial number.
+  int max_states = 0;
+  // A new sample is at least this far (normalised Euclidean) from every sample; also how
+  // far a cluster must lie from every sample to count as unrepresented.
+  double min_spacing = 0.08;
+  // Final configurations of one state-action that must agree before a state is added.
+  int min_support = 3;
+  // How closely (normalised Euclidean, to the newest one) they must agree.
+  double cluster_radius = 0.04;
+};
+
+// Throws std::invalid_argument with one line naming the option that is out of range.
+void validate(const GrowthOptions& options);
+
+// One real transition as the grower keeps it: the state-action tried and where the part
+// was at its start and its end (normalised coordinates, clamped to [0,1]).
+struct KeptTransition {
+  int state = 0, action = 0;
+  std::vector<double> start, final;
+};
+
+// What one growth event did, for the run's log.
+struct GrowthEvent {
+  int transition = 0;  // the kept transitions when it happened (1-based count)
+  int state = 0;       // the new state's index
+  std::vector<double> sample;
+  // Why: the state-action whose final configurations clustered, how many, and the nearest
+  // sample there was (its state and distance, normalised).
+  int from_state = 0, from_action = 0, from_goal = 0;
+  int support = 0;
+  int nearest_state = 0;
+  double nearest_distance = 0.0;
+  // What changed: the states that gained an action to the new one, the new state's goals,
+  // the past transitions whose outcome is now the new state and the state-actions recounted.
+  std::vector<int> gained;
+  std::vector<int> goals;
+  int rebinned_transitions = 0;
+  int recounted_state_actions = 0;
+};
+
+// The model counting would give: `space` with Algorithm 2's start, then every kept
+// transition observed in order with its outcome the state of its final configuration.
+TransitionModel count_afresh(const StateSpace& space, std::span<const KeptTransition> kept);
+
+class StateGrowth {
+ public:
+  // For a space as it starts (its states are the initial ones). Throws
+  // std::invalid_argument for options out of range or a max_states below the space's.
+  StateGrowth(const StateSpace& space, const GrowthOptions& options);
+
+  // After `model` observed (s, a) ending at `final` (from `start`): keeps the transition
+  // and, when the criterion holds, returns the event and puts the grown model in *grown.
+  // `model` must be the one the earlier calls grew, with this observation counted.
+  std::optional<GrowthEvent> observe(const TransitionModel& model, int s, int a,
+                                     std::span<const double> start, std::span<const double> final,
+                                     std::optional<TransitionModel>& grown);
+
+  const GrowthOptions& options() const { return options_; }
+  int max_states() const { return max_states_; }
+  std::span<const KeptTransition> kept() const { return kept_; }
+  std::span<const GrowthEvent> events() const { return events_; }
+  // The grown space's samples as they are now (the initial ones first).
+  std::span<const double> samples() const { return samples_; }
+  // A hash of the samples' bits and the kept count, for a checkpoint to check that a
+  // replay grew the same space.
+  std::uint64_t digest() const;
+  // The grower's part of a checkpoint: the grown samples and the digest. restore_state
+  // throws common::StateError when they differ from what the replay grew.
+  std::string save_state() const;
+  void restore_state(const std::string& state) const;
+
+ private:
+  GrowthOptions options_;
+  int max_states_ = 0;
+  int dims_ = 0;
+  std::vector<KeptTransition> kept_;
+  std::vector<std::vector<int>> kept_of_;  // per state-action (dense index): kept rows, in order
+  std::vector<double> samples_;
+  std::vector<GrowthEvent> events_;
+};
+
+}  // namespace curious::agent

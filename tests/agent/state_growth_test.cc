@@ -1,0 +1,213 @@
+#include "agent/state_growth.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <stdexcept>
+#include <vector>
+
+#include "agent/explorer.h"
+#include "agent/model_io.h"
+
+namespace curious::agent {
+namespace {
+
+double distance(std::span<const double> a, std::span<const double> b) {
+  double sum = 0.0;
+  for (size_t i = 0; i < a.size(); ++i) sum += (a[i] - b[i]) * (a[i] - b[i]);
+  return std::sqrt(sum);
+}
+
+// A world in [0,1]^2 where some actions stop short of their goal at a place of their own:
+// an action from left of x = 0.6 to a goal right of it ends at x = 0.62, between the
+// lattice's columns (as if held there), with a small spread from a seeded generator;
+// every other action reaches its goal's sample up to the same spread.
+class ShortWorld {
+ public:
+  explicit ShortWorld(std::uint64_t seed) : rng_(seed) {}
+
+  std::vector<double> move(std::span<const double> from, std::span<const double> to) {
+    std::uniform_real_distribution<double> jitter(-0.004, 0.004);
+    std::vector<double> end(to.begin(), to.end());
+    if (from[0] < 0.6 && to[0] > 0.6) end[0] = 0.62;
+    for (double& x : end) x = std::clamp(x + jitter(rng_), 0.0, 1.0);
+    return end;
+  }
+
+ private:
+  std::mt19937_64 rng_;
+};
+
+void expect_same_model(const TransitionModel& a, const TransitionModel& b) {
+  ASSERT_EQ(a.space().num_states(), b.space().num_states());
+  ASSERT_EQ(a.space().num_state_actions(), b.space().num_state_actions());
+  for (int s = 0; s < a.space().num_states(); ++s) {
+    ASSERT_EQ(a.space().num_actions(s), b.space().num_actions(s)) << "state " << s;
+    EXPECT_EQ(a.visits(s), b.visits(s)) << "state " << s;
+    for (int act = 0; act < a.space().num_actions(s); ++act) {
+      EXPECT_EQ(a.space().goal(s, act), b.space().goal(s, act));
+      const auto bins_a = a.outcomes(s, act);
+      const auto bins_b = b.outcomes(s, act);
+      EXPECT_EQ(std::vector<Bin>(bins_a.begin(), bins_a.end()),
+                std::vector<Bin>(bins_b.begin(), bins_b.end()))
+          << "state " << s << " action " << act;
+      EXPECT_EQ(a.tries(s, act), b.tries(s, act));
+      EXPECT_EQ(a.reward(s, act), b.reward(s, act)) << "state " << s << " action " << act;
+    }
+  }
+}
+
+struct GrownRun {
+  std::unique_ptr<Explorer> explorer;
+  std::unique_ptr<StateGrowth> growth;
+  int events = 0;
+  int checked = 0;  // growth events after which the model was compared with a fresh count
+};
+
+// `transitions` of a curious explorer in ShortWorld with growth; after every growth event
+// the model is compared with counting the kept transitions afresh.
+GrownRun grow_in_short_world(const GrowthOptions& options, int transitions, std::uint64_t seed,
+                             bool compare) {
+  const StateSpace space =
+      StateSpace::lattice(2, {0.25, 0.5, 0.75}, Connectivity{.tie_seed = seed});
+  GrownRun run;
+  run.explorer = make_explorer(ExplorerKind::kCurious, space, seed);
+  run.growth = std::make_unique<StateGrowth>(space, options);
+  ShortWorld world(seed);
+  std::vector<double> q = {0.5, 0.5};
+  int s = space.nearest_state(q);
+  for (int t = 0; t < transitions; ++t) {
+    const int a = run.explorer->choose_action(s);
+    const auto goal = run.explorer->space().sample(run.explorer->space().goal(s, a));
+    const std::vector<double> end = world.move(q, goal);
+    const std::optional<GrowthEvent> event = observe_and_grow(
+        *run.explorer, *run.growth, s, a, run.explorer->space().nearest_state(end), q, end);
+    if (event) {
+      ++run.events;
+      if (compare) {
+        expect_same_model(run.explorer->model(),
+                          count_afresh(run.explorer->space(), run.growth->kept()));
+        ++run.checked;
+      }
+    }
+    q = end;
+    s = run.explorer->space().nearest_state(q);
+  }
+  return run;
+}
+
+TEST(StateGrowthTest, RebinningGivesTheModelCountingAfreshWould) {
+  const GrownRun run = grow_in_short_world({}, 400, 3, true);
+  EXPECT_GE(run.checked, 2) << "the world should make the lattice grow";
+  // And at the end, after every observation since the last event.
+  expect_same_model(run.explorer->model(), count_afresh(run.explorer->space(), run.growth->kept()));
+  // Some past transitions were re-binned into new states (else the test shows little).
+  int rebinned = 0;
+  for (const GrowthEvent& event : run.growth->events()) rebinned += event.rebinned_transitions;
+  EXPECT_GT(rebinned, 0);
+}
+
+TEST(StateGrowthTest, GrowthRespectsItsBounds) {
+  GrowthOptions options;
+  options.max_states = 11;
+  options.min_spacing = 0.05;
+  options.cluster_radius = 0.03;
+  const GrownRun run = grow_in_short_world(options, 600, 5, false);
+  const StateSpace& space = run.explorer->space();
+  EXPECT_EQ(space.num_states(), 11) << "the world offers more than two new states";
+  EXPECT_EQ(space.states_added(), 2);
+  for (int x = space.initial_states(); x < space.num_states(); ++x) {
+    for (int j = 0; j < x; ++j) {
+      EXPECT_GE(distance(space.sample(x), space.sample(j)), options.min_spacing)
+          << "new state " << x << " and state " << j;
+    }
+  }
+  // With a larger bound, the same world grows further: the bound was what stopped it.
+  options.max_states = 30;
+  EXPECT_GT(grow_in_short_world(options, 600, 5, false).explorer->space().num_states(), 11);
+}
+
+TEST(StateGrowthTest, NewStatesConnectByTheNearestRuleAndNeighboursGainActions) {
+  const GrownRun run = grow_in_short_world({}, 400, 3, false);
+  const StateSpace& space = run.explorer->space();
+  ASSERT_GT(space.states_added(), 0);
+  const int k = space.k();
+  bool varies = false;
+  for (const GrowthEvent& event : run.growth->events()) {
+    const int x = event.state;
+    EXPECT_EQ(static_cast<int>(event.goals.size()), k);
+    // Its goals are k of the samples there were, nearest first up to ties.
+    for (int j : event.goals) EXPECT_LT(j, x);
+    for (int j : event.gained) {
+      // A state that gained an action to x has x as its last goal at that time, and x is
+      // no farther than its k-th nearest other sample then.
+      bool listed = false;
+      for (int a = 0; a < space.num_actions(j); ++a) listed = listed || space.goal(j, a) == x;
+      EXPECT_TRUE(listed) << "state " << j << " gained no action to " << x;
+    }
+  }
+  int offset = 0;
+  for (int s = 0; s < space.num_states(); ++s) {
+    EXPECT_EQ(space.state_action_index(s, 0), offset);
+    offset += space.num_actions(s);
+    varies = varies || space.num_actions(s) != k;
+    EXPECT_GE(space.num_actions(s), k);
+  }
+  EXPECT_EQ(offset, space.num_state_actions());
+  EXPECT_TRUE(varies) << "some state should have gained an action";
+}
+
+TEST(StateGrowthTest, NewStateActionsStartOptimistic) {
+  const GrownRun run = grow_in_short_world({}, 120, 3, false);
+  const TransitionModel& model = run.explorer->model();
+  const StateSpace& space = model.space();
+  ASSERT_GT(space.states_added(), 0);
+  const int x = space.num_states() - 1;
+  for (int a = 0; a < space.num_actions(x); ++a) {
+    if (model.tries(x, a) > 0) continue;
+    const auto bins = model.outcomes(x, a);
+    ASSERT_EQ(bins.size(), 2u);
+    EXPECT_EQ(bins[0], (Bin{x, 2}));
+    EXPECT_EQ(bins[1], (Bin{space.goal(x, a), 2}));
+  }
+}
+
+TEST(StateGrowthTest, AGrownModelFileReadsBackTheSameModel) {
+  const GrownRun run = grow_in_short_world({}, 300, 3, false);
+  const TransitionModel& model = run.explorer->model();
+  ASSERT_GT(model.space().states_added(), 0);
+  const nlohmann::json j = model_to_json("arm", model, {});
+  EXPECT_EQ(j.at("version"), 3);
+  EXPECT_EQ(j.at("initial_states"), 9);
+  const LoadedModel loaded = model_from_json(j, "grown");
+  EXPECT_EQ(loaded.space().initial_states(), 9);
+  expect_same_model(loaded.model, model);
+  // A space that did not grow stays version 2.
+  EXPECT_EQ(model_to_json("arm", TransitionModel(StateSpace::lattice(2)), {}).at("version"), 2);
+}
+
+TEST(StateGrowthTest, OptionsOutOfRangeAreRefused) {
+  const StateSpace space = StateSpace::lattice(2);
+  GrowthOptions options;
+  options.min_spacing = 0.0;
+  EXPECT_THROW(StateGrowth(space, options), std::invalid_argument);
+  options = {};
+  options.max_states = 5;
+  EXPECT_THROW(StateGrowth(space, options), std::invalid_argument);
+  options = {};
+  options.min_support = 0;
+  EXPECT_THROW(StateGrowth(space, options), std::invalid_argument);
+}
+
+TEST(StateGrowthTest, CheckpointStateChecksTheReplayedSpace) {
+  GrownRun a = grow_in_short_world({}, 200, 3, false);
+  ASSERT_GT(a.events, 0);
+  const std::string state = a.growth->save_state();
+  EXPECT_NO_THROW(grow_in_short_world({}, 200, 3, false).growth->restore_state(state));
+  EXPECT_THROW(grow_in_short_world({}, 150, 3, false).growth->restore_state(state),
+               std::runtime_error);
+}
+
+}  // namespace
+}  // namespace curious::agent
