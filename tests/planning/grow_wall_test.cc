@@ -101,13 +101,14 @@ TEST(GrowWallTest, GrowthAddsAStateAtTheWallAndReachesTheTargetBehindIt) {
   const Learned grown = explore(true, 400);
   EXPECT_EQ(fixed.explorer->space().num_states(), 9);
   ASSERT_GT(grown.added, 0);
-  // A new state at the wall: on it, at the height of the deflected action.
+  // A new state at the wall, on the near side, about the height of the deflected action
+  // (its starts spread over the start state's region, so its rests spread along the wall).
   bool at_wall = false;
   for (const auto& sample : grown.added_samples) {
     at_wall = at_wall || (std::abs(sample[0] - (kWallX - kStandOff)) < 1e-9 &&
-                          std::abs(sample[1] - 0.5) < 1e-9);
+                          std::abs(sample[1] - 0.5) < 0.05);
   }
-  EXPECT_TRUE(at_wall);
+  EXPECT_TRUE(at_wall) << ::testing::PrintToString(grown.added_samples);
 
   // Behind the wall, in (0.75, 0.5)'s region in both spaces.
   const std::vector<double> target = {0.72, 0.55};
