@@ -60,7 +60,6 @@ StateGrowth::StateGrowth(const StateSpace& space, const GrowthOptions& options)
                                 " is below the space's " + std::to_string(space.num_states()) +
                                 " states");
   }
-  kept_of_.resize(space.num_state_actions());
   for (int s = 0; s < space.num_states(); ++s) {
     const auto sample = space.sample(s);
     samples_.insert(samples_.end(), sample.begin(), sample.end());
@@ -79,25 +78,33 @@ std::optional<GrowthEvent> StateGrowth::observe(const TransitionModel& model, in
   if (space.num_states() * dims_ != static_cast<int>(samples_.size())) {
     throw std::invalid_argument("StateGrowth::observe: not the model this grower grew");
   }
-  const int sa = space.state_action_index(s, a);
+  space.state_action_index(s, a);  // validates s and a
   KeptTransition row{s, a, {}, {}};
   for (double x : start) row.start.push_back(std::clamp(x, 0.0, 1.0));
   for (double x : final) row.final.push_back(std::clamp(x, 0.0, 1.0));
   kept_.push_back(std::move(row));
-  kept_of_[sa].push_back(static_cast<int>(kept_.size()) - 1);
   grown.reset();
   if (space.num_states() >= max_states_) return std::nullopt;
 
-  // The cluster: this state-action's final configurations near the newest one.
+  // The cluster's mean is within cluster_radius of the newest final configuration, so a
+  // newest one that near a sample cannot make a cluster far enough from it: most
+  // observations (free arrivals, within a degree of their goal) stop here.
   const std::vector<double>& newest = kept_.back().final;
+  if (distance(newest, space.sample(space.nearest_state(newest))) + options_.cluster_radius <
+      options_.min_spacing) {
+    return std::nullopt;
+  }
   std::vector<double> mean(dims_, 0.0);
   int support = 0;
-  for (int i : kept_of_[sa]) {
+  std::vector<int> contributors;
+  for (size_t i = 0; i < kept_.size(); ++i) {
     if (distance(kept_[i].final, newest) > options_.cluster_radius) continue;
     for (int d = 0; d < dims_; ++d) mean[d] += kept_[i].final[d];
     ++support;
+    contributors.push_back(space.state_action_index(kept_[i].state, kept_[i].action));
   }
   if (support < options_.min_support) return std::nullopt;
+  std::sort(contributors.begin(), contributors.end());
   for (double& x : mean) x /= support;
   const int nearest = space.nearest_state(mean);
   const double nearest_distance = distance(mean, space.sample(nearest));
@@ -109,6 +116,8 @@ std::optional<GrowthEvent> StateGrowth::observe(const TransitionModel& model, in
   event.from_action = a;
   event.from_goal = space.goal(s, a);
   event.support = support;
+  event.support_state_actions = static_cast<int>(
+      std::unique(contributors.begin(), contributors.end()) - contributors.begin());
   event.nearest_state = nearest;
   event.nearest_distance = nearest_distance;
   event.sample = mean;
@@ -137,7 +146,6 @@ std::optional<GrowthEvent> StateGrowth::observe(const TransitionModel& model, in
     model_grown.recount(kept_[of.front()].state, kept_[of.front()].action, outcomes);
     ++event.recounted_state_actions;
   }
-  kept_of_ = std::move(rows);
   samples_.insert(samples_.end(), mean.begin(), mean.end());
   grown.emplace(std::move(model_grown));
   events_.push_back(event);

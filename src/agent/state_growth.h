@@ -2,12 +2,12 @@
 // where its experience shows that the lattice is blind, keeping the model the one that
 // counting its transitions afresh into the grown space would give.
 //
-// The criterion, a *repeatable miss*: after an observation of (s, a), the final
-// configurations of that state-action's kept transitions that lie within
-// `cluster_radius` of the newest one are its cluster. When the cluster holds at least
-// `min_support` of them and its mean is at least `min_spacing` from every sample, a new
-// state is added with the mean as its sample (docs/design-notes.md says why). Growth stops
-// at `max_states`.
+// The criterion, a *repeated resting place*: after an observation, the kept transitions'
+// final configurations (of any state-action) within `cluster_radius` of the newest one are
+// its cluster. When the cluster holds at least `min_support` of them and its mean is at
+// least `min_spacing` from every sample, a new state is added with the mean as its sample:
+// a place the constrained arm comes to rest again and again that no sample represents
+// (docs/design-notes.md says why). Growth stops at `max_states`.
 //
 // When a state x is added (StateSpace::add_state): x's actions go to its k nearest by the
 // tie rule, every state that now has x among its k nearest gains an action to x (appended
@@ -38,7 +38,7 @@ struct GrowthOptions {
   // A new sample is at least this far (normalised Euclidean) from every sample; also how
   // far a cluster must lie from every sample to count as unrepresented.
   double min_spacing = 0.08;
-  // Final configurations of one state-action that must agree before a state is added.
+  // Final configurations that must agree before a state is added.
   int min_support = 3;
   // How closely (normalised Euclidean, to the newest one) they must agree.
   double cluster_radius = 0.04;
@@ -59,10 +59,12 @@ struct GrowthEvent {
   int transition = 0;  // the kept transitions when it happened (1-based count)
   int state = 0;       // the new state's index
   std::vector<double> sample;
-  // Why: the state-action whose final configurations clustered, how many, and the nearest
-  // sample there was (its state and distance, normalised).
+  // Why: the state-action of the newest transition, whose final configuration completed
+  // the cluster; how many final configurations the cluster has, from how many
+  // state-actions; and the nearest sample there was (its state and distance, normalised).
   int from_state = 0, from_action = 0, from_goal = 0;
   int support = 0;
+  int support_state_actions = 0;
   int nearest_state = 0;
   double nearest_distance = 0.0;
   // What changed: the states that gained an action to the new one, the new state's goals,
@@ -109,7 +111,6 @@ class StateGrowth {
   int max_states_ = 0;
   int dims_ = 0;
   std::vector<KeptTransition> kept_;
-  std::vector<std::vector<int>> kept_of_;  // per state-action (dense index): kept rows, in order
   std::vector<double> samples_;
   std::vector<GrowthEvent> events_;
 };

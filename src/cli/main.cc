@@ -334,6 +334,7 @@ struct ExploreArgs {
   std::string resume;           // a run directory to continue
   bool view = false;            // the live viewer
   bool real_time = false;       // paced by the wall clock, to watch it
+  bool grow = false;            // growing the state space (issue 16)
   CLI::App* command = nullptr;  // to ask which flags were given
 };
 
@@ -396,6 +397,9 @@ CLI::App* add_explore(CLI::App& app, ExploreArgs& args) {
                     "pace robot time with the wall clock (to watch it; the result is the same)");
   explore->add_flag("--until-covered", args.until_covered,
                     "stop once every state-action was tried (--transitions is then a cap)");
+  explore->add_flag("--grow", args.grow,
+                    "every agent adds states where its experience shows the lattice is blind "
+                    "(the spec's agents.NAME.grow, defaults where it says none)");
   explore
       ->add_option("--reactive-config", args.reactive_config,
                    "JSON overriding the reactive defaults")
@@ -450,6 +454,11 @@ void apply_flags_after_reading(spec::ExperimentSpec& spec, const ExploreArgs& ar
     spec.agents[0].samples_path = std::filesystem::absolute(args.samples).string();
   }
   if (given("--reactive-config")) apply_reactive_config(spec, args.reactive_config);
+  if (given("--grow")) {
+    for (auto& agent : spec.agents) {
+      if (!agent.growth) agent.growth = agent::GrowthOptions{};
+    }
+  }
 }
 
 // Stage 1: the spec, with --set and the usual flags applied to its tree, so that they are
@@ -488,7 +497,7 @@ spec::ExperimentSpec read_resume_spec(const ExploreArgs& args, const Common& com
   given.spec = "";
   for (const char* flag :
        {"--explorer", "--k", "--solver", "--seed", "--schedule", "--imperfection", "--ties",
-        "--samples", "--reactive-config", "--set", "--until-covered"}) {
+        "--samples", "--reactive-config", "--set", "--until-covered", "--grow"}) {
     if (args.command->count(flag) == 0) continue;
     // The flag alone over the stored spec: if it changes the spec, it contradicts the run.
     spec::ExperimentSpec changed =

@@ -257,7 +257,8 @@ class TrialBench {
   // As the torso agent explores: an action toward one of its state's neighbours.
   void start_torso_move() {
     const agent::StateSpace& space = torso_->space();
-    const int action = std::uniform_int_distribution<int>(0, space.num_actions(torso_state_) - 1)(torso_rng_);
+    const int action =
+        std::uniform_int_distribution<int>(0, space.num_actions(torso_state_) - 1)(torso_rng_);
     controller_.start_action(torso_->part(),
                              torso_->attractor_for(space.goal(torso_state_, action)));
     ++torso_moves_;

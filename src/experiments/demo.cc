@@ -56,9 +56,8 @@ int run_demo(Rig& rig, std::ostream& out, const DemoWatcher& watch) {
     }
     const reactive::ActionOutcome& outcome = *ended;
     if (outcome.end == reactive::ActionEnd::kTimedOut) ++timeouts;
-    out << move.part << ": " << move.what << " -> "
-        << reactive::action_end_name(outcome.end) << " after "
-        << outcome.duration_s << " s\n  attractor";
+    out << move.part << ": " << move.what << " -> " << reactive::action_end_name(outcome.end)
+        << " after " << outcome.duration_s << " s\n  attractor";
     for (double a : outcome.attractor_deg) out << ' ' << a;
     out << "\n  reached  ";
     for (double q : outcome.final_deg) out << ' ' << q;

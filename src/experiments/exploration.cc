@@ -28,6 +28,10 @@ bool is_snapshot(int transitions) {
 struct AgentRun {
   std::unique_ptr<PartAgent> agent;
   std::unique_ptr<agent::Explorer> explorer;
+  // With growth on (issue 16): the grower, and when (robot time since the run's start) each
+  // of its events happened. Both follow from the transitions, so a resume replays them.
+  std::unique_ptr<agent::StateGrowth> growth;
+  std::vector<double> growth_robot_s;
   int state = 0, action = 0, goal = 0;
   double action_started_s = 0.0;
   std::vector<double> start_deg;  // its part's joints when the action under way started
@@ -83,6 +87,13 @@ std::vector<AgentRun> make_agent_runs(const reactive::ReactiveController& contro
     }
     runs[i].agent =
         std::make_unique<PartAgent>(spec.name, controller, spec.part, spec.learned_joints, space);
+    if (spec.growth) {
+      try {
+        runs[i].growth = std::make_unique<agent::StateGrowth>(space, *spec.growth);
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument("agent '" + spec.name + "': " + e.what());
+      }
+    }
     runs[i].suffix = specs.size() > 1 ? "_" + spec.name : "";
   }
   return runs;
@@ -121,11 +132,25 @@ class PoseRecorder {
 };
 
 // An observation (s, a, s') and everything counted about it; the same for a transition
-// that just ended and for one a resumed run replays. Returns the reward R(s, a) after it.
+// that just ended and for one a resumed run replays. With growth, the start and final
+// configurations (the part's joints, degrees) go to the grower, and the state the run is in
+// afterwards is the one of the final configuration in the space as it grew. Returns the
+// reward R(s, a) after it.
 double apply_transition(AgentRun& run, int state, int action, int goal, int next_state,
-                        reactive::ActionEnd end) {
+                        reactive::ActionEnd end, std::span<const double> start_deg,
+                        std::span<const double> final_deg, double end_robot_s) {
   agent::Explorer& explorer = *run.explorer;
-  explorer.observe(state, action, next_state);
+  if (run.growth) {
+    const auto event = agent::observe_and_grow(explorer, *run.growth, state, action, next_state,
+                                               run.agent->normalised_part(start_deg),
+                                               run.agent->normalised_part(final_deg));
+    if (event) {
+      run.agent->set_space(explorer.space());
+      run.growth_robot_s.push_back(end_robot_s);
+    }
+  } else {
+    explorer.observe(state, action, next_state);
+  }
   ++run.transitions;
   switch (end) {
     case reactive::ActionEnd::kSettled:
@@ -147,7 +172,7 @@ double apply_transition(AgentRun& run, int state, int action, int goal, int next
   }
   run.coverage.push_back(
       {run.transitions, static_cast<int>(run.states_visited.size()), run.state_actions_tried});
-  run.state = next_state;
+  run.state = run.growth ? run.agent->state_of_part(final_deg) : next_state;
   return explorer.model().reward(state, action);
 }
 
@@ -164,7 +189,8 @@ TransitionRow record_transition(AgentRun& run, const reactive::ActionOutcome& ou
   row.duration_s = outcome.duration_s;
   row.start_deg = run.start_deg;
   row.final_deg = outcome.final_deg;
-  row.reward = apply_transition(run, row.state, row.action, row.goal, row.outcome, outcome.end);
+  row.reward = apply_transition(run, row.state, row.action, row.goal, row.outcome, outcome.end,
+                                row.start_deg, row.final_deg, row.start_robot_s + row.duration_s);
   row.n = run.transitions;
   return row;
 }
@@ -201,6 +227,52 @@ std::string rewards_csv(const std::vector<RewardSnapshot>& snapshots) {
   return out.str();
 }
 
+// The growth events of one agent: when (transition, robot time), where (the new sample,
+// normalised and in degrees), why (the state-action whose final configurations clustered,
+// how many, how far from the nearest sample) and what changed (the states that gained an
+// action, the new state's goals, the transitions re-binned and state-actions recounted).
+nlohmann::json growth_log(const agent::StateGrowth& growth, const std::vector<double>& robot_s,
+                          const PartAgent& part) {
+  nlohmann::json events = nlohmann::json::array();
+  const auto all = growth.events();
+  for (size_t i = 0; i < all.size(); ++i) {
+    const agent::GrowthEvent& e = all[i];
+    events.push_back({{"transition", e.transition},
+                      {"robot_s", robot_s[i]},
+                      {"state", e.state},
+                      {"sample", e.sample},
+                      {"sample_deg", part.learned_deg_of(e.sample)},
+                      {"from_state", e.from_state},
+                      {"from_action", e.from_action},
+                      {"from_goal", e.from_goal},
+                      {"support", e.support},
+                      {"support_state_actions", e.support_state_actions},
+                      {"nearest_state", e.nearest_state},
+                      {"nearest_distance", e.nearest_distance},
+                      {"gained", e.gained},
+                      {"goals", e.goals},
+                      {"rebinned_transitions", e.rebinned_transitions},
+                      {"recounted_state_actions", e.recounted_state_actions}});
+  }
+  return {{"agent", part.name()}, {"joints", part.learned_joints()}, {"events", events}};
+}
+
+// Growth's part of an agent's summary: its options and the states over time.
+nlohmann::json growth_summary(const agent::StateGrowth& growth,
+                              const std::vector<double>& robot_s) {
+  const agent::GrowthOptions& options = growth.options();
+  nlohmann::json states = nlohmann::json::array();
+  const auto events = growth.events();
+  for (size_t i = 0; i < events.size(); ++i) {
+    states.push_back({events[i].transition, robot_s[i], events[i].state + 1});
+  }
+  return {{"max_states", growth.max_states()},
+          {"min_spacing", options.min_spacing},
+          {"min_support", options.min_support},
+          {"cluster_radius", options.cluster_radius},
+          {"states_over_time", states}};
+}
+
 // Stage 4: one agent's model file, its CSV exports, and its section of summary.json, all
 // from what the database holds (and the model it implies).
 nlohmann::json finish_agent(AgentRun& run, const Rig& rig, const ExplorationOptions& options,
@@ -226,6 +298,12 @@ nlohmann::json finish_agent(AgentRun& run, const Rig& rig, const ExplorationOpti
   section["transitions"] = run.transitions;
   section["finished_robot_s"] = run.finished_s ? nlohmann::json(*run.finished_s) : nlohmann::json();
   section["states_total"] = model.space().num_states();
+  section["states_added"] = model.space().states_added();
+  if (run.growth) {
+    section["growth"] = growth_summary(*run.growth, run.growth_robot_s);
+    write_file_atomically(dir + "growth" + run.suffix + ".json",
+                          growth_log(*run.growth, run.growth_robot_s, *run.agent).dump(1) + "\n");
+  }
   section["state_actions_total"] = model.space().num_state_actions();
   section["k"] = model.space().k();
   section["tie_rule"] = agent::tie_rule_name(model.space().tie_rule());
@@ -285,6 +363,26 @@ namespace {
 
 constexpr int kCheckpointVersion = 2;  // 2: the reactive state in a blob of its own
 
+// The explorer's state, and with growth the grown space (agent::StateGrowth::save_state)
+// beside it, in the same blob, so a run without growth checkpoints as before.
+std::string explorer_state(const AgentRun& run) {
+  if (!run.growth) return run.explorer->save_state();
+  common::StateWriter out;
+  out.tag("grown-explorer");
+  out.put(run.explorer->save_state());
+  out.put(run.growth->save_state());
+  return out.data();
+}
+
+// Restores the explorer, and checks that the replay grew the space the checkpoint holds.
+void restore_explorer_state(AgentRun& run, const std::string& state) {
+  if (!run.growth) return run.explorer->restore_state(state);
+  common::StateReader in(state);
+  in.expect("grown-explorer");
+  run.explorer->restore_state(in.get_string());
+  run.growth->restore_state(in.get_string());
+}
+
 std::string make_checkpoint(const reactive::ReactiveController& controller,
                             const std::vector<AgentRun>& runs, const PoseRecorder& poses,
                             const RunObserver* observer) {
@@ -303,7 +401,7 @@ std::string make_checkpoint(const reactive::ReactiveController& controller,
   }
   out.put<std::uint64_t>(runs.size());
   for (const AgentRun& run : runs) {
-    out.put(run.explorer->save_state());
+    out.put(explorer_state(run));
     out.put<int>(run.state);
     out.put<int>(run.action);
     out.put<int>(run.goal);
@@ -355,7 +453,7 @@ void restore_checkpoint(const std::string& checkpoint, reactive::ReactiveControl
     // A view never chooses: its explorers' state (generator, the incremental solver's
     // digest) is not needed, and one made by another build need not match.
     const std::string explorer_state = in.get_string();
-    if (restore_explorers) run.explorer->restore_state(explorer_state);
+    if (restore_explorers) restore_explorer_state(run, explorer_state);
     run.state = in.get<int>();
     run.action = in.get<int>();
     run.goal = in.get<int>();
@@ -584,7 +682,8 @@ int replay_run(RunDatabase& database, reactive::ReactiveController& controller,
                                std::to_string(row.n) + " of agent '" + row.agent +
                                "' has an unknown ending '" + row.ending + "'");
       }
-      apply_transition(run, row.state, row.action, row.goal, row.outcome, *end);
+      apply_transition(run, row.state, row.action, row.goal, row.outcome, *end, row.start_deg,
+                       row.final_deg, row.start_robot_s + row.duration_s);
       if (observer) observer->replay_transition(static_cast<int>(i), run.transitions, row.events);
       ++replayed;
     }

@@ -10,6 +10,7 @@
 //   rewards.csv       transition,sa,reward: the intrinsic reward of every state-action at
 //                     snapshots 0, 250, 500, 1000, 2000, 3000, ... of that agent's transitions
 //   model.json        the learned model (docs/model-format.md)
+//   growth.json       with growth on: every growth event (when, where, why, what changed)
 // and summary.json (see docs/run-format.md) and options.extra_files (spec.yaml). The
 // trajectory (every joint at trajectory_hz of robot time) stays in the database only.
 #pragma once
@@ -19,6 +20,7 @@
 #include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,6 +45,10 @@ struct AgentSpec {
   std::string samples_path;
   int k = -1;  // actions per state: nearest goals; -1 is the paper's 2^n
   agent::TieRule ties = agent::TieRule::kRandom;
+  // Growing the state space where experience shows the lattice is blind (issue 16,
+  // agent/state_growth.h); unset: the space stays as it starts, and the run is what it
+  // was before growth existed.
+  std::optional<agent::GrowthOptions> growth;
 };
 
 // Events that happened during a transition (name, happened), as its row records them.

@@ -34,13 +34,39 @@ PartAgent::PartAgent(std::string name, const reactive::ReactiveController& contr
   }
 }
 
-int PartAgent::state_of(std::span<const double> q_deg, const std::vector<int>& index) const {
+std::vector<double> PartAgent::normalised(std::span<const double> q_deg,
+                                          const std::vector<int>& index) const {
   std::vector<double> point(joint_names_.size());
   for (size_t i = 0; i < point.size(); ++i) {
     const double x = (q_deg[index[i]] - lower_deg_[i]) / (upper_deg_[i] - lower_deg_[i]);
     point[i] = std::clamp(x, 0.0, 1.0);
   }
-  return space().nearest_state(point);
+  return point;
+}
+
+int PartAgent::state_of(std::span<const double> q_deg, const std::vector<int>& index) const {
+  return space().nearest_state(normalised(q_deg, index));
+}
+
+void PartAgent::set_space(agent::StateSpace space) {
+  if (space.dims() != space_.dims()) {
+    throw std::invalid_argument("agent '" + name_ + "': a " + std::to_string(space.dims()) +
+                                "-dimensional space for a " + std::to_string(space_.dims()) +
+                                "-dimensional agent");
+  }
+  space_ = std::move(space);
+}
+
+std::vector<double> PartAgent::normalised_part(std::span<const double> part_q_deg) const {
+  return normalised(part_q_deg, index_in_part_);
+}
+
+std::vector<double> PartAgent::learned_deg_of(std::span<const double> point) const {
+  std::vector<double> q;
+  for (size_t i = 0; i < joint_names_.size(); ++i) {
+    q.push_back(lower_deg_[i] + point[i] * (upper_deg_[i] - lower_deg_[i]));
+  }
+  return q;
 }
 
 int PartAgent::state_of_part(std::span<const double> part_q_deg) const {
@@ -59,10 +85,8 @@ std::vector<double> PartAgent::learned_deg(std::span<const double> robot_q_deg) 
 
 std::vector<double> PartAgent::attractor_for(int state) const {
   std::vector<double> attractor = held_deg_;
-  const auto sample = space().sample(state);
-  for (size_t i = 0; i < joint_names_.size(); ++i) {
-    attractor[index_in_part_[i]] = lower_deg_[i] + sample[i] * (upper_deg_[i] - lower_deg_[i]);
-  }
+  const std::vector<double> learned = learned_deg_of(space().sample(state));
+  for (size_t i = 0; i < joint_names_.size(); ++i) attractor[index_in_part_[i]] = learned[i];
   return attractor;
 }
 

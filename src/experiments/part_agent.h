@@ -31,6 +31,15 @@ class PartAgent {
   const agent::StateSpace& space() const { return space_; }
   const std::vector<std::string>& learned_joints() const { return joint_names_; }
 
+  // The grown state space (issue 16) replaces the one the agent had: same dimensions.
+  // Throws std::invalid_argument otherwise.
+  void set_space(agent::StateSpace space);
+  // The learned joints of a part's configuration (degrees, the part's joint order),
+  // normalised (0 the lower limit, 1 the upper) and clamped to [0,1]: the point whose
+  // nearest sample is its state.
+  std::vector<double> normalised_part(std::span<const double> part_q_deg) const;
+  // A normalised point of the learned joints in degrees.
+  std::vector<double> learned_deg_of(std::span<const double> point) const;
   // The state whose region holds the part's configuration (degrees, the part's joint
   // order, as in ActionOutcome::final_deg).
   int state_of_part(std::span<const double> part_q_deg) const;
@@ -45,7 +54,10 @@ class PartAgent {
   nlohmann::json metadata() const;
 
  private:
-  // Normalises the learned joints, read from `q_deg` at `index`, and finds their state.
+  // Normalises the learned joints, read from `q_deg` at `index`, clamped to [0,1].
+  std::vector<double> normalised(std::span<const double> q_deg,
+                                 const std::vector<int>& index) const;
+  // Their state.
   int state_of(std::span<const double> q_deg, const std::vector<int>& index) const;
 
   std::string name_;

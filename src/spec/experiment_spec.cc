@@ -62,9 +62,24 @@ std::vector<reactive::BodyPartSpec> read_parts(const SpecNode& node) {
   return parts;
 }
 
+// `grow: true|false`, or a map of agent::GrowthOptions (each key optional).
+std::optional<agent::GrowthOptions> read_growth(const SpecNode& node) {
+  if (!node.yaml().IsMap()) {
+    if (!node.boolean()) return std::nullopt;
+    return agent::GrowthOptions{};
+  }
+  node.expect_keys({"max_states", "min_spacing", "min_support", "cluster_radius"});
+  agent::GrowthOptions growth;
+  if (node.has("max_states")) growth.max_states = node["max_states"].integer(0, 1 << 20);
+  if (node.has("min_spacing")) growth.min_spacing = node["min_spacing"].number(1e-9, 1.0);
+  if (node.has("min_support")) growth.min_support = node["min_support"].integer(1, 1 << 20);
+  if (node.has("cluster_radius")) growth.cluster_radius = node["cluster_radius"].number(0.0, 1.0);
+  return growth;
+}
+
 experiments::AgentSpec read_agent(const std::string& name, const SpecNode& node,
                                   const fs::path& folder) {
-  node.expect_keys({"part", "joints", "lattice", "samples", "k", "ties"});
+  node.expect_keys({"part", "joints", "lattice", "samples", "k", "ties", "grow"});
   experiments::AgentSpec agent;
   agent.name = name;
   agent.part = node.has("part") ? node["part"].text() : name;
@@ -118,6 +133,7 @@ experiments::AgentSpec read_agent(const std::string& name, const SpecNode& node,
     agent.ties =
         agent::parse_tie_rule(node["ties"].choice({"random", "index", "reciprocal", "balanced"}));
   }
+  if (node.has("grow")) agent.growth = read_growth(node["grow"]);
   return agent;
 }
 
@@ -136,6 +152,8 @@ experiments::EventSpec read_event(const SpecNode& node) {
                                                      "finished_robot_s",
                                                      "graph",
                                                      "states_total",
+                                                     "states_added",
+                                                     "growth",
                                                      "state_actions_total",
                                                      "first_full_coverage",
                                                      "states_visited",
@@ -539,6 +557,15 @@ std::string spec_to_yaml(const ExperimentSpec& spec) {
     // The paper's 2^n, said as the number it is.
     a["k"] = agent.k > 0 ? agent.k : 1 << agent.learned_joints.size();
     a["ties"] = agent::tie_rule_name(agent.ties);
+    // Only when on, so that a run without growth stores the spec it always did.
+    if (agent.growth) {
+      YAML::Node grow(YAML::NodeType::Map);
+      grow["max_states"] = agent.growth->max_states;
+      grow["min_spacing"] = number_node(agent.growth->min_spacing);
+      grow["min_support"] = agent.growth->min_support;
+      grow["cluster_radius"] = number_node(agent.growth->cluster_radius);
+      a["grow"] = grow;
+    }
     agents[agent.name] = a;
   }
   root["agents"] = agents;
