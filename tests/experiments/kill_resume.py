@@ -20,7 +20,7 @@ Steps:
      (all of its columns); the count of rows never decreases;
   4. at the end: the resumed run's `transitions` and `trajectory` rows equal the
      uninterrupted run's (the trajectory's joint vectors bit for bit), and every
-     transitions*.csv, rewards*.csv and model*.json is byte-identical.
+     transitions*.csv, rewards*.csv, model*.json and growth*.json is byte-identical.
 Prints one line per kill and a summary line `RESULT kills=K lost=N identical=yes|no`; exits
 non-zero on any failure.
 """
@@ -87,7 +87,7 @@ def asked_rows(run_dir):
 
 def output_files(run_dir):
     names = []
-    for pattern in ("transitions*.csv", "rewards*.csv", "model*.json"):
+    for pattern in ("transitions*.csv", "rewards*.csv", "model*.json", "growth*.json"):
         names += [os.path.basename(p) for p in glob.glob(os.path.join(run_dir, pattern))]
     return sorted(names)
 

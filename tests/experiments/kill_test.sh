@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs that survive SIGKILL (issue 11): single-arm (300 transitions), table (60 per
-# agent) and single-arm with the incremental solver (200) are each killed with SIGKILL at
-# random moments (4, 4 and 3) and resumed with
+# agent), single-arm with the incremental solver (200) and single-arm growing its state
+# space (300) are each killed with SIGKILL at random moments (4, 4, 3 and 3) and resumed with
 # `explore --resume DIR` each time; no committed transition may be lost, and the resumed
 # run must equal the uninterrupted one byte for byte (transitions*.csv, rewards*.csv,
 # model*.json, and the database's transitions and trajectory rows). The kill moments come from
@@ -28,8 +28,13 @@ failures=0
   --kills 3 --seed "$((SEED + 2))" --label incremental -- --transitions 200 --seed 5 \
   --solver incremental --k 2n ||
   failures=$((failures + 1))
+# Growth (issue 16): seed 7 adds states at transitions 92, 151 and 281; the replay grows
+# them again and the checkpoint's grown space checks it.
+/usr/bin/python3 "$SOURCE/tests/experiments/kill_resume.py" "$TMP/curious" "$TMP" \
+  --kills 3 --seed "$((SEED + 3))" --label grow -- --transitions 300 --seed 7 --grow ||
+  failures=$((failures + 1))
 if [ "$failures" -ne 0 ]; then
-  echo "kill_test: $failures of 3 experiments failed (kill-time seed $SEED)"
+  echo "kill_test: $failures of 4 experiments failed (kill-time seed $SEED)"
   exit 1
 fi
 echo "kill_test: ok"
