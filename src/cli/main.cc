@@ -22,6 +22,7 @@
 #include "common/json_file.h"
 #include "evaluation/plan_trials.h"
 #include "evaluation/safety_check.h"
+#include "evaluation/target_trials.h"
 #include "experiments/agent_bench.h"
 #include "experiments/body_events.h"
 #include "experiments/demo.h"
@@ -900,6 +901,9 @@ int run_render_command(const RenderArgs& args, const Common& common) {
 struct PlanArgs {
   evaluation::PlanTrialOptions options;
   std::string planner = "mdp";
+  std::string target;          // --target: random or degrees (evaluation/target_trials.h)
+  double tolerance_deg = 5.0;  // --tolerance
+  CLI::App* command = nullptr;
 };
 
 CLI::App* add_plan(CLI::App& app, PlanArgs& args) {
@@ -916,7 +920,38 @@ CLI::App* add_plan(CLI::App& app, PlanArgs& args) {
       ->check(CLI::IsMember({"alone", "table"}));
   plan->add_option("--disturb", o.disturb_part,
                    "an agent of the world whose part moves on its own meanwhile");
+  plan->add_option("--target", args.target,
+                   "plan to configurations, not states: random, or \"q1 q2 ...\" (degrees, the "
+                   "model's joints); the arm plans to the target's state, then to the target");
+  plan->add_option("--tolerance", args.tolerance_deg,
+                   "with --target: degrees from the target that count as reached (default 5)")
+      ->check(CLI::PositiveNumber);
+  args.command = plan;
   return plan;
+}
+
+// plan --target: the learned model plans to configurations (issue 16), with its MDP planner
+// in the run's world or the scene given; prints the result's JSON.
+int run_target_command(const PlanArgs& args) {
+  for (const char* flag : {"--goal", "--disturb"}) {
+    if (args.command->count(flag)) {
+      throw std::invalid_argument(std::string("--target does not take ") + flag);
+    }
+  }
+  if (args.options.planner != evaluation::Planner::kMdp) {
+    throw std::invalid_argument("--target plans with the learned model: --planner mdp only");
+  }
+  evaluation::TargetTrialOptions options;
+  options.run_dir = args.options.run_dir;
+  options.agent = args.options.agent;
+  options.target_deg = evaluation::parse_target(args.target);
+  options.trials = args.options.trials;
+  options.seed = args.options.seed;
+  options.tolerance_deg = args.tolerance_deg;
+  options.scene = args.options.scene;
+  options.robots_dir = args.options.robots_dir;
+  std::cout << evaluation::to_json(evaluation::run_target_trials(options)).dump(1) << "\n";
+  return 0;
 }
 
 // plan: the planner's name becomes its enum here, at the edge; prints the result's JSON. A
@@ -930,6 +965,10 @@ int run_plan_command(PlanArgs args, const Common& common) {
   }
   args.options.planner = evaluation::parse_planner(args.planner);
   args.options.robots_dir = common.robots_dir;
+  if (args.command->count("--target")) return run_target_command(args);
+  if (args.command->count("--tolerance")) {
+    throw std::invalid_argument("--tolerance applies to --target only");
+  }
   std::cout << evaluation::to_json(evaluation::run_plan_trials(args.options)).dump(1) << "\n";
   return 0;
 }

@@ -4,6 +4,7 @@
 add_library(curious_evaluation
   plan_validity.cc
   plan_trials.cc
+  target_trials.cc
   safety_check.cc
 )
 target_include_directories(curious_evaluation PUBLIC ${CMAKE_SOURCE_DIR}/src)

@@ -84,9 +84,12 @@ std::vector<double> PartAgent::learned_deg(std::span<const double> robot_q_deg) 
 }
 
 std::vector<double> PartAgent::attractor_for(int state) const {
+  return attractor_at(learned_deg_of(space().sample(state)));
+}
+
+std::vector<double> PartAgent::attractor_at(std::span<const double> learned_deg) const {
   std::vector<double> attractor = held_deg_;
-  const std::vector<double> learned = learned_deg_of(space().sample(state));
-  for (size_t i = 0; i < joint_names_.size(); ++i) attractor[index_in_part_[i]] = learned[i];
+  for (size_t i = 0; i < joint_names_.size(); ++i) attractor[index_in_part_[i]] = learned_deg[i];
   return attractor;
 }
 

@@ -40,6 +40,9 @@ class PartAgent {
   std::vector<double> normalised_part(std::span<const double> part_q_deg) const;
   // A normalised point of the learned joints in degrees.
   std::vector<double> learned_deg_of(std::span<const double> point) const;
+  // The part's attractor with the learned joints at `learned_deg` (degrees, learned
+  // order), the held values on the others (the part's joint order).
+  std::vector<double> attractor_at(std::span<const double> learned_deg) const;
   // The state whose region holds the part's configuration (degrees, the part's joint
   // order, as in ActionOutcome::final_deg).
   int state_of_part(std::span<const double> part_q_deg) const;

@@ -1,0 +1,292 @@
+#include "evaluation/target_trials.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+#include "agent/model_io.h"
+#include "evaluation/plan_validity.h"
+#include "experiments/part_agent.h"
+#include "experiments/world.h"
+#include "planning/target_plan.h"
+#include "spec/experiment_spec.h"
+
+namespace curious::evaluation {
+namespace {
+
+namespace fs = std::filesystem;
+
+double distance_deg(std::span<const double> a, std::span<const double> b) {
+  double sum = 0.0;
+  for (size_t i = 0; i < a.size(); ++i) sum += (a[i] - b[i]) * (a[i] - b[i]);
+  return std::sqrt(sum);
+}
+
+// What the run directory and the options settle before any rig is made.
+struct TargetSetup {
+  std::string agent;
+  std::string part;
+  std::string path;  // the model file
+  agent::LoadedModel loaded;
+  std::vector<std::string> joints;  // the model's learned joints
+  experiments::WorldSpec world;
+  std::string scene;
+};
+
+TargetSetup resolve(const TargetTrialOptions& options) {
+  if (options.trials < 1) throw std::invalid_argument("--trials must be a whole number >= 1");
+  if (!(options.tolerance_deg > 0.0)) throw std::invalid_argument("--tolerance must be > 0");
+  if (options.max_actions < 0) throw std::invalid_argument("max_actions must be >= 0");
+  if (!fs::is_directory(options.run_dir)) {
+    throw std::runtime_error("--model: '" + options.run_dir + "' is not a run directory");
+  }
+  const spec::ExperimentSpec run_spec = spec::load_run_spec(options.run_dir, options.robots_dir);
+  const std::string agent = options.agent.empty() ? run_spec.agents.at(0).name : options.agent;
+  const auto spec_agent =
+      std::find_if(run_spec.agents.begin(), run_spec.agents.end(),
+                   [&](const experiments::AgentSpec& a) { return a.name == agent; });
+  if (spec_agent == run_spec.agents.end()) {
+    throw std::invalid_argument("--agent: the run has no agent '" + agent + "'");
+  }
+  std::string path;
+  for (const std::string& name : {"model_" + agent + ".json", std::string("model.json")}) {
+    if (path.empty() && fs::exists(fs::path(options.run_dir) / name)) {
+      path = (fs::path(options.run_dir) / name).string();
+    }
+  }
+  if (path.empty()) {
+    throw std::runtime_error("'" + options.run_dir + "' holds no model for agent '" + agent + "'");
+  }
+  TargetSetup setup{agent, spec_agent->part, path, agent::load_model(path), {}, {}, {}};
+  const nlohmann::json& metadata = setup.loaded.metadata;
+  if (!metadata.is_object() || !metadata.contains("joints") || !metadata["joints"].is_array()) {
+    throw std::runtime_error(path + ": metadata \"joints\" must list the learned joints");
+  }
+  for (const auto& joint : metadata["joints"]) {
+    if (!joint.is_object() || !joint.contains("name") || !joint["name"].is_string()) {
+      throw std::runtime_error(path + ": metadata \"joints\" entries need a name");
+    }
+    setup.joints.push_back(joint["name"]);
+  }
+  if (options.target_deg && options.target_deg->size() != setup.joints.size()) {
+    throw std::invalid_argument("--target has " + std::to_string(options.target_deg->size()) +
+                                " angles; the model learns " + std::to_string(setup.joints.size()) +
+                                " joints");
+  }
+  spec::ExperimentSpec world = run_spec;
+  if (!options.scene.empty()) {
+    if (options.scene != "alone" && options.scene != "table") {
+      throw std::invalid_argument("unknown scene '" + options.scene + "' (known: alone, table)");
+    }
+    world = spec::load_experiment_spec(spec::shipped_spec_path(options.scene),
+                                       {{}, options.robots_dir});
+    if (world.world.robot.folder != run_spec.world.robot.folder) {
+      throw std::invalid_argument("--scene " + options.scene + " is a world of another robot");
+    }
+  }
+  setup.world = world.world;
+  setup.scene = world.world.scene.name;
+  setup.world.imperfection = 1.0;
+  if (metadata.contains("imperfection")) {
+    const auto& value = metadata["imperfection"];
+    if (!value.is_number() || !(value.get<double>() >= 0.0 && value.get<double>() <= 10.0)) {
+      throw std::runtime_error(path + ": metadata 'imperfection' must be a number in [0, 10]");
+    }
+    setup.world.imperfection = value.get<double>();
+  }
+  return setup;
+}
+
+// The part's agent on a rig, refusing a model whose joint ranges are not this robot's.
+experiments::PartAgent make_arm(const TargetSetup& setup,
+                                const reactive::ReactiveController& controller) {
+  experiments::PartAgent arm(setup.agent, controller, setup.part, setup.joints,
+                             setup.loaded.space());
+  const nlohmann::json own = arm.metadata();
+  const nlohmann::json& mine = own["joints"];
+  const auto& theirs = setup.loaded.metadata["joints"];
+  for (size_t i = 0; i < setup.joints.size(); ++i) {
+    for (const char* key : {"lower_deg", "upper_deg"}) {
+      if (!theirs[i].contains(key) || !theirs[i][key].is_number() ||
+          std::abs(theirs[i][key].get<double>() - mine[i][key].get<double>()) > 1e-3) {
+        throw std::runtime_error(setup.path + ": joint '" + setup.joints[i] +
+                                 "' has another range in the model than on this robot");
+      }
+    }
+  }
+  return arm;
+}
+
+// Targets and starts, `trials` of each, valid configurations drawn from the seed alone.
+struct Draws {
+  std::vector<std::vector<double>> targets, starts;
+};
+
+Draws draw(const TargetTrialOptions& options, const TargetSetup& setup) {
+  experiments::Rig rig = experiments::make_rig(setup.world, options.seed);
+  const reactive::ReactiveController& controller = *rig.controller;
+  const experiments::PartAgent arm = make_arm(setup, controller);
+  std::vector<int> learned;
+  for (const auto& name : setup.joints) learned.push_back(controller.robot().joint_index(name));
+  std::vector<double> held(controller.positions_deg().begin(), controller.positions_deg().end());
+  const auto attractor = arm.attractor_for(0);
+  const auto& part_joints = controller.part_joints(arm.part());
+  for (size_t i = 0; i < part_joints.size(); ++i) held[part_joints[i]] = attractor[i];
+  const PartValidity validity(experiments::world_model(setup.world), controller, arm.part(),
+                              learned, held);
+  std::mt19937_64 rng(options.seed * 0x9E3779B97F4A7C15ull + 0x7a);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const auto valid = [&](const char* what) {
+    for (int attempt = 0; attempt < 100000; ++attempt) {
+      std::vector<double> point(setup.joints.size());
+      for (double& x : point) x = unit(rng);
+      std::vector<double> q = arm.learned_deg_of(point);
+      if (validity.is_valid(q)) return q;
+    }
+    throw std::runtime_error(std::string("no valid ") + what + " in 100000 draws");
+  };
+  Draws draws;
+  for (int t = 0; t < options.trials; ++t) {
+    draws.targets.push_back(options.target_deg ? *options.target_deg : valid("target"));
+    draws.starts.push_back(valid("start"));
+  }
+  if (options.target_deg && !validity.is_valid(*options.target_deg)) {
+    throw std::invalid_argument("--target is not a valid configuration: " +
+                                validity.why_invalid(*options.target_deg));
+  }
+  return draws;
+}
+
+TargetTrialRun run_trial(const TargetTrialOptions& options, const TargetSetup& setup,
+                         const std::vector<double>& target, const std::vector<double>& start,
+                         int t) {
+  // A rig of its own: the trial's start does not depend on where earlier trials ended,
+  // so every model meets the same start.
+  experiments::Rig rig = experiments::make_rig(setup.world, options.seed + 1 + t);
+  reactive::ReactiveController& controller = *rig.controller;
+  const experiments::PartAgent arm = make_arm(setup, controller);
+  const agent::TransitionModel& model = setup.loaded.model;
+  const agent::StateSpace& space = model.space();
+  controller.run_action(arm.part(), arm.attractor_at(start));
+  TargetTrialRun run;
+  run.target_deg = target;
+  run.start_deg = arm.learned_deg(controller.positions_deg());
+  run.start_state = arm.state_of_robot(controller.positions_deg());
+  const double robot_start = controller.robot().time_s();
+  std::vector<double> target_point(target.size());
+  for (size_t i = 0; i < target.size(); ++i) {
+    const auto& joint = setup.loaded.metadata["joints"][i];
+    const double lower = joint["lower_deg"], upper = joint["upper_deg"];
+    target_point[i] = std::clamp((target[i] - lower) / (upper - lower), 0.0, 1.0);
+  }
+  const planning::TargetPlan plan = planning::plan_to_target(
+      model, target_point, run.start_state,
+      [&](int s, int a) {
+        const auto outcome = controller.run_action(arm.part(), arm.attractor_for(space.goal(s, a)));
+        return arm.state_of_part(outcome.final_deg);
+      },
+      options.max_actions);
+  run.goal_state = plan.goal_state;
+  run.reached_goal_state = plan.execution.reached_goal;
+  run.steps = static_cast<int>(plan.execution.actions.size());
+  controller.run_action(arm.part(), arm.attractor_at(target));
+  run.final_deg = arm.learned_deg(controller.positions_deg());
+  run.final_distance_deg = distance_deg(run.final_deg, target);
+  run.within_tolerance = run.final_distance_deg <= options.tolerance_deg;
+  run.robot_seconds = controller.robot().time_s() - robot_start;
+  return run;
+}
+
+}  // namespace
+
+std::optional<std::vector<double>> parse_target(const std::string& text) {
+  if (text == "random") return std::nullopt;
+  std::string spaced = text;
+  std::replace(spaced.begin(), spaced.end(), ',', ' ');
+  std::istringstream in(spaced);
+  std::vector<double> angles;
+  std::string field;
+  while (in >> field) {
+    size_t used = 0;
+    double value = 0.0;
+    try {
+      value = std::stod(field, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != field.size() || !std::isfinite(value)) {
+      throw std::invalid_argument("--target: '" + field + "' is not an angle in degrees");
+    }
+    angles.push_back(value);
+  }
+  if (angles.empty()) {
+    throw std::invalid_argument("--target must be 'random' or angles in degrees, \"q1 q2 ...\"");
+  }
+  return angles;
+}
+
+TargetTrialResult run_target_trials(const TargetTrialOptions& options) {
+  const TargetSetup setup = resolve(options);
+  const Draws draws = draw(options, setup);
+  TargetTrialResult result;
+  result.agent = setup.agent;
+  result.model = setup.path;
+  result.scene = setup.scene;
+  result.seed = options.seed;
+  result.states = setup.loaded.space().num_states();
+  result.tolerance_deg = options.tolerance_deg;
+  std::vector<double> distances;
+  double robot_s = 0.0;
+  for (int t = 0; t < options.trials; ++t) {
+    result.runs.push_back(run_trial(options, setup, draws.targets[t], draws.starts[t], t));
+    const TargetTrialRun& run = result.runs.back();
+    result.within += run.within_tolerance ? 1 : 0;
+    distances.push_back(run.final_distance_deg);
+    robot_s += run.robot_seconds;
+  }
+  result.trials = options.trials;
+  result.within_rate = static_cast<double>(result.within) / result.trials;
+  double sum = 0.0;
+  for (double d : distances) sum += d;
+  result.mean_final_distance_deg = sum / result.trials;
+  std::sort(distances.begin(), distances.end());
+  const size_t n = distances.size();
+  result.median_final_distance_deg =
+      n % 2 ? distances[n / 2] : 0.5 * (distances[n / 2 - 1] + distances[n / 2]);
+  result.mean_robot_seconds = robot_s / result.trials;
+  return result;
+}
+
+nlohmann::json to_json(const TargetTrialResult& result) {
+  nlohmann::json runs = nlohmann::json::array();
+  for (const TargetTrialRun& run : result.runs) {
+    runs.push_back({{"target_deg", run.target_deg},
+                    {"start_deg", run.start_deg},
+                    {"final_deg", run.final_deg},
+                    {"start_state", run.start_state},
+                    {"goal_state", run.goal_state},
+                    {"reached_goal_state", run.reached_goal_state},
+                    {"steps", run.steps},
+                    {"final_distance_deg", run.final_distance_deg},
+                    {"within_tolerance", run.within_tolerance},
+                    {"robot_seconds", run.robot_seconds}});
+  }
+  return {{"agent", result.agent},
+          {"model", result.model},
+          {"scene", result.scene},
+          {"seed", result.seed},
+          {"states", result.states},
+          {"tolerance_deg", result.tolerance_deg},
+          {"trials", result.trials},
+          {"within", result.within},
+          {"within_rate", result.within_rate},
+          {"mean_final_distance_deg", result.mean_final_distance_deg},
+          {"median_final_distance_deg", result.median_final_distance_deg},
+          {"mean_robot_seconds", result.mean_robot_seconds},
+          {"runs", runs}};
+}
+
+}  // namespace curious::evaluation
