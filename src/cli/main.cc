@@ -336,6 +336,7 @@ struct ExploreArgs {
   bool view = false;            // the live viewer
   bool real_time = false;       // paced by the wall clock, to watch it
   bool grow = false;            // growing the state space (issue 16)
+  double robot_seconds = 0.0;   // a robot time budget per agent
   CLI::App* command = nullptr;  // to ask which flags were given
 };
 
@@ -398,6 +399,11 @@ CLI::App* add_explore(CLI::App& app, ExploreArgs& args) {
                     "pace robot time with the wall clock (to watch it; the result is the same)");
   explore->add_flag("--until-covered", args.until_covered,
                     "stop once every state-action was tried (--transitions is then a cap)");
+  explore
+      ->add_option("--robot-seconds", args.robot_seconds,
+                   "each agent stops once this much robot time has passed (s; --transitions is "
+                   "then a cap)")
+      ->check(CLI::PositiveNumber);
   explore->add_flag("--grow", args.grow,
                     "every agent adds states where its experience shows the lattice is blind "
                     "(the spec's agents.NAME.grow, defaults where it says none)");
@@ -436,6 +442,9 @@ spec::SpecOverrides explore_overrides(const ExploreArgs& args, const char* only,
     overrides.set.emplace_back("imperfection", spec::number_text(args.imperfection));
   }
   if (given("--until-covered")) overrides.set.emplace_back("until_covered", "true");
+  if (given("--robot-seconds")) {
+    overrides.set.emplace_back("robot_seconds", spec::number_text(args.robot_seconds));
+  }
   return overrides;
 }
 
@@ -496,9 +505,9 @@ spec::ExperimentSpec read_resume_spec(const ExploreArgs& args, const Common& com
     throw std::invalid_argument("--resume takes the run's own spec: drop --spec");
   ExploreArgs given = args;
   given.spec = "";
-  for (const char* flag :
-       {"--explorer", "--k", "--solver", "--seed", "--schedule", "--imperfection", "--ties",
-        "--samples", "--reactive-config", "--set", "--until-covered", "--grow"}) {
+  for (const char* flag : {"--explorer", "--k", "--solver", "--seed", "--schedule",
+                           "--imperfection", "--ties", "--samples", "--reactive-config", "--set",
+                           "--until-covered", "--grow", "--robot-seconds"}) {
     if (args.command->count(flag) == 0) continue;
     // The flag alone over the stored spec: if it changes the spec, it contradicts the run.
     spec::ExperimentSpec changed =

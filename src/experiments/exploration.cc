@@ -537,10 +537,12 @@ struct LoopEnd {
   bool interrupted = false;
 };
 
-// An agent is done with its N transitions, or (until_covered) at its first full coverage.
-bool done(const AgentRun& run, const ExplorationOptions& options) {
+// An agent is done with its N transitions, (until_covered) at its first full coverage, or
+// when the robot time budget has passed (`elapsed_s`, since the run's start).
+bool done(const AgentRun& run, const ExplorationOptions& options, double elapsed_s) {
   return run.transitions >= options.transitions ||
-         (options.until_covered && run.first_full_coverage.has_value());
+         (options.until_covered && run.first_full_coverage.has_value()) ||
+         (options.robot_seconds > 0.0 && elapsed_s >= options.robot_seconds);
 }
 
 // Stage 3: the control loop. Every tick, ended actions become transitions; they are
@@ -584,7 +586,7 @@ LoopEnd run_loop(reactive::ReactiveController& controller, std::vector<AgentRun>
         draw_progress(end.transitions, all_transitions, wall_seconds());
       }
       run.pending_start = true;
-      if (done(run, options)) {
+      if (done(run, options, controller.robot().time_s() - robot_start_s)) {
         run.finished_s = controller.robot().time_s() - robot_start_s;
         controller.hold_part(run.agent->part());
         ++finished;
@@ -628,6 +630,7 @@ nlohmann::json run_summary(const Rig& rig, const std::vector<AgentSpec>& specs,
   summary["imperfection"] = rig.world.imperfection;
   summary["interrupted"] = end.interrupted;
   summary["until_covered"] = options.until_covered;
+  if (options.robot_seconds > 0.0) summary["robot_seconds_budget"] = options.robot_seconds;
   summary["wall_seconds"] = wall_s;
   summary["robot_seconds"] = robot_s;
   if (runs.size() > 1) {
@@ -730,7 +733,7 @@ ExplorationResult run_exploration(Rig& rig, const std::vector<AgentSpec>& specs,
     before = replay_run(opened, controller, runs, poses, observer, true);
     // An agent that was done may have more to do now (a larger --transitions).
     for (AgentRun& run : runs) {
-      if (run.finished() && !done(run, options)) {
+      if (run.finished() && !done(run, options, *run.finished_s)) {
         run.finished_s.reset();
         run.pending_start = true;
       }

@@ -136,6 +136,10 @@ struct ExplorationOptions {
   // An agent stops once it has tried each of its state-actions (then `transitions` is a
   // cap): how the paper's comparison of explorers measures coverage time.
   bool until_covered = false;
+  // An agent also stops once this much robot time (seconds since the run's start) has
+  // passed at the end of one of its transitions (then `transitions` is a cap); 0: no such
+  // budget. For comparing state spaces at equal robot time of exploration (issue 16).
+  double robot_seconds = 0.0;
   // Samples of every joint per second of robot time in the run database's trajectory (at
   // most one per control tick), so that a run can be replayed as motion.
   double trajectory_hz = 10.0;

@@ -25,7 +25,7 @@ const std::vector<std::string> kTopKeys = {
     "parts",         "agents",          "explorer",      "transitions",
     "seed",          "schedule",        "until_covered", "imperfection",
     "trajectory_hz", "pose_interval_s", "reactive",      "events",
-    "disturbance"};
+    "disturbance",   "robot_seconds"};
 
 std::string absolute_from(const std::string& path, const fs::path& folder) {
   const fs::path p(path);
@@ -174,6 +174,7 @@ experiments::EventSpec read_event(const SpecNode& node) {
                                                      "imperfection",
                                                      "interrupted",
                                                      "until_covered",
+                                                     "robot_seconds_budget",
                                                      "wall_seconds",
                                                      "robot_seconds",
                                                      "agents"};
@@ -441,6 +442,7 @@ ExperimentSpec read_spec(const SpecNode& root, const std::string& path,
     spec.schedule = experiments::parse_schedule(root["schedule"].choice({"lockstep", "async"}));
   }
   if (root.has("until_covered")) spec.until_covered = root["until_covered"].boolean();
+  if (root.has("robot_seconds")) spec.robot_seconds = root["robot_seconds"].number(0.0, 1e9);
   // pose_interval_s is what specs of runs made before trajectories say (once a second).
   if (root.has("trajectory_hz") && root.has("pose_interval_s")) {
     root["pose_interval_s"].fail("give trajectory_hz or pose_interval_s, not both");
@@ -584,6 +586,8 @@ std::string spec_to_yaml(const ExperimentSpec& spec) {
   root["seed"] = spec.seed;
   root["schedule"] = experiments::schedule_name(spec.schedule);
   root["until_covered"] = spec.until_covered;
+  // Only when set, so that a run without a budget stores the spec it always did.
+  if (spec.robot_seconds > 0.0) root["robot_seconds"] = number_node(spec.robot_seconds);
   root["imperfection"] = number_node(spec.world.imperfection);
   root["trajectory_hz"] = number_node(spec.trajectory_hz);
   YAML::Node reactive = reactive_parameters_to_yaml(spec.world.reactive);

@@ -37,6 +37,7 @@ struct ExperimentSpec {
   std::uint64_t seed = 1;
   experiments::Schedule schedule = experiments::Schedule::kLockstep;
   bool until_covered = false;
+  double robot_seconds = 0.0;   // a robot time budget per agent, s; 0: none
   double trajectory_hz = 10.0;  // samples of every joint per second of robot time
   std::vector<experiments::EventSpec> events;
   // The agent whose part, moving on its own, disturbs the others' plans when planners are

@@ -30,6 +30,7 @@ experiments::ExplorationOptions exploration_options(const ExperimentSpec& spec) 
   options.seed = spec.seed;
   options.schedule = spec.schedule;
   options.until_covered = spec.until_covered;
+  options.robot_seconds = spec.robot_seconds;
   options.trajectory_hz = spec.trajectory_hz;
   options.extra_files = {{"spec.yaml", spec_to_yaml(spec)}};
   return options;
