@@ -162,9 +162,14 @@ def read_agent(rd, obj, ctx, need_coverage):
     a["visits"] = np.array(rd.field(obj, "visits", "intlist", ctx), dtype=int)
     if a["k"] < 1 or a["states_total"] < 2:
         rd.fail("%s: k must be >= 1 and states_total >= 2" % ctx)
-    if a["state_actions_total"] != a["states_total"] * a["k"]:
-        rd.fail("%s: state_actions_total %d is not states_total * k = %d"
-                % (ctx, a["state_actions_total"], a["states_total"] * a["k"]))
+    # A grown space (issue 16): states gained actions, so there are more than states * k.
+    a["states_added"] = obj.get("states_added", 0) if isinstance(obj, dict) else 0
+    if not _kind_ok(a["states_added"], "int") or a["states_added"] < 0:
+        rd.fail("%s: 'states_added' must be a whole number >= 0" % ctx)
+    if (a["state_actions_total"] != a["states_total"] * a["k"] if a["states_added"] == 0
+            else a["state_actions_total"] < a["states_total"] * a["k"]):
+        rd.fail("%s: state_actions_total %d does not fit states_total %d and k %d"
+                % (ctx, a["state_actions_total"], a["states_total"], a["k"]))
     if len(a["tries"]) != a["state_actions_total"]:
         rd.fail("%s: 'tries' has %d entries, expected state_actions_total = %d"
                 % (ctx, len(a["tries"]), a["state_actions_total"]))
@@ -201,7 +206,9 @@ def read_model(rd, path, name, states_total, k):
     if fmt != "curious-model":
         rd.fail("%s: format is '%s', expected 'curious-model'" % (name, fmt))
     version = rd.field(data, "version", "int", name)
-    if version not in (1, 2):  # 2 adds per-state "goals" and "tie_rule"; entries unchanged
+    # 2 adds per-state "goals" and "tie_rule"; 3 (a grown space) "initial_states", and goal
+    # lists that may be longer than k, so a state's entries start at an offset.
+    if version not in (1, 2, 3):
         rd.fail("%s: unsupported version %d" % (name, version))
     dims = rd.field(data, "dims", "int", name)
     mk = rd.field(data, "k", "int", name)
@@ -214,8 +221,19 @@ def read_model(rd, path, name, states_total, k):
     for j, x in enumerate(samples):
         if not (isinstance(x, list) and len(x) == dims and all(_kind_ok(v, "num") for v in x)):
             rd.fail("%s: sample %d must be an array of %d numbers" % (name, j, dims))
-    if len(entries) != states_total * k:
-        rd.fail("%s: %d state_actions, expected %d" % (name, len(entries), states_total * k))
+    initial = states_total
+    actions = [k] * states_total
+    if version == 3:
+        initial = rd.field(data, "initial_states", "int", name)
+        goals = rd.field(data, "goals", "list", name)
+        if not 1 <= initial <= states_total or len(goals) != states_total:
+            rd.fail("%s: initial_states or goals do not fit %d states" % (name, states_total))
+        actions = [len(g) if isinstance(g, list) else 0 for g in goals]
+        if min(actions) < k:
+            rd.fail("%s: a state has fewer than k = %d goals" % (name, k))
+    offsets = np.concatenate([[0], np.cumsum(actions)]).astype(int)
+    if len(entries) != offsets[-1]:
+        rd.fail("%s: %d state_actions, expected %d" % (name, len(entries), offsets[-1]))
     sas = []
     for i, e in enumerate(entries):
         ctx = "%s: state_actions[%d]" % (name, i)
@@ -225,7 +243,7 @@ def read_model(rd, path, name, states_total, k):
         tries = rd.field(e, "tries", "int", ctx)
         rd.field(e, "reward", "num", ctx)
         outs = rd.field(e, "outcomes", "list", ctx)
-        if s * k + a != i or not 0 <= a < k:
+        if not (0 <= s < states_total and 0 <= a < actions[s] and offsets[s] + a == i):
             rd.fail("%s: state %d, action %d is not at its position" % (ctx, s, a))
         if not 0 <= goal < states_total:
             rd.fail("%s: goal %d out of range" % (ctx, goal))
@@ -238,10 +256,10 @@ def read_model(rd, path, name, states_total, k):
             bins.append((st, c))
         if not bins:
             rd.fail("%s: no outcomes" % ctx)
-        sas.append(StateAction(s, a, goal, tries, bins))
+        sas.append(StateAction(i, s, a, goal, tries, bins))
     meta = data.get("metadata")
     return {"dims": dims, "samples": np.array(samples, dtype=float), "sas": sas,
-            "metadata": meta, "agent": data.get("agent")}
+            "metadata": meta, "agent": data.get("agent"), "initial_states": initial}
 
 
 class StateAction:
@@ -249,7 +267,8 @@ class StateAction:
     defines it (pseudo-observations included).  Real tries are told apart from the optimistic
     initialisation's pseudo-observations, which are PSEUDO counts on s and on the goal."""
 
-    def __init__(self, s, a, goal, tries, bins):
+    def __init__(self, index, s, a, goal, tries, bins):
+        self.index = index  # the dense state-action index (s * k + a unless the space grew)
         self.s, self.a, self.goal, self.tries = s, a, goal, tries
         total = float(sum(c for _, c in bins))
         self.T = {st: c / total for st, c in bins}
@@ -272,8 +291,10 @@ class StateAction:
         return len(self.observed)
 
 
-def read_rewards(rd, path, name, n):
-    """rewards.csv -> (snapshot transitions, array [snapshot, state-action])."""
+def read_rewards(rd, path, name, n, grown=False):
+    """rewards.csv -> (snapshot transitions, array [snapshot, state-action]). A grown
+    space's snapshots before its last growth hold fewer state-actions, indexed as the space
+    was then: a prefix, the rest NaN."""
     if not os.path.isfile(path):
         rd.fail("%s: missing" % name)
     snaps = {}
@@ -300,7 +321,10 @@ def read_rewards(rd, path, name, n):
     if not snaps:
         rd.fail("%s: no snapshots" % name)
     for t, r in snaps.items():
-        if np.isnan(r).any():
+        missing = np.isnan(r)
+        if grown and missing.any() and not missing[int(np.argmax(missing)):].all():
+            rd.fail("%s: snapshot at transition %d has gaps" % (name, t))
+        if missing.any() and not grown:
             rd.fail("%s: snapshot at transition %d lacks %d state-actions"
                     % (name, t, int(np.isnan(r).sum())))
     times = sorted(snaps)
@@ -360,7 +384,7 @@ class Run:
 
     def load_rewards(self, filename, agent):
         return read_rewards(self.rd, os.path.join(self.path, filename), filename,
-                            agent["state_actions_total"])
+                            agent["state_actions_total"], agent["states_added"] > 0)
 
     @property
     def title(self):
@@ -420,8 +444,8 @@ def save(fig, out_dir, name, written):
     written.append(path)
 
 
-def sa_axis_label(k):
-    return "state-action index (s·%d + a)" % k
+def sa_axis_label(k, grown=False):
+    return "state-action index (%s)" % ("offset(s) + a" if grown else "s·%d + a" % k)
 
 
 # ----------------------------------------------------------------------------- lattice drawing
@@ -433,7 +457,10 @@ class Lattice:
     GAP = 1.4  # empty space between blocks, in units of the inner spacing
 
     def __init__(self, rd, model, joints, name):
-        samples = model["samples"]
+        # A grown space's lattice is its initial states; the added ones are placed between
+        # them (positions below).
+        every = model["samples"]
+        samples = every[:model.get("initial_states", len(every))]
         dims = samples.shape[1]
         if not 2 <= dims <= 4:
             rd.fail("%s: cannot draw a %d-D state space as a lattice" % (name, dims))
@@ -451,11 +478,29 @@ class Lattice:
         self.n = [len(self.levels[d]) if d is not None else 1 for d in self.roles]
         self.pitch_x = self.n[2] - 1 + self.GAP
         self.pitch_y = self.n[3] - 1 + self.GAP
-        self.pos = np.zeros((len(samples), 2))
+        self.pos = np.zeros((len(every), 2))
         for s, i in enumerate(idx):
             c = [i[d] if d is not None else 0 for d in self.roles]
             self.pos[s] = (c[0] * self.pitch_x + c[2], c[1] * self.pitch_y + c[3])
+        self.added = list(range(len(samples), len(every)))
+        for s in self.added:
+            self.pos[s] = self.place(every[s])
         self.degrees = self._degrees(model.get("metadata"))
+
+    def fractional_index(self, d, x):
+        """Where x lies among dimension d's levels, as a fractional level index (linear
+        between levels and beyond the outer ones)."""
+        lv = self.levels[d]
+        if len(lv) == 1:
+            return 0.0
+        j = int(np.clip(np.searchsorted(lv, x) - 1, 0, len(lv) - 2))
+        return j + (x - lv[j]) / (lv[j + 1] - lv[j])
+
+    def place(self, x):
+        """A configuration's point in the drawing: the lattice's layout, continued between
+        its dots (an outer coordinate moves a point from block to block)."""
+        c = [self.fractional_index(d, x[d]) if d is not None else 0.0 for d in self.roles]
+        return (c[0] * self.pitch_x + c[2], c[1] * self.pitch_y + c[3])
 
     def _degrees(self, meta):
         """Per dimension, the joint range in degrees from model metadata, if present."""
@@ -482,7 +527,11 @@ class Lattice:
                 ax.add_patch(Rectangle((x0 - 0.45, y0 - 0.45), self.n[2] - 1 + 0.9,
                                        self.n[3] - 1 + 0.9, facecolor="#f4f4f4",
                                        edgecolor="#cfcfcf", lw=0.8, zorder=0))
-        ax.scatter(self.pos[:, 0], self.pos[:, 1], s=14, color="black", zorder=5)
+        initial = len(self.pos) - len(self.added)
+        ax.scatter(self.pos[:initial, 0], self.pos[:initial, 1], s=14, color="black", zorder=5)
+        if self.added:
+            ax.scatter(self.pos[initial:, 0], self.pos[initial:, 1], s=34, marker="*",
+                       color="#d62728", zorder=6, label="added states (%d)" % len(self.added))
         if index_labels:
             for s, (x, y) in enumerate(self.pos):
                 ax.text(x + 0.07, y - 0.09, str(s), fontsize=5.5, color="#555555",
@@ -615,7 +664,7 @@ def fig_distributions(run, model, out, written):
     arm = run.arm
     tries, visits, k = arm["tries"], arm["visits"], arm["k"]
     colour = explorer_colour(run.explorer)
-    interesting = [sa.s * k + sa.a for sa in model["sas"] if sa.interesting]
+    interesting = [sa.index for sa in model["sas"] if sa.interesting]
     fig, axes = plt.subplots(2, 1, figsize=(8.0, 6.0), constrained_layout=True)
     ax = axes[0]
     x = np.arange(len(tries))
@@ -629,7 +678,7 @@ def fig_distributions(run, model, out, written):
                 % len(interesting))
     ax.set_xlim(-5, len(tries) + 4)
     ax.set_ylim(0, top * 1.3)  # headroom for the legend
-    ax.set_xlabel(sa_axis_label(k))
+    ax.set_xlabel(sa_axis_label(k, arm["states_added"] > 0))
     ax.set_ylabel("tries")
     ax.set_title("Tries per state-action (%d state-actions)" % len(tries))
     integer_axis(ax)
@@ -669,7 +718,7 @@ def fig_reward_decay(run, rewards, out, written):
     fig, axes = plt.subplots(len(rows), 1, figsize=(8.0, height), sharex=True, sharey=True,
                              constrained_layout=True, squeeze=False)
     axes = axes[:, 0]
-    ymax = max(float(r[rows].max()), 1e-12) * 1.1
+    ymax = max(float(np.nanmax(r[rows])), 1e-12) * 1.1
     x = np.arange(r.shape[1])
     for ax, i in zip(axes, rows):
         ax.vlines(x, 0, r[i], color=colour, lw=0.6)
@@ -679,7 +728,7 @@ def fig_reward_decay(run, rewards, out, written):
                 va="center", fontsize=9)
         ax.tick_params(axis="y", labelsize=7.5)
         ax.yaxis.set_major_locator(matplotlib.ticker.MaxNLocator(2))
-    axes[-1].set_xlabel(sa_axis_label(k))
+    axes[-1].set_xlabel(sa_axis_label(k, run.arm["states_added"] > 0))
     fig.supylabel("intrinsic reward R(s,a) (nats)", fontsize=10)
     shown = "" if len(rows) == len(times) else " (%d of %d snapshots)" % (len(rows), len(times))
     fig.suptitle("Decay of intrinsic reward over time, top to bottom%s\n%s, %s; t in state "
@@ -778,7 +827,7 @@ def fig_tries_per_agent(run, out, written):
         ax.set_ylim(0, top[len(tries)] * 1.12)
         ax.set_ylabel("tries")
         integer_axis(ax)
-        ax.set_xlabel(sa_axis_label(ag["k"]))
+        ax.set_xlabel(sa_axis_label(ag["k"], ag["states_added"] > 0))
         extra = ", %d near-table events" % ag["near_table"] if "near_table" in ag else ""
         ax.set_title("%s: %d state-actions%s" % (name, len(tries), extra), fontsize=10)
         ax.legend(loc="upper right")

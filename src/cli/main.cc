@@ -403,7 +403,7 @@ CLI::App* add_explore(CLI::App& app, ExploreArgs& args) {
       ->add_option("--robot-seconds", args.robot_seconds,
                    "each agent stops once this much robot time has passed (s; --transitions is "
                    "then a cap)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(0.001, 1e9));
   explore->add_flag("--grow", args.grow,
                     "every agent adds states where its experience shows the lattice is blind "
                     "(the spec's agents.NAME.grow, defaults where it says none)");
@@ -934,7 +934,7 @@ CLI::App* add_plan(CLI::App& app, PlanArgs& args) {
                    "model's joints); the arm plans to the target's state, then to the target");
   plan->add_option("--tolerance", args.tolerance_deg,
                    "with --target: degrees from the target that count as reached (default 5)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(0.001, 360.0));
   args.command = plan;
   return plan;
 }
