@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -160,17 +161,30 @@ Draws draw(const TargetTrialOptions& options, const TargetSetup& setup) {
   return draws;
 }
 
+// The trial's rig, its arm moved to the start: a rig of its own, so the start does not
+// depend on where earlier trials ended and every model (and the direct move) meets the
+// same one.
+struct TrialRig {
+  experiments::Rig rig;
+  std::unique_ptr<experiments::PartAgent> arm;
+};
+
+TrialRig trial_rig(const TargetTrialOptions& options, const TargetSetup& setup,
+                   const std::vector<double>& start, int t) {
+  TrialRig made{experiments::make_rig(setup.world, options.seed + 1 + t), nullptr};
+  made.arm = std::make_unique<experiments::PartAgent>(make_arm(setup, *made.rig.controller));
+  made.rig.controller->run_action(made.arm->part(), made.arm->attractor_at(start));
+  return made;
+}
+
 TargetTrialRun run_trial(const TargetTrialOptions& options, const TargetSetup& setup,
                          const std::vector<double>& target, const std::vector<double>& start,
                          int t) {
-  // A rig of its own: the trial's start does not depend on where earlier trials ended,
-  // so every model meets the same start.
-  experiments::Rig rig = experiments::make_rig(setup.world, options.seed + 1 + t);
-  reactive::ReactiveController& controller = *rig.controller;
-  const experiments::PartAgent arm = make_arm(setup, controller);
+  TrialRig made = trial_rig(options, setup, start, t);
+  reactive::ReactiveController& controller = *made.rig.controller;
+  const experiments::PartAgent& arm = *made.arm;
   const agent::TransitionModel& model = setup.loaded.model;
   const agent::StateSpace& space = model.space();
-  controller.run_action(arm.part(), arm.attractor_at(start));
   TargetTrialRun run;
   run.target_deg = target;
   run.start_deg = arm.learned_deg(controller.positions_deg());
@@ -197,6 +211,12 @@ TargetTrialRun run_trial(const TargetTrialOptions& options, const TargetSetup& s
   run.final_distance_deg = distance_deg(run.final_deg, target);
   run.within_tolerance = run.final_distance_deg <= options.tolerance_deg;
   run.robot_seconds = controller.robot().time_s() - robot_start;
+
+  TrialRig direct = trial_rig(options, setup, start, t);
+  direct.rig.controller->run_action(direct.arm->part(), direct.arm->attractor_at(target));
+  run.direct_final_distance_deg =
+      distance_deg(direct.arm->learned_deg(direct.rig.controller->positions_deg()), target);
+  run.direct_within_tolerance = run.direct_final_distance_deg <= options.tolerance_deg;
   return run;
 }
 
@@ -240,13 +260,18 @@ TargetTrialResult run_target_trials(const TargetTrialOptions& options) {
   result.tolerance_deg = options.tolerance_deg;
   std::vector<double> distances;
   double robot_s = 0.0;
+  double direct_sum = 0.0;
   for (int t = 0; t < options.trials; ++t) {
     result.runs.push_back(run_trial(options, setup, draws.targets[t], draws.starts[t], t));
     const TargetTrialRun& run = result.runs.back();
     result.within += run.within_tolerance ? 1 : 0;
     distances.push_back(run.final_distance_deg);
     robot_s += run.robot_seconds;
+    result.direct_within += run.direct_within_tolerance ? 1 : 0;
+    direct_sum += run.direct_final_distance_deg;
   }
+  result.direct_within_rate = static_cast<double>(result.direct_within) / options.trials;
+  result.direct_mean_final_distance_deg = direct_sum / options.trials;
   result.trials = options.trials;
   result.within_rate = static_cast<double>(result.within) / result.trials;
   double sum = 0.0;
@@ -272,7 +297,9 @@ nlohmann::json to_json(const TargetTrialResult& result) {
                     {"steps", run.steps},
                     {"final_distance_deg", run.final_distance_deg},
                     {"within_tolerance", run.within_tolerance},
-                    {"robot_seconds", run.robot_seconds}});
+                    {"robot_seconds", run.robot_seconds},
+                    {"direct_final_distance_deg", run.direct_final_distance_deg},
+                    {"direct_within_tolerance", run.direct_within_tolerance}});
   }
   return {{"agent", result.agent},
           {"model", result.model},
@@ -286,6 +313,9 @@ nlohmann::json to_json(const TargetTrialResult& result) {
           {"mean_final_distance_deg", result.mean_final_distance_deg},
           {"median_final_distance_deg", result.median_final_distance_deg},
           {"mean_robot_seconds", result.mean_robot_seconds},
+          {"direct_within", result.direct_within},
+          {"direct_within_rate", result.direct_within_rate},
+          {"direct_mean_final_distance_deg", result.direct_mean_final_distance_deg},
           {"runs", runs}};
 }
 

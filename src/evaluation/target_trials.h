@@ -5,7 +5,9 @@
 // the learned model plans to the state whose region contains the target
 // (planning::plan_to_target, closed loop); then the attractor is set on the target itself.
 // Measured: whether the arm ends within `tolerance_deg` of the target, the final distance,
-// and the robot time from the plan's start to the end of the last action.
+// and the robot time from the plan's start to the end of the last action. Beside it, the
+// same trial without a model: from the same start on a fresh rig, the attractor set on the
+// target at once (`direct_*`), which says what the reactive layer alone reaches.
 //
 // Every model planned with the same seed gets the same targets and starts, so models of
 // different state spaces (a fixed lattice, a finer one, a grown one) meet the same trials.
@@ -48,6 +50,9 @@ struct TargetTrialRun {
   double final_distance_deg = 0;
   bool within_tolerance = false;
   double robot_seconds = 0;  // the plan and the last move
+  // Without a model: the attractor on the target straight from the start.
+  double direct_final_distance_deg = 0;
+  bool direct_within_tolerance = false;
 };
 
 struct TargetTrialResult {
@@ -63,6 +68,10 @@ struct TargetTrialResult {
   double mean_final_distance_deg = 0;
   double median_final_distance_deg = 0;
   double mean_robot_seconds = 0;
+  // The same of the direct moves (TargetTrialRun::direct_*).
+  int direct_within = 0;
+  double direct_within_rate = 0;
+  double direct_mean_final_distance_deg = 0;
   std::vector<TargetTrialRun> runs;
 };
 

@@ -263,12 +263,12 @@ TEST(PlanTrials, ClearErrors) {
   {
     std::ifstream in(arm_run() / "model.json");
     nlohmann::json j = nlohmann::json::parse(in);
-    j["version"] = 3;
+    j["version"] = 4;  // 3 is a grown space's (issue 16)
     std::ofstream((future / "model.json").string()) << j.dump(1);
   }
   options.run_dir = future.string();
   expect_error(options, (future / "model.json").string());
-  expect_error(options, "version 3");
+  expect_error(options, "version 4");
 }
 
 struct ArmValidity {
