@@ -96,6 +96,9 @@ MEASURES = [
     ("mean final distance (°)", lambda r: r["plan"]["mean_final_distance_deg"]),
     ("median final distance (°)", lambda r: r["plan"]["median_final_distance_deg"]),
     ("plan robot time per target (s)", lambda r: r["plan"]["mean_robot_seconds"]),
+    ("direct move, no model: within 5° (%)", lambda r: 100.0 * r["plan"]["direct_within_rate"]),
+    ("direct move, no model: mean final distance (°)",
+     lambda r: r["plan"]["direct_mean_final_distance_deg"]),
     ("target's state reached (%)",
      lambda r: 100.0 * sum(x["reached_goal_state"] for x in r["plan"]["runs"])
      / len(r["plan"]["runs"])),
