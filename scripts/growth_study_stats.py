@@ -70,11 +70,41 @@ def read_runs(study):
         arm = arm_section(summary, path)
         runs.append({
             "scene": m.group(1), "method": m.group(2), "seed": int(m.group(3)), "path": path,
-            "summary": summary, "arm": arm, "plan": plan,
+            "summary": summary, "arm": arm, "plan": plan, "rest": read_rest(path),
         })
     if not runs:
         raise RuntimeError("%s: no runs named SCENE-METHOD-seedN" % study)
     return runs
+
+
+def read_rest(path):
+    """plan_rest.jsonl (scripts/growth_rest_study.sh): one plan result per line, each one
+    trial; None when the run has none."""
+    name = os.path.join(path, "plan_rest.jsonl")
+    if not os.path.isfile(name):
+        return None
+    trials = []
+    with open(name, encoding="utf-8") as f:
+        for number, line in enumerate(f, start=1):
+            try:
+                trials.append(json.loads(line)["runs"][0])
+            except (ValueError, KeyError, IndexError) as e:
+                raise RuntimeError("%s:%d: not a plan result (%s)" % (name, number, e)) from e
+    if not trials:
+        raise RuntimeError("%s: empty" % name)
+    return trials
+
+
+def rest_rate(run, key):
+    if run["rest"] is None:
+        return float("nan")
+    return 100.0 * sum(t[key] for t in run["rest"]) / len(run["rest"])
+
+
+def rest_mean(run, key):
+    if run["rest"] is None:
+        return float("nan")
+    return sum(t[key] for t in run["rest"]) / len(run["rest"])
 
 
 def spread(values):
@@ -99,6 +129,14 @@ MEASURES = [
     ("direct move, no model: within 5° (%)", lambda r: 100.0 * r["plan"]["direct_within_rate"]),
     ("direct move, no model: mean final distance (°)",
      lambda r: r["plan"]["direct_mean_final_distance_deg"]),
+    ("rest targets: within 5° (%)", lambda r: rest_rate(r, "within_tolerance")),
+    ("rest targets: mean final distance (°)", lambda r: rest_mean(r, "final_distance_deg")),
+    ("rest targets: plan robot time (s)", lambda r: rest_mean(r, "robot_seconds")),
+    ("rest targets, direct move: within 5° (%)",
+     lambda r: rest_rate(r, "direct_within_tolerance")),
+    ("rest targets, direct move: mean final distance (°)",
+     lambda r: rest_mean(r, "direct_final_distance_deg")),
+    ("rest targets: target's state reached (%)", lambda r: rest_rate(r, "reached_goal_state")),
     ("target's state reached (%)",
      lambda r: 100.0 * sum(x["reached_goal_state"] for x in r["plan"]["runs"])
      / len(r["plan"]["runs"])),
@@ -195,11 +233,15 @@ def fig_states(runs, out, written):
 
 
 def fig_planning(runs, out, written):
-    measures = [("targets within 5° (%)", lambda r: 100.0 * r["plan"]["within_rate"]),
-                ("mean final distance (°)", lambda r: r["plan"]["mean_final_distance_deg"]),
-                ("plan robot time per target (s)", lambda r: r["plan"]["mean_robot_seconds"])]
+    measures = [("random targets within 5° (%)", lambda r: 100.0 * r["plan"]["within_rate"]),
+                ("random: mean final distance (°)",
+                 lambda r: r["plan"]["mean_final_distance_deg"]),
+                ("rest targets within 5° (%)", lambda r: rest_rate(r, "within_tolerance")),
+                ("rest: mean final distance (°)", lambda r: rest_mean(r, "final_distance_deg")),
+                ("plan robot time per random target (s)",
+                 lambda r: r["plan"]["mean_robot_seconds"])]
     scenes = [s for s in ("alone", "table") if any(r["scene"] == s for r in runs)]
-    fig, axes = plt.subplots(len(scenes), len(measures), figsize=(12.0, 3.6 * len(scenes)),
+    fig, axes = plt.subplots(len(scenes), len(measures), figsize=(17.0, 3.6 * len(scenes)),
                              constrained_layout=True, squeeze=False)
     for row, scene in enumerate(scenes):
         for col, (label, of) in enumerate(measures):
@@ -214,10 +256,10 @@ def fig_planning(runs, out, written):
                                 capsize=4, lw=1.2)
                 ax.scatter([i] * len(values), values, color="black", s=14, zorder=5)
             ax.set_xticks(range(len(METHODS)))
-            ax.set_xticklabels([LABELS[m] for m in METHODS])
+            ax.set_xticklabels([LABELS[m] for m in METHODS], fontsize=8)
             ax.set_title("%s: %s" % (scene, label), fontsize=10)
-    fig.suptitle("Planning to random valid targets, per method (bar: mean over seeds, "
-                 "whisker: sd, dots: seeds)")
+    fig.suptitle("Planning to random valid targets and to blocked rest places, per method "
+                 "(bar: mean over seeds, whisker: sd, dots: seeds)")
     path = os.path.join(out, "growth_planning.png")
     fig.savefig(path, dpi=report.DPI, facecolor="white")
     plt.close(fig)
