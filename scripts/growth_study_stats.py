@@ -221,7 +221,6 @@ def fig_states(runs, out, written):
                         ls="--", label=LABELS[m] if run["seed"] == 1 else None)
         ax.set_title(scene)
         ax.set_xlabel("robot time of exploration (h)")
-        ax.set_yscale("log")
         if ax.get_legend_handles_labels()[0]:
             ax.legend(loc="center right")
     axes[0].set_ylabel("states of the right arm")
