@@ -11,12 +11,6 @@
 namespace curious::agent {
 namespace {
 
-double distance(std::span<const double> a, std::span<const double> b) {
-  double sum = 0.0;
-  for (size_t i = 0; i < a.size(); ++i) sum += (a[i] - b[i]) * (a[i] - b[i]);
-  return std::sqrt(sum);
-}
-
 // Kept transitions per state-action of `space`, in the order they were made.
 std::vector<std::vector<int>> rows_per_state_action(const StateSpace& space,
                                                     std::span<const KeptTransition> kept) {

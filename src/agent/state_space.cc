@@ -4,11 +4,13 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <stdexcept>
 
 #include "agent/portable_random.h"
+#include "common/parse_number.h"
 
 namespace curious::agent {
 namespace {
@@ -91,6 +93,10 @@ void nearest_goals(int s, int k, const std::vector<double>& distance, TieRule ru
 }
 
 }  // namespace
+
+double distance(std::span<const double> a, std::span<const double> b) {
+  return std::sqrt(squared_distance(a, b));
+}
 
 const char* tie_rule_name(TieRule rule) {
   switch (rule) {
@@ -293,17 +299,9 @@ StateSpace StateSpace::from_file(const std::string& path, const Connectivity& co
     std::vector<double> sample;
     std::string field;
     while (fields >> field) {
-      size_t used = 0;
-      double value = 0.0;
-      try {
-        value = std::stod(field, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != field.size()) {
-        throw std::runtime_error(where + "'" + field + "' is not a number");
-      }
-      sample.push_back(value);
+      const std::optional<double> value = common::parse_number(field);  // finite, or none
+      if (!value) throw std::runtime_error(where + "'" + field + "' is not a number");
+      sample.push_back(*value);
     }
     if (sample.empty()) continue;
     const size_t dims = samples.empty() ? sample.size() : samples[0].size();

@@ -51,6 +51,10 @@ enum class TieRule {
 
 // "random", "index", "reciprocal" or "balanced".
 const char* tie_rule_name(TieRule rule);
+
+// The Euclidean distance of two points of the same size (normalised coordinates): the
+// metric of the Voronoi regions and of the k nearest goals.
+double distance(std::span<const double> a, std::span<const double> b);
 // The inverse of tie_rule_name; anything else throws std::invalid_argument naming both.
 TieRule parse_tie_rule(std::string_view name);
 

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "agent/model_io.h"
+#include "common/parse_number.h"
 #include "evaluation/plan_validity.h"
 #include "experiments/part_agent.h"
 #include "experiments/world.h"
@@ -230,17 +231,9 @@ std::optional<std::vector<double>> parse_target(const std::string& text) {
   std::vector<double> angles;
   std::string field;
   while (in >> field) {
-    size_t used = 0;
-    double value = 0.0;
-    try {
-      value = std::stod(field, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != field.size() || !std::isfinite(value)) {
-      throw std::invalid_argument("--target: '" + field + "' is not an angle in degrees");
-    }
-    angles.push_back(value);
+    const std::optional<double> value = common::parse_number(field);
+    if (!value) throw std::invalid_argument("--target: '" + field + "' is not an angle in degrees");
+    angles.push_back(*value);
   }
   if (angles.empty()) {
     throw std::invalid_argument("--target must be 'random' or angles in degrees, \"q1 q2 ...\"");

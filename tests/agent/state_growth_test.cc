@@ -13,12 +13,6 @@
 namespace curious::agent {
 namespace {
 
-double distance(std::span<const double> a, std::span<const double> b) {
-  double sum = 0.0;
-  for (size_t i = 0; i < a.size(); ++i) sum += (a[i] - b[i]) * (a[i] - b[i]);
-  return std::sqrt(sum);
-}
-
 // A world in [0,1]^2 where some actions stop short of their goal at a place of their own:
 // an action from left of x = 0.6 to a goal right of it ends at x = 0.62, between the
 // lattice's columns (as if held there), with a small spread from a seeded generator;

@@ -15,12 +15,6 @@
 namespace curious::agent {
 namespace {
 
-double distance(std::span<const double> a, std::span<const double> b) {
-  double sum = 0.0;
-  for (size_t i = 0; i < a.size(); ++i) sum += (a[i] - b[i]) * (a[i] - b[i]);
-  return std::sqrt(sum);
-}
-
 // The index of the lattice state with these coordinates (each 0.25, 0.5 or 0.75).
 int lattice_index(const StateSpace& space, const std::vector<double>& point) {
   return space.nearest_state(point);

@@ -14,13 +14,8 @@
 namespace curious::planning {
 namespace {
 
+using agent::distance;
 using agent::StateSpace;
-
-double distance(std::span<const double> a, std::span<const double> b) {
-  double sum = 0.0;
-  for (size_t i = 0; i < a.size(); ++i) sum += (a[i] - b[i]) * (a[i] - b[i]);
-  return std::sqrt(sum);
-}
 
 // Joint space [0,1]^2 (normalised). The wall is the segment x = 0.66, y in [0.35, 1]; a
 // straight move toward the attractor that meets it stops 0.005 short of it, on its own
