@@ -22,6 +22,7 @@
 #include "common/json_file.h"
 #include "evaluation/plan_trials.h"
 #include "evaluation/safety_check.h"
+#include "evaluation/target_trials.h"
 #include "experiments/agent_bench.h"
 #include "experiments/body_events.h"
 #include "experiments/demo.h"
@@ -334,6 +335,8 @@ struct ExploreArgs {
   std::string resume;           // a run directory to continue
   bool view = false;            // the live viewer
   bool real_time = false;       // paced by the wall clock, to watch it
+  bool grow = false;            // growing the state space (issue 16)
+  double robot_seconds = 0.0;   // a robot time budget per agent
   CLI::App* command = nullptr;  // to ask which flags were given
 };
 
@@ -398,6 +401,14 @@ CLI::App* add_explore(CLI::App& app, ExploreArgs& args) {
   explore->add_flag("--until-covered", args.until_covered,
                     "stop once every state-action was tried (--transitions is then a cap)");
   explore
+      ->add_option("--robot-seconds", args.robot_seconds,
+                   "each agent stops once this much robot time has passed (s; --transitions is "
+                   "then a cap)")
+      ->check(CLI::Range(0.001, 1e9));
+  explore->add_flag("--grow", args.grow,
+                    "every agent adds states where its experience shows the lattice is blind "
+                    "(the spec's agents.NAME.grow, defaults where it says none)");
+  explore
       ->add_option("--reactive-config", args.reactive_config,
                    "JSON overriding the reactive defaults")
       ->check(CLI::ExistingFile);
@@ -432,6 +443,9 @@ spec::SpecOverrides explore_overrides(const ExploreArgs& args, const char* only,
     overrides.set.emplace_back("imperfection", spec::number_text(args.imperfection));
   }
   if (given("--until-covered")) overrides.set.emplace_back("until_covered", "true");
+  if (given("--robot-seconds")) {
+    overrides.set.emplace_back("robot_seconds", spec::number_text(args.robot_seconds));
+  }
   return overrides;
 }
 
@@ -451,6 +465,11 @@ void apply_flags_after_reading(spec::ExperimentSpec& spec, const ExploreArgs& ar
     spec.agents[0].samples_path = std::filesystem::absolute(args.samples).string();
   }
   if (given("--reactive-config")) apply_reactive_config(spec, args.reactive_config);
+  if (given("--grow")) {
+    for (auto& agent : spec.agents) {
+      if (!agent.growth) agent.growth = agent::GrowthOptions{};
+    }
+  }
 }
 
 // Stage 1: the spec, with --set and the usual flags applied to its tree, so that they are
@@ -487,9 +506,9 @@ spec::ExperimentSpec read_resume_spec(const ExploreArgs& args, const Common& com
     throw std::invalid_argument("--resume takes the run's own spec: drop --spec");
   ExploreArgs given = args;
   given.spec = "";
-  for (const char* flag :
-       {"--explorer", "--k", "--solver", "--seed", "--schedule", "--imperfection", "--ties",
-        "--samples", "--reactive-config", "--set", "--until-covered"}) {
+  for (const char* flag : {"--explorer", "--k", "--solver", "--seed", "--schedule",
+                           "--imperfection", "--ties", "--samples", "--reactive-config", "--set",
+                           "--until-covered", "--grow", "--robot-seconds"}) {
     if (args.command->count(flag) == 0) continue;
     // The flag alone over the stored spec: if it changes the spec, it contradicts the run.
     spec::ExperimentSpec changed =
@@ -892,6 +911,9 @@ int run_render_command(const RenderArgs& args, const Common& common) {
 struct PlanArgs {
   evaluation::PlanTrialOptions options;
   std::string planner = "mdp";
+  std::string target;          // --target: random or degrees (evaluation/target_trials.h)
+  double tolerance_deg = 5.0;  // --tolerance
+  CLI::App* command = nullptr;
 };
 
 CLI::App* add_plan(CLI::App& app, PlanArgs& args) {
@@ -913,7 +935,38 @@ CLI::App* add_plan(CLI::App& app, PlanArgs& args) {
       ->check(CLI::Range(0.0, 100.0));
   plan->add_flag("!--hold-obstacles", o.obstacles_move,
                  "keep the scene's moving bodies where its model puts them");
+  plan->add_option("--target", args.target,
+                   "plan to configurations, not states: random, or \"q1 q2 ...\" (degrees, the "
+                   "model's joints); the arm plans to the target's state, then to the target");
+  plan->add_option("--tolerance", args.tolerance_deg,
+                   "with --target: degrees from the target that count as reached (default 5)")
+      ->check(CLI::Range(0.001, 360.0));
+  args.command = plan;
   return plan;
+}
+
+// plan --target: the learned model plans to configurations (issue 16), with its MDP planner
+// in the run's world or the scene given; prints the result's JSON.
+int run_target_command(const PlanArgs& args) {
+  for (const char* flag : {"--goal", "--disturb"}) {
+    if (args.command->count(flag)) {
+      throw std::invalid_argument(std::string("--target does not take ") + flag);
+    }
+  }
+  if (args.options.planner != evaluation::Planner::kMdp) {
+    throw std::invalid_argument("--target plans with the learned model: --planner mdp only");
+  }
+  evaluation::TargetTrialOptions options;
+  options.run_dir = args.options.run_dir;
+  options.agent = args.options.agent;
+  options.target_deg = evaluation::parse_target(args.target);
+  options.trials = args.options.trials;
+  options.seed = args.options.seed;
+  options.tolerance_deg = args.tolerance_deg;
+  options.scene = args.options.scene;
+  options.robots_dir = args.options.robots_dir;
+  std::cout << evaluation::to_json(evaluation::run_target_trials(options)).dump(1) << "\n";
+  return 0;
 }
 
 // plan: the planner's name becomes its enum here, at the edge; prints the result's JSON. A
@@ -927,6 +980,10 @@ int run_plan_command(PlanArgs args, const Common& common) {
   }
   args.options.planner = evaluation::parse_planner(args.planner);
   args.options.robots_dir = common.robots_dir;
+  if (args.command->count("--target")) return run_target_command(args);
+  if (args.command->count("--tolerance")) {
+    throw std::invalid_argument("--tolerance applies to --target only");
+  }
   std::cout << evaluation::to_json(evaluation::run_plan_trials(args.options)).dump(1) << "\n";
   return 0;
 }

@@ -25,7 +25,7 @@ const std::vector<std::string> kTopKeys = {
     "parts",         "agents",          "explorer",      "transitions",
     "seed",          "schedule",        "until_covered", "imperfection",
     "trajectory_hz", "pose_interval_s", "reactive",      "events",
-    "disturbance"};
+    "disturbance",   "robot_seconds"};
 
 std::string absolute_from(const std::string& path, const fs::path& folder) {
   const fs::path p(path);
@@ -91,9 +91,24 @@ std::vector<reactive::BodyPartSpec> read_parts(const SpecNode& node) {
   return parts;
 }
 
+// `grow: true|false`, or a map of agent::GrowthOptions (each key optional).
+std::optional<agent::GrowthOptions> read_growth(const SpecNode& node) {
+  if (!node.yaml().IsMap()) {
+    if (!node.boolean()) return std::nullopt;
+    return agent::GrowthOptions{};
+  }
+  node.expect_keys({"max_states", "min_spacing", "min_support", "cluster_radius"});
+  agent::GrowthOptions growth;
+  if (node.has("max_states")) growth.max_states = node["max_states"].integer(0, 1 << 20);
+  if (node.has("min_spacing")) growth.min_spacing = node["min_spacing"].number(1e-9, 1.0);
+  if (node.has("min_support")) growth.min_support = node["min_support"].integer(1, 1 << 20);
+  if (node.has("cluster_radius")) growth.cluster_radius = node["cluster_radius"].number(0.0, 1.0);
+  return growth;
+}
+
 experiments::AgentSpec read_agent(const std::string& name, const SpecNode& node,
                                   const fs::path& folder) {
-  node.expect_keys({"part", "joints", "lattice", "samples", "k", "ties"});
+  node.expect_keys({"part", "joints", "lattice", "samples", "k", "ties", "grow"});
   experiments::AgentSpec agent;
   agent.name = name;
   agent.part = node.has("part") ? node["part"].text() : name;
@@ -147,6 +162,7 @@ experiments::AgentSpec read_agent(const std::string& name, const SpecNode& node,
     agent.ties =
         agent::parse_tie_rule(node["ties"].choice({"random", "index", "reciprocal", "balanced"}));
   }
+  if (node.has("grow")) agent.growth = read_growth(node["grow"]);
   return agent;
 }
 
@@ -165,6 +181,8 @@ experiments::EventSpec read_event(const SpecNode& node) {
                                                      "finished_robot_s",
                                                      "graph",
                                                      "states_total",
+                                                     "states_added",
+                                                     "growth",
                                                      "state_actions_total",
                                                      "first_full_coverage",
                                                      "states_visited",
@@ -185,6 +203,7 @@ experiments::EventSpec read_event(const SpecNode& node) {
                                                      "imperfection",
                                                      "interrupted",
                                                      "until_covered",
+                                                     "robot_seconds_budget",
                                                      "wall_seconds",
                                                      "robot_seconds",
                                                      "agents"};
@@ -452,6 +471,7 @@ ExperimentSpec read_spec(const SpecNode& root, const std::string& path,
     spec.schedule = experiments::parse_schedule(root["schedule"].choice({"lockstep", "async"}));
   }
   if (root.has("until_covered")) spec.until_covered = root["until_covered"].boolean();
+  if (root.has("robot_seconds")) spec.robot_seconds = root["robot_seconds"].number(0.0, 1e9);
   // pose_interval_s is what specs of runs made before trajectories say (once a second).
   if (root.has("trajectory_hz") && root.has("pose_interval_s")) {
     root["pose_interval_s"].fail("give trajectory_hz or pose_interval_s, not both");
@@ -596,6 +616,15 @@ std::string spec_to_yaml(const ExperimentSpec& spec) {
     // The paper's 2^n, said as the number it is.
     a["k"] = agent.k > 0 ? agent.k : 1 << agent.learned_joints.size();
     a["ties"] = agent::tie_rule_name(agent.ties);
+    // Only when on, so that a run without growth stores the spec it always did.
+    if (agent.growth) {
+      YAML::Node grow(YAML::NodeType::Map);
+      grow["max_states"] = agent.growth->max_states;
+      grow["min_spacing"] = number_node(agent.growth->min_spacing);
+      grow["min_support"] = agent.growth->min_support;
+      grow["cluster_radius"] = number_node(agent.growth->cluster_radius);
+      a["grow"] = grow;
+    }
     agents[agent.name] = a;
   }
   root["agents"] = agents;
@@ -614,6 +643,8 @@ std::string spec_to_yaml(const ExperimentSpec& spec) {
   root["seed"] = spec.seed;
   root["schedule"] = experiments::schedule_name(spec.schedule);
   root["until_covered"] = spec.until_covered;
+  // Only when set, so that a run without a budget stores the spec it always did.
+  if (spec.robot_seconds > 0.0) root["robot_seconds"] = number_node(spec.robot_seconds);
   root["imperfection"] = number_node(spec.world.imperfection);
   root["trajectory_hz"] = number_node(spec.trajectory_hz);
   YAML::Node reactive = reactive_parameters_to_yaml(spec.world.reactive);
