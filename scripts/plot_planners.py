@@ -15,8 +15,9 @@ share of steps off the plan (%), contacts per trial, and robot time to arrival (
 quartiles as a bar).
 
 planner_tradeoff.png, one panel per scenario: first-attempt success against mean steps to
-arrival, mdp at each off-plan cost joined in order of cost (the risk-averse knob), graph and
-prm as single points; bars span the models' values.
+arrival, mdp at each off-plan cost joined in order of cost (the risk-averse knob), graph as
+a single point; bars span the models' values. prm's paths are half again as long and would
+squeeze the axis; it is in planners.png.
 
 Bad input prints one line `plot_planners: <file>: <what is wrong>` on stderr and exits 2.
 Run with Debian's /usr/bin/python3 (matplotlib); standard library and matplotlib only.
@@ -151,18 +152,20 @@ def tradeoff_figure(rows, out):
         colour, marker = STYLE["mdp"]
         ax.plot([r["steps"] for r in mdp], [r["first"] for r in mdp], "-", color=colour,
                 marker=marker, label="mdp, off-plan cost c")
-        for r in mdp:
+        for i, r in enumerate(mdp):
             low, high = min(r["first_per_model"]), max(r["first_per_model"])
             ax.plot([r["steps"]] * 2, [low, high], color=colour, linewidth=0.8)
+            # Alternate sides: neighbouring costs often land on nearly the same point.
             ax.annotate(f"c={r['cost']:g}", (r["steps"], r["first"]), textcoords="offset points",
-                        xytext=(4, 4), fontsize=7)
-        for planner in ("graph", "prm"):
+                        xytext=(5, -10) if i % 2 else (5, 4), fontsize=7, color=colour)
+        # PRM's paths are another scale of length; it is in planners.png, not on this axis.
+        for planner in ("graph",):
             for r in (r for r in here if r["planner"] == planner):
                 colour, marker = STYLE[planner]
                 ax.plot(r["steps"], r["first"], marker, color=colour, ms=8, label=planner)
                 low, high = min(r["first_per_model"]), max(r["first_per_model"])
                 ax.plot([r["steps"]] * 2, [low, high], color=colour, linewidth=0.8)
-        lowest = min([min(r["first_per_model"]) for r in here] or [0.0])
+        lowest = min([min(r["first_per_model"]) for r in here if r["planner"] != "prm"] or [0.0])
         ax.set_ylim(max(0.0, lowest - 5.0), 101.0)
         ax.set_title(scenario, fontsize=9)
         ax.set_xlabel("mean steps to arrival")
@@ -170,8 +173,8 @@ def tradeoff_figure(rows, out):
         ax.spines["top"].set_visible(False)
         ax.spines["right"].set_visible(False)
         ax.legend(fontsize=7, frameon=False)
-    fig.suptitle("path length against first-attempt success: the risk-averse knob "
-                 "(bars: the models' range)", fontsize=10)
+    fig.suptitle("mdp's risk-averse knob: path length against first-attempt success\n"
+                 "(bars: the models' range; prm is in planners.png)", fontsize=10)
     fig.tight_layout(rect=(0, 0, 1, 0.93))
     save(fig, out)
 
