@@ -12,6 +12,7 @@
 
 #include "agent/model_io.h"
 #include "common/json_file.h"
+#include "common/state_buffer.h"
 #include "evaluation/paired_tests.h"
 #include "evaluation/plan_validity.h"
 #include "experiments/body_events.h"
@@ -211,6 +212,26 @@ class TrialBench {
   // Torso actions started while the workspace was disturbed.
   int torso_moves() const { return torso_moves_; }
 
+  // The moment every trial starts from: the robot at rest where the bench put it.
+  void keep_start() {
+    common::StateWriter out;
+    rig_.robot->save_state(out);
+    controller_.save_state(out);
+    start_state_ = out.data();
+    start_torso_state_ = torso_state_;
+  }
+  // Back to that moment, with chance drawn afresh from `seed` (the encoders' noise, the
+  // moving bodies, the torso's wandering): every planner's trial t starts from the same
+  // state and meets the same chance, so the trials pair.
+  void return_to_start(std::uint64_t seed) {
+    common::StateReader in(start_state_);
+    rig_.robot->restore_state(in);
+    controller_.restore_state(in);
+    rig_.robot->reseed(seed);
+    torso_state_ = start_torso_state_;
+    torso_rng_.seed(seed * 31 + 7);
+  }
+
   // The whole configuration the PRM holds the other joints at: where they are, the arm's
   // unlearned joints at the agent's held values.
   std::vector<double> held_configuration() const {
@@ -293,6 +314,8 @@ class TrialBench {
   int torso_state_ = 0;
   int torso_moves_ = 0;
   std::mt19937_64 torso_rng_;
+  std::string start_state_;  // keep_start's checkpoint
+  int start_torso_state_ = 0;
   std::vector<int> learned_robot_;
   std::vector<int> learned_in_part_;
   std::unique_ptr<experiments::BodyEventObserver> events_;  // the world's events of the arm
@@ -875,12 +898,15 @@ PlanTrialResult run_plan_trials(const PlanTrialOptions& options) {
   std::uint64_t query_checks = 0;
   int queries = 0;
   const std::vector<int> visited = visited_states(setup.loaded.model);
+  bench.keep_start();
   for (size_t t = 0; t < setup.pairs.size(); ++t) {
     const std::optional<GoalConfiguration>& goal_configuration = goals.at(setup.pairs[t].goal);
     if (!goal_configuration) {
       ++result.goals_skipped;
       continue;
     }
+    // Common random numbers: trial t of every planner from the same state and chance.
+    bench.return_to_start(options.seed * 0xD1B54A32D192ED03ull + t);
     const int start = reach_start(bench, options, visited, t, setup.pairs[t], result.start_redraws);
     const int goal = setup.pairs[t].goal;
     TrialOutcome outcome = run_trial(bench, planners, distances, space, bounds, options, start,

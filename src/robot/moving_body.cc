@@ -38,6 +38,14 @@ MovingBodyMotion::MovingBodyMotion(MovingBodySpec spec, std::uint64_t seed)
   wait_left_s_ = draw_dwell();
 }
 
+void MovingBodyMotion::reset(std::uint64_t seed) {
+  rng_.seed(seed);
+  target_ = static_cast<int>(rng_() % spec_.places_m.size());
+  position_ = spec_.places_m[static_cast<size_t>(target_)];
+  travelling_ = false;
+  wait_left_s_ = draw_dwell();
+}
+
 double MovingBodyMotion::draw_dwell() {
   // From the generator's bits, not std::exponential_distribution, whose algorithm the
   // standard leaves to the library: a run's box moves the same wherever it is rebuilt.

@@ -38,6 +38,10 @@ class MovingBodyMotion {
  public:
   MovingBodyMotion(MovingBodySpec spec, std::uint64_t seed);
 
+  // Starts afresh from `seed`: at a place drawn uniformly, waiting a fresh exponential
+  // time. For evaluations that replay one moment many times with the box's motion drawn
+  // anew for each (SimRobot::reseed).
+  void reset(std::uint64_t seed);
   // Lets dt seconds pass; returns the position at the end of the step.
   const std::array<double, 3>& step(double dt);
   const std::array<double, 3>& position() const { return position_; }

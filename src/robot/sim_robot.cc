@@ -283,6 +283,16 @@ void SimRobot::update_servo(JointServo& servo) {
   data_->ctrl[servo.actuator] = torque / servo.gear;
 }
 
+void SimRobot::reseed(std::uint64_t seed) {
+  rng_.seed(seed);
+  encoder_noise_.reset();
+  for (size_t i = 0; i < motions_.size(); ++i) {
+    motions_[i].reset(seed * 0x9E3779B97F4A7C15ull + 0xB0C5 + i);
+  }
+  place_moving_bodies();
+  if (!motions_.empty()) mj_forward(model_.get(), data_.get());
+}
+
 void SimRobot::place_moving_bodies() {
   for (size_t i = 0; i < motions_.size(); ++i) {
     const auto& p = motions_[i].position();

@@ -101,6 +101,11 @@ class SimRobot final : public Robot {
   // Throws common::StateError for a checkpoint of another model.
   void restore_state(common::StateReader& in) override;
 
+  // Draws every random effect afresh from `seed`: the encoder noise and each moving body's
+  // motion (MovingBodyMotion::reset, which moves it to a place drawn from the seed). The
+  // physics is left as it is. With restore_state, an evaluation replays one moment with new
+  // chance each time, the same for everything it compares (evaluation/plan_trials.h).
+  void reseed(std::uint64_t seed);
   // Puts every joint at `positions_deg` (clamped into range), at rest, holding there.
   // Moving bodies stay where their motion has them; it is not reset.
   void reset(std::span<const double> positions_deg);

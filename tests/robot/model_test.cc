@@ -450,7 +450,9 @@ TEST(MovingBoxScene, OnePlaceIsOutOfReachAndTheOtherInTheMiddleOfTheLattice) {
   const int touching = poses_at({-0.264, 0.305, 0.232});
   EXPECT_GE(touching, 3);
   EXPECT_LE(touching, 75);
-  // At either place the box is clear of the torso and the head, whatever the arm does.
+  // At either place the box is clear of the torso and the head, whatever the arm does, and
+  // of the arm at its starting pose (the moving-box spec names none: every joint at 0),
+  // where an evaluation may put it at the start of a trial (SimRobot::reseed).
   for (const std::array<double, 3> place :
        {std::array{-0.664, 0.305, 0.232}, std::array{-0.264, 0.305, 0.232}}) {
     mj_resetData(m.get(), d.get());
@@ -460,6 +462,7 @@ TEST(MovingBoxScene, OnePlaceIsOutOfReachAndTheOtherInTheMiddleOfTheLattice) {
       const int other = d->contact[i].geom1 == geom ? d->contact[i].geom2 : d->contact[i].geom1;
       if (d->contact[i].geom1 != geom && d->contact[i].geom2 != geom) continue;
       EXPECT_FALSE(is_torso_geom(m.get(), other)) << geom_name(m.get(), other);
+      EXPECT_FALSE(is_arm_geom(geom_name(m.get(), other), "r_")) << geom_name(m.get(), other);
     }
   }
   set_lattice_pose(m.get(), d.get(), "r_", 40, 0.0);

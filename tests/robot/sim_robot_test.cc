@@ -409,6 +409,31 @@ TEST(SimRobot, MovesItsMovingBodiesReportsThemAndCheckpointsThem) {
   }
 }
 
+TEST(SimRobot, AReseededMomentReplaysWithTheSameChanceForTheSameSeed) {
+  SimRobot robot(box_config());
+  robot.advance(0.5);
+  common::StateWriter moment;
+  ASSERT_TRUE(robot.save_state(moment));
+  auto replay = [&](std::uint64_t seed) {
+    SimRobot copy(box_config());
+    common::StateReader in(moment.data());
+    copy.restore_state(in);
+    copy.reseed(seed);
+    std::vector<double> track;
+    for (int i = 0; i < 2000; ++i) {
+      copy.advance(0.002);
+      track.push_back(copy.moving_obstacles()[0].position_m[1]);
+      track.push_back(encoders(copy)[0]);
+    }
+    return track;
+  };
+  EXPECT_EQ(replay(11), replay(11));
+  // Other seeds, other chance: the box's places and waits, the noise.
+  int differ = 0;
+  for (std::uint64_t seed = 12; seed < 17; ++seed) differ += replay(seed) != replay(11) ? 1 : 0;
+  EXPECT_EQ(differ, 5);
+}
+
 TEST(SimRobot, AMovingBodyMustBeAMocapBodyOfTheModel) {
   SimRobotConfig config = box_config();
   config.moving_bodies[0].body = "crate";
