@@ -105,6 +105,7 @@ TEST(PlanTrialResultJson, HasExactlyTheDocumentedKeysAndValues) {
                                                "off_plan_step_share",
                                                "plan_wall_ms",
                                                "planner",
+                                               "queries",
                                                "reach_rate",
                                                "reached",
                                                "replans",
