@@ -15,7 +15,10 @@
 //              where the arm is (the time counts).
 // A trial moves the arm to a start state (an action to its sample, a few times if needed; a
 // start that cannot be reached is redrawn), plans, and executes until the arm's state is the
-// goal or the step limit (3 x the graph distance + 10 actions) passes.
+// goal or the step limit (3 x the graph distance + 10 actions) passes. Every trial starts
+// from the same moment (the robot at rest, checkpointed once), with its chance (encoder
+// noise, moving bodies, the disturbing part's wandering) drawn afresh from (seed, trial):
+// trial t is the same trial for every planner (common random numbers).
 //
 // Fair goals, for every planner alike: a goal whose sample PRM's validity check refuses is
 // replaced by the nearest valid configuration in its Voronoi region
