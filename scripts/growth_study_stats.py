@@ -120,8 +120,10 @@ MEASURES = [
     ("states added", lambda r: r["arm"].get("states_added", 0)),
     ("transitions", lambda r: r["arm"]["transitions"]),
     ("exploration robot time (h)", lambda r: r["summary"]["robot_seconds"] / 3600.0),
-    ("blocked + deflected (% of transitions)",
-     lambda r: 100.0 * (r["arm"]["blocked"] + r["arm"]["deflected"]) / r["arm"]["transitions"]),
+    # Every deflected transition is also blocked here, so the two are not added.
+    ("blocked (% of transitions)", lambda r: 100.0 * r["arm"]["blocked"] / r["arm"]["transitions"]),
+    ("deflected into another state (% of transitions)",
+     lambda r: 100.0 * r["arm"]["deflected"] / r["arm"]["transitions"]),
     ("targets within 5° (%)", lambda r: 100.0 * r["plan"]["within_rate"]),
     ("mean final distance (°)", lambda r: r["plan"]["mean_final_distance_deg"]),
     ("median final distance (°)", lambda r: r["plan"]["median_final_distance_deg"]),
@@ -238,9 +240,10 @@ def fig_planning(runs, out, written):
                 ("rest targets within 5° (%)", lambda r: rest_rate(r, "within_tolerance")),
                 ("rest: mean final distance (°)", lambda r: rest_mean(r, "final_distance_deg")),
                 ("plan robot time per random target (s)",
-                 lambda r: r["plan"]["mean_robot_seconds"])]
+                 lambda r: r["plan"]["mean_robot_seconds"]),
+                ("plan robot time per rest target (s)", lambda r: rest_mean(r, "robot_seconds"))]
     scenes = [s for s in ("alone", "table") if any(r["scene"] == s for r in runs)]
-    fig, axes = plt.subplots(len(scenes), len(measures), figsize=(17.0, 3.6 * len(scenes)),
+    fig, axes = plt.subplots(len(scenes), len(measures), figsize=(20.0, 3.6 * len(scenes)),
                              constrained_layout=True, squeeze=False)
     for row, scene in enumerate(scenes):
         for col, (label, of) in enumerate(measures):
