@@ -4,6 +4,7 @@
 add_library(curious_evaluation
   plan_validity.cc
   plan_trials.cc
+  run_model.cc
   paired_tests.cc
   target_trials.cc
   safety_check.cc

@@ -15,6 +15,7 @@
 #include "common/state_buffer.h"
 #include "evaluation/paired_tests.h"
 #include "evaluation/plan_validity.h"
+#include "evaluation/run_model.h"
 #include "experiments/body_events.h"
 #include "experiments/exploration.h"
 #include "experiments/figure_scripts.h"
@@ -42,40 +43,6 @@ using Clock = std::chrono::steady_clock;
 
 double ms_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
-// model_<agent>.json (a run of several agents) before model.json (a single agent's run).
-std::string find_model_file(const std::string& run_dir, const std::string& agent) {
-  if (run_dir.empty()) throw std::invalid_argument("--model: no run directory given");
-  if (!fs::is_directory(run_dir)) {
-    throw std::runtime_error("--model: '" + run_dir + "' is not a run directory");
-  }
-  for (const std::string& name : {"model_" + agent + ".json", std::string("model.json")}) {
-    const fs::path path = fs::path(run_dir) / name;
-    if (fs::exists(path)) return path.string();
-  }
-  throw std::runtime_error("'" + run_dir + "' holds no model for agent '" + agent +
-                           "' (looked for model_" + agent + ".json and model.json)");
-}
-
-// The spec of the run the model comes from (its spec.yaml, or its shipped experiment's).
-spec::ExperimentSpec read_run_spec(const std::string& run_dir, const std::string& robots_dir) {
-  if (run_dir.empty()) throw std::invalid_argument("--model: no run directory given");
-  if (!fs::is_directory(run_dir)) {
-    throw std::runtime_error("--model: '" + run_dir + "' is not a run directory");
-  }
-  return spec::load_run_spec(run_dir, robots_dir);
-}
-
-agent::LoadedModel load_model_file(const std::string& path) {
-  try {
-    return agent::load_model(path);
-  } catch (const std::exception& e) {
-    // load_model's messages start with the path; say it if one ever does not.
-    std::string message = common::one_line(e.what());
-    if (message.find(path) == std::string::npos) message = path + ": " + message;
-    throw std::runtime_error(message);
-  }
 }
 
 // The learned joints the model's metadata names, after checking they are this robot's and
@@ -412,23 +379,6 @@ bool has_agent(const spec::ExperimentSpec& spec, const std::string& name) {
                      [&](const AgentSpec& agent) { return agent.name == name; });
 }
 
-// A shipped experiment's world by its scene ("alone", "table"), for a run of the same robot:
-// a model is planned with on the robot it was learned on.
-spec::ExperimentSpec shipped_world(const std::string& scene, const spec::ExperimentSpec& run_spec,
-                                   const std::string& robots_dir) {
-  if (scene != "alone" && scene != "table") {
-    throw std::invalid_argument("unknown scene '" + scene + "' (known: alone, table)");
-  }
-  spec::ExperimentSpec world =
-      spec::load_experiment_spec(spec::shipped_spec_path(scene), {{}, robots_dir});
-  if (world.world.robot.folder != run_spec.world.robot.folder) {
-    throw std::invalid_argument("--scene " + scene + " is a world of robot '" +
-                                world.world.robot.name + "'; this run's robot is '" +
-                                run_spec.world.robot.name + "'");
-  }
-  return world;
-}
-
 // The world of the trials (PlanTrialOptions::scene), read as the experiments read it.
 spec::ExperimentSpec trial_world(const PlanTrialOptions& options,
                                  const spec::ExperimentSpec& run_spec) {
@@ -496,14 +446,7 @@ TrialSetup resolve_setup(const PlanTrialOptions& options) {
   }
 
   // Plans are tried on the robot the model was learned on, imperfections included.
-  setup.world.imperfection = 1.0;
-  if (loaded.metadata.is_object() && loaded.metadata.contains("imperfection")) {
-    const auto& value = loaded.metadata["imperfection"];
-    if (!value.is_number() || !(value.get<double>() >= 0.0 && value.get<double>() <= 10.0)) {
-      throw std::runtime_error(path + ": metadata 'imperfection' must be a number in [0, 10]");
-    }
-    setup.world.imperfection = value.get<double>();
-  }
+  setup.world.imperfection = model_imperfection(loaded, path);
   return setup;
 }
 

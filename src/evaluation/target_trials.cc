@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <memory>
 #include <random>
 #include <sstream>
@@ -11,6 +10,7 @@
 #include "agent/model_io.h"
 #include "common/parse_number.h"
 #include "evaluation/plan_validity.h"
+#include "evaluation/run_model.h"
 #include "experiments/part_agent.h"
 #include "experiments/world.h"
 #include "planning/target_plan.h"
@@ -18,8 +18,6 @@
 
 namespace curious::evaluation {
 namespace {
-
-namespace fs = std::filesystem;
 
 double distance_deg(std::span<const double> a, std::span<const double> b) {
   double sum = 0.0;
@@ -42,10 +40,7 @@ TargetSetup resolve(const TargetTrialOptions& options) {
   if (options.trials < 1) throw std::invalid_argument("--trials must be a whole number >= 1");
   if (!(options.tolerance_deg > 0.0)) throw std::invalid_argument("--tolerance must be > 0");
   if (options.max_actions < 0) throw std::invalid_argument("max_actions must be >= 0");
-  if (!fs::is_directory(options.run_dir)) {
-    throw std::runtime_error("--model: '" + options.run_dir + "' is not a run directory");
-  }
-  const spec::ExperimentSpec run_spec = spec::load_run_spec(options.run_dir, options.robots_dir);
+  const spec::ExperimentSpec run_spec = read_run_spec(options.run_dir, options.robots_dir);
   const std::string agent = options.agent.empty() ? run_spec.agents.at(0).name : options.agent;
   const auto spec_agent =
       std::find_if(run_spec.agents.begin(), run_spec.agents.end(),
@@ -53,16 +48,8 @@ TargetSetup resolve(const TargetTrialOptions& options) {
   if (spec_agent == run_spec.agents.end()) {
     throw std::invalid_argument("--agent: the run has no agent '" + agent + "'");
   }
-  std::string path;
-  for (const std::string& name : {"model_" + agent + ".json", std::string("model.json")}) {
-    if (path.empty() && fs::exists(fs::path(options.run_dir) / name)) {
-      path = (fs::path(options.run_dir) / name).string();
-    }
-  }
-  if (path.empty()) {
-    throw std::runtime_error("'" + options.run_dir + "' holds no model for agent '" + agent + "'");
-  }
-  TargetSetup setup{agent, spec_agent->part, path, agent::load_model(path), {}, {}, {}};
+  const std::string path = find_model_file(options.run_dir, agent);
+  TargetSetup setup{agent, spec_agent->part, path, load_model_file(path), {}, {}, {}};
   const nlohmann::json& metadata = setup.loaded.metadata;
   if (!metadata.is_object() || !metadata.contains("joints") || !metadata["joints"].is_array()) {
     throw std::runtime_error(path + ": metadata \"joints\" must list the learned joints");
@@ -78,27 +65,11 @@ TargetSetup resolve(const TargetTrialOptions& options) {
                                 " angles; the model learns " + std::to_string(setup.joints.size()) +
                                 " joints");
   }
-  spec::ExperimentSpec world = run_spec;
-  if (!options.scene.empty()) {
-    if (options.scene != "alone" && options.scene != "table") {
-      throw std::invalid_argument("unknown scene '" + options.scene + "' (known: alone, table)");
-    }
-    world = spec::load_experiment_spec(spec::shipped_spec_path(options.scene),
-                                       {{}, options.robots_dir});
-    if (world.world.robot.folder != run_spec.world.robot.folder) {
-      throw std::invalid_argument("--scene " + options.scene + " is a world of another robot");
-    }
-  }
+  const spec::ExperimentSpec world =
+      options.scene.empty() ? run_spec : shipped_world(options.scene, run_spec, options.robots_dir);
   setup.world = world.world;
   setup.scene = world.world.scene.name;
-  setup.world.imperfection = 1.0;
-  if (metadata.contains("imperfection")) {
-    const auto& value = metadata["imperfection"];
-    if (!value.is_number() || !(value.get<double>() >= 0.0 && value.get<double>() <= 10.0)) {
-      throw std::runtime_error(path + ": metadata 'imperfection' must be a number in [0, 10]");
-    }
-    setup.world.imperfection = value.get<double>();
-  }
+  setup.world.imperfection = model_imperfection(setup.loaded, path);
   return setup;
 }
 
