@@ -185,7 +185,9 @@ TargetTrialRun run_trial(const TargetTrialOptions& options, const TargetSetup& s
   run.robot_seconds = controller.robot().time_s() - robot_start;
 
   TrialRig direct = trial_rig(options, setup, start, t);
+  const double direct_start = direct.rig.controller->robot().time_s();
   direct.rig.controller->run_action(direct.arm->part(), direct.arm->attractor_at(target));
+  run.direct_robot_seconds = direct.rig.controller->robot().time_s() - direct_start;
   run.direct_final_distance_deg =
       distance_deg(direct.arm->learned_deg(direct.rig.controller->positions_deg()), target);
   run.direct_within_tolerance = run.direct_final_distance_deg <= options.tolerance_deg;
@@ -224,7 +226,7 @@ TargetTrialResult run_target_trials(const TargetTrialOptions& options) {
   result.tolerance_deg = options.tolerance_deg;
   std::vector<double> distances;
   double robot_s = 0.0;
-  double direct_sum = 0.0;
+  double direct_sum = 0.0, direct_robot_s = 0.0;
   for (int t = 0; t < options.trials; ++t) {
     result.runs.push_back(run_trial(options, setup, draws.targets[t], draws.starts[t], t));
     const TargetTrialRun& run = result.runs.back();
@@ -233,7 +235,9 @@ TargetTrialResult run_target_trials(const TargetTrialOptions& options) {
     robot_s += run.robot_seconds;
     result.direct_within += run.direct_within_tolerance ? 1 : 0;
     direct_sum += run.direct_final_distance_deg;
+    direct_robot_s += run.direct_robot_seconds;
   }
+  result.direct_mean_robot_seconds = direct_robot_s / options.trials;
   result.direct_within_rate = static_cast<double>(result.direct_within) / options.trials;
   result.direct_mean_final_distance_deg = direct_sum / options.trials;
   result.trials = options.trials;
@@ -263,7 +267,8 @@ nlohmann::json to_json(const TargetTrialResult& result) {
                     {"within_tolerance", run.within_tolerance},
                     {"robot_seconds", run.robot_seconds},
                     {"direct_final_distance_deg", run.direct_final_distance_deg},
-                    {"direct_within_tolerance", run.direct_within_tolerance}});
+                    {"direct_within_tolerance", run.direct_within_tolerance},
+                    {"direct_robot_seconds", run.direct_robot_seconds}});
   }
   return {{"agent", result.agent},
           {"model", result.model},
@@ -280,6 +285,7 @@ nlohmann::json to_json(const TargetTrialResult& result) {
           {"direct_within", result.direct_within},
           {"direct_within_rate", result.direct_within_rate},
           {"direct_mean_final_distance_deg", result.direct_mean_final_distance_deg},
+          {"direct_mean_robot_seconds", result.direct_mean_robot_seconds},
           {"runs", runs}};
 }
 

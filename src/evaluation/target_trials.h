@@ -53,6 +53,7 @@ struct TargetTrialRun {
   // Without a model: the attractor on the target straight from the start.
   double direct_final_distance_deg = 0;
   bool direct_within_tolerance = false;
+  double direct_robot_seconds = 0;  // the one action's robot time
 };
 
 struct TargetTrialResult {
@@ -72,6 +73,7 @@ struct TargetTrialResult {
   int direct_within = 0;
   double direct_within_rate = 0;
   double direct_mean_final_distance_deg = 0;
+  double direct_mean_robot_seconds = 0;
   std::vector<TargetTrialRun> runs;
 };
 

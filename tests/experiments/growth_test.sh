@@ -96,6 +96,10 @@ for run in r["runs"]:
     assert run["target_deg"] == [-40, 30, 20, 50]
     assert run["within_tolerance"] == (run["final_distance_deg"] <= r["tolerance_deg"])
     assert run["robot_seconds"] > 0
+    # The direct move is one action, ending by the reactive layer's timeout at the latest.
+    assert 0 < run["direct_robot_seconds"] <= 20.5
+assert abs(r["direct_mean_robot_seconds"] -
+           sum(x["direct_robot_seconds"] for x in r["runs"]) / len(r["runs"])) < 1e-9
 print("ok: plan --target measures", r["within"], "of", r["trials"], "within", r["tolerance_deg"], "deg")
 PYEOF
 
