@@ -148,13 +148,7 @@ class TrialBench {
       events_ = std::make_unique<experiments::BodyEventObserver>(controller_, events,
                                                                  std::vector<std::string>{agent});
     }
-    const auto& part_joints = controller_.part_joints(arm_->part());
-    for (const auto& name : joints) {
-      const int robot_index = controller_.robot().joint_index(name);
-      learned_robot_.push_back(robot_index);
-      learned_in_part_.push_back(static_cast<int>(
-          std::find(part_joints.begin(), part_joints.end(), robot_index) - part_joints.begin()));
-    }
+    for (const auto& name : joints) learned_robot_.push_back(controller_.robot().joint_index(name));
     if (disturber) {
       // The disturbing part's state space is the one its agent explored in that world.
       const AgentSpec& torso = *disturber;
@@ -172,7 +166,6 @@ class TrialBench {
   reactive::ReactiveController& controller() { return controller_; }
   const PartAgent& arm() const { return *arm_; }
   const std::vector<int>& learned_robot_joints() const { return learned_robot_; }
-  int arm_state() const { return arm_->state_of_robot(controller_.positions_deg()); }
   // The arm's learned joints as the encoders read them, degrees, the model's order.
   std::vector<double> learned_deg() const { return arm_->learned_deg(controller_.positions_deg()); }
   double robot_s() const { return controller_.robot().time_s(); }
@@ -207,15 +200,6 @@ class TrialBench {
     const auto& part_joints = controller_.part_joints(arm_->part());
     for (size_t i = 0; i < part_joints.size(); ++i) q[part_joints[i]] = attractor[i];
     return q;
-  }
-
-  // An arm attractor with the learned joints at `learned_deg` (degrees, learned order).
-  std::vector<double> attractor_at(std::span<const double> learned_deg) const {
-    std::vector<double> attractor = arm_->attractor_for(0);
-    for (size_t i = 0; i < learned_in_part_.size(); ++i) {
-      attractor[learned_in_part_[i]] = learned_deg[i];
-    }
-    return attractor;
   }
 
   // What one arm action did.
@@ -284,7 +268,6 @@ class TrialBench {
   std::string start_state_;  // keep_start's checkpoint
   int start_torso_state_ = 0;
   std::vector<int> learned_robot_;
-  std::vector<int> learned_in_part_;
   std::unique_ptr<experiments::BodyEventObserver> events_;  // the world's events of the arm
 };
 
@@ -583,17 +566,10 @@ void execute_discrete(const TrialPlanners& planners, const agent::StateSpace& sp
 
 // The PRM: a path from the arm's measured configuration to the goal's, its waypoints sent
 // one by one; a step that ends off the plan starts a new query from where the arm is.
-void execute_prm(const TrialPlanners& planners, const PlanTrialOptions& options,
-                 const agent::StateSpace& space, const std::vector<planning::JointInterval>& bounds,
-                 TrialBench& bench, StepCounter& counter, int start, int goal,
-                 const std::vector<double>& goal_deg, int limit, TrialOutcome& outcome) {
-  auto state_of = [&](const std::vector<double>& q_deg) {
-    std::vector<double> x(q_deg.size());
-    for (size_t i = 0; i < x.size(); ++i) {
-      x[i] = (q_deg[i] - bounds[i].low_deg) / (bounds[i].high_deg - bounds[i].low_deg);
-    }
-    return space.nearest_state(x);
-  };
+void execute_prm(const TrialPlanners& planners, const PlanTrialOptions& options, TrialBench& bench,
+                 StepCounter& counter, int start, int goal, const std::vector<double>& goal_deg,
+                 int limit, TrialOutcome& outcome) {
+  const PartAgent& arm = bench.arm();
   int state = start;
   while (state != goal) {
     if (outcome.run.steps >= limit) {
@@ -614,8 +590,9 @@ void execute_prm(const TrialPlanners& planners, const PlanTrialOptions& options,
     bool on_plan = true;
     for (size_t w = 1; w < query.waypoints_deg.size() && on_plan && state != goal; ++w) {
       if (outcome.run.steps >= limit) break;
-      const int intended = state_of(query.waypoints_deg[w]);
-      state = counter.step(bench.attractor_at(query.waypoints_deg[w]), intended);
+      const std::vector<double> attractor = arm.attractor_at(query.waypoints_deg[w]);
+      const int intended = arm.state_of_part(attractor);  // the waypoint's state
+      state = counter.step(attractor, intended);
       on_plan = state == intended;
     }
     // A path that ended on plan ends in the goal's region, so the loop ends; one that went
@@ -629,7 +606,6 @@ void execute_prm(const TrialPlanners& planners, const PlanTrialOptions& options,
 // goes wrong); the limit and the measures do not.
 TrialOutcome run_trial(TrialBench& bench, const TrialPlanners& planners,
                        planning::GraphPlanner& distances, const agent::StateSpace& space,
-                       const std::vector<planning::JointInterval>& bounds,
                        const PlanTrialOptions& options, int start, int goal,
                        const GoalConfiguration& goal_configuration) {
   distances.plan(goal);
@@ -645,13 +621,13 @@ TrialOutcome run_trial(TrialBench& bench, const TrialPlanners& planners,
   StepCounter counter{bench, !options.disturb_part.empty(), outcome.run};
   if (planners.discrete) {
     // An unprojected goal is aimed at as every other state is, at its sample.
-    const std::vector<double> goal_attractor = goal_configuration.projected
-                                                   ? bench.attractor_at(goal_configuration.q_deg)
-                                                   : bench.arm().attractor_for(goal);
+    const std::vector<double> goal_attractor =
+        goal_configuration.projected ? bench.arm().attractor_at(goal_configuration.q_deg)
+                                     : bench.arm().attractor_for(goal);
     execute_discrete(planners, space, bench, counter, start, goal, goal_attractor, limit, outcome);
   } else {
-    execute_prm(planners, options, space, bounds, bench, counter, start, goal,
-                goal_configuration.q_deg, limit, outcome);
+    execute_prm(planners, options, bench, counter, start, goal, goal_configuration.q_deg, limit,
+                outcome);
   }
   outcome.run.reached = outcome.final_state == goal;
   if (outcome.run.reached) outcome.run.cause.clear();
@@ -852,8 +828,8 @@ PlanTrialResult run_plan_trials(const PlanTrialOptions& options) {
     bench.return_to_start(options.seed * 0xD1B54A32D192ED03ull + t);
     const int start = reach_start(bench, options, visited, t, setup.pairs[t], result.start_redraws);
     const int goal = setup.pairs[t].goal;
-    TrialOutcome outcome = run_trial(bench, planners, distances, space, bounds, options, start,
-                                     goal, *goal_configuration);
+    TrialOutcome outcome =
+        run_trial(bench, planners, distances, space, options, start, goal, *goal_configuration);
     outcome.run.pair = static_cast<int>(t);
     query_checks += outcome.query_checks;
     queries += outcome.queries;

@@ -15,6 +15,11 @@ namespace {
 constexpr double kDegPerRad = 180.0 / mjPI;
 constexpr double kRadPerDeg = mjPI / 180.0;
 
+// Moving body i's generator, apart from the encoders' (seeded with `seed` itself).
+std::uint64_t motion_seed(std::uint64_t seed, size_t i) {
+  return seed * 0x9E3779B97F4A7C15ull + 0xB0C5 + i;
+}
+
 double dead_zone(double x, double half_width) {
   if (x > half_width) return x - half_width;
   if (x < -half_width) return x + half_width;
@@ -152,7 +157,7 @@ SimRobot::SimRobot(const SimRobotConfig& config)
     }
     // A stream of its own per body, apart from the encoders': the same seed's noise with or
     // without a box.
-    motions_.emplace_back(moving, config.seed * 0x9E3779B97F4A7C15ull + 0xB0C5 + i);
+    motions_.emplace_back(moving, motion_seed(config.seed, i));
     motion_mocap_.push_back(model_->body_mocapid[body]);
     obstacles_.push_back({moving.body, {0, 0, 0}});
   }
@@ -287,7 +292,7 @@ void SimRobot::reseed(std::uint64_t seed) {
   rng_.seed(seed);
   encoder_noise_.reset();
   for (size_t i = 0; i < motions_.size(); ++i) {
-    motions_[i].reset(seed * 0x9E3779B97F4A7C15ull + 0xB0C5 + i);
+    motions_[i].reset(motion_seed(seed, i));
   }
   place_moving_bodies();
   if (!motions_.empty()) mj_forward(model_.get(), data_.get());
