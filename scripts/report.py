@@ -800,7 +800,14 @@ def single_arm_figures(run, out):
     written = []
     fig_coverage(run, out, written)
     fig_distributions(run, model, out, written)
-    fig_reward_decay(run, rewards, out, written)
+    if run.arm["states_added"] > 0:
+        # A snapshot is written in the dense index of its time, and a state that gained an
+        # action shifts every later state's actions, so snapshots before a growth event do
+        # not line up with the final index; drawing them would mislabel them.
+        print("report: %s: reward decay not drawn for a grown space (snapshots use the index "
+              "of their time)" % run.agent_name, file=sys.stderr)
+    else:
+        fig_reward_decay(run, rewards, out, written)
     fig_mdp(run, model, out, written, run.arm["joints"], run.agent_name)
     return written
 

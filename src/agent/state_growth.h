@@ -48,7 +48,9 @@ struct GrowthOptions {
 void validate(const GrowthOptions& options);
 
 // One real transition as the grower keeps it: the state-action tried and where the part
-// was at its start and its end (normalised coordinates, clamped to [0,1]).
+// was at its start and its end (normalised coordinates, clamped to [0,1]). Re-binning reads
+// only the end; the start is kept, as issue 16 asks, so that a later criterion can use
+// where an action began (it is in the checkpoint and costs one small vector per transition).
 struct KeptTransition {
   int state = 0, action = 0;
   std::vector<double> start, final;
@@ -97,7 +99,6 @@ class StateGrowth {
   std::span<const KeptTransition> kept() const { return kept_; }
   std::span<const GrowthEvent> events() const { return events_; }
   // The grown space's samples as they are now (the initial ones first).
-  std::span<const double> samples() const { return samples_; }
   // A hash of the samples' bits and the kept count, for a checkpoint to check that a
   // replay grew the same space.
   std::uint64_t digest() const;

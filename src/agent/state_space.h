@@ -118,6 +118,9 @@ class StateSpace {
   // Actions of state s: k, or more for a state that gained actions to added states.
   int num_actions(int s) const;
   int num_state_actions() const { return offsets_.back(); }
+  // Where each state's actions begin in the dense index, and one past the last: state s's
+  // are action_offsets()[s] .. action_offsets()[s + 1] - 1. Unchecked, for inner loops.
+  std::span<const int> action_offsets() const { return offsets_; }
   // The k of the k-nearest rule: every state's first k actions, all of a new state's.
   int k() const { return k_; }
   // The most actions any state has (k unless the space grew).

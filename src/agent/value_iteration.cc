@@ -105,10 +105,8 @@ void value_iteration(const TransitionModel& model, std::span<const double> rewar
       q[sa] = value;
     }
 
-    for (int s = 0; s < m; ++s) {
-      const double* qs = q + space.state_action_index(s, 0);
-      v[s] = *std::max_element(qs, qs + space.num_actions(s));
-    }
+    const std::span<const int> offsets = space.action_offsets();
+    for (int s = 0; s < m; ++s) v[s] = *std::max_element(q + offsets[s], q + offsets[s + 1]);
     if (goal >= 0) v[goal] = 0.0;
     ++result.sweeps;
     if (max_change < options.delta) {

@@ -948,7 +948,7 @@ CLI::App* add_plan(CLI::App& app, PlanArgs& args) {
 // plan --target: the learned model plans to configurations (issue 16), with its MDP planner
 // in the run's world or the scene given; prints the result's JSON.
 int run_target_command(const PlanArgs& args) {
-  for (const char* flag : {"--goal", "--disturb"}) {
+  for (const char* flag : {"--goal", "--disturb", "--off-plan-cost", "--hold-obstacles"}) {
     if (args.command->count(flag)) {
       throw std::invalid_argument(std::string("--target does not take ") + flag);
     }

@@ -192,14 +192,9 @@ class TrialBench {
     torso_rng_.seed(seed * 31 + 7);
   }
 
-  // The whole configuration the PRM holds the other joints at: where they are, the arm's
-  // unlearned joints at the agent's held values.
+  // The whole configuration the PRM holds the other joints at (PartAgent::held_configuration).
   std::vector<double> held_configuration() const {
-    std::vector<double> q(controller_.positions_deg().begin(), controller_.positions_deg().end());
-    const auto attractor = arm_->attractor_for(0);
-    const auto& part_joints = controller_.part_joints(arm_->part());
-    for (size_t i = 0; i < part_joints.size(); ++i) q[part_joints[i]] = attractor[i];
-    return q;
+    return arm_->held_configuration(controller_.positions_deg());
   }
 
   // What one arm action did.
@@ -1134,24 +1129,34 @@ nlohmann::json to_json(const PlannerComparison& comparison) {
   return j;
 }
 
-PlannerComparison run_planner_comparison(const ComparisonOptions& options,
-                                         const std::string& out_dir) {
-  if (out_dir.empty()) throw std::invalid_argument("--out: no output directory given");
+namespace {
+
+// What a comparison settles before any trial: the scenarios of the runs' world and the
+// planners to run, mdp at each extra cost after the three.
+struct ComparisonSetup {
+  std::vector<Scenario> scenarios;
+  bool moving_bodies = false;  // the world has some to hold still in the static scenario
+  std::vector<std::pair<Planner, double>> planners;  // planner, off-plan cost
+};
+
+// Stage 1: everything that can be refused is refused before anything runs: the options,
+// every model, and the scenarios, which must be the same for all (one experiment's seeds).
+// Fills the comparison's agent, models (with their pairs) and skipped scenarios.
+ComparisonSetup resolve_comparison(const ComparisonOptions& options,
+                                   PlannerComparison& comparison) {
   if (options.run_dirs.empty()) throw std::invalid_argument("--model: no run directory given");
   if (options.trials < 1) throw std::invalid_argument("--trials must be a whole number >= 1");
+  ComparisonSetup setup;
+  setup.planners = {{Planner::kMdp, 0.0}, {Planner::kGraph, 0.0}, {Planner::kPrm, 0.0}};
   for (double cost : options.off_plan_costs) {
     if (!(cost > 0.0 && cost <= 100.0)) {
       throw std::invalid_argument("--off-plan-costs: each cost must be in (0, 100]");
     }
+    setup.planners.push_back({Planner::kMdp, cost});
   }
-  // Everything that can be refused is refused before anything runs: every model, and the
-  // scenarios, which must be the same for all (they are one experiment's seeds).
-  PlannerComparison comparison;
   comparison.trials = options.trials;
   comparison.seed = options.seed;
-  std::vector<Scenario> scenarios;
   std::string experiment;
-  bool moving_bodies = false;
   std::vector<fs::path> seen;
   for (const std::string& run_dir : options.run_dirs) {
     std::error_code error;
@@ -1165,8 +1170,8 @@ PlannerComparison run_planner_comparison(const ComparisonOptions& options,
     if (comparison.agent.empty()) {
       comparison.agent = options.agent.empty() ? run_spec.agents.at(0).name : options.agent;
       experiment = run_spec.name;
-      scenarios = scenarios_of(run_spec, comparison.agent, comparison.skipped);
-      moving_bodies = !run_spec.world.scene.moving_bodies.empty();
+      setup.scenarios = scenarios_of(run_spec, comparison.agent, comparison.skipped);
+      setup.moving_bodies = !run_spec.world.scene.moving_bodies.empty();
     } else if (run_spec.name != experiment) {
       throw std::invalid_argument("--model " + run_dir + ": a run of experiment '" + run_spec.name +
                                   "', the first is of '" + experiment +
@@ -1182,22 +1187,15 @@ PlannerComparison run_planner_comparison(const ComparisonOptions& options,
     model.pairs = draw_trial_pairs(loaded.model, std::nullopt, options.trials, model.seed);
     comparison.models.push_back(std::move(model));
   }
-  const fs::path out(out_dir);
-  std::error_code error;
-  if (!fs::is_directory(out)) {
-    fs::create_directory(out, error);
-    if (error || !fs::is_directory(out)) {
-      throw std::runtime_error("--out: cannot create directory '" + out_dir + "'");
-    }
-  }
+  return setup;
+}
 
-  // The planners, mdp at each cost after the three.
-  std::vector<std::pair<Planner, double>> planners = {
-      {Planner::kMdp, 0.0}, {Planner::kGraph, 0.0}, {Planner::kPrm, 0.0}};
-  for (double cost : options.off_plan_costs) planners.push_back({Planner::kMdp, cost});
+// Stage 2: every planner in every scenario on each model's pairs.
+void run_comparison_trials(const ComparisonOptions& options, const ComparisonSetup& setup,
+                           PlannerComparison& comparison) {
   for (ModelComparison& model : comparison.models) {
-    for (const Scenario& scenario : scenarios) {
-      for (const auto& [planner, cost] : planners) {
+    for (const Scenario& scenario : setup.scenarios) {
+      for (const auto& [planner, cost] : setup.planners) {
         PlanTrialOptions trial;
         trial.run_dir = model.run_dir;
         trial.agent = comparison.agent;
@@ -1206,7 +1204,7 @@ PlannerComparison run_planner_comparison(const ComparisonOptions& options,
         trial.off_plan_cost = cost;
         trial.disturb_part = scenario.disturb;
         // Only a world with moving bodies has any to hold still.
-        trial.obstacles_move = scenario.obstacles_move || !moving_bodies;
+        trial.obstacles_move = scenario.obstacles_move || !setup.moving_bodies;
         trial.pairs = model.pairs;
         trial.prm = options.prm;
         trial.robots_dir = options.robots_dir;
@@ -1215,37 +1213,63 @@ PlannerComparison run_planner_comparison(const ComparisonOptions& options,
       }
     }
   }
-  // Pooled per planner and scenario, in the runs' order; then the paired tests.
+}
+
+// Stage 3: pooled per planner and scenario, in the runs' order; then the paired tests.
+void summarise_comparison(const ComparisonSetup& setup, PlannerComparison& comparison) {
   const size_t per_model = comparison.models.front().runs.size();
   for (size_t r = 0; r < per_model; ++r) {
     std::vector<const PlanTrialResult*> parts;
     for (const ModelComparison& model : comparison.models) parts.push_back(&model.runs[r]);
     comparison.summaries.push_back(pool(parts));
   }
-  for (size_t s = 0; s < scenarios.size(); ++s) {
-    const PlannerSummary* base = &comparison.summaries[s * planners.size()];
+  const size_t planners = setup.planners.size();
+  for (size_t s = 0; s < setup.scenarios.size(); ++s) {
+    const PlannerSummary* base = &comparison.summaries[s * planners];
     comparison.tests.push_back(paired(base[0], base[1]));  // mdp, graph
     comparison.tests.push_back(paired(base[0], base[2]));  // mdp, prm
     comparison.tests.push_back(paired(base[1], base[2]));  // graph, prm
     // The knob: mdp at each extra cost against graph.
-    for (size_t c = 3; c < planners.size(); ++c)
-      comparison.tests.push_back(paired(base[c], base[1]));
+    for (size_t c = 3; c < planners; ++c) comparison.tests.push_back(paired(base[c], base[1]));
   }
+}
 
-  // The edge: JSON and Markdown files.
+// Stage 4, the edge: JSON and Markdown files, and the figures.
+void write_comparison(const ComparisonOptions& options, const PlannerComparison& comparison,
+                      const fs::path& out) {
   write_file_atomically((out / "planners.json").string(), to_json(comparison).dump(1) + "\n");
   write_file_atomically((out / "planners.md").string(), markdown_tables(comparison));
-  if (!options.python.empty()) {
-    const int status =
-        run_figure_script("plot_planners.py",
-                          {(out / "planners.json").string(), (out / "planners.png").string(),
-                           (out / "planner_tradeoff.png").string()},
-                          options.python);
-    if (status != 0) {
-      throw std::runtime_error("scripts/plot_planners.py failed (exit " + std::to_string(status) +
-                               "); planners.md and planners.json are written in '" + out_dir + "'");
+  if (options.python.empty()) return;
+  const int status =
+      run_figure_script("plot_planners.py",
+                        {(out / "planners.json").string(), (out / "planners.png").string(),
+                         (out / "planner_tradeoff.png").string()},
+                        options.python);
+  if (status != 0) {
+    throw std::runtime_error("scripts/plot_planners.py failed (exit " + std::to_string(status) +
+                             "); planners.md and planners.json are written in '" + out.string() +
+                             "'");
+  }
+}
+
+}  // namespace
+
+PlannerComparison run_planner_comparison(const ComparisonOptions& options,
+                                         const std::string& out_dir) {
+  if (out_dir.empty()) throw std::invalid_argument("--out: no output directory given");
+  PlannerComparison comparison;
+  const ComparisonSetup setup = resolve_comparison(options, comparison);
+  const fs::path out(out_dir);
+  std::error_code error;
+  if (!fs::is_directory(out)) {
+    fs::create_directory(out, error);
+    if (error || !fs::is_directory(out)) {
+      throw std::runtime_error("--out: cannot create directory '" + out_dir + "'");
     }
   }
+  run_comparison_trials(options, setup, comparison);
+  summarise_comparison(setup, comparison);
+  write_comparison(options, comparison, out);
   return comparison;
 }
 

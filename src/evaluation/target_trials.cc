@@ -19,12 +19,6 @@
 namespace curious::evaluation {
 namespace {
 
-double distance_deg(std::span<const double> a, std::span<const double> b) {
-  double sum = 0.0;
-  for (size_t i = 0; i < a.size(); ++i) sum += (a[i] - b[i]) * (a[i] - b[i]);
-  return std::sqrt(sum);
-}
-
 // What the run directory and the options settle before any rig is made.
 struct TargetSetup {
   std::string agent;
@@ -104,12 +98,8 @@ Draws draw(const TargetTrialOptions& options, const TargetSetup& setup) {
   const experiments::PartAgent arm = make_arm(setup, controller);
   std::vector<int> learned;
   for (const auto& name : setup.joints) learned.push_back(controller.robot().joint_index(name));
-  std::vector<double> held(controller.positions_deg().begin(), controller.positions_deg().end());
-  const auto attractor = arm.attractor_for(0);
-  const auto& part_joints = controller.part_joints(arm.part());
-  for (size_t i = 0; i < part_joints.size(); ++i) held[part_joints[i]] = attractor[i];
   const PartValidity validity(experiments::world_model(setup.world), controller, arm.part(),
-                              learned, held);
+                              learned, arm.held_configuration(controller.positions_deg()));
   std::mt19937_64 rng(options.seed * 0x9E3779B97F4A7C15ull + 0x7a);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const auto valid = [&](const char* what) {
@@ -162,12 +152,7 @@ TargetTrialRun run_trial(const TargetTrialOptions& options, const TargetSetup& s
   run.start_deg = arm.learned_deg(controller.positions_deg());
   run.start_state = arm.state_of_robot(controller.positions_deg());
   const double robot_start = controller.robot().time_s();
-  std::vector<double> target_point(target.size());
-  for (size_t i = 0; i < target.size(); ++i) {
-    const auto& joint = setup.loaded.metadata["joints"][i];
-    const double lower = joint["lower_deg"], upper = joint["upper_deg"];
-    target_point[i] = std::clamp((target[i] - lower) / (upper - lower), 0.0, 1.0);
-  }
+  const std::vector<double> target_point = arm.normalised_part(arm.attractor_at(target));
   const planning::TargetPlan plan = planning::plan_to_target(
       model, target_point, run.start_state,
       [&](int s, int a) {
@@ -180,7 +165,7 @@ TargetTrialRun run_trial(const TargetTrialOptions& options, const TargetSetup& s
   run.steps = static_cast<int>(plan.execution.actions.size());
   controller.run_action(arm.part(), arm.attractor_at(target));
   run.final_deg = arm.learned_deg(controller.positions_deg());
-  run.final_distance_deg = distance_deg(run.final_deg, target);
+  run.final_distance_deg = agent::distance(run.final_deg, target);
   run.within_tolerance = run.final_distance_deg <= options.tolerance_deg;
   run.robot_seconds = controller.robot().time_s() - robot_start;
 
@@ -189,7 +174,7 @@ TargetTrialRun run_trial(const TargetTrialOptions& options, const TargetSetup& s
   direct.rig.controller->run_action(direct.arm->part(), direct.arm->attractor_at(target));
   run.direct_robot_seconds = direct.rig.controller->robot().time_s() - direct_start;
   run.direct_final_distance_deg =
-      distance_deg(direct.arm->learned_deg(direct.rig.controller->positions_deg()), target);
+      agent::distance(direct.arm->learned_deg(direct.rig.controller->positions_deg()), target);
   run.direct_within_tolerance = run.direct_final_distance_deg <= options.tolerance_deg;
   return run;
 }

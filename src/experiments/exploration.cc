@@ -140,6 +140,7 @@ double apply_transition(AgentRun& run, int state, int action, int goal, int next
                         reactive::ActionEnd end, std::span<const double> start_deg,
                         std::span<const double> final_deg, double end_robot_s) {
   agent::Explorer& explorer = *run.explorer;
+  bool grew = false;
   if (run.growth) {
     const auto event = agent::observe_and_grow(explorer, *run.growth, state, action, next_state,
                                                run.agent->normalised_part(start_deg),
@@ -147,6 +148,7 @@ double apply_transition(AgentRun& run, int state, int action, int goal, int next
     if (event) {
       run.agent->set_space(explorer.space());
       run.growth_robot_s.push_back(end_robot_s);
+      grew = true;
     }
   } else {
     explorer.observe(state, action, next_state);
@@ -172,7 +174,8 @@ double apply_transition(AgentRun& run, int state, int action, int goal, int next
   }
   run.coverage.push_back(
       {run.transitions, static_cast<int>(run.states_visited.size()), run.state_actions_tried});
-  run.state = run.growth ? run.agent->state_of_part(final_deg) : next_state;
+  // Only a new state can move where the part ended into another region.
+  run.state = grew ? run.agent->state_of_part(final_deg) : next_state;
   return explorer.model().reward(state, action);
 }
 

@@ -16,6 +16,7 @@ PartAgent::PartAgent(std::string name, const reactive::ReactiveController& contr
                                 "-dimensional state space");
   }
   const auto& part_joints = controller.part_joints(part_);
+  part_joints_.assign(part_joints.begin(), part_joints.end());
   const auto& robot = controller.robot();
   const auto& specs = robot.joints();
   const auto q = controller.positions_deg();
@@ -91,6 +92,13 @@ std::vector<double> PartAgent::attractor_at(std::span<const double> learned_deg)
   std::vector<double> attractor = held_deg_;
   for (size_t i = 0; i < joint_names_.size(); ++i) attractor[index_in_part_[i]] = learned_deg[i];
   return attractor;
+}
+
+std::vector<double> PartAgent::held_configuration(std::span<const double> robot_q_deg) const {
+  std::vector<double> q(robot_q_deg.begin(), robot_q_deg.end());
+  const std::vector<double> attractor = attractor_for(0);
+  for (size_t i = 0; i < part_joints_.size(); ++i) q[part_joints_[i]] = attractor[i];
+  return q;
 }
 
 nlohmann::json PartAgent::metadata() const {

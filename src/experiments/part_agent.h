@@ -50,6 +50,10 @@ class PartAgent {
   int state_of_robot(std::span<const double> robot_q_deg) const;
   // The learned joints of the robot's whole configuration (degrees, both).
   std::vector<double> learned_deg(std::span<const double> robot_q_deg) const;
+  // The robot's whole configuration (degrees, robot order) with this part's joints at its
+  // attractor's values (the held ones, the learned ones at state 0's sample): what a
+  // validity check of the learned joints holds the rest of the robot at.
+  std::vector<double> held_configuration(std::span<const double> robot_q_deg) const;
   // The part's attractor for an action toward `state`: its sample on the learned
   // joints, the held values on the others (degrees, the part's joint order).
   std::vector<double> attractor_for(int state) const;
@@ -68,6 +72,7 @@ class PartAgent {
   std::vector<std::string> joint_names_;
   std::vector<int> index_in_part_;   // learned joint -> position in the part's joints
   std::vector<int> index_in_robot_;  // learned joint -> robot joint index
+  std::vector<int> part_joints_;     // the part's joints, robot indices
   std::vector<double> lower_deg_, upper_deg_;
   std::vector<double> held_deg_;  // the part's attractor template
   agent::StateSpace space_;

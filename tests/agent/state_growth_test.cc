@@ -131,14 +131,28 @@ TEST(StateGrowthTest, NewStatesConnectByTheNearestRuleAndNeighboursGainActions) 
   for (const GrowthEvent& event : run.growth->events()) {
     const int x = event.state;
     EXPECT_EQ(static_cast<int>(event.goals.size()), k);
-    // Its goals are k of the samples there were, nearest first up to ties.
-    for (int j : event.goals) EXPECT_LT(j, x);
+    // The k-th smallest distance from state `from` to the samples there were when x was
+    // added (states 0..x), itself left out.
+    auto kth_nearest = [&](int from) {
+      std::vector<double> d;
+      for (int other = 0; other <= x; ++other) {
+        if (other != from) d.push_back(distance(space.sample(from), space.sample(other)));
+      }
+      std::sort(d.begin(), d.end());
+      return d[static_cast<size_t>(k - 1)];
+    };
+    // Its goals are k of the samples there were, each among its k nearest (up to ties).
+    const double kth = kth_nearest(x);
+    for (int j : event.goals) {
+      EXPECT_LT(j, x);
+      EXPECT_LE(distance(space.sample(x), space.sample(j)), kth + 1e-12) << "goal " << j;
+    }
     for (int j : event.gained) {
-      // A state that gained an action to x has x as its last goal at that time, and x is
-      // no farther than its k-th nearest other sample then.
+      // A state that gained an action to x has x among its k nearest samples then.
       bool listed = false;
       for (int a = 0; a < space.num_actions(j); ++a) listed = listed || space.goal(j, a) == x;
       EXPECT_TRUE(listed) << "state " << j << " gained no action to " << x;
+      EXPECT_LE(distance(space.sample(j), space.sample(x)), kth_nearest(j) + 1e-12) << j;
     }
   }
   int offset = 0;
@@ -153,18 +167,24 @@ TEST(StateGrowthTest, NewStatesConnectByTheNearestRuleAndNeighboursGainActions) 
 }
 
 TEST(StateGrowthTest, NewStateActionsStartOptimistic) {
-  const GrownRun run = grow_in_short_world({}, 120, 3, false);
+  // Stopped at the first growth event, before the new state's actions can be tried.
+  const GrownRun probe = grow_in_short_world({}, 400, 3, false);
+  ASSERT_FALSE(probe.growth->events().empty());
+  const GrownRun run = grow_in_short_world({}, probe.growth->events().front().transition, 3, false);
   const TransitionModel& model = run.explorer->model();
   const StateSpace& space = model.space();
   ASSERT_GT(space.states_added(), 0);
   const int x = space.num_states() - 1;
+  int checked = 0;
   for (int a = 0; a < space.num_actions(x); ++a) {
     if (model.tries(x, a) > 0) continue;
     const auto bins = model.outcomes(x, a);
     ASSERT_EQ(bins.size(), 2u);
     EXPECT_EQ(bins[0], (Bin{x, 2}));
     EXPECT_EQ(bins[1], (Bin{space.goal(x, a), 2}));
+    ++checked;
   }
+  EXPECT_GT(checked, 0) << "every action of the new state was tried: nothing was checked";
 }
 
 TEST(StateGrowthTest, AGrownModelFileReadsBackTheSameModel) {

@@ -84,6 +84,7 @@ refuses "4 joints" plan --model "$TMP/grown" --target "10 20"
 refuses "not an angle" plan --model "$TMP/grown" --target "10 x 3 4"
 refuses "not a valid configuration" plan --model "$TMP/grown" --target "-200 20 10 50"
 refuses "--goal" plan --model "$TMP/grown" --target random --goal 3
+refuses "--off-plan-cost" plan --model "$TMP/grown" --target random --off-plan-cost 1
 refuses "--target only" plan --model "$TMP/grown" --tolerance 3
 
 "$CURIOUS" plan --model "$TMP/grown" --target "-40 30 20 50" --trials 2 >"$TMP/plan.json" 2>"$TMP/err" ||
@@ -102,6 +103,16 @@ assert abs(r["direct_mean_robot_seconds"] -
            sum(x["direct_robot_seconds"] for x in r["runs"]) / len(r["runs"])) < 1e-9
 print("ok: plan --target measures", r["within"], "of", r["trials"], "within", r["tolerance_deg"], "deg")
 PYEOF
+
+# The report of a grown run: its figures, but no reward decay, whose snapshots are indexed
+# as the space was at their time, and a line saying so.
+if "$CURIOUS" report "$TMP/grown" --out "$TMP/grown-figs" >/dev/null 2>"$TMP/err" &&
+  [ -f "$TMP/grown-figs/mdp.png" ] && [ ! -e "$TMP/grown-figs/reward_decay.png" ] &&
+  grep -q "reward decay not drawn for a grown space" "$TMP/err"; then
+  echo "ok: report of a grown run, without reward decay"
+else
+  fail "report of a grown run: $(cat "$TMP/err")"
+fi
 
 if [ "$failures" -ne 0 ]; then echo "growth_test: $failures failures"; exit 1; fi
 echo "growth_test: ok"
