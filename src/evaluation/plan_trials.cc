@@ -142,8 +142,12 @@ class TrialBench {
   TrialBench(Rig rig, const agent::StateSpace& space, const std::string& agent,
              const std::vector<std::string>& joints, const std::optional<AgentSpec>& disturber,
              const std::vector<experiments::EventSpec>& events, std::uint64_t seed)
-      : rig_(std::move(rig)), controller_(*rig_.controller), torso_rng_(seed * 31 + 7) {
-    arm_ = std::make_unique<PartAgent>(agent, controller_, agent, joints, space);
+      : rig_(std::move(rig)),
+        controller_(*rig_.controller),
+        arm_space_(space),
+        torso_rng_(seed * 31 + 7) {
+    arm_ = std::make_unique<PartAgent>(agent, controller_, agent, joints);
+    arm_->check_space(arm_space_);
     if (!events.empty()) {
       events_ = std::make_unique<experiments::BodyEventObserver>(controller_, events,
                                                                  std::vector<std::string>{agent});
@@ -153,18 +157,27 @@ class TrialBench {
       // The disturbing part's state space is the one its agent explored in that world.
       const AgentSpec& torso = *disturber;
       torso_ =
-          std::make_unique<PartAgent>(torso.name, controller_, torso.part, torso.learned_joints,
-                                      experiments::state_space_for(torso, seed));
+          std::make_unique<PartAgent>(torso.name, controller_, torso.part, torso.learned_joints);
+      torso_space_ = experiments::state_space_for(torso, seed);
+      torso_->check_space(*torso_space_);
       // It starts its wandering from its middle state, the PRM is built there.
       const std::vector<double> middle(torso.learned_joints.size(), 0.5);
-      torso_state_ = torso_->space().nearest_state(middle);
-      controller_.run_action(torso_->part(), torso_->attractor_for(torso_state_));
+      torso_state_ = torso_space_->nearest_state(middle);
+      controller_.run_action(torso_->part(), torso_->attractor_for(*torso_space_, torso_state_));
     }
     settle();
   }
 
   reactive::ReactiveController& controller() { return controller_; }
   const PartAgent& arm() const { return *arm_; }
+  // The planned part's attractor toward `state` of the model's space.
+  std::vector<double> arm_attractor_for(int state) const {
+    return arm_->attractor_for(arm_space_, state);
+  }
+  // The state of the planned part's configuration (degrees, the part's order).
+  int arm_state_of_part(std::span<const double> part_q_deg) const {
+    return arm_->state_of_part(arm_space_, part_q_deg);
+  }
   const std::vector<int>& learned_robot_joints() const { return learned_robot_; }
   // The arm's learned joints as the encoders read them, degrees, the model's order.
   std::vector<double> learned_deg() const { return arm_->learned_deg(controller_.positions_deg()); }
@@ -194,7 +207,7 @@ class TrialBench {
 
   // The whole configuration the PRM holds the other joints at (PartAgent::held_configuration).
   std::vector<double> held_configuration() const {
-    return arm_->held_configuration(controller_.positions_deg());
+    return arm_->held_configuration(arm_space_, controller_.positions_deg());
   }
 
   // What one arm action did.
@@ -213,10 +226,10 @@ class TrialBench {
       if (events_) events_->on_tick(controller_);
       for (const reactive::ActionOutcome& outcome : outcomes) {
         if (torso_ && outcome.part == torso_->part()) {
-          torso_state_ = torso_->state_of_part(outcome.final_deg);
+          torso_state_ = torso_->state_of_part(*torso_space_, outcome.final_deg);
           if (wander) start_torso_move();
         } else if (outcome.part == arm_->part()) {
-          Step step{arm_->state_of_part(outcome.final_deg), outcome.end, false};
+          Step step{arm_state_of_part(outcome.final_deg), outcome.end, false};
           if (events_) {
             for (const auto& [name, happened] : events_->on_transition(0, 0, 0)) {
               step.contact = step.contact || happened;
@@ -245,18 +258,20 @@ class TrialBench {
 
   // As the torso agent explores: an action toward one of its state's neighbours.
   void start_torso_move() {
-    const agent::StateSpace& space = torso_->space();
+    const agent::StateSpace& space = *torso_space_;
     const int action =
         std::uniform_int_distribution<int>(0, space.num_actions(torso_state_) - 1)(torso_rng_);
     controller_.start_action(torso_->part(),
-                             torso_->attractor_for(space.goal(torso_state_, action)));
+                             torso_->attractor_for(space, space.goal(torso_state_, action)));
     ++torso_moves_;
   }
 
   Rig rig_;
   reactive::ReactiveController& controller_;
+  agent::StateSpace arm_space_;  // the loaded model's, which the trials never change
   std::unique_ptr<PartAgent> arm_;
   std::unique_ptr<PartAgent> torso_;
+  std::optional<agent::StateSpace> torso_space_;
   int torso_state_ = 0;
   int torso_moves_ = 0;
   std::mt19937_64 torso_rng_;
@@ -500,7 +515,7 @@ int reach_start(TrialBench& bench, const PlanTrialOptions& options, const std::v
   for (int draw = 0;; ++draw) {
     int state = -1;
     for (int attempt = 0; attempt < options.start_attempts && state != start; ++attempt) {
-      state = bench.act(bench.arm().attractor_for(start), false).state;
+      state = bench.act(bench.arm_attractor_for(start), false).state;
     }
     if (state == start) return start;
     if (draw == options.start_redraws) {
@@ -549,7 +564,7 @@ void execute_discrete(const TrialPlanners& planners, const agent::StateSpace& sp
       *planners.discrete, start,
       [&](int state, int action) {
         const int intended = space.goal(state, action);
-        return counter.step(intended == goal ? goal_attractor : bench.arm().attractor_for(intended),
+        return counter.step(intended == goal ? goal_attractor : bench.arm_attractor_for(intended),
                             intended);
       },
       limit);
@@ -586,7 +601,7 @@ void execute_prm(const TrialPlanners& planners, const PlanTrialOptions& options,
     for (size_t w = 1; w < query.waypoints_deg.size() && on_plan && state != goal; ++w) {
       if (outcome.run.steps >= limit) break;
       const std::vector<double> attractor = arm.attractor_at(query.waypoints_deg[w]);
-      const int intended = arm.state_of_part(attractor);  // the waypoint's state
+      const int intended = bench.arm_state_of_part(attractor);  // the waypoint's state
       state = counter.step(attractor, intended);
       on_plan = state == intended;
     }
@@ -618,7 +633,7 @@ TrialOutcome run_trial(TrialBench& bench, const TrialPlanners& planners,
     // An unprojected goal is aimed at as every other state is, at its sample.
     const std::vector<double> goal_attractor =
         goal_configuration.projected ? bench.arm().attractor_at(goal_configuration.q_deg)
-                                     : bench.arm().attractor_for(goal);
+                                     : bench.arm_attractor_for(goal);
     execute_discrete(planners, space, bench, counter, start, goal, goal_attractor, limit, outcome);
   } else {
     execute_prm(planners, options, bench, counter, start, goal, goal_configuration.q_deg, limit,

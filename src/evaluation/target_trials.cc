@@ -70,8 +70,8 @@ TargetSetup resolve(const TargetTrialOptions& options) {
 // The part's agent on a rig, refusing a model whose joint ranges are not this robot's.
 experiments::PartAgent make_arm(const TargetSetup& setup,
                                 const reactive::ReactiveController& controller) {
-  experiments::PartAgent arm(setup.agent, controller, setup.part, setup.joints,
-                             setup.loaded.space());
+  experiments::PartAgent arm(setup.agent, controller, setup.part, setup.joints);
+  arm.check_space(setup.loaded.space());
   const nlohmann::json own = arm.metadata();
   const nlohmann::json& mine = own["joints"];
   const auto& theirs = setup.loaded.metadata["joints"];
@@ -98,8 +98,9 @@ Draws draw(const TargetTrialOptions& options, const TargetSetup& setup) {
   const experiments::PartAgent arm = make_arm(setup, controller);
   std::vector<int> learned;
   for (const auto& name : setup.joints) learned.push_back(controller.robot().joint_index(name));
-  const PartValidity validity(experiments::world_model(setup.world), controller, arm.part(),
-                              learned, arm.held_configuration(controller.positions_deg()));
+  const PartValidity validity(
+      experiments::world_model(setup.world), controller, arm.part(), learned,
+      arm.held_configuration(setup.loaded.space(), controller.positions_deg()));
   std::mt19937_64 rng(options.seed * 0x9E3779B97F4A7C15ull + 0x7a);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const auto valid = [&](const char* what) {
@@ -150,14 +151,15 @@ TargetTrialRun run_trial(const TargetTrialOptions& options, const TargetSetup& s
   TargetTrialRun run;
   run.target_deg = target;
   run.start_deg = arm.learned_deg(controller.positions_deg());
-  run.start_state = arm.state_of_robot(controller.positions_deg());
+  run.start_state = arm.state_of_robot(space, controller.positions_deg());
   const double robot_start = controller.robot().time_s();
   const std::vector<double> target_point = arm.normalised_part(arm.attractor_at(target));
   const planning::TargetPlan plan = planning::plan_to_target(
       model, target_point, run.start_state,
       [&](int s, int a) {
-        const auto outcome = controller.run_action(arm.part(), arm.attractor_for(space.goal(s, a)));
-        return arm.state_of_part(outcome.final_deg);
+        const auto outcome =
+            controller.run_action(arm.part(), arm.attractor_for(space, space.goal(s, a)));
+        return arm.state_of_part(space, outcome.final_deg);
       },
       options.max_actions);
   run.goal_state = plan.goal_state;

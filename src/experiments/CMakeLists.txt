@@ -5,6 +5,7 @@ add_library(curious_experiments
   part_agent.cc
   output_dir.cc
   agent_bench.cc
+  agent_stepper.cc
   environment.cc
   exploration.cc
   physics_bench.cc

@@ -4,8 +4,16 @@
 
 namespace curious::experiments {
 
-Environment::Environment(WorldSpec world, std::vector<AgentSpec> agents, std::uint64_t seed)
-    : world_(std::move(world)), specs_(std::move(agents)) {
+namespace {
+
+// The name an environment's models record as their explorer: whoever steps it chooses.
+constexpr const char* kCallerExplorer = "caller";
+
+}  // namespace
+
+Environment::Environment(WorldSpec world, std::vector<AgentSpec> agents, std::uint64_t seed,
+                         std::vector<EventSpec> events)
+    : world_(std::move(world)), specs_(std::move(agents)), events_(std::move(events)) {
   if (specs_.empty()) throw std::invalid_argument("an environment needs at least one agent");
   reset(seed);
 }
@@ -13,19 +21,25 @@ Environment::Environment(WorldSpec world, std::vector<AgentSpec> agents, std::ui
 void Environment::reset(std::uint64_t seed) {
   // Everything is made before anything is replaced, so a failure leaves the old one.
   Rig rig = make_rig(world_, seed);
-  std::vector<Agent> agents(specs_.size());
-  for (size_t i = 0; i < specs_.size(); ++i) {
-    const AgentSpec& spec = specs_[i];
-    agents[i].part = std::make_unique<PartAgent>(spec.name, *rig.controller, spec.part,
-                                                 spec.learned_joints, state_space_for(spec, seed));
-    agents[i].model = std::make_unique<agent::TransitionModel>(agents[i].part->space());
-    agents[i].model->initialise_optimistic();
-    agents[i].state = agents[i].part->state_of_robot(rig.controller->positions_deg());
+  const auto& controller = *rig.controller;
+  const double origin_s = controller.robot().time_s();
+  std::vector<AgentStepper> agents;
+  std::vector<std::string> names;
+  for (const AgentSpec& spec : specs_) {
+    auto explorer =
+        std::make_unique<agent::RecordedExplorer>(state_space_for(spec, seed), kCallerExplorer);
+    agents.emplace_back(spec, controller, std::move(explorer), origin_s);
+    agents.back().begin(controller.positions_deg());
+    names.push_back(spec.name);
   }
+  std::unique_ptr<BodyEventObserver> observer;
+  if (!events_.empty()) observer = std::make_unique<BodyEventObserver>(controller, events_, names);
   rig_ = std::move(rig);
   agents_ = std::move(agents);
+  observer_ = std::move(observer);
   seed_ = seed;
-  start_s_ = rig_.controller->robot().time_s();
+  start_s_ = origin_s;
+  total_transitions_ = 0;
 }
 
 void Environment::check_agent(int agent) const {
@@ -51,12 +65,12 @@ int Environment::agent_index(const std::string& name) const {
 
 const agent::StateSpace& Environment::space(int agent) const {
   check_agent(agent);
-  return agents_[agent].part->space();
+  return agents_[agent].space();
 }
 
 const agent::TransitionModel& Environment::model(int agent) const {
   check_agent(agent);
-  return *agents_[agent].model;
+  return agents_[agent].explorer().model();
 }
 
 const std::vector<std::string>& Environment::learned_joints(int agent) const {
@@ -66,78 +80,82 @@ const std::vector<std::string>& Environment::learned_joints(int agent) const {
 
 AgentObservation Environment::observation(int agent) const {
   check_agent(agent);
-  const Agent& a = agents_[agent];
-  return {a.state, a.part->learned_deg(rig_.controller->positions_deg()),
-          a.part->space().num_actions(a.state)};
+  const AgentStepper& a = agents_[agent];
+  return {a.state(), a.part_map().learned_deg(rig_.controller->positions_deg()),
+          a.space().num_actions(a.state())};
+}
+
+bool Environment::grew(int agent) const {
+  check_agent(agent);
+  return agents_[agent].growth() && !agents_[agent].growth()->events().empty();
 }
 
 bool Environment::ready(int agent) const {
   check_agent(agent);
-  return !agents_[agent].running;
+  return !rig_.controller->action_running(agents_[agent].part());
 }
 
 int Environment::transitions(int agent) const {
   check_agent(agent);
-  return agents_[agent].transitions;
+  return agents_[agent].counts().transitions;
 }
 
 double Environment::robot_seconds() const { return rig_.controller->robot().time_s() - start_s_; }
 
 std::vector<AgentStep> Environment::step(const std::vector<std::pair<int, int>>& actions) {
+  reactive::ReactiveController& controller = *rig_.controller;
   std::vector<bool> given(agents_.size(), false);
   for (const auto& [agent, action] : actions) {
     check_agent(agent);
-    const Agent& a = agents_[agent];
+    const AgentStepper& a = agents_[agent];
     if (given[agent]) throw std::invalid_argument("agent '" + agent_name(agent) + "' given twice");
     given[agent] = true;
-    if (a.running) {
+    if (!ready(agent)) {
       throw std::invalid_argument("agent '" + agent_name(agent) +
                                   "' is not ready: its action is under way");
     }
-    const int n = a.part->space().num_actions(a.state);
+    const int n = a.space().num_actions(a.state());
     if (action < 0 || action >= n) {
       throw std::invalid_argument("action " + std::to_string(action) + " out of range [0, " +
                                   std::to_string(n) + ") for agent '" + agent_name(agent) +
-                                  "' in state " + std::to_string(a.state));
+                                  "' in state " + std::to_string(a.state()));
     }
   }
-  reactive::ReactiveController& controller = *rig_.controller;
-  for (const auto& [agent, action] : actions) {
-    Agent& a = agents_[agent];
-    a.action = action;
-    a.goal = a.part->space().goal(a.state, action);
-    a.started_s = robot_seconds();
-    a.running = true;
-    controller.start_action(a.part->part(), a.part->attractor_for(a.goal));
-  }
-  bool moving = false;
-  for (const Agent& a : agents_) moving = moving || a.running;
+  bool moving = !actions.empty();
+  for (int i = 0; i < num_agents(); ++i) moving = moving || !ready(i);
   if (!moving) {
     throw std::invalid_argument("no action given and none under way: nothing would move");
   }
+  for (const auto& [agent, action] : actions) agents_[agent].start(controller, action);
 
   std::vector<AgentStep> steps;
   while (steps.empty()) {
-    for (const reactive::ActionOutcome& outcome : controller.tick()) {
-      int index = 0;
-      while (agents_[index].part->part() != outcome.part) ++index;
-      Agent& a = agents_[index];
+    const std::vector<reactive::ActionOutcome> outcomes = controller.tick();
+    if (observer_) observer_->on_tick(controller);
+    for (const reactive::ActionOutcome& outcome : outcomes) {
+      const size_t index = index_of_part(
+          agents_, outcome.part, [](const AgentStepper& a) -> const AgentStepper& { return a; });
+      AgentStepper& a = agents_[index];
+      const AgentTransition t = a.finish(outcome);
+      ++total_transitions_;
       AgentStep step;
-      step.agent = index;
-      step.state = a.state;
-      step.action = a.action;
-      step.goal = a.goal;
-      step.next_state = a.part->state_of_part(outcome.final_deg);
-      step.reward = a.model->observe(a.state, a.action, step.next_state);
-      step.ending = reactive::action_end_name(outcome.end);
-      step.started_s = a.started_s;
-      step.duration_s = outcome.duration_s;
+      step.agent = static_cast<int>(index);
+      step.state = t.state;
+      step.action = t.action;
+      step.goal = t.goal;
+      step.next_state = t.next_state;
+      step.reward = t.reward;
+      step.ending = reactive::action_end_name(t.end);
+      step.grew = t.grew;
+      step.started_s = t.start_robot_s - start_s_;
+      step.duration_s = t.duration_s;
       step.limits.assign(outcome.joint_limits.begin(), outcome.joint_limits.end());
       step.constraints.assign(outcome.constraints.begin(), outcome.constraints.end());
       step.fields.assign(outcome.fields.begin(), outcome.fields.end());
-      a.state = step.next_state;
-      a.running = false;
-      ++a.transitions;
+      if (observer_) {
+        step.events =
+            observer_->on_transition(step.agent, a.counts().transitions, total_transitions_);
+      }
       steps.push_back(std::move(step));
     }
   }

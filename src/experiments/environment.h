@@ -8,6 +8,11 @@
 // ones; their agents are ready again, the others still move. One agent: step({{0, a}}).
 // Units: joint angles in degrees, the agent's learned joints in its spec's order; time in
 // seconds of robot time since reset. Invalid arguments throw std::invalid_argument.
+//
+// Each agent is driven through the same AgentStepper an exploration uses, so whatever its
+// spec asks (held joints, growth: the space grows as it would in a run) applies here too,
+// and the world's events are counted per transition as a run's rows record them. When
+// agents start is the caller's to decide (a run's schedule), and so is when to stop.
 #pragma once
 
 #include <cstdint>
@@ -17,6 +22,8 @@
 #include <vector>
 
 #include "agent/transition_model.h"
+#include "experiments/agent_stepper.h"
+#include "experiments/body_events.h"
 #include "experiments/exploration.h"
 #include "experiments/part_agent.h"
 #include "experiments/world.h"
@@ -36,22 +43,26 @@ struct AgentStep {
   int state = 0, action = 0, goal = 0, next_state = 0;
   double reward = 0.0;      // R(state, action) after observing next_state, nats
   std::string ending;       // reactive::action_end_name: "settled", "timeout", ...
+  bool grew = false;        // the agent's state space grew (growth on): a state was added
   double started_s = 0.0;   // robot time since reset
   double duration_s = 0.0;  // robot time
   // What pushed back on the way (reactive::ActionOutcome): joints whose limit band was
   // entered, constraints whose band was entered, "body1|body2" envelope pairs.
   std::vector<std::string> limits, constraints, fields;
+  // The world's events (EventSpec) during the action, by name, as a run's rows hold them.
+  TransitionEvents events;
 };
 
 class Environment {
  public:
-  // Checks the agents against the world (as an exploration does) and makes the rig and
-  // the models from `seed`. Throws std::invalid_argument or std::runtime_error.
-  Environment(WorldSpec world, std::vector<AgentSpec> agents, std::uint64_t seed);
+  // Checks the agents and events against the world (as an exploration does) and makes the
+  // rig and the models from `seed`. Throws std::invalid_argument or std::runtime_error.
+  Environment(WorldSpec world, std::vector<AgentSpec> agents, std::uint64_t seed,
+              std::vector<EventSpec> events = {});
 
   // Starts afresh from `seed`: a new rig at the starting pose (its noise from the seed),
   // the agents' state spaces (the tie rule's generator from the seed, as a run's), and
-  // optimistically initialised models (Algorithm 2).
+  // optimistically initialised models (Algorithm 2), the events' counts at zero.
   void reset(std::uint64_t seed);
 
   int num_agents() const { return static_cast<int>(agents_.size()); }
@@ -62,6 +73,8 @@ class Environment {
   const agent::TransitionModel& model(int agent) const;
   const std::vector<std::string>& learned_joints(int agent) const;
   AgentObservation observation(int agent) const;
+  // Its state space grew during this episode (a reset starts it afresh).
+  bool grew(int agent) const;
   // No action of the agent is under way.
   bool ready(int agent) const;
   int transitions(int agent) const;
@@ -75,22 +88,19 @@ class Environment {
   std::vector<AgentStep> step(const std::vector<std::pair<int, int>>& actions);
 
  private:
-  struct Agent {
-    std::unique_ptr<PartAgent> part;
-    std::unique_ptr<agent::TransitionModel> model;
-    int state = 0, action = 0, goal = 0;
-    double started_s = 0.0;
-    bool running = false;
-    int transitions = 0;
-  };
   void check_agent(int agent) const;
 
   WorldSpec world_;
   std::vector<AgentSpec> specs_;
+  std::vector<EventSpec> events_;
   std::uint64_t seed_ = 0;
   Rig rig_;
   double start_s_ = 0.0;
-  std::vector<Agent> agents_;
+  // The agents' one record each: their explorers hold the models (the caller chooses, so
+  // an explorer that only observes) and their spaces.
+  std::vector<AgentStepper> agents_;
+  std::unique_ptr<BodyEventObserver> observer_;  // null without events
+  int total_transitions_ = 0;
 };
 
 }  // namespace curious::experiments

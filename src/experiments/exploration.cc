@@ -23,32 +23,19 @@ bool is_snapshot(int transitions) {
   return transitions >= 1000 && transitions % 1000 == 0;
 }
 
-// Everything recorded about one agent during a run. The counters follow from its
-// transitions, so a resumed run rebuilds them by replaying its committed rows.
+// One agent during a run: its stepper, which holds everything its transitions give, and
+// what the schedule and the run's end need.
 struct AgentRun {
-  std::unique_ptr<PartAgent> agent;
-  std::unique_ptr<agent::Explorer> explorer;
-  // With growth on (issue 16): the grower, and when (robot time since the run's start) each
-  // of its events happened. Both follow from the transitions, so a resume replays them.
-  std::unique_ptr<agent::StateGrowth> growth;
-  std::vector<double> growth_robot_s;
-  int state = 0, action = 0, goal = 0;
-  double action_started_s = 0.0;
-  std::vector<double> start_deg;  // its part's joints when the action under way started
+  std::unique_ptr<AgentStepper> stepper;
   // Its transition ended and its next action is not started yet (the schedule decides).
   bool pending_start = false;
-  int transitions = 0;
-  int settled = 0, blocked = 0, timeouts = 0, deflected = 0;
-  std::set<int> states_visited;
-  int state_actions_tried = 0;
-  std::optional<int> first_full_coverage;
   // Robot time since the run's start at which the agent made its last transition.
   std::optional<double> finished_s;
-  std::string last_ending;  // of its last transition, for a watcher
-  nlohmann::json coverage = nlohmann::json::array();
   std::string suffix;  // "_<agent>" with several agents
 
   bool finished() const { return finished_s.has_value(); }
+  const AgentCounts& counts() const { return stepper->counts(); }
+  const std::string& name() const { return stepper->name(); }
 };
 
 void draw_progress(int done, int total, double wall_s) {
@@ -60,48 +47,33 @@ void draw_progress(int done, int total, double wall_s) {
   std::fflush(stderr);
 }
 
-// SplitMix64's finaliser: spreads nearby seeds (1, 2, 3) over the whole range.
-std::uint64_t mix(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
-
 // Stage 1: agents (state spaces, sample files, explorer names), made before the run
 // directory is touched so that bad input leaves an existing run as it was.
 std::vector<AgentRun> make_agent_runs(const reactive::ReactiveController& controller,
                                       const std::vector<AgentSpec>& specs,
                                       const ExplorationOptions& options) {
   std::vector<AgentRun> runs(specs.size());
+  const double origin_s = controller.robot().time_s();
   for (size_t i = 0; i < specs.size(); ++i) {
     const AgentSpec& spec = specs[i];
     const agent::StateSpace space = state_space_for(spec, options.seed);
     const std::uint64_t seed = explorer_seed_for_run(options.seed, static_cast<int>(i));
-    runs[i].explorer =
-        options.make_explorer
-            ? options.make_explorer(space, seed, static_cast<int>(i))
-            : agent::make_explorer(options.explorer, space, seed, options.value_iteration);
-    if (!runs[i].explorer) {
+    auto explorer = options.make_explorer ? options.make_explorer(space, seed, static_cast<int>(i))
+                                          : agent::make_explorer(options.explorer, space, seed,
+                                                                 options.value_iteration);
+    if (!explorer) {
       throw std::invalid_argument("agent '" + spec.name + "': the explorer factory gave none");
     }
-    runs[i].agent =
-        std::make_unique<PartAgent>(spec.name, controller, spec.part, spec.learned_joints, space);
-    if (spec.growth) {
-      try {
-        runs[i].growth = std::make_unique<agent::StateGrowth>(space, *spec.growth);
-      } catch (const std::invalid_argument& e) {
-        throw std::invalid_argument("agent '" + spec.name + "': " + e.what());
-      }
-    }
+    runs[i].stepper =
+        std::make_unique<AgentStepper>(spec, controller, std::move(explorer), origin_s);
     runs[i].suffix = specs.size() > 1 ? "_" + spec.name : "";
   }
   return runs;
 }
 
 RewardSnapshot reward_snapshot(const AgentRun& run) {
-  const auto rewards = run.explorer->model().rewards();
-  return {run.agent->name(), run.transitions, {rewards.begin(), rewards.end()}};
+  const auto rewards = run.stepper->explorer().model().rewards();
+  return {run.name(), run.counts().transitions, {rewards.begin(), rewards.end()}};
 }
 
 // The trajectory: every joint once per interval of robot time, so that a run can be
@@ -131,70 +103,22 @@ class PoseRecorder {
   std::vector<PoseRow> pending_;
 };
 
-// An observation (s, a, s') and everything counted about it; the same for a transition
-// that just ended and for one a resumed run replays. With growth, the start and final
-// configurations (the part's joints, degrees) go to the grower, and the state the run is in
-// afterwards is the one of the final configuration in the space as it grew. Returns the
-// reward R(s, a) after it.
-double apply_transition(AgentRun& run, int state, int action, int goal, int next_state,
-                        reactive::ActionEnd end, std::span<const double> start_deg,
-                        std::span<const double> final_deg, double end_robot_s) {
-  agent::Explorer& explorer = *run.explorer;
-  bool grew = false;
-  if (run.growth) {
-    const auto event = agent::observe_and_grow(explorer, *run.growth, state, action, next_state,
-                                               run.agent->normalised_part(start_deg),
-                                               run.agent->normalised_part(final_deg));
-    if (event) {
-      run.agent->set_space(explorer.space());
-      run.growth_robot_s.push_back(end_robot_s);
-      grew = true;
-    }
-  } else {
-    explorer.observe(state, action, next_state);
-  }
-  ++run.transitions;
-  switch (end) {
-    case reactive::ActionEnd::kSettled:
-      ++run.settled;
-      break;
-    case reactive::ActionEnd::kBlocked:
-      ++run.blocked;
-      break;
-    case reactive::ActionEnd::kTimedOut:
-      ++run.timeouts;
-      break;
-  }
-  run.last_ending = reactive::action_end_name(end);
-  if (next_state != goal) ++run.deflected;
-  if (explorer.model().tries(state, action) == 1) ++run.state_actions_tried;
-  run.states_visited.insert(next_state);
-  if (!run.first_full_coverage && run.state_actions_tried == explorer.space().num_state_actions()) {
-    run.first_full_coverage = run.transitions;
-  }
-  run.coverage.push_back(
-      {run.transitions, static_cast<int>(run.states_visited.size()), run.state_actions_tried});
-  // Only a new state can move where the part ended into another region.
-  run.state = grew ? run.agent->state_of_part(final_deg) : next_state;
-  return explorer.model().reward(state, action);
-}
-
-// Stage 3, per ended action: the observation and the row that records it.
+// Stage 3, per ended action: the transition, observed, and the row that records it.
 TransitionRow record_transition(AgentRun& run, const reactive::ActionOutcome& outcome) {
+  const AgentTransition t = run.stepper->finish(outcome);
   TransitionRow row;
-  row.agent = run.agent->name();
-  row.state = run.state;
-  row.action = run.action;
-  row.goal = run.goal;
-  row.outcome = run.agent->state_of_part(outcome.final_deg);
-  row.ending = reactive::action_end_name(outcome.end);
-  row.start_robot_s = run.action_started_s;
-  row.duration_s = outcome.duration_s;
-  row.start_deg = run.start_deg;
-  row.final_deg = outcome.final_deg;
-  row.reward = apply_transition(run, row.state, row.action, row.goal, row.outcome, outcome.end,
-                                row.start_deg, row.final_deg, row.start_robot_s + row.duration_s);
-  row.n = run.transitions;
+  row.agent = run.name();
+  row.state = t.state;
+  row.action = t.action;
+  row.goal = t.goal;
+  row.outcome = t.next_state;
+  row.ending = reactive::action_end_name(t.end);
+  row.start_robot_s = t.start_robot_s;
+  row.duration_s = t.duration_s;
+  row.start_deg = t.start_deg;
+  row.final_deg = t.final_deg;
+  row.reward = t.reward;
+  row.n = run.counts().transitions;
   return row;
 }
 
@@ -281,45 +205,48 @@ nlohmann::json growth_summary(const agent::StateGrowth& growth,
 nlohmann::json finish_agent(AgentRun& run, const Rig& rig, const ExplorationOptions& options,
                             const RunDatabase& database) {
   const std::string dir = options.out_dir + "/";
-  std::vector<RewardSnapshot> snapshots = database.reward_snapshots(run.agent->name());
-  if (!is_snapshot(run.transitions)) snapshots.push_back(reward_snapshot(run));
+  const AgentStepper& stepper = *run.stepper;
+  const AgentCounts& counts = stepper.counts();
+  std::vector<RewardSnapshot> snapshots = database.reward_snapshots(run.name());
+  if (!is_snapshot(counts.transitions)) snapshots.push_back(reward_snapshot(run));
   write_file_atomically(dir + "rewards" + run.suffix + ".csv", rewards_csv(snapshots));
   write_file_atomically(dir + "transitions" + run.suffix + ".csv",
-                        transitions_csv(database.transitions(run.agent->name())));
-  const agent::TransitionModel& model = run.explorer->model();
-  nlohmann::json metadata = run.agent->metadata();
+                        transitions_csv(database.transitions(run.name())));
+  const agent::TransitionModel& model = stepper.explorer().model();
+  nlohmann::json metadata = stepper.part_map().metadata();
   metadata["experiment"] = options.experiment;
-  metadata["explorer"] = std::string(run.explorer->name());
+  metadata["explorer"] = std::string(stepper.explorer().name());
   metadata["seed"] = options.seed;
   metadata["scene"] = rig.world.scene.name;
   metadata["imperfection"] = rig.world.imperfection;
-  agent::save_model(dir + "model" + run.suffix + ".json", run.agent->name(), model, metadata);
+  agent::save_model(dir + "model" + run.suffix + ".json", run.name(), model, metadata);
 
   nlohmann::json section;
-  section["agent"] = run.agent->name();
-  section["joints"] = run.agent->learned_joints();
-  section["transitions"] = run.transitions;
+  section["agent"] = run.name();
+  section["joints"] = stepper.part_map().learned_joints();
+  section["transitions"] = counts.transitions;
   section["finished_robot_s"] = run.finished_s ? nlohmann::json(*run.finished_s) : nlohmann::json();
   section["states_total"] = model.space().num_states();
   section["states_added"] = model.space().states_added();
-  if (run.growth) {
-    section["growth"] = growth_summary(*run.growth, run.growth_robot_s);
-    write_file_atomically(dir + "growth" + run.suffix + ".json",
-                          growth_log(*run.growth, run.growth_robot_s, *run.agent).dump(1) + "\n");
+  if (const agent::StateGrowth* growth = stepper.growth()) {
+    section["growth"] = growth_summary(*growth, counts.growth_robot_s);
+    write_file_atomically(
+        dir + "growth" + run.suffix + ".json",
+        growth_log(*growth, counts.growth_robot_s, stepper.part_map()).dump(1) + "\n");
   }
   section["state_actions_total"] = model.space().num_state_actions();
   section["k"] = model.space().k();
   section["tie_rule"] = agent::tie_rule_name(model.space().tie_rule());
   section["graph"] = graph_json(model.space());
   section["first_full_coverage"] =
-      run.first_full_coverage ? nlohmann::json(*run.first_full_coverage) : nlohmann::json();
-  section["states_visited"] = run.states_visited.size();
-  section["state_actions_tried"] = run.state_actions_tried;
-  section["settled"] = run.settled;
-  section["blocked"] = run.blocked;
-  section["timeouts"] = run.timeouts;
-  section["deflected"] = run.deflected;
-  section["coverage"] = run.coverage;
+      counts.first_full_coverage ? nlohmann::json(*counts.first_full_coverage) : nlohmann::json();
+  section["states_visited"] = counts.states_visited.size();
+  section["state_actions_tried"] = counts.state_actions_tried;
+  section["settled"] = counts.settled;
+  section["blocked"] = counts.blocked;
+  section["timeouts"] = counts.timeouts;
+  section["deflected"] = counts.deflected;
+  section["coverage"] = counts.coverage;
   section["tries"] = std::vector<int>(model.tries().begin(), model.tries().end());
   section["visits"] = std::vector<int>(model.visits().begin(), model.visits().end());
   return section;
@@ -337,23 +264,6 @@ Schedule parse_schedule(const std::string& name) {
   throw std::invalid_argument("unknown schedule '" + name + "' (known: lockstep, async)");
 }
 
-std::uint64_t tie_seed_for_run(std::uint64_t seed) {
-  // A constant of its own ("ties" in ASCII) keeps this stream apart from the explorers'.
-  return mix(seed ^ 0x7469657300000000ull);
-}
-
-agent::StateSpace state_space_for(const AgentSpec& spec, std::uint64_t seed) {
-  const agent::Connectivity connectivity{spec.k, spec.ties, tie_seed_for_run(seed)};
-  const int dims = static_cast<int>(spec.learned_joints.size());
-  return spec.samples_path.empty() ? agent::StateSpace::lattice(dims, spec.lattice, connectivity)
-                                   : agent::StateSpace::from_file(spec.samples_path, connectivity);
-}
-
-std::uint64_t explorer_seed_for_run(std::uint64_t seed, int agent) {
-  // Each agent draws from its own stream, derived from the run's seed.
-  return seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(agent) + 1;
-}
-
 namespace {
 
 // --- checkpoints -------------------------------------------------------------------------
@@ -365,26 +275,6 @@ namespace {
 // models and every counter are the committed transitions replayed (apply_transition).
 
 constexpr int kCheckpointVersion = 2;  // 2: the reactive state in a blob of its own
-
-// The explorer's state, and with growth the grown space (agent::StateGrowth::save_state)
-// beside it, in the same blob, so a run without growth checkpoints as before.
-std::string explorer_state(const AgentRun& run) {
-  if (!run.growth) return run.explorer->save_state();
-  common::StateWriter out;
-  out.tag("grown-explorer");
-  out.put(run.explorer->save_state());
-  out.put(run.growth->save_state());
-  return out.data();
-}
-
-// Restores the explorer, and checks that the replay grew the space the checkpoint holds.
-void restore_explorer_state(AgentRun& run, const std::string& state) {
-  if (!run.growth) return run.explorer->restore_state(state);
-  common::StateReader in(state);
-  in.expect("grown-explorer");
-  run.explorer->restore_state(in.get_string());
-  run.growth->restore_state(in.get_string());
-}
 
 std::string make_checkpoint(const reactive::ReactiveController& controller,
                             const std::vector<AgentRun>& runs, const PoseRecorder& poses,
@@ -404,12 +294,7 @@ std::string make_checkpoint(const reactive::ReactiveController& controller,
   }
   out.put<std::uint64_t>(runs.size());
   for (const AgentRun& run : runs) {
-    out.put(explorer_state(run));
-    out.put<int>(run.state);
-    out.put<int>(run.action);
-    out.put<int>(run.goal);
-    out.put(run.action_started_s);
-    out.put(run.start_deg);
+    run.stepper->save_state(out);
     out.put<int>(run.pending_start ? 1 : 0);
     out.put<int>(run.finished_s ? 1 : 0);
     out.put(run.finished_s.value_or(0.0));
@@ -453,15 +338,7 @@ void restore_checkpoint(const std::string& checkpoint, reactive::ReactiveControl
     throw common::StateError("checkpoint of another set of agents");
   }
   for (AgentRun& run : runs) {
-    // A view never chooses: its explorers' state (generator, the incremental solver's
-    // digest) is not needed, and one made by another build need not match.
-    const std::string explorer_state = in.get_string();
-    if (restore_explorers) restore_explorer_state(run, explorer_state);
-    run.state = in.get<int>();
-    run.action = in.get<int>();
-    run.goal = in.get<int>();
-    run.action_started_s = in.get<double>();
-    run.start_deg = in.get_vector<double>();
+    run.stepper->restore_state(in, restore_explorers);
     run.pending_start = in.get<int>() == 1;
     const bool finished = in.get<int>() == 1;
     const double finished_s = in.get<double>();
@@ -475,7 +352,7 @@ void restore_checkpoint(const std::string& checkpoint, reactive::ReactiveControl
   }
   if (!restored) {
     for (AgentRun& run : runs) {
-      run.state = run.agent->state_of_robot(controller.positions_deg());
+      run.stepper->relocate(controller.positions_deg());
       run.pending_start = !run.finished();
     }
   }
@@ -485,16 +362,9 @@ void restore_checkpoint(const std::string& checkpoint, reactive::ReactiveControl
 
 // The agent's next action from where its part is now, started on the controller.
 void start_next(reactive::ReactiveController& controller, AgentRun& run) {
-  agent::Explorer& explorer = *run.explorer;
-  run.action = explorer.choose_action(run.state);
-  run.goal = explorer.space().goal(run.state, run.action);
-  run.action_started_s = controller.robot().time_s();
-  run.start_deg.clear();
-  for (int joint : controller.part_joints(run.agent->part())) {
-    run.start_deg.push_back(controller.positions_deg()[static_cast<size_t>(joint)]);
-  }
+  AgentStepper& stepper = *run.stepper;
+  stepper.start(controller, stepper.explorer().choose_action(stepper.state()));
   run.pending_start = false;
-  controller.start_action(run.agent->part(), run.agent->attractor_for(run.goal));
 }
 
 // After a commit, the schedule starts the agents that wait: async, each as soon as its own
@@ -503,7 +373,7 @@ void start_pending(reactive::ReactiveController& controller, std::vector<AgentRu
                    Schedule schedule) {
   if (schedule == Schedule::kLockstep) {
     for (const AgentRun& run : runs) {
-      if (controller.action_running(run.agent->part())) return;
+      if (controller.action_running(run.stepper->part())) return;
     }
     for (AgentRun& run : runs) {
       if (!run.finished()) run.pending_start = true;
@@ -519,17 +389,18 @@ void watch(const reactive::ReactiveController& controller, const std::vector<Age
   std::vector<AgentProgress> agents;
   agents.reserve(runs.size());
   for (const AgentRun& run : runs) {
-    const agent::StateSpace& space = run.explorer->space();
-    agents.push_back({.name = run.agent->name(),
-                      .part = run.agent->part(),
-                      .transitions = run.transitions,
-                      .state = run.state,
-                      .goal = run.goal,
-                      .under_way = controller.action_running(run.agent->part()),
-                      .attractor_deg = run.agent->attractor_for(run.goal),
-                      .last_ending = run.last_ending,
-                      .state_actions_tried = run.state_actions_tried,
-                      .state_actions_total = space.num_state_actions()});
+    const AgentStepper& stepper = *run.stepper;
+    const bool under_way = controller.action_running(stepper.part());
+    agents.push_back({.name = stepper.name(),
+                      .part = stepper.part(),
+                      .transitions = stepper.counts().transitions,
+                      .state = stepper.state(),
+                      .goal = stepper.goal(),
+                      .under_way = under_way,
+                      .attractor_deg = stepper.goal_attractor(),
+                      .last_ending = stepper.counts().last_ending,
+                      .state_actions_tried = stepper.counts().state_actions_tried,
+                      .state_actions_total = stepper.space().num_state_actions()});
   }
   watcher(controller, agents);
 }
@@ -543,8 +414,8 @@ struct LoopEnd {
 // An agent is done with its N transitions, (until_covered) at its first full coverage, or
 // when the robot time budget has passed (`elapsed_s`, since the run's start).
 bool done(const AgentRun& run, const ExplorationOptions& options, double elapsed_s) {
-  return run.transitions >= options.transitions ||
-         (options.until_covered && run.first_full_coverage.has_value()) ||
+  return run.counts().transitions >= options.transitions ||
+         (options.until_covered && run.counts().first_full_coverage.has_value()) ||
          (options.robot_seconds > 0.0 && elapsed_s >= options.robot_seconds);
 }
 
@@ -574,16 +445,17 @@ LoopEnd run_loop(reactive::ReactiveController& controller, std::vector<AgentRun>
     std::vector<TransitionRow> rows;
     std::vector<RewardSnapshot> snapshots;
     for (const reactive::ActionOutcome& outcome : ended) {
-      size_t index = 0;
-      while (runs[index].agent->part() != outcome.part) ++index;
+      const size_t index =
+          index_of_part(runs, outcome.part,
+                        [](const AgentRun& run) -> const AgentStepper& { return *run.stepper; });
       AgentRun& run = runs[index];
       rows.push_back(record_transition(run, outcome));
       ++end.transitions;
       if (observer) {
-        rows.back().events =
-            observer->on_transition(static_cast<int>(index), run.transitions, end.transitions);
+        rows.back().events = observer->on_transition(static_cast<int>(index),
+                                                     run.counts().transitions, end.transitions);
       }
-      if (is_snapshot(run.transitions)) snapshots.push_back(reward_snapshot(run));
+      if (is_snapshot(run.counts().transitions)) snapshots.push_back(reward_snapshot(run));
       if (options.progress &&
           (end.transitions % progress_step == 0 || end.transitions == all_transitions)) {
         draw_progress(end.transitions, all_transitions, wall_seconds());
@@ -591,7 +463,7 @@ LoopEnd run_loop(reactive::ReactiveController& controller, std::vector<AgentRun>
       run.pending_start = true;
       if (done(run, options, controller.robot().time_s() - robot_start_s)) {
         run.finished_s = controller.robot().time_s() - robot_start_s;
-        controller.hold_part(run.agent->part());
+        controller.hold_part(run.stepper->part());
         ++finished;
       }
     }
@@ -618,7 +490,7 @@ nlohmann::json run_summary(const Rig& rig, const std::vector<AgentSpec>& specs,
                            double robot_s) {
   nlohmann::json summary;
   summary["experiment"] = options.experiment;
-  summary["explorer"] = std::string(runs[0].explorer->name());
+  summary["explorer"] = std::string(runs[0].stepper->explorer().name());
   summary["seed"] = options.seed;
   summary["scene"] = rig.world.scene.name;
   // One rule for the run when its agents share it (every shipped experiment), else "mixed";
@@ -640,7 +512,7 @@ nlohmann::json run_summary(const Rig& rig, const std::vector<AgentSpec>& specs,
     summary["transitions"] = options.transitions;  // per agent; each agent's own count below
     summary["agents"] = agents;
   } else {
-    summary["transitions"] = runs[0].transitions;
+    summary["transitions"] = runs[0].counts().transitions;
     for (auto& [key, value] : agents.begin().value().items()) {
       if (key != "transitions") summary[key] = value;
     }
@@ -657,8 +529,7 @@ RunDatabase create_run(const reactive::ReactiveController& controller, std::vect
   RunDatabase database = RunDatabase::create(options.out_dir, options.meta);
   std::vector<RewardSnapshot> snapshots;
   for (AgentRun& run : runs) {
-    run.state = run.agent->state_of_robot(controller.positions_deg());
-    run.states_visited.insert(run.state);
+    run.stepper->begin(controller.positions_deg());
     run.pending_start = true;
     snapshots.push_back(reward_snapshot(run));
   }
@@ -673,11 +544,10 @@ int replay_run(RunDatabase& database, reactive::ReactiveController& controller,
                bool restore_explorers) {
   int replayed = 0;
   for (size_t i = 0; i < runs.size(); ++i) {
-    AgentRun& run = runs[i];
-    run.state = run.agent->state_of_robot(controller.positions_deg());
-    run.states_visited.insert(run.state);
-    for (const TransitionRow& row : database.transitions(run.agent->name())) {
-      if (row.n != run.transitions + 1 || row.state != run.state) {
+    AgentStepper& stepper = *runs[i].stepper;
+    stepper.begin(controller.positions_deg());
+    for (const TransitionRow& row : database.transitions(stepper.name())) {
+      if (row.n != stepper.counts().transitions + 1 || row.state != stepper.state()) {
         throw RunDatabaseError("run database '" + database.path() + "': transition " +
                                std::to_string(row.n) + " of agent '" + row.agent +
                                "' does not follow the one before it");
@@ -688,9 +558,18 @@ int replay_run(RunDatabase& database, reactive::ReactiveController& controller,
                                std::to_string(row.n) + " of agent '" + row.agent +
                                "' has an unknown ending '" + row.ending + "'");
       }
-      apply_transition(run, row.state, row.action, row.goal, row.outcome, *end, row.start_deg,
-                       row.final_deg, row.start_robot_s + row.duration_s);
-      if (observer) observer->replay_transition(static_cast<int>(i), run.transitions, row.events);
+      stepper.replay({.state = row.state,
+                      .action = row.action,
+                      .goal = row.goal,
+                      .next_state = row.outcome,
+                      .end = *end,
+                      .start_robot_s = row.start_robot_s,
+                      .duration_s = row.duration_s,
+                      .start_deg = row.start_deg,
+                      .final_deg = row.final_deg});
+      if (observer) {
+        observer->replay_transition(static_cast<int>(i), stepper.counts().transitions, row.events);
+      }
       ++replayed;
     }
   }
@@ -759,7 +638,7 @@ ExplorationResult run_exploration(Rig& rig, const std::vector<AgentSpec>& specs,
   for (size_t i = 0; i < runs.size(); ++i) {
     nlohmann::json section = finish_agent(runs[i], rig, options, database);
     if (observer) observer->add_to_summary(static_cast<int>(i), section);
-    agents[runs[i].agent->name()] = section;
+    agents[runs[i].name()] = section;
   }
   const nlohmann::json summary = run_summary(rig, specs, runs, agents, options, end, wall_seconds(),
                                              controller.robot().time_s() - robot_start_s);

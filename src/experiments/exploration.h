@@ -26,30 +26,10 @@
 
 #include "agent/explorer.h"
 #include "common/state_buffer.h"
-#include "experiments/part_agent.h"
+#include "experiments/agent_stepper.h"
 #include "experiments/world.h"
 
 namespace curious::experiments {
-
-// One learning agent: which body part it acts with, which of the part's joints it learns
-// (the others are held), and its state space.
-struct AgentSpec {
-  std::string name;  // "right_arm", "torso", ...
-  std::string part;  // the reactive controller's body part
-  std::vector<std::string> learned_joints;
-  // The lattice's levels on every learned joint, normalised (0 the lower limit, 1 the
-  // upper): the paper's 25/50/75 % by default, 3^n states.
-  std::vector<double> lattice = {0.25, 0.5, 0.75};
-  // A file of samples (agent::StateSpace::from_file: one normalised configuration per
-  // line) instead of the lattice; empty for the lattice.
-  std::string samples_path;
-  int k = -1;  // actions per state: nearest goals; -1 is the paper's 2^n
-  agent::TieRule ties = agent::TieRule::kRandom;
-  // Growing the state space where experience shows the lattice is blind (issue 16,
-  // agent/state_growth.h); unset: the space stays as it starts, and the run is what it
-  // was before growth existed.
-  std::optional<agent::GrowthOptions> growth;
-};
 
 // Events that happened during a transition (name, happened), as its row records them.
 using TransitionEvents = std::vector<std::pair<std::string, bool>>;
@@ -88,16 +68,6 @@ enum class Schedule {
 // "lockstep" or "async"; parse_schedule throws std::invalid_argument for anything else.
 const char* schedule_name(Schedule schedule);
 Schedule parse_schedule(const std::string& name);
-
-// The seed of the tie rule's generator for a run (agent::Connectivity::tie_seed): from
-// the run's seed alone, apart from every explorer's generator, so every explorer run with
-// one seed gets the same graphs and agents with identical sample sets share one graph.
-std::uint64_t tie_seed_for_run(std::uint64_t seed);
-// The agent's state space in a run with `seed`: its lattice or sample file, its k and tie
-// rule, the tie rule's generator seeded by tie_seed_for_run(seed).
-agent::StateSpace state_space_for(const AgentSpec& spec, std::uint64_t seed);
-// The seed of agent `agent`'s explorer (0 for the first or only agent) in a run.
-std::uint64_t explorer_seed_for_run(std::uint64_t seed, int agent);
 
 // Makes agent `agent`'s explorer on its state space with its seed: an explorer the program
 // does not have (one written in Python, say). It must not return null.

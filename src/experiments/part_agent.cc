@@ -6,15 +6,9 @@
 namespace curious::experiments {
 
 PartAgent::PartAgent(std::string name, const reactive::ReactiveController& controller,
-                     const std::string& part, const std::vector<std::string>& learned_joints,
-                     agent::StateSpace space)
-    : name_(std::move(name)), joint_names_(learned_joints), space_(std::move(space)) {
+                     const std::string& part, const std::vector<std::string>& learned_joints)
+    : name_(std::move(name)), joint_names_(learned_joints) {
   part_ = controller.part_index(part);
-  if (static_cast<int>(learned_joints.size()) != space_.dims()) {
-    throw std::invalid_argument("agent '" + name_ + "': " + std::to_string(learned_joints.size()) +
-                                " learned joints but a " + std::to_string(space_.dims()) +
-                                "-dimensional state space");
-  }
   const auto& part_joints = controller.part_joints(part_);
   part_joints_.assign(part_joints.begin(), part_joints.end());
   const auto& robot = controller.robot();
@@ -45,17 +39,12 @@ std::vector<double> PartAgent::normalised(std::span<const double> q_deg,
   return point;
 }
 
-int PartAgent::state_of(std::span<const double> q_deg, const std::vector<int>& index) const {
-  return space().nearest_state(normalised(q_deg, index));
-}
-
-void PartAgent::set_space(agent::StateSpace space) {
-  if (space.dims() != space_.dims()) {
-    throw std::invalid_argument("agent '" + name_ + "': a " + std::to_string(space.dims()) +
-                                "-dimensional space for a " + std::to_string(space_.dims()) +
-                                "-dimensional agent");
+void PartAgent::check_space(const agent::StateSpace& space) const {
+  if (space.dims() != dims()) {
+    throw std::invalid_argument("agent '" + name_ + "': " + std::to_string(dims()) +
+                                " learned joints but a " + std::to_string(space.dims()) +
+                                "-dimensional state space");
   }
-  space_ = std::move(space);
 }
 
 std::vector<double> PartAgent::normalised_part(std::span<const double> part_q_deg) const {
@@ -70,12 +59,14 @@ std::vector<double> PartAgent::learned_deg_of(std::span<const double> point) con
   return q;
 }
 
-int PartAgent::state_of_part(std::span<const double> part_q_deg) const {
-  return state_of(part_q_deg, index_in_part_);
+int PartAgent::state_of_part(const agent::StateSpace& space,
+                             std::span<const double> part_q_deg) const {
+  return space.nearest_state(normalised(part_q_deg, index_in_part_));
 }
 
-int PartAgent::state_of_robot(std::span<const double> robot_q_deg) const {
-  return state_of(robot_q_deg, index_in_robot_);
+int PartAgent::state_of_robot(const agent::StateSpace& space,
+                              std::span<const double> robot_q_deg) const {
+  return space.nearest_state(normalised(robot_q_deg, index_in_robot_));
 }
 
 std::vector<double> PartAgent::learned_deg(std::span<const double> robot_q_deg) const {
@@ -84,8 +75,8 @@ std::vector<double> PartAgent::learned_deg(std::span<const double> robot_q_deg) 
   return q;
 }
 
-std::vector<double> PartAgent::attractor_for(int state) const {
-  return attractor_at(learned_deg_of(space().sample(state)));
+std::vector<double> PartAgent::attractor_for(const agent::StateSpace& space, int state) const {
+  return attractor_at(learned_deg_of(space.sample(state)));
 }
 
 std::vector<double> PartAgent::attractor_at(std::span<const double> learned_deg) const {
@@ -94,9 +85,10 @@ std::vector<double> PartAgent::attractor_at(std::span<const double> learned_deg)
   return attractor;
 }
 
-std::vector<double> PartAgent::held_configuration(std::span<const double> robot_q_deg) const {
+std::vector<double> PartAgent::held_configuration(const agent::StateSpace& space,
+                                                  std::span<const double> robot_q_deg) const {
   std::vector<double> q(robot_q_deg.begin(), robot_q_deg.end());
-  const std::vector<double> attractor = attractor_for(0);
+  const std::vector<double> attractor = attractor_for(space, 0);
   for (size_t i = 0; i < part_joints_.size(); ++i) q[part_joints_[i]] = attractor[i];
   return q;
 }

@@ -53,17 +53,17 @@ nlohmann::json run_physics_bench(const BenchOptions& options) {
   // With the reactive layer: the agent's part moves between random lattice states.
   reactive::ReactiveController& controller = *rig.controller;
   const AgentSpec& spec = options.agent;
-  PartAgent arm(spec.name, controller, spec.part, spec.learned_joints,
-                agent::StateSpace::lattice(static_cast<int>(spec.learned_joints.size()),
-                                           spec.lattice, agent::Connectivity{}));
+  const PartAgent arm(spec.name, controller, spec.part, spec.learned_joints);
+  const agent::StateSpace space = agent::StateSpace::lattice(
+      static_cast<int>(spec.learned_joints.size()), spec.lattice, agent::Connectivity{});
   std::mt19937_64 rng(1);
-  std::uniform_int_distribution<int> any_state(0, arm.space().num_states() - 1);
+  std::uniform_int_distribution<int> any_state(0, space.num_states() - 1);
   const int ticks = std::max(1, options.steps / steps_per_tick);
   int actions = 0;
   start = std::chrono::steady_clock::now();
   for (int t = 0; t < ticks; ++t) {
     if (!controller.action_running(arm.part())) {
-      controller.start_action(arm.part(), arm.attractor_for(any_state(rng)));
+      controller.start_action(arm.part(), arm.attractor_for(space, any_state(rng)));
       ++actions;
     }
     controller.tick();

@@ -48,8 +48,7 @@ fs::path fresh_dir(const std::string& name) {
 // The arm agent's metadata as an exploration writes it, from the robot itself.
 nlohmann::json arm_metadata(const AgentSpec& spec) {
   Rig rig = shipped_rig("single-arm");
-  PartAgent part(spec.name, *rig.controller, spec.part, spec.learned_joints,
-                 agent::StateSpace::lattice(static_cast<int>(spec.learned_joints.size())));
+  PartAgent part(spec.name, *rig.controller, spec.part, spec.learned_joints);
   nlohmann::json metadata = part.metadata();
   metadata["experiment"] = "single-arm";
   metadata["explorer"] = "curious";

@@ -1,0 +1,195 @@
+#include "experiments/agent_stepper.h"
+
+#include <stdexcept>
+
+namespace curious::experiments {
+namespace {
+
+// SplitMix64's finaliser: spreads nearby seeds (1, 2, 3) over the whole range.
+std::uint64_t mix(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+std::vector<double> part_positions(const reactive::ReactiveController& controller, int part) {
+  std::vector<double> q;
+  for (int joint : controller.part_joints(part)) {
+    q.push_back(controller.positions_deg()[static_cast<size_t>(joint)]);
+  }
+  return q;
+}
+
+}  // namespace
+
+std::uint64_t tie_seed_for_run(std::uint64_t seed) {
+  // A constant of its own ("ties" in ASCII) keeps this stream apart from the explorers'.
+  return mix(seed ^ 0x7469657300000000ull);
+}
+
+agent::StateSpace state_space_for(const AgentSpec& spec, std::uint64_t seed) {
+  const agent::Connectivity connectivity{spec.k, spec.ties, tie_seed_for_run(seed)};
+  const int dims = static_cast<int>(spec.learned_joints.size());
+  return spec.samples_path.empty() ? agent::StateSpace::lattice(dims, spec.lattice, connectivity)
+                                   : agent::StateSpace::from_file(spec.samples_path, connectivity);
+}
+
+std::uint64_t explorer_seed_for_run(std::uint64_t seed, int agent) {
+  // Each agent draws from its own stream, derived from the run's seed.
+  return seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(agent) + 1;
+}
+
+AgentStepper::AgentStepper(const AgentSpec& spec, const reactive::ReactiveController& controller,
+                           std::unique_ptr<agent::Explorer> explorer, double origin_s)
+    : part_(spec.name, controller, spec.part, spec.learned_joints),
+      explorer_(std::move(explorer)),
+      origin_s_(origin_s) {
+  if (!explorer_) throw std::invalid_argument("agent '" + spec.name + "': no explorer");
+  part_.check_space(space());
+  if (spec.growth) {
+    try {
+      growth_ = std::make_unique<agent::StateGrowth>(space(), *spec.growth);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("agent '" + spec.name + "': " + e.what());
+    }
+  }
+}
+
+void AgentStepper::begin(std::span<const double> robot_q_deg) {
+  relocate(robot_q_deg);
+  counts_.states_visited.insert(state_);
+}
+
+void AgentStepper::relocate(std::span<const double> robot_q_deg) {
+  state_ = part_.state_of_robot(space(), robot_q_deg);
+}
+
+void AgentStepper::start(reactive::ReactiveController& controller, int action) {
+  const int n = space().num_actions(state_);
+  if (action < 0 || action >= n) {
+    throw std::invalid_argument("action " + std::to_string(action) + " out of range [0, " +
+                                std::to_string(n) + ") for agent '" + name() + "' in state " +
+                                std::to_string(state_));
+  }
+  action_ = action;
+  goal_ = space().goal(state_, action);
+  action_started_s_ = controller.robot().time_s();
+  start_deg_ = part_positions(controller, part());
+  controller.start_action(part(), goal_attractor());
+}
+
+AgentTransition AgentStepper::finish(const reactive::ActionOutcome& outcome) {
+  AgentTransition t;
+  t.state = state_;
+  t.action = action_;
+  t.goal = goal_;
+  t.next_state = part_.state_of_part(space(), outcome.final_deg);
+  t.end = outcome.end;
+  t.start_robot_s = action_started_s_;
+  t.duration_s = outcome.duration_s;
+  t.start_deg = start_deg_;
+  t.final_deg = outcome.final_deg;
+  const Observed observed = observe(t);
+  t.reward = observed.reward;
+  t.grew = observed.grew;
+  return t;
+}
+
+void AgentStepper::replay(const AgentTransition& transition) {
+  if (transition.state != state_) {
+    throw std::invalid_argument("agent '" + name() + "': a transition from state " +
+                                std::to_string(transition.state) + " while in state " +
+                                std::to_string(state_));
+  }
+  observe(transition);
+}
+
+AgentStepper::Observed AgentStepper::observe(const AgentTransition& t) {
+  agent::Explorer& explorer = *explorer_;
+  bool grew = false;
+  if (growth_) {
+    const auto event = agent::observe_and_grow(explorer, *growth_, t.state, t.action, t.next_state,
+                                               part_.normalised_part(t.start_deg),
+                                               part_.normalised_part(t.final_deg));
+    if (event) {
+      counts_.growth_robot_s.push_back(t.start_robot_s + t.duration_s - origin_s_);
+      grew = true;
+    }
+  } else {
+    explorer.observe(t.state, t.action, t.next_state);
+  }
+  AgentCounts& c = counts_;
+  ++c.transitions;
+  switch (t.end) {
+    case reactive::ActionEnd::kSettled:
+      ++c.settled;
+      break;
+    case reactive::ActionEnd::kBlocked:
+      ++c.blocked;
+      break;
+    case reactive::ActionEnd::kTimedOut:
+      ++c.timeouts;
+      break;
+  }
+  c.last_ending = reactive::action_end_name(t.end);
+  if (t.next_state != t.goal) ++c.deflected;
+  if (explorer.model().tries(t.state, t.action) == 1) ++c.state_actions_tried;
+  c.states_visited.insert(t.next_state);
+  if (!c.first_full_coverage && c.state_actions_tried == space().num_state_actions()) {
+    c.first_full_coverage = c.transitions;
+  }
+  c.coverage.push_back(
+      {c.transitions, static_cast<int>(c.states_visited.size()), c.state_actions_tried});
+  // Only a new state can move where the part ended into another region.
+  state_ = grew ? part_.state_of_part(space(), t.final_deg) : t.next_state;
+  return {explorer.model().reward(t.state, t.action), grew};
+}
+
+void AgentStepper::save_state(common::StateWriter& out) const {
+  if (growth_) {
+    // The grown space beside the explorer's state, in the same blob, so that a run without
+    // growth checkpoints as before.
+    common::StateWriter grown;
+    grown.tag("grown-explorer");
+    grown.put(explorer_->save_state());
+    grown.put(growth_->save_state());
+    out.put(grown.data());
+  } else {
+    out.put(explorer_->save_state());
+  }
+  out.put<int>(state_);
+  out.put<int>(action_);
+  out.put<int>(goal_);
+  out.put(action_started_s_);
+  out.put(start_deg_);
+}
+
+void AgentStepper::restore_state(common::StateReader& in, bool restore_explorer) {
+  // A view never chooses: its explorer's state (generator, the incremental solver's
+  // digest) is not needed, and one made by another build need not match.
+  const std::string explorer_state = in.get_string();
+  if (restore_explorer) {
+    if (growth_) {
+      common::StateReader grown(explorer_state);
+      grown.expect("grown-explorer");
+      explorer_->restore_state(grown.get_string());
+      // Checks that the replay grew the space the checkpoint holds.
+      growth_->restore_state(grown.get_string());
+    } else {
+      explorer_->restore_state(explorer_state);
+    }
+  }
+  state_ = in.get<int>();
+  action_ = in.get<int>();
+  goal_ = in.get<int>();
+  action_started_s_ = in.get<double>();
+  start_deg_ = in.get_vector<double>();
+}
+
+void throw_no_agent_of_part(int part) {
+  throw std::logic_error("an action of part " + std::to_string(part) +
+                         " ended that no agent started");
+}
+
+}  // namespace curious::experiments
