@@ -315,6 +315,10 @@ py::dict step_dict(const experiments::AgentStep& step) {
   d["next_state"] = step.next_state;
   d["reward"] = step.reward;
   d["ending"] = step.ending;
+  d["grew"] = step.grew;
+  py::dict events;
+  for (const auto& [name, happened] : step.events) events[py::str(name)] = happened;
+  d["events"] = events;
   d["started_s"] = step.started_s;
   d["duration_s"] = step.duration_s;
   d["limits"] = step.limits;
@@ -327,7 +331,7 @@ py::dict step_dict(const experiments::AgentStep& step) {
 // could reach the same environment meanwhile; it is refused instead of racing.
 struct PyEnvironment {
   PyEnvironment(const spec::ExperimentSpec& spec, std::uint64_t seed)
-      : env(spec.world, spec.agents, seed) {}
+      : env(spec.world, spec.agents, seed, spec.events) {}
 
   // Called with the GIL held, which orders every check against every other.
   experiments::Environment& idle() {

@@ -159,3 +159,46 @@ def test_env_makes_the_transitions_an_exploration_makes(tmp_path, reference_run_
         obs, reward, _, _, info = env.step(action)
         made.append((state, action, obs["state"], info["ending"]))
     assert made == expected
+
+
+class _LeastTriedFirst:
+    """Deterministic: the state's least-tried action, the lowest index among equals."""
+
+    name = "least-tried-first"
+
+    def choose(self, state, model):
+        k = model.space.num_actions(state)
+        return min(range(k), key=lambda a: (model.tries(state, a), a))
+
+
+def test_env_on_a_growing_spec_grows_as_explore_does(tmp_path):
+    grow = {"agents.right_arm.grow.min_support": 2}
+    n = 300
+    curious.explore("single-arm", explorer=_LeastTriedFirst(), transitions=n, seed=1,
+                    out=tmp_path / "run", set=grow)
+    run = curious.load_run(tmp_path / "run")
+    env = curious.Env("single-arm", seed=1, set=grow)
+    obs, _ = env.reset()
+    chooser = _LeastTriedFirst()
+    rows, grew = [], 0
+    for _ in range(n):
+        action = chooser.choose(obs["state"], env.model)
+        obs, _, _, _, info = env.step(action)
+        rows.append((info["next_state"], info["goal"], info["ending"]))
+        grew += info["grew"]
+    t = run.transitions
+    assert rows == list(zip(t["next_state"].tolist(), t["goal"].tolist(), t["ending"].tolist()))
+    assert grew == run.summary["states_added"] > 0
+    assert env.space.num_states == run.model.space.num_states > 81
+    assert np.array_equal(np.asarray(env.space.samples), np.asarray(run.model.space.samples))
+
+
+@pytest.mark.parametrize("option", [
+    {"until_covered": True}, {"transitions": 10}, {"schedule": "async"},
+    {"set": {"explorer.kind": "random"}},
+])
+def test_env_refuses_what_only_a_run_can_do_in_one_line(option):
+    with pytest.raises(ValueError) as info:
+        curious.Env("single-arm", seed=1, **option)
+    assert "an environment cannot take it" in str(info.value)
+    assert "\n" not in str(info.value)

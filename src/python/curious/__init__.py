@@ -74,6 +74,26 @@ def _overrides(set, options):
     return pairs
 
 
+# Spec keys of a run that an environment cannot honour, and why: whoever steps it decides.
+_RUN_ONLY_KEYS = {
+    "explorer": "the caller chooses every action",
+    "transitions": "the caller decides when to stop (max_transitions truncates)",
+    "until_covered": "the caller decides when to stop",
+    "robot_seconds": "the caller decides when to stop",
+    "schedule": "the caller decides when each agent starts",
+    "trajectory_hz": "an environment records no trajectory",
+}
+
+
+def _refuse_run_only(pairs):
+    """An environment refuses, in one line, a run's option it cannot honour."""
+    for key, _ in pairs:
+        top = key.split(".")[0]
+        if top in _RUN_ONLY_KEYS:
+            raise ValueError(f"{key}: an environment cannot take it: {_RUN_ONLY_KEYS[top]}")
+    return pairs
+
+
 def _check_seed(seed):
     if isinstance(seed, bool) or not isinstance(seed, numbers.Integral):
         raise TypeError(f"seed: expected an int, not {type(seed).__name__}")
@@ -125,7 +145,8 @@ class MultiAgentEnv:
             raise ValueError("seed: give it as the environment's argument (seed=...), "
                              "which reset(seed) changes")
         self._core = _core._Environment(os.fspath(experiment), self._seed,
-                                        _overrides(set, options), _robots_dir(robots_dir))
+                                        _refuse_run_only(_overrides(set, options)),
+                                        _robots_dir(robots_dir))
         if max_transitions is not None:
             max_transitions = _check_int(max_transitions, "max_transitions")
             if max_transitions < 1:
@@ -192,7 +213,12 @@ class Env:
     info). obs: {"state": int, "q_deg": array of the agent's joints (degrees),
     "num_actions": int}. info: "goal", "ending" (an open list: "settled", "blocked", "timeout", ...),
     "robot_seconds" (since reset), "duration_s", "next_state", and what pushed back on the
-    way: "limits" (joints), "constraints" (rule names), "fields" ("body1|body2" pairs).
+    way: "limits" (joints), "constraints" (rule names), "fields" ("body1|body2" pairs);
+    "events" ({name: happened} for the spec's events) and "grew" (the state space grew:
+    with `grow` in the agent's spec it grows as in a run, and obs["state"] is then the
+    state of where the arm ended in the grown space).
+    A run's options an environment cannot honour (explorer, transitions, until_covered,
+    robot_seconds, schedule, trajectory_hz) raise ValueError: the caller decides them.
     reward: the intrinsic reward of Equation 6 (nats) from the environment's own model.
     An experiment of several agents raises ValueError: use MultiAgentEnv.
     """
