@@ -21,12 +21,10 @@ IncrementalValueIteration::IncrementalValueIteration(const TransitionModel& mode
   const StateSpace& space = model.space();
   const int m = space.num_states();
   const int n = space.num_state_actions();
-  offsets_.resize(m + 1);
-  for (int s = 0; s < m; ++s) offsets_[s] = space.state_action_index(s, 0);
-  offsets_[m] = n;
+  const std::span<const int> offsets = space.action_offsets();
   state_of_.resize(n);
   for (int s = 0; s < m; ++s)
-    std::fill(state_of_.begin() + offsets_[s], state_of_.begin() + offsets_[s + 1], s);
+    std::fill(state_of_.begin() + offsets[s], state_of_.begin() + offsets[s + 1], s);
   propagated_ = values_.state_values;
   best_.assign(m, 0);
   registered_.assign(n, 0);
@@ -36,8 +34,8 @@ IncrementalValueIteration::IncrementalValueIteration(const TransitionModel& mode
   // propagated.
   for (int sa = 0; sa < n; ++sa) values_.state_action_values[sa] = backup(model, reward, sa);
   for (int s = 0; s < m; ++s) {
-    best_[s] = best_action(s);
-    values_.state_values[s] = values_.state_action_values[offsets_[s] + best_[s]];
+    best_[s] = best_action(offsets, s);
+    values_.state_values[s] = values_.state_action_values[offsets[s] + best_[s]];
     const double due = std::abs(values_.state_values[s] - propagated_[s]);
     if (due >= options_.delta) queue_.emplace_back(due, s);
   }
@@ -68,21 +66,21 @@ void IncrementalValueIteration::register_outcomes(const TransitionModel& model, 
   registered_[sa] = static_cast<std::uint32_t>(bins.size());
 }
 
-int IncrementalValueIteration::best_action(int s) const {
-  const double* q = values_.state_action_values.data() + offsets_[s];
-  return static_cast<int>(std::max_element(q, q + (offsets_[s + 1] - offsets_[s])) - q);
+int IncrementalValueIteration::best_action(std::span<const int> offsets, int s) const {
+  const double* q = values_.state_action_values.data() + offsets[s];
+  return static_cast<int>(std::max_element(q, q + (offsets[s + 1] - offsets[s])) - q);
 }
 
-void IncrementalValueIteration::refresh(int sa) {
+void IncrementalValueIteration::refresh(std::span<const int> offsets, int sa) {
   const int s = state_of_[sa];
-  const int a = sa - offsets_[s];
-  const double* q = values_.state_action_values.data() + offsets_[s];
+  const int a = sa - offsets[s];
+  const double* q = values_.state_action_values.data() + offsets[s];
   double& v = values_.state_values[s];
   if (q[a] > v) {
     v = q[a];
     best_[s] = a;
   } else if (best_[s] == a && q[a] < v) {
-    best_[s] = best_action(s);
+    best_[s] = best_action(offsets, s);
     v = q[best_[s]];
   } else {
     return;
@@ -99,6 +97,7 @@ void IncrementalValueIteration::sweep(const TransitionModel& model,
   queue_.clear();
   const int m = static_cast<int>(propagated_.size());
   const int n = static_cast<int>(values_.state_action_values.size());
+  const std::span<const int> offsets = model.space().action_offsets();
   for (;;) {
     // W is the last sweep's V; the stop is the full solve's rule on this sweep's change,
     // and leaves every |V - W| below delta, as the queue's stop does.
@@ -106,8 +105,8 @@ void IncrementalValueIteration::sweep(const TransitionModel& model,
     for (int sa = 0; sa < n; ++sa) values_.state_action_values[sa] = backup(model, reward, sa);
     double change = 0.0;
     for (int s = 0; s < m; ++s) {
-      best_[s] = best_action(s);
-      values_.state_values[s] = values_.state_action_values[offsets_[s] + best_[s]];
+      best_[s] = best_action(offsets, s);
+      values_.state_values[s] = values_.state_action_values[offsets[s] + best_[s]];
       change = std::max(change, std::abs(values_.state_values[s] - propagated_[s]));
     }
     ++last_sweeps_;
@@ -150,7 +149,7 @@ void IncrementalValueIteration::propagate(const TransitionModel& model,
         if (bin.state == s) count = bin.count;
       }
       values_.state_action_values[sa] += options_.gamma * change * count / model.total_count(sa);
-      refresh(sa);
+      refresh(model.space().action_offsets(), sa);
     }
   }
 }
@@ -163,7 +162,7 @@ void IncrementalValueIteration::update(const TransitionModel& model, std::span<c
   }
   register_outcomes(model, state_action);
   values_.state_action_values[state_action] = backup(model, reward, state_action);
-  refresh(state_action);
+  refresh(model.space().action_offsets(), state_action);
   propagate(model, reward);
 }
 

@@ -70,10 +70,11 @@ class IncrementalValueIteration {
   // Q(s,a) from W, exactly as the full solve's sweep computes it.
   double backup(const TransitionModel& model, std::span<const double> reward, int sa) const;
   // Keeps V(s) = max_a Q(s,a) after Q(s, a) changed (sa its dense index), and queues s
-  // if it is due.
-  void refresh(int sa);
+  // if it is due. `offsets` are the model's space's (StateSpace::action_offsets), read
+  // from it rather than kept: the space is the model's to own.
+  void refresh(std::span<const int> offsets, int sa);
   // argmax_a Q(s,a), the first of equals.
-  int best_action(int s) const;
+  int best_action(std::span<const int> offsets, int s) const;
   // Records the outcomes of sa that are not yet listed as its successors.
   void register_outcomes(const TransitionModel& model, int sa);
   void propagate(const TransitionModel& model, std::span<const double> reward);
@@ -81,8 +82,7 @@ class IncrementalValueIteration {
   void sweep(const TransitionModel& model, std::span<const double> reward);
 
   ValueIterationOptions options_;
-  std::vector<int> offsets_;   // per state + 1: where its state-actions begin (StateSpace's)
-  std::vector<int> state_of_;  // per state-action: its state
+  std::vector<int> state_of_;  // per state-action: its state, the offsets' inverse
   ValueIterationResult values_;
   std::vector<double> propagated_;             // W, per state
   std::vector<int> best_;                      // argmax_a Q(s,a), per state

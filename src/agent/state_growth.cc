@@ -54,11 +54,22 @@ StateGrowth::StateGrowth(const StateSpace& space, const GrowthOptions& options)
                                 " is below the space's " + std::to_string(space.num_states()) +
                                 " states");
   }
+  initial_states_ = space.num_states();
+}
+
+namespace {
+
+// Every sample of `space`, state by state, as a checkpoint holds them.
+std::vector<double> all_samples(const StateSpace& space) {
+  std::vector<double> samples;
   for (int s = 0; s < space.num_states(); ++s) {
     const auto sample = space.sample(s);
-    samples_.insert(samples_.end(), sample.begin(), sample.end());
+    samples.insert(samples.end(), sample.begin(), sample.end());
   }
+  return samples;
 }
+
+}  // namespace
 
 std::optional<GrowthEvent> StateGrowth::observe(const TransitionModel& model, int s, int a,
                                                 std::span<const double> start,
@@ -69,7 +80,8 @@ std::optional<GrowthEvent> StateGrowth::observe(const TransitionModel& model, in
     throw std::invalid_argument("StateGrowth::observe: configurations must have " +
                                 std::to_string(dims_) + " coordinates");
   }
-  if (space.num_states() * dims_ != static_cast<int>(samples_.size())) {
+  if (space.dims() != dims_ ||
+      space.num_states() != initial_states_ + static_cast<int>(events_.size())) {
     throw std::invalid_argument("StateGrowth::observe: not the model this grower grew");
   }
   space.state_action_index(s, a);  // validates s and a
@@ -140,16 +152,15 @@ std::optional<GrowthEvent> StateGrowth::observe(const TransitionModel& model, in
     model_grown.recount(kept_[of.front()].state, kept_[of.front()].action, outcomes);
     ++event.recounted_state_actions;
   }
-  samples_.insert(samples_.end(), mean.begin(), mean.end());
   grown.emplace(std::move(model_grown));
   events_.push_back(event);
   return event;
 }
 
-std::uint64_t StateGrowth::digest() const {
+std::uint64_t StateGrowth::digest(const StateSpace& space) const {
   std::uint64_t h = 0xcbf29ce484222325ull;  // FNV-1a
   const auto add = [&h](std::uint64_t bits) { h = (h ^ bits) * 0x100000001b3ull; };
-  for (double x : samples_) {
+  for (double x : all_samples(space)) {
     std::uint64_t bits;
     std::memcpy(&bits, &x, sizeof bits);
     add(bits);
@@ -158,24 +169,24 @@ std::uint64_t StateGrowth::digest() const {
   return h;
 }
 
-std::string StateGrowth::save_state() const {
+std::string StateGrowth::save_state(const StateSpace& space) const {
   common::StateWriter out;
   out.tag("growth");
-  out.put(samples_);
-  out.put<std::uint64_t>(digest());
+  out.put(all_samples(space));
+  out.put<std::uint64_t>(digest(space));
   return out.data();
 }
 
-void StateGrowth::restore_state(const std::string& state) const {
+void StateGrowth::restore_state(const StateSpace& space, const std::string& state) const {
   common::StateReader in(state);
   in.expect("growth");
   const std::vector<double> samples = in.get_vector<double>();
   const auto digest_stored = in.get<std::uint64_t>();
-  if (samples != samples_ || digest_stored != digest()) {
+  if (samples != all_samples(space) || digest_stored != digest(space)) {
     throw common::StateError(
         "the replayed transitions grew another state space than the checkpoint's (" +
         std::to_string(samples.size() / std::max(dims_, 1)) + " states stored, " +
-        std::to_string(samples_.size() / std::max(dims_, 1)) + " replayed)");
+        std::to_string(space.num_states()) + " replayed)");
   }
 }
 

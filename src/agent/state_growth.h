@@ -98,21 +98,22 @@ class StateGrowth {
   int max_states() const { return max_states_; }
   std::span<const KeptTransition> kept() const { return kept_; }
   std::span<const GrowthEvent> events() const { return events_; }
-  // The grown space's samples as they are now (the initial ones first).
-  // A hash of the samples' bits and the kept count, for a checkpoint to check that a
+  // The grower keeps no copy of the samples: the grown space is the model's (its
+  // explorer's), and these read it. `space` must be the space this grower grew.
+  // A hash of the space's samples' bits and the kept count, for a checkpoint to check that a
   // replay grew the same space.
-  std::uint64_t digest() const;
+  std::uint64_t digest(const StateSpace& space) const;
   // The grower's part of a checkpoint: the grown samples and the digest. restore_state
-  // throws common::StateError when they differ from what the replay grew.
-  std::string save_state() const;
-  void restore_state(const std::string& state) const;
+  // throws common::StateError when they differ from what the replay grew into `space`.
+  std::string save_state(const StateSpace& space) const;
+  void restore_state(const StateSpace& space, const std::string& state) const;
 
  private:
   GrowthOptions options_;
   int max_states_ = 0;
   int dims_ = 0;
   std::vector<KeptTransition> kept_;
-  std::vector<double> samples_;
+  int initial_states_ = 0;
   std::vector<GrowthEvent> events_;
 };
 

@@ -153,7 +153,7 @@ void AgentStepper::save_state(common::StateWriter& out) const {
     common::StateWriter grown;
     grown.tag("grown-explorer");
     grown.put(explorer_->save_state());
-    grown.put(growth_->save_state());
+    grown.put(growth_->save_state(space()));
     out.put(grown.data());
   } else {
     out.put(explorer_->save_state());
@@ -175,7 +175,7 @@ void AgentStepper::restore_state(common::StateReader& in, bool restore_explorer)
       grown.expect("grown-explorer");
       explorer_->restore_state(grown.get_string());
       // Checks that the replay grew the space the checkpoint holds.
-      growth_->restore_state(grown.get_string());
+      growth_->restore_state(space(), grown.get_string());
     } else {
       explorer_->restore_state(explorer_state);
     }

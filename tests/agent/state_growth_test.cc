@@ -217,10 +217,11 @@ TEST(StateGrowthTest, OptionsOutOfRangeAreRefused) {
 TEST(StateGrowthTest, CheckpointStateChecksTheReplayedSpace) {
   GrownRun a = grow_in_short_world({}, 200, 3, false);
   ASSERT_GT(a.events, 0);
-  const std::string state = a.growth->save_state();
-  EXPECT_NO_THROW(grow_in_short_world({}, 200, 3, false).growth->restore_state(state));
-  EXPECT_THROW(grow_in_short_world({}, 150, 3, false).growth->restore_state(state),
-               std::runtime_error);
+  const std::string state = a.growth->save_state(a.explorer->space());
+  const GrownRun same = grow_in_short_world({}, 200, 3, false);
+  EXPECT_NO_THROW(same.growth->restore_state(same.explorer->space(), state));
+  const GrownRun shorter = grow_in_short_world({}, 150, 3, false);
+  EXPECT_THROW(shorter.growth->restore_state(shorter.explorer->space(), state), std::runtime_error);
 }
 
 }  // namespace
