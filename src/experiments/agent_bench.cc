@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "agent/explorer.h"
+#include "common/seed_streams.h"
 
 namespace curious::experiments {
 namespace {
@@ -70,7 +71,7 @@ nlohmann::json run_agent_bench(const AgentBenchOptions& options) {
   agent::CuriousExplorer explorer(space, options.seed, value_iteration);
   const double setup_ms = milliseconds_since(start);
 
-  std::mt19937_64 world(options.seed * 31 + 7);
+  std::mt19937_64 world(common::legacy::agent_bench_world(options.seed));
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   int s = 0;
   for (int i = 0; i < options.decisions; ++i) {

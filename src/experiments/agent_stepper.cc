@@ -2,16 +2,10 @@
 
 #include <stdexcept>
 
+#include "common/seed_streams.h"
+
 namespace curious::experiments {
 namespace {
-
-// SplitMix64's finaliser: spreads nearby seeds (1, 2, 3) over the whole range.
-std::uint64_t mix(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
 
 std::vector<double> part_positions(const reactive::ReactiveController& controller, int part) {
   std::vector<double> q;
@@ -23,10 +17,7 @@ std::vector<double> part_positions(const reactive::ReactiveController& controlle
 
 }  // namespace
 
-std::uint64_t tie_seed_for_run(std::uint64_t seed) {
-  // A constant of its own ("ties" in ASCII) keeps this stream apart from the explorers'.
-  return mix(seed ^ 0x7469657300000000ull);
-}
+std::uint64_t tie_seed_for_run(std::uint64_t seed) { return common::legacy::tie_rule(seed); }
 
 agent::StateSpace state_space_for(const AgentSpec& spec, std::uint64_t seed) {
   const agent::Connectivity connectivity{spec.k, spec.ties, tie_seed_for_run(seed)};
@@ -36,8 +27,7 @@ agent::StateSpace state_space_for(const AgentSpec& spec, std::uint64_t seed) {
 }
 
 std::uint64_t explorer_seed_for_run(std::uint64_t seed, int agent) {
-  // Each agent draws from its own stream, derived from the run's seed.
-  return seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(agent) + 1;
+  return common::legacy::explorer(seed, static_cast<std::uint64_t>(agent));
 }
 
 AgentStepper::AgentStepper(const AgentSpec& spec, const reactive::ReactiveController& controller,

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <thread>
 
+#include "common/seed_streams.h"
 #include "robot/contact_distance.h"
 #include "robot/mjcf.h"
 
@@ -17,7 +18,7 @@ constexpr double kRadPerDeg = mjPI / 180.0;
 
 // Moving body i's generator, apart from the encoders' (seeded with `seed` itself).
 std::uint64_t motion_seed(std::uint64_t seed, size_t i) {
-  return seed * 0x9E3779B97F4A7C15ull + 0xB0C5 + i;
+  return common::legacy::moving_body(seed, i);
 }
 
 double dead_zone(double x, double half_width) {
