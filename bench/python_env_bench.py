@@ -1,5 +1,5 @@
 """The Python side of scripts/python_bench.sh: curious.Env stepped with the rule of
-bench/environment_bench.cc (action = transition mod actions).
+bench/environment_benchmark.cc (action = transition mod actions).
 
     PYTHONPATH=build/python /usr/bin/python3 bench/python_env_bench.py EXPERIMENT N SEED
 prints wall seconds per transition and the sum of end states."""

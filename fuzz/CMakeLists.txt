@@ -33,7 +33,7 @@ pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
 # The layers up to spec, whole: a static library, so each harness links only the objects
 # its loader reaches.
 set(sources)
-foreach(layer common robot reactive agent planning experiments spec)
+foreach(layer common robot reactive agent planning run_store exploration spec)
   file(GLOB layer_sources CONFIGURE_DEPENDS "${CURIOUS_ROOT}/src/${layer}/*.cc")
   list(APPEND sources ${layer_sources})
 endforeach()

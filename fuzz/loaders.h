@@ -18,7 +18,7 @@
 
 #include "agent/model_io.h"
 #include "agent/state_space.h"
-#include "experiments/run_database.h"
+#include "run_store/run_database.h"
 #include "reactive/reactive_config.h"
 #include "spec/experiment_spec.h"
 #include "spec/robot_description.h"

@@ -5,9 +5,9 @@
 #include <set>
 #include <stdexcept>
 
-#include "experiments/exploration.h"
-#include "experiments/run_database.h"
-#include "experiments/world.h"
+#include "exploration/exploration.h"
+#include "run_store/run_database.h"
+#include "exploration/world.h"
 #include "render/renderer.h"
 
 namespace curious::cli {

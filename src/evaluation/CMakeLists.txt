@@ -11,4 +11,6 @@ add_library(curious_evaluation
 )
 target_include_directories(curious_evaluation PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(curious_evaluation
-  PUBLIC curious_experiments curious_spec curious_planning curious_common nlohmann_json::nlohmann_json)
+  PUBLIC curious_exploration curious_spec curious_planning curious_common nlohmann_json::nlohmann_json)
+# Until plan trials stop launching the figure script themselves (the CLI's to do).
+target_link_libraries(curious_evaluation PRIVATE curious_cli_commands)

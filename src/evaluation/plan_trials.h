@@ -55,7 +55,7 @@
 
 #include "agent/transition_model.h"
 #include "evaluation/paired_tests.h"
-#include "experiments/figure_scripts.h"
+#include "cli/figure_scripts.h"
 
 namespace curious::evaluation {
 

@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "experiments/world.h"
+#include "exploration/world.h"
 
 namespace curious::evaluation {
 

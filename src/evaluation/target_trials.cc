@@ -11,8 +11,8 @@
 #include "common/parse_number.h"
 #include "evaluation/plan_validity.h"
 #include "evaluation/run_model.h"
-#include "experiments/part_agent.h"
-#include "experiments/world.h"
+#include "exploration/part_agent.h"
+#include "exploration/world.h"
 #include "planning/target_plan.h"
 #include "spec/experiment_spec.h"
 

@@ -9,7 +9,7 @@ pybind11_add_module(curious_python NO_EXTRAS module.cc)
 set_target_properties(curious_python PROPERTIES
   OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/curious)
-target_link_libraries(curious_python PRIVATE curious_spec curious_experiments curious_agent
+target_link_libraries(curious_python PRIVATE curious_spec curious_exploration curious_agent
   curious_common)
 # The package's Python files next to the module, copied on every build.
 file(GLOB CURIOUS_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/curious/*.py)

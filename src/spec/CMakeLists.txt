@@ -15,5 +15,5 @@ execute_process(COMMAND git -C ${CMAKE_SOURCE_DIR} describe --always --dirty
 target_compile_definitions(curious_spec PRIVATE CURIOUS_SOURCE_DIR="${CURIOUS_SOURCE_DIR}"
   CURIOUS_VERSION="${PROJECT_VERSION} ${CURIOUS_GIT}")
 target_link_libraries(curious_spec
-  PUBLIC curious_experiments yaml-cpp
+  PUBLIC curious_exploration yaml-cpp
   PRIVATE curious_common nlohmann_json::nlohmann_json)

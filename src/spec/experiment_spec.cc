@@ -11,7 +11,7 @@
 #include <set>
 
 #include "common/json_file.h"
-#include "experiments/run_database.h"
+#include "run_store/run_database.h"
 #include "robot/mjcf.h"
 #include "spec/robot_description.h"
 

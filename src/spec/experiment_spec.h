@@ -16,9 +16,9 @@
 #include <vector>
 
 #include "agent/explorer.h"
-#include "experiments/body_events.h"
-#include "experiments/exploration.h"
-#include "experiments/world.h"
+#include "exploration/body_events.h"
+#include "exploration/exploration.h"
+#include "exploration/world.h"
 
 namespace curious::spec {
 

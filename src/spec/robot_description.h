@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "experiments/world.h"
+#include "exploration/world.h"
 #include "spec/spec_node.h"
 
 namespace curious::spec {

@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/json_file.h"
-#include "experiments/run_database.h"
+#include "run_store/run_database.h"
 #include "reactive/reactive_config.h"
 #include "spec/spec_node.h"
 

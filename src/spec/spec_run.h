@@ -8,9 +8,9 @@
 #include <utility>
 #include <vector>
 
-#include "experiments/body_events.h"
-#include "experiments/exploration.h"
-#include "experiments/world.h"
+#include "exploration/body_events.h"
+#include "exploration/exploration.h"
+#include "exploration/world.h"
 #include "spec/experiment_spec.h"
 
 namespace curious::spec {

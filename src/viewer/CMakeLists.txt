@@ -6,5 +6,5 @@ find_package(OpenGL REQUIRED)
 add_library(curious_viewer viewer.cc)
 target_include_directories(curious_viewer PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(curious_viewer
-  PUBLIC mujoco::mujoco curious_robot curious_experiments
+  PUBLIC mujoco::mujoco curious_robot curious_exploration
   PRIVATE glfw OpenGL::GL)

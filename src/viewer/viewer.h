@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/world.h"
+#include "exploration/world.h"
 #include "robot/mjcf.h"
 
 namespace curious::viewer {

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "experiments/world.h"
+#include "exploration/world.h"
 #include "spec/experiment_spec.h"
 
 namespace curious::testing_support {

@@ -22,9 +22,9 @@
 #include "agent/model_io.h"
 #include "common/shipped.h"
 #include "evaluation/plan_validity.h"
-#include "experiments/exploration.h"
-#include "experiments/part_agent.h"
-#include "experiments/world.h"
+#include "exploration/exploration.h"
+#include "exploration/part_agent.h"
+#include "exploration/world.h"
 #include "planning/prm_planner.h"
 
 namespace curious::evaluation {

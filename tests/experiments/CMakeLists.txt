@@ -1,6 +1,6 @@
 # Tests of the experiments layer and the command line.
 curious_add_test(experiments_test exploration_test.cc environment_test.cc)
-target_link_libraries(experiments_test PRIVATE curious_experiments curious_spec)
+target_link_libraries(experiments_test PRIVATE curious_exploration curious_spec curious_cli_commands)
 
 add_test(NAME cli_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:curious>)
 include(${CMAKE_CURRENT_SOURCE_DIR}/report.cmake)
@@ -9,7 +9,7 @@ add_test(NAME spec_runs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/spec_run_test.s
 
 # The run database (run.sqlite); SQLite itself too, to make foreign and newer files.
 curious_add_test(run_database_test run_database_test.cc)
-target_link_libraries(run_database_test PRIVATE curious_experiments SQLite::SQLite3)
+target_link_libraries(run_database_test PRIVATE curious_run_store SQLite::SQLite3)
 
 # Runs that survive SIGKILL (issue 11): killed at random moments, resumed, byte-identical.
 add_test(NAME kill_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_test.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE:curious>)

@@ -1,10 +1,10 @@
 // experiments::Environment: the rig driven one action at a time from outside.
-#include "experiments/environment.h"
+#include "exploration/environment.h"
 
 #include <gtest/gtest.h>
 
 #include "common/shipped.h"
-#include "experiments/agent_bench.h"
+#include "cli/agent_bench.h"
 
 namespace curious::experiments {
 namespace {

@@ -1,7 +1,7 @@
 // The single-arm exploration end to end on the simulated iCub, briefly: what a run
 // directory holds, that a run is reproducible from its seed, and that an output
 // directory is never overwritten silently.
-#include "experiments/exploration.h"
+#include "exploration/exploration.h"
 
 #include <gtest/gtest.h>
 
@@ -14,8 +14,8 @@
 
 #include "agent/model_io.h"
 #include "common/shipped.h"
-#include "experiments/graph_study.h"
-#include "experiments/run_database.h"
+#include "cli/graph_study.h"
+#include "run_store/run_database.h"
 
 namespace curious::experiments {
 namespace {

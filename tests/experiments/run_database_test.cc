@@ -2,7 +2,7 @@
 // kept, readers never disturb the writer, a second writer is refused and a killed one's
 // lock released, and a corrupt, foreign, newer or full database fails in one line naming
 // the file, losing nothing committed.
-#include "experiments/run_database.h"
+#include "run_store/run_database.h"
 
 #include <gtest/gtest.h>
 #include <signal.h>

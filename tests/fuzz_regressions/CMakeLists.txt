@@ -4,4 +4,4 @@ curious_add_test(fuzz_regressions_test fuzz_regressions_test.cc)
 target_include_directories(fuzz_regressions_test PRIVATE ${CMAKE_SOURCE_DIR}/fuzz)
 target_compile_definitions(fuzz_regressions_test PRIVATE
   FUZZ_INPUTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/inputs")
-target_link_libraries(fuzz_regressions_test PRIVATE curious_spec curious_experiments)
+target_link_libraries(fuzz_regressions_test PRIVATE curious_spec curious_exploration)

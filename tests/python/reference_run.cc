@@ -6,7 +6,7 @@
 #include <iostream>
 #include <string>
 
-#include "experiments/exploration.h"
+#include "exploration/exploration.h"
 #include "spec/experiment_spec.h"
 #include "spec/spec_run.h"
 

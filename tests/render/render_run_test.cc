@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "experiments/world.h"
+#include "exploration/world.h"
 #include "render/png.h"
 #include "spec/experiment_spec.h"
 

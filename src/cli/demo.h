@@ -5,7 +5,7 @@
 #include <functional>
 #include <ostream>
 
-#include "experiments/world.h"
+#include "exploration/world.h"
 
 namespace curious::experiments {
 

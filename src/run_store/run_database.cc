@@ -1,4 +1,4 @@
-#include "experiments/run_database.h"
+#include "run_store/run_database.h"
 
 #include <fcntl.h>
 #include <sqlite3.h>

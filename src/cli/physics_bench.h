@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "experiments/exploration.h"
+#include "exploration/exploration.h"
 
 namespace curious::experiments {
 

@@ -22,11 +22,11 @@
 #include <vector>
 
 #include "agent/transition_model.h"
-#include "experiments/agent_stepper.h"
-#include "experiments/body_events.h"
-#include "experiments/exploration.h"
-#include "experiments/part_agent.h"
-#include "experiments/world.h"
+#include "exploration/agent_stepper.h"
+#include "exploration/body_events.h"
+#include "exploration/exploration.h"
+#include "exploration/part_agent.h"
+#include "exploration/world.h"
 
 namespace curious::experiments {
 

@@ -1,4 +1,4 @@
-#include "experiments/body_events.h"
+#include "exploration/body_events.h"
 
 #include <algorithm>
 #include <stdexcept>

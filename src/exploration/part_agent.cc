@@ -1,4 +1,4 @@
-#include "experiments/part_agent.h"
+#include "exploration/part_agent.h"
 
 #include <algorithm>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "experiments/figure_scripts.h"
+#include "cli/figure_scripts.h"
 
 #include <spawn.h>
 #include <sys/wait.h>

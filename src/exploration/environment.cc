@@ -1,4 +1,4 @@
-#include "experiments/environment.h"
+#include "exploration/environment.h"
 
 #include <stdexcept>
 

@@ -1,4 +1,4 @@
-#include "experiments/physics_bench.h"
+#include "cli/physics_bench.h"
 
 #include <mujoco/mujoco.h>
 
@@ -9,7 +9,7 @@
 #include <stdexcept>
 
 #include "agent/state_space.h"
-#include "experiments/part_agent.h"
+#include "exploration/part_agent.h"
 #include "robot/mjcf.h"
 
 namespace curious::experiments {

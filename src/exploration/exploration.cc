@@ -1,4 +1,4 @@
-#include "experiments/exploration.h"
+#include "exploration/exploration.h"
 
 #include <unistd.h>
 
@@ -12,8 +12,8 @@
 #include <stdexcept>
 
 #include "agent/model_io.h"
-#include "experiments/output_dir.h"
-#include "experiments/run_database.h"
+#include "run_store/output_dir.h"
+#include "run_store/run_database.h"
 
 namespace curious::experiments {
 namespace {

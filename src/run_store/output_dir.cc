@@ -1,4 +1,4 @@
-#include "experiments/output_dir.h"
+#include "run_store/output_dir.h"
 
 #include <unistd.h>
 
@@ -7,7 +7,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "experiments/run_database.h"
+#include "run_store/run_database.h"
 
 namespace curious::experiments {
 namespace fs = std::filesystem;

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/exploration.h"
+#include "exploration/exploration.h"
 
 namespace curious::experiments {
 

@@ -1,4 +1,4 @@
-#include "experiments/agent_bench.h"
+#include "cli/agent_bench.h"
 
 #include <malloc.h>
 #include <unistd.h>

@@ -1,4 +1,4 @@
-#include "experiments/agent_stepper.h"
+#include "exploration/agent_stepper.h"
 
 #include <stdexcept>
 

@@ -7,7 +7,7 @@
 #include <iostream>
 #include <string>
 
-#include "experiments/environment.h"
+#include "exploration/environment.h"
 #include "spec/experiment_spec.h"
 
 int main(int argc, char** argv) {

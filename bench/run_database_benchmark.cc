@@ -10,7 +10,7 @@
 #include <random>
 #include <string>
 
-#include "experiments/run_database.h"
+#include "run_store/run_database.h"
 
 namespace {
 

@@ -24,7 +24,7 @@
 #include "agent/explorer.h"
 #include "agent/state_growth.h"
 #include "common/state_buffer.h"
-#include "experiments/part_agent.h"
+#include "exploration/part_agent.h"
 #include "reactive/controller.h"
 
 namespace curious::experiments {

@@ -1,4 +1,4 @@
-#include "experiments/demo.h"
+#include "cli/demo.h"
 
 #include <iomanip>
 #include <optional>

@@ -1,4 +1,4 @@
-#include "experiments/world.h"
+#include "exploration/world.h"
 
 #include <stdexcept>
 

@@ -26,8 +26,8 @@
 
 #include "agent/explorer.h"
 #include "common/state_buffer.h"
-#include "experiments/agent_stepper.h"
-#include "experiments/world.h"
+#include "exploration/agent_stepper.h"
+#include "exploration/world.h"
 
 namespace curious::experiments {
 

@@ -1,9 +1,9 @@
-#include "experiments/graph_study.h"
+#include "cli/graph_study.h"
 
 #include <stdexcept>
 
 #include "agent/explorer.h"
-#include "experiments/exploration.h"
+#include "exploration/exploration.h"
 
 namespace curious::experiments {
 
