@@ -20,7 +20,10 @@
 
 #include "cli/run_replay.h"
 #include "common/json_file.h"
+#include "common/parse_number.h"
+#include "evaluation/plan_report.h"
 #include "evaluation/plan_trials.h"
+#include "evaluation/planner_comparison.h"
 #include "evaluation/safety_check.h"
 #include "evaluation/target_trials.h"
 #include "experiments/agent_bench.h"
@@ -926,8 +929,8 @@ CLI::App* add_plan(CLI::App& app, PlanArgs& args) {
   plan->add_option("--seed", o.seed, "random seed")->check(kSeed);
   plan->add_option("--planner", args.planner, "mdp, graph or prm")
       ->check(CLI::IsMember({"mdp", "graph", "prm"}));
-  plan->add_option("--scene", o.scene, "alone or table (default: the run's world)")
-      ->check(CLI::IsMember({"alone", "table"}));
+  plan->add_option("--scene", o.scene,
+                   "the world of the shipped experiment with this scene (default: the run's)");
   plan->add_option("--disturb", o.disturb_part,
                    "an agent of the world whose part moves on its own meanwhile");
   plan->add_option("--off-plan-cost", o.off_plan_cost,
@@ -995,6 +998,14 @@ struct CompareArgs {
 
 CLI::App* add_compare(CLI::App& app, CompareArgs& args) {
   auto* compare = app.add_subcommand("compare-planners", "mdp, graph and PRM on the same pairs");
+  // An extra cost is in (0, 100]: 0 is always run.
+  const CLI::Validator extra_cost(
+      [](std::string& text) -> std::string {
+        const std::optional<double> value = common::parse_number(text);
+        if (value && *value > 0.0 && *value <= 100.0) return "";
+        return "each cost must be in (0, 100], not '" + text + "'";
+      },
+      "COST");
   auto& o = args.options;
   compare
       ->add_option("--model", o.run_dirs,
@@ -1005,7 +1016,7 @@ CLI::App* add_compare(CLI::App& app, CompareArgs& args) {
   compare
       ->add_option("--off-plan-costs", o.off_plan_costs,
                    "mdp also at these off-plan costs, for the trade-off figure")
-      ->check(CLI::Range(0.0, 100.0))
+      ->check(extra_cost)
       ->delimiter(',');
   compare->add_option("--seed", o.seed, "random seed")->check(kSeed);
   compare->add_option("--out", args.out_dir, "directory for planners.md, .json, .png")->required();
@@ -1019,6 +1030,15 @@ int run_compare_command(CompareArgs args, const Common& common) {
   const evaluation::PlannerComparison comparison =
       evaluation::run_planner_comparison(args.options, args.out_dir);
   for (const std::string& why : comparison.skipped) std::cerr << "skipped " << why << "\n";
+  const std::filesystem::path out(args.out_dir);
+  const int status = experiments::run_figure_script(
+      "plot_planners.py", {comparison.files.json, (out / "planners.png").string(),
+                           (out / "planner_tradeoff.png").string()});
+  if (status != 0) {
+    throw std::runtime_error("scripts/plot_planners.py failed (exit " + std::to_string(status) +
+                             "); planners.md and planners.json are written in '" + args.out_dir +
+                             "'");
+  }
   std::cout << "wrote " << args.out_dir
             << "/planners.md, planners.json, planners.png, planner_tradeoff.png\n";
   return 0;

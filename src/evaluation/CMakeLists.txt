@@ -3,7 +3,11 @@
 # rigs and agents.
 add_library(curious_evaluation
   plan_validity.cc
+  trial_bench.cc
   plan_trials.cc
+  plan_statistics.cc
+  planner_comparison.cc
+  plan_report.cc
   run_model.cc
   paired_tests.cc
   target_trials.cc

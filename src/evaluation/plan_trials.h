@@ -29,20 +29,20 @@
 // (the intended goal of a discrete action; the state of a PRM waypoint). A first-attempt
 // success reaches the goal with no step off the plan.
 //
-// Scenarios: "static" (the run's own world, every obstacle still), "wandering-PART" (the
-// world's disturbance agent, the table experiment's torso, moves between random
-// neighbouring states of its lattice during execution, as it does while the arms explore)
-// and "moving-obstacles" (the scene's moving bodies move as they did while exploring).
+// Scenarios: "static" (the run's own world, every obstacle still), "wandering-AGENT" (a
+// disturbing agent of the world moves its part between random neighbouring states of its
+// state space during execution, as it does while the planned agent explores) and
+// "moving-obstacles" (the scene's moving bodies move as they did while exploring).
 //
 // What this header offers: run_plan_trials (one planner, typed options in, a typed
-// PlanTrialResult out), draw_trial_pairs, run_planner_comparison (every planner on the same
-// pairs, on one or more models, in every scenario that applies, with paired tests, files
-// written), and to_json for the results: JSON only at the edges.
+// PlanTrialResult out) and draw_trial_pairs. The robot driver is trial_bench.h; sums and
+// paired tests plan_statistics.h; every planner on the same pairs planner_comparison.h; the
+// JSON and Markdown plan_report.h.
 //
 // Units: joint angles in degrees; robot time in seconds of simulated time; planning time in
 // milliseconds of wall-clock time (PRM build time in seconds). Invalid options, missing or
 // unusable model files throw std::invalid_argument or std::runtime_error with a one-line
-// message.
+// message that names the option (PlanTrialOptions' field), not a command-line flag.
 #pragma once
 
 #include <array>
@@ -54,8 +54,7 @@
 #include <vector>
 
 #include "agent/transition_model.h"
-#include "evaluation/paired_tests.h"
-#include "experiments/figure_scripts.h"
+#include "planning/prm_planner.h"
 
 namespace curious::evaluation {
 
@@ -100,11 +99,12 @@ struct PlanTrialOptions {
   std::uint64_t seed = 1;
   Planner planner = Planner::kMdp;
   // The world the plans are tried in: empty is the run's own (its spec.yaml); otherwise
-  // a shipped experiment's, by its scene: "alone" (single-arm) or "table". With a
-  // disturbing part the run's own experiment lacks, the table experiment's.
+  // the shipped experiment of the run's robot whose scene this is (run_model.h's
+  // shipped_world). Empty with a disturbing agent the run's own experiment lacks: the
+  // shipped experiment of the run's robot that has both agents, if one does.
   std::string scene;
   // The agent of that world whose part moves on its own during execution, between random
-  // neighbouring states of its state space; empty: none.
+  // neighbouring states of its state space; empty: none. Not the planned agent.
   std::string disturb_part;
   // Whether the scene's moving bodies move during the trials; false holds them where the
   // scene's model file puts them (the moving box: its first place).
@@ -154,15 +154,6 @@ struct TrialFailure {
   std::string cause;
 };
 
-// The PRM's build cost, once per run before any query (JSON: "build").
-struct PrmBuildStats {
-  std::uint64_t validity_checks = 0;  // configurations checked
-  double wall_s = 0;                  // wall time of the build, s
-  int vertices = 0;                   // roadmap vertices
-  int edges = 0;                      // roadmap edges
-  int components = 0;                 // connected components, isolated vertices included
-};
-
 // What run_plan_trials measured. JSON keys (to_json) are the field names unless noted.
 struct PlanTrialResult {
   Planner planner = Planner::kMdp;  // JSON: planner_name
@@ -200,110 +191,30 @@ struct PlanTrialResult {
   int queries = 0;
   // prm only: validity checks per query, mean over the queries.
   std::optional<double> query_validity_checks;
-  // With a disturbing part only: its actions started (JSON "torso_moves").
+  // With a disturbing part only: its actions started.
   std::optional<int> disturb_moves;
   int start_redraws = 0;  // starts replaced because the arm could not reach them
   std::vector<TrialFailure> failed_trials;
   std::vector<TrialRun> runs;
-  std::optional<PrmBuildStats> build;  // prm only
+  // prm only: the roadmap's cost, once per run before any query (JSON "build", its
+  // wall_time_s as "wall_s").
+  std::optional<planning::PrmBuildCost> build;
 };
 
-// The JSON object `curious plan` prints: the fields above by their names (bracketed ones
-// only when set): agent, [build], contacts, disturb, failed_trials, failures (cause ->
-// count), first_attempt_rate, first_attempt_success, goals_projected, goals_skipped,
-// mean_robot_seconds, mean_steps, model, [off_plan_cost], off_plan_step_share,
-// plan_wall_ms, planner, queries, [query_validity_checks], reach_rate, reached, replans,
-// robot_seconds_quartiles, runs, scenario, scene, seed, start_redraws, timeouts,
-// [torso_moves], trials, trials_with_contact. Runs hold TrialRun's fields; failed_trials
-// TrialFailure's; build PrmBuildStats's.
-nlohmann::json to_json(const PlanTrialResult& result);
+// Refuses options that contradict each other or are out of range (trials, the off-plan
+// cost, the start's attempts and redraws, a disturbing part that is the planned one), with
+// std::invalid_argument naming the option. run_plan_trials calls it first.
+void check_options(const PlanTrialOptions& options);
 
 // Runs the trials. Prints nothing.
 PlanTrialResult run_plan_trials(const PlanTrialOptions& options);
 
 // The start/goal pairs of `trials` trials from `seed`: goals uniformly among the states with
 // visits > 0 (or `goal` itself when given), starts uniformly among visited states other
-// than the goal. The same arguments give the same pairs. Throws std::invalid_argument when
-// fewer than two states were visited (or none besides a given goal).
+// than the goal. The same arguments give the same pairs (none for trials < 1). Throws
+// std::invalid_argument when fewer than two states were visited (or none besides a given
+// goal).
 std::vector<TrialPair> draw_trial_pairs(const agent::TransitionModel& model,
                                         std::optional<int> goal, int trials, std::uint64_t seed);
-
-struct ComparisonOptions {
-  // Run directories, one model each (the same agent in each). Model i (from 0) has its own
-  // pairs and world from seed + i, so the models are replicates; the paired tests pool
-  // the pairs of all of them.
-  std::vector<std::string> run_dirs;
-  std::string agent;  // empty: the first run's first agent
-  int trials = 50;    // pairs per model
-  std::uint64_t seed = 1;
-  // mdp with these off-plan costs besides 0, for the trade-off figure (each in [0, 100]).
-  std::vector<double> off_plan_costs;
-  PrmTrialOptions prm;
-  std::string robots_dir;
-  std::string reactive_config_path;
-  // The interpreter for the source tree's scripts/plot_planners.py (it needs matplotlib);
-  // empty: no figure.
-  std::string python = experiments::kFigurePython;  // "" skips the figure
-};
-
-// One model's share of a comparison.
-struct ModelComparison {
-  std::string run_dir;
-  std::string model;                  // the model file's path
-  std::uint64_t seed = 0;             // of its pairs and its trials' world
-  std::vector<TrialPair> pairs;       // JSON: [[start, goal], ...]
-  std::vector<PlanTrialResult> runs;  // every planner in every scenario that applies
-};
-
-// Planners on one scenario's pooled pairs, and on each model, side by side.
-struct PlannerSummary {
-  Planner planner = Planner::kMdp;
-  double off_plan_cost = 0.0;
-  std::string scenario;
-  PlanTrialResult pooled;      // every model's trials as one result (its runs in model order)
-  std::vector<int> run_model;  // the model (index into models) of each of pooled.runs
-  // Per model, in ComparisonOptions::run_dirs' order (JSON "per_model").
-  std::vector<double> reach_rate, first_attempt_rate;
-  std::vector<std::optional<double>> off_plan_step_share, mean_robot_seconds;
-};
-
-// Two planners on the same pairs of one scenario: McNemar on first-attempt success over
-// every pair, Wilcoxon on robot time over the pairs both reached. A trial counts as paired
-// when both planners ran it on the same model, pair and start; a start redrawn for one
-// planner and not the other (the arm could not get there) leaves the pair out.
-struct PairedComparison {
-  std::string scenario;
-  Planner first = Planner::kMdp, second = Planner::kGraph;
-  double first_cost = 0.0;  // the first's off-plan cost, when it is mdp (JSON: first_off_plan_cost)
-  int pairs = 0;
-  int unpaired = 0;  // trials left out: their starts differ
-  int both_reached = 0;
-  McNemarResult first_attempt;
-  WilcoxonResult robot_seconds;  // differences first - second, s
-};
-
-struct PlannerComparison {
-  std::string agent;
-  int trials = 0;  // pairs per model
-  std::uint64_t seed = 0;
-  std::vector<ModelComparison> models;
-  std::vector<PlannerSummary> summaries;  // JSON "runs": one per planner (and cost), scenario
-  std::vector<PairedComparison> tests;
-  // Scenarios that did not apply, each with why (printed by the CLI).
-  std::vector<std::string> skipped;
-};
-
-// What planners.json holds: agent, models ([{run_dir, model, seed, pairs, runs}]), runs (one per
-// planner and scenario, pooled over the models: to_json of the pooled result, with
-// per_model), seed, skipped, tests, trials.
-nlohmann::json to_json(const PlannerComparison& comparison);
-
-// Runs mdp, graph and prm (and mdp at each extra off-plan cost) on the same start/goal pairs
-// of each model, in each scenario that applies to the runs' world, and writes
-// out_dir/planners.json (to_json of the result), out_dir/planners.md (the tables) and, with
-// a python, out_dir/planners.png and out_dir/planner_tradeoff.png
-// (scripts/plot_planners.py). Creates out_dir if its parent exists.
-PlannerComparison run_planner_comparison(const ComparisonOptions& options,
-                                         const std::string& out_dir);
 
 }  // namespace curious::evaluation

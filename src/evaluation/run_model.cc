@@ -1,6 +1,8 @@
 #include "evaluation/run_model.h"
 
+#include <algorithm>
 #include <filesystem>
+#include <set>
 #include <stdexcept>
 
 #include "common/json_file.h"
@@ -10,9 +12,9 @@ namespace curious::evaluation {
 namespace fs = std::filesystem;
 
 std::string find_model_file(const std::string& run_dir, const std::string& agent) {
-  if (run_dir.empty()) throw std::invalid_argument("--model: no run directory given");
+  if (run_dir.empty()) throw std::invalid_argument("run directory: none given");
   if (!fs::is_directory(run_dir)) {
-    throw std::runtime_error("--model: '" + run_dir + "' is not a run directory");
+    throw std::runtime_error("'" + run_dir + "' is not a run directory");
   }
   for (const std::string& name : {"model_" + agent + ".json", std::string("model.json")}) {
     const fs::path path = fs::path(run_dir) / name;
@@ -34,9 +36,9 @@ agent::LoadedModel load_model_file(const std::string& path) {
 }
 
 spec::ExperimentSpec read_run_spec(const std::string& run_dir, const std::string& robots_dir) {
-  if (run_dir.empty()) throw std::invalid_argument("--model: no run directory given");
+  if (run_dir.empty()) throw std::invalid_argument("run directory: none given");
   if (!fs::is_directory(run_dir)) {
-    throw std::runtime_error("--model: '" + run_dir + "' is not a run directory");
+    throw std::runtime_error("'" + run_dir + "' is not a run directory");
   }
   return spec::load_run_spec(run_dir, robots_dir);
 }
@@ -50,19 +52,81 @@ double model_imperfection(const agent::LoadedModel& loaded, const std::string& p
   return value.get<double>();
 }
 
+namespace {
+
+// Every shipped experiment, in file order. A file that does not load is no world to offer;
+// one named on the command line gets its own error elsewhere.
+std::vector<spec::ExperimentSpec> shipped_experiments(const std::string& robots_dir) {
+  std::vector<fs::path> files;
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator(spec::default_experiments_dir(), error)) {
+    if (entry.path().extension() == ".yaml") files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  std::vector<spec::ExperimentSpec> specs;
+  for (const fs::path& file : files) {
+    try {
+      specs.push_back(spec::load_experiment_spec(file.string(), {{}, robots_dir}));
+    } catch (const std::exception&) {
+    }
+  }
+  return specs;
+}
+
+bool same_robot(const spec::ExperimentSpec& a, const spec::ExperimentSpec& b) {
+  return a.world.robot.folder == b.world.robot.folder;
+}
+
+bool has_agent(const spec::ExperimentSpec& spec, const std::string& name) {
+  return std::any_of(spec.agents.begin(), spec.agents.end(),
+                     [&](const experiments::AgentSpec& agent) { return agent.name == name; });
+}
+
+}  // namespace
+
 spec::ExperimentSpec shipped_world(const std::string& scene, const spec::ExperimentSpec& run_spec,
                                    const std::string& robots_dir) {
-  if (scene != "alone" && scene != "table") {
-    throw std::invalid_argument("unknown scene '" + scene + "' (known: alone, table)");
+  const std::vector<spec::ExperimentSpec> specs = shipped_experiments(robots_dir);
+  const spec::ExperimentSpec* found = nullptr;
+  const spec::ExperimentSpec* other_robot = nullptr;
+  std::set<std::string> scenes;  // of the run's robot
+  for (const spec::ExperimentSpec& spec : specs) {
+    const bool mine = same_robot(spec, run_spec);
+    if (mine) scenes.insert(spec.world.scene.name);
+    if (spec.world.scene.name != scene) continue;
+    if (!mine) {
+      other_robot = &spec;
+    } else if (!found || (found->name != run_spec.name && spec.name == run_spec.name)) {
+      found = &spec;
+    }
   }
-  spec::ExperimentSpec world =
-      spec::load_experiment_spec(spec::shipped_spec_path(scene), {{}, robots_dir});
-  if (world.world.robot.folder != run_spec.world.robot.folder) {
-    throw std::invalid_argument("--scene " + scene + " is a world of robot '" +
-                                world.world.robot.name + "'; this run's robot is '" +
+  if (found) return *found;
+  if (other_robot) {
+    throw std::invalid_argument("scene '" + scene + "' is a world of robot '" +
+                                other_robot->world.robot.name + "'; this run's robot is '" +
                                 run_spec.world.robot.name + "'");
   }
-  return world;
+  std::string known;
+  for (const std::string& name : scenes) known += (known.empty() ? "" : ", ") + name;
+  throw std::invalid_argument("unknown scene '" + scene + "' (the shipped experiments of robot '" +
+                              run_spec.world.robot.name + "' have: " + known + ")");
+}
+
+std::optional<spec::ExperimentSpec> shipped_world_with_agents(
+    const spec::ExperimentSpec& run_spec, const std::vector<std::string>& agents,
+    const std::string& disturbance, const std::string& robots_dir) {
+  std::optional<spec::ExperimentSpec> found;
+  for (spec::ExperimentSpec& spec : shipped_experiments(robots_dir)) {
+    if (!same_robot(spec, run_spec) ||
+        !std::all_of(agents.begin(), agents.end(),
+                     [&](const std::string& name) { return has_agent(spec, name); })) {
+      continue;
+    }
+    if (!found || (found->disturbance != disturbance && spec.disturbance == disturbance)) {
+      found = std::move(spec);
+    }
+  }
+  return found;
 }
 
 }  // namespace curious::evaluation

@@ -3,7 +3,9 @@
 // same mistakes with the same one-line messages.
 #pragma once
 
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "agent/model_io.h"
 #include "spec/experiment_spec.h"
@@ -26,10 +28,21 @@ spec::ExperimentSpec read_run_spec(const std::string& run_dir, const std::string
 // the file for a value that is not a number in [0, 10].
 double model_imperfection(const agent::LoadedModel& loaded, const std::string& path);
 
-// A shipped experiment's world by its scene ("alone", "table"), for a run of the same robot:
-// a model is planned with on the robot it was learned on. Throws std::invalid_argument for
-// another scene or another robot's world.
+// The worlds of the shipped experiments (spec::default_experiments_dir(), by file name) are
+// found by what they hold, never by a name this code knows: a model is planned with on the
+// robot it was learned on, so only the run's robot's worlds are offered.
+
+// The shipped experiment of the run's robot whose scene is `scene`; of several, the one
+// named like the run's experiment, else the first. Throws std::invalid_argument naming the
+// scenes there are, or the robot whose world it is.
 spec::ExperimentSpec shipped_world(const std::string& scene, const spec::ExperimentSpec& run_spec,
                                    const std::string& robots_dir);
+
+// The shipped experiment of the run's robot that has an agent of each of `agents`; of
+// several, the first whose disturbance agent is `disturbance`, else the first. Unset when
+// none has them all.
+std::optional<spec::ExperimentSpec> shipped_world_with_agents(
+    const spec::ExperimentSpec& run_spec, const std::vector<std::string>& agents,
+    const std::string& disturbance, const std::string& robots_dir);
 
 }  // namespace curious::evaluation

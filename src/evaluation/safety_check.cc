@@ -96,7 +96,7 @@ ActionTraceRow trace_row(const reactive::ReactiveController& controller, int par
 }  // namespace
 
 SafetyCheckResult run_safety_check(experiments::Rig& rig, const SafetyCheckOptions& options) {
-  if (options.attractors <= 0) throw std::invalid_argument("--attractors must be positive");
+  if (options.attractors <= 0) throw std::invalid_argument("attractors must be positive");
   reactive::ReactiveController& controller = *rig.controller;
   robot::SimRobot& robot = *rig.robot;
   const auto& specs = robot.joints();

@@ -17,6 +17,13 @@
 #include "spec/experiment_spec.h"
 
 namespace curious::evaluation {
+
+void check_options(const TargetTrialOptions& options) {
+  if (options.trials < 1) throw std::invalid_argument("trials must be a whole number >= 1");
+  if (!(options.tolerance_deg > 0.0)) throw std::invalid_argument("tolerance_deg must be > 0");
+  if (options.max_actions < 0) throw std::invalid_argument("max_actions must be >= 0");
+}
+
 namespace {
 
 // What the run directory and the options settle before any rig is made.
@@ -31,16 +38,13 @@ struct TargetSetup {
 };
 
 TargetSetup resolve(const TargetTrialOptions& options) {
-  if (options.trials < 1) throw std::invalid_argument("--trials must be a whole number >= 1");
-  if (!(options.tolerance_deg > 0.0)) throw std::invalid_argument("--tolerance must be > 0");
-  if (options.max_actions < 0) throw std::invalid_argument("max_actions must be >= 0");
   const spec::ExperimentSpec run_spec = read_run_spec(options.run_dir, options.robots_dir);
   const std::string agent = options.agent.empty() ? run_spec.agents.at(0).name : options.agent;
   const auto spec_agent =
       std::find_if(run_spec.agents.begin(), run_spec.agents.end(),
                    [&](const experiments::AgentSpec& a) { return a.name == agent; });
   if (spec_agent == run_spec.agents.end()) {
-    throw std::invalid_argument("--agent: the run has no agent '" + agent + "'");
+    throw std::invalid_argument("agent: the run has no agent '" + agent + "'");
   }
   const std::string path = find_model_file(options.run_dir, agent);
   TargetSetup setup{agent, spec_agent->part, path, load_model_file(path), {}, {}, {}};
@@ -55,7 +59,7 @@ TargetSetup resolve(const TargetTrialOptions& options) {
     setup.joints.push_back(joint["name"]);
   }
   if (options.target_deg && options.target_deg->size() != setup.joints.size()) {
-    throw std::invalid_argument("--target has " + std::to_string(options.target_deg->size()) +
+    throw std::invalid_argument("target_deg has " + std::to_string(options.target_deg->size()) +
                                 " angles; the model learns " + std::to_string(setup.joints.size()) +
                                 " joints");
   }
@@ -117,7 +121,7 @@ Draws draw(const TargetTrialOptions& options, const TargetSetup& setup) {
     draws.starts.push_back(valid("start"));
   }
   if (options.target_deg && !validity.is_valid(*options.target_deg)) {
-    throw std::invalid_argument("--target is not a valid configuration: " +
+    throw std::invalid_argument("target_deg is not a valid configuration: " +
                                 validity.why_invalid(*options.target_deg));
   }
   return draws;
@@ -190,16 +194,17 @@ std::optional<std::vector<double>> parse_target(const std::string& text) {
   std::string field;
   while (in >> field) {
     const std::optional<double> value = common::parse_number(field);
-    if (!value) throw std::invalid_argument("--target: '" + field + "' is not an angle in degrees");
+    if (!value) throw std::invalid_argument("target: '" + field + "' is not an angle in degrees");
     angles.push_back(*value);
   }
   if (angles.empty()) {
-    throw std::invalid_argument("--target must be 'random' or angles in degrees, \"q1 q2 ...\"");
+    throw std::invalid_argument("target must be 'random' or angles in degrees, \"q1 q2 ...\"");
   }
   return angles;
 }
 
 TargetTrialResult run_target_trials(const TargetTrialOptions& options) {
+  check_options(options);
   const TargetSetup setup = resolve(options);
   const Draws draws = draw(options, setup);
   TargetTrialResult result;

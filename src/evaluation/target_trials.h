@@ -14,7 +14,8 @@
 //
 // Units: joint angles in degrees; distances are Euclidean over the learned joints, in
 // degrees; robot time in seconds of simulated time. Invalid options and unusable model
-// files throw std::invalid_argument or std::runtime_error with a one-line message.
+// files throw std::invalid_argument or std::runtime_error with a one-line message naming
+// the option (TargetTrialOptions' field), not a command-line flag.
 #pragma once
 
 #include <cstdint>
@@ -35,7 +36,8 @@ struct TargetTrialOptions {
   std::uint64_t seed = 1;
   double tolerance_deg = 5.0;  // within it of the target counts as reached
   int max_actions = 30;        // of the plan, before the last move to the target
-  // The world: empty is the run's own (its spec.yaml); "alone" or "table" a shipped one.
+  // The world: empty is the run's own (its spec.yaml); otherwise the shipped experiment of
+  // the run's robot whose scene this is (run_model.h's shipped_world).
   std::string scene;
   std::string robots_dir;  // robot descriptions; empty: spec::default_robots_dir()
 };
@@ -84,6 +86,10 @@ nlohmann::json to_json(const TargetTrialResult& result);
 // Parses --target: "random" (unset) or whitespace- or comma-separated degrees. Throws
 // std::invalid_argument naming what is wrong.
 std::optional<std::vector<double>> parse_target(const std::string& text);
+
+// Refuses options out of range (trials, tolerance_deg, max_actions) with
+// std::invalid_argument naming the option. run_target_trials calls it first.
+void check_options(const TargetTrialOptions& options);
 
 // Runs the trials. Prints nothing.
 TargetTrialResult run_target_trials(const TargetTrialOptions& options);

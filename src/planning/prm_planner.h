@@ -80,11 +80,12 @@ struct PrmOptions {
   bool quiet_ompl = true;
 };
 
+// What build() cost and made: the one record of it, which the evaluations report as it is.
 struct PrmBuildCost {
-  std::uint64_t validity_checks = 0;
-  double wall_time_s = 0.0;
-  int vertices = 0;
-  int edges = 0;
+  std::uint64_t validity_checks = 0;  // configurations checked
+  double wall_time_s = 0.0;           // wall time of the build, s
+  int vertices = 0;                   // roadmap vertices
+  int edges = 0;                      // roadmap edges
   int components = 0;  // connected components of the roadmap, isolated vertices included
 };
 

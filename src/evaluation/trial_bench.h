@@ -1,0 +1,88 @@
+// The robot a plan trial drives (plan_trials.h): the rig, the planned part's agent (its map
+// between states and joint angles), the disturbing part's wandering, and the moment every
+// trial starts from. It knows no planner and sums nothing: it moves the robot and says
+// where the planned part ended.
+//
+// Units: joint angles in degrees, robot time in seconds of simulated time. Constructing it
+// moves the robot (the disturbing part to its middle state, then everything to rest).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "agent/state_space.h"
+#include "experiments/body_events.h"
+#include "experiments/part_agent.h"
+#include "experiments/world.h"
+#include "reactive/controller.h"
+
+namespace curious::evaluation {
+
+// What one action of the planned part did.
+struct BenchStep {
+  int state = 0;  // the planned part's state where the action ended
+  reactive::ActionEnd end = reactive::ActionEnd::kSettled;
+  bool event = false;  // one of the world's events of the planned agent happened meanwhile
+};
+
+class TrialBench {
+ public:
+  // `rig` is the world of the trials; `agent` the planned agent (its part is named like
+  // it), `joints` its learned joints in the model's order and `space` the model's states.
+  // `disturber`, when set, is an agent of the same world whose part wanders during
+  // disturbed actions, on the state space it explored with (from `seed`); `events` are the
+  // world's events of the planned agent, counted per action.
+  TrialBench(experiments::Rig rig, const agent::StateSpace& space, const std::string& agent,
+             const std::vector<std::string>& joints,
+             const std::optional<experiments::AgentSpec>& disturber,
+             const std::vector<experiments::EventSpec>& events, std::uint64_t seed);
+
+  reactive::ReactiveController& controller() { return controller_; }
+  const experiments::PartAgent& planned() const { return *planned_; }
+  // The planned part's learned joints as indices into the robot's joints.
+  const std::vector<int>& learned_robot_joints() const { return learned_robot_; }
+  // The learned joints as the encoders read them, degrees, the model's order.
+  std::vector<double> learned_deg() const;
+  // The whole configuration the PRM holds the other joints at
+  // (PartAgent::held_configuration), degrees.
+  std::vector<double> held_configuration() const;
+  double robot_s() const { return controller_.robot().time_s(); }
+  // Actions of the disturbing part started since construction.
+  int disturber_moves() const { return disturber_moves_; }
+
+  // Checkpoints the moment every trial starts from: the robot at rest where it is now.
+  void keep_start();
+  // Back to keep_start's moment, with chance drawn afresh from `seed` (the encoders' noise,
+  // the moving bodies, the disturbing part's wandering): every planner's trial t starts
+  // from the same state and meets the same chance, so the trials pair.
+  void return_to_start(std::uint64_t seed);
+
+  // Runs one action of the planned part toward `attractor` (a whole part attractor,
+  // degrees) to its end: settled, blocked or timed out. With `disturbed` and a disturbing
+  // part, that part keeps wandering meanwhile (an action to a random neighbouring state of
+  // its own each time one ends); without, it stays where it is. Returns where the planned
+  // part ended and whether one of its events happened.
+  BenchStep act(const std::vector<double>& attractor, bool disturbed);
+
+ private:
+  void settle();
+  void start_disturber_move();
+
+  experiments::Rig rig_;
+  reactive::ReactiveController& controller_;
+  std::unique_ptr<experiments::PartAgent> planned_;
+  std::unique_ptr<experiments::PartAgent> disturber_;
+  int disturber_state_ = 0;
+  int disturber_moves_ = 0;
+  std::mt19937_64 disturber_rng_;
+  std::string start_state_;  // keep_start's checkpoint
+  int start_disturber_state_ = 0;
+  std::vector<int> learned_robot_;
+  std::unique_ptr<experiments::BodyEventObserver> events_;
+};
+
+}  // namespace curious::evaluation
