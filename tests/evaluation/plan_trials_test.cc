@@ -21,8 +21,11 @@
 
 #include "agent/model_io.h"
 #include "common/shipped.h"
+#include "evaluation/plan_report.h"
 #include "evaluation/plan_validity.h"
+#include "evaluation/planner_comparison.h"
 #include "experiments/exploration.h"
+#include "experiments/figure_scripts.h"
 #include "experiments/part_agent.h"
 #include "experiments/world.h"
 #include "planning/prm_planner.h"
@@ -218,16 +221,32 @@ TEST(PlanTrials, TorsoDisturbsTheTable) {
   EXPECT_EQ(result["scene"], "table");
   EXPECT_EQ(result["disturb"], "torso");
   EXPECT_EQ(result["trials"], 2);
-  EXPECT_GT(result["torso_moves"].get<int>(), 0) << "the torso must actually have moved";
+  EXPECT_GT(result["disturb_moves"].get<int>(), 0) << "the torso must actually have moved";
   // Alone, there is no torso agent to disturb anything.
   options.scene = "alone";
   EXPECT_NE(error_of(options).find("has no such agent"), std::string::npos);
 }
 
+// A run of a robot none of whose shipped worlds has the disturbing agent: refused in one
+// line that says to choose the world, never another robot's world.
+TEST(PlanTrials, ADisturbingAgentNoWorldOfTheRobotHasIsRefused) {
+  const fs::path run = fresh_dir("humanoid_run");
+  fs::copy_file(spec::shipped_spec_path("humanoid-arm"), run / "spec.yaml");
+  fs::copy_file(arm_run() / "model.json", run / "model.json");
+  PlanTrialOptions options = trial_options("mdp", 1);
+  options.run_dir = run.string();
+  options.disturb_part = "torso";
+  const std::string message = error_of(options);
+  EXPECT_NE(message.find("disturb_part 'torso'"), std::string::npos) << message;
+  EXPECT_NE(message.find("robot 'mujoco-humanoid'"), std::string::npos) << message;
+  EXPECT_NE(message.find("name the world by its scene"), std::string::npos) << message;
+  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+}
+
 TEST(PlanTrials, TheKnobIsMdpsAndHoldingNeedsSomethingToHold) {
   PlanTrialOptions options = trial_options("graph", 1);
   options.off_plan_cost = 0.5;
-  EXPECT_NE(error_of(options).find("--off-plan-cost applies to the mdp planner only"),
+  EXPECT_NE(error_of(options).find("off_plan_cost applies to the mdp planner only"),
             std::string::npos);
   options = trial_options("mdp", 1);
   options.obstacles_move = false;  // the single arm's world has no moving bodies
@@ -245,7 +264,7 @@ TEST(PlanTrials, ClearErrors) {
   options.goal = "81";
   expect_error(options, "state 81 does not exist");
   options.goal = "north";
-  expect_error(options, "--goal");
+  expect_error(options, "goal must be a state index or 'random'");
   options = trial_options("mdp", 1);
   const fs::path empty = fresh_dir("empty");
   options.run_dir = empty.string();
@@ -430,6 +449,14 @@ TEST(PlannerComparison, WritesTableJsonAndFigure) {
   options.seed = 2;
   options.prm = small_prm();
   const PlannerComparison result = run_planner_comparison(options, out.string());
+  // The comparison writes its tables; the figures are the caller's, from the JSON it wrote.
+  EXPECT_EQ(result.files.json, (out / "planners.json").string());
+  EXPECT_EQ(result.files.markdown, (out / "planners.md").string());
+  EXPECT_FALSE(fs::exists(out / "planners.png"));
+  ASSERT_EQ(
+      run_figure_script("plot_planners.py", {result.files.json, (out / "planners.png").string(),
+                                             (out / "planner_tradeoff.png").string()}),
+      0);
   const nlohmann::json comparison = to_json(result);
   // A model learned alone: only the static scenario applies, and the others say why not.
   ASSERT_EQ(comparison["runs"].size(), 3u);
@@ -484,10 +511,9 @@ TEST(PlannerComparison, TheTorsoWandersInTheTablesWanderingScenario) {
   options.trials = 2;
   options.seed = 4;
   options.prm = small_prm();
-  options.python.clear();
   const PlannerComparison result = run_planner_comparison(options, fresh_dir("table_cmp").string());
   ASSERT_EQ(result.summaries.size(), 6u);
-  EXPECT_EQ(result.summaries[3].scenario, "wandering-torso");
+  EXPECT_EQ(result.summaries[3].key.scenario, "wandering-torso");
   ASSERT_EQ(result.models[0].runs.size(), 6u);
   for (size_t r = 3; r < 6; ++r) {
     ASSERT_TRUE(result.models[0].runs[r].disturb_moves.has_value());
@@ -514,13 +540,12 @@ TEST(PlannerComparison, TheMovingBoxScenarioAndTheKnob) {
   options.seed = 3;
   options.off_plan_costs = {0.5};
   options.prm = small_prm();
-  options.python.clear();
   const PlannerComparison result = run_planner_comparison(options, out.string());
   ASSERT_EQ(result.summaries.size(), 8u);  // mdp, graph, prm, mdp at 0.5; two scenarios
-  EXPECT_EQ(result.summaries[0].scenario, "static");
-  EXPECT_EQ(result.summaries[4].scenario, "moving-obstacles");
-  EXPECT_EQ(result.summaries[7].planner, Planner::kMdp);
-  EXPECT_DOUBLE_EQ(result.summaries[7].off_plan_cost, 0.5);
+  EXPECT_EQ(result.summaries[0].key.scenario, "static");
+  EXPECT_EQ(result.summaries[4].key.scenario, "moving-obstacles");
+  EXPECT_EQ(result.summaries[7].key.planner, Planner::kMdp);
+  EXPECT_DOUBLE_EQ(result.summaries[7].key.off_plan_cost, 0.5);
   EXPECT_EQ(result.summaries[0].pooled.trials, 4);  // two models' pairs
   EXPECT_EQ(result.summaries[0].reach_rate.size(), 2u);
   // Each model its own seed, so its own pairs: the same file twice is two replicates.
@@ -529,8 +554,8 @@ TEST(PlannerComparison, TheMovingBoxScenarioAndTheKnob) {
   EXPECT_NE(result.models[0].pairs, result.models[1].pairs);
   ASSERT_EQ(result.skipped.size(), 1u);  // no disturbance agent
   ASSERT_EQ(result.tests.size(), 8u);    // per scenario: the three, and mdp at 0.5 vs graph
-  EXPECT_DOUBLE_EQ(result.tests[3].first_cost, 0.5);
-  EXPECT_EQ(result.tests[3].second, Planner::kGraph);
+  EXPECT_DOUBLE_EQ(result.tests[3].first.off_plan_cost, 0.5);
+  EXPECT_EQ(result.tests[3].second.planner, Planner::kGraph);
   for (const PlannerSummary& summary : result.summaries) {
     int failed = 0;
     for (const auto& [cause, count] : summary.pooled.failures) failed += count;

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "evaluation/plan_report.h"
 #include "evaluation/plan_trials.h"
 #include "evaluation/safety_check.h"
 
@@ -161,18 +162,19 @@ TEST(PlanTrialResultJson, OptionalPartsAppearOnlyWhenSet) {
   EXPECT_TRUE(j["mean_robot_seconds"].is_null());
   EXPECT_FALSE(j.contains("build"));
   EXPECT_FALSE(j.contains("query_validity_checks"));
-  EXPECT_FALSE(j.contains("torso_moves"));
+  EXPECT_FALSE(j.contains("disturb_moves"));
 
   result.planner = Planner::kPrm;
   result.scene = "table";
   result.disturb_part = "torso";
   result.disturb_moves = 9;
   result.query_validity_checks = 396.5;
-  result.build = PrmBuildStats{259241, 1.5, 1003, 7631, 1};
+  result.build = planning::PrmBuildCost{259241, 1.5, 1003, 7631, 1};
   j = to_json(result);
   EXPECT_EQ(j["planner"], "prm");
   EXPECT_EQ(j["disturb"], "torso");
-  EXPECT_EQ(j["torso_moves"], 9);
+  EXPECT_EQ(j["disturb_moves"], 9);
+  EXPECT_FALSE(j.contains("torso_moves"));  // named for its role, not a robot's part
   EXPECT_EQ(j["query_validity_checks"], 396.5);
   EXPECT_EQ(keys_of(j["build"]), (std::set<std::string>{"components", "edges", "validity_checks",
                                                         "vertices", "wall_s"}));
@@ -188,8 +190,8 @@ TEST(PlannerComparisonJson, HoldsEachModelsPairsThePooledRunsAndTheTests) {
   comparison.seed = 3;
   comparison.models = {{"run", "run/model.json", 3, {{10, 20}, {11, 21}}, {two_trials()}}};
   PlannerSummary summary;
-  summary.planner = Planner::kGraph;
-  summary.scenario = "static";
+  summary.key.planner = Planner::kGraph;
+  summary.key.scenario = "static";
   summary.pooled = two_trials();
   summary.reach_rate = {0.5};
   summary.first_attempt_rate = {0.0};
@@ -197,7 +199,8 @@ TEST(PlannerComparisonJson, HoldsEachModelsPairsThePooledRunsAndTheTests) {
   summary.mean_robot_seconds = {4.25};
   comparison.summaries = {summary};
   PairedComparison test;
-  test.scenario = "static";
+  test.first.scenario = test.second.scenario = "static";
+  test.second.planner = Planner::kGraph;
   test.pairs = 2;
   test.first_attempt = {1, 0, 1.0};
   comparison.tests = {test};
