@@ -174,11 +174,6 @@ Planner parse_planner(const std::string& name) {
 // Stage 1 of run_plan_trials, the options alone: what a person can get wrong is refused
 // before any file is read or anything slow starts.
 void check_options(const PlanTrialOptions& options) {
-  const std::string& part = options.disturb_part;
-  if (!part.empty() && options.agent == part) {
-    throw std::invalid_argument("disturb_part '" + part +
-                                "' is the planned agent: plan for another");
-  }
   if (options.pairs.empty() && options.trials < 1) {
     throw std::invalid_argument("trials must be a whole number >= 1");
   }
@@ -240,6 +235,10 @@ spec::ExperimentSpec trial_world(const PlanTrialOptions& options,
 TrialSetup resolve_setup(const PlanTrialOptions& options) {
   const spec::ExperimentSpec run_spec = read_run_spec(options.run_dir, options.robots_dir);
   const std::string agent = options.agent.empty() ? run_spec.agents.at(0).name : options.agent;
+  if (options.disturb_part == agent) {
+    throw std::invalid_argument("disturb_part '" + agent +
+                                "' is the planned agent: plan for another");
+  }
   const std::string path = find_model_file(options.run_dir, agent);
   TrialSetup setup{agent, path, load_model_file(path), {}, std::nullopt, {}, {}};
   const agent::LoadedModel& loaded = setup.loaded;

@@ -160,8 +160,8 @@ struct PlanTrialResult {
   double off_plan_cost = 0.0;       // mdp's knob (JSON only for mdp)
   std::string agent;
   std::string model;         // the model file's path
-  std::string scene;         // the scene's name: "alone", "table", "moving-box", ...
-  std::string scenario;      // "static", "wandering-PART" or "moving-obstacles"
+  std::string scene;         // the world's scene, by its name in the spec
+  std::string scenario;      // "static", "wandering-AGENT" or "moving-obstacles"
   std::string disturb_part;  // JSON "disturb": the part's name, or "none" when empty
   std::uint64_t seed = 0;
   int trials = 0;                 // trials run (runs.size())
@@ -176,7 +176,7 @@ struct PlanTrialResult {
   std::optional<double> mean_steps;
   std::optional<double> mean_robot_seconds;
   std::optional<std::array<double, 3>> robot_seconds_quartiles;
-  int contacts = 0;             // steps with an event of the world (near the table, the box)
+  int contacts = 0;             // steps with one of the world's events of the planned agent
   int trials_with_contact = 0;  // trials with at least one
   int timeouts = 0;             // steps that timed out
   int replans = 0;              // prm's queries after each trial's first
@@ -202,8 +202,9 @@ struct PlanTrialResult {
 };
 
 // Refuses options that contradict each other or are out of range (trials, the off-plan
-// cost, the start's attempts and redraws, a disturbing part that is the planned one), with
-// std::invalid_argument naming the option. run_plan_trials calls it first.
+// cost, the start's attempts and redraws) with std::invalid_argument naming the option.
+// run_plan_trials calls it first; what needs the run (the agent, the world's agents and
+// moving bodies, the goal's state) it checks once it has read the run.
 void check_options(const PlanTrialOptions& options);
 
 // Runs the trials. Prints nothing.

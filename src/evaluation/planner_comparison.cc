@@ -57,9 +57,9 @@ struct ComparisonSetup {
   std::vector<std::pair<Planner, double>> planners;  // planner, off-plan cost
 };
 
-// Stage 1: everything that can be refused is refused before anything runs: every model, and the
-// scenarios, which must be the same for all (one experiment's seeds). Fills the comparison's agent,
-// models (with their pairs) and skipped scenarios.
+// Stage 1, after check_options: everything that can be refused is refused before anything
+// runs: every model, and the scenarios, which must be the same for all (one experiment's
+// seeds). Fills the comparison's agent, models (with their pairs) and skipped scenarios.
 ComparisonSetup resolve_comparison(const ComparisonOptions& options,
                                    PlannerComparison& comparison) {
   ComparisonSetup setup;

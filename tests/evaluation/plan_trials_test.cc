@@ -265,6 +265,10 @@ TEST(PlanTrials, ClearErrors) {
   expect_error(options, "state 81 does not exist");
   options.goal = "north";
   expect_error(options, "goal must be a state index or 'random'");
+  // The run's first agent is the planned one when none is named: it cannot also disturb.
+  options = trial_options("mdp", 1);
+  options.disturb_part = "right_arm";
+  expect_error(options, "disturb_part 'right_arm' is the planned agent");
   options = trial_options("mdp", 1);
   const fs::path empty = fresh_dir("empty");
   options.run_dir = empty.string();
