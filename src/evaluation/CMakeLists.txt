@@ -3,7 +3,11 @@
 # rigs and agents.
 add_library(curious_evaluation
   plan_validity.cc
+  trial_bench.cc
   plan_trials.cc
+  plan_statistics.cc
+  planner_comparison.cc
+  plan_report.cc
   run_model.cc
   paired_tests.cc
   target_trials.cc
@@ -12,5 +16,3 @@ add_library(curious_evaluation
 target_include_directories(curious_evaluation PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(curious_evaluation
   PUBLIC curious_exploration curious_spec curious_planning curious_common nlohmann_json::nlohmann_json)
-# Until plan trials stop launching the figure script themselves (the CLI's to do).
-target_link_libraries(curious_evaluation PRIVATE curious_cli_commands)

@@ -46,6 +46,23 @@ AgentStepper::AgentStepper(const AgentSpec& spec, const reactive::ReactiveContro
   }
 }
 
+AgentStepper::AgentStepper(const AgentSpec& spec, const reactive::ReactiveController& controller,
+                           agent::StateSpace space)
+    : part_(spec.name, controller, spec.part, spec.learned_joints),
+      driven_space_(std::move(space)) {
+  part_.check_space(*driven_space_);
+}
+
+agent::Explorer& AgentStepper::explorer() {
+  if (!explorer_) throw std::logic_error("agent '" + name() + "' learns nothing: no explorer");
+  return *explorer_;
+}
+
+const agent::Explorer& AgentStepper::explorer() const {
+  if (!explorer_) throw std::logic_error("agent '" + name() + "' learns nothing: no explorer");
+  return *explorer_;
+}
+
 void AgentStepper::begin(std::span<const double> robot_q_deg) {
   relocate(robot_q_deg);
   counts_.states_visited.insert(state_);
@@ -66,7 +83,21 @@ void AgentStepper::start(reactive::ReactiveController& controller, int action) {
   goal_ = space().goal(state_, action);
   action_started_s_ = controller.robot().time_s();
   start_deg_ = part_positions(controller, part());
-  controller.start_action(part(), goal_attractor());
+  attractor_ = part_.attractor_for(space(), goal_);
+  controller.start_action(part(), attractor_);
+}
+
+void AgentStepper::start_toward(reactive::ReactiveController& controller,
+                                std::vector<double> attractor) {
+  if (explorer_) {
+    throw std::logic_error("agent '" + name() + "' learns: it steps by its state's actions");
+  }
+  action_ = -1;
+  goal_ = part_.state_of_part(space(), attractor);
+  action_started_s_ = controller.robot().time_s();
+  start_deg_ = part_positions(controller, part());
+  attractor_ = std::move(attractor);
+  controller.start_action(part(), attractor_);
 }
 
 AgentTransition AgentStepper::finish(const reactive::ActionOutcome& outcome) {
@@ -96,9 +127,11 @@ void AgentStepper::replay(const AgentTransition& transition) {
 }
 
 AgentStepper::Observed AgentStepper::observe(const AgentTransition& t) {
-  agent::Explorer& explorer = *explorer_;
   bool grew = false;
-  if (growth_) {
+  if (!explorer_) {
+    // Driven, not learning: counted only.
+  } else if (growth_) {
+    agent::Explorer& explorer = *explorer_;
     const auto event = agent::observe_and_grow(explorer, *growth_, t.state, t.action, t.next_state,
                                                part_.normalised_part(t.start_deg),
                                                part_.normalised_part(t.final_deg));
@@ -107,7 +140,7 @@ AgentStepper::Observed AgentStepper::observe(const AgentTransition& t) {
       grew = true;
     }
   } else {
-    explorer.observe(t.state, t.action, t.next_state);
+    explorer_->observe(t.state, t.action, t.next_state);
   }
   AgentCounts& c = counts_;
   ++c.transitions;
@@ -124,7 +157,7 @@ AgentStepper::Observed AgentStepper::observe(const AgentTransition& t) {
   }
   c.last_ending = reactive::action_end_name(t.end);
   if (t.next_state != t.goal) ++c.deflected;
-  if (explorer.model().tries(t.state, t.action) == 1) ++c.state_actions_tried;
+  if (explorer_ && explorer_->model().tries(t.state, t.action) == 1) ++c.state_actions_tried;
   c.states_visited.insert(t.next_state);
   if (!c.first_full_coverage && c.state_actions_tried == space().num_state_actions()) {
     c.first_full_coverage = c.transitions;
@@ -133,11 +166,13 @@ AgentStepper::Observed AgentStepper::observe(const AgentTransition& t) {
       {c.transitions, static_cast<int>(c.states_visited.size()), c.state_actions_tried});
   // Only a new state can move where the part ended into another region.
   state_ = grew ? part_.state_of_part(space(), t.final_deg) : t.next_state;
-  return {explorer.model().reward(t.state, t.action), grew};
+  return {explorer_ ? explorer_->model().reward(t.state, t.action) : 0.0, grew};
 }
 
 void AgentStepper::save_state(common::StateWriter& out) const {
-  if (growth_) {
+  if (!explorer_) {
+    out.put(std::string());
+  } else if (growth_) {
     // The grown space beside the explorer's state, in the same blob, so that a run without
     // growth checkpoints as before.
     common::StateWriter grown;
@@ -159,7 +194,7 @@ void AgentStepper::restore_state(common::StateReader& in, bool restore_explorer)
   // A view never chooses: its explorer's state (generator, the incremental solver's
   // digest) is not needed, and one made by another build need not match.
   const std::string explorer_state = in.get_string();
-  if (restore_explorer) {
+  if (restore_explorer && explorer_) {
     if (growth_) {
       common::StateReader grown(explorer_state);
       grown.expect("grown-explorer");
@@ -175,6 +210,9 @@ void AgentStepper::restore_state(common::StateReader& in, bool restore_explorer)
   goal_ = in.get<int>();
   action_started_s_ = in.get<double>();
   start_deg_ = in.get_vector<double>();
+  // Derived from the goal, so not in the bytes (an action toward a state's sample: a
+  // driven agent's planner steps are never checkpointed).
+  if (goal_ >= 0 && goal_ < space().num_states()) attractor_ = part_.attractor_for(space(), goal_);
 }
 
 void throw_no_agent_of_part(int part) {

@@ -98,14 +98,21 @@ class AgentStepper {
   // space of another dimension than the learned joints, or growth options out of range.
   AgentStepper(const AgentSpec& spec, const reactive::ReactiveController& controller,
                std::unique_ptr<agent::Explorer> explorer, double origin_s = 0.0);
+  // An agent that is driven but learns nothing (a planned part in plan trials): its state
+  // space is `space`, which it owns; its transitions are counted, never observed, and
+  // growth is not applied. Throws as above.
+  AgentStepper(const AgentSpec& spec, const reactive::ReactiveController& controller,
+               agent::StateSpace space);
 
   const std::string& name() const { return part_.name(); }
   int part() const { return part_.part(); }
   // The map between the agent's normalised space and its part's joints.
   const PartAgent& part_map() const { return part_; }
-  agent::Explorer& explorer() { return *explorer_; }
-  const agent::Explorer& explorer() const { return *explorer_; }
-  const agent::StateSpace& space() const { return explorer_->space(); }
+  // It learns: it has an explorer. explorer() throws std::logic_error when it has none.
+  bool learns() const { return explorer_ != nullptr; }
+  agent::Explorer& explorer();
+  const agent::Explorer& explorer() const;
+  const agent::StateSpace& space() const { return explorer_ ? explorer_->space() : *driven_space_; }
   // Null without growth.
   const agent::StateGrowth* growth() const { return growth_.get(); }
   const AgentCounts& counts() const { return counts_; }
@@ -116,8 +123,8 @@ class AgentStepper {
   int goal() const { return goal_; }
   double action_started_s() const { return action_started_s_; }
   const std::vector<double>& start_deg() const { return start_deg_; }
-  // Its goal's attractor (the part's joints).
-  std::vector<double> goal_attractor() const { return part_.attractor_for(space(), goal_); }
+  // The attractor of the action under way or the last (the part's joints).
+  const std::vector<double>& goal_attractor() const { return attractor_; }
 
   // Where the agent begins: the state of the robot's configuration `robot_q_deg`, counted
   // as visited.
@@ -128,6 +135,11 @@ class AgentStepper {
   // Starts action `action` of its state toward that action's goal. Throws
   // std::invalid_argument naming the agent when the action is not one of the state's.
   void start(reactive::ReactiveController& controller, int action);
+  // Starts a step toward `attractor` (the part's joints, degrees), aimed at the state that
+  // holds it: a planner's step, which need not be one of the state's actions (a fair goal's
+  // configuration, a PRM waypoint). Only for an agent that does not learn: throws
+  // std::logic_error otherwise, since its explorer could not observe it.
+  void start_toward(reactive::ReactiveController& controller, std::vector<double> attractor);
   // Its part's action ended with `outcome`: the transition, observed, grown and counted;
   // the agent is then in the state of the final configuration.
   AgentTransition finish(const reactive::ActionOutcome& outcome);
@@ -153,12 +165,14 @@ class AgentStepper {
 
   PartAgent part_;
   std::unique_ptr<agent::Explorer> explorer_;
+  std::optional<agent::StateSpace> driven_space_;  // without an explorer
   std::unique_ptr<agent::StateGrowth> growth_;
   double origin_s_ = 0.0;
   AgentCounts counts_;
   int state_ = 0, action_ = 0, goal_ = 0;
   double action_started_s_ = 0.0;
   std::vector<double> start_deg_;  // the part's joints when the action under way started
+  std::vector<double> attractor_;  // its attractor
 };
 
 [[noreturn]] void throw_no_agent_of_part(int part);

@@ -1,7 +1,11 @@
 # Tests of the evaluation layer: plan trials, the PRM's validity check, typed results.
 curious_add_test(plan_trials_test plan_trials_test.cc)
-target_link_libraries(plan_trials_test PRIVATE curious_evaluation)
+target_link_libraries(plan_trials_test PRIVATE curious_evaluation curious_cli_commands)
 curious_add_test(evaluation_test typed_results_test.cc)
 target_link_libraries(evaluation_test PRIVATE curious_evaluation)
 curious_add_test(paired_tests_test paired_tests_test.cc)
 target_link_libraries(paired_tests_test PRIVATE curious_evaluation)
+curious_add_test(plan_statistics_test plan_statistics_test.cc)
+target_link_libraries(plan_statistics_test PRIVATE curious_evaluation)
+curious_add_test(run_model_test run_model_test.cc)
+target_link_libraries(run_model_test PRIVATE curious_evaluation)
