@@ -1,0 +1,54 @@
+# The spec of this run, every default filled in (docs/spec-format.md).
+
+name: humanoid-arm
+robot: @SOURCE@/robots/mujoco-humanoid
+scene:
+  name: alone
+  add: []
+initial_positions_deg:
+  {}
+parts:
+  right_arm: [right_shoulder1, right_shoulder2, right_elbow]
+  left_arm: [left_shoulder1, left_shoulder2, left_elbow]
+agents:
+  right_arm:
+    part: right_arm
+    joints: [right_shoulder1, right_shoulder2, right_elbow]
+    lattice: [0.25, 0.5, 0.75]
+    samples: ~
+    k: 8
+    ties: random
+explorer:
+  kind: curious
+  gamma: 0.9
+  delta: 0.001
+  solver: full
+transitions: 4000
+seed: 1
+schedule: lockstep
+until_covered: false
+imperfection: 1
+trajectory_hz: 10
+reactive:
+  control_rate_hz: 50
+  mass: 1
+  damping: 25
+  attractor_stiffness: 50
+  attractor_max_force: 1000
+  max_velocity_deg_s: 60
+  joint_limit_band_deg: 10
+  joint_limit_max_force: 1000
+  constraint_band_deg: 30
+  constraint_max_force: 1600
+  envelope_margin_m: 0.02
+  field_max_force: 6000
+  field_barrier_m: 0.005
+  field_damping: 50
+  settle_velocity_deg_s: 1
+  settle_acceleration_deg_s2: 100
+  action_timeout_s: 20
+  blocked_distance_deg: 2
+  strict_constraints: false
+  constraints: []
+events: []
+disturbance: ~
