@@ -4,6 +4,7 @@ find_package(yaml-cpp REQUIRED)
 add_library(curious_spec
   spec_node.cc
   robot_description.cc
+  spec_keys.cc
   experiment_spec.cc
   spec_run.cc
 )

@@ -6,6 +6,8 @@
 #include <map>
 #include <set>
 
+#include "spec/spec_keys.h"
+
 namespace curious::spec {
 namespace {
 
@@ -82,50 +84,6 @@ void check_disjoint(const std::vector<std::pair<std::string, SpecNode>>& groups)
       if (!fresh) items[i].fail("joint '" + joint + "' is in '" + it->second + "' already");
     }
   }
-}
-
-std::vector<reactive::LinearConstraint> read_constraints(const SpecNode& node) {
-  std::vector<reactive::LinearConstraint> rules;
-  std::set<std::string> names;
-  for (const SpecNode& item : node.items()) {
-    item.expect_keys({"name", "terms", "offset", "active_above"});
-    reactive::LinearConstraint rule;
-    if (!item.has("name")) item.fail("a rule needs a name");
-    rule.name = item["name"].text();
-    if (!names.insert(rule.name).second) item["name"].fail("rule '" + rule.name + "' given twice");
-    for (const auto& [joint, coefficient] : item["terms"].entries()) {
-      rule.coefficients.emplace_back(joint, coefficient.number(-kHuge, kHuge));
-    }
-    if (rule.coefficients.empty()) item["terms"].fail("expected {joint: coefficient, ...}");
-    rule.offset = item["offset"].present() ? item["offset"].number(-kHuge, kHuge) : 0.0;
-    const SpecNode above = item["active_above"];
-    above.expect_keys({"joint", "deg"});
-    if (above.present()) {
-      rule.active_above_joint = above["joint"].text();
-      rule.active_above_deg = above["deg"].number(-kHuge, kHuge);
-    }
-    rules.push_back(rule);
-  }
-  return rules;
-}
-
-YAML::Node constraints_to_yaml(const std::vector<reactive::LinearConstraint>& rules) {
-  YAML::Node out(YAML::NodeType::Sequence);
-  for (const auto& rule : rules) {
-    YAML::Node item;
-    item["name"] = rule.name;
-    YAML::Node terms(YAML::NodeType::Map);
-    for (const auto& [joint, coefficient] : rule.coefficients)
-      terms[joint] = number_node(coefficient);
-    item["terms"] = terms;
-    item["offset"] = number_node(rule.offset);
-    if (!rule.active_above_joint.empty()) {
-      item["active_above"]["joint"] = rule.active_above_joint;
-      item["active_above"]["deg"] = number_node(rule.active_above_deg);
-    }
-    out.push_back(item);
-  }
-  return out;
 }
 
 void read_reactive_parameters(const SpecNode& node, reactive::ReactiveConfig& config,

@@ -22,13 +22,8 @@ std::string robot_description_path(const std::string& reference, const std::stri
 // Reads a description (a robot.yaml, or the folder holding one). Throws SpecError.
 experiments::RobotDescription load_robot_description(const std::string& path);
 
-// Rules as descriptions and specs write them: {name, terms: {joint: coefficient}, offset,
-// active_above: {joint, deg}}.
-std::vector<reactive::LinearConstraint> read_constraints(const SpecNode& node);
-
 // Fails at the first joint that is in two of `groups` (joint groups, body parts).
 void check_disjoint(const std::vector<std::pair<std::string, SpecNode>>& groups);
-YAML::Node constraints_to_yaml(const std::vector<reactive::LinearConstraint>& rules);
 
 // The reactive parameters a description or a spec gives (reactive::reactive_parameters()
 // names), over `config`; other keys of `node` are the caller's (`extra_keys`).

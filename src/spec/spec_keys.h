@@ -1,0 +1,60 @@
+// The spec's keys, each described once: its dotted path, type, default and a one-line doc,
+// with how it is read into an ExperimentSpec and written out of one. Reading a spec
+// (experiment_spec.h), writing the filled spec.yaml, listing the keys and comparing two
+// specs key by key all come from this one table, so no key is listed twice;
+// docs/spec-format.md documents exactly these keys (tests/spec/spec_keys_test.cc checks it).
+//
+// Paths are dotted as --set names them. In descriptions, `*` stands for every entry of a
+// map (agents.*.k) and `N` for every item of a list (events.N.distance_m); differing_keys
+// names the entry or the index itself (agents.right_arm.k, events.0.distance_m).
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+#include <vector>
+
+#include "reactive/reactive_config.h"
+#include "spec/spec_node.h"
+
+namespace curious::spec {
+
+struct ExperimentSpec;
+
+struct KeyDescription {
+  std::string path;           // "explorer.gamma", "agents.*.k", "events.N.name"
+  std::string type;           // "number", "text", "map", "list", ...
+  std::string default_value;  // what an absent key means: "0.9", "required", "none"
+  std::string doc;            // one line
+};
+
+// Every key, parents before their children, in the order spec.yaml writes them.
+std::vector<KeyDescription> spec_keys();
+
+// The dotted paths of the keys whose filled values differ between `a` and `b`, in the
+// table's order: the deepest key that tells them apart (agents.right_arm.k), or a list or
+// map whose entries differ in number or names (agents, events). Empty exactly when both
+// write the same spec.yaml.
+std::vector<std::string> differing_keys(const ExperimentSpec& a, const ExperimentSpec& b);
+
+// What reading needs besides the tree: the folder relative paths resolve from (the spec
+// file's own), and where bare robot names are looked up.
+struct ReadContext {
+  std::string folder;
+  std::string robots_dir;
+};
+
+// Reads every key of `root` into `spec` with each key's own checks (unknown keys, types,
+// ranges, references between keys); the checks against the robot's model come after, in
+// experiment_spec.cc. Throws SpecError naming the file, the line and the key.
+void read_spec_keys(const SpecNode& root, ExperimentSpec& spec, const ReadContext& context);
+
+// The spec's every key with defaults filled in, as a YAML map in the table's order.
+YAML::Node write_spec_keys(const ExperimentSpec& spec);
+
+// Rules as descriptions and specs write them: {name, terms: {joint: coefficient}, offset,
+// active_above: {joint, deg}} (the keys of reactive.constraints.N).
+std::vector<reactive::LinearConstraint> read_constraints(const SpecNode& node);
+YAML::Node constraints_to_yaml(const std::vector<reactive::LinearConstraint>& rules);
+
+}  // namespace curious::spec
