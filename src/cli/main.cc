@@ -343,10 +343,24 @@ struct ExploreArgs {
 CLI::App* add_explore(CLI::App& app, ExploreArgs& args) {
   auto* explore = app.add_subcommand("explore", "run an exploration experiment");
   args.command = explore;
-  auto* experiment = explore
-                         ->add_option("--experiment", args.experiment,
-                                      "single-arm, table or moving-box (shipped specs)")
-                         ->check(CLI::IsMember({"single-arm", "table", "moving-box"}));
+  // Any shipped spec by its name: the names are the specs' own, not a list kept here.
+  std::string names;
+  for (const auto& shipped : spec::shipped_specs()) {
+    names += (names.empty() ? "" : ", ") + shipped.name;
+  }
+  const CLI::Validator shipped_name(
+      [](const std::string& name) -> std::string {
+        try {
+          spec::shipped_spec_by_name(name);
+          return "";
+        } catch (const std::invalid_argument& e) {
+          return std::string(e.what()) + "; or a spec file with --spec";
+        }
+      },
+      "NAME", "shipped experiment");
+  auto* experiment =
+      explore->add_option("--experiment", args.experiment, "a shipped spec by its name: " + names)
+          ->check(shipped_name);
   explore->add_option("--spec", args.spec, "a spec file (docs/spec-format.md)")
       ->check(CLI::ExistingFile)
       ->excludes(experiment);

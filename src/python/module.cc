@@ -291,7 +291,7 @@ spec::ExperimentSpec read_spec(const std::string& experiment_or_spec,
     const bool looks_like_file =
         path.find('/') != std::string::npos || path.ends_with(".yaml") || path.ends_with(".yml");
     if (looks_like_file) require_path(path, "spec file");
-    path = spec::shipped_spec_path(path);
+    path = spec::shipped_spec_by_name(path);
   }
   return spec::load_experiment_spec(path, {set, robots_dir});
 }

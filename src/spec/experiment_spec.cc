@@ -9,6 +9,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <tuple>
 
 #include "common/json_file.h"
 #include "experiments/run_database.h"
@@ -280,31 +281,41 @@ std::string default_experiments_dir() {
   return std::string(CURIOUS_SOURCE_DIR) + "/experiments";
 }
 
-std::string shipped_spec_path(const std::string& shorthand) {
-  // The scene "alone" names the experiment run alone, the single arm's.
-  const std::string name = shorthand == "alone" ? "single-arm" : shorthand;
-  // The shipped spec whose name it is: the files are named after their robot, which this
-  // code does not know.
-  std::vector<fs::path> files;
+std::vector<ShippedSpec> shipped_specs() {
+  // The files are named after their robot, which this code does not know: a spec is found
+  // by the name it gives itself.
+  std::vector<ShippedSpec> specs;
   std::error_code error;
   for (const auto& entry : fs::directory_iterator(default_experiments_dir(), error)) {
-    if (entry.path().extension() == ".yaml") files.push_back(entry.path());
-  }
-  std::sort(files.begin(), files.end());
-  std::string known;
-  for (const fs::path& file : files) {
+    if (entry.path().extension() != ".yaml") continue;
     try {
-      const YAML::Node root = YAML::LoadFile(file.string());
+      const YAML::Node root = YAML::LoadFile(entry.path().string());
       if (!root.IsMap() || !root["name"] || !root["name"].IsScalar()) continue;
-      if (root["name"].Scalar() == name) return file.string();
-      known += (known.empty() ? "" : ", ") + root["name"].Scalar();
+      specs.push_back({root["name"].Scalar(), entry.path().string()});
     } catch (const YAML::Exception&) {
-      // Not a spec to look in; a spec named on the command line gets its own error.
+      // Not a spec to look in; a spec named by its file gets its own error.
     }
   }
-  throw std::invalid_argument("unknown experiment '" + shorthand + "' (shipped in '" +
-                              default_experiments_dir() + "': " + known +
-                              "; or a spec file with --spec)");
+  std::sort(specs.begin(), specs.end(), [](const ShippedSpec& a, const ShippedSpec& b) {
+    return std::tie(a.name, a.path) < std::tie(b.name, b.path);
+  });
+  return specs;
+}
+
+std::string shipped_spec_by_name(const std::string& name) {
+  const std::vector<ShippedSpec> specs = shipped_specs();
+  std::string known;
+  for (const ShippedSpec& shipped : specs) {
+    if (shipped.name == name) return shipped.path;
+    known += (known.empty() ? "" : ", ") + shipped.name;
+  }
+  throw std::invalid_argument("unknown experiment '" + name + "' (shipped in '" +
+                              default_experiments_dir() + "': " + (known.empty() ? "none" : known) +
+                              ")");
+}
+
+std::string shipped_spec_path(const std::string& name_or_scene) {
+  return shipped_spec_by_name(name_or_scene == "alone" ? "single-arm" : name_or_scene);
 }
 
 ExperimentSpec load_run_spec(const std::string& run_dir, const std::string& robots_dir) {

@@ -3,7 +3,8 @@
 // spaces, the explorer, transitions and seed, the robot's imperfections, the reactive
 // parameters and constraints, and the events to count. `curious explore --spec FILE` runs
 // one; the paper's two experiments are shipped specs (experiments/icub-single-arm.yaml,
-// experiments/icub-table.yaml), and --experiment single-arm|table names them.
+// experiments/icub-table.yaml), and every shipped spec is found by its name
+// (shipped_spec_by_name: --experiment NAME).
 //
 // Reading a spec checks everything before anything runs: unknown keys, wrong types, values
 // out of range, and every joint and body against the robot's model. Each mistake is one
@@ -71,10 +72,21 @@ ExperimentSpec load_experiment_spec_text(const std::string& text, const std::str
 // spec.yaml. Reading it back gives the same spec.
 std::string spec_to_yaml(const ExperimentSpec& spec);
 
-// The shipped spec whose `name:` is `shorthand` ("single-arm", or the scene "alone";
-// "table", "whole-arm", ...). Throws std::invalid_argument for anything else, naming the
-// known ones.
-std::string shipped_spec_path(const std::string& shorthand);
+// A spec shipped in default_experiments_dir(): its `name:` and its file.
+struct ShippedSpec {
+  std::string name;
+  std::string path;
+};
+// Every shipped spec, sorted by name; files that are not specs with a name are skipped.
+std::vector<ShippedSpec> shipped_specs();
+// The shipped spec whose `name:` is `name` ("single-arm", "whole-arm", ...). Throws
+// std::invalid_argument, one line naming the known ones, for anything else.
+std::string shipped_spec_by_name(const std::string& name);
+// The same, and a scene's name for the experiment that has it: "alone" is the single
+// arm's (the scene its spec gives; every other shipped scene is its experiment's name).
+// For worlds named by scene (demo's --scene, run_model) and runs made before specs, whose
+// summaries say "alone".
+std::string shipped_spec_path(const std::string& name_or_scene);
 // The folder of shipped specs: $CURIOUS_EXPERIMENTS if set, else the source tree's
 // experiments/.
 std::string default_experiments_dir();
@@ -83,5 +95,7 @@ std::string default_experiments_dir();
 // shipped spec its summary's "experiment" names, with the run's seed, explorer and
 // imperfection. Throws SpecError or std::runtime_error naming the run.
 ExperimentSpec load_run_spec(const std::string& run_dir, const std::string& robots_dir = "");
+
+// The keys, their descriptions and differing_keys: spec/spec_keys.h.
 
 }  // namespace curious::spec
