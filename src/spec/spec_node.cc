@@ -221,17 +221,17 @@ std::vector<double> SpecNode::numbers(double lower, double upper) const {
 }
 
 void set_value(YAML::Node root, const std::string& key, const std::string& value) {
-  if (key.empty()) throw SpecError("--set: no key given (expected key=value)");
+  if (key.empty()) throw SpecError("set: no key given (expected key=value)");
   YAML::Node parsed;
   try {
     parsed = YAML::Load(value);
   } catch (const YAML::Exception& e) {
-    throw SpecError("--set " + key + ": the value is not valid YAML: " + e.msg);
+    throw SpecError("set " + key + ": the value is not valid YAML: " + e.msg);
   }
   std::vector<std::string> parts;
   std::stringstream stream(key);
   for (std::string part; std::getline(stream, part, '.');) {
-    if (part.empty()) throw SpecError("--set: key '" + key + "' has an empty part");
+    if (part.empty()) throw SpecError("set: key '" + key + "' has an empty part");
     parts.push_back(part);
   }
   // yaml-cpp nodes are references: assigning `node = node[part]` would rebind, so walk
@@ -243,9 +243,9 @@ void set_value(YAML::Node root, const std::string& key, const std::string& value
     const bool last = i + 1 == parts.size();
     if (part == "*") {
       // Every entry of a map: agents.*.k sets every agent's k.
-      if (last) throw SpecError("--set: key '" + key + "': '*' must be followed by a key");
+      if (last) throw SpecError("set: key '" + key + "': '*' must be followed by a key");
       if (!node.IsMap() || node.size() == 0) {
-        throw SpecError("--set: key '" + key + "': '*' is not inside a map with entries");
+        throw SpecError("set: key '" + key + "': '*' is not inside a map with entries");
       }
       std::string rest = parts[i + 1];
       for (size_t j = i + 2; j < parts.size(); ++j) rest += "." + parts[j];
@@ -256,7 +256,7 @@ void set_value(YAML::Node root, const std::string& key, const std::string& value
       if (part.empty() || part.size() > 9 ||
           part.find_first_not_of("0123456789") != std::string::npos ||
           std::stoul(part) >= node.size()) {
-        throw SpecError("--set: key '" + key + "': '" + part + "' is not an index of the list (0-" +
+        throw SpecError("set: key '" + key + "': '" + part + "' is not an index of the list (0-" +
                         std::to_string(node.size() == 0 ? 0 : node.size() - 1) + ")");
       }
       const std::size_t index = std::stoul(part);
@@ -268,7 +268,7 @@ void set_value(YAML::Node root, const std::string& key, const std::string& value
       node.reset(next);
     } else {
       if (node.IsDefined() && !node.IsNull() && !node.IsMap()) {
-        throw SpecError("--set: key '" + key + "': '" + part + "' is inside a value, not a map");
+        throw SpecError("set: key '" + key + "': '" + part + "' is inside a value, not a map");
       }
       if (last) {
         node[part] = parsed;
