@@ -9,219 +9,18 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <tuple>
 
 #include "common/json_file.h"
 #include "run_store/run_database.h"
 #include "robot/mjcf.h"
 #include "spec/robot_description.h"
+#include "spec/spec_keys.h"
 
 namespace curious::spec {
 namespace {
 
 namespace fs = std::filesystem;
-
-const std::vector<std::string> kTopKeys = {
-    "name",          "robot",           "scene",         "initial_positions_deg",
-    "parts",         "agents",          "explorer",      "transitions",
-    "seed",          "schedule",        "until_covered", "imperfection",
-    "trajectory_hz", "pose_interval_s", "reactive",      "events",
-    "disturbance",   "robot_seconds"};
-
-std::string absolute_from(const std::string& path, const fs::path& folder) {
-  const fs::path p(path);
-  return (p.is_absolute() ? p : folder / p).lexically_normal().string();
-}
-
-// --- the world -------------------------------------------------------------------------
-
-// A body of the scene's additions that moves between places (robot/moving_body.h).
-robot::MovingBodySpec read_moving_body(const SpecNode& node) {
-  node.expect_keys({"body", "places_m", "mean_dwell_s", "speed_m_s"});
-  robot::MovingBodySpec moving;
-  moving.body = node["body"].text();
-  for (const SpecNode& place : node["places_m"].items()) {
-    const std::vector<double> xyz = place.numbers(-100.0, 100.0);
-    if (xyz.size() != 3) place.fail("a place is [x, y, z] in metres");
-    moving.places_m.push_back({xyz[0], xyz[1], xyz[2]});
-  }
-  // A day's wait at most, and no faster than a thrown ball: beyond either it is a typo.
-  if (node.has("mean_dwell_s")) moving.mean_dwell_s = node["mean_dwell_s"].number(0.01, 86400.0);
-  if (node.has("speed_m_s")) moving.speed_m_s = node["speed_m_s"].number(0.001, 10.0);
-  try {
-    robot::check_moving_body(moving);
-  } catch (const std::invalid_argument& e) {
-    node.fail(e.what());
-  }
-  return moving;
-}
-
-void read_scene(const SpecNode& node, const fs::path& folder, experiments::SceneSpec& scene) {
-  node.expect_keys({"name", "add", "moving"});
-  for (const SpecNode& item : node["moving"].items()) {
-    scene.moving_bodies.push_back(read_moving_body(item));
-    for (size_t i = 0; i + 1 < scene.moving_bodies.size(); ++i) {
-      if (scene.moving_bodies[i].body == scene.moving_bodies.back().body) {
-        item["body"].fail("body '" + scene.moving_bodies.back().body + "' moves twice");
-      }
-    }
-  }
-  if (node.has("name")) scene.name = node["name"].text();
-  for (const SpecNode& item : node["add"].items()) {
-    item.expect_keys({"file", "mjcf"});
-    if (item.has("file") == item.has("mjcf")) {
-      item.fail("expected either file: an MJCF file with a <mujoco> root, or mjcf: elements");
-    }
-    if (item.has("file")) {
-      const std::string file = absolute_from(item["file"].text(), folder);
-      if (!is_file(file)) item["file"].fail("the file '" + file + "' does not exist");
-      scene.fragment_files.push_back(file);
-    } else {
-      scene.worldbody_fragments.push_back(item["mjcf"].text());
-    }
-  }
-}
-
-std::vector<reactive::BodyPartSpec> read_parts(const SpecNode& node) {
-  std::vector<reactive::BodyPartSpec> parts;
-  check_disjoint(node.entries());
-  for (const auto& [name, joints] : node.entries()) {
-    parts.push_back({name, joints.texts()});
-    if (parts.back().joints.empty()) joints.fail("a part needs joints");
-  }
-  return parts;
-}
-
-// `grow: true|false`, or a map of agent::GrowthOptions (each key optional).
-std::optional<agent::GrowthOptions> read_growth(const SpecNode& node) {
-  if (!node.yaml().IsMap()) {
-    if (!node.boolean()) return std::nullopt;
-    return agent::GrowthOptions{};
-  }
-  node.expect_keys({"max_states", "min_spacing", "min_support", "cluster_radius"});
-  agent::GrowthOptions growth;
-  if (node.has("max_states")) growth.max_states = node["max_states"].integer(0, 1 << 20);
-  if (node.has("min_spacing")) growth.min_spacing = node["min_spacing"].number(1e-9, 1.0);
-  if (node.has("min_support")) growth.min_support = node["min_support"].integer(1, 1 << 20);
-  if (node.has("cluster_radius")) growth.cluster_radius = node["cluster_radius"].number(0.0, 1.0);
-  return growth;
-}
-
-experiments::AgentSpec read_agent(const std::string& name, const SpecNode& node,
-                                  const fs::path& folder) {
-  node.expect_keys({"part", "joints", "lattice", "samples", "k", "ties", "grow"});
-  experiments::AgentSpec agent;
-  agent.name = name;
-  agent.part = node.has("part") ? node["part"].text() : name;
-  agent.learned_joints = node["joints"].texts();
-  if (agent.learned_joints.empty()) node["joints"].fail("expected the joints the agent learns");
-  if (node.has("lattice")) {
-    agent.lattice = node["lattice"].numbers(0.0, 1.0);
-    std::set<double> unique(agent.lattice.begin(), agent.lattice.end());
-    if (agent.lattice.empty() || unique.size() != agent.lattice.size()) {
-      node["lattice"].fail("expected distinct levels within [0, 1]");
-    }
-  }
-  if (node.has("samples")) {
-    agent.samples_path = absolute_from(node["samples"].text(), folder);
-    if (!is_file(agent.samples_path)) {
-      node["samples"].fail("the sample file '" + agent.samples_path + "' does not exist");
-    }
-  }
-  const int dims = static_cast<int>(agent.learned_joints.size());
-  const double states = agent.samples_path.empty()
-                            ? std::pow(static_cast<double>(agent.lattice.size()), dims)
-                            : 1e9;  // the sample file's own check bounds k
-  if (states > 1e6) {
-    if (agent.samples_path.empty()) node["lattice"].fail("more than a million states");
-  }
-  if (node["k"].is_null()) node["k"].fail("expected a whole number, 2n or 2^n, got nothing");
-  if (node.has("k")) {
-    const int most = agent.samples_path.empty() ? static_cast<int>(states) - 1 : 1 << 20;
-    if (most < 1) node["k"].fail("a state space of one state has no actions");
-    // A number, or the rule by the learned joints' count n: the paper's 2^n or the
-    // sparser 2n (one neighbour each way along every joint).
-    const std::string text = node["k"].text();
-    if (text == "2^n") {
-      agent.k = 1 << dims;
-    } else if (text == "2n") {
-      agent.k = 2 * dims;
-    } else {
-      agent.k = node["k"].integer(1, most);
-    }
-    if (agent.k > most) {
-      node["k"].fail("k " + std::to_string(agent.k) + " needs more than " + std::to_string(most) +
-                     " other states");
-    }
-  } else if (agent.samples_path.empty() && std::pow(2.0, dims) > states - 1) {
-    // The paper's 2^n needs more than 2^n states; a coarse lattice must say its k.
-    node.fail("k: the default 2^" + std::to_string(dims) + " needs more than " +
-              number_text(std::pow(2.0, dims)) + " states, the lattice has " + number_text(states) +
-              "; give k");
-  }
-  if (node.has("ties")) {
-    agent.ties =
-        agent::parse_tie_rule(node["ties"].choice({"random", "index", "reciprocal", "balanced"}));
-  }
-  if (node.has("grow")) agent.growth = read_growth(node["grow"]);
-  return agent;
-}
-
-experiments::EventSpec read_event(const SpecNode& node) {
-  node.expect_keys({"name", "agent", "bodies", "distance_m"});
-  experiments::EventSpec event;
-  if (!node.has("name")) node.fail("an event needs a name");
-  event.name = node["name"].text();
-  // Its count becomes a key of the agent's section of summary.json (and, with one agent,
-  // of the summary itself): it may not be one the summary has already.
-  static const std::set<std::string> kSummaryKeys = {"agent",
-                                                     "joints",
-                                                     "k",
-                                                     "tie_rule",
-                                                     "transitions",
-                                                     "finished_robot_s",
-                                                     "graph",
-                                                     "states_total",
-                                                     "states_added",
-                                                     "growth",
-                                                     "state_actions_total",
-                                                     "first_full_coverage",
-                                                     "states_visited",
-                                                     "state_actions_tried",
-                                                     "settled",
-                                                     "blocked",
-                                                     "timeouts",
-                                                     "deflected",
-                                                     "coverage",
-                                                     "tries",
-                                                     "visits",
-                                                     "experiment",
-                                                     "explorer",
-                                                     "seed",
-                                                     "scene",
-                                                     "tie_seed",
-                                                     "schedule",
-                                                     "imperfection",
-                                                     "interrupted",
-                                                     "until_covered",
-                                                     "robot_seconds_budget",
-                                                     "wall_seconds",
-                                                     "robot_seconds",
-                                                     "agents"};
-  const bool curve =
-      event.name.size() >= 6 && event.name.compare(event.name.size() - 6, 6, "_curve") == 0;
-  if (kSummaryKeys.count(event.name) || curve || event.name.empty()) {
-    node["name"].fail("'" + event.name +
-                      "' is a key summary.json has already, or ends in _curve; choose another");
-  }
-  if (!node.has("agent")) node.fail("an event needs the agent whose transitions it counts");
-  event.agent = node["agent"].text();
-  const auto bodies = node["bodies"].texts();
-  if (bodies.size() != 2) node["bodies"].fail("expected a pair of body names");
-  event.body1 = bodies[0];
-  event.body2 = bodies[1];
-  if (node.has("distance_m")) event.distance_m = node["distance_m"].number(1e-6, 1.0);
-  return event;
-}
 
 // --- checks against the model ----------------------------------------------------------
 
@@ -392,101 +191,10 @@ void check_events(const SpecNode& root, const ExperimentSpec& spec, const ModelN
 
 ExperimentSpec read_spec(const SpecNode& root, const std::string& path,
                          const std::string& robots_dir) {
-  root.expect_keys(kTopKeys);
-  const fs::path folder = fs::absolute(fs::path(path)).parent_path();
   ExperimentSpec spec;
   spec.source = fs::absolute(path).lexically_normal().string();
-  if (!root.has("name")) root.fail("expected name: the experiment's name");
-  spec.name = root["name"].text();
-  if (!root.has("robot")) root.fail("expected robot: a robot description (robots/NAME)");
-  const std::string description =
-      robot_description_path(root["robot"].text(), robots_dir, folder.string());
-  try {
-    spec.world.robot = load_robot_description(description);
-  } catch (const SpecError& e) {
-    root["robot"].fail(e.what());
-  }
-  experiments::WorldSpec& world = spec.world;
-  read_scene(root["scene"], folder, world.scene);
-  for (const auto& [joint, value] : root["initial_positions_deg"].entries()) {
-    world.initial_positions_deg.emplace_back(joint, value.number(-360.0, 360.0));
-  }
-  spec.parts_given = root.has("parts");
-  world.reactive = world.robot.reactive;
-  world.reactive.parts = spec.parts_given ? read_parts(root["parts"]) : world.robot.joint_groups;
-  const SpecNode reactive = root["reactive"];
-  read_reactive_parameters(reactive, world.reactive, {"strict_constraints", "constraints"});
-  world.reactive.constraints = world.robot.constraints;
-  if (reactive.has("strict_constraints")) {
-    spec.strict_constraints = reactive["strict_constraints"].boolean();
-  }
-  if (spec.strict_constraints) {
-    if (world.robot.strict_constraints.empty()) {
-      reactive["strict_constraints"].fail("the robot '" + world.robot.name +
-                                          "' has no strict rules");
-    }
-    for (const auto& rule : world.robot.strict_constraints)
-      world.reactive.constraints.push_back(rule);
-  }
-  spec.added_constraints = read_constraints(reactive["constraints"]);
-  for (const auto& rule : spec.added_constraints) world.reactive.constraints.push_back(rule);
-  try {
-    reactive::validate(world.reactive);
-  } catch (const std::invalid_argument& e) {
-    reactive.fail(e.what());
-  }
-  if (root.has("imperfection")) world.imperfection = root["imperfection"].number(0.0, 10.0);
-
-  for (const auto& [name, node] : root["agents"].entries()) {
-    spec.agents.push_back(read_agent(name, node, folder));
-  }
-  if (spec.agents.empty()) root["agents"].fail("expected at least one agent: {name: {...}}");
-
-  const SpecNode explorer = root["explorer"];
-  explorer.expect_keys({"kind", "name", "gamma", "delta", "solver"});
-  if (explorer.has("solver")) {
-    spec.value_iteration.solver =
-        agent::parse_solver(explorer["solver"].choice({"full", "incremental"}));
-  }
-  if (explorer.has("kind")) {
-    const std::string kind =
-        explorer["kind"].choice({"curious", "random", "least-tried", "external"});
-    if (kind == "external") {
-      if (!explorer.has("name")) explorer.fail("an external explorer needs its name: {name: ...}");
-      spec.external_explorer = explorer["name"].text();
-      if (spec.external_explorer.empty()) explorer["name"].fail("expected a non-empty name");
-    } else {
-      spec.explorer = agent::parse_explorer(kind);
-    }
-  }
-  if (spec.external_explorer.empty() && explorer.has("name")) {
-    explorer["name"].fail("only an external explorer has a name (kind: external)");
-  }
-  // gamma < 1 for value iteration to converge; delta > 0 for it to stop.
-  if (explorer.has("gamma")) spec.value_iteration.gamma = explorer["gamma"].number(0.0, 0.999);
-  if (explorer.has("delta")) spec.value_iteration.delta = explorer["delta"].number(1e-12, 1.0);
-  if (root.has("transitions")) spec.transitions = root["transitions"].integer(1, 1000000000);
-  if (root.has("seed")) spec.seed = root["seed"].seed();
-  if (root.has("schedule")) {
-    spec.schedule = experiments::parse_schedule(root["schedule"].choice({"lockstep", "async"}));
-  }
-  if (root.has("until_covered")) spec.until_covered = root["until_covered"].boolean();
-  if (root.has("robot_seconds")) spec.robot_seconds = root["robot_seconds"].number(0.0, 1e9);
-  // pose_interval_s is what specs of runs made before trajectories say (once a second).
-  if (root.has("trajectory_hz") && root.has("pose_interval_s")) {
-    root["pose_interval_s"].fail("give trajectory_hz or pose_interval_s, not both");
-  }
-  if (root.has("trajectory_hz")) spec.trajectory_hz = root["trajectory_hz"].number(0.01, 1000.0);
-  if (root.has("pose_interval_s")) {
-    spec.trajectory_hz = 1.0 / root["pose_interval_s"].number(0.01, 3600.0);
-  }
-  for (const SpecNode& item : root["events"].items()) spec.events.push_back(read_event(item));
-  if (root.has("disturbance")) {
-    spec.disturbance = root["disturbance"].text();
-    bool known = false;
-    for (const auto& agent : spec.agents) known = known || agent.name == spec.disturbance;
-    if (!known) root["disturbance"].fail("no agent '" + spec.disturbance + "'");
-  }
+  read_spec_keys(root, spec, {fs::absolute(fs::path(path)).parent_path().string(), robots_dir});
+  const experiments::WorldSpec& world = spec.world;
   for (auto& event : spec.events) {
     event.body1 = resolve_body(world.robot, event.body1);
     event.body2 = resolve_body(world.robot, event.body2);
@@ -560,109 +268,7 @@ ExperimentSpec load_experiment_spec_text(const std::string& text, const std::str
 }
 
 std::string spec_to_yaml(const ExperimentSpec& spec) {
-  YAML::Node root(YAML::NodeType::Map);
-  root["name"] = spec.name;
-  root["robot"] = spec.world.robot.folder;
-  YAML::Node scene(YAML::NodeType::Map);
-  scene["name"] = spec.world.scene.name;
-  YAML::Node add(YAML::NodeType::Sequence);
-  for (const auto& file : spec.world.scene.fragment_files) {
-    YAML::Node item;
-    item["file"] = file;
-    add.push_back(item);
-  }
-  for (const auto& text : spec.world.scene.worldbody_fragments) {
-    YAML::Node item;
-    item["mjcf"] = text;
-    add.push_back(item);
-  }
-  scene["add"] = add;
-  if (!spec.world.scene.moving_bodies.empty()) {
-    YAML::Node moving(YAML::NodeType::Sequence);
-    for (const auto& body : spec.world.scene.moving_bodies) {
-      YAML::Node item;
-      item["body"] = body.body;
-      YAML::Node places(YAML::NodeType::Sequence);
-      for (const auto& place : body.places_m) {
-        YAML::Node xyz(YAML::NodeType::Sequence);
-        for (double x : place) xyz.push_back(number_node(x));
-        xyz.SetStyle(YAML::EmitterStyle::Flow);
-        places.push_back(xyz);
-      }
-      item["places_m"] = places;
-      item["mean_dwell_s"] = number_node(body.mean_dwell_s);
-      item["speed_m_s"] = number_node(body.speed_m_s);
-      moving.push_back(item);
-    }
-    scene["moving"] = moving;
-  }
-  root["scene"] = scene;
-  YAML::Node initial(YAML::NodeType::Map);
-  for (const auto& [joint, value] : spec.world.initial_positions_deg)
-    initial[joint] = number_node(value);
-  root["initial_positions_deg"] = initial;
-  YAML::Node parts(YAML::NodeType::Map);
-  for (const auto& part : spec.world.reactive.parts) parts[part.name] = part.joints;
-  root["parts"] = parts;
-  YAML::Node agents(YAML::NodeType::Map);
-  for (const auto& agent : spec.agents) {
-    YAML::Node a(YAML::NodeType::Map);
-    a["part"] = agent.part;
-    a["joints"] = agent.learned_joints;
-    YAML::Node lattice(YAML::NodeType::Sequence);
-    for (double level : agent.lattice) lattice.push_back(number_node(level));
-    a["lattice"] = lattice;
-    a["samples"] = agent.samples_path.empty() ? YAML::Node() : YAML::Node(agent.samples_path);
-    // The paper's 2^n, said as the number it is.
-    a["k"] = agent.k > 0 ? agent.k : 1 << agent.learned_joints.size();
-    a["ties"] = agent::tie_rule_name(agent.ties);
-    // Only when on, so that a run without growth stores the spec it always did.
-    if (agent.growth) {
-      YAML::Node grow(YAML::NodeType::Map);
-      grow["max_states"] = agent.growth->max_states;
-      grow["min_spacing"] = number_node(agent.growth->min_spacing);
-      grow["min_support"] = agent.growth->min_support;
-      grow["cluster_radius"] = number_node(agent.growth->cluster_radius);
-      a["grow"] = grow;
-    }
-    agents[agent.name] = a;
-  }
-  root["agents"] = agents;
-  YAML::Node explorer(YAML::NodeType::Map);
-  if (spec.external_explorer.empty()) {
-    explorer["kind"] = agent::explorer_name(spec.explorer);
-  } else {
-    explorer["kind"] = "external";
-    explorer["name"] = spec.external_explorer;
-  }
-  explorer["gamma"] = number_node(spec.value_iteration.gamma);
-  explorer["delta"] = number_node(spec.value_iteration.delta);
-  explorer["solver"] = agent::solver_name(spec.value_iteration.solver);
-  root["explorer"] = explorer;
-  root["transitions"] = spec.transitions;
-  root["seed"] = spec.seed;
-  root["schedule"] = experiments::schedule_name(spec.schedule);
-  root["until_covered"] = spec.until_covered;
-  // Only when set, so that a run without a budget stores the spec it always did.
-  if (spec.robot_seconds > 0.0) root["robot_seconds"] = number_node(spec.robot_seconds);
-  root["imperfection"] = number_node(spec.world.imperfection);
-  root["trajectory_hz"] = number_node(spec.trajectory_hz);
-  YAML::Node reactive = reactive_parameters_to_yaml(spec.world.reactive);
-  reactive["strict_constraints"] = spec.strict_constraints;
-  reactive["constraints"] = constraints_to_yaml(spec.added_constraints);
-  root["reactive"] = reactive;
-  YAML::Node events(YAML::NodeType::Sequence);
-  for (const auto& event : spec.events) {
-    YAML::Node e(YAML::NodeType::Map);
-    e["name"] = event.name;
-    e["agent"] = event.agent;
-    e["bodies"].push_back(event.body1);
-    e["bodies"].push_back(event.body2);
-    e["distance_m"] = number_node(event.distance_m);
-    events.push_back(e);
-  }
-  root["events"] = events;
-  root["disturbance"] = spec.disturbance.empty() ? YAML::Node() : YAML::Node(spec.disturbance);
+  YAML::Node root = write_spec_keys(spec);
   flow_style_lists(root);
   YAML::Emitter out;
   out << YAML::Comment("The spec of this run, every default filled in (docs/spec-format.md).")
@@ -675,31 +281,41 @@ std::string default_experiments_dir() {
   return std::string(CURIOUS_SOURCE_DIR) + "/experiments";
 }
 
-std::string shipped_spec_path(const std::string& shorthand) {
-  // The scene "alone" names the experiment run alone, the single arm's.
-  const std::string name = shorthand == "alone" ? "single-arm" : shorthand;
-  // The shipped spec whose name it is: the files are named after their robot, which this
-  // code does not know.
-  std::vector<fs::path> files;
+std::vector<ShippedSpec> shipped_specs() {
+  // The files are named after their robot, which this code does not know: a spec is found
+  // by the name it gives itself.
+  std::vector<ShippedSpec> specs;
   std::error_code error;
   for (const auto& entry : fs::directory_iterator(default_experiments_dir(), error)) {
-    if (entry.path().extension() == ".yaml") files.push_back(entry.path());
-  }
-  std::sort(files.begin(), files.end());
-  std::string known;
-  for (const fs::path& file : files) {
+    if (entry.path().extension() != ".yaml") continue;
     try {
-      const YAML::Node root = YAML::LoadFile(file.string());
+      const YAML::Node root = YAML::LoadFile(entry.path().string());
       if (!root.IsMap() || !root["name"] || !root["name"].IsScalar()) continue;
-      if (root["name"].Scalar() == name) return file.string();
-      known += (known.empty() ? "" : ", ") + root["name"].Scalar();
+      specs.push_back({root["name"].Scalar(), entry.path().string()});
     } catch (const YAML::Exception&) {
-      // Not a spec to look in; a spec named on the command line gets its own error.
+      // Not a spec to look in; a spec named by its file gets its own error.
     }
   }
-  throw std::invalid_argument("unknown experiment '" + shorthand + "' (shipped in '" +
-                              default_experiments_dir() + "': " + known +
-                              "; or a spec file with --spec)");
+  std::sort(specs.begin(), specs.end(), [](const ShippedSpec& a, const ShippedSpec& b) {
+    return std::tie(a.name, a.path) < std::tie(b.name, b.path);
+  });
+  return specs;
+}
+
+std::string shipped_spec_by_name(const std::string& name) {
+  const std::vector<ShippedSpec> specs = shipped_specs();
+  std::string known;
+  for (const ShippedSpec& shipped : specs) {
+    if (shipped.name == name) return shipped.path;
+    known += (known.empty() ? "" : ", ") + shipped.name;
+  }
+  throw std::invalid_argument("unknown experiment '" + name + "' (shipped in '" +
+                              default_experiments_dir() + "': " + (known.empty() ? "none" : known) +
+                              ")");
+}
+
+std::string shipped_spec_path(const std::string& name_or_scene) {
+  return shipped_spec_by_name(name_or_scene == "alone" ? "single-arm" : name_or_scene);
 }
 
 ExperimentSpec load_run_spec(const std::string& run_dir, const std::string& robots_dir) {
