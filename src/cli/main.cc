@@ -36,8 +36,10 @@
 #include "render/render_run.h"
 #include "render/video.h"
 #include "spec/experiment_spec.h"
+#include "spec/prepare_exploration.h"
 #include "spec/robot_description.h"
 #include "spec/spec_run.h"
+#include "spec/stop_on_signal.h"
 #include "viewer/viewer.h"
 
 namespace {
@@ -415,46 +417,39 @@ CLI::App* add_explore(CLI::App& app, ExploreArgs& args) {
   return explore;
 }
 
-// The overrides the flags make in a spec's tree: every given flag, or (`only`) one of them.
-spec::SpecOverrides explore_overrides(const ExploreArgs& args, const char* only,
-                                      const Common& common) {
-  spec::SpecOverrides overrides{{}, common.robots_dir};
-  auto given = [&](const char* flag) {
-    return args.command->count(flag) > 0 && (only == nullptr || std::string(only) == flag);
-  };
+// The overrides the given flags make in a spec's tree, as spec keys: for a new run and a
+// resumed one alike, whose preparation then names the key a flag would change.
+std::vector<std::pair<std::string, std::string>> explore_overrides(const ExploreArgs& args) {
+  std::vector<std::pair<std::string, std::string>> set;
+  auto given = [&](const char* flag) { return args.command->count(flag) > 0; };
   if (given("--set")) {
     for (const std::string& item : args.set) {
       const auto eq = item.find('=');
       if (eq == std::string::npos) {
         throw std::invalid_argument("--set '" + item + "': expected KEY=VALUE");
       }
-      overrides.set.emplace_back(item.substr(0, eq), item.substr(eq + 1));
+      set.emplace_back(item.substr(0, eq), item.substr(eq + 1));
     }
   }
-  if (given("--explorer")) overrides.set.emplace_back("explorer.kind", args.explorer);
-  if (given("--k")) overrides.set.emplace_back("agents.*.k", args.k);
-  if (given("--solver")) overrides.set.emplace_back("explorer.solver", args.solver);
-  if (given("--transitions")) {
-    overrides.set.emplace_back("transitions", std::to_string(args.transitions));
-  }
-  if (given("--seed")) overrides.set.emplace_back("seed", std::to_string(args.seed));
-  if (given("--schedule")) overrides.set.emplace_back("schedule", args.schedule);
+  if (given("--explorer")) set.emplace_back("explorer.kind", args.explorer);
+  if (given("--k")) set.emplace_back("agents.*.k", args.k);
+  if (given("--solver")) set.emplace_back("explorer.solver", args.solver);
+  if (given("--transitions")) set.emplace_back("transitions", std::to_string(args.transitions));
+  if (given("--seed")) set.emplace_back("seed", std::to_string(args.seed));
+  if (given("--schedule")) set.emplace_back("schedule", args.schedule);
   if (given("--imperfection")) {
-    overrides.set.emplace_back("imperfection", spec::number_text(args.imperfection));
+    set.emplace_back("imperfection", spec::number_text(args.imperfection));
   }
-  if (given("--until-covered")) overrides.set.emplace_back("until_covered", "true");
+  if (given("--until-covered")) set.emplace_back("until_covered", "true");
   if (given("--robot-seconds")) {
-    overrides.set.emplace_back("robot_seconds", spec::number_text(args.robot_seconds));
+    set.emplace_back("robot_seconds", spec::number_text(args.robot_seconds));
   }
-  return overrides;
+  return set;
 }
 
-// The flags that apply to a spec once read (every given one, or `only`).
-void apply_flags_after_reading(spec::ExperimentSpec& spec, const ExploreArgs& args,
-                               const char* only = nullptr) {
-  auto given = [&](const char* flag) {
-    return args.command->count(flag) > 0 && (only == nullptr || std::string(only) == flag);
-  };
+// The given flags that apply to a spec once read.
+void apply_flags_after_reading(spec::ExperimentSpec& spec, const ExploreArgs& args) {
+  auto given = [&](const char* flag) { return args.command->count(flag) > 0; };
   if (given("--ties")) {
     for (auto& agent : spec.agents) agent.ties = agent::parse_tie_rule(args.ties);
   }
@@ -472,58 +467,27 @@ void apply_flags_after_reading(spec::ExperimentSpec& spec, const ExploreArgs& ar
   }
 }
 
-// Stage 1: the spec, with --set and the usual flags applied to its tree, so that they are
-// checked like the file's own values. The flags override the spec only when given: their
-// defaults are the shipped specs' (curious, 4000 transitions, seed 1).
-spec::ExperimentSpec read_explore_spec(const ExploreArgs& args, const Common& common) {
-  auto spec = spec::load_experiment_spec(
-      args.spec.empty() ? spec::shipped_spec_path(args.experiment) : args.spec,
-      explore_overrides(args, nullptr, common));
-  apply_flags_after_reading(spec, args);
-  return spec;
-}
-
-// Stage 2: the exploration's options, the filled spec among the run's files.
-experiments::ExplorationOptions command_line_options(const spec::ExperimentSpec& spec,
-                                                     const ExploreArgs& args) {
-  experiments::ExplorationOptions options = spec::exploration_options(spec);
-  options.out_dir = args.out_dir;
-  options.overwrite = args.overwrite;
-  options.progress = !args.no_progress && isatty(STDERR_FILENO);
-  options.stop = &g_stop;
-  return options;
-}
-
-// --resume DIR: the run's own spec, from its database. Only --transitions (to extend it)
-// and flags that change nothing in the result may be given; any other is refused, naming
-// it, unless it says what the run already is.
-spec::ExperimentSpec read_resume_spec(const ExploreArgs& args, const Common& common) {
-  const std::string stored = experiments::RunDatabase::open_for_reading(args.resume).meta("spec");
-  const std::string origin = args.resume + "/run.sqlite";
-  const spec::SpecOverrides none{{}, common.robots_dir};
-  spec::ExperimentSpec spec = spec::load_experiment_spec_text(stored, origin, none);
-  if (!args.spec.empty())
-    throw std::invalid_argument("--resume takes the run's own spec: drop --spec");
-  ExploreArgs given = args;
-  given.spec = "";
-  for (const char* flag : {"--explorer", "--k", "--solver", "--seed", "--schedule",
-                           "--imperfection", "--ties", "--samples", "--reactive-config", "--set",
-                           "--until-covered", "--grow", "--robot-seconds"}) {
-    if (args.command->count(flag) == 0) continue;
-    // The flag alone over the stored spec: if it changes the spec, it contradicts the run.
-    spec::ExperimentSpec changed =
-        spec::load_experiment_spec_text(stored, origin, explore_overrides(args, flag, common));
-    apply_flags_after_reading(changed, args, flag);
-    if (spec::spec_to_yaml(changed) != spec::spec_to_yaml(spec)) {
-      throw std::invalid_argument(std::string("--resume: ") + flag + " contradicts the run in '" +
-                                  args.resume + "' (its settings are in its spec.yaml)");
-    }
+// The flags as a request of the one preparation Python's curious.explore shares. The flags
+// override the spec only when given: their defaults are the shipped specs' (curious, 4000
+// transitions, seed 1). --resume DIR continues the run with its own spec: only
+// --transitions (to extend it) and flags that change nothing in it may be given.
+spec::ExplorationRequest explore_request(const ExploreArgs& args, const Common& common) {
+  spec::ExplorationRequest request;
+  request.resume = !args.resume.empty();
+  if (!request.resume) {
+    request.experiment = args.spec.empty() ? spec::shipped_spec_path(args.experiment) : args.spec;
   }
-  if (args.command->count("--transitions")) {
-    spec::check_resume_extends(args.resume, args.transitions, "--transitions");
-    spec.transitions = args.transitions;
-  }
-  return spec;
+  request.set = explore_overrides(args);
+  request.after_reading = [&args](spec::ExperimentSpec& spec) {
+    apply_flags_after_reading(spec, args);
+  };
+  request.robots_dir = common.robots_dir;
+  request.out_dir = request.resume ? args.resume : args.out_dir;
+  request.overwrite = args.overwrite;
+  request.progress = !args.no_progress && isatty(STDERR_FILENO);
+  request.pacing = args.real_time ? robot::Pacing::kRealTime : robot::Pacing::kAsFastAsPossible;
+  request.external_explorer_remedy = "run it with curious.explore";
+  return request;
 }
 
 // The files a finished run has, for a run as its database holds it now (one in progress,
@@ -582,6 +546,35 @@ std::unique_ptr<viewer::Viewer> open_viewer(const experiments::Rig& rig, const s
                                           "curious: " + title);
 }
 
+// The live viewer of --view: every agent's goal as a ghost, captions of what each does.
+experiments::RunWatcher watch_in(viewer::Viewer& window) {
+  return [&window](const reactive::ReactiveController& controller,
+                   const std::vector<experiments::AgentProgress>& agents) {
+    viewer::FrameInfo info;
+    std::vector<render::AgentCaption> captions;
+    for (const auto& agent : agents) {
+      if (agent.under_way) {
+        info.ghosts.push_back({controller.part_joints(agent.part), agent.attractor_deg});
+      }
+      captions.push_back({.agent = agent.name,
+                          .started = agent.transitions > 0 || agent.under_way,
+                          .n = agent.transitions + (agent.under_way ? 1 : 0),
+                          .state = agent.state,
+                          .goal = agent.goal,
+                          .under_way = agent.under_way,
+                          .last_ending = agent.last_ending,
+                          .state_actions_tried = agent.state_actions_tried,
+                          .state_actions_total = agent.state_actions_total});
+    }
+    std::tie(info.labels, info.values) =
+        render::caption_text(controller.robot().time_s(), captions);
+    // Closing the window is Ctrl-C: the loop stops at the next tick and writes the run.
+    if (!window.update(controller.positions_deg(), touching(controller), info)) {
+      spec::StopOnSignal::request_stop();
+    }
+  };
+}
+
 int run_explore_command(const ExploreArgs& args, const Common& common) {
   // Before anything runs: no spec read, no directory touched.
   if (args.view) viewer::require_display();
@@ -589,61 +582,24 @@ int run_explore_command(const ExploreArgs& args, const Common& common) {
   if (!resume && args.out_dir.empty()) {
     throw std::invalid_argument("--out DIR is required (or --resume DIR to continue a run)");
   }
-  const spec::ExperimentSpec spec =
-      resume ? read_resume_spec(args, common) : read_explore_spec(args, common);
-  if (!spec.external_explorer.empty()) {
-    throw std::invalid_argument("explorer '" + spec.external_explorer +
-                                "' is external (written in Python): run it with curious.explore");
+  if (resume && !args.spec.empty()) {
+    throw std::invalid_argument("--resume takes the run's own spec: drop --spec");
   }
-  if (resume && spec::run_is_complete(args.resume, spec.transitions)) {
+  spec::PreparedExploration prepared = spec::prepare_exploration(explore_request(args, common));
+  if (prepared.complete) {
     std::cout << "the run in '" << args.resume << "' is complete; nothing to do\n";
     return 0;
   }
-  auto rig = experiments::make_rig(
-      spec.world, spec.seed,
-      args.real_time ? robot::Pacing::kRealTime : robot::Pacing::kAsFastAsPossible);
-  experiments::ExplorationOptions options = command_line_options(spec, args);
-  options.meta = spec::run_meta(spec, rig);
-  if (resume) {
-    options.resume = true;
-    options.out_dir = args.resume;
-    options.overwrite = false;
-  }
-  const auto events = spec::event_observer(spec, rig);
   std::unique_ptr<viewer::Viewer> window;
   if (args.view) {
-    window = open_viewer(rig, spec.name);
-    options.watch = [&](const reactive::ReactiveController& controller,
-                        const std::vector<experiments::AgentProgress>& agents) {
-      viewer::FrameInfo info;
-      std::vector<render::AgentCaption> captions;
-      for (const auto& agent : agents) {
-        if (agent.under_way) {
-          info.ghosts.push_back({controller.part_joints(agent.part), agent.attractor_deg});
-        }
-        captions.push_back({.agent = agent.name,
-                            .started = agent.transitions > 0 || agent.under_way,
-                            .n = agent.transitions + (agent.under_way ? 1 : 0),
-                            .state = agent.state,
-                            .goal = agent.goal,
-                            .under_way = agent.under_way,
-                            .last_ending = agent.last_ending,
-                            .state_actions_tried = agent.state_actions_tried,
-                            .state_actions_total = agent.state_actions_total});
-      }
-      std::tie(info.labels, info.values) =
-          render::caption_text(controller.robot().time_s(), captions);
-      // Closing the window is Ctrl-C: the loop stops at the next tick and writes the run.
-      if (!window->update(controller.positions_deg(), touching(controller), info)) g_stop = true;
-    };
+    window = open_viewer(*prepared.rig, prepared.spec.name);
+    prepared.options.watch = watch_in(*window);
   }
-  std::signal(SIGINT, on_interrupt);
-  std::signal(SIGTERM, on_interrupt);
-  const auto result = experiments::run_exploration(rig, spec.agents, options, events.get());
+  const auto result = spec::run_prepared_exploration(prepared);
   if (resume) {
     std::cout << "resumed after " << result.resumed_from << " committed transitions\n";
   }
-  print_exploration(result.summary, spec.events, options.out_dir);
+  print_exploration(result.summary, prepared.spec.events, prepared.options.out_dir);
   return result.interrupted ? 130 : 0;
 }
 

@@ -6,6 +6,8 @@ add_library(curious_spec
   robot_description.cc
   experiment_spec.cc
   spec_run.cc
+  prepare_exploration.cc
+  stop_on_signal.cc
 )
 target_include_directories(curious_spec PUBLIC ${CMAKE_SOURCE_DIR}/src)
 # The version a run database records (meta software_version): the project's, and the

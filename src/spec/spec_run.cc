@@ -1,10 +1,7 @@
 #include "spec/spec_run.h"
 
-#include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "common/json_file.h"
-#include "experiments/run_database.h"
 #include "reactive/reactive_config.h"
 #include "spec/spec_node.h"
 
@@ -67,26 +64,6 @@ std::vector<std::pair<std::string, std::string>> run_meta(const ExperimentSpec& 
           {"agents", agents.dump()},
           {"joints", joints.dump()},
           {"software_version", software_version()}};
-}
-
-bool run_is_complete(const std::string& dir, int transitions) {
-  const std::string summary_path = dir + "/summary.json";
-  if (!std::filesystem::exists(summary_path)) return false;
-  const nlohmann::json summary = common::read_json_file(summary_path, "run summary");
-  const auto asked = experiments::RunDatabase::open_for_reading(dir).meta("transitions");
-  return summary.is_object() && summary.value("interrupted", true) == false &&
-         transitions <= std::stoi(asked);
-}
-
-void check_resume_extends(const std::string& dir, int transitions, const std::string& what) {
-  for (const auto& [agent, count] :
-       experiments::RunDatabase::open_for_reading(dir).transition_counts()) {
-    if (transitions < count) {
-      throw std::invalid_argument("--resume: " + what + " " + std::to_string(transitions) +
-                                  " is fewer than the " + std::to_string(count) +
-                                  " transitions agent '" + agent + "' has made");
-    }
-  }
 }
 
 const char* software_version() { return CURIOUS_VERSION; }

@@ -31,15 +31,6 @@ std::vector<std::pair<std::string, std::string>> run_meta(const ExperimentSpec& 
 std::unique_ptr<experiments::BodyEventObserver> event_observer(const ExperimentSpec& spec,
                                                                const experiments::Rig& rig);
 
-// A run in `dir` that ended (not interrupted) and asked for no fewer than `transitions`
-// per agent: resuming it to `transitions` has nothing to do.
-bool run_is_complete(const std::string& dir, int transitions);
-
-// A resume to `transitions` per agent extends a run, never cuts it: throws
-// std::invalid_argument naming the agent that has made more. `what` names the argument
-// ("--transitions", "transitions").
-void check_resume_extends(const std::string& dir, int transitions, const std::string& what);
-
 // This build's version, as run databases record it: the project's and its git commit.
 const char* software_version();
 

@@ -5,7 +5,7 @@
 #     foreign SQLite file, under explore --resume, render, report and plan --model;
 #   - explore --out on a directory holding a killed partial run, without --overwrite;
 #   - a second writer while a run goes: explore --resume, and explore --out --overwrite;
-#   - explore --resume with a flag contradicting the run (refused, naming the flag) and
+#   - explore --resume with a flag contradicting the run (refused, naming the spec key) and
 #     with the run's own value (accepted; the run then equals the uninterrupted one);
 #   - a full disk: explore under a file-size limit (ulimit -f), as it comes, and with
 #     SIGXFSZ ignored (what a real full disk, ENOSPC, gives); then the database opens with
@@ -179,9 +179,12 @@ kill -9 "$writer" 2>/dev/null; wait "$writer" 2>/dev/null
 # --- resume with a contradicting flag, and with the run's own -------------------------------
 partial_run "$TMP/flags" 80 "${RUN[@]}"
 before=$(dump "$TMP/flags")
-refuses "--seed" explore --resume "$TMP/flags" --no-progress --seed 9
-refuses "--explorer" explore --resume "$TMP/flags" --no-progress --explorer random
-refuses "--set" explore --resume "$TMP/flags" --no-progress --set reactive.damping=30
+contradicts="contradicts the run in '$TMP/flags' \(its settings are in its spec\.yaml\); only transitions may change"
+refuses "^curious: resume: seed $contradicts" explore --resume "$TMP/flags" --no-progress --seed 9
+refuses "resume: explorer\.kind $contradicts" explore --resume "$TMP/flags" --no-progress --explorer random
+refuses "resume: reactive\.damping $contradicts" explore --resume "$TMP/flags" --no-progress --set reactive.damping=30
+refuses "resume: agents\.[a-z_]+\.k $contradicts" explore --resume "$TMP/flags" --no-progress --k 8
+refuses "resume: transitions 10 is fewer than the [0-9]+ transitions agent" explore --resume "$TMP/flags" --no-progress --transitions 10
 [ "$(dump "$TMP/flags")" = "$before" ] || fail "a refused resume changed the committed transitions"
 if "$C" explore --resume "$TMP/flags" --no-progress --seed 4 >/dev/null 2>"$TMP/err"; then
   echo "ok: explore --resume DIR --seed 4 (the run's own seed) is accepted"

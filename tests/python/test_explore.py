@@ -85,8 +85,12 @@ def test_a_stopped_python_run_resumes_as_if_never_stopped(tmp_path, curious_bin)
     assert not (broken / "summary.json").exists()
     # A fresh object: its generator comes back from the checkpoint, not from its seed.
     with pytest.raises(ValueError, match="made by explorer 'seeded-random'"):
+        curious.explore(out=str(broken), resume=True)
+    with pytest.raises(ValueError, match="resume: explorer.kind contradicts"):
         curious.explore(explorer="random", out=str(broken), resume=True)
-    with pytest.raises(ValueError, match="contradict"):
+    with pytest.raises(ValueError, match="resume: explorer.name contradicts"):
+        curious.explore(explorer=LowestLeastTried(), out=str(broken), resume=True)
+    with pytest.raises(ValueError, match="resume: seed contradicts"):
         curious.explore(explorer=SeededRandom(4), out=str(broken), resume=True, seed=9)
     summary = curious.explore(explorer=SeededRandom(999), out=str(broken), resume=True)
     assert summary["transitions"] == 24
@@ -96,6 +100,38 @@ def test_a_stopped_python_run_resumes_as_if_never_stopped(tmp_path, curious_bin)
                          capture_output=True, text=True)
     assert cli.returncode != 0 and "curious.explore" in cli.stderr
     assert len(cli.stderr.strip().splitlines()) == 1
+
+
+@pytest.mark.parametrize("flags, kwargs", [
+    (["--seed", "9"], {"seed": 9}),
+    (["--explorer", "random"], {"explorer": "random"}),
+    (["--set", "reactive.damping=30"], {"set": {"reactive.damping": 30}}),
+    (["--imperfection", "0"], {"imperfection": 0}),
+    (["--transitions", "10"], {"transitions": 10}),
+])
+def test_the_cli_and_python_refuse_a_contradicting_resume_alike(cli_run, curious_bin, flags,
+                                                                 kwargs):
+    before = (cli_run / "run.sqlite").read_bytes()
+    cli = subprocess.run([curious_bin, "explore", "--resume", str(cli_run), "--no-progress",
+                          *flags], capture_output=True, text=True)
+    with pytest.raises(ValueError) as python:
+        curious.explore(out=str(cli_run), resume=True, **kwargs)
+    assert cli.returncode == 1
+    assert cli.stderr == f"curious: {python.value}\n"
+    assert str(python.value).startswith("resume: ")
+    assert "--" not in str(python.value)
+    assert (cli_run / "run.sqlite").read_bytes() == before
+
+
+def test_a_resume_names_the_first_key_its_arguments_change(cli_run):
+    with pytest.raises(ValueError) as info:
+        curious.explore(out=str(cli_run), resume=True, seed=9, set={"reactive.damping": 30})
+    assert str(info.value) == (f"resume: seed contradicts the run in '{cli_run}' (its settings "
+                               "are in its spec.yaml); only transitions may change")
+    # What the run already is, said again, changes nothing: the complete run is not rerun.
+    same = curious.explore(out=str(cli_run), resume=True, seed=3, explorer="curious",
+                           transitions=20)
+    assert same["transitions"] == 20
 
 
 class Returns:
