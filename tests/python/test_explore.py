@@ -3,6 +3,7 @@
 import csv
 import os
 import random
+import signal
 import subprocess
 
 import pytest
@@ -132,6 +133,37 @@ def test_a_resume_names_the_first_key_its_arguments_change(cli_run):
     same = curious.explore(out=str(cli_run), resume=True, seed=3, explorer="curious",
                            transitions=20)
     assert same["transitions"] == 20
+
+
+class SignalsItself(LowestLeastTried):
+    """Sends its own process `signum` at its `at`-th choice, as a Ctrl-C would come."""
+
+    def __init__(self, signum, at):
+        self.signum, self.at, self.calls = signum, at, 0
+
+    def choose(self, state, model):
+        self.calls += 1
+        if self.calls == self.at:
+            os.kill(os.getpid(), self.signum)
+        return super().choose(state, model)
+
+
+@pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM])
+def test_a_signal_stops_the_run_written_and_resumable(tmp_path, signum):
+    whole = tmp_path / "whole"
+    curious.explore("single-arm", explorer=LowestLeastTried(), transitions=12, seed=2,
+                    out=str(whole))
+    out = tmp_path / "run"
+    with pytest.raises(KeyboardInterrupt):
+        curious.explore("single-arm", explorer=SignalsItself(signum, 4), transitions=12, seed=2,
+                        out=str(out))
+    assert (out / "run.sqlite").exists()
+    # Python's own handlers are back once the run is over.
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+    assert signal.getsignal(signal.SIGTERM) is signal.SIG_DFL
+    summary = curious.explore(explorer=SignalsItself(signum, 0), out=str(out), resume=True)
+    assert summary["transitions"] == 12
+    assert transitions(out) == transitions(whole)
 
 
 class Returns:
