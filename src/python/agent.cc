@@ -18,9 +18,8 @@ agent::Connectivity connectivity(int k, const std::string& ties, std::uint64_t t
   return {k, agent::parse_tie_rule(ties), tie_seed};
 }
 
-}  // namespace
-
-void bind_agent(py::module_& m) {
+// StateSpace: the Voronoi states, their actions and goals (agent/state_space.h).
+void bind_state_space(py::module_& m) {
   py::class_<agent::StateSpace>(m, "StateSpace")
       .def_static(
           "lattice",
@@ -131,7 +130,10 @@ void bind_agent(py::module_& m) {
                ", states=" + std::to_string(s.num_states()) + ", k=" + std::to_string(s.k()) +
                ", ties=" + agent::tie_rule_name(s.tie_rule()) + ")";
       });
+}
 
+// TransitionModel, owned or borrowed (ModelRef): Algorithm 1's counts and rewards.
+void bind_transition_model(py::module_& m) {
   py::class_<ModelRef>(m, "TransitionModel")
       .def(py::init([](const agent::StateSpace& space, bool optimistic) {
              agent::TransitionModel model(space);
@@ -216,7 +218,10 @@ void bind_agent(py::module_& m) {
       .def_property_readonly(
           "visits_array", [](const ModelRef& r) { return vector_array<int>(r.get().visits()); },
           "real transitions that ended in each state, shape (states,)");
+}
 
+// The functions over a model: Equation 6's divergence, Algorithm 3's values.
+void bind_model_functions(py::module_& m) {
   m.def(
       "kl_divergence",
       [](const py::array_t<double, py::array::forcecast>& p,
@@ -268,6 +273,14 @@ void bind_agent(py::module_& m) {
       py::arg("model"), py::arg("rewards") = py::none(), py::arg("gamma") = 0.9,
       py::arg("delta") = 0.001, py::arg("goal") = py::none(), py::arg("max_sweeps") = 10000,
       "Algorithm 3 over the model; rewards default to its intrinsic ones (none with a goal)");
+}
+
+}  // namespace
+
+void bind_agent(py::module_& m) {
+  bind_state_space(m);
+  bind_transition_model(m);
+  bind_model_functions(m);
 }
 
 }  // namespace curious::python

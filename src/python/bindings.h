@@ -94,6 +94,10 @@ py::array_t<T> vector_array(std::span<const T> values) {
 std::vector<double> finite_vector(const py::array_t<double, py::array::forcecast>& array,
                                   const char* what);
 
+// The spec file a shipped experiment's name or a spec file's path names
+// (spec::spec_source_path); a missing file raises FileNotFoundError.
+std::string spec_path(const std::string& experiment_or_spec);
+
 // A shipped experiment's name or a spec file, with `set` (--set's key=value) overrides; a
 // missing file raises FileNotFoundError.
 spec::ExperimentSpec read_spec(const std::string& experiment_or_spec,

@@ -161,8 +161,7 @@ spec::ExplorationRequest explore_request(const std::string& experiment_or_spec,
   if (resume) {
     require_path(out + "/run.sqlite", "run database");
   } else {
-    request.experiment = spec::spec_source_path(experiment_or_spec);
-    if (request.experiment == experiment_or_spec) require_path(request.experiment, "spec file");
+    request.experiment = spec_path(experiment_or_spec);
   }
   request.set = std::move(set);
   request.robots_dir = robots_dir;

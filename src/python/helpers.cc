@@ -45,12 +45,16 @@ std::vector<double> finite_vector(const py::array_t<double, py::array::forcecast
   return values;
 }
 
+std::string spec_path(const std::string& experiment_or_spec) {
+  const std::string path = spec::spec_source_path(experiment_or_spec);
+  if (path == experiment_or_spec) require_path(path, "spec file");
+  return path;
+}
+
 spec::ExperimentSpec read_spec(const std::string& experiment_or_spec,
                                const std::vector<std::pair<std::string, std::string>>& set,
                                const std::string& robots_dir) {
-  const std::string path = spec::spec_source_path(experiment_or_spec);
-  if (path == experiment_or_spec) require_path(path, "spec file");
-  return spec::load_experiment_spec(path, {set, robots_dir});
+  return spec::load_experiment_spec(spec_path(experiment_or_spec), {set, robots_dir});
 }
 
 void bind_errors(py::module_& m) {
