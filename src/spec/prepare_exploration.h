@@ -46,7 +46,7 @@ struct ExplorationRequest {
   experiments::ExplorerFactory make_explorer = {};
   // What to tell a user whose spec's explorer is external when make_explorer is empty, in
   // the caller's terms ("give the object as explorer").
-  std::string external_explorer_remedy = "no explorer of that name is at hand";
+  std::string external_explorer_remedy = "this program has no explorer of that name";
 };
 
 struct PreparedExploration {
