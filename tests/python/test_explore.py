@@ -3,6 +3,7 @@
 import csv
 import os
 import random
+import signal
 import subprocess
 
 import pytest
@@ -85,8 +86,12 @@ def test_a_stopped_python_run_resumes_as_if_never_stopped(tmp_path, curious_bin)
     assert not (broken / "summary.json").exists()
     # A fresh object: its generator comes back from the checkpoint, not from its seed.
     with pytest.raises(ValueError, match="made by explorer 'seeded-random'"):
+        curious.explore(out=str(broken), resume=True)
+    with pytest.raises(ValueError, match="resume: explorer.kind contradicts"):
         curious.explore(explorer="random", out=str(broken), resume=True)
-    with pytest.raises(ValueError, match="contradict"):
+    with pytest.raises(ValueError, match="resume: explorer.name contradicts"):
+        curious.explore(explorer=LowestLeastTried(), out=str(broken), resume=True)
+    with pytest.raises(ValueError, match="resume: seed contradicts"):
         curious.explore(explorer=SeededRandom(4), out=str(broken), resume=True, seed=9)
     summary = curious.explore(explorer=SeededRandom(999), out=str(broken), resume=True)
     assert summary["transitions"] == 24
@@ -96,6 +101,69 @@ def test_a_stopped_python_run_resumes_as_if_never_stopped(tmp_path, curious_bin)
                          capture_output=True, text=True)
     assert cli.returncode != 0 and "curious.explore" in cli.stderr
     assert len(cli.stderr.strip().splitlines()) == 1
+
+
+@pytest.mark.parametrize("flags, kwargs", [
+    (["--seed", "9"], {"seed": 9}),
+    (["--explorer", "random"], {"explorer": "random"}),
+    (["--set", "reactive.damping=30"], {"set": {"reactive.damping": 30}}),
+    (["--imperfection", "0"], {"imperfection": 0}),
+    (["--transitions", "10"], {"transitions": 10}),
+])
+def test_the_cli_and_python_refuse_a_contradicting_resume_alike(cli_run, curious_bin, flags,
+                                                                 kwargs):
+    before = (cli_run / "run.sqlite").read_bytes()
+    cli = subprocess.run([curious_bin, "explore", "--resume", str(cli_run), "--no-progress",
+                          *flags], capture_output=True, text=True)
+    with pytest.raises(ValueError) as python:
+        curious.explore(out=str(cli_run), resume=True, **kwargs)
+    assert cli.returncode == 1
+    assert cli.stderr == f"curious: {python.value}\n"
+    assert str(python.value).startswith("resume: ")
+    assert "--" not in str(python.value)
+    assert (cli_run / "run.sqlite").read_bytes() == before
+
+
+def test_a_resume_names_the_first_key_its_arguments_change(cli_run):
+    with pytest.raises(ValueError) as info:
+        curious.explore(out=str(cli_run), resume=True, seed=9, set={"reactive.damping": 30})
+    assert str(info.value) == (f"resume: seed contradicts the run in '{cli_run}' (its settings "
+                               "are in its spec.yaml); only transitions may change")
+    # What the run already is, said again, changes nothing: the complete run is not rerun.
+    same = curious.explore(out=str(cli_run), resume=True, seed=3, explorer="curious",
+                           transitions=20)
+    assert same["transitions"] == 20
+
+
+class SignalsItself(LowestLeastTried):
+    """Sends its own process `signum` at its `at`-th choice, as a Ctrl-C would come."""
+
+    def __init__(self, signum, at):
+        self.signum, self.at, self.calls = signum, at, 0
+
+    def choose(self, state, model):
+        self.calls += 1
+        if self.calls == self.at:
+            os.kill(os.getpid(), self.signum)
+        return super().choose(state, model)
+
+
+@pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM])
+def test_a_signal_stops_the_run_written_and_resumable(tmp_path, signum):
+    whole = tmp_path / "whole"
+    curious.explore("single-arm", explorer=LowestLeastTried(), transitions=12, seed=2,
+                    out=str(whole))
+    out = tmp_path / "run"
+    with pytest.raises(KeyboardInterrupt):
+        curious.explore("single-arm", explorer=SignalsItself(signum, 4), transitions=12, seed=2,
+                        out=str(out))
+    assert (out / "run.sqlite").exists()
+    # Python's own handlers are back once the run is over.
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+    assert signal.getsignal(signal.SIGTERM) is signal.SIG_DFL
+    summary = curious.explore(explorer=SignalsItself(signum, 0), out=str(out), resume=True)
+    assert summary["transitions"] == 12
+    assert transitions(out) == transitions(whole)
 
 
 class Returns:
