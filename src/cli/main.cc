@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <atomic>
+#include <cctype>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -18,6 +19,11 @@
 #include <tuple>
 #include <vector>
 
+#include "cli/agent_bench.h"
+#include "cli/demo.h"
+#include "cli/figure_scripts.h"
+#include "cli/graph_study.h"
+#include "cli/physics_bench.h"
 #include "cli/run_replay.h"
 #include "common/json_file.h"
 #include "common/parse_number.h"
@@ -26,18 +32,13 @@
 #include "evaluation/planner_comparison.h"
 #include "evaluation/safety_check.h"
 #include "evaluation/target_trials.h"
-#include "cli/agent_bench.h"
 #include "exploration/body_events.h"
-#include "cli/demo.h"
 #include "exploration/exploration.h"
-#include "cli/figure_scripts.h"
-#include "cli/graph_study.h"
-#include "run_store/output_dir.h"
-#include "cli/physics_bench.h"
-#include "run_store/run_database.h"
 #include "exploration/world.h"
 #include "render/render_run.h"
 #include "render/video.h"
+#include "run_store/output_dir.h"
+#include "run_store/run_database.h"
 #include "spec/experiment_spec.h"
 #include "spec/prepare_exploration.h"
 #include "spec/robot_description.h"
@@ -172,9 +173,12 @@ CLI::App* add_demo(CLI::App& app, DemoArgs& args) {
 std::vector<std::pair<std::string, std::string>> touching(
     const reactive::ReactiveController& controller);
 std::unique_ptr<viewer::Viewer> open_viewer(const experiments::Rig& rig, const std::string& title);
+std::unique_ptr<viewer::Viewer> open_viewer_window(const experiments::Rig& rig,
+                                                   const std::string& title);
+void require_display_for_view();
 
 int run_demo_command(const DemoArgs& args, const Common& common) {
-  if (args.view) viewer::require_display();
+  if (args.view) require_display_for_view();
   const auto world = world_spec(args.world.spec, args.world.scene, common.robots_dir).world;
   auto rig = experiments::make_rig(
       world, 1, args.real_time ? robot::Pacing::kRealTime : robot::Pacing::kAsFastAsPossible);
@@ -492,7 +496,8 @@ spec::ExplorationRequest explore_request(const ExploreArgs& args, const Common& 
   spec::ExplorationRequest request;
   request.resume = !args.resume.empty();
   if (!request.resume) {
-    request.experiment = args.spec.empty() ? spec::shipped_spec_by_name(args.experiment) : args.spec;
+    request.experiment =
+        args.spec.empty() ? spec::shipped_spec_by_name(args.experiment) : args.spec;
   }
   request.set = explore_overrides(args);
   request.after_reading = [&args](spec::ExperimentSpec& spec) {
@@ -557,7 +562,25 @@ std::vector<std::string> joint_names(const robot::Robot& robot) {
   return names;
 }
 
+// --view's display, said as the command line's.
+void require_display_for_view() {
+  try {
+    viewer::require_display();
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string("--view: ") + e.what());
+  }
+}
+
 std::unique_ptr<viewer::Viewer> open_viewer(const experiments::Rig& rig, const std::string& title) {
+  try {
+    return open_viewer_window(rig, title);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string("--view: ") + e.what());
+  }
+}
+
+std::unique_ptr<viewer::Viewer> open_viewer_window(const experiments::Rig& rig,
+                                                   const std::string& title) {
   return std::make_unique<viewer::Viewer>(experiments::world_model(rig.world),
                                           joint_names(*rig.robot), rig.world.robot.camera,
                                           "curious: " + title);
@@ -594,7 +617,7 @@ experiments::RunWatcher watch_in(viewer::Viewer& window) {
 
 int run_explore_command(const ExploreArgs& args, const Common& common) {
   // Before anything runs: no spec read, no directory touched.
-  if (args.view) viewer::require_display();
+  if (args.view) require_display_for_view();
   const bool resume = !args.resume.empty();
   if (!resume && args.out_dir.empty()) {
     throw std::invalid_argument("--out DIR is required (or --resume DIR to continue a run)");
@@ -817,9 +840,42 @@ std::vector<render::ViewDirection> view_directions(const std::string& names,
   return views;
 }
 
+int render_video(const RenderArgs& args, const spec::ExperimentSpec& spec);
+
+// A library error about options, said in the command line's terms: each option's name as
+// the library's typed options call it becomes the flag that sets it (whole words only).
+std::string in_flag_terms(std::string message,
+                          const std::vector<std::pair<std::string, std::string>>& flags) {
+  const auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  for (const auto& [option, flag] : flags) {
+    for (size_t at = message.find(option); at != std::string::npos;
+         at = message.find(option, at + 1)) {
+      const size_t end = at + option.size();
+      if ((at > 0 && word(message[at - 1])) || (end < message.size() && word(message[end]))) {
+        continue;
+      }
+      message.replace(at, option.size(), flag);
+      at += flag.size() - 1;
+    }
+  }
+  return message;
+}
+
 // render --video: every input checked (the path, the times against the trajectory, the
 // speed) before the renderer and ffmpeg start.
 int run_render_video(const RenderArgs& args, const spec::ExperimentSpec& spec) {
+  try {
+    return render_video(args, spec);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(in_flag_terms(e.what(), {{"video path", "--video"},
+                                                         {"from_s", "--from"},
+                                                         {"to_s", "--to"},
+                                                         {"fps", "--fps"},
+                                                         {"speed", "--speed"}}));
+  }
+}
+
+int render_video(const RenderArgs& args, const spec::ExperimentSpec& spec) {
   render::check_video_path(args.video);
   const cli::RunReplay replay = cli::read_run_replay(args.run, spec);
   render::VideoOptions options = args.video_options;
@@ -1059,6 +1115,17 @@ bool known_command(const CLI::App& app, int argc, char** argv) {
 
 }  // namespace
 
+// What the command line offers for a run directory that may not be replaced.
+std::string remedy_in_flags(const experiments::RunDirectoryError& e) {
+  switch (e.remedy) {
+    case experiments::RunDirectoryError::Remedy::kOverwrite:
+      return "choose another --out or pass --overwrite";
+    case experiments::RunDirectoryError::Remedy::kResumeOrOverwrite:
+      return "continue it with --resume DIR, or pass --overwrite to replace it";
+  }
+  return "";
+}
+
 int main(int argc, char** argv) {
   CLI::App app{"curious: a curious agent learns a Markov model of a robot's configuration space"};
   app.require_subcommand(1);
@@ -1120,6 +1187,9 @@ int main(int argc, char** argv) {
     if (*plan_command) return run_plan_command(plan, common);
     if (*compare_command) return run_compare_command(compare, common);
     if (*graph_command) return run_graph_command(graph);
+  } catch (const experiments::RunDirectoryError& e) {
+    std::cerr << "curious: " << e.what() << ": " << remedy_in_flags(e) << "\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "curious: " << e.what() << "\n";
     return 1;

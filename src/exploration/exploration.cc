@@ -589,7 +589,7 @@ int replay_run(RunDatabase& database, reactive::ReactiveController& controller,
 
 ExplorationResult run_exploration(Rig& rig, const std::vector<AgentSpec>& specs,
                                   const ExplorationOptions& options, RunObserver* observer) {
-  if (options.transitions <= 0) throw std::invalid_argument("--transitions must be positive");
+  if (options.transitions <= 0) throw std::invalid_argument("transitions must be positive");
   if (specs.empty()) throw std::invalid_argument("an exploration needs at least one agent");
   if (!(options.trajectory_hz >= 0.01 && options.trajectory_hz <= 1000.0)) {
     throw std::invalid_argument("trajectory_hz must be within [0.01, 1000]");

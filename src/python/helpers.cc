@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "python/bindings.h"
+#include "run_store/output_dir.h"
 #include "spec/prepare_exploration.h"
 #include "spec/spec_node.h"
 
@@ -62,6 +63,14 @@ void bind_errors(py::module_& m) {
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
+    } catch (const experiments::RunDirectoryError& e) {
+      // Said in Python's terms: the keywords of curious.explore.
+      const bool partial = e.remedy == experiments::RunDirectoryError::Remedy::kResumeOrOverwrite;
+      const std::string message =
+          std::string(e.what()) + (partial ? ": continue it with resume=True, or pass "
+                                             "overwrite=True to replace it"
+                                           : ": choose another out or pass overwrite=True");
+      error(message.c_str());
     } catch (const spec::SpecError& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
     } catch (const std::invalid_argument& e) {

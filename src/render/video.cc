@@ -177,16 +177,16 @@ std::pair<std::string, std::string> Captions::at(double robot_s) const {
 void check_video_path(const std::string& path) {
   const fs::path p(path);
   if (p.extension() != ".mp4") {
-    throw std::invalid_argument("--video '" + path + "': the file must end in .mp4");
+    throw std::invalid_argument("video path '" + path + "': the file must end in .mp4");
   }
   const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
   std::error_code error;
   if (!fs::is_directory(dir, error)) {
-    throw std::invalid_argument("--video '" + path + "': directory '" + dir.string() +
+    throw std::invalid_argument("video path '" + path + "': directory '" + dir.string() +
                                 "' does not exist");
   }
   if (fs::is_directory(p, error)) {
-    throw std::invalid_argument("--video '" + path + "' is a directory");
+    throw std::invalid_argument("video path '" + path + "' is a directory");
   }
 }
 
@@ -200,19 +200,19 @@ VideoPlan plan_video(const Trajectory& trajectory, const VideoOptions& options) 
   plan.from_s = options.from_s.value_or(first);
   plan.to_s = options.to_s.value_or(last);
   if (!std::isfinite(plan.from_s) || plan.from_s < first - 1e-9 || plan.from_s > last) {
-    throw std::invalid_argument("--from " + seconds_text(plan.from_s) +
+    throw std::invalid_argument("from_s " + seconds_text(plan.from_s) +
                                 " is outside the run's trajectory, " + range);
   }
   if (!std::isfinite(plan.to_s) || plan.to_s > last + 1e-9 || plan.to_s < first) {
-    throw std::invalid_argument("--to " + seconds_text(plan.to_s) +
+    throw std::invalid_argument("to_s " + seconds_text(plan.to_s) +
                                 " is outside the run's trajectory, " + range);
   }
   if (!(plan.to_s > plan.from_s)) {
-    throw std::invalid_argument("--to must be after --from (" + seconds_text(plan.from_s) +
+    throw std::invalid_argument("to_s must be after from_s (" + seconds_text(plan.from_s) +
                                 " s to " + seconds_text(plan.to_s) + " s)");
   }
   if (!(std::isfinite(options.fps) && options.fps >= 1.0 && options.fps <= 120.0)) {
-    throw std::invalid_argument("--fps must be within [1, 120]");
+    throw std::invalid_argument("fps must be within [1, 120]");
   }
   if (options.width < 16 || options.height < 16 || options.width > 4096 || options.height > 4096 ||
       options.width % 2 != 0 || options.height % 2 != 0) {
@@ -221,7 +221,7 @@ VideoPlan plan_video(const Trajectory& trajectory, const VideoOptions& options) 
   const double span = plan.to_s - plan.from_s;
   if (options.speed) {
     if (!(std::isfinite(*options.speed) && *options.speed > 0.0)) {
-      throw std::invalid_argument("--speed must be a positive number");
+      throw std::invalid_argument("speed must be a positive number");
     }
     plan.speed = *options.speed;
   } else {
@@ -230,8 +230,9 @@ VideoPlan plan_video(const Trajectory& trajectory, const VideoOptions& options) 
   plan.fps = options.fps;
   const double video_s = span / plan.speed;
   if (video_s > kMaxVideoS) {
-    throw std::invalid_argument("the clip would last " + seconds_text(video_s) +
-                                " s, more than an hour: a higher --speed or a shorter --from/--to");
+    throw std::invalid_argument(
+        "the clip would last " + seconds_text(video_s) +
+        " s, more than an hour: a higher speed or a shorter from_s to to_s");
   }
   plan.frames = std::max(1, static_cast<int>(std::floor(video_s * plan.fps + 1e-9)));
   return plan;

@@ -37,7 +37,7 @@ void remove_previous_run(const fs::path& dir) {
 }  // namespace
 
 void prepare_run_directory(const std::string& dir, bool overwrite) {
-  if (dir.empty()) throw std::runtime_error("no output directory given (--out DIR)");
+  if (dir.empty()) throw std::runtime_error("no output directory given");
   // "runs/new/" names runs/new: drop the trailing separator before asking for the parent.
   fs::path path = fs::path(dir).lexically_normal();
   if (!path.has_filename() && path.has_parent_path()) path = path.parent_path();
@@ -47,15 +47,13 @@ void prepare_run_directory(const std::string& dir, bool overwrite) {
       throw std::runtime_error("output '" + dir + "' exists and is not a directory");
     }
     if (fs::exists(path / "summary.json") && !overwrite) {
-      throw std::runtime_error("output directory '" + dir +
-                               "' already holds a run (summary.json); choose another --out "
-                               "or pass --overwrite");
+      throw RunDirectoryError("output directory '" + dir + "' already holds a run (summary.json)",
+                              RunDirectoryError::Remedy::kOverwrite);
     }
     if (RunDatabase::exists(path.string()) && !overwrite) {
-      throw std::runtime_error("output directory '" + dir +
-                               "' holds a partial run (run.sqlite, no summary.json): continue it "
-                               "with --resume " +
-                               dir + ", or pass --overwrite to replace it");
+      throw RunDirectoryError(
+          "output directory '" + dir + "' holds a partial run (run.sqlite, no summary.json)",
+          RunDirectoryError::Remedy::kResumeOrOverwrite);
     }
     if (overwrite && RunDatabase::in_use(path.string())) {
       throw std::runtime_error("output directory '" + dir +

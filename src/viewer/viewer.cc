@@ -38,7 +38,7 @@ bool set_in_environment(const char* name) {
 void require_display() {
   if (!set_in_environment("DISPLAY") && !set_in_environment("WAYLAND_DISPLAY")) {
     throw std::runtime_error(
-        "--view needs a display, and neither DISPLAY nor WAYLAND_DISPLAY is set (xvfb-run "
+        "the viewer needs a display, and neither DISPLAY nor WAYLAND_DISPLAY is set (xvfb-run "
         "gives one)");
   }
 }
@@ -175,12 +175,12 @@ Viewer::Viewer(const robot::MjcfSource& source, const std::vector<std::string>& 
 
   glfwSetErrorCallback(on_glfw_error);
   if (!glfwInit()) {
-    throw std::runtime_error("--view: cannot open the display (" + g_glfw_error + ")");
+    throw std::runtime_error("the viewer cannot open the display (" + g_glfw_error + ")");
   }
   glfwWindowHint(GLFW_SAMPLES, 4);
   s.window = glfwCreateWindow(1280, 800, title.c_str(), nullptr, nullptr);
   if (s.window == nullptr) {
-    throw std::runtime_error("--view: cannot open a window (" + g_glfw_error + ")");
+    throw std::runtime_error("the viewer cannot open a window (" + g_glfw_error + ")");
   }
   glfwMakeContextCurrent(s.window);
   glfwSwapInterval(0);  // the run's loop must not wait for the screen's refresh

@@ -113,24 +113,24 @@ TEST(VideoPlan, BadOptionsAreOneLineErrors) {
     change(options);
     return error_of<std::invalid_argument>([&] { plan_video(t, options); });
   };
-  EXPECT_EQ(error([](VideoOptions& o) { o.speed = -2.0; }), "--speed must be a positive number");
+  EXPECT_EQ(error([](VideoOptions& o) { o.speed = -2.0; }), "speed must be a positive number");
   EXPECT_EQ(error([](VideoOptions& o) { o.speed = std::nan(""); }),
-            "--speed must be a positive number");
+            "speed must be a positive number");
   EXPECT_EQ(error([](VideoOptions& o) { o.from_s = 61.0; }),
-            "--from 61.0 is outside the run's trajectory, [0.0, 60.0] s");
+            "from_s 61.0 is outside the run's trajectory, [0.0, 60.0] s");
   EXPECT_EQ(error([](VideoOptions& o) { o.to_s = std::nan(""); }),
-            "--to nan is outside the run's trajectory, [0.0, 60.0] s");
+            "to_s nan is outside the run's trajectory, [0.0, 60.0] s");
   EXPECT_EQ(error([](VideoOptions& o) {
               o.from_s = 30.0;
               o.to_s = 30.0;
             }),
-            "--to must be after --from (30.0 s to 30.0 s)");
-  EXPECT_EQ(error([](VideoOptions& o) { o.fps = 500.0; }), "--fps must be within [1, 120]");
+            "to_s must be after from_s (30.0 s to 30.0 s)");
+  EXPECT_EQ(error([](VideoOptions& o) { o.fps = 500.0; }), "fps must be within [1, 120]");
   EXPECT_EQ(error([](VideoOptions& o) { o.width = 99; }),
             "a video's width and height must be even and within 16..4096");
   EXPECT_EQ(error([](VideoOptions& o) { o.speed = 0.01; }),
-            "the clip would last 6000.0 s, more than an hour: a higher --speed or a shorter "
-            "--from/--to");
+            "the clip would last 6000.0 s, more than an hour: a higher speed or a shorter "
+            "from_s to to_s");
 }
 
 TEST(Captions, TellTheTransitionUnderWayAndTheLastEnding) {
