@@ -9,6 +9,7 @@
 
 #include "common/json_file.h"
 #include "run_store/run_database.h"
+#include "spec/spec_keys.h"
 #include "spec/spec_node.h"
 #include "spec/spec_run.h"
 #include "spec/stop_on_signal.h"
@@ -132,9 +133,10 @@ ExperimentSpec read_resumed_spec(const ExplorationRequest& request) {
     throw;
   }
   if (request.after_reading) request.after_reading(asked);
-  const std::string key =
-      first_differing_key(spec_to_yaml(as_made), spec_to_yaml(asked), {"transitions"});
-  if (!key.empty()) throw contradiction(key);
+  ExperimentSpec extended = as_made;
+  extended.transitions = asked.transitions;
+  const std::vector<std::string> keys = differing_keys(extended, asked);
+  if (!keys.empty()) throw contradiction(keys.front());
   check_resume_extends(dir, asked.transitions);
   as_made.transitions = asked.transitions;
   return as_made;

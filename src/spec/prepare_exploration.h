@@ -78,6 +78,8 @@ PreparedExploration prepare_exploration(const ExplorationRequest& request);
 // says interrupted. Needs no Python lock: Python releases it around this call.
 experiments::ExplorationResult run_prepared_exploration(PreparedExploration& prepared);
 
+// Two read specs are compared by spec_keys.h's differing_keys; this compares texts, for
+// overrides that leave a run's stored spec unreadable.
 // The first key, dotted ("reactive.damping", "events.0.name"), at which two YAML texts
 // differ, walking maps in the first's key order (then keys only the second has) and lists
 // by index; a dotted key listed in `ignored` is passed over, with all under it. Empty when they
