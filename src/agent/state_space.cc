@@ -11,6 +11,7 @@
 
 #include "agent/portable_random.h"
 #include "common/parse_number.h"
+#include "common/seed_streams.h"
 
 namespace curious::agent {
 namespace {
@@ -425,7 +426,7 @@ std::vector<int> StateSpace::add_state(std::span<const double> new_sample) {
   for (int j = 0; j < num_states_; ++j) distance[j] = squared_distance(point, sample(j));
   // A generator of the new state's own: the same samples and seed give the same goals
   // whatever else drew from the space's seed.
-  std::mt19937_64 rng(tie_seed_ ^ (0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(x + 1)));
+  std::mt19937_64 rng(common::legacy::added_state_ties(tie_seed_, static_cast<std::uint64_t>(x)));
   std::vector<int> order;
   std::vector<int> new_goals(k_);
   nearest_goals(x, k_, distance, tie_rule_, rng, order, new_goals.data(), [&](int j) {

@@ -75,6 +75,13 @@ constexpr std::uint64_t target_draws(std::uint64_t seed) { return seed * kGolden
 constexpr std::uint64_t target_trial_rig(std::uint64_t seed, std::uint64_t t) {
   return seed + 1 + t;
 }
+// A planner comparison's model m (0 for the first): its pairs and its world
+// (evaluation/planner_comparison.cc).
+constexpr std::uint64_t comparison_model(std::uint64_t seed, std::uint64_t m) { return seed + m; }
+// The tie rule's draw for a state added to a space (growth), from the space's tie seed.
+constexpr std::uint64_t added_state_ties(std::uint64_t tie_seed, std::uint64_t state) {
+  return tie_seed ^ (kGolden * (state + 1));
+}
 // The agent benchmark's simulated world (cli's bench-agent).
 constexpr std::uint64_t agent_bench_world(std::uint64_t seed) { return seed * 31 + 7; }
 

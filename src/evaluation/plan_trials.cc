@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "agent/model_io.h"
+#include "common/seed_streams.h"
 #include "evaluation/plan_statistics.h"
 #include "evaluation/plan_validity.h"
 #include "evaluation/run_model.h"
@@ -140,7 +141,7 @@ std::vector<TrialPair> draw_trial_pairs(const agent::TransitionModel& model,
                                 std::to_string(visited.size()) +
                                 " states: too few to draw a start and a different goal");
   }
-  std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ull + 0x51);
+  std::mt19937_64 rng(common::legacy::plan_trial_pairs(seed));
   std::vector<TrialPair> pairs;
   for (int t = 0; t < trials; ++t) {
     TrialPair pair;
@@ -356,7 +357,7 @@ int reach_start(TrialBench& bench, const PlanTrialOptions& options, const std::v
                 size_t t, const TrialPair& pair, int& redraws) {
   const int goal = pair.goal;
   int start = pair.start;
-  std::mt19937_64 redraw_rng(options.seed * 0x2545F4914F6CDD1Dull + t);
+  std::mt19937_64 redraw_rng(common::legacy::plan_start_redraws(options.seed, t));
   for (int draw = 0;; ++draw) {
     int state = -1;
     for (int attempt = 0; attempt < options.start_attempts && state != start; ++attempt) {
@@ -537,7 +538,7 @@ PlanTrialResult run_plan_trials(const PlanTrialOptions& options) {
       continue;
     }
     // Common random numbers: trial t of every planner from the same state and chance.
-    bench.return_to_start(options.seed * 0xD1B54A32D192ED03ull + t);
+    bench.return_to_start(common::legacy::plan_trial_chance(options.seed, t));
     const int start = reach_start(bench, options, visited, t, setup.pairs[t], result.start_redraws);
     const int goal = setup.pairs[t].goal;
     TrialOutcome outcome =

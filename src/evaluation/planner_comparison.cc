@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "common/seed_streams.h"
 #include "evaluation/plan_report.h"
 #include "evaluation/run_model.h"
 #include "spec/experiment_spec.h"
@@ -94,7 +95,7 @@ ComparisonSetup resolve_comparison(const ComparisonOptions& options,
     const agent::LoadedModel loaded = load_model_file(model.model);
     // Each model its own pairs and world seed: the models are replicates, and a planner
     // that ignores the model (prm) must not see the same trials once per model.
-    model.seed = options.seed + comparison.models.size();
+    model.seed = common::legacy::comparison_model(options.seed, comparison.models.size());
     model.pairs = draw_trial_pairs(loaded.model, std::nullopt, options.trials, model.seed);
     comparison.models.push_back(std::move(model));
   }

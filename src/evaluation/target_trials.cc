@@ -9,6 +9,7 @@
 
 #include "agent/model_io.h"
 #include "common/parse_number.h"
+#include "common/seed_streams.h"
 #include "evaluation/plan_validity.h"
 #include "evaluation/run_model.h"
 #include "exploration/part_agent.h"
@@ -105,7 +106,7 @@ Draws draw(const TargetTrialOptions& options, const TargetSetup& setup) {
   const PartValidity validity(
       experiments::world_model(setup.world), controller, arm.part(), learned,
       arm.held_configuration(setup.loaded.space(), controller.positions_deg()));
-  std::mt19937_64 rng(options.seed * 0x9E3779B97F4A7C15ull + 0x7a);
+  std::mt19937_64 rng(common::legacy::target_draws(options.seed));
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const auto valid = [&](const char* what) {
     for (int attempt = 0; attempt < 100000; ++attempt) {
@@ -138,7 +139,9 @@ struct TrialRig {
 
 TrialRig trial_rig(const TargetTrialOptions& options, const TargetSetup& setup,
                    const std::vector<double>& start, int t) {
-  TrialRig made{experiments::make_rig(setup.world, options.seed + 1 + t), nullptr};
+  TrialRig made{
+      experiments::make_rig(setup.world, common::legacy::target_trial_rig(options.seed, t)),
+      nullptr};
   made.arm = std::make_unique<experiments::PartAgent>(make_arm(setup, *made.rig.controller));
   made.rig.controller->run_action(made.arm->part(), made.arm->attractor_at(start));
   return made;
