@@ -186,7 +186,8 @@ void StateGrowth::restore_state(const StateSpace& space, const std::string& stat
     throw common::StateError(
         "the replayed transitions grew another state space than the checkpoint's (" +
         std::to_string(samples.size() / std::max(dims_, 1)) + " states stored, " +
-        std::to_string(space.num_states()) + " replayed)");
+        std::to_string(space.num_states()) + " replayed, " + std::to_string(kept_.size()) +
+        " transitions kept)");
   }
 }
 

@@ -1000,7 +1000,32 @@ int run_target_command(const PlanArgs& args) {
 
 // plan: the planner's name becomes its enum here, at the edge; prints the result's JSON. A
 // run in progress is planned with its model as its database holds it now.
+// The evaluation layer's option names as plan and compare-planners take them.
+const std::vector<std::pair<std::string, std::string>> kPlanFlags = {
+    {"trials", "--trials"},
+    {"tolerance_deg", "--tolerance"},
+    {"off_plan_costs", "--off-plan-costs"},
+    {"off_plan_cost", "--off-plan-cost"},
+    {"disturb_part", "--disturb"},
+    {"obstacles_move is false", "--hold-obstacles is given"},
+    {"target_deg", "--target"},
+    {"goal must", "--goal must"},
+    {"goal:", "--goal:"},
+    {"run_dirs", "--model"},
+    {"by its scene", "by its scene (--scene)"},
+};
+
+int plan_command(PlanArgs args, const Common& common);
+
 int run_plan_command(PlanArgs args, const Common& common) {
+  try {
+    return plan_command(std::move(args), common);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(in_flag_terms(e.what(), kPlanFlags));
+  }
+}
+
+int plan_command(PlanArgs args, const Common& common) {
   std::unique_ptr<TemporaryDirectory> view;
   if (in_progress(args.options.run_dir)) {
     view = std::make_unique<TemporaryDirectory>();
@@ -1051,7 +1076,7 @@ CLI::App* add_compare(CLI::App& app, CompareArgs& args) {
 
 // compare-planners: writes planners.md, .json and the figures in the output directory; says
 // which scenarios did not apply.
-int run_compare_command(CompareArgs args, const Common& common) {
+int compare_command(CompareArgs args, const Common& common) {
   args.options.robots_dir = common.robots_dir;
   const evaluation::PlannerComparison comparison =
       evaluation::run_planner_comparison(args.options, args.out_dir);
@@ -1068,6 +1093,14 @@ int run_compare_command(CompareArgs args, const Common& common) {
   std::cout << "wrote " << args.out_dir
             << "/planners.md, planners.json, planners.png, planner_tradeoff.png\n";
   return 0;
+}
+
+int run_compare_command(CompareArgs args, const Common& common) {
+  try {
+    return compare_command(std::move(args), common);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(in_flag_terms(e.what(), kPlanFlags));
+  }
 }
 
 struct GraphArgs {

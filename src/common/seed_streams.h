@@ -69,6 +69,10 @@ constexpr std::uint64_t plan_trial_chance(std::uint64_t seed, std::uint64_t t) {
 constexpr std::uint64_t disturber_wandering(std::uint64_t chance_seed) {
   return chance_seed * 31 + 7;
 }
+// The PRM's sampler in plan trials, from the trials' seed: OMPL refuses 0.
+constexpr std::uint32_t prm_seed(std::uint64_t seed) {
+  return static_cast<std::uint32_t>(seed % 0xFFFFFFFFull) + 1;
+}
 // Target trials (evaluation/target_trials.cc): the targets and starts drawn, and trial t's
 // rig.
 constexpr std::uint64_t target_draws(std::uint64_t seed) { return seed * kGolden + 0x7a; }

@@ -1,6 +1,7 @@
 #include "evaluation/plan_trials.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -38,7 +39,7 @@ double ms_since(Clock::time_point start) {
 // The learned joints the model's metadata names, after checking they are this robot's and
 // this part's joints with the same ranges: a model of another agent or robot is refused.
 std::vector<std::string> checked_joints(const agent::LoadedModel& loaded, const std::string& path,
-                                        const std::string& agent,
+                                        const std::string& agent, const std::string& part_name,
                                         const reactive::ReactiveController& controller) {
   if (loaded.agent != agent) {
     throw std::runtime_error(path + ": a model of agent '" + loaded.agent + "', not '" + agent +
@@ -51,7 +52,7 @@ std::vector<std::string> checked_joints(const agent::LoadedModel& loaded, const 
     throw std::runtime_error(path + ": metadata \"joints\" must list the model's " +
                              std::to_string(loaded.space().dims()) + " learned joints");
   }
-  const int part = controller.part_index(agent);
+  const int part = controller.part_index(part_name);
   const auto& part_joints = controller.part_joints(part);
   const auto& specs = controller.robot().joints();
   std::vector<std::string> names;
@@ -200,6 +201,7 @@ namespace {
 // disturbing agent and the start/goal pairs.
 struct TrialSetup {
   std::string agent;
+  std::string part;  // the planned agent's body part, as its spec names it
   std::string path;  // the model file
   agent::LoadedModel loaded;
   experiments::WorldSpec world;
@@ -241,15 +243,32 @@ TrialSetup resolve_setup(const PlanTrialOptions& options) {
                                 "' is the planned agent: plan for another");
   }
   const std::string path = find_model_file(options.run_dir, agent);
-  TrialSetup setup{agent, path, load_model_file(path), {}, std::nullopt, {}, {}};
+  TrialSetup setup{agent, "", path, load_model_file(path), {}, std::nullopt, {}, {}};
   const agent::LoadedModel& loaded = setup.loaded;
   const agent::StateSpace& space = loaded.space();
   const std::optional<int> fixed_goal = parse_goal(options.goal, space.num_states());
 
   spec::ExperimentSpec world = trial_world(options, run_spec, agent);
+  // The planned agent's part, from the world's spec of it, else the run's.
+  const std::array<const spec::ExperimentSpec*, 2> sources = {&world, &run_spec};
+  for (const spec::ExperimentSpec* source : sources) {
+    for (const AgentSpec& candidate : source->agents) {
+      if (setup.part.empty() && candidate.name == agent) setup.part = candidate.part;
+    }
+  }
+  if (setup.part.empty()) {
+    throw std::invalid_argument("agent '" + agent + "': neither the run's spec nor the world of '" +
+                                world.name + "' has it");
+  }
   if (!options.disturb_part.empty()) {
     for (const AgentSpec& candidate : world.agents) {
-      if (candidate.name == options.disturb_part) setup.disturber = candidate;
+      if (candidate.name == options.disturb_part) {
+        setup.disturber = candidate;
+        // It wanders on the space it explored with, as the run began it: its growth belongs
+        // to that run, and a space growing during the trials would not return to the
+        // trials' start.
+        setup.disturber->growth.reset();
+      }
     }
     if (!setup.disturber) {
       std::string known;
@@ -296,9 +315,9 @@ TrialSetup resolve_setup(const PlanTrialOptions& options) {
 TrialBench make_bench(const PlanTrialOptions& options, const TrialSetup& setup) {
   Rig rig = experiments::make_rig(setup.world, options.seed);
   const std::vector<std::string> joints =
-      checked_joints(setup.loaded, setup.path, setup.agent, *rig.controller);
-  return TrialBench(std::move(rig), setup.loaded.space(), setup.agent, joints, setup.disturber,
-                    setup.events, options.seed);
+      checked_joints(setup.loaded, setup.path, setup.agent, setup.part, *rig.controller);
+  return TrialBench(std::move(rig), setup.loaded.space(), setup.agent, setup.part, joints,
+                    setup.disturber, setup.events, options.seed);
 }
 
 // The learned joints' ranges (degrees), in the model's order: the PRM's box and the map
@@ -339,7 +358,7 @@ TrialPlanners make_planners(const PlanTrialOptions& options, const TrialSetup& s
   } else {
     planning::PrmOptions prm_options;
     // OMPL's seed generator refuses 0.
-    prm_options.seed = static_cast<std::uint32_t>(options.seed % 0xFFFFFFFFull) + 1;
+    prm_options.seed = common::legacy::prm_seed(options.seed);
     prm_options.build_vertices = options.prm.vertices;
     prm_options.build_time_s = options.prm.build_cap_s;
     prm_options.resolution_deg = options.prm.resolution_deg;

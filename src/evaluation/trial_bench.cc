@@ -31,13 +31,14 @@ class Wanderer : public agent::Explorer {
 }  // namespace
 
 TrialBench::TrialBench(experiments::Rig rig, const agent::StateSpace& space,
-                       const std::string& agent, const std::vector<std::string>& joints,
+                       const std::string& agent, const std::string& part,
+                       const std::vector<std::string>& joints,
                        const std::optional<experiments::AgentSpec>& disturber,
                        const std::vector<experiments::EventSpec>& events, std::uint64_t seed)
     : rig_(std::move(rig)), controller_(*rig_.controller) {
   experiments::AgentSpec planned;
   planned.name = agent;
-  planned.part = agent;
+  planned.part = part;
   planned.learned_joints = joints;
   planned_ = std::make_unique<experiments::AgentStepper>(planned, controller_, space);
   planned_->relocate(controller_.positions_deg());
@@ -48,8 +49,10 @@ TrialBench::TrialBench(experiments::Rig rig, const agent::StateSpace& space,
   for (const auto& name : joints) learned_robot_.push_back(controller_.robot().joint_index(name));
   if (disturber) {
     // The disturbing part's state space is the one its agent explored in that world.
+    experiments::AgentSpec wandering = *disturber;
+    wandering.growth.reset();  // a space growing here would not return to the trials' start
     disturber_ = std::make_unique<experiments::AgentStepper>(
-        *disturber, controller_,
+        wandering, controller_,
         std::make_unique<Wanderer>(experiments::state_space_for(*disturber, seed), seed));
     // It starts its wandering from its middle state, the PRM is built there.
     const std::vector<double> middle(disturber->learned_joints.size(), 0.5);

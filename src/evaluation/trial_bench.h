@@ -35,13 +35,14 @@ struct BenchStep {
 
 class TrialBench {
  public:
-  // `rig` is the world of the trials; `agent` the planned agent (its part is named like
-  // it), `joints` its learned joints in the model's order and `space` the model's states.
+  // `rig` is the world of the trials; `agent` the planned agent, acting with `part`,
+  // `joints` its learned joints in the model's order and `space` the model's states.
   // `disturber`, when set, is an agent of the same world whose part wanders during
-  // disturbed actions, on the state space it explored with (from `seed`); `events` are the
+  // disturbed actions, on the state space it explored with (from `seed`; its growth is not
+  // applied: its space must stay as the trials' start has it); `events` are the
   // world's events of the planned agent, counted per action.
   TrialBench(experiments::Rig rig, const agent::StateSpace& space, const std::string& agent,
-             const std::vector<std::string>& joints,
+             const std::string& part, const std::vector<std::string>& joints,
              const std::optional<experiments::AgentSpec>& disturber,
              const std::vector<experiments::EventSpec>& events, std::uint64_t seed);
 

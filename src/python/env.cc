@@ -44,7 +44,23 @@ py::dict step_dict(const experiments::AgentStep& step) {
 // could reach the same environment meanwhile; it is refused instead of racing.
 struct PyEnvironment {
   PyEnvironment(const spec::ExperimentSpec& spec, std::uint64_t seed)
-      : env(spec.world, spec.agents, seed, spec.events) {}
+      : env(environment_of(spec), spec.agents, seed, spec.events) {}
+
+  // A run's stopping rules an environment cannot honour: whoever steps it decides when to
+  // stop. Refused in one line rather than ignored.
+  static experiments::WorldSpec environment_of(const spec::ExperimentSpec& spec) {
+    if (spec.until_covered) {
+      throw std::invalid_argument(
+          "until_covered: an environment cannot take it: the caller "
+          "decides when to stop");
+    }
+    if (spec.robot_seconds > 0.0) {
+      throw std::invalid_argument(
+          "robot_seconds: an environment cannot take it: the caller "
+          "decides when to stop");
+    }
+    return spec.world;
+  }
 
   // Called with the GIL held, which orders every check against every other.
   experiments::Environment& idle() {

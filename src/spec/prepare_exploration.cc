@@ -125,6 +125,10 @@ ExperimentSpec read_resumed_spec(const ExplorationRequest& request) {
   try {
     asked = load_experiment_spec_text(stored, origin, {request.set, request.robots_dir});
   } catch (const SpecError&) {
+    // A key that is no spec key is a mistake, not a contradiction: the reader's error.
+    for (const auto& [key, value] : request.set) {
+      if (!is_spec_key(key)) throw;
+    }
     // Overrides that make the run's spec unreadable (a built-in explorer.kind beside the
     // run's external explorer.name, say) change it all the same: the first key they
     // change, as written, is the contradiction.

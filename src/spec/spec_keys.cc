@@ -1228,4 +1228,40 @@ YAML::Node constraints_to_yaml(const std::vector<reactive::LinearConstraint>& ru
   return out;
 }
 
+namespace {
+
+std::vector<std::string> segments(const std::string& dotted) {
+  std::vector<std::string> parts;
+  std::size_t from = 0;
+  for (std::size_t dot = dotted.find('.'); dot != std::string::npos; dot = dotted.find('.', from)) {
+    parts.push_back(dotted.substr(from, dot - from));
+    from = dot + 1;
+  }
+  parts.push_back(dotted.substr(from));
+  return parts;
+}
+
+bool matches(const std::vector<std::string>& pattern, const std::vector<std::string>& key) {
+  if (pattern.size() != key.size()) return false;
+  for (std::size_t i = 0; i < key.size(); ++i) {
+    if (pattern[i] == "*") continue;
+    if (pattern[i] == "N" && !key[i].empty() &&
+        key[i].find_first_not_of("0123456789") == std::string::npos) {
+      continue;
+    }
+    if (pattern[i] != key[i]) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool is_spec_key(const std::string& dotted) {
+  const std::vector<std::string> key = segments(dotted);
+  for (const KeyDescription& description : spec_keys()) {
+    if (matches(segments(description.path), key)) return true;
+  }
+  return false;
+}
+
 }  // namespace curious::spec

@@ -31,6 +31,10 @@ struct KeyDescription {
 // Every key, parents before their children, in the order spec.yaml writes them.
 std::vector<KeyDescription> spec_keys();
 
+// Whether `dotted` names a key of the table (agents.right_arm.k matches agents.*.k,
+// events.0.name matches events.N.name), as --set would take it.
+bool is_spec_key(const std::string& dotted);
+
 // The dotted paths of the keys whose filled values differ between `a` and `b`, in the
 // table's order: the deepest key that tells them apart (agents.right_arm.k), or a list or
 // map whose entries differ in number or names (agents, events). Empty exactly when both

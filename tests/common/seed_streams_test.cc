@@ -47,6 +47,8 @@ TEST(SeedStreams, LegacyStreamsKeepTheirPublishedValues) {
   EXPECT_EQ(legacy::target_trial_rig(4, 5), 10u);
   EXPECT_EQ(legacy::agent_bench_world(9), 9u * 31 + 7);
   EXPECT_EQ(legacy::comparison_model(4, 2), 6u);
+  EXPECT_EQ(legacy::prm_seed(0), 1u);
+  EXPECT_EQ(legacy::prm_seed(0xFFFFFFFFull + 5), 6u);
   EXPECT_EQ(legacy::added_state_ties(5, 81), 5 ^ (0x9E3779B97F4A7C15ull * 82));
   // SplitMix64's published first output for state 0.
   EXPECT_EQ(splitmix64(0), 0xE220A8397B1DCDAFull);

@@ -104,6 +104,20 @@ assert abs(r["direct_mean_robot_seconds"] -
 print("ok: plan --target measures", r["within"], "of", r["trials"], "within", r["tolerance_deg"], "deg")
 PYEOF
 
+# Plan trials on a table run whose agents grow, with the torso wandering: the wandering
+# part keeps the space it explored with (its growth is the run's), so every trial returns
+# to the same start.
+"$CURIOUS" explore --experiment table --grow --transitions 40 --seed 2 --out "$TMP/table-grown" \
+  --no-progress >/dev/null 2>&1 || fail "growing table run"
+if "$CURIOUS" plan --model "$TMP/table-grown" --agent right_arm --disturb torso --trials 3 \
+  --planner graph >"$TMP/plan-grown.json" 2>"$TMP/err" &&
+  /usr/bin/python3 -c 'import json,sys; r=json.load(open(sys.argv[1])); assert r["disturb_moves"] > 0 and r["trials"] == 3, r' \
+    "$TMP/plan-grown.json" 2>>"$TMP/err"; then
+  echo "ok: plan trials with a growing run's torso wandering"
+else
+  fail "plan --disturb on a growing run: $(tail -3 "$TMP/err")"
+fi
+
 # The report of a grown run: its figures, but no reward decay, whose snapshots are indexed
 # as the space was at their time, and a line saying so.
 if "$CURIOUS" report "$TMP/grown" --out "$TMP/grown-figs" >/dev/null 2>"$TMP/err" &&

@@ -1,6 +1,7 @@
 """curious.Env and curious.MultiAgentEnv: the gymnasium-shaped API over the rig."""
 
 import math
+import os
 
 import numpy as np
 import pytest
@@ -201,4 +202,14 @@ def test_env_refuses_what_only_a_run_can_do_in_one_line(option):
     with pytest.raises(ValueError) as info:
         curious.Env("single-arm", seed=1, **option)
     assert "an environment cannot take it" in str(info.value)
+    assert "\n" not in str(info.value)
+
+
+def test_env_refuses_a_spec_files_stopping_rule_in_one_line(tmp_path):
+    source = os.path.join(os.environ["CURIOUS_SOURCE_DIR"], "experiments", "icub-single-arm.yaml")
+    spec = tmp_path / "covered.yaml"
+    spec.write_text(open(source).read() + "\nuntil_covered: true\n")
+    with pytest.raises(ValueError) as info:
+        curious.Env(str(spec), seed=1)
+    assert str(info.value).startswith("until_covered: an environment cannot take it")
     assert "\n" not in str(info.value)

@@ -141,6 +141,19 @@ TEST(SpecKeys, NoDifferingKeysExactlyWhenTheFilledSpecsAreTheSame) {
   }
 }
 
+TEST(SpecKeys, IsSpecKeyMatchesEntriesAndItemsButNotMistakes) {
+  EXPECT_TRUE(is_spec_key("seed"));
+  EXPECT_TRUE(is_spec_key("explorer.gamma"));
+  EXPECT_TRUE(is_spec_key("agents.right_arm.k"));
+  EXPECT_TRUE(is_spec_key("agents.*.grow.min_support"));
+  EXPECT_TRUE(is_spec_key("events.0.distance_m"));
+  EXPECT_FALSE(is_spec_key("transitons"));
+  EXPECT_FALSE(is_spec_key("explorer.gama"));
+  EXPECT_FALSE(is_spec_key("events.first.distance_m"));
+  EXPECT_FALSE(is_spec_key("agents.right_arm.k.x"));
+  EXPECT_FALSE(is_spec_key(""));
+}
+
 TEST(ShippedSpecs, AreFoundByTheNamesTheyGiveThemselves) {
   std::set<std::string> names;
   for (const auto& s : shipped_specs()) {
