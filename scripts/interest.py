@@ -41,6 +41,10 @@ runs that have any), the correlation of tries with 1 / in-degree, and the most t
 any state-action. --json FILE writes every number (per run and agent, and the groups with
 --aggregate) to FILE.
 
+Files are read by curious.stats (docs/python.md), model files by the program's own reader
+(curious.TransitionModel.load: a format or version it does not read is refused); the built
+package is PYTHONPATH's or the source tree's build/python.
+
 Bad input (a missing directory, a missing or malformed summary.json or model file, a
 missing field) prints one line `interest: <file>: <what>` on stderr and exits 2.
 """
@@ -52,6 +56,10 @@ import os
 import pathlib
 import statistics
 import sys
+
+from curious_import import import_curious
+
+stats = import_curious("interest").stats
 
 SPIKES = 5
 
@@ -98,17 +106,10 @@ def is_num(v):
 
 
 def read_json(path):
-    if not path.is_file():
-        raise BadInput(f"{path}: missing")
     try:
-        data = json.loads(path.read_text(encoding="utf-8"))
-    except json.JSONDecodeError as e:
-        raise BadInput(f"{path}: not valid JSON (line {e.lineno} column {e.colno}: {e.msg})")
-    except (OSError, UnicodeDecodeError) as e:
-        raise BadInput(f"{path}: cannot read ({getattr(e, 'strerror', None) or e})")
-    if not isinstance(data, dict):
-        raise BadInput(f"{path}: expected a JSON object at the top level")
-    return data
+        return stats.read_json_object(path.parent, path.name)
+    except stats.RunFileError as e:
+        raise BadInput(str(e))
 
 
 def field(obj, key, check, what, where):
@@ -137,32 +138,25 @@ def agents_of(run, summary):
 
 
 def read_model(path, tries):
-    model = read_json(path)
-    samples = field(model, "samples", lambda v: isinstance(v, list) and v and all(
-        isinstance(x, list) and x and all(is_num(c) for c in x) for x in v),
-        "a non-empty array of arrays of numbers", path)
-    entries = field(model, "state_actions", lambda v: isinstance(v, list), "an array", path)
-    m = len(samples)
-    if len({len(x) for x in samples}) != 1:
-        raise BadInput(f"{path}: samples of different lengths")
-    if not entries:
-        raise BadInput(f"{path}: no state_actions")
+    """The model's samples and, in index order, its state-actions (state, action, goal,
+    tries, outcomes as {state, count} with the optimistic start's counts), checked against
+    the summary's tries."""
+    try:
+        model = stats.read_model(path.parent, path.name)
+    except stats.RunFileError as e:
+        raise BadInput(str(e))
+    space = model.space
+    entries = [{"state": st, "action": a, "goal": space.goal(st, a), "tries": model.tries(st, a),
+                "outcomes": [{"state": o, "count": c} for o, c in model.outcomes(st, a)]}
+               for st in range(space.num_states) for a in range(space.num_actions(st))]
     if len(entries) != len(tries):
         raise BadInput(f"{path}: {len(entries)} state_actions but summary.json has "
                        f"{len(tries)} tries")
     for i, e in enumerate(entries):
-        ctx = f"{path}: state_actions[{i}]"
-        for key in ("state", "action", "goal", "tries"):
-            field(e, key, is_int, "an integer", ctx)
-        outs = field(e, "outcomes", lambda v: isinstance(v, list) and all(
-            isinstance(o, dict) and is_int(o.get("state")) and is_int(o.get("count"))
-            for o in v), "an array of {state, count}", ctx)
-        if not (0 <= e["state"] < m and 0 <= e["goal"] < m) or any(
-                not 0 <= o["state"] < m for o in outs):
-            raise BadInput(f"{ctx}: state out of range (0..{m - 1})")
         if e["tries"] != tries[i]:
-            raise BadInput(f"{ctx}: {e['tries']} tries but summary.json says {tries[i]}")
-    return model
+            raise BadInput(f"{path}: state_actions[{i}]: {e['tries']} tries but summary.json "
+                           f"says {tries[i]}")
+    return {"samples": space.samples.tolist(), "state_actions": entries}
 
 
 # ----------------------------------------------------------------------------- numbers
@@ -214,10 +208,11 @@ def whole(value):
     return value
 
 
-def spread(values):
+def median_range(values):
     if not values:
         return {"median": None, "min": None, "max": None}
-    return {"median": statistics.median(values), "min": min(values), "max": max(values)}
+    s = stats.spread(values)
+    return {"median": s.median, "min": s.min, "max": s.max}
 
 
 def analyse(run, summary, agent, tries, model):
@@ -271,7 +266,7 @@ def analyse(run, summary, agent, tries, model):
             "n": len(idx),
             "mean_tries": statistics.mean(tries[i] for i in idx) if idx else None,
             "median_tries": statistics.median(tries[i] for i in idx) if idx else None,
-            "percentile": spread(pct),
+            "percentile": median_range(pct),
             "percentiles": pct,
             "table_cell": describe(idx, tries),
         }

@@ -1,45 +1,63 @@
 """Statistics of scripts/k_study.sh's runs: per k, first full coverage, robot time until
 full coverage, and the learned model as a planner (first-attempt rate, reach rate, steps
 against the graph's fewest) on the same start/goal pairs; medians with quartiles over
-seeds, every seed listed. Markdown on stdout.
-    /usr/bin/python3 scripts/k_study_stats.py OUT_DIR"""
+seeds (curious.stats), every seed listed. Markdown on stdout.
+    /usr/bin/python3 scripts/k_study_stats.py OUT_DIR
+Bad input: one line `k_study_stats: ...` on stderr, exit 2."""
 
 import glob
-import json
 import os
 import re
 import statistics
 import sys
 
+from curious_import import import_curious
+
+stats = import_curious("k_study_stats").stats
+
 
 def quartiles(values):
-    values = sorted(values)
-    if len(values) < 2:
-        return values[0], values[0], values[0]
-    q = statistics.quantiles(values, n=4, method="inclusive")
-    return q[0], statistics.median(values), q[2]
+    s = stats.spread(values)
+    return s.q25, s.median, s.q75
 
 
-def main():
-    out = sys.argv[1]
+def median(values):
+    return stats.spread(list(values)).median
+
+
+def read_runs(out):
     rows = {}
     for run in sorted(glob.glob(os.path.join(out, "k*-seed*"))):
         match = re.match(r"k(.+)-seed(\d+)$", os.path.basename(run))
-        with open(os.path.join(run, "summary.json")) as f:
-            summary = json.load(f)
-        with open(os.path.join(run, "plan.json")) as f:
-            plan = json.load(f)
-        extra = [r["steps"] - r["graph_steps"] for r in plan["runs"] if r["reached"]]
-        rows.setdefault(summary["k"], []).append({
-            "seed": int(match.group(2)),
-            "coverage": summary["first_full_coverage"],
-            "robot_s": summary["finished_robot_s"] if summary["first_full_coverage"] else None,
-            "first_attempt": plan["first_attempt_rate"],
-            "reach": plan["reach_rate"],
-            "steps": plan["mean_steps"],
-            "extra_steps": statistics.mean(extra) if extra else None,
-            "deflected": summary["deflected"] / summary["transitions"],
-        })
+        if not match:
+            continue
+        summary = stats.read_summary(run)
+        plan = stats.read_json_object(run, "plan.json")
+        try:
+            extra = [r["steps"] - r["graph_steps"] for r in plan["runs"] if r["reached"]]
+            rows.setdefault(summary["k"], []).append({
+                "seed": int(match.group(2)),
+                # The actions per state times the states: the run's own count of them.
+                "actions": summary["state_actions_total"],
+                "coverage": summary["first_full_coverage"],
+                "robot_s": summary["finished_robot_s"] if summary["first_full_coverage"] else None,
+                "first_attempt": plan["first_attempt_rate"],
+                "reach": plan["reach_rate"],
+                "steps": plan["mean_steps"],
+                "extra_steps": statistics.mean(extra) if extra else None,
+                "deflected": summary["deflected"] / summary["transitions"],
+            })
+        except KeyError as e:
+            raise ValueError(f"{run}: summary.json or plan.json has no '{e.args[0]}'") from None
+    if not rows:
+        raise ValueError(f"{out}: no runs named kK-seedN")
+    return rows
+
+
+def main():
+    if len(sys.argv) != 2:
+        raise ValueError("usage: k_study_stats.py OUT_DIR")
+    rows = read_runs(sys.argv[1])
     print("| k | actions | first full coverage: median (25-75 %) | every seed | robot time to "
           "coverage, h: median (25-75 %) | first-attempt rate: median (range) | reach rate | "
           "mean steps | steps beyond the fewest | transitions deflected |")
@@ -51,14 +69,19 @@ def main():
         fa = [x["first_attempt"] for x in r]
         c1, c2, c3 = quartiles(cov)
         h1, h2, h3 = quartiles(hours)
-        print(f"| {k} | {81 * k} | {c2:.0f} ({c1:.0f}-{c3:.0f}) | "
+        actions = "/".join(str(a) for a in sorted({x["actions"] for x in r}))
+        print(f"| {k} | {actions} | {c2:.0f} ({c1:.0f}-{c3:.0f}) | "
               f"{', '.join(str(x['coverage']) for x in r)} | {h2:.2f} ({h1:.2f}-{h3:.2f}) | "
-              f"{statistics.median(fa):.2f} ({min(fa):.2f}-{max(fa):.2f}) | "
-              f"{statistics.median(x['reach'] for x in r):.2f} | "
-              f"{statistics.median(x['steps'] for x in r):.2f} | "
-              f"{statistics.median(x['extra_steps'] for x in r):.2f} | "
-              f"{statistics.median(x['deflected'] for x in r):.3f} |")
+              f"{median(fa):.2f} ({min(fa):.2f}-{max(fa):.2f}) | "
+              f"{median(x['reach'] for x in r):.2f} | "
+              f"{median(x['steps'] for x in r):.2f} | "
+              f"{median(x['extra_steps'] for x in r if x['extra_steps'] is not None):.2f} | "
+              f"{median(x['deflected'] for x in r):.3f} |")
 
 
 if __name__ == "__main__":
-    main()
+    try:
+        main()
+    except (ValueError, OSError) as e:
+        print(f"k_study_stats: {str(e).splitlines()[0]}", file=sys.stderr)
+        sys.exit(2)

@@ -281,17 +281,26 @@ class Agent:
             fields["near_table_curve"] = self.near_curve
         return fields
 
-    def write(self, out, suffix):
+    def write(self, out, suffix, tie_rule=None):
+        """The model file; with a tie rule, version 2 with its goal lists (random ties are
+        not the nearest-neighbour order version 1 implies, so curious's reader would refuse
+        them), else version 1, as runs before tie rules."""
         model = self.explorer.model
         space = self.space
         joints = [{"name": j, "lower_deg": limits_of(j)[0], "upper_deg": limits_of(j)[1]}
                   for j in joints_of(self.name)]
-        lines = ['{"format":"curious-model","version":1,"agent":%s,"dims":%d,"k":%d,'
-                 % (json.dumps(self.name), space.dims, space.k),
+        version = 1 if tie_rule is None else 2
+        ties = "" if tie_rule is None else '"tie_rule":%s,"tie_seed":7,' % json.dumps(tie_rule)
+        lines = ['{"format":"curious-model","version":%d,"agent":%s,"dims":%d,"k":%d,%s'
+                 % (version, json.dumps(self.name), space.dims, space.k, ties),
                  '"metadata":%s,' % json.dumps({"joints": joints}, separators=(",", ":")),
                  '"samples":[']
         lines += [json.dumps(x, separators=(",", ":")) + ("," if i + 1 < space.m else "")
                   for i, x in enumerate(space.samples)]
+        if tie_rule is not None:
+            lines.append('],"goals":[')
+            lines += [json.dumps([int(g) for g in space.goals[st]]) +
+                      ("," if st + 1 < space.m else "") for st in range(space.m)]
         lines.append('],"state_actions":[')
         n = space.m * space.k
         for sa in range(n):
@@ -364,13 +373,13 @@ def main():
                    "robot_seconds": round(clock, 3),
                    "agents": {a.name: a.summary_fields(args.transitions) for a in agents}}
         for a in agents:
-            a.write(args.out, "_" + a.name)
+            a.write(args.out, "_" + a.name, args.tie_rule)
     else:
         a = agents[0]
         summary = {"experiment": "single-arm", "explorer": args.explorer, "seed": args.seed}
         summary.update(a.summary_fields(args.transitions))
         summary.update({"wall_seconds": round(wall, 3), "robot_seconds": round(clock, 3)})
-        a.write(args.out, "")
+        a.write(args.out, "", args.tie_rule)
     if args.tie_rule is not None:
         summary["tie_rule"] = args.tie_rule
     if args.imperfection is not None:

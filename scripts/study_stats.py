@@ -25,7 +25,9 @@ table: each arm's near-table share (near_table / that arm's transitions; median,
 
 Intervals are percentile bootstraps: the seeds of each explorer are resampled with
 replacement, separately, 10 000 times, from a fixed RNG seed so the numbers repeat.
-Percentiles interpolate linearly between order statistics (numpy's default).
+Percentiles interpolate linearly between order statistics (numpy's default). The
+statistics are curious.stats' (docs/python.md): the built package, PYTHONPATH's or the
+source tree's build/python.
 Bad input: one line on stderr, exit 2.
 """
 
@@ -35,10 +37,12 @@ import math
 import os
 import sys
 
-import numpy as np
+from curious_import import import_curious
 
-RESAMPLES = 10_000
-RNG_SEED = 1
+stats = import_curious("study_stats").stats
+
+RESAMPLES = stats.RESAMPLES
+RNG_SEED = stats.RNG_SEED
 INF = math.inf
 EXPLORER_ORDER = ("curious", "least-tried", "random")
 ARMS = ("left_arm", "right_arm")
@@ -75,19 +79,13 @@ def kinds_name(kinds):
 
 def load(run_dir, mode, experiment=None):
     experiment = experiment or mode
-    path = os.path.join(run_dir, "summary.json")
     where = f"{run_dir}: summary.json"
     if not os.path.isdir(run_dir):
         raise BadInput(f"{run_dir}: no such directory")
     try:
-        with open(path) as f:
-            s = json.load(f)
-    except FileNotFoundError:
-        raise BadInput(f"{where}: missing")
-    except (OSError, ValueError) as e:
-        raise BadInput(f"{where}: not valid JSON ({str(e).splitlines()[0]})")
-    if not isinstance(s, dict):
-        raise BadInput(f"{where}: not a JSON object")
+        s = stats.read_summary(run_dir)
+    except stats.RunFileError as e:
+        raise BadInput(f"{where}: {e.problem}")
     got = s.get("experiment", experiment)
     if got != experiment:
         raise BadInput(f"{where}: a {got} run, not {experiment}")
@@ -154,45 +152,18 @@ def robot_time_to(run_dir, s, first):
 
 # ------------------------------------------------------------------ statistics
 
-def percentile(values, q):
-    """Linear interpolation between order statistics, where values may hold +inf (a run
-    that never covered): the result is inf as soon as an inf takes part."""
-    v = sorted(values)
-    h = (len(v) - 1) * q
-    lo, hi = math.floor(h), math.ceil(h)
-    frac = h - lo
-    if frac == 0:
-        return v[lo]
-    if v[hi] == INF:
-        return INF
-    return v[lo] + (v[hi] - v[lo]) * frac
-
-
 def summary_stats(values):
-    return {"median": percentile(values, 0.5), "q25": percentile(values, 0.25),
-            "q75": percentile(values, 0.75)}
-
-
-def boot_medians(values, rng):
-    a = np.asarray(values, dtype=float)
-    picks = rng.integers(0, len(a), size=(RESAMPLES, len(a)))
-    # The mean of two middle values is inf when either is: the right answer for a
-    # censored value, and no inf - inf arises.
-    return np.median(a[picks], axis=1)
+    st = stats.spread(values)
+    return {"median": st.median, "q25": st.q25, "q75": st.q75}
 
 
 def bootstrap(a, b, combine):
-    """Percentile-bootstrap 95 % interval of combine(median a, median b), or None when some
-    resample has no defined value (both medians beyond their caps)."""
-    rng = np.random.default_rng(RNG_SEED)
-    ma = boot_medians(a, rng)
-    mb = boot_medians(b, rng)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        reps = combine(ma, mb)
-    if np.isnan(reps).any():
-        return None
-    reps = reps.tolist()
-    return [percentile(reps, 0.025), percentile(reps, 0.975)]
+    """Percentile-bootstrap 95 % interval of median a / median b (combine "ratio") or
+    median a - median b ("difference"), or None when some resample has no defined value
+    (both medians beyond their caps)."""
+    of = stats.bootstrap_ratio if combine == "ratio" else stats.bootstrap_difference
+    interval = of(a, b, resamples=RESAMPLES, seed=RNG_SEED, level=0.95)
+    return None if interval is None else [interval.low, interval.high]
 
 
 # ------------------------------------------------------------------ formatting
@@ -325,10 +296,10 @@ def single_arm(runs, cap, name="single-arm"):
             st = summary_stats(values)
             medians[explorer] = (values, st["median"], bound)
             speed = [1000 * r["wall_seconds"] / r["transitions"] for r in rs if r["transitions"]]
-            speed_median = percentile(speed, 0.5) if speed else None
+            speed_median = stats.percentile(speed, 0.5) if speed else None
             robot = [r["robot_to_coverage"] for r in rs]
             robot_known = [t for t in robot if t is not None]
-            robot_median = (percentile(robot_known, 0.5)
+            robot_median = (stats.percentile(robot_known, 0.5)
                             if robot_known and len(robot_known) == len(rs) else None)
             g["explorers"][explorer] = {
                 "seeds": [r["seed"] for r in rs],
@@ -351,7 +322,7 @@ def single_arm(runs, cap, name="single-arm"):
         if "curious" in medians and "least-tried" in medians:
             (cv, cm, cb), (lv, lm, lb) = medians["curious"], medians["least-tried"]
             ratio = None if INF in (cm, lm) else cm / lm
-            interval = bootstrap(cv, lv, lambda a, b: a / b) if ratio is not None else None
+            interval = bootstrap(cv, lv, "ratio") if ratio is not None else None
             g["ratio_curious_least_tried"] = {"median_ratio": ratio, "interval95": interval}
             ratio_rows.append([ties, imp, show_count(cm, cb), show_count(lm, lb),
                                "n/a (a median is beyond the cap)" if ratio is None
@@ -402,15 +373,15 @@ def table(runs):
                                    ", ".join(f"{r['seed']}: {pct(v)}"
                                              for v, r in zip(values, rs))])
             walls = [r["wall_seconds"] for r in rs]
-            e["wall_seconds"] = {"median": percentile(walls, 0.5), "max": max(walls)}
+            e["wall_seconds"] = {"median": stats.percentile(walls, 0.5), "max": max(walls)}
             wall_rows.append([explorer, schedule, ties, imp, len(rs),
-                              f"{percentile(walls, 0.5):.0f}", f"{max(walls):.0f}"])
+                              f"{stats.percentile(walls, 0.5):.0f}", f"{max(walls):.0f}"])
             g["explorers"][explorer] = e
         g["difference_curious_random"] = {}
         for arm in ARMS:
             if ("curious", arm) in shares and ("random", arm) in shares:
                 (cv, cm), (rv, rm) = shares[("curious", arm)], shares[("random", arm)]
-                interval = bootstrap(cv, rv, lambda a, b: a - b)
+                interval = bootstrap(cv, rv, "difference")
                 g["difference_curious_random"][arm] = {"median_difference": cm - rm,
                                                        "interval95": interval}
                 diff_rows.append([schedule, ties, imp, arm.replace("_", " "), pct(cm), pct(rm),

@@ -1,0 +1,22 @@
+"""The built Python package `curious` for the scripts beside this file.
+
+PYTHONPATH's `curious` if it has one (ctest sets it to the build's), else the source
+tree's build/python (`make build`). Not built: one line `PROG: ...` on stderr, exit 2.
+"""
+
+import os
+import sys
+
+
+def import_curious(prog):
+    """The package `curious` (its statistics: curious.stats)."""
+    sys.path.append(os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir,
+                                 "build", "python"))
+    try:
+        import curious
+        import curious.stats  # noqa: F401  (loaded for the caller)
+    except ImportError as e:
+        print(f"{prog}: the Python package curious is not built ({e}): run `make build`, or "
+              "set PYTHONPATH=BUILD_DIR/python", file=sys.stderr)
+        sys.exit(2)
+    return curious

@@ -1,0 +1,695 @@
+"""Statistics over seeds of a study's runs (docs/python.md, section 6).
+
+Every figure we publish is a study over seeds: the same experiment under a few conditions
+(explorers, tie rules, k, ...), each run under several seeds. This module reads such runs
+and gives, per condition, every seed's value of a measure, their median and quartiles,
+bootstrap intervals, paired tests over seeds, and the comparison figures. It names no
+robot, agent or explorer: conditions, agents and measures come from the runs and from the
+caller.
+
+Reading. `per_seed(run_dirs, measure, by=...)` reads each run's summary.json and returns
+a `SeedTable`: condition -> seed -> value. A condition is the values of the summary keys
+`by` names (dotted paths, as `agents.NAME.k`); a measure is a summary key path, or a
+callable on the run loaded by `curious.load_run` (or, with reads="summary", on the
+summary dict). `read_summary` and `read_model` read one run's files; `read_model` goes
+through `curious.TransitionModel.load`, so the model file's format and version are checked
+as the program checks them.
+
+Statistics. Percentiles interpolate linearly between order statistics (numpy's default);
+a value may be +inf (a censored run, e.g. never covered: it ranks above every finite one),
+and a percentile is inf as soon as an inf takes part. Intervals are percentile bootstraps:
+RESAMPLES (10 000) resamples with replacement, from a numpy generator seeded with RNG_SEED
+(1) unless told otherwise, so the numbers repeat; for two groups each is resampled
+separately (they are not paired), the first group first. Paired tests take the seeds both
+conditions ran: the Wilcoxon signed-rank test (zero differences dropped, Wilcoxon's way;
+tied absolute differences take their average rank; exact null distribution, ties included,
+for at most EXACT_MAX non-zero differences, else the normal approximation with the tie
+correction of the variance and a continuity correction of 0.5) and the sign test (exact
+binomial, zeros dropped). Both p-values are two-sided. Paired statistics refuse fewer than
+MIN_PAIRED_SEEDS (5) seeds: an interval or a p-value over 2 or 3 seeds says nothing.
+
+Errors are one line: RunFileError (a ValueError; FileNotFoundError's message for a missing
+file is the same) names the run directory, the file and what is wrong with it; ValueError
+an unknown measure or condition, a duplicated seed, mismatched or too few seeds; TypeError
+a measure or value of the wrong type.
+"""
+
+import dataclasses
+import json
+import math
+import numbers
+import os
+
+import numpy as np
+
+RESAMPLES = 10_000
+RNG_SEED = 1
+LEVEL = 0.95
+MIN_PAIRED_SEEDS = 5
+EXACT_MAX = 25
+
+__all__ = [
+    "Condition", "Interval", "PairedSeeds", "RunFileError", "SeedTable", "SignTest",
+    "Spread", "Wilcoxon", "bootstrap_difference", "bootstrap_median", "bootstrap_ratio",
+    "curve_figure", "coverage_curves", "key_path", "paired", "per_seed", "percentile",
+    "read_model", "read_summary", "sign_test", "spread", "strip_figure", "wilcoxon",
+]
+
+
+# ------------------------------------------------------------------ reading runs
+
+class RunFileError(ValueError):
+    """A run's file that is missing or unreadable: str() is 'RUN_DIR/FILE: PROBLEM'."""
+
+    def __init__(self, run_dir, file, problem):
+        self.run_dir, self.file, self.problem = os.fspath(run_dir), file, problem
+        super().__init__(f"{os.path.join(self.run_dir, file)}: {problem}")
+
+
+def read_json_object(run_dir, file):
+    """RUN_DIR/FILE as a JSON object, or RunFileError naming what is wrong."""
+    path = os.path.join(run_dir, file)
+    if not os.path.isfile(path):
+        raise RunFileError(run_dir, file, "missing")
+    try:
+        with open(path, encoding="utf-8") as f:
+            data = json.load(f)
+    except json.JSONDecodeError as e:
+        raise RunFileError(run_dir, file, f"not valid JSON (line {e.lineno} column {e.colno}: "
+                                          f"{e.msg})") from None
+    except (OSError, UnicodeDecodeError) as e:
+        raise RunFileError(run_dir, file,
+                           f"cannot read ({getattr(e, 'strerror', None) or e})") from None
+    if not isinstance(data, dict):
+        raise RunFileError(run_dir, file, "expected a JSON object at the top level")
+    return data
+
+
+def read_summary(run_dir):
+    """A run's summary.json as a dict (docs/run-format.md)."""
+    run_dir = os.fspath(run_dir)
+    if not os.path.isdir(run_dir):
+        raise FileNotFoundError(f"{run_dir}: no such run directory")
+    return read_json_object(run_dir, "summary.json")
+
+
+def read_model(run_dir, file):
+    """RUN_DIR/FILE (model.json or model_AGENT.json) as a curious.TransitionModel, read by
+    the program's own reader: a format or version it does not read is refused."""
+    from . import TransitionModel, Error  # the package's reader; imported late, no cycle
+
+    run_dir = os.fspath(run_dir)
+    if not os.path.isfile(os.path.join(run_dir, file)):
+        raise RunFileError(run_dir, file, "missing")
+    try:
+        return TransitionModel.load(os.path.join(run_dir, file))
+    except (ValueError, Error) as e:
+        # The reader's message names the file already; keep only what is wrong.
+        problem = str(e).splitlines()[0] if str(e) else type(e).__name__
+        prefix = os.path.join(run_dir, file) + ": "
+        raise RunFileError(run_dir, file, problem[len(prefix):] if problem.startswith(prefix)
+                           else problem) from None
+
+
+_MISSING = object()
+
+
+def key_path(obj, path, default=_MISSING):
+    """obj's value at a dotted key path ("agents.NAME.near_table"); KeyError naming the
+    first key that is not there, unless a default is given."""
+    value = obj
+    for i, key in enumerate(path.split(".")):
+        if not isinstance(value, dict) or key not in value:
+            if default is not _MISSING:
+                return default
+            raise KeyError(".".join(path.split(".")[:i + 1]))
+        value = value[key]
+    return value
+
+
+# ------------------------------------------------------------------ per-seed values
+
+@dataclasses.dataclass(frozen=True)
+class Condition:
+    """What a group of runs shares: (key, value) pairs in the order `by` named them."""
+    pairs: tuple
+
+    def __getitem__(self, key):
+        for k, v in self.pairs:
+            if k == key:
+                return v
+        raise KeyError(key)
+
+    def as_dict(self):
+        return dict(self.pairs)
+
+    @property
+    def label(self):
+        """'value' for one key, 'key=value, key=value' for several."""
+        if len(self.pairs) == 1:
+            return _show(self.pairs[0][1])
+        return ", ".join(f"{k}={_show(v)}" for k, v in self.pairs)
+
+
+def _show(value):
+    if isinstance(value, float) and value.is_integer():
+        return str(int(value))
+    return "?" if value is None else str(value)
+
+
+def _condition_value(value):
+    # 1 and 1.0 are one condition (summaries write imperfection either way).
+    if isinstance(value, float) and value.is_integer():
+        return int(value)
+    if isinstance(value, (dict, list)):
+        return json.dumps(value, sort_keys=True)
+    return value
+
+
+def _is_number(value):
+    return isinstance(value, numbers.Real) and not isinstance(value, bool)
+
+
+@dataclasses.dataclass(frozen=True)
+class SeedTable:
+    """Per condition, per seed, one value of `measure` (and the run it came from)."""
+    measure: str
+    by: tuple
+    values: dict  # Condition -> {seed: float}
+    runs: dict    # Condition -> {seed: run directory}
+
+    def conditions(self):
+        """Conditions in a stable order: by their values' text."""
+        return sorted(self.values, key=lambda c: [(_show(v)) for _, v in c.pairs])
+
+    def condition(self, **or_dict):
+        """The condition with these values (keyword arguments or one dict), ValueError if
+        no run has it."""
+        return self._find(or_dict)
+
+    def _find(self, condition):
+        if isinstance(condition, Condition):
+            if condition in self.values:
+                return condition
+            wanted = condition.as_dict()
+        elif isinstance(condition, dict):
+            wanted = {k: _condition_value(v) for k, v in condition.items()}
+        elif len(self.by) == 1:
+            wanted = {self.by[0]: _condition_value(condition)}
+        else:
+            raise TypeError(f"a condition of {', '.join(self.by)}: give a dict of them")
+        unknown = [k for k in wanted if k not in self.by]
+        if unknown:
+            raise ValueError(f"{unknown[0]}: not a condition of this table "
+                             f"(conditions: {', '.join(self.by)})")
+        found = [c for c in self.values if all(c[k] == v for k, v in wanted.items())]
+        if len(found) != 1:
+            what = ", ".join(f"{k}={_show(v)}" for k, v in wanted.items())
+            have = "; ".join(c.label for c in self.conditions())
+            raise ValueError(f"{what}: {'no' if not found else 'more than one'} condition of "
+                             f"'{self.measure}' (there are: {have})")
+        return found[0]
+
+    def seeds(self, condition):
+        return sorted(self.values[self._find(condition)])
+
+    def of(self, condition):
+        """The condition's values in seed order."""
+        c = self._find(condition)
+        return [self.values[c][s] for s in sorted(self.values[c])]
+
+    def spread(self, condition):
+        return spread(self.of(condition))
+
+
+def _measure_of(measure, reads):
+    """(name, function of a run directory and its summary)."""
+    if isinstance(measure, str):
+        def of(run_dir, summary):
+            try:
+                return key_path(summary, measure)
+            except KeyError as e:
+                raise ValueError(f"{os.path.join(run_dir, 'summary.json')}: no "
+                                 f"'{e.args[0]}': unknown measure '{measure}'") from None
+        return measure, of
+    if not callable(measure):
+        raise TypeError(f"measure: expected a summary key path (str) or a callable, not "
+                        f"{type(measure).__name__}")
+    if reads not in ("run", "summary"):
+        raise ValueError(f"reads: expected 'run' or 'summary', not {reads!r}")
+    name = getattr(measure, "__name__", type(measure).__name__)
+    if reads == "summary":
+        return name, lambda run_dir, summary: measure(summary)
+
+    def of_run(run_dir, summary):
+        from . import load_run  # the package's reader; imported late, no cycle
+        return measure(load_run(run_dir))
+    return name, of_run
+
+
+def per_seed(run_dirs, measure, *, by=("explorer",), seed="seed", reads="run", null=None,
+             skip_interrupted=False):
+    """Every run's value of `measure`, grouped by the conditions `by` names.
+
+    run_dirs: run directories, each with its summary.json. measure: a summary key path
+    ("first_full_coverage", "agents.NAME.near_table"), or a callable on the run
+    (curious.load_run's Run; reads="summary": on the summary dict) returning a number.
+    by: summary key paths whose values make a condition; a run without one of them has
+    None there (runs made before the field existed form a group of their own). seed: the
+    key path of the seed. null: the value a null measure stands for (math.inf for "never
+    happened", ranked last), else a null is an error. An interrupted run (summary's
+    "interrupted": true) is an error, or left out with skip_interrupted=True.
+    """
+    if isinstance(by, str):
+        by = (by,)
+    by = tuple(by)
+    name, of = _measure_of(measure, reads)
+    values, runs = {}, {}
+    for run_dir in run_dirs:
+        run_dir = os.fspath(run_dir)
+        summary = read_summary(run_dir)
+        where = os.path.join(run_dir, "summary.json")
+        if summary.get("interrupted") is True:
+            if skip_interrupted:
+                continue
+            raise ValueError(f"{where}: the run was interrupted")
+        condition = Condition(tuple((k, _condition_value(key_path(summary, k, None)))
+                                    for k in by))
+        try:
+            s = key_path(summary, seed)
+        except KeyError:
+            raise ValueError(f"{where}: no '{seed}' (the seed)") from None
+        if not isinstance(s, numbers.Integral) or isinstance(s, bool):
+            raise ValueError(f"{where}: '{seed}' must be an integer")
+        value = of(run_dir, summary)
+        if value is None and null is not None:
+            value = null
+        if not _is_number(value) or math.isnan(value):
+            raise TypeError(f"{where}: measure '{name}' is {value!r}, not a number")
+        seen = runs.setdefault(condition, {})
+        if s in seen:
+            raise ValueError(f"{run_dir} and {seen[s]} are both seed {s} of "
+                             f"{condition.label or 'the study'}")
+        seen[s] = run_dir
+        values.setdefault(condition, {})[s] = float(value)
+    if not values:
+        raise ValueError(f"measure '{name}': no runs")
+    return SeedTable(name, by, values, runs)
+
+
+# ------------------------------------------------------------------ one group
+
+def _finite_or_inf(values, what="values"):
+    """values as a list, checked: numbers, finite or +inf. Ints stay ints, so that a median
+    that is one of them is written as it was given."""
+    a = list(values)
+    if not a:
+        raise ValueError(f"{what}: none")
+    for v in a:
+        if not _is_number(v):
+            raise TypeError(f"{what}: {v!r} is not a number")
+        if math.isnan(v) or v == -math.inf:
+            raise ValueError(f"{what}: NaN or -inf among them")
+    return a
+
+
+def percentile(values, q):
+    """The q-quantile (0 <= q <= 1), linear between order statistics; values may hold +inf
+    (censored), and the result is inf as soon as an inf takes part."""
+    v = sorted(_finite_or_inf(values))
+    if not 0 <= q <= 1:
+        raise ValueError(f"q: {q} is not in [0, 1]")
+    h = (len(v) - 1) * q
+    lo, hi = math.floor(h), math.ceil(h)
+    frac = h - lo
+    if frac == 0:
+        return v[lo]
+    if v[hi] == math.inf:
+        return math.inf
+    return v[lo] + (v[hi] - v[lo]) * frac
+
+
+@dataclasses.dataclass(frozen=True)
+class Spread:
+    """A group's median, quartiles (25th and 75th percentiles) and range; n values."""
+    n: int
+    median: float
+    q25: float
+    q75: float
+    min: float
+    max: float
+
+
+def spread(values):
+    v = _finite_or_inf(values)
+    return Spread(n=len(v), median=percentile(v, 0.5), q25=percentile(v, 0.25),
+                  q75=percentile(v, 0.75), min=min(v), max=max(v))
+
+
+@dataclasses.dataclass(frozen=True)
+class Interval:
+    """A percentile-bootstrap interval and how it was made."""
+    low: float
+    high: float
+    level: float
+    resamples: int
+    rng_seed: int
+
+
+def _check_boot(resamples, level):
+    if isinstance(resamples, bool) or not isinstance(resamples, numbers.Integral) \
+            or resamples < 1:
+        raise ValueError(f"resamples: {resamples!r} is not a positive integer")
+    if not 0 < level < 1:
+        raise ValueError(f"level: {level!r} is not in (0, 1)")
+
+
+def _boot_medians(values, rng, resamples):
+    a = np.asarray(values, dtype=float)
+    picks = rng.integers(0, len(a), size=(resamples, len(a)))
+    # The mean of two middle values is inf when either is: the right answer for a censored
+    # value, and no inf - inf arises.
+    return np.median(a[picks], axis=1)
+
+
+def _interval(reps, level, resamples, seed):
+    if np.isnan(reps).any():
+        return None
+    reps = reps.tolist()
+    tail = (1 - level) / 2
+    return Interval(percentile(reps, tail), percentile(reps, 1 - tail), level, resamples,
+                    seed)
+
+
+def bootstrap_median(values, *, resamples=RESAMPLES, seed=RNG_SEED, level=LEVEL):
+    """Percentile-bootstrap interval of the median of values."""
+    _check_boot(resamples, level)
+    v = _finite_or_inf(values)
+    rng = np.random.default_rng(seed)
+    return _interval(_boot_medians(v, rng, resamples), level, resamples, seed)
+
+
+def _two_groups(a, b, combine, resamples, seed, level):
+    _check_boot(resamples, level)
+    a, b = _finite_or_inf(a, "first group"), _finite_or_inf(b, "second group")
+    rng = np.random.default_rng(seed)
+    ma = _boot_medians(a, rng, resamples)
+    mb = _boot_medians(b, rng, resamples)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return _interval(combine(ma, mb), level, resamples, seed)
+
+
+def bootstrap_ratio(a, b, *, resamples=RESAMPLES, seed=RNG_SEED, level=LEVEL):
+    """Interval of median(a) / median(b), the groups resampled separately; None when some
+    resample has no defined ratio (both medians inf, or 0 / 0)."""
+    return _two_groups(a, b, lambda x, y: x / y, resamples, seed, level)
+
+
+def bootstrap_difference(a, b, *, resamples=RESAMPLES, seed=RNG_SEED, level=LEVEL):
+    """Interval of median(a) - median(b), the groups resampled separately; None when some
+    resample has both medians inf."""
+    return _two_groups(a, b, lambda x, y: x - y, resamples, seed, level)
+
+
+# ------------------------------------------------------------------ paired over seeds
+
+@dataclasses.dataclass(frozen=True)
+class PairedSeeds:
+    """Two conditions' values on the seeds both ran, in seed order."""
+    seeds: tuple
+    a: tuple
+    b: tuple
+
+
+def _require_paired(n, what):
+    if n < MIN_PAIRED_SEEDS:
+        raise ValueError(f"{what}: paired statistics need at least {MIN_PAIRED_SEEDS} seeds, "
+                         f"got {n}")
+
+
+def paired(table, a, b):
+    """The values of conditions a and b of a SeedTable, seed by seed. Refuses conditions
+    whose seeds differ (naming the seeds one lacks) and fewer than MIN_PAIRED_SEEDS."""
+    ca, cb = table._find(a), table._find(b)
+    sa, sb = set(table.values[ca]), set(table.values[cb])
+    if sa != sb:
+        only_a, only_b = sorted(sa - sb), sorted(sb - sa)
+        parts = []
+        if only_a:
+            parts.append(f"seeds {', '.join(map(str, only_a))} only in {ca.label}")
+        if only_b:
+            parts.append(f"seeds {', '.join(map(str, only_b))} only in {cb.label}")
+        raise ValueError(f"'{table.measure}': {ca.label} and {cb.label} are not paired: "
+                         + "; ".join(parts))
+    seeds = tuple(sorted(sa))
+    _require_paired(len(seeds), f"'{table.measure}', {ca.label} against {cb.label}")
+    return PairedSeeds(seeds, tuple(table.values[ca][s] for s in seeds),
+                       tuple(table.values[cb][s] for s in seeds))
+
+
+def _differences(a, b):
+    if isinstance(a, PairedSeeds):
+        a, b = a.a, a.b
+    a, b = list(a), list(b)
+    if len(a) != len(b):
+        raise ValueError(f"paired values: {len(a)} against {len(b)}, not one per seed each")
+    _require_paired(len(a), "paired values")
+    d = []
+    for x, y in zip(a, b):
+        if not (_is_number(x) and _is_number(y)) or math.isnan(x) or math.isnan(y) \
+                or -math.inf in (x, y):
+            raise ValueError(f"paired values: {x!r}, {y!r}: expected numbers or +inf")
+        if x == y:
+            d.append(0.0)  # both censored alike (inf, inf): no difference
+        elif math.inf in (x, y):
+            d.append(math.inf if x == math.inf else -math.inf)  # censored ranks largest
+        else:
+            d.append(float(x) - float(y))
+    return d
+
+
+def _ranks(values):
+    """Ranks from 1 of values, ties averaged."""
+    order = sorted(range(len(values)), key=lambda i: values[i])
+    out = [0.0] * len(values)
+    i = 0
+    while i < len(order):
+        j = i
+        while j + 1 < len(order) and values[order[j + 1]] == values[order[i]]:
+            j += 1
+        for k in range(i, j + 1):
+            out[order[k]] = (i + j) / 2 + 1
+        i = j + 1
+    return out
+
+
+@dataclasses.dataclass(frozen=True)
+class Wilcoxon:
+    """Wilcoxon signed-rank test of a - b over seeds.
+
+    n: non-zero differences (zeros: dropped); w_plus, w_minus: the rank sums of positive
+    and negative differences; p_value: two-sided; method: "exact" or "normal"."""
+    n: int
+    zeros: int
+    w_plus: float
+    w_minus: float
+    p_value: float
+    method: str
+
+
+def _normal_sf(z):
+    return 0.5 * math.erfc(z / math.sqrt(2))
+
+
+def wilcoxon(a, b=None):
+    """Wilcoxon signed-rank test of paired values (a PairedSeeds, or two sequences in seed
+    order); at least MIN_PAIRED_SEEDS pairs (zeros included)."""
+    d = _differences(a, b)
+    nonzero = [x for x in d if x != 0]
+    n, zeros = len(nonzero), len(d) - len(nonzero)
+    if n == 0:
+        return Wilcoxon(0, zeros, 0.0, 0.0, 1.0, "exact")
+    r = _ranks([abs(x) for x in nonzero])
+    w_plus = sum(rank for rank, x in zip(r, nonzero) if x > 0)
+    w_minus = sum(rank for rank, x in zip(r, nonzero) if x < 0)
+    if n <= EXACT_MAX:
+        # Doubled ranks are integers even when ties average them: count, over the 2^n sign
+        # assignments, the sums of the positive ones.
+        twice = [int(round(2 * x)) for x in r]
+        counts = np.zeros(sum(twice) + 1, dtype=float)
+        counts[0] = 1
+        for t in twice:
+            with_t = counts.copy()
+            with_t[t:] += counts[:-t]
+            counts = with_t
+        total = counts.sum()
+        w = int(round(2 * w_plus))
+        below, above = counts[:w + 1].sum() / total, counts[w:].sum() / total
+        return Wilcoxon(n, zeros, w_plus, w_minus, min(1.0, 2 * min(below, above)), "exact")
+    mean = n * (n + 1) / 4
+    ties = {}
+    for x in r:
+        ties[x] = ties.get(x, 0) + 1
+    variance = n * (n + 1) * (2 * n + 1) / 24 - sum(t ** 3 - t for t in ties.values()) / 48
+    z = max(0.0, abs(w_plus - mean) - 0.5) / math.sqrt(variance)
+    return Wilcoxon(n, zeros, w_plus, w_minus, min(1.0, 2 * _normal_sf(z)), "normal")
+
+
+@dataclasses.dataclass(frozen=True)
+class SignTest:
+    """Sign test of a - b over seeds: n non-zero differences, `positive` of them > 0;
+    p_value two-sided, exact binomial with p = 1/2."""
+    n: int
+    zeros: int
+    positive: int
+    negative: int
+    p_value: float
+
+
+def sign_test(a, b=None):
+    """Sign test of paired values (a PairedSeeds, or two sequences in seed order); at least
+    MIN_PAIRED_SEEDS pairs (zeros included)."""
+    d = _differences(a, b)
+    positive, negative = sum(x > 0 for x in d), sum(x < 0 for x in d)
+    n = positive + negative
+    if n == 0:
+        return SignTest(0, len(d), 0, 0, 1.0)
+    k = min(positive, negative)
+    tail = sum(math.comb(n, i) for i in range(k + 1)) / 2 ** n
+    return SignTest(n, len(d) - n, positive, negative, min(1.0, 2 * tail))
+
+
+# ------------------------------------------------------------------ figures
+
+def _pyplot():
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    return plt
+
+
+COLOURS = ("#0072B2", "#E69F00", "#009E73", "#D55E00", "#CC79A7", "#56B4E9", "#F0E442",
+           "#000000")
+SEED_ALPHA = 0.25
+
+
+def coverage_curves(run_dirs, *, by=("explorer",), agent=None, of="state_actions"):
+    """Per condition, per seed, the coverage curve of a run's summary: (transitions, share)
+    with share the fraction of state-actions tried (of="state_actions") or of states
+    visited (of="states"). agent: the agent's name in a run of several (summary's
+    agents.NAME), None for a run of one."""
+    if of not in ("state_actions", "states"):
+        raise ValueError(f"of: expected 'state_actions' or 'states', not {of!r}")
+    column, total = ((2, "state_actions_total") if of == "state_actions"
+                     else (1, "states_total"))
+    section = "" if agent is None else f"agents.{agent}."
+
+    def curve(summary):
+        rows = key_path(summary, section + "coverage")
+        n = key_path(summary, section + total)
+        if not isinstance(rows, list) or not rows or not _is_number(n) or n <= 0:
+            raise TypeError("coverage rows or their total")
+        a = np.asarray(rows, dtype=float)
+        return a[:, 0], a[:, column] / float(n)
+
+    if isinstance(by, str):
+        by = (by,)
+    out = {}
+    for run_dir in run_dirs:
+        summary = read_summary(run_dir)
+        where = os.path.join(os.fspath(run_dir), "summary.json")
+        try:
+            x, y = curve(summary)
+        except KeyError as e:
+            raise ValueError(f"{where}: no '{e.args[0]}'"
+                             + ("" if agent else " (a run of several agents: name one)"))
+        except (TypeError, ValueError, IndexError):
+            raise ValueError(f"{where}: '{section}coverage' is not [transition, states, "
+                             "state-actions] rows with a positive total") from None
+        condition = Condition(tuple((k, _condition_value(key_path(summary, k, None)))
+                                    for k in by))
+        out.setdefault(condition, {})[key_path(summary, "seed", None)] = (x, y)
+    return out
+
+
+def _median_curve(curves):
+    """The median over seeds at every x any seed has, each seed's curve held at its last
+    value after its end (a run that stopped early stays where it stopped)."""
+    xs = np.unique(np.concatenate([x for x, _ in curves]))
+    ys = []
+    for x, y in curves:
+        idx = np.searchsorted(x, xs, side="right") - 1
+        held = np.where(idx >= 0, y[np.clip(idx, 0, None)], np.nan)
+        ys.append(held)
+    return xs, np.nanmedian(np.vstack(ys), axis=0)
+
+
+def curve_figure(curves, path, *, xlabel="transitions", ylabel="share of state-actions tried",
+                 title=None, size=(7.0, 4.2), dpi=100):
+    """One line per seed, faint, and the median over seeds, bold, per condition: curves is
+    {Condition or label: {seed: (x, y)}} (coverage_curves' shape). Writes a PNG of
+    size * dpi pixels to path and returns path."""
+    if not curves:
+        raise ValueError("curve_figure: no curves")
+    plt = _pyplot()
+    fig, ax = plt.subplots(figsize=size, dpi=dpi)
+    try:
+        for i, (condition, seeds) in enumerate(sorted(curves.items(), key=lambda c: str(c[0]))):
+            colour = COLOURS[i % len(COLOURS)]
+            label = condition.label if isinstance(condition, Condition) else str(condition)
+            pairs = [(np.asarray(x, float), np.asarray(y, float)) for x, y in seeds.values()]
+            if not pairs or any(len(x) == 0 or len(x) != len(y) for x, y in pairs):
+                raise ValueError(f"curve_figure: {label}: empty or ragged curves")
+            for x, y in pairs:
+                ax.plot(x, y, color=colour, alpha=SEED_ALPHA, lw=0.8)
+            mx, my = _median_curve(pairs)
+            ax.plot(mx, my, color=colour, lw=2.4, label=f"{label} (median of {len(pairs)})")
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel(ylabel)
+        if title:
+            ax.set_title(title)
+        ax.legend(loc="lower right", fontsize=8)
+        ax.grid(alpha=0.3)
+        fig.tight_layout()
+        fig.savefig(path, dpi=dpi, facecolor="white")
+    finally:
+        plt.close(fig)
+    return path
+
+
+def strip_figure(table, path, *, ylabel=None, title=None, size=(6.0, 4.0), dpi=100):
+    """A SeedTable as a strip plot: per condition each seed's value a faint dot (an inf
+    value, censored, a faint triangle at the top) and the median a bold bar. Writes a PNG
+    of size * dpi pixels to path and returns path."""
+    plt = _pyplot()
+    conditions = table.conditions()
+    finite = [v for c in conditions for v in table.of(c) if math.isfinite(v)]
+    top = (max(finite) if finite else 1.0)
+    top = top + 0.08 * (abs(top) or 1.0)
+    fig, ax = plt.subplots(figsize=size, dpi=dpi)
+    try:
+        for i, condition in enumerate(conditions):
+            colour = COLOURS[i % len(COLOURS)]
+            values = table.of(condition)
+            # A fixed spread of the dots (not random), so the figure repeats.
+            offsets = np.linspace(-0.15, 0.15, len(values)) if len(values) > 1 else [0.0]
+            for dx, v in zip(offsets, values):
+                if math.isfinite(v):
+                    ax.scatter(i + dx, v, color=colour, alpha=0.45, s=22, zorder=3)
+                else:
+                    ax.scatter(i + dx, top, color=colour, alpha=0.45, s=30, marker="^",
+                               zorder=3)
+            m = spread(values).median
+            ax.plot([i - 0.3, i + 0.3], [m if math.isfinite(m) else top] * 2, color=colour,
+                    lw=3.0, zorder=4)
+        ax.set_xticks(range(len(conditions)))
+        ax.set_xticklabels([c.label for c in conditions], fontsize=8)
+        ax.set_ylabel(ylabel or table.measure)
+        ax.set_title(title or f"{table.measure}: seeds (dots) and median (bar)")
+        ax.grid(axis="y", alpha=0.3)
+        fig.tight_layout()
+        fig.savefig(path, dpi=dpi, facecolor="white")
+    finally:
+        plt.close(fig)
+    return path
+
