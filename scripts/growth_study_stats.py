@@ -18,9 +18,9 @@ matplotlib).
 """
 
 import json
+import math
 import os
 import re
-import statistics
 import sys
 
 import matplotlib
@@ -31,6 +31,9 @@ import numpy as np  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import report  # noqa: E402
+from curious_import import import_curious  # noqa: E402
+
+stats = import_curious("growth_study_stats").stats
 
 METHODS = ["fixed3", "fixed4", "grown"]
 LABELS = {"fixed3": "fixed 3^4", "fixed4": "fixed 4^4", "grown": "grown from 3^4"}
@@ -40,10 +43,9 @@ NAME = re.compile(r"^(alone|table)-(fixed3|fixed4|grown)-seed(\d+)$")
 
 def load_json(path):
     try:
-        with open(path, encoding="utf-8") as f:
-            return json.load(f)
-    except (OSError, ValueError) as e:
-        raise RuntimeError("%s: %s" % (path, e)) from e
+        return stats.read_json_object(os.path.dirname(path), os.path.basename(path))
+    except stats.RunFileError as e:
+        raise RuntimeError(str(e)) from None
 
 
 def arm_section(summary, path):
@@ -107,10 +109,14 @@ def rest_mean(run, key):
     return sum(t[key] for t in run["rest"]) / len(run["rest"])
 
 
-def spread(values):
-    """'mean ± sd (v1, v2, ...)'; sd is the sample standard deviation."""
-    mean = statistics.mean(values)
-    sd = statistics.stdev(values) if len(values) > 1 else 0.0
+def mean_sd_cell(values):
+    """'mean ± sd (v1, v2, ...)'; sd is the sample standard deviation; nan when a run
+    lacks the measure (no rest targets)."""
+    if any(math.isnan(v) for v in values):
+        mean, sd = math.nan, math.nan if len(values) > 1 else 0.0
+    else:
+        s = stats.spread(values)
+        mean, sd = s.mean, s.sd
     shown = ", ".join("%.4g" % v for v in values)
     return "%.4g ± %.2g (%s)" % (mean, sd, shown)
 
@@ -161,7 +167,7 @@ def print_tables(runs):
             cells = []
             for m in methods:
                 values = [of(r) for r in sorted(mine, key=lambda r: r["seed"]) if r["method"] == m]
-                cells.append(spread(values))
+                cells.append(mean_sd_cell(values))
             print("| %s | %s |" % (label, " | ".join(cells)))
 
 

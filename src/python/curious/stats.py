@@ -39,6 +39,7 @@ import json
 import math
 import numbers
 import os
+import statistics
 
 import numpy as np
 
@@ -331,19 +332,25 @@ def percentile(values, q):
 
 @dataclasses.dataclass(frozen=True)
 class Spread:
-    """A group's median, quartiles (25th and 75th percentiles) and range; n values."""
+    """A group's median, quartiles (25th and 75th percentiles) and range; n values; their
+    mean and sample standard deviation (0 for one value, NaN when an inf takes part)."""
     n: int
     median: float
     q25: float
     q75: float
     min: float
     max: float
+    mean: float
+    sd: float
 
 
 def spread(values):
     v = _finite_or_inf(values)
+    finite = all(math.isfinite(x) for x in v)
     return Spread(n=len(v), median=percentile(v, 0.5), q25=percentile(v, 0.25),
-                  q75=percentile(v, 0.75), min=min(v), max=max(v))
+                  q75=percentile(v, 0.75), min=min(v), max=max(v),
+                  mean=statistics.mean(v) if finite else math.inf,
+                  sd=(statistics.stdev(v) if len(v) > 1 else 0.0) if finite else math.nan)
 
 
 @dataclasses.dataclass(frozen=True)
