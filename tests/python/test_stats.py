@@ -1,0 +1,374 @@
+"""curious.stats: per-seed tables, spreads, bootstraps, paired tests and figures, on
+fabricated run directories (a summary.json each) and one real run."""
+
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import curious
+from curious import stats
+
+
+def fake_run(root, name, **summary):
+    """A run directory holding only the summary given."""
+    path = root / name
+    path.mkdir(parents=True)
+    (path / "summary.json").write_text(json.dumps(summary))
+    return path
+
+
+def study(tmp_path, values, key="first_full_coverage", **common):
+    """Runs of {condition: {seed: value}} under summary key `key`, explorer = condition."""
+    dirs = []
+    for condition, seeds in values.items():
+        for seed, value in seeds.items():
+            dirs.append(fake_run(tmp_path, f"{condition}-{seed}", explorer=condition, seed=seed,
+                                 **{key: value}, **common))
+    return dirs
+
+
+def one_line(excinfo):
+    text = str(excinfo.value)
+    assert text and "\n" not in text, text
+    return text
+
+
+# ------------------------------------------------------------------ spreads
+
+def test_median_and_quartiles_of_known_numbers():
+    s = stats.spread([8, 1, 7, 2, 6, 3, 5, 4])
+    assert (s.n, s.median, s.q25, s.q75, s.min, s.max) == (8, 4.5, 2.75, 6.25, 1, 8)
+    assert s.mean == 4.5 and s.sd == pytest.approx(math.sqrt(6.0))
+    odd = stats.spread([3, 1, 2])
+    assert (odd.median, odd.q25, odd.q75) == (2, 1.5, 2.5)
+    assert isinstance(odd.median, int)  # a median that is one of the values stays as given
+
+
+def test_censored_values_rank_last():
+    s = stats.spread([300, math.inf, 100, 200])
+    assert s.median == 250 and s.q25 == 175 and s.q75 == math.inf and s.max == math.inf
+    assert stats.spread([1, math.inf, math.inf]).median == math.inf
+
+
+def test_spread_refuses_no_values_and_nan():
+    with pytest.raises(ValueError) as e:
+        stats.spread([])
+    assert "none" in one_line(e)
+    with pytest.raises(ValueError) as e:
+        stats.spread([1.0, float("nan")])
+    assert "NaN" in one_line(e)
+    with pytest.raises(TypeError):
+        stats.spread([1, "2"])
+
+
+# ------------------------------------------------------------------ bootstrap
+
+def test_bootstrap_interval_holds_the_true_median_and_repeats():
+    sample = np.random.default_rng(1).normal(10.0, 2.0, size=40)
+    a = stats.bootstrap_median(sample)
+    assert a.low < 10.0 < a.high and a.high - a.low < 3.0
+    assert (a.level, a.resamples, a.rng_seed) == (0.95, stats.RESAMPLES, stats.RNG_SEED)
+    assert stats.bootstrap_median(sample) == a
+    assert stats.bootstrap_median(sample, seed=2) != a
+    narrow = stats.bootstrap_median(sample, level=0.5)
+    assert a.low < narrow.low < narrow.high < a.high
+
+
+def test_bootstrap_intervals_cover_the_true_median_about_as_often_as_they_say():
+    hits = 0
+    for i in range(100):
+        sample = np.random.default_rng(100 + i).normal(10.0, 2.0, size=30)
+        interval = stats.bootstrap_median(sample, resamples=1000)
+        hits += interval.low < 10.0 < interval.high
+    # 95 % nominal; a percentile bootstrap of a median over 30 values is near it.
+    assert 85 <= hits <= 100
+
+
+def test_bootstrap_of_a_ratio_and_a_difference_of_medians():
+    rng = np.random.default_rng(3)
+    b = rng.uniform(100, 200, size=12)
+    a = 2 * rng.uniform(100, 200, size=12)
+    ratio = stats.bootstrap_ratio(a, b)
+    assert ratio.low < 2.0 < ratio.high
+    assert stats.bootstrap_ratio(a, b) == ratio
+    diff = stats.bootstrap_difference([5, 6, 7, 8, 9], [1, 2, 3, 4, 5])
+    # Every resampled difference lies between the extreme ones.
+    assert 5 - 5 <= diff.low < 4 < diff.high <= 9 - 1
+    # Both medians censored in some resample: no interval.
+    assert stats.bootstrap_ratio([1, math.inf], [math.inf, 2]) is None
+
+
+# ------------------------------------------------------------------ paired tests
+
+def test_wilcoxon_exact_all_positive():
+    w = stats.wilcoxon([2, 3, 4, 5, 6], [1, 1, 1, 1, 1])
+    # Ranks 1..5 all positive: one sign assignment in 32 is as extreme, on each side.
+    assert (w.n, w.zeros, w.w_plus, w.w_minus, w.method) == (5, 0, 15, 0, "exact")
+    assert w.p_value == pytest.approx(2 / 32)
+
+
+def test_wilcoxon_exact_with_ties_and_zeros():
+    # Differences 0, 1, -1, 2, 2, 3: the zero is dropped, |1| ties at rank 1.5, |2| at 3.5.
+    w = stats.wilcoxon([5, 6, 4, 7, 7, 8], [5, 5, 5, 5, 5, 5])
+    assert (w.n, w.zeros, w.w_plus, w.w_minus) == (5, 1, 13.5, 1.5)
+    # Of the 32 sign assignments of ranks 1.5, 1.5, 3.5, 3.5, 5, three give W+ >= 13.5.
+    assert w.method == "exact" and w.p_value == pytest.approx(2 * 3 / 32)
+
+
+def test_wilcoxon_normal_approximation_beyond_the_exact_range():
+    n = stats.EXACT_MAX + 5
+    w = stats.wilcoxon(list(range(1, n + 1)), [0] * n)
+    mean, var = n * (n + 1) / 4, n * (n + 1) * (2 * n + 1) / 24
+    z = (n * (n + 1) / 2 - mean - 0.5) / math.sqrt(var)
+    assert w.method == "normal" and w.w_plus == n * (n + 1) / 2
+    assert w.p_value == pytest.approx(math.erfc(z / math.sqrt(2)))
+
+
+def test_sign_test():
+    s = stats.sign_test([2, 2, 2, 2, 2, 0, 1], [1, 1, 1, 1, 1, 1, 1])
+    assert (s.n, s.zeros, s.positive, s.negative) == (6, 1, 5, 1)
+    assert s.p_value == pytest.approx(2 * (1 + 6) / 64)
+    assert stats.sign_test([1] * 5, [1] * 5).p_value == 1.0
+
+
+def test_paired_statistics_refuse_fewer_than_five_seeds(tmp_path):
+    for test in (stats.wilcoxon, stats.sign_test):
+        with pytest.raises(ValueError) as e:
+            test([1, 2, 3, 4], [0, 0, 0, 0])
+        assert "at least 5 seeds, got 4" in one_line(e)
+    table = stats.per_seed(study(tmp_path, {"a": {1: 10, 2: 20, 3: 30},
+                                            "b": {1: 11, 2: 21, 3: 31}}),
+                           "first_full_coverage")
+    with pytest.raises(ValueError) as e:
+        stats.paired(table, "a", "b")
+    assert "at least 5 seeds, got 3" in one_line(e)
+
+
+def test_paired_seeds_of_a_table(tmp_path):
+    seeds = range(1, 7)
+    table = stats.per_seed(study(tmp_path, {"a": {s: 100 + s for s in seeds},
+                                            "b": {s: 100 - s for s in seeds}}),
+                           "first_full_coverage")
+    p = stats.paired(table, "a", "b")
+    assert p.seeds == (1, 2, 3, 4, 5, 6) and p.a[0] == 101 and p.b[5] == 94
+    w = stats.wilcoxon(p)
+    assert w.w_plus == 21 and w.p_value == pytest.approx(2 / 64)
+
+
+def test_mismatched_seeds_are_named(tmp_path):
+    table = stats.per_seed(study(tmp_path, {"a": {s: s for s in (1, 2, 3, 4, 5)},
+                                            "b": {s: s for s in (1, 2, 3, 4, 6)}}),
+                           "first_full_coverage")
+    with pytest.raises(ValueError) as e:
+        stats.paired(table, "a", "b")
+    text = one_line(e)
+    assert "not paired" in text and "seeds 5 only in a" in text and "seeds 6 only in b" in text
+    with pytest.raises(ValueError) as e:
+        stats.wilcoxon([1, 2, 3, 4, 5], [1, 2, 3, 4])
+    one_line(e)
+
+
+# ------------------------------------------------------------------ per-seed tables
+
+def test_per_seed_groups_runs_by_condition(tmp_path):
+    dirs = study(tmp_path, {"x": {1: 300, 2: 100, 3: None}, "y": {1: 50, 2: 70, 3: 60}},
+                 tie_rule="random", imperfection=1.0)
+    table = stats.per_seed(dirs, "first_full_coverage", by=("explorer", "tie_rule"),
+                           null=math.inf)
+    assert [c.label for c in table.conditions()] == ["explorer=x, tie_rule=random",
+                                                     "explorer=y, tie_rule=random"]
+    x = table.condition(explorer="x")
+    assert x["tie_rule"] == "random"
+    assert table.seeds(x) == [1, 2, 3] and table.of(x) == [300, 100, math.inf]
+    assert table.spread({"explorer": "y"}).median == 60
+    assert table.runs[x][2] == str(tmp_path / "x-2")
+    # 1 and 1.0 are one condition.
+    more = fake_run(tmp_path, "y-4", explorer="y", seed=4, first_full_coverage=1,
+                    tie_rule="random", imperfection=1)
+    by_imp = stats.per_seed(dirs + [more], "first_full_coverage",
+                            by=("explorer", "imperfection"), null=math.inf)
+    assert len(by_imp.conditions()) == 2
+    assert by_imp.of({"explorer": "y", "imperfection": 1}) == [50, 70, 60, 1]
+
+
+def test_per_seed_measures_by_key_path_and_callable(tmp_path):
+    dirs = [fake_run(tmp_path, f"r{s}", explorer="e", seed=s,
+                     agents={"one": {"near": s, "transitions": 10}}) for s in range(1, 4)]
+    table = stats.per_seed(dirs, "agents.one.near")
+    assert table.of("e") == [1, 2, 3] and table.measure == "agents.one.near"
+
+    def share(summary):
+        return summary["agents"]["one"]["near"] / summary["agents"]["one"]["transitions"]
+    assert stats.per_seed(dirs, share, reads="summary").of("e") == [0.1, 0.2, 0.3]
+
+
+def test_per_seed_measure_on_a_loaded_run(cli_run):
+    table = stats.per_seed([cli_run], lambda run: len(run.transitions))
+    assert table.of(table.conditions()[0]) == [20]
+    assert table.seeds(table.conditions()[0]) == [3]
+
+
+def test_per_seed_errors_are_one_line(tmp_path):
+    good = fake_run(tmp_path, "good", explorer="e", seed=1, first_full_coverage=5)
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    with pytest.raises(stats.RunFileError) as e:
+        stats.per_seed([good, empty], "first_full_coverage")
+    assert one_line(e).endswith("empty/summary.json: missing")
+    assert e.value.run_dir == str(empty) and e.value.problem == "missing"
+
+    broken = tmp_path / "broken"
+    broken.mkdir()
+    (broken / "summary.json").write_text('{"seed": ')
+    with pytest.raises(stats.RunFileError) as e:
+        stats.per_seed([broken], "first_full_coverage")
+    assert "summary.json: not valid JSON" in one_line(e)
+
+    with pytest.raises(FileNotFoundError) as e:
+        stats.per_seed([tmp_path / "nowhere"], "first_full_coverage")
+    assert "nowhere: no such run directory" in one_line(e)
+
+    with pytest.raises(ValueError) as e:
+        stats.per_seed([good], "agents.one.near")
+    assert "no 'agents': unknown measure 'agents.one.near'" in one_line(e)
+
+    nulled = fake_run(tmp_path, "nulled", explorer="e", seed=2, first_full_coverage=None)
+    with pytest.raises(TypeError) as e:
+        stats.per_seed([nulled], "first_full_coverage")
+    assert "is None, not a number" in one_line(e)
+
+    twin = fake_run(tmp_path, "twin", explorer="e", seed=1, first_full_coverage=6)
+    with pytest.raises(ValueError) as e:
+        stats.per_seed([good, twin], "first_full_coverage")
+    assert "are both seed 1 of e" in one_line(e)
+
+    stopped = fake_run(tmp_path, "stopped", explorer="e", seed=3, first_full_coverage=7,
+                       interrupted=True)
+    with pytest.raises(ValueError) as e:
+        stats.per_seed([good, stopped], "first_full_coverage")
+    assert "the run was interrupted" in one_line(e)
+    kept = stats.per_seed([good, stopped], "first_full_coverage", skip_interrupted=True)
+    assert kept.of("e") == [5]
+
+    table = stats.per_seed([good], "first_full_coverage")
+    with pytest.raises(ValueError) as e:
+        table.of("other")
+    assert "explorer=other: no condition" in one_line(e)
+    with pytest.raises(TypeError):
+        stats.per_seed([good], 3)
+
+
+def test_read_model_checks_the_version_as_curious_does(cli_run, tmp_path):
+    model = stats.read_model(cli_run, "model.json")
+    assert model.space.num_states == curious.load_run(cli_run).model.space.num_states
+    copy = tmp_path / "newer"
+    copy.mkdir()
+    data = json.loads((cli_run / "model.json").read_text())
+    data["version"] = 99
+    (copy / "model.json").write_text(json.dumps(data))
+    with pytest.raises(stats.RunFileError) as e:
+        stats.read_model(copy, "model.json")
+    text = one_line(e)
+    assert text.startswith(str(copy / "model.json") + ": ") and "unsupported version 99" in text
+    with pytest.raises(stats.RunFileError) as e:
+        stats.read_model(copy, "model_other.json")
+    assert one_line(e).endswith("model_other.json: missing")
+
+
+# ------------------------------------------------------------------ figures
+
+def assert_png(path, width, height):
+    import matplotlib.image
+    image = matplotlib.image.imread(str(path))
+    assert image.shape[:2] == (height, width)
+    rgb = image[:, :, :3]
+    # Not blank: far from all white, and more than two colours.
+    assert (rgb < 0.9).any(axis=2).mean() > 0.01
+    assert len(np.unique(rgb.reshape(-1, 3), axis=0)) > 10
+
+
+def test_strip_figure_is_written(tmp_path):
+    dirs = study(tmp_path / "runs", {"x": {s: 100 * s for s in range(1, 6)},
+                                     "y": {1: 50, 2: None, 3: 70}})
+    table = stats.per_seed(dirs, "first_full_coverage", null=math.inf)
+    out = stats.strip_figure(table, tmp_path / "strip.png", size=(6.0, 4.0), dpi=100)
+    assert_png(out, 600, 400)
+
+
+def test_curve_figure_of_coverage(tmp_path):
+    dirs = []
+    for explorer, rate in (("x", 1), ("y", 2)):
+        for seed in range(1, 4):
+            rows = [[t, t, min(16, t * rate + seed)] for t in range(1, 12)]
+            dirs.append(fake_run(tmp_path / "runs", f"{explorer}{seed}", explorer=explorer,
+                                 seed=seed, coverage=rows, states_total=4,
+                                 state_actions_total=16))
+    curves = stats.coverage_curves(dirs)
+    x = curves[stats.Condition((("explorer", "x"),))]
+    assert sorted(x) == [1, 2, 3] and x[1][1][-1] == 12 / 16
+    out = stats.curve_figure(curves, tmp_path / "coverage.png", size=(7.0, 4.2), dpi=100)
+    assert_png(out, 700, 420)
+    with pytest.raises(ValueError) as e:
+        stats.coverage_curves(dirs, agent="other")
+    assert "no 'agents'" in one_line(e)
+
+
+def test_the_module_names_no_robot(tmp_path):
+    source = os.environ["CURIOUS_SOURCE_DIR"]
+    for robot in sorted(os.listdir(os.path.join(source, "robots"))):
+        folder = os.path.join(source, "robots", robot)
+        if not os.path.isfile(os.path.join(folder, "robot.yaml")):
+            continue
+        done = subprocess.run([sys.executable,
+                               os.path.join(source, "tests/layering/no_robot_names.py"),
+                               folder, os.path.dirname(stats.__file__)],
+                              capture_output=True, text=True)
+        assert done.returncode == 0, done.stdout
+        # The scan reads the .py files: a planted name is found.
+        planted = tmp_path / robot
+        planted.mkdir()
+        shutil.copy(stats.__file__, planted / "stats.py")
+        with open(planted / "stats.py", "a") as f:
+            f.write('\nPLANTED = "%s"\n' % robot_group(folder))
+        done = subprocess.run([sys.executable,
+                               os.path.join(source, "tests/layering/no_robot_names.py"),
+                               folder, str(planted)], capture_output=True, text=True)
+        assert done.returncode == 1, done.stdout
+
+
+def robot_group(folder):
+    """A joint group's name from the robot's description."""
+    with open(os.path.join(folder, "robot.yaml")) as f:
+        lines = f.read().splitlines()
+    start = next(i for i, line in enumerate(lines) if line.startswith("joint_groups:"))
+    return lines[start + 1].strip().split(":")[0]
+
+
+# ------------------------------------------------------------------ a script on it
+
+def test_k_study_stats_on_fabricated_runs(tmp_path):
+    for k in (8, 16):
+        for seed in range(1, 4):
+            run = fake_run(tmp_path, f"k{k}-seed{seed}", k=k, seed=seed,
+                           first_full_coverage=1000 * seed + k, finished_robot_s=3600.0 * seed,
+                           deflected=seed, transitions=100, state_actions_total=10 * k)
+            (run / "plan.json").write_text(json.dumps({
+                "first_attempt_rate": 0.1 * seed, "reach_rate": 0.5, "mean_steps": 3.0,
+                "runs": [{"reached": True, "steps": 4, "graph_steps": 2}]}))
+    script = os.path.join(os.environ["CURIOUS_SOURCE_DIR"], "scripts", "k_study_stats.py")
+    done = subprocess.run([sys.executable, script, str(tmp_path)], capture_output=True,
+                          text=True)
+    assert done.returncode == 0, done.stderr
+    rows = [line for line in done.stdout.splitlines() if line.startswith("| 8 ")]
+    assert rows == ["| 8 | 80 | 2008 (1508-2508) | 1008, 2008, 3008 | 2.00 (1.50-2.50) | "
+                    "0.20 (0.10-0.30) | 0.50 | 3.00 | 2.00 | 0.020 |"]
+    done = subprocess.run([sys.executable, script, str(tmp_path / "none")],
+                          capture_output=True, text=True)
+    assert done.returncode == 2 and done.stderr.startswith("k_study_stats: ")
+    assert len(done.stderr.splitlines()) == 1
