@@ -7,7 +7,7 @@ ones.
 
 Errors: ValueError for bad values and specs, FileNotFoundError for a path that is not
 there, TypeError for a wrong type, curious.Error for everything else; the messages are the
-command line's one-line ones.
+command line's one-line ones. curious.stats: statistics over a study's seeds.
 """
 
 import json
@@ -38,6 +38,7 @@ __all__ = [
     "explorer_names",
     "kl_divergence",
     "load_run",
+    "stats",
     "value_iteration",
 ]
 
@@ -391,3 +392,6 @@ def load_run(path, robots_dir=None):
     trajectory = {"robot_s": robot_s, "q_deg": q_deg}
     return Run(path, summary, table, configurations, list(columns["events"]), models,
                trajectory)
+
+
+from . import stats  # noqa: E402,F401  (after load_run and TransitionModel, which it reads with)

@@ -609,7 +609,7 @@ def coverage_curves(run_dirs, *, by=("explorer",), agent=None, of="state_actions
             x, y = curve(summary)
         except KeyError as e:
             raise ValueError(f"{where}: no '{e.args[0]}'"
-                             + ("" if agent else " (a run of several agents: name one)"))
+                             + ("" if agent else " (a run of several agents: name one)")) from None
         except (TypeError, ValueError, IndexError):
             raise ValueError(f"{where}: '{section}coverage' is not [transition, states, "
                              "state-actions] rows with a positive total") from None
