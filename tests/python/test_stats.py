@@ -184,7 +184,7 @@ def test_per_seed_groups_runs_by_condition(tmp_path):
     assert [c.label for c in table.conditions()] == ["explorer=x, tie_rule=random",
                                                      "explorer=y, tie_rule=random"]
     x = table.condition(explorer="x")
-    assert x["tie_rule"] == "random"
+    assert x["tie_rule"] == "random" and table.condition({"explorer": "x"}) == x
     assert table.seeds(x) == [1, 2, 3] and table.of(x) == [300, 100, math.inf]
     assert table.spread({"explorer": "y"}).median == 60
     assert table.runs[x][2] == str(tmp_path / "x-2")

@@ -183,10 +183,10 @@ class SeedTable:
         """Conditions in a stable order: by their values' text."""
         return sorted(self.values, key=lambda c: [(_show(v)) for _, v in c.pairs])
 
-    def condition(self, **or_dict):
-        """The condition with these values (keyword arguments or one dict), ValueError if
-        no run has it."""
-        return self._find(or_dict)
+    def condition(self, values=None, **keys):
+        """The one condition with these values (a dict, or keyword arguments for keys that
+        are names), ValueError if none or several have them."""
+        return self._find({**(values or {}), **keys})
 
     def _find(self, condition):
         if isinstance(condition, Condition):
