@@ -20,6 +20,7 @@ packages=(
   libglfw3-dev  # the live viewer (--view)
   xvfb xauth python3-xlib  # a display for the viewer's test, and its close button (tests/viewer)
   ffmpeg  # curious render --video encodes through a pipe; ffprobe checks it in the tests
+  slurm-wlm  # a one-node Slurm cluster in the tests (tests/study, docs/slurm.md)
 )
 
 missing=()

@@ -1,0 +1,6 @@
+# Studies (issue 26). slurm_study: a one-node Slurm cluster of the test's own runs the cluster
+# check and, once `curious study` offers --slurm, a study under Slurm and locally, compared
+# byte for byte. Its own limits end it before TIMEOUT, so its trap always stops the daemons.
+add_test(NAME slurm_study COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh
+                                  $<TARGET_FILE:curious> ${CMAKE_SOURCE_DIR})
+set_tests_properties(slurm_study PROPERTIES TIMEOUT 300)
