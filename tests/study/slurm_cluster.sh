@@ -37,14 +37,17 @@ die() {
   exit 1
 }
 
-# The last lines of a daemon's log, on one line, for a one-line failure.
+# The last lines of a daemon's log on one line, for a one-line failure: its log file, or
+# what it printed before it had one.
 log_tail() {
-  local log=$1
-  if [ -s "$log" ]; then
-    tail -n 3 "$log" | tr '\n' ' ' | sed 's/ *$//'
-  else
-    echo "(no log at $log)"
-  fi
+  local name=$1 log
+  for log in "$dir/log/$name.log" "$dir/log/$name.out"; do
+    if [ -s "$log" ]; then
+      tail -n 3 "$log" | tr '\n' ' ' | sed 's/ *$//'
+      return
+    fi
+  done
+  echo "(no log in $dir/log)"
 }
 
 port_in_use() {
@@ -70,7 +73,7 @@ write_conf() {
   host=$(hostname -s)
   # slurmd -C reports this host as a NodeName line: its CPUs, layout and RealMemory.
   cpu_line=$(slurmd -C 2>/dev/null | grep '^NodeName=') || die "slurmd -C reports no node"
-  cpu_line=$(echo "$cpu_line" | sed -e "s/^NodeName=[^ ]*/NodeName=$host NodeAddr=127.0.0.1/")
+  cpu_line="NodeName=$host NodeAddr=127.0.0.1 ${cpu_line#NodeName=* }"
   cat >"$dir/slurm.conf" <<EOF
 # Written by tests/study/slurm_cluster.sh: a one-node test cluster, all of it under $dir.
 ClusterName=curioustest
@@ -132,11 +135,11 @@ node_state() {
 
 # Both daemons up and the node idle; on failure, which daemon and its log.
 wait_idle() {
-  local deadline=$((SECONDS + start_limit)) state= name
+  local deadline=$((SECONDS + start_limit)) state='' name
   while [ $SECONDS -lt $deadline ]; do
     for name in slurmctld slurmd; do
       if ! alive "$(pid_of $name)"; then
-        echo "$name exited at start: $(log_tail "$dir/log/$name.log") $(log_tail "$dir/log/$name.out")"
+        echo "$name exited at start: $(log_tail "$name")"
         return 1
       fi
     done
@@ -145,12 +148,12 @@ wait_idle() {
     sleep 0.5
   done
   echo "node not idle after ${start_limit}s (state '${state:-none}'):" \
-    "slurmctld: $(log_tail "$dir/log/slurmctld.log") slurmd: $(log_tail "$dir/log/slurmd.log")"
+    "slurmctld: $(log_tail slurmctld) slurmd: $(log_tail slurmd)"
   return 1
 }
 
 start() {
-  local attempt port why
+  local port why
   for cmd in slurmctld slurmd sinfo squeue scancel ss; do
     command -v "$cmd" >/dev/null || die "$cmd not found (scripts/install-deps.sh installs slurm-wlm)"
   done
@@ -160,7 +163,7 @@ start() {
     die "a cluster is already running under $dir"
   fi
   # A port found free can be taken before the daemon binds it: then try another pair.
-  for attempt in 1 2 3; do
+  for _ in 1 2 3; do
     rm -rf "$dir/state" "$dir/spool" "$dir/run" "$dir/log" "$dir/pids"
     mkdir -p "$dir/state" "$dir/spool" "$dir/run" "$dir/log" "$dir/pids"
     port=$(free_port_pair) || die "no two adjacent free ports in 20000-29999"

@@ -11,8 +11,11 @@
 set -u
 C=${1:?usage: slurm_test.sh PATH_TO_CURIOUS SOURCE_DIR}
 SRC=${2:?usage: slurm_test.sh PATH_TO_CURIOUS SOURCE_DIR}
-HERE=$(cd "$(dirname "$0")" && pwd)
-CLUSTER="$HERE/slurm_cluster.sh"
+CLUSTER="$SRC/tests/study/slurm_cluster.sh"
+[ -f "$CLUSTER" ] || {
+  echo "FAIL: $SRC is not the source directory (no tests/study/slurm_cluster.sh)"
+  exit 1
+}
 TMP=$(mktemp -d "${TMPDIR:-/tmp}/slurm_test.XXXXXX")
 # Time limits of the waits below, in seconds: a stuck job fails the test, it never hangs.
 # With the cluster's own (start 40 s, stop 20 s) they stay under ctest's TIMEOUT, so that
