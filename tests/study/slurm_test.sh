@@ -48,6 +48,12 @@ cat >"$TMP/array/task.sh" <<'EOF'
 #!/usr/bin/env bash
 echo "task $SLURM_ARRAY_TASK_ID of job $SLURM_ARRAY_JOB_ID" >"$ARRAY_OUT/task_$SLURM_ARRAY_TASK_ID"
 EOF
+# The array tasks of every job this cluster ran, one "JOB TASK STATE" a line: finished jobs
+# stay listed for slurmctld's MinJobAge (300 s), longer than this test.
+array_tasks() {
+  timeout 5 squeue -h -t all -o '%F %K %T' | sort
+}
+
 if ! (cd "$TMP/array" && ARRAY_OUT="$TMP/array/out" timeout "$job_limit" \
   sbatch --parsable --wait --array=1-3 --output="$TMP/array/log_%A_%a.out" task.sh \
   >"$TMP/array/sbatch.out" 2>"$TMP/array/sbatch.err"); then
@@ -60,6 +66,7 @@ else
   done
   [ "$failures" -eq 0 ] && echo "ok: sbatch --array=1-3 --wait: three tasks, three files"
 fi
+array_tasks >"$TMP/tasks.before"
 
 # --- the study runner under Slurm and on this machine ---------------------------------------
 # The model and transition files of the runs under one study directory, by relative path.
@@ -70,7 +77,7 @@ run_files() {
 
 # Each file in both lists and byte-identical; at least one transitions file per run.
 compare_runs() {
-  local slurm=$1 local=$2 f count
+  local slurm=$1 local=$2 f count before=$failures
   run_files "$slurm" >"$TMP/slurm.files"
   run_files "$local" >"$TMP/local.files"
   if ! cmp -s "$TMP/slurm.files" "$TMP/local.files"; then
@@ -85,6 +92,7 @@ compare_runs() {
   while read -r f; do
     cmp -s "$slurm/$f" "$local/$f" || fail "$f differs between --slurm and the local runner"
   done <"$TMP/slurm.files"
+  [ "$failures" -eq "$before" ] || return
   echo "ok: $(wc -l <"$TMP/slurm.files") model and transition files byte-identical, --slurm and local"
 }
 
@@ -112,7 +120,15 @@ EOF
     >"$TMP/local.out" 2>"$TMP/local.err"); then
     fail "curious study (local) failed: $(tail -n 3 "$TMP/local.err" | tr '\n' ' ')"
   else
-    echo "ok: the study ran with --slurm --wait and with the local runner"
+    # The runs came from the cluster: one array job of three tasks, all completed.
+    array_tasks | comm -13 "$TMP/tasks.before" - >"$TMP/tasks.study"
+    if [ "$(cut -d' ' -f1 "$TMP/tasks.study" | sort -u | wc -l)" -ne 1 ] ||
+      [ "$(grep -c ' COMPLETED$' "$TMP/tasks.study")" -ne 3 ] ||
+      [ "$(wc -l <"$TMP/tasks.study")" -ne 3 ]; then
+      fail "--slurm did not run one array job of 3 completed tasks: $(tr '\n' ';' <"$TMP/tasks.study")"
+    else
+      echo "ok: the study ran as one array job of 3 tasks, and with the local runner"
+    fi
     compare_runs "$TMP/under-slurm" "$TMP/local"
   fi
 fi
