@@ -16,7 +16,7 @@
 # - SlurmUser/SlurmdUser=root: the daemons run as the user who starts them; Debian's
 #   `slurm` user and /var/lib/slurm are not used.
 # - ReturnToService=2: the node registers as DOWN at first and would stay so without it.
-# - the host's name and address: the node is named after `hostname -s` (slurmd finds its
+# - the host's name and address: the node is named after the short host name (slurmd finds its
 #   NodeName by it) and reached at 127.0.0.1, so a name the resolver does not know still works.
 set -u
 
@@ -50,8 +50,10 @@ log_tail() {
   echo "(no log in $dir/log)"
 }
 
+# Something listens on 127.0.0.1:PORT. Bash's /dev/tcp, not ss or netstat: a fresh Debian
+# may have neither.
 port_in_use() {
-  ss -Hltn "sport = :$1" 2>/dev/null | grep -q .
+  (exec 3<>"/dev/tcp/127.0.0.1/$1") 2>/dev/null
 }
 
 # Two adjacent free TCP ports from 20000-29999, starting at a place drawn from this shell's
@@ -70,7 +72,9 @@ free_port_pair() {
 
 write_conf() {
   local ctld_port=$1 host cpu_line
-  host=$(hostname -s)
+  # The short name slurmd finds for itself (gethostname, up to the first dot).
+  host=$(uname -n)
+  host=${host%%.*}
   # slurmd -C reports this host as a NodeName line: its CPUs, layout and RealMemory.
   cpu_line=$(slurmd -C 2>/dev/null | grep '^NodeName=') || die "slurmd -C reports no node"
   cpu_line="NodeName=$host NodeAddr=127.0.0.1 ${cpu_line#NodeName=* }"
@@ -154,7 +158,7 @@ wait_idle() {
 
 start() {
   local port why
-  for cmd in slurmctld slurmd sinfo squeue scancel ss; do
+  for cmd in slurmctld slurmd sinfo squeue scancel; do
     command -v "$cmd" >/dev/null || die "$cmd not found (scripts/install-deps.sh installs slurm-wlm)"
   done
   mkdir -p "$dir" || die "cannot make $dir"
