@@ -15,7 +15,8 @@
 #   so no cgroup.conf is needed and the host's cgroup layout (v1, v2, none) does not matter.
 # - SlurmUser/SlurmdUser=root: the daemons run as the user who starts them; Debian's
 #   `slurm` user and /var/lib/slurm are not used.
-# - ReturnToService=2: the node registers as DOWN at first and would stay so without it.
+# - ReturnToService=2: a fresh node comes up idle with any value, but one marked DOWN (its
+#   slurmd slow to answer on a loaded machine) would stay so for the rest of the test.
 # - the host's name and address: the node is named after the short host name (slurmd finds its
 #   NodeName by it) and reached at 127.0.0.1, so a name the resolver does not know still works.
 set -u
