@@ -114,6 +114,8 @@ EOF
     --slurm --wait >"$TMP/slurm.out" 2>"$TMP/slurm.err"); then
     fail "curious study --slurm --wait failed: $(tail -n 3 "$TMP/slurm.err" | tr '\n' ' ')" \
       "$(tail -n 3 "$TMP"/under-slurm/logs/* 2>/dev/null | tr '\n' ' ')"
+  elif [ ! -s "$TMP/under-slurm/study.sbatch" ]; then
+    fail "curious study --slurm wrote no $TMP/under-slurm/study.sbatch"
   elif [ "$(grep -c . "$TMP/under-slurm/manifest.txt" 2>/dev/null)" != 3 ]; then
     fail "the manifest under Slurm does not hold 3 runs: $(cat "$TMP/under-slurm/manifest.txt" 2>/dev/null)"
   elif ! (cd "$TMP" && timeout "$study_limit" "$C" study "$study" --out "$TMP/local" \
