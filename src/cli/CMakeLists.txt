@@ -14,7 +14,7 @@ target_link_libraries(curious_cli_commands PUBLIC curious_exploration nlohmann_j
 
 add_executable(curious main.cc run_replay.cc)
 target_include_directories(curious PRIVATE ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(curious PRIVATE curious_cli_commands curious_spec curious_evaluation
+target_link_libraries(curious PRIVATE curious_cli_commands curious_spec curious_evaluation curious_study
   curious_render curious_viewer)
 # The program lives at build/curious, as the README says.
 set_target_properties(curious PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -44,6 +44,7 @@
 #include "spec/robot_description.h"
 #include "spec/spec_run.h"
 #include "spec/stop_on_signal.h"
+#include "study/study_runner.h"
 #include "viewer/viewer.h"
 
 namespace {
@@ -1098,6 +1099,96 @@ int run_graph_command(GraphArgs args) {
   return 0;
 }
 
+struct StudyArgs {
+  std::string target;  // a study file, or with --status a study directory
+  std::string out_dir;
+  int jobs = 0;
+  bool slurm = false;
+  bool wait = false;
+  std::string only;
+  bool dry_run = false;
+  bool status = false;
+  CLI::App* command = nullptr;
+};
+
+CLI::App* add_study(CLI::App& app, StudyArgs& args) {
+  auto* study = app.add_subcommand(
+      "study", "run a study file's grid of runs (docs/study-format.md), or show a study's status");
+  study->add_option("target", args.target, "a study file (studies/NAME.yaml); with --status, DIR")
+      ->required();
+  study->add_option("--out", args.out_dir, "the study directory to write");
+  study->add_option("--jobs", args.jobs, "runs at a time here (default: the cores)")
+      ->check(kPositive);
+  auto* slurm = study->add_flag("--slurm", args.slurm,
+                                "submit the runs as one Slurm job array (sbatch) instead");
+  study->add_flag("--wait", args.wait, "with --slurm: wait for the job array, then the stats")
+      ->needs(slurm);
+  study->add_option("--only", args.only, "only the runs whose names match this glob");
+  study->add_flag("--dry-run", args.dry_run, "check the study and print its manifest; write nothing");
+  study->add_flag("--status", args.status, "how far each run of the study in DIR is");
+  args.command = study;
+  return study;
+}
+
+// The path of this program, which the manifest's lines run.
+std::string this_program() {
+  std::error_code error;
+  const auto path = std::filesystem::read_symlink("/proc/self/exe", error);
+  if (error) throw std::runtime_error("cannot find this program's path: " + error.message());
+  return path.string();
+}
+
+int run_study_command(const StudyArgs& args, const Common& common) {
+  if (args.status) {
+    for (const char* flag : {"--out", "--jobs", "--slurm", "--only", "--dry-run"}) {
+      if (args.command->count(flag)) {
+        throw std::invalid_argument(std::string("--status takes a study directory alone, not ") +
+                                    flag);
+      }
+    }
+    return study::show_study_status(args.target);
+  }
+  if (args.out_dir.empty()) throw std::invalid_argument("--out DIR is required");
+  if (args.slurm && args.command->count("--jobs")) {
+    throw std::invalid_argument("--jobs applies to runs here, not with --slurm");
+  }
+  study::StudyOptions options;
+  options.study_file = args.target;
+  options.out_dir = args.out_dir;
+  options.jobs = args.jobs;
+  options.slurm = args.slurm;
+  options.wait = args.wait;
+  options.only = args.only;
+  options.dry_run = args.dry_run;
+  options.curious_binary = this_program();
+  options.robots_dir = common.robots_dir;
+  options.run_script = [](const std::string& script, const std::vector<std::string>& script_args,
+                          const std::string& out) {
+    return experiments::run_figure_script(script, script_args, experiments::kFigurePython, out);
+  };
+  return study::run_study(options);
+}
+
+struct StudyRunArgs {
+  std::string dir;
+  std::string name;
+};
+
+CLI::App* add_study_run(CLI::App& app, StudyRunArgs& args) {
+  auto* command = app.add_subcommand(
+      "study-run", "one line of a study's manifest: what is left of one run and its steps");
+  command->add_option("dir", args.dir, "the study directory")->required();
+  command->add_option("name", args.name, "the run's name")->required();
+  return command;
+}
+
+int run_study_run_command(const StudyRunArgs& args, const Common& common) {
+  return study::run_study_run({.dir = args.dir,
+                               .name = args.name,
+                               .curious_binary = this_program(),
+                               .robots_dir = common.robots_dir});
+}
+
 // A first word that is neither an option nor a command is a mistyped command: say which
 // commands there are (CLI11 alone would call it an extra argument).
 bool known_command(const CLI::App& app, int argc, char** argv) {
@@ -1146,6 +1237,8 @@ int main(int argc, char** argv) {
   PlanArgs plan;
   CompareArgs compare;
   GraphArgs graph;
+  StudyArgs study_args;
+  StudyRunArgs study_run;
   const auto* demo_command = add_demo(app, demo);
   const auto* bench_command = add_bench(app, bench);
   const auto* agent_bench_command = add_agent_bench(app, agent_bench);
@@ -1158,6 +1251,8 @@ int main(int argc, char** argv) {
   const auto* plan_command = add_plan(app, plan);
   const auto* compare_command = add_compare(app, compare);
   const auto* graph_command = add_graph(app, graph);
+  const auto* study_command = add_study(app, study_args);
+  const auto* study_run_command = add_study_run(app, study_run);
 
   if (!known_command(app, argc, argv)) return 2;
   // A file-size limit (ulimit -f) would kill the process mid-commit; ignored, the write
@@ -1187,6 +1282,8 @@ int main(int argc, char** argv) {
     if (*plan_command) return run_plan_command(plan, common);
     if (*compare_command) return run_compare_command(compare, common);
     if (*graph_command) return run_graph_command(graph);
+    if (*study_command) return run_study_command(study_args, common);
+    if (*study_run_command) return run_study_run_command(study_run, common);
   } catch (const experiments::RunDirectoryError& e) {
     std::cerr << "curious: " << e.what() << ": " << remedy_in_flags(e) << "\n";
     return 1;

@@ -611,6 +611,7 @@ ExplorationResult run_exploration(Rig& rig, const std::vector<AgentSpec>& specs,
     RunDatabase opened = RunDatabase::open_for_writing(options.out_dir);
     for (const auto& [key, value] : options.meta) opened.set_meta(key, value);
     // Until it ends again, the directory holds a partial run.
+    opened.erase_meta(RunDatabase::kEndedKey);
     std::filesystem::remove(options.out_dir + "/summary.json");
     before = replay_run(opened, controller, runs, poses, observer, true);
     // An agent that was done may have more to do now (a larger --transitions).
@@ -643,6 +644,11 @@ ExplorationResult run_exploration(Rig& rig, const std::vector<AgentSpec>& specs,
   const nlohmann::json summary = run_summary(rig, specs, runs, agents, options, end, wall_seconds(),
                                              controller.robot().time_s() - robot_start_s);
   write_file_atomically(options.out_dir + "/summary.json", summary.dump(1) + "\n");
+  // Last, once every file of the run is written: a run whose process dies before this has
+  // no end in its database, and a study's runner continues it.
+  if (!view) {
+    database.set_meta(RunDatabase::kEndedKey, end.interrupted ? "interrupted" : "complete");
+  }
   return {summary, end.interrupted, before};
 }
 

@@ -705,6 +705,13 @@ void RunDatabase::set_meta(const std::string& key, const std::string& value) {
   impl_->step_done(s, "cannot set meta '" + key + "'");
 }
 
+void RunDatabase::erase_meta(const std::string& key) {
+  impl_->require_writable("erase meta");
+  sqlite3_stmt* s = impl_->statement("DELETE FROM meta WHERE key = ?");
+  impl_->bind_text(s, 1, key);
+  impl_->step_done(s, "cannot erase meta '" + key + "'");
+}
+
 void RunDatabase::commit(const std::vector<TransitionRow>& rows,
                          const std::vector<RewardSnapshot>& snapshots,
                          const std::vector<PoseRow>& poses, const std::string& checkpoint) {

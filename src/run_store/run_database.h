@@ -96,6 +96,13 @@ class RunDatabase {
   // Every meta pair, ordered by key.
   Meta all_meta() const;
   void set_meta(const std::string& key, const std::string& value);
+  // Removes a meta key, if it is there.
+  void erase_meta(const std::string& key);
+
+  // The meta key a run's end writes (exploration.h's run_exploration): "complete" when every
+  // agent did what it asked for, "interrupted" when it was stopped; absent while the run
+  // goes on or when its process was killed. How a study's runner tells a finished run.
+  static constexpr const char* kEndedKey = "ended";
 
   // One transaction: the rows, the reward snapshots, the trajectory's samples since the last
   // commit, and the checkpoint, which

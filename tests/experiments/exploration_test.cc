@@ -90,6 +90,9 @@ TEST(Exploration, RunDirectoryHoldsAConsistentRun) {
   rows = -1;
   while (std::getline(rewards, line)) ++rows;
   EXPECT_EQ(rows, 2 * 1296) << "snapshots at 0 and at the end";
+  // Its database says it ended, what a study's runner reads.
+  EXPECT_EQ(RunDatabase::open_for_reading(dir.string()).find_meta(RunDatabase::kEndedKey),
+            "complete");
 }
 
 TEST(Exploration, SameSeedSameRun) {
@@ -142,6 +145,16 @@ TEST(Exploration, AStopRequestStillWritesTheRun) {
   EXPECT_TRUE(summary["interrupted"].get<bool>());
   EXPECT_EQ(summary["transitions"], 0);
   EXPECT_TRUE(fs::exists(dir / "model.json"));
+  EXPECT_EQ(RunDatabase::open_for_reading(dir.string()).find_meta(RunDatabase::kEndedKey),
+            "interrupted");
+  // Resumed, it is a partial run again until it ends, then complete.
+  Rig again = shipped_rig("single-arm");
+  options.resume = true;
+  stop = false;
+  options.transitions = 3;
+  run_exploration(again, {shipped_agent("single-arm", "right_arm")}, options);
+  EXPECT_EQ(RunDatabase::open_for_reading(dir.string()).find_meta(RunDatabase::kEndedKey),
+            "complete");
 }
 
 }  // namespace

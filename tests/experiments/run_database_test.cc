@@ -153,6 +153,13 @@ TEST_F(RunDatabaseTest, EveryTableRoundTrips) {
   EXPECT_EQ(db.meta("spec"), "line one\nline two");
   EXPECT_EQ(db.find_meta("finished"), "yes");
   EXPECT_EQ(db.find_meta("absent"), std::nullopt);
+  {
+    RunDatabase writer = RunDatabase::open_for_writing(dir_);
+    writer.set_meta("gone", "soon");
+    writer.erase_meta("gone");
+    writer.erase_meta("never there");
+  }
+  EXPECT_EQ(db.find_meta("gone"), std::nullopt);
   expect_one_line_with(one_line_error([&] { db.meta("absent"); }),
                        "run database '" + path_ + "' has no meta 'absent'");
   EXPECT_EQ(db.all_meta(), (RunDatabase::Meta{{"experiment", "table"},

@@ -1,0 +1,441 @@
+#include "study/study_file.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "spec/experiment_spec.h"
+#include "spec/spec_keys.h"
+#include "spec/spec_node.h"
+
+namespace curious::study {
+namespace {
+namespace fs = std::filesystem;
+using spec::SpecNode;
+
+constexpr const char* kKind = "study";
+// The study's shorthands: `explorer` is the explorer's kind; `experiment` (an axis) is the
+// shipped spec; `seed` comes from `seeds` alone.
+constexpr const char* kExplorerShorthand = "explorer";
+constexpr const char* kExplorerKey = "explorer.kind";
+constexpr const char* kExperimentAxis = "experiment";
+
+// What an option of a step takes: checked here so that a typo fails before hours of
+// exploring, not after.
+enum class OptionType { kCount, kSeed, kNumber, kText, kFlag };
+
+struct StepOption {
+  const char* name;
+  OptionType type;
+};
+
+struct StepDescription {
+  StepCommand command;
+  const char* name;
+  std::vector<StepOption> options;
+};
+
+const std::vector<StepDescription>& step_descriptions() {
+  static const std::vector<StepDescription> steps = {
+      {StepCommand::kPlan,
+       "plan",
+       {{"trials", OptionType::kCount},
+        {"planner", OptionType::kText},
+        {"seed", OptionType::kSeed},
+        {"agent", OptionType::kText},
+        {"goal", OptionType::kText},
+        {"scene", OptionType::kText},
+        {"disturb", OptionType::kText},
+        {"off-plan-cost", OptionType::kNumber},
+        {"hold-obstacles", OptionType::kFlag},
+        {"target", OptionType::kText},
+        {"tolerance", OptionType::kNumber}}},
+      {StepCommand::kComparePlanners,
+       "compare-planners",
+       {{"trials", OptionType::kCount},
+        {"agent", OptionType::kText},
+        {"off-plan-costs", OptionType::kText},
+        {"seed", OptionType::kSeed}}},
+      {StepCommand::kCheckSafety,
+       "check-safety",
+       {{"attractors", OptionType::kCount}, {"seed", OptionType::kSeed}}},
+  };
+  return steps;
+}
+
+std::string join(const std::vector<std::string>& words) {
+  std::string out;
+  for (const auto& word : words) out += (out.empty() ? "" : ", ") + word;
+  return out;
+}
+
+// A value as the text `--set` takes: a scalar as written, anything else as flow YAML.
+std::string value_text(const SpecNode& node) {
+  if (!node.present()) node.fail("expected a value, got nothing");
+  if (node.yaml().IsScalar()) return node.yaml().Scalar();
+  YAML::Emitter out;
+  out << YAML::Flow << node.yaml();
+  return out.c_str();
+}
+
+// Whether `key`'s dotted parts match the table's `pattern` ("agents.*.k", "events.N.name").
+bool matches(const std::string& key, const std::string& pattern) {
+  auto split = [](const std::string& text) {
+    std::vector<std::string> parts;
+    std::stringstream in(text);
+    for (std::string part; std::getline(in, part, '.');) parts.push_back(part);
+    return parts;
+  };
+  const auto k = split(key), p = split(pattern);
+  if (k.size() != p.size()) return false;
+  for (size_t i = 0; i < k.size(); ++i) {
+    const bool index = !k[i].empty() && std::all_of(k[i].begin(), k[i].end(), ::isdigit);
+    if (p[i] == "*" ? k[i].empty() : p[i] == "N" ? !index : p[i] != k[i]) return false;
+  }
+  return true;
+}
+
+bool names_spec_key(const std::string& key) {
+  const auto keys = spec::spec_keys();
+  return std::any_of(keys.begin(), keys.end(),
+                     [&](const spec::KeyDescription& d) { return matches(key, d.path); });
+}
+
+// A key of `axes` or `set`, shorthands resolved, checked against the spec key table.
+std::string spec_key(const std::string& key, const SpecNode& at) {
+  if (key == kExplorerShorthand) return kExplorerKey;
+  if (key == "seed") at.fail("the runs' seed comes from seeds:, not from here");
+  if (!names_spec_key(key)) {
+    at.fail("names no spec key (the keys are in docs/spec-format.md; or the shorthand explorer)");
+  }
+  return key;
+}
+
+std::vector<Setting> read_settings(const SpecNode& node) {
+  std::vector<Setting> settings;
+  for (const auto& [key, value] : node.entries()) {
+    settings.push_back({spec_key(key, value), value_text(value)});
+  }
+  return settings;
+}
+
+// A spec file (relative to the study file's folder) or a shipped spec's name; both checked
+// to exist. Neither given: an empty source.
+SpecSource read_spec_source(const SpecNode& map, const std::string& folder) {
+  SpecSource source;
+  const SpecNode path = map["spec"], name = map["experiment"];
+  if (path.present() && name.present()) name.fail("give spec or experiment, not both");
+  if (path.present()) {
+    const fs::path given = path.text();
+    source.path = (given.is_absolute() ? given : fs::path(folder) / given).lexically_normal();
+    if (!spec::is_file(source.path)) path.fail("no spec file '" + source.path + "'");
+  }
+  if (name.present()) {
+    source.experiment = name.text();
+    try {
+      spec::shipped_spec_by_name(source.experiment);
+    } catch (const std::invalid_argument& e) {
+      name.fail(e.what());
+    }
+  }
+  return source;
+}
+
+std::uint64_t read_seed(const SpecNode& node, const std::string& text) {
+  const bool digits = !text.empty() && std::all_of(text.begin(), text.end(), ::isdigit);
+  if (!digits || text.size() > 19) node.fail("expected a seed (a whole number >= 0), got '" + text + "'");
+  return std::stoull(text);
+}
+
+// `seeds`: a list of seeds, or a range "A-B" (both included), none twice, at least one.
+std::vector<std::uint64_t> read_seeds(const SpecNode& node) {
+  if (!node.present()) node.fail("required: a list of seeds, or a range such as 1-10");
+  std::vector<std::uint64_t> seeds;
+  if (node.yaml().IsScalar()) {
+    const std::string text = node.text();
+    const auto dash = text.find('-');
+    if (dash == std::string::npos) {
+      seeds.push_back(read_seed(node, text));
+    } else {
+      const std::uint64_t a = read_seed(node, text.substr(0, dash));
+      const std::uint64_t b = read_seed(node, text.substr(dash + 1));
+      if (b < a) node.fail("the range '" + text + "' runs backwards");
+      if (b - a >= 100000) node.fail("the range '" + text + "' holds too many seeds");
+      for (std::uint64_t s = a; s <= b; ++s) seeds.push_back(s);
+    }
+  } else {
+    for (const SpecNode& item : node.items()) seeds.push_back(item.seed());
+  }
+  if (seeds.empty()) node.fail("an empty seed list: a study needs at least one seed");
+  std::set<std::uint64_t> seen;
+  for (std::uint64_t s : seeds) {
+    if (!seen.insert(s).second) node.fail("seed " + std::to_string(s) + " given twice");
+  }
+  return seeds;
+}
+
+// A name that is part of run directories' names.
+std::string read_label(const SpecNode& node) {
+  const std::string name = node.text();
+  const bool plain =
+      !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '+' ||
+               c == '-';
+      });
+  if (!plain) {
+    node.fail("expected a name of letters, digits, _ . + - (it names runs), got '" + name + "'");
+  }
+  return name;
+}
+
+std::vector<Axis> read_axes(const SpecNode& node) {
+  std::vector<Axis> axes;
+  for (const auto& [key, values] : node.entries()) {
+    Axis axis;
+    axis.line = values.yaml().Mark().line + 1;
+    if (key == kExperimentAxis) {
+      axis.key = kExperimentAxis;
+      for (const SpecNode& item : values.items()) {
+        try {
+          spec::shipped_spec_by_name(item.text());
+        } catch (const std::invalid_argument& e) {
+          item.fail(e.what());
+        }
+      }
+    } else {
+      axis.key = spec_key(key, values);
+    }
+    if (!values.yaml().IsSequence() || values.items().empty()) {
+      values.fail("expected a list of one or more values");
+    }
+    std::set<std::string> seen;
+    for (const SpecNode& item : values.items()) {
+      axis.values.push_back(value_text(item));
+      if (!seen.insert(axis.values.back()).second) item.fail("given twice");
+    }
+    axes.push_back(axis);
+  }
+  return axes;
+}
+
+std::vector<Case> read_cases(const SpecNode& node, const std::string& folder) {
+  std::vector<Case> cases;
+  std::set<std::string> names;
+  for (const SpecNode& item : node.items()) {
+    item.expect_keys({"name", "spec", "experiment", "set"});
+    Case entry;
+    if (!item["name"].present()) item.fail("a case needs a name");
+    entry.name = read_label(item["name"]);
+    if (!names.insert(entry.name).second) item["name"].fail("case '" + entry.name + "' given twice");
+    entry.spec = read_spec_source(item, folder);
+    entry.set = read_settings(item["set"]);
+    cases.push_back(entry);
+  }
+  if (node.present() && cases.empty()) node.fail("expected a list of one or more cases");
+  return cases;
+}
+
+void check_option(const StepOption& option, const SpecNode& value) {
+  switch (option.type) {
+    case OptionType::kCount:
+      value.integer(1, 1000000000);
+      break;
+    case OptionType::kSeed:
+      value.seed();
+      break;
+    case OptionType::kNumber:
+      value.number(-1e300, 1e300);
+      break;
+    case OptionType::kFlag:
+      value.boolean();
+      break;
+    case OptionType::kText:
+      value.text();
+      break;
+  }
+}
+
+std::vector<Step> read_steps(const SpecNode& node) {
+  std::vector<Step> steps;
+  std::map<std::string, int> count;
+  std::vector<std::string> known;
+  for (const auto& d : step_descriptions()) known.push_back(d.name);
+  for (const SpecNode& item : node.items()) {
+    const auto entries = item.entries();
+    if (entries.size() != 1) item.fail("expected one command (" + join(known) + ") and its options");
+    const auto& [command, options] = entries.front();
+    const auto description =
+        std::find_if(step_descriptions().begin(), step_descriptions().end(),
+                     [&](const StepDescription& d) { return command == d.name; });
+    if (description == step_descriptions().end()) {
+      options.fail("unknown step (known: " + join(known) + ")");
+    }
+    Step step;
+    step.command = description->command;
+    const int nth = ++count[command];
+    step.name = nth == 1 ? command : command + "-" + std::to_string(nth);
+    std::vector<std::string> names;
+    for (const auto& option : description->options) names.push_back(option.name);
+    options.expect_keys(names);
+    for (const auto& [key, value] : options.entries()) {
+      for (const auto& option : description->options) {
+        if (key == option.name) check_option(option, value);
+      }
+      const bool flag = step_option_is_flag(step.command, key);
+      step.options.push_back({key, flag ? (value.boolean() ? "true" : "false") : value_text(value)});
+    }
+    steps.push_back(step);
+  }
+  return steps;
+}
+
+std::string scripts_dir() { return std::string(CURIOUS_SOURCE_DIR) + "/scripts"; }
+
+std::vector<Stats> read_stats(const SpecNode& node) {
+  std::vector<Stats> stats;
+  std::set<std::string> names;
+  for (const SpecNode& item : node.items()) {
+    item.expect_keys({"name", "script", "args"});
+    Stats entry;
+    const SpecNode script = item["script"];
+    if (!script.present()) item.fail("a stats entry needs a script (a file of scripts/)");
+    entry.script = script.text();
+    if (entry.script.find('/') != std::string::npos ||
+        !spec::is_file(scripts_dir() + "/" + entry.script)) {
+      script.fail("no script '" + entry.script + "' in " + scripts_dir());
+    }
+    entry.name = item["name"].present() ? read_label(item["name"])
+                                         : fs::path(entry.script).stem().string();
+    if (!names.insert(entry.name).second) item.fail("stats '" + entry.name + "' given twice");
+    for (const SpecNode& arg : item["args"].items()) entry.args.push_back(value_text(arg));
+    stats.push_back(entry);
+  }
+  return stats;
+}
+
+Study read_study(const SpecNode& root, const std::string& path) {
+  root.expect_keys({"name", "spec", "experiment", "seeds", "axes", "set", "cases", "steps", "stats"});
+  if (!root.yaml().IsMap()) root.fail("expected a map of a study's keys (docs/study-format.md)");
+  const std::string folder = fs::path(path).parent_path().string();
+  Study study;
+  study.file = path;
+  if (!root["name"].present()) root.fail("required key 'name' is missing");
+  study.name = read_label(root["name"]);
+  study.spec = read_spec_source(root, folder);
+  study.seeds = read_seeds(root["seeds"]);
+  study.axes = read_axes(root["axes"]);
+  study.set = read_settings(root["set"]);
+  study.cases = read_cases(root["cases"], folder);
+  study.steps = read_steps(root["steps"]);
+  study.stats = read_stats(root["stats"]);
+  if (!study.spec.given()) {
+    const bool every_case = !study.cases.empty() &&
+                            std::all_of(study.cases.begin(), study.cases.end(),
+                                        [](const Case& c) { return c.spec.given(); });
+    const bool experiment_axis = std::any_of(study.axes.begin(), study.axes.end(),
+                                             [](const Axis& a) { return a.key == kExperimentAxis; });
+    if (!every_case && !experiment_axis) {
+      root.fail("required: spec (a file) or experiment (a shipped spec's name), here or in "
+                "every case");
+    }
+  }
+  return study;
+}
+
+void emit_settings(YAML::Emitter& out, const std::vector<Setting>& settings) {
+  out << YAML::BeginMap;
+  for (const Setting& s : settings) out << YAML::Key << s.key << YAML::Value << YAML::Load(s.value);
+  out << YAML::EndMap;
+}
+
+void emit_source(YAML::Emitter& out, const SpecSource& source) {
+  if (!source.path.empty()) out << YAML::Key << "spec" << YAML::Value << source.path;
+  if (!source.experiment.empty()) {
+    out << YAML::Key << "experiment" << YAML::Value << source.experiment;
+  }
+}
+
+}  // namespace
+
+const char* step_command_name(StepCommand command) {
+  for (const auto& d : step_descriptions()) {
+    if (d.command == command) return d.name;
+  }
+  return "";
+}
+
+bool step_option_is_flag(StepCommand command, const std::string& option) {
+  for (const auto& d : step_descriptions()) {
+    for (const auto& o : d.options) {
+      if (d.command == command && option == o.name) return o.type == OptionType::kFlag;
+    }
+  }
+  return false;
+}
+
+Study read_study_file(const std::string& path) {
+  return read_study(SpecNode::load_file(path, kKind), path);
+}
+
+Study read_study_text(const std::string& text, const std::string& path) {
+  return read_study(SpecNode::parse(text, path, kKind), path);
+}
+
+std::string study_to_yaml(const Study& study) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  out << YAML::Key << "name" << YAML::Value << study.name;
+  emit_source(out, study.spec);
+  out << YAML::Key << "seeds" << YAML::Value << YAML::Flow << study.seeds;
+  if (!study.axes.empty()) {
+    out << YAML::Key << "axes" << YAML::Value << YAML::BeginMap;
+    for (const Axis& axis : study.axes) {
+      out << YAML::Key << axis.key << YAML::Value << YAML::Flow << YAML::BeginSeq;
+      for (const auto& value : axis.values) out << YAML::Load(value);
+      out << YAML::EndSeq;
+    }
+    out << YAML::EndMap;
+  }
+  if (!study.set.empty()) {
+    out << YAML::Key << "set" << YAML::Value;
+    emit_settings(out, study.set);
+  }
+  if (!study.cases.empty()) {
+    out << YAML::Key << "cases" << YAML::Value << YAML::BeginSeq;
+    for (const Case& c : study.cases) {
+      out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << c.name;
+      emit_source(out, c.spec);
+      if (!c.set.empty()) {
+        out << YAML::Key << "set" << YAML::Value;
+        emit_settings(out, c.set);
+      }
+      out << YAML::EndMap;
+    }
+    out << YAML::EndSeq;
+  }
+  if (!study.steps.empty()) {
+    out << YAML::Key << "steps" << YAML::Value << YAML::BeginSeq;
+    for (const Step& step : study.steps) {
+      out << YAML::BeginMap << YAML::Key << step_command_name(step.command) << YAML::Value;
+      emit_settings(out, step.options);
+      out << YAML::EndMap;
+    }
+    out << YAML::EndSeq;
+  }
+  if (!study.stats.empty()) {
+    out << YAML::Key << "stats" << YAML::Value << YAML::BeginSeq;
+    for (const Stats& s : study.stats) {
+      out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << s.name;
+      out << YAML::Key << "script" << YAML::Value << s.script;
+      out << YAML::Key << "args" << YAML::Value << YAML::Flow << s.args << YAML::EndMap;
+    }
+    out << YAML::EndSeq;
+  }
+  out << YAML::EndMap;
+  return std::string("# Written by curious study from ") + study.file +
+         "; read by curious study-run and --status.\n" + out.c_str() + "\n";
+}
+
+}  // namespace curious::study

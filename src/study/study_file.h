@@ -1,0 +1,104 @@
+// A study file (studies/NAME.yaml, docs/study-format.md): a grid of explorations over seeds,
+// the steps run on each run after it, and the statistics made of them all. Read with the
+// spec layer's YAML reader, so that a mistake is one line naming the file, the line and the
+// key, before anything runs:
+//
+//   study 'studies/x.yaml' line 4: key 'axes.explorer.kindd': names no spec key (the keys
+//   are in docs/spec-format.md)
+//
+// Reading checks the study's own keys and values; the checks against the spec (each run's
+// overrides applied, every value read by the spec's reader) are plan_study's
+// (study/study_plan.h).
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace curious::study {
+
+// A spec key set to a value, as `curious explore --set key=value` sets it.
+struct Setting {
+  std::string key;    // dotted, as --set names it: "explorer.kind", "agents.*.k"
+  std::string value;  // YAML text
+};
+
+// Where a spec comes from: a file (absolute once read) or a shipped spec's name.
+struct SpecSource {
+  std::string path;        // a spec file; empty when `experiment` is given
+  std::string experiment;  // a shipped spec's name (spec::shipped_spec_by_name)
+  bool given() const { return !path.empty() || !experiment.empty(); }
+};
+
+// One axis of the grid: a spec key and the values it takes, one run per value (times the
+// other axes, cases and seeds). The key `experiment` is the shipped spec itself.
+struct Axis {
+  std::string key;
+  std::vector<std::string> values;  // YAML text each
+  int line = 0;                     // of its key in the study file, for messages
+};
+
+// A named set of settings (and, optionally, its own spec): one value of the grid's case
+// dimension, for settings that go together (curious for 4000 transitions, the others
+// until covered).
+struct Case {
+  std::string name;
+  SpecSource spec;  // not given: the study's
+  std::vector<Setting> set;
+};
+
+// A `curious` command run on each run directory after its exploration.
+enum class StepCommand { kPlan, kComparePlanners, kCheckSafety };
+
+struct Step {
+  StepCommand command = StepCommand::kPlan;
+  // Names its output in the run directory: the command's name ("plan"), then "plan-2",
+  // "plan-3" for later steps of the same command.
+  std::string name;
+  std::vector<Setting> options;  // the command's option (without --) and its value
+};
+
+// One statistics script run once every run and step is done.
+struct Stats {
+  std::string name;    // its output: DIR/stats/NAME.out (stdout); default the script's stem
+  std::string script;  // a file of the source tree's scripts/
+  // Its arguments; `{dir}`, `{runs}` and `{stats}` in one stand for the study directory, its
+  // runs/ and its stats/; an argument that is exactly `{run_dirs}` becomes every run's
+  // directory, one argument each.
+  std::vector<std::string> args;
+};
+
+struct Study {
+  std::string name;
+  std::string file;  // the study file it was read from
+  SpecSource spec;   // not given: every case gives its own
+  std::vector<std::uint64_t> seeds;
+  std::vector<Axis> axes;
+  std::vector<Setting> set;
+  std::vector<Case> cases;
+  std::vector<Step> steps;
+  std::vector<Stats> stats;
+};
+
+// The command's name as a study file and the command line write it ("compare-planners").
+const char* step_command_name(StepCommand command);
+
+// Whether the command's option is a flag (true: given, false: left out) rather than one
+// that takes a value.
+bool step_option_is_flag(StepCommand command, const std::string& option);
+
+// Reads and checks `path` (see the header comment). Relative spec paths resolve from the
+// study file's folder. Throws spec::SpecError, one line.
+Study read_study_file(const std::string& path);
+
+// The same for a study file's text; `path` names it in messages and relative paths resolve
+// from its folder.
+Study read_study_text(const std::string& text, const std::string& path);
+
+// The study as a study file, spec paths absolute and seeds listed: what a study directory
+// keeps as study.yaml, which reads back as the same study from anywhere.
+std::string study_to_yaml(const Study& study);
+
+}  // namespace curious::study

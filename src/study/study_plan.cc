@@ -1,0 +1,172 @@
+#include "study/study_plan.h"
+
+#include <fnmatch.h>
+
+#include <map>
+#include <set>
+#include <stdexcept>
+
+#include "spec/experiment_spec.h"
+#include "spec/spec_node.h"
+
+namespace curious::study {
+namespace {
+
+constexpr const char* kExperimentAxis = "experiment";
+
+std::string name_part(const std::string& value) {
+  std::string out = value;
+  for (char& c : out) {
+    const bool plain = std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' ||
+                       c == '+' || c == '-';
+    if (!plain) c = '_';
+  }
+  return out;
+}
+
+std::string axis_part(const Axis& axis, const std::string& value) {
+  if (axis.key == "explorer.kind" || axis.key == kExperimentAxis) return name_part(value);
+  const auto dot = axis.key.rfind('.');
+  const std::string leaf = dot == std::string::npos ? axis.key : axis.key.substr(dot + 1);
+  return leaf + "_" + name_part(value);
+}
+
+// One combination of the grid before seeds: its name's parts, its spec and its settings.
+struct Combination {
+  std::vector<std::string> parts;
+  SpecSource spec;
+  std::vector<Setting> set;
+};
+
+std::vector<Combination> combinations(const Study& study) {
+  std::vector<Combination> out;
+  if (study.cases.empty()) {
+    out.push_back({{}, study.spec, study.set});
+  } else {
+    for (const Case& c : study.cases) {
+      Combination combination{{c.name}, c.spec.given() ? c.spec : study.spec, study.set};
+      combination.set.insert(combination.set.end(), c.set.begin(), c.set.end());
+      out.push_back(combination);
+    }
+  }
+  for (const Axis& axis : study.axes) {
+    std::vector<Combination> next;
+    for (const Combination& before : out) {
+      for (const std::string& value : axis.values) {
+        Combination combination = before;
+        combination.parts.push_back(axis_part(axis, value));
+        if (axis.key == kExperimentAxis) {
+          combination.spec = {"", value};
+        } else {
+          combination.set.push_back({axis.key, value});
+        }
+        next.push_back(combination);
+      }
+    }
+    out = next;
+  }
+  return out;
+}
+
+std::string join(const std::vector<std::string>& parts, const std::string& separator) {
+  std::string out;
+  for (const auto& part : parts) out += (out.empty() ? "" : separator) + part;
+  return out;
+}
+
+}  // namespace
+
+std::vector<PlannedRun> plan_runs(const Study& study) {
+  std::vector<PlannedRun> runs;
+  std::set<std::string> names;
+  for (const Combination& combination : combinations(study)) {
+    for (std::uint64_t seed : study.seeds) {
+      PlannedRun run;
+      std::vector<std::string> parts = combination.parts;
+      parts.push_back("seed" + std::to_string(seed));
+      run.name = join(parts, "-");
+      run.spec = combination.spec;
+      run.set = combination.set;
+      run.set.push_back({"seed", std::to_string(seed)});
+      if (!names.insert(run.name).second) {
+        throw spec::SpecError("study '" + study.file + "': two runs would be named '" + run.name +
+                              "' (values that differ only in characters a name cannot hold)");
+      }
+      runs.push_back(run);
+    }
+  }
+  return runs;
+}
+
+void check_runs_against_specs(const Study& study, const std::vector<PlannedRun>& runs,
+                              const std::string& robots_dir) {
+  const std::string first_seed = std::to_string(study.seeds.front());
+  for (const PlannedRun& run : runs) {
+    if (run.set.back().value != first_seed) continue;
+    try {
+      const std::string path = run.spec.path.empty()
+                                   ? spec::shipped_spec_by_name(run.spec.experiment)
+                                   : run.spec.path;
+      spec::SpecOverrides overrides{.set = {}, .robots_dir = robots_dir};
+      for (const Setting& s : run.set) overrides.set.emplace_back(s.key, s.value);
+      spec::load_experiment_spec(path, overrides);
+    } catch (const std::exception& e) {
+      throw spec::SpecError("study '" + study.file + "': run '" + run.name + "': " + e.what());
+    }
+  }
+}
+
+std::vector<PlannedRun> select_runs(const std::vector<PlannedRun>& runs,
+                                    const std::string& pattern) {
+  if (pattern.empty()) return runs;
+  std::vector<PlannedRun> out;
+  for (const PlannedRun& run : runs) {
+    if (fnmatch(pattern.c_str(), run.name.c_str(), 0) == 0) out.push_back(run);
+  }
+  return out;
+}
+
+const PlannedRun& find_run(const Study& study, const std::vector<PlannedRun>& runs,
+                           const std::string& name) {
+  for (const PlannedRun& run : runs) {
+    if (run.name == name) return run;
+  }
+  throw std::invalid_argument("study '" + study.file + "' has no run '" + name + "'");
+}
+
+std::string shell_quote(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) {
+    if (c == '\'')
+      out += "'\\''";
+    else
+      out += c;
+  }
+  return out + "'";
+}
+
+std::string manifest_line(const StudyLayout& layout, const std::string& name,
+                          const std::string& curious_binary, const std::string& robots_dir) {
+  std::string line = shell_quote(curious_binary);
+  if (!robots_dir.empty()) line += " --robots " + shell_quote(robots_dir);
+  line += " study-run " + shell_quote(layout.dir) + " " + shell_quote(name);
+  line += " >" + shell_quote(layout.log(name, "out")) + " 2>" + shell_quote(layout.log(name, "err"));
+  return line;
+}
+
+std::string sbatch_script(const Study& study, const StudyLayout& layout, int tasks) {
+  std::string text;
+  text += "#!/usr/bin/env bash\n";
+  text += "# The study '" + study.name + "' as a Slurm job array, one task per line of\n";
+  text += "# manifest.txt; written by curious study. A task may run again: its run continues.\n";
+  text += "#SBATCH --job-name=curious-" + study.name + "\n";
+  text += "#SBATCH --array=1-" + std::to_string(tasks) + "\n";
+  text += "#SBATCH --cpus-per-task=1\n";
+  text += "#SBATCH --output=" + layout.logs() + "/slurm-%A_%a.out\n";
+  text += "set -euo pipefail\n";
+  text += ": \"${SLURM_ARRAY_TASK_ID:?run this through sbatch --array}\"\n";
+  text += "sed -n \"${SLURM_ARRAY_TASK_ID}p\" " + shell_quote(layout.manifest()) + " | bash\n";
+  return text;
+}
+
+}  // namespace curious::study

@@ -1,0 +1,67 @@
+// A study's grid expanded into runs, each with its name, its spec and its overrides, and
+// the manifest that runs them: one shell command per run (docs/study-format.md, "Runs").
+//
+// A run's name joins, with '-': its case's name (if the study has cases); for each axis in
+// the file's order, the value alone for `explorer` (explorer.kind) and `experiment`, else
+// the key's last part, '_' and the value (ties_random, k_2n, imperfection_0.5); and
+// seedS. Characters of a value other than letters, digits and _ . + - become '_'.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "study/study_file.h"
+
+namespace curious::study {
+
+struct PlannedRun {
+  std::string name;          // "curious-seed3", "least-tried-ties_index-seed1"
+  SpecSource spec;           // the case's, the experiment axis's, or the study's
+  std::vector<Setting> set;  // the study's set, the case's, the axes', then the seed
+};
+
+// Every run of the grid: cases x axes (the first axis outermost) x seeds (innermost).
+// Throws spec::SpecError naming the study file when two runs would share a name.
+std::vector<PlannedRun> plan_runs(const Study& study);
+
+// Reads the spec of every combination of the grid (at the first seed) with its overrides,
+// so that a value the spec refuses fails before anything runs: spec::SpecError, "study
+// 'FILE': run 'NAME': " and the spec reader's one line.
+void check_runs_against_specs(const Study& study, const std::vector<PlannedRun>& runs,
+                              const std::string& robots_dir);
+
+// The runs whose names match the shell glob `pattern` (fnmatch); all when it is empty.
+std::vector<PlannedRun> select_runs(const std::vector<PlannedRun>& runs, const std::string& pattern);
+
+// The run named `name`; throws std::invalid_argument naming the study file if there is none.
+const PlannedRun& find_run(const Study& study, const std::vector<PlannedRun>& runs,
+                           const std::string& name);
+
+// `text` quoted for bash, so that any path reaches the program as given.
+std::string shell_quote(const std::string& text);
+
+// Where a study directory keeps its parts.
+struct StudyLayout {
+  std::string dir;  // absolute
+  std::string study_file() const { return dir + "/study.yaml"; }
+  std::string manifest() const { return dir + "/manifest.txt"; }
+  std::string sbatch() const { return dir + "/study.sbatch"; }
+  std::string runs() const { return dir + "/runs"; }
+  std::string logs() const { return dir + "/logs"; }
+  std::string stats() const { return dir + "/stats"; }
+  std::string run_dir(const std::string& name) const { return runs() + "/" + name; }
+  std::string log(const std::string& name, const char* ending) const {
+    return logs() + "/" + name + "." + ending;
+  }
+};
+
+// One run's manifest line: `curious study-run DIR NAME`, its stdout and stderr into
+// DIR/logs/NAME.out and .err. Safe to run again: study-run decides from the run's database
+// what is left to do.
+std::string manifest_line(const StudyLayout& layout, const std::string& name,
+                          const std::string& curious_binary, const std::string& robots_dir);
+
+// DIR/study.sbatch for `sbatch --array=1-N`: task i runs manifest line i.
+std::string sbatch_script(const Study& study, const StudyLayout& layout, int tasks);
+
+}  // namespace curious::study

@@ -1,0 +1,146 @@
+// `curious study-run DIR NAME`: one run of a study and its steps, doing only what is left.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <stdexcept>
+
+#include "run_store/run_database.h"
+#include "study/process.h"
+#include "study/run_files.h"
+#include "study/study_runner.h"
+
+namespace curious::study {
+namespace {
+namespace fs = std::filesystem;
+using experiments::RunDatabase;
+
+std::vector<std::string> program(const StudyRunOptions& options) {
+  std::vector<std::string> argv = {options.curious_binary};
+  if (!options.robots_dir.empty()) argv.insert(argv.end(), {"--robots", options.robots_dir});
+  return argv;
+}
+
+std::string command_text(const std::vector<std::string>& argv) {
+  std::string text;
+  for (const auto& word : argv) {
+    if (!text.empty()) text += ' ';
+    text += shell_quote(word);
+  }
+  return text;
+}
+
+// The exploration: continued from its database when it has one, else from the start (a
+// directory without a database holds nothing a run needs: --overwrite).
+int explore(const StudyRunOptions& options, const PlannedRun& run, const std::string& run_dir) {
+  std::vector<std::string> argv = program(options);
+  argv.push_back("explore");
+  if (RunDatabase::exists(run_dir)) {
+    argv.insert(argv.end(), {"--resume", run_dir});
+  } else if (!run.spec.path.empty()) {
+    argv.insert(argv.end(), {"--spec", run.spec.path, "--out", run_dir, "--overwrite"});
+  } else {
+    argv.insert(argv.end(), {"--experiment", run.spec.experiment, "--out", run_dir, "--overwrite"});
+  }
+  // Resuming, the same settings are given again: the preparation then refuses a run that
+  // some other study made differently, naming the key.
+  for (const Setting& s : run.set) argv.insert(argv.end(), {"--set", s.key + "=" + s.value});
+  argv.push_back("--no-progress");
+  std::cout << "study-run: " << command_text(argv) << std::endl;
+  const int code = run_process(argv);
+  if (code != 0) return code;
+  if (run_end(run_dir) != "complete") {
+    std::cerr << "study-run: the exploration of '" << run.name << "' was interrupted\n";
+    return 1;
+  }
+  return 0;
+}
+
+std::vector<std::string> step_command(const StudyRunOptions& options, const Step& step,
+                                      const std::string& run_dir) {
+  std::vector<std::string> argv = program(options);
+  argv.push_back(step_command_name(step.command));
+  switch (step.command) {
+    case StepCommand::kPlan:
+      argv.insert(argv.end(), {"--model", run_dir});
+      break;
+    case StepCommand::kComparePlanners:
+      argv.insert(argv.end(), {"--model", run_dir, "--out", run_dir + "/" + step.name});
+      break;
+    case StepCommand::kCheckSafety:
+      argv.insert(argv.end(), {"--spec", run_dir + "/spec.yaml"});
+      break;
+  }
+  for (const Setting& option : step.options) {
+    if (step_option_is_flag(step.command, option.key)) {
+      if (option.value == "true") argv.push_back("--" + option.key);
+    } else {
+      argv.insert(argv.end(), {"--" + option.key, option.value});
+    }
+  }
+  return argv;
+}
+
+// A step's stdout goes to a temporary file renamed into place when it succeeds, so that
+// its output's presence means it is done.
+int run_step(const StudyRunOptions& options, const Step& step, const std::string& run_dir) {
+  const std::string output = step_output(run_dir, step);
+  if (fs::exists(output)) return 0;
+  const std::vector<std::string> argv = step_command(options, step, run_dir);
+  std::cout << "study-run: " << command_text(argv) << " >" << shell_quote(output) << std::endl;
+  const std::string partial = output + ".partial";
+  const int code = run_process(argv, {.out = partial});
+  if (code != 0) {
+    std::error_code ignored;
+    fs::remove(partial, ignored);
+    // Nothing more on stderr: its last line, the step's own error, is what the status shows.
+    return code;
+  }
+  fs::rename(partial, output);
+  return 0;
+}
+
+int run_and_steps(const StudyRunOptions& options, const Study& study, const PlannedRun& run,
+                  const std::string& run_dir) {
+  if (run_end(run_dir) != "complete") {
+    const int code = explore(options, run, run_dir);
+    if (code != 0) return code;
+  } else {
+    std::cout << "study-run: '" << run.name << "' is explored; nothing to explore\n";
+  }
+  for (const Step& step : study.steps) {
+    const int code = run_step(options, step, run_dir);
+    if (code != 0) return code;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int run_study_run(const StudyRunOptions& options) {
+  const StudyLayout layout{fs::absolute(options.dir).lexically_normal().string()};
+  if (!fs::exists(layout.study_file())) {
+    throw std::runtime_error("'" + options.dir + "' is no study directory (no study.yaml)");
+  }
+  const Study study = read_study_file(layout.study_file());
+  const std::vector<PlannedRun> runs = plan_runs(study);
+  const PlannedRun& run = find_run(study, runs, options.name);
+  fs::create_directories(layout.runs());
+  fs::create_directories(layout.logs());
+  const FileLock lock(layout.log(run.name, "lock"));
+  if (!lock.held()) {
+    throw std::runtime_error("run '" + run.name + "' of the study in '" + layout.dir +
+                             "' is being run by another process");
+  }
+  const std::string exit_file = layout.log(run.name, "exit");
+  fs::remove(exit_file);
+  int code = 1;
+  try {
+    code = run_and_steps(options, study, run, layout.run_dir(run.name));
+  } catch (const std::exception& e) {
+    std::cerr << "study-run: " << e.what() << "\n";
+  }
+  std::ofstream(exit_file) << code << "\n";
+  return code;
+}
+
+}  // namespace curious::study

@@ -1,0 +1,85 @@
+// How far each run of a study is, from its database, its steps' outputs and its logs.
+#include <filesystem>
+#include <fstream>
+
+#include "common/json_file.h"
+#include "study/process.h"
+#include "study/run_files.h"
+#include "study/study_runner.h"
+
+namespace curious::study {
+namespace {
+namespace fs = std::filesystem;
+
+std::string read_first_line(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
+std::string last_line(const std::string& path) {
+  std::ifstream in(path);
+  std::string line, last;
+  while (std::getline(in, line)) {
+    if (line.find_first_not_of(" \t\r") != std::string::npos) last = line;
+  }
+  return last;
+}
+
+RunStatus status_of(const Study& study, const StudyLayout& layout, const PlannedRun& run) {
+  RunStatus status{run.name};
+  const std::string run_dir = layout.run_dir(run.name);
+  try {
+    status.transitions = committed_transitions(run_dir);
+    if (lock_is_held(layout.log(run.name, "lock"))) {
+      status.state = RunState::kRunning;
+      return status;
+    }
+    const std::string exit_file = layout.log(run.name, "exit");
+    const std::string exit_code = fs::exists(exit_file) ? read_first_line(exit_file) : "";
+    if (!exit_code.empty() && exit_code != "0") {
+      status.state = RunState::kFailed;
+      status.error = last_line(layout.log(run.name, "err"));
+      if (status.error.empty()) status.error = "exit " + exit_code;
+      return status;
+    }
+    if (run_finished(study, run_dir)) {
+      status.state = RunState::kFinished;
+    } else if (fs::exists(run_dir + "/run.sqlite")) {
+      status.state = RunState::kPartial;
+    }
+  } catch (const std::exception& e) {
+    // A database that cannot be read (damaged, of a newer schema) fails this run alone.
+    status.state = RunState::kFailed;
+    status.error = common::one_line(e.what());
+  }
+  return status;
+}
+
+}  // namespace
+
+const char* run_state_name(RunState state) {
+  switch (state) {
+    case RunState::kFinished:
+      return "finished";
+    case RunState::kRunning:
+      return "running";
+    case RunState::kPartial:
+      return "partial";
+    case RunState::kFailed:
+      return "failed";
+    case RunState::kNotStarted:
+      return "not started";
+  }
+  return "";
+}
+
+std::vector<RunStatus> run_statuses(const Study& study, const StudyLayout& layout,
+                                    const std::vector<PlannedRun>& runs) {
+  std::vector<RunStatus> statuses;
+  for (const PlannedRun& run : runs) statuses.push_back(status_of(study, layout, run));
+  return statuses;
+}
+
+}  // namespace curious::study
