@@ -30,12 +30,17 @@ std::string last_line(const std::string& path) {
 RunStatus status_of(const Study& study, const StudyLayout& layout, const PlannedRun& run) {
   RunStatus status{run.name};
   const std::string run_dir = layout.run_dir(run.name);
+  if (lock_is_held(layout.log(run.name, "lock"))) {
+    status.state = RunState::kRunning;
+    // A database being created cannot be read yet: no transitions so far.
+    try {
+      status.transitions = committed_transitions(run_dir);
+    } catch (const std::exception&) {
+    }
+    return status;
+  }
   try {
     status.transitions = committed_transitions(run_dir);
-    if (lock_is_held(layout.log(run.name, "lock"))) {
-      status.state = RunState::kRunning;
-      return status;
-    }
     const std::string exit_file = layout.log(run.name, "exit");
     const std::string exit_code = fs::exists(exit_file) ? read_first_line(exit_file) : "";
     if (!exit_code.empty() && exit_code != "0") {

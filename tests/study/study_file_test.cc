@@ -1,0 +1,171 @@
+// The study file: what it says becomes a grid of named runs; every mistake is one line
+// naming the file, the line and the key, before anything runs.
+#include "study/study_file.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "common/error_of.h"
+#include "spec/spec_node.h"
+#include "study/study_plan.h"
+
+namespace curious::study {
+namespace {
+using testing_support::error_of;
+
+Study read(const std::string& text) { return read_study_text(text, "s.yaml"); }
+
+std::string error(const std::string& text) {
+  return error_of<spec::SpecError>([&] { read(text); });
+}
+
+std::vector<std::string> names(const std::vector<PlannedRun>& runs) {
+  std::vector<std::string> out;
+  for (const auto& run : runs) out.push_back(run.name);
+  return out;
+}
+
+TEST(StudyFile, AGridOfAxesTimesSeedsWithTheShorthands) {
+  const Study study = read(
+      "name: tiny\nexperiment: single-arm\nseeds: 3-4\naxes:\n  explorer: [curious, random]\n"
+      "  agents.*.k: [2n, 16]\nset:\n  transitions: 30\n");
+  EXPECT_EQ(study.seeds, (std::vector<std::uint64_t>{3, 4}));
+  ASSERT_EQ(study.axes.size(), 2u);
+  EXPECT_EQ(study.axes[0].key, "explorer.kind");
+  const auto runs = plan_runs(study);
+  EXPECT_EQ(names(runs),
+            (std::vector<std::string>{"curious-k_2n-seed3", "curious-k_2n-seed4", "curious-k_16-seed3",
+                                      "curious-k_16-seed4", "random-k_2n-seed3", "random-k_2n-seed4",
+                                      "random-k_16-seed3", "random-k_16-seed4"}));
+  // The study's set first, then the axes, then the seed: later ones win.
+  const std::vector<std::pair<std::string, std::string>> expected = {
+      {"transitions", "30"}, {"explorer.kind", "random"}, {"agents.*.k", "16"}, {"seed", "4"}};
+  std::vector<std::pair<std::string, std::string>> got;
+  for (const Setting& s : runs.back().set) got.emplace_back(s.key, s.value);
+  EXPECT_EQ(got, expected);
+  EXPECT_EQ(runs.back().spec.experiment, "single-arm");
+}
+
+TEST(StudyFile, CasesAreNamedSetsEachWithItsOwnSettings) {
+  const Study study = read(
+      "name: c\nexperiment: single-arm\nseeds: [1, 2]\nset: {transitions: 4000}\ncases:\n"
+      "  - name: curious\n    set: {explorer: curious}\n"
+      "  - name: least-tried\n    set: {explorer: least-tried, transitions: 20000, "
+      "until_covered: true}\n");
+  const auto runs = plan_runs(study);
+  EXPECT_EQ(names(runs), (std::vector<std::string>{"curious-seed1", "curious-seed2",
+                                                   "least-tried-seed1", "least-tried-seed2"}));
+  ASSERT_EQ(runs[2].set.size(), 5u);
+  EXPECT_EQ(runs[2].set[2].key, "transitions");
+  EXPECT_EQ(runs[2].set[2].value, "20000");
+  EXPECT_EQ(runs[0].set.size(), 3u);
+}
+
+TEST(StudyFile, AnExperimentAxisChoosesTheSpec) {
+  const Study study =
+      read("name: e\nseeds: [1]\naxes:\n  experiment: [single-arm, table]\n");
+  const auto runs = plan_runs(study);
+  EXPECT_EQ(names(runs), (std::vector<std::string>{"single-arm-seed1", "table-seed1"}));
+  EXPECT_EQ(runs[1].spec.experiment, "table");
+}
+
+TEST(StudyFile, EachMistakeIsOneLineNamingFileLineAndKey) {
+  const std::string head = "name: bad\nexperiment: single-arm\n";
+  EXPECT_EQ(error(head + "seeds: [1]\ncolour: red\n"),
+            "study 's.yaml' line 4: key 'colour': unknown key (known: name, spec, experiment, "
+            "seeds, axes, set, cases, steps, stats)");
+  EXPECT_EQ(error(head + "seeds: [1]\naxes:\n  explorer.kindd: [curious]\n"),
+            "study 's.yaml' line 5: key 'axes.explorer.kindd': names no spec key (the keys are in "
+            "docs/spec-format.md; or the shorthand explorer)");
+  EXPECT_EQ(error(head + "seeds: [1]\nset:\n  reactive.dampingg: 3\n"),
+            "study 's.yaml' line 5: key 'set.reactive.dampingg': names no spec key (the keys are "
+            "in docs/spec-format.md; or the shorthand explorer)");
+  EXPECT_EQ(error(head + "seeds: []\n"),
+            "study 's.yaml' line 3: key 'seeds': an empty seed list: a study needs at least one "
+            "seed");
+  EXPECT_EQ(error("name: bad\nspec: nowhere/spec.yaml\nseeds: [1]\n"),
+            "study 's.yaml' line 2: key 'spec': no spec file 'nowhere/spec.yaml'");
+  EXPECT_NE(error("name: bad\nexperiment: no-such\nseeds: [1]\n").find("key 'experiment'"),
+            std::string::npos);
+  EXPECT_NE(error("name: bad\nseeds: [1]\n").find("required: spec"), std::string::npos);
+  EXPECT_NE(error(head).find("key 'seeds': required"), std::string::npos);
+  EXPECT_NE(error(head + "seeds: 5-2\n").find("runs backwards"), std::string::npos);
+  EXPECT_NE(error(head + "seeds: [1, 1]\n").find("seed 1 given twice"), std::string::npos);
+  EXPECT_NE(error(head + "seeds: [1]\nset: {seed: 3}\n").find("comes from seeds"),
+            std::string::npos);
+  EXPECT_NE(error(head + "seeds: [1]\naxes: {explorer: []}\n").find("one or more values"),
+            std::string::npos);
+  EXPECT_NE(error(head + "seeds: [1]\nsteps:\n  - dance: {}\n").find("unknown step"),
+            std::string::npos);
+  EXPECT_EQ(error(head + "seeds: [1]\nsteps:\n  - plan: {trial: 3}\n"),
+            "study 's.yaml' line 5: key 'steps.0.plan.trial': unknown key (known: trials, planner, "
+            "seed, agent, goal, scene, disturb, off-plan-cost, hold-obstacles, target, tolerance)");
+  EXPECT_NE(error(head + "seeds: [1]\nstats:\n  - script: no_such.py\n").find("no script"),
+            std::string::npos);
+  EXPECT_NE(error(head + "seeds: [1]\ncases:\n  - set: {}\n").find("needs a name"),
+            std::string::npos);
+  EXPECT_EQ(error_of<spec::SpecError>([] { read_study_file("/no/such/study.yaml"); }),
+            "study '/no/such/study.yaml' does not exist");
+}
+
+TEST(StudyFile, ValuesTheSpecRefusesFailBeforeAnythingRuns) {
+  const Study study = read("name: v\nexperiment: single-arm\nseeds: [1, 2]\naxes:\n  explorer: "
+                           "[curious, greedy]\n");
+  const std::string message = error_of<spec::SpecError>(
+      [&] { check_runs_against_specs(study, plan_runs(study), ""); });
+  EXPECT_NE(message.find("study 's.yaml': run 'greedy-seed1': spec '"), std::string::npos) << message;
+  EXPECT_NE(message.find("key 'explorer.kind'"), std::string::npos) << message;
+  EXPECT_EQ(message.find('\n'), std::string::npos);
+}
+
+TEST(StudyFile, WrittenOutItReadsBackAsTheSameStudy) {
+  const Study study = read(
+      "name: w\nexperiment: single-arm\nseeds: 1-3\naxes: {explorer: [curious, random]}\n"
+      "cases:\n  - name: fine\n    set: {agents.right_arm.lattice: [0.2, 0.4, 0.6, 0.8]}\n"
+      "  - name: coarse\nsteps:\n  - plan: {trials: 3, hold-obstacles: yes}\n  - plan: {planner: "
+      "graph}\nstats:\n  - script: study_stats.py\n    args: [single-arm, '{run_dirs}']\n");
+  const Study again = read_study_text(study_to_yaml(study), "copy.yaml");
+  EXPECT_EQ(names(plan_runs(again)), names(plan_runs(study)));
+  EXPECT_EQ(plan_runs(again)[0].set[0].value, "[0.2, 0.4, 0.6, 0.8]");
+  ASSERT_EQ(again.steps.size(), 2u);
+  EXPECT_EQ(again.steps[1].name, "plan-2");
+  EXPECT_EQ(again.steps[0].options[1].value, "true");
+  ASSERT_EQ(again.stats.size(), 1u);
+  EXPECT_EQ(again.stats[0].name, "study_stats");
+  EXPECT_EQ(again.stats[0].args, (std::vector<std::string>{"single-arm", "{run_dirs}"}));
+}
+
+TEST(StudyFile, ARelativeSpecIsTheStudyFilesNeighbour) {
+  const auto dir = std::filesystem::path(testing::TempDir()) / "study_rel";
+  std::filesystem::create_directories(dir / "studies");
+  std::filesystem::copy_file(std::string(CURIOUS_SOURCE_DIR) + "/experiments/icub-single-arm.yaml",
+                             dir / "x.yaml", std::filesystem::copy_options::overwrite_existing);
+  std::ofstream(dir / "studies" / "s.yaml") << "name: r\nspec: ../x.yaml\nseeds: [1]\n";
+  const Study study = read_study_file((dir / "studies" / "s.yaml").string());
+  EXPECT_EQ(study.spec.path, (dir / "x.yaml").lexically_normal().string());
+}
+
+TEST(StudyPlan, OnlyPicksRunsByGlobAndTheManifestQuotesEveryPath) {
+  const Study study =
+      read("name: g\nexperiment: single-arm\nseeds: 1-3\naxes: {explorer: [curious, random]}\n");
+  EXPECT_EQ(names(select_runs(plan_runs(study), "random-*")),
+            (std::vector<std::string>{"random-seed1", "random-seed2", "random-seed3"}));
+  EXPECT_EQ(select_runs(plan_runs(study), "").size(), 6u);
+  EXPECT_TRUE(select_runs(plan_runs(study), "nothing*").empty());
+  const StudyLayout layout{"/tmp/it's here"};
+  EXPECT_EQ(manifest_line(layout, "curious-seed1", "/bin/curious", ""),
+            "'/bin/curious' study-run '/tmp/it'\\''s here' 'curious-seed1' "
+            ">'/tmp/it'\\''s here/logs/curious-seed1.out' "
+            "2>'/tmp/it'\\''s here/logs/curious-seed1.err'");
+  const std::string sbatch = sbatch_script(study, layout, 6);
+  EXPECT_NE(sbatch.find("#SBATCH --array=1-6\n"), std::string::npos);
+  EXPECT_NE(sbatch.find("#SBATCH --output=/tmp/it's here/logs/slurm-%A_%a.out\n"),
+            std::string::npos);
+  EXPECT_NE(sbatch.find("sed -n \"${SLURM_ARRAY_TASK_ID}p\" '/tmp/it'\\''s here/manifest.txt' | bash"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace curious::study
