@@ -39,16 +39,20 @@ RunStatus status_of(const Study& study, const StudyLayout& layout, const Planned
     }
     return status;
   }
+  const std::string exit_file = layout.log(run.name, "exit");
+  const std::string exit_code = fs::exists(exit_file) ? read_first_line(exit_file) : "";
+  if (!exit_code.empty() && exit_code != "0") {
+    status.state = RunState::kFailed;
+    status.error = last_line(layout.log(run.name, "err"));
+    if (status.error.empty()) status.error = "exit " + exit_code;
+    try {
+      status.transitions = committed_transitions(run_dir);
+    } catch (const std::exception&) {
+    }
+    return status;
+  }
   try {
     status.transitions = committed_transitions(run_dir);
-    const std::string exit_file = layout.log(run.name, "exit");
-    const std::string exit_code = fs::exists(exit_file) ? read_first_line(exit_file) : "";
-    if (!exit_code.empty() && exit_code != "0") {
-      status.state = RunState::kFailed;
-      status.error = last_line(layout.log(run.name, "err"));
-      if (status.error.empty()) status.error = "exit " + exit_code;
-      return status;
-    }
     if (run_finished(study, run_dir)) {
       status.state = RunState::kFinished;
     } else if (fs::exists(run_dir + "/run.sqlite")) {

@@ -1,0 +1,156 @@
+#!/usr/bin/env bash
+# The study runner end to end (docs/study-format.md):
+#   - each bad study file gets one line on stderr, a non-zero exit, and nothing is written;
+#   - every file of studies/ passes --dry-run with the expected number of runs;
+#   - a tiny study (2 explorers x 2 seeds, 30 transitions, one plan step) runs with --jobs 2,
+#     --status reports it, and a rerun redoes nothing;
+#   - a run that fails is listed with its one-line error and does not stop the others;
+#   - a study killed midway (SIGKILL to the runner and every process under it) and run again
+#     finishes without touching its finished run, and its resumed run equals an
+#     uninterrupted one byte for byte.
+#   bash study_runner_test.sh SOURCE_DIR PATH_TO_CURIOUS
+set -euo pipefail
+SOURCE=${1:?usage: study_runner_test.sh SOURCE_DIR PATH_TO_CURIOUS}
+CURIOUS=${2:?usage: study_runner_test.sh SOURCE_DIR PATH_TO_CURIOUS}
+TMP=$(mktemp -d "${TMPDIR:-/tmp}/study_runner_test.XXXXXX")
+trap 'rm -rf "$TMP"' EXIT
+
+fail() {
+  echo "study_runner_test: $*" >&2
+  exit 1
+}
+
+# --- bad study files: one line each, nothing written ---------------------------------------
+expect_refused() {  # NAME EXPECTED_TEXT, the study in $TMP/NAME.yaml
+  local name=$1 expected=$2 rc=0
+  "$CURIOUS" study "$TMP/$name.yaml" --out "$TMP/out-$name" >"$TMP/stdout" 2>"$TMP/stderr" || rc=$?
+  ((rc != 0)) || fail "$name: accepted"
+  [[ $(wc -l <"$TMP/stderr") -eq 1 ]] || fail "$name: not one line: $(cat "$TMP/stderr")"
+  [[ ! -s $TMP/stdout ]] || fail "$name: printed $(cat "$TMP/stdout")"
+  grep -qF -- "$expected" "$TMP/stderr" || fail "$name: expected '$expected', got: $(cat "$TMP/stderr")"
+  [[ ! -e $TMP/out-$name ]] || fail "$name: wrote $TMP/out-$name"
+}
+head='name: bad
+experiment: single-arm'
+printf '%s\nseeds: [1]\ncolour: red\n' "$head" >"$TMP/unknown.yaml"
+expect_refused unknown "line 4: key 'colour': unknown key"
+printf '%s\nseeds: [1]\naxes:\n  agents.right_arm.kk: [8, 16]\n' "$head" >"$TMP/axis.yaml"
+expect_refused axis "line 5: key 'axes.agents.right_arm.kk': names no spec key"
+printf '%s\nseeds: []\n' "$head" >"$TMP/seeds.yaml"
+expect_refused seeds "line 3: key 'seeds': an empty seed list"
+printf 'name: bad\nspec: no/such/spec.yaml\nseeds: [1]\n' >"$TMP/spec.yaml"
+expect_refused spec "line 2: key 'spec': no spec file"
+printf '%s\nseeds: [1]\naxes:\n  explorer: [curious, greedy]\n' "$head" >"$TMP/value.yaml"
+expect_refused value "run 'greedy-seed1': spec '"
+
+# --- every shipped study reads, with its number of runs ------------------------------------
+declare -A expected_runs=([single-arm]=30 [humanoid]=30 [table]=20 [whole-arm]=3 [planners]=6
+  [growth]=18 [k]=15)
+for file in "$SOURCE"/studies/*.yaml; do
+  name=$(basename "$file" .yaml)
+  [[ -n ${expected_runs[$name]:-} ]] || fail "studies/$name.yaml: no expected run count in this test"
+  "$CURIOUS" study "$file" --out "$TMP/dry" --dry-run >"$TMP/manifest" ||
+    fail "studies/$name.yaml: --dry-run failed"
+  [[ $(wc -l <"$TMP/manifest") -eq ${expected_runs[$name]} ]] ||
+    fail "studies/$name.yaml: $(wc -l <"$TMP/manifest") runs, expected ${expected_runs[$name]}"
+  [[ ! -e $TMP/dry ]] || fail "--dry-run wrote $TMP/dry"
+done
+
+# --- a tiny study, its status, a rerun that does nothing -----------------------------------
+cat >"$TMP/tiny.yaml" <<'EOF'
+name: tiny
+experiment: single-arm
+seeds: 1-2
+axes:
+  explorer: [curious, random]
+set:
+  transitions: 30
+steps:
+  - plan: {trials: 1}
+EOF
+"$CURIOUS" study "$TMP/tiny.yaml" --out "$TMP/tiny" --jobs 2 >"$TMP/stdout" 2>"$TMP/stderr" ||
+  fail "the tiny study failed: $(cat "$TMP/stdout" "$TMP/stderr")"
+grep -q "study tiny: 4 finished, 0 running, 0 failed, of 4" "$TMP/stdout" || fail "no final tally"
+[[ $(wc -l <"$TMP/tiny/manifest.txt") -eq 4 ]] || fail "manifest: not 4 lines"
+[[ -f $TMP/tiny/study.yaml ]] || fail "no study.yaml in the study directory"
+for run in curious-seed1 curious-seed2 random-seed1 random-seed2; do
+  [[ -f $TMP/tiny/runs/$run/model.json && -s $TMP/tiny/runs/$run/plan.json ]] ||
+    fail "$run: no model or plan"
+  [[ -f $TMP/tiny/logs/$run.out && -f $TMP/tiny/logs/$run.err ]] || fail "$run: no logs"
+done
+grep -q '"explorer": "random"' "$TMP/tiny/runs/random-seed2/summary.json" || fail "random-seed2 is not random"
+grep -q '"seed": 2' "$TMP/tiny/runs/random-seed2/summary.json" || fail "random-seed2 is not seed 2"
+"$CURIOUS" study "$TMP/tiny" --status >"$TMP/status" || fail "--status failed"
+[[ $(grep -c '  finished$' "$TMP/status") -eq 4 ]] || fail "--status: $(cat "$TMP/status")"
+md5sum "$TMP"/tiny/runs/*/run.sqlite "$TMP"/tiny/runs/*/plan.json >"$TMP/before.md5"
+"$CURIOUS" study "$TMP/tiny.yaml" --out "$TMP/tiny" --jobs 2 >/dev/null 2>&1 || fail "the rerun failed"
+md5sum -c --quiet "$TMP/before.md5" || fail "the rerun changed a finished run"
+grep -q "is explored; nothing to explore" "$TMP/tiny/logs/curious-seed1.out" || fail "the rerun explored"
+# --only: one run of the grid.
+"$CURIOUS" study "$TMP/tiny.yaml" --out "$TMP/tiny" --only 'random-*' --dry-run >"$TMP/only"
+[[ $(wc -l <"$TMP/only") -eq 2 ]] || fail "--only random-*: $(cat "$TMP/only")"
+
+# --- a failed run is listed with its error; the others go on -------------------------------
+mkdir -p "$TMP/broken/runs/curious-seed1"
+echo "not a database" >"$TMP/broken/runs/curious-seed1/run.sqlite"
+rc=0
+"$CURIOUS" study "$TMP/tiny.yaml" --out "$TMP/broken" --jobs 2 >"$TMP/stdout" 2>&1 || rc=$?
+((rc != 0)) || fail "a study with a failed run exited 0"
+grep -q "^curious-seed1  failed: .*run.sqlite.* is not a SQLite database" "$TMP/stdout" ||
+  fail "the failed run's error: $(cat "$TMP/stdout")"
+[[ $(grep -c '  finished$' "$TMP/stdout") -eq 3 ]] || fail "the others did not finish: $(cat "$TMP/stdout")"
+rc=0
+"$CURIOUS" study "$TMP/broken" --status >/dev/null || rc=$?
+((rc != 0)) || fail "--status of a failed study exited 0"
+
+# --- killed midway, run again ----------------------------------------------------------------
+cat >"$TMP/kill.yaml" <<'EOF'
+name: kill
+experiment: single-arm
+seeds: [3, 4]
+set:
+  explorer: random
+  transitions: 150
+EOF
+descendants() {
+  local child
+  for child in $(ps -o pid= --ppid "$1"); do
+    echo "$child"
+    descendants "$child"
+  done
+}
+setsid "$CURIOUS" study "$TMP/kill.yaml" --out "$TMP/kill" --jobs 1 >"$TMP/kill.log" 2>&1 &
+runner=$!
+killed=0
+for _ in $(seq 1 600); do
+  if "$CURIOUS" study "$TMP/kill" --status >"$TMP/status" 2>/dev/null &&
+    grep -q '^seed3  finished$' "$TMP/status" &&
+    grep -Eq '^seed4  running \(([2-9][0-9]|1[0-4][0-9]) transitions so far\)$' "$TMP/status"; then
+    # Stopped first, so that nothing starts another process in between.
+    processes="$runner $(descendants "$runner")"
+    # shellcheck disable=SC2086
+    kill -STOP $processes
+    # shellcheck disable=SC2086
+    kill -KILL $processes
+    killed=1
+    break
+  fi
+  sleep 0.1
+done
+wait "$runner" 2>/dev/null || true
+((killed)) || fail "the study was not caught midway: $(cat "$TMP/status" "$TMP/kill.log")"
+"$CURIOUS" study "$TMP/kill" --status >"$TMP/status" || true
+grep -Eq '^seed4  partial \([0-9]+ transitions so far\)$' "$TMP/status" ||
+  fail "after the kill: $(cat "$TMP/status")"
+md5sum "$TMP/kill/runs/seed3/run.sqlite" >"$TMP/finished.md5"
+"$CURIOUS" study "$TMP/kill.yaml" --out "$TMP/kill" --jobs 1 >"$TMP/stdout" 2>&1 ||
+  fail "the study run again failed: $(cat "$TMP/stdout")"
+md5sum -c --quiet "$TMP/finished.md5" || fail "the finished run was redone"
+grep -q -- "--resume" "$TMP/kill/logs/seed4.out" || fail "seed4 was not resumed"
+"$CURIOUS" explore --experiment single-arm --set explorer.kind=random --set transitions=150 \
+  --set seed=4 --out "$TMP/uninterrupted" --no-progress >/dev/null
+for file in model.json transitions.csv; do
+  cmp -s "$TMP/kill/runs/seed4/$file" "$TMP/uninterrupted/$file" ||
+    fail "the resumed run's $file differs from an uninterrupted run's"
+done
+echo "study_runner_test: ok"
