@@ -90,6 +90,32 @@ grep -q "is explored; nothing to explore" "$TMP/tiny/logs/curious-seed1.out" || 
 "$CURIOUS" study "$TMP/tiny.yaml" --out "$TMP/tiny" --only 'random-*' --dry-run >"$TMP/only"
 [[ $(wc -l <"$TMP/only") -eq 2 ]] || fail "--only random-*: $(cat "$TMP/only")"
 
+# --- --slurm: the job array as sbatch would run it (a stand-in; tests/study/slurm_* run a
+# real cluster) gives the same runs ---------------------------------------------------------
+cat >"$TMP/fake-sbatch" <<'EOF'
+#!/usr/bin/env bash
+# sbatch --parsable [--wait] FILE: every task of FILE's --array, one after another.
+set -euo pipefail
+file=${*: -1}
+n=$(sed -n 's/^#SBATCH --array=1-\([0-9]*\)$/\1/p' "$file")
+echo "$*" >"$(dirname "$file")/sbatch-args"
+for ((i = 1; i <= n; i++)); do SLURM_ARRAY_TASK_ID=$i bash "$file"; done
+echo "4242"
+EOF
+chmod +x "$TMP/fake-sbatch"
+CURIOUS_SBATCH=$TMP/fake-sbatch "$CURIOUS" study "$TMP/tiny.yaml" --out "$TMP/slurm" --slurm --wait \
+  >"$TMP/stdout" 2>&1 || fail "--slurm --wait failed: $(cat "$TMP/stdout")"
+grep -q -- "--parsable --wait $TMP/slurm/study.sbatch" "$TMP/slurm/sbatch-args" || fail "sbatch's arguments"
+grep -q "#SBATCH --output=$TMP/slurm/logs/slurm-%A_%a.out" "$TMP/slurm/study.sbatch" || fail "no --output"
+for run in curious-seed1 random-seed2; do
+  cmp -s "$TMP/slurm/runs/$run/model.json" "$TMP/tiny/runs/$run/model.json" ||
+    fail "$run differs under --slurm"
+done
+CURIOUS_SBATCH=$TMP/fake-sbatch "$CURIOUS" study "$TMP/tiny.yaml" --out "$TMP/slurm" --slurm \
+  >"$TMP/stdout" 2>&1 || fail "--slurm failed: $(cat "$TMP/stdout")"
+grep -q "submitted job 4242 (4 tasks); watch it with: curious study $TMP/slurm --status" \
+  "$TMP/stdout" || fail "--slurm without --wait: $(cat "$TMP/stdout")"
+
 # --- a failed run is listed with its error; the others go on -------------------------------
 mkdir -p "$TMP/broken/runs/curious-seed1"
 echo "not a database" >"$TMP/broken/runs/curious-seed1/run.sqlite"
