@@ -1124,7 +1124,8 @@ CLI::App* add_study(CLI::App& app, StudyArgs& args) {
   study->add_flag("--wait", args.wait, "with --slurm: wait for the job array, then the stats")
       ->needs(slurm);
   study->add_option("--only", args.only, "only the runs whose names match this glob");
-  study->add_flag("--dry-run", args.dry_run, "check the study and print its manifest; write nothing");
+  study->add_flag("--dry-run", args.dry_run,
+                  "check the study and print its manifest; write nothing");
   study->add_flag("--status", args.status, "how far each run of the study in DIR is");
   args.command = study;
   return study;

@@ -145,7 +145,8 @@ SpecSource read_spec_source(const SpecNode& map, const std::string& folder) {
 
 std::uint64_t read_seed(const SpecNode& node, const std::string& text) {
   const bool digits = !text.empty() && std::all_of(text.begin(), text.end(), ::isdigit);
-  if (!digits || text.size() > 19) node.fail("expected a seed (a whole number >= 0), got '" + text + "'");
+  if (!digits || text.size() > 19)
+    node.fail("expected a seed (a whole number >= 0), got '" + text + "'");
   return std::stoull(text);
 }
 
@@ -179,11 +180,10 @@ std::vector<std::uint64_t> read_seeds(const SpecNode& node) {
 // A name that is part of run directories' names.
 std::string read_label(const SpecNode& node) {
   const std::string name = node.text();
-  const bool plain =
-      !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
-        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '+' ||
-               c == '-';
-      });
+  const bool plain = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '+' ||
+           c == '-';
+  });
   if (!plain) {
     node.fail("expected a name of letters, digits, _ . + - (it names runs), got '" + name + "'");
   }
@@ -228,7 +228,8 @@ std::vector<Case> read_cases(const SpecNode& node, const std::string& folder) {
     Case entry;
     if (!item["name"].present()) item.fail("a case needs a name");
     entry.name = read_label(item["name"]);
-    if (!names.insert(entry.name).second) item["name"].fail("case '" + entry.name + "' given twice");
+    if (!names.insert(entry.name).second)
+      item["name"].fail("case '" + entry.name + "' given twice");
     entry.spec = read_spec_source(item, folder);
     entry.set = read_settings(item["set"]);
     cases.push_back(entry);
@@ -264,7 +265,8 @@ std::vector<Step> read_steps(const SpecNode& node) {
   for (const auto& d : step_descriptions()) known.push_back(d.name);
   for (const SpecNode& item : node.items()) {
     const auto entries = item.entries();
-    if (entries.size() != 1) item.fail("expected one command (" + join(known) + ") and its options");
+    if (entries.size() != 1)
+      item.fail("expected one command (" + join(known) + ") and its options");
     const auto& [command, options] = entries.front();
     const auto description =
         std::find_if(step_descriptions().begin(), step_descriptions().end(),
@@ -284,7 +286,8 @@ std::vector<Step> read_steps(const SpecNode& node) {
         if (key == option.name) check_option(option, value);
       }
       const bool flag = step_option_is_flag(step.command, key);
-      step.options.push_back({key, flag ? (value.boolean() ? "true" : "false") : value_text(value)});
+      step.options.push_back(
+          {key, flag ? (value.boolean() ? "true" : "false") : value_text(value)});
     }
     steps.push_back(step);
   }
@@ -306,8 +309,8 @@ std::vector<Stats> read_stats(const SpecNode& node) {
         !spec::is_file(scripts_dir() + "/" + entry.script)) {
       script.fail("no script '" + entry.script + "' in " + scripts_dir());
     }
-    entry.name = item["name"].present() ? read_label(item["name"])
-                                         : fs::path(entry.script).stem().string();
+    entry.name =
+        item["name"].present() ? read_label(item["name"]) : fs::path(entry.script).stem().string();
     if (!names.insert(entry.name).second) item.fail("stats '" + entry.name + "' given twice");
     for (const SpecNode& arg : item["args"].items()) entry.args.push_back(value_text(arg));
     stats.push_back(entry);
@@ -316,7 +319,8 @@ std::vector<Stats> read_stats(const SpecNode& node) {
 }
 
 Study read_study(const SpecNode& root, const std::string& path) {
-  root.expect_keys({"name", "spec", "experiment", "seeds", "axes", "set", "cases", "steps", "stats"});
+  root.expect_keys(
+      {"name", "spec", "experiment", "seeds", "axes", "set", "cases", "steps", "stats"});
   if (!root.yaml().IsMap()) root.fail("expected a map of a study's keys (docs/study-format.md)");
   const std::string folder = fs::path(path).parent_path().string();
   Study study;
@@ -331,14 +335,16 @@ Study read_study(const SpecNode& root, const std::string& path) {
   study.steps = read_steps(root["steps"]);
   study.stats = read_stats(root["stats"]);
   if (!study.spec.given()) {
-    const bool every_case = !study.cases.empty() &&
-                            std::all_of(study.cases.begin(), study.cases.end(),
-                                        [](const Case& c) { return c.spec.given(); });
-    const bool experiment_axis = std::any_of(study.axes.begin(), study.axes.end(),
-                                             [](const Axis& a) { return a.key == kExperimentAxis; });
+    const bool every_case =
+        !study.cases.empty() && std::all_of(study.cases.begin(), study.cases.end(),
+                                            [](const Case& c) { return c.spec.given(); });
+    const bool experiment_axis =
+        std::any_of(study.axes.begin(), study.axes.end(),
+                    [](const Axis& a) { return a.key == kExperimentAxis; });
     if (!every_case && !experiment_axis) {
-      root.fail("required: spec (a file) or experiment (a shipped spec's name), here or in "
-                "every case");
+      root.fail(
+          "required: spec (a file) or experiment (a shipped spec's name), here or in "
+          "every case");
     }
   }
   return study;

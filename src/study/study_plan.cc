@@ -17,8 +17,8 @@ constexpr const char* kExperimentAxis = "experiment";
 std::string name_part(const std::string& value) {
   std::string out = value;
   for (char& c : out) {
-    const bool plain = std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' ||
-                       c == '+' || c == '-';
+    const bool plain =
+        std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '+' || c == '-';
     if (!plain) c = '_';
   }
   return out;
@@ -104,9 +104,8 @@ void check_runs_against_specs(const Study& study, const std::vector<PlannedRun>&
   for (const PlannedRun& run : runs) {
     if (run.set.back().value != first_seed) continue;
     try {
-      const std::string path = run.spec.path.empty()
-                                   ? spec::shipped_spec_by_name(run.spec.experiment)
-                                   : run.spec.path;
+      const std::string path =
+          run.spec.path.empty() ? spec::shipped_spec_by_name(run.spec.experiment) : run.spec.path;
       spec::SpecOverrides overrides{.set = {}, .robots_dir = robots_dir};
       for (const Setting& s : run.set) overrides.set.emplace_back(s.key, s.value);
       spec::load_experiment_spec(path, overrides);
@@ -150,7 +149,8 @@ std::string manifest_line(const StudyLayout& layout, const std::string& name,
   std::string line = shell_quote(curious_binary);
   if (!robots_dir.empty()) line += " --robots " + shell_quote(robots_dir);
   line += " study-run " + shell_quote(layout.dir) + " " + shell_quote(name);
-  line += " >" + shell_quote(layout.log(name, "out")) + " 2>" + shell_quote(layout.log(name, "err"));
+  line +=
+      " >" + shell_quote(layout.log(name, "out")) + " 2>" + shell_quote(layout.log(name, "err"));
   return line;
 }
 

@@ -31,7 +31,8 @@ void check_runs_against_specs(const Study& study, const std::vector<PlannedRun>&
                               const std::string& robots_dir);
 
 // The runs whose names match the shell glob `pattern` (fnmatch); all when it is empty.
-std::vector<PlannedRun> select_runs(const std::vector<PlannedRun>& runs, const std::string& pattern);
+std::vector<PlannedRun> select_runs(const std::vector<PlannedRun>& runs,
+                                    const std::string& pattern);
 
 // The run named `name`; throws std::invalid_argument naming the study file if there is none.
 const PlannedRun& find_run(const Study& study, const std::vector<PlannedRun>& runs,

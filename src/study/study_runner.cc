@@ -65,8 +65,8 @@ void print_statuses(const Study& study, const std::vector<RunStatus>& statuses) 
     std::cout << "\n";
   }
   const Tally t = tally(statuses);
-  std::cout << progress_line(study.name, t, static_cast<int>(statuses.size())) << "; "
-            << t.partial << " partial, " << t.not_started << " not started\n";
+  std::cout << progress_line(study.name, t, static_cast<int>(statuses.size())) << "; " << t.partial
+            << " partial, " << t.not_started << " not started\n";
 }
 
 // The runs this invocation is about, checked before anything is written.
@@ -112,13 +112,14 @@ void write_study_directory(const Checked& c, const std::vector<std::string>& lin
 
 // GNU parallel on the manifest, a progress line whenever the tally changes.
 void run_locally(const Checked& c, const StudyOptions& options) {
-  const int jobs = options.jobs > 0 ? options.jobs : static_cast<int>(std::thread::hardware_concurrency());
+  const int jobs =
+      options.jobs > 0 ? options.jobs : static_cast<int>(std::thread::hardware_concurrency());
   std::cerr << "study " << c.study.name << ": " << c.selected.size() << " runs, "
             << std::max(jobs, 1) << " at a time; manifest " << c.layout.manifest() << "\n";
-  const pid_t pid = start_process({options.parallel, "--will-cite", "--jobs",
-                                   std::to_string(std::max(jobs, 1)), "--halt", "never",
-                                   "--joblog", c.layout.logs() + "/joblog.txt"},
-                                  {.in = c.layout.manifest()});
+  const pid_t pid =
+      start_process({options.parallel, "--will-cite", "--jobs", std::to_string(std::max(jobs, 1)),
+                     "--halt", "never", "--joblog", c.layout.logs() + "/joblog.txt"},
+                    {.in = c.layout.manifest()});
   Tally shown{-1};
   for (;;) {
     const bool done = poll_process(pid).has_value();
@@ -136,8 +137,7 @@ void run_locally(const Checked& c, const StudyOptions& options) {
 void submit(const Checked& c, const StudyOptions& options, int tasks) {
   experiments::write_file_atomically(c.layout.sbatch(), sbatch_script(c.study, c.layout, tasks));
   const char* override_binary = std::getenv("CURIOUS_SBATCH");
-  const std::string sbatch =
-      override_binary && *override_binary ? override_binary : options.sbatch;
+  const std::string sbatch = override_binary && *override_binary ? override_binary : options.sbatch;
   std::vector<std::string> argv = {sbatch, "--parsable"};
   if (options.wait) argv.push_back("--wait");
   argv.push_back(c.layout.sbatch());
@@ -152,8 +152,8 @@ void submit(const Checked& c, const StudyOptions& options, int tasks) {
                              "); the job array is " + c.layout.sbatch());
   }
   if (!options.wait) {
-    std::cout << "submitted job " << job << " (" << tasks << " tasks); watch it with: curious study "
-              << c.layout.dir << " --status\n";
+    std::cout << "submitted job " << job << " (" << tasks
+              << " tasks); watch it with: curious study " << c.layout.dir << " --status\n";
   }
 }
 
@@ -175,7 +175,8 @@ int run_stats(const Checked& c, const StudyOptions& options) {
       }
       std::string text = arg;
       for (const auto& [place, value] : places) {
-        for (auto at = text.find(place); at != std::string::npos; at = text.find(place, at + value.size())) {
+        for (auto at = text.find(place); at != std::string::npos;
+             at = text.find(place, at + value.size())) {
           text.replace(at, place.size(), value);
         }
       }
@@ -183,7 +184,9 @@ int run_stats(const Checked& c, const StudyOptions& options) {
     }
     const std::string out = c.layout.stats() + "/" + stats.name + ".out";
     const int code = options.run_script(stats.script, args, out);
-    std::cerr << "stats " << stats.name << ": " << (code == 0 ? "wrote " + out : "failed (exit " + std::to_string(code) + ")") << "\n";
+    std::cerr << "stats " << stats.name << ": "
+              << (code == 0 ? "wrote " + out : "failed (exit " + std::to_string(code) + ")")
+              << "\n";
     if (code != 0) ++failed;
   }
   return failed == 0 ? 0 : 1;

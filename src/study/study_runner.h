@@ -56,8 +56,8 @@ int run_study_run(const StudyRunOptions& options);
 
 // Runs a stats script (scripts/SCRIPT with Debian's Python), its stdout into `out`; its exit
 // code. Given by the caller, which knows the launcher (cli/figure_scripts.h).
-using ScriptRunner = std::function<int(const std::string& script,
-                                       const std::vector<std::string>& args, const std::string& out)>;
+using ScriptRunner = std::function<int(
+    const std::string& script, const std::vector<std::string>& args, const std::string& out)>;
 
 struct StudyOptions {
   std::string study_file;

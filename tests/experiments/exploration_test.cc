@@ -13,8 +13,8 @@
 #include <sstream>
 
 #include "agent/model_io.h"
-#include "common/shipped.h"
 #include "cli/graph_study.h"
+#include "common/shipped.h"
 #include "run_store/run_database.h"
 
 namespace curious::experiments {

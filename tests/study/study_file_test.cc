@@ -35,10 +35,10 @@ TEST(StudyFile, AGridOfAxesTimesSeedsWithTheShorthands) {
   ASSERT_EQ(study.axes.size(), 2u);
   EXPECT_EQ(study.axes[0].key, "explorer.kind");
   const auto runs = plan_runs(study);
-  EXPECT_EQ(names(runs),
-            (std::vector<std::string>{"curious-k_2n-seed3", "curious-k_2n-seed4", "curious-k_16-seed3",
-                                      "curious-k_16-seed4", "random-k_2n-seed3", "random-k_2n-seed4",
-                                      "random-k_16-seed3", "random-k_16-seed4"}));
+  EXPECT_EQ(names(runs), (std::vector<std::string>{"curious-k_2n-seed3", "curious-k_2n-seed4",
+                                                   "curious-k_16-seed3", "curious-k_16-seed4",
+                                                   "random-k_2n-seed3", "random-k_2n-seed4",
+                                                   "random-k_16-seed3", "random-k_16-seed4"}));
   // The study's set first, then the axes, then the seed: later ones win.
   const std::vector<std::pair<std::string, std::string>> expected = {
       {"transitions", "30"}, {"explorer.kind", "random"}, {"agents.*.k", "16"}, {"seed", "4"}};
@@ -64,8 +64,7 @@ TEST(StudyFile, CasesAreNamedSetsEachWithItsOwnSettings) {
 }
 
 TEST(StudyFile, AnExperimentAxisChoosesTheSpec) {
-  const Study study =
-      read("name: e\nseeds: [1]\naxes:\n  experiment: [single-arm, table]\n");
+  const Study study = read("name: e\nseeds: [1]\naxes:\n  experiment: [single-arm, table]\n");
   const auto runs = plan_runs(study);
   EXPECT_EQ(names(runs), (std::vector<std::string>{"single-arm-seed1", "table-seed1"}));
   EXPECT_EQ(runs[1].spec.experiment, "table");
@@ -111,11 +110,13 @@ TEST(StudyFile, EachMistakeIsOneLineNamingFileLineAndKey) {
 }
 
 TEST(StudyFile, ValuesTheSpecRefusesFailBeforeAnythingRuns) {
-  const Study study = read("name: v\nexperiment: single-arm\nseeds: [1, 2]\naxes:\n  explorer: "
-                           "[curious, greedy]\n");
-  const std::string message = error_of<spec::SpecError>(
-      [&] { check_runs_against_specs(study, plan_runs(study), ""); });
-  EXPECT_NE(message.find("study 's.yaml': run 'greedy-seed1': spec '"), std::string::npos) << message;
+  const Study study = read(
+      "name: v\nexperiment: single-arm\nseeds: [1, 2]\naxes:\n  explorer: "
+      "[curious, greedy]\n");
+  const std::string message =
+      error_of<spec::SpecError>([&] { check_runs_against_specs(study, plan_runs(study), ""); });
+  EXPECT_NE(message.find("study 's.yaml': run 'greedy-seed1': spec '"), std::string::npos)
+      << message;
   EXPECT_NE(message.find("key 'explorer.kind'"), std::string::npos) << message;
   EXPECT_EQ(message.find('\n'), std::string::npos);
 }
@@ -163,8 +164,9 @@ TEST(StudyPlan, OnlyPicksRunsByGlobAndTheManifestQuotesEveryPath) {
   EXPECT_NE(sbatch.find("#SBATCH --array=1-6\n"), std::string::npos);
   EXPECT_NE(sbatch.find("#SBATCH --output=/tmp/it's here/logs/slurm-%A_%a.out\n"),
             std::string::npos);
-  EXPECT_NE(sbatch.find("sed -n \"${SLURM_ARRAY_TASK_ID}p\" '/tmp/it'\\''s here/manifest.txt' | bash"),
-            std::string::npos);
+  EXPECT_NE(
+      sbatch.find("sed -n \"${SLURM_ARRAY_TASK_ID}p\" '/tmp/it'\\''s here/manifest.txt' | bash"),
+      std::string::npos);
 }
 
 }  // namespace
