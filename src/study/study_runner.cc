@@ -116,6 +116,10 @@ void run_locally(const Checked& c, const StudyOptions& options) {
       options.jobs > 0 ? options.jobs : static_cast<int>(std::thread::hardware_concurrency());
   std::cerr << "study " << c.study.name << ": " << c.selected.size() << " runs, "
             << std::max(jobs, 1) << " at a time; manifest " << c.layout.manifest() << "\n";
+  if (access(options.parallel.c_str(), X_OK) != 0) {
+    throw std::runtime_error("GNU parallel is missing at " + options.parallel +
+                             " (bash scripts/install-deps.sh), or use --slurm");
+  }
   const pid_t pid =
       start_process({options.parallel, "--will-cite", "--jobs", std::to_string(std::max(jobs, 1)),
                      "--halt", "never", "--joblog", c.layout.logs() + "/joblog.txt"},

@@ -27,6 +27,14 @@ std::string last_line(const std::string& path) {
   return last;
 }
 
+bool ended_interrupted(const std::string& run_dir) {
+  try {
+    return run_end(run_dir) == "interrupted";
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
 RunStatus status_of(const Study& study, const StudyLayout& layout, const PlannedRun& run) {
   RunStatus status{run.name};
   const std::string run_dir = layout.run_dir(run.name);
@@ -41,7 +49,9 @@ RunStatus status_of(const Study& study, const StudyLayout& layout, const Planned
   }
   const std::string exit_file = layout.log(run.name, "exit");
   const std::string exit_code = fs::exists(exit_file) ? read_first_line(exit_file) : "";
-  if (!exit_code.empty() && exit_code != "0") {
+  // A run stopped by a signal (Ctrl-C, Slurm's time limit) ended interrupted: partial, not
+  // failed; the study run again continues it.
+  if (!exit_code.empty() && exit_code != "0" && !ended_interrupted(run_dir)) {
     status.state = RunState::kFailed;
     status.error = last_line(layout.log(run.name, "err"));
     if (status.error.empty()) status.error = "exit " + exit_code;

@@ -5,6 +5,7 @@
 #   - a tiny study (2 explorers x 2 seeds, 30 transitions, one plan step) runs with --jobs 2,
 #     --status reports it, and a rerun redoes nothing;
 #   - a run that fails is listed with its one-line error and does not stop the others;
+#   - a run stopped by SIGTERM is partial, not failed;
 #   - a study killed midway (SIGKILL to the runner and every process under it) and run again
 #     finishes without touching its finished run, and its resumed run equals an
 #     uninterrupted one byte for byte.
@@ -179,4 +180,29 @@ for file in model.json transitions.csv; do
   cmp -s "$TMP/kill/runs/seed4/$file" "$TMP/uninterrupted/$file" ||
     fail "the resumed run's $file differs from an uninterrupted run's"
 done
+# --- a run stopped by SIGTERM (as at Slurm's time limit) is partial, not failed --------------
+"$CURIOUS" study "$TMP/kill.yaml" --out "$TMP/stopped" --only seed3 --jobs 1 >"$TMP/stopped.log" 2>&1 &
+runner=$!
+stopped=0
+for _ in $(seq 1 600); do
+  if "$CURIOUS" study "$TMP/stopped" --status >"$TMP/status" 2>/dev/null &&
+    grep -Eq '^seed3  running \(([1-9][0-9]|1[0-4][0-9]) transitions so far\)$' "$TMP/status"; then
+    for process in $(descendants "$runner"); do
+      if tr '\0' ' ' <"/proc/$process/cmdline" 2>/dev/null | grep -q ' explore '; then
+        kill -TERM "$process"
+        stopped=1
+      fi
+    done
+    break
+  fi
+  sleep 0.1
+done
+rc=0
+wait "$runner" || rc=$?
+((stopped)) || fail "the exploration was not caught running: $(cat "$TMP/status" "$TMP/stopped.log")"
+((rc != 0)) || fail "a study with a stopped run exited 0"
+"$CURIOUS" study "$TMP/stopped" --status >"$TMP/status" || fail "--status: a stopped run counts as failed"
+grep -Eq '^seed3  partial \([0-9]+ transitions so far\)$' "$TMP/status" ||
+  fail "the stopped run: $(cat "$TMP/status")"
+
 echo "study_runner_test: ok"
