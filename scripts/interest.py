@@ -173,21 +173,6 @@ def state_names(samples):
     return [str(s) for s in range(len(samples))]
 
 
-def ranks(values):
-    """Ranks from 1, ties averaged (for Spearman)."""
-    order = sorted(range(len(values)), key=lambda i: values[i])
-    out = [0.0] * len(values)
-    i = 0
-    while i < len(order):
-        j = i
-        while j + 1 < len(order) and values[order[j + 1]] == values[order[i]]:
-            j += 1
-        for k in range(i, j + 1):
-            out[order[k]] = (i + j) / 2.0 + 1.0
-        i = j + 1
-    return out
-
-
 def pearson(x, y):
     n = len(x)
     if n < 2:
@@ -258,7 +243,7 @@ def analyse(run, summary, agent, tries, model):
                       "states_never_a_goal": sum(d == 0 for d in in_degree)},
         "correlation_tries_inverse_in_degree": {
             "pearson": pearson([float(t) for t in tries], inverse),
-            "spearman": pearson(ranks(tries), ranks(inverse))},
+            "spearman": pearson(stats.ranks(tries), stats.ranks(inverse))},
     }
     for name, idx in groups.items():
         pct = percentiles_of(idx, tries)

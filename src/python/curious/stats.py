@@ -53,7 +53,7 @@ __all__ = [
     "Condition", "Interval", "PairedSeeds", "RunFileError", "SeedTable", "SignTest",
     "Spread", "Wilcoxon", "bootstrap_difference", "bootstrap_median", "bootstrap_ratio",
     "curve_figure", "coverage_curves", "key_path", "paired", "per_seed", "percentile",
-    "read_model", "read_summary", "sign_test", "spread", "strip_figure", "wilcoxon",
+    "ranks", "read_model", "read_summary", "sign_test", "spread", "strip_figure", "wilcoxon",
 ]
 
 
@@ -475,8 +475,8 @@ def _differences(a, b):
     return d
 
 
-def _ranks(values):
-    """Ranks from 1 of values, ties averaged."""
+def ranks(values):
+    """Ranks from 1 of values, ties averaged (Wilcoxon's, Spearman's)."""
     order = sorted(range(len(values)), key=lambda i: values[i])
     out = [0.0] * len(values)
     i = 0
@@ -516,7 +516,7 @@ def wilcoxon(a, b=None):
     n, zeros = len(nonzero), len(d) - len(nonzero)
     if n == 0:
         return Wilcoxon(0, zeros, 0.0, 0.0, 1.0, "exact")
-    r = _ranks([abs(x) for x in nonzero])
+    r = ranks([abs(x) for x in nonzero])
     w_plus = sum(rank for rank, x in zip(r, nonzero) if x > 0)
     w_minus = sum(rank for rank, x in zip(r, nonzero) if x < 0)
     if n <= EXACT_MAX:
