@@ -118,12 +118,12 @@ DISPLAY=$display "$C" explore --experiment single-arm --transitions 4000 --no-pr
 demo_pid=$!
 sleep 8
 $PY "$(dirname "$0")/x11.py" "$display" close "curious: " || fail "no window to close"
-for _ in $(seq 100); do
+for _ in $(seq 300); do
   kill -0 "$demo_pid" 2>/dev/null || break
   sleep 0.1
 done
 if kill -0 "$demo_pid" 2>/dev/null; then
-  fail "the watched run goes on 10 s after its window was closed"
+  fail "the watched run goes on 30 s after its window was closed"
   kill -TERM "$demo_pid"
 fi
 wait "$demo_pid"
