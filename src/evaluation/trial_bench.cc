@@ -1,6 +1,7 @@
 #include "evaluation/trial_bench.h"
 
 #include <cmath>
+#include <random>
 #include <utility>
 
 #include "common/seed_streams.h"
