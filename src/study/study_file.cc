@@ -122,14 +122,15 @@ std::vector<Setting> read_settings(const SpecNode& node) {
 }
 
 // A spec file (relative to the study file's folder) or a shipped spec's name; both checked
-// to exist. Neither given: an empty source.
+// to exist. Neither given: an empty source. The path is made absolute here because the
+// study directory keeps a copy of the study file, read from elsewhere by every study-run.
 SpecSource read_spec_source(const SpecNode& map, const std::string& folder) {
   SpecSource source;
   const SpecNode path = map["spec"], name = map["experiment"];
   if (path.present() && name.present()) name.fail("give spec or experiment, not both");
   if (path.present()) {
     const fs::path given = path.text();
-    source.path = (given.is_absolute() ? given : fs::path(folder) / given).lexically_normal();
+    source.path = (given.is_absolute() ? given : fs::absolute(folder) / given).lexically_normal();
     if (!spec::is_file(source.path)) path.fail("no spec file '" + source.path + "'");
   }
   if (name.present()) {

@@ -144,6 +144,11 @@ std::string shell_quote(const std::string& text) {
   return out + "'";
 }
 
+bool is_run_name(const std::string& name) {
+  return !name.empty() && name != "." && name != ".." &&
+         name.find_first_of(std::string("/\0", 2)) == std::string::npos;
+}
+
 std::string manifest_line(const StudyLayout& layout, const std::string& name,
                           const std::string& curious_binary, const std::string& robots_dir) {
   std::string line = shell_quote(curious_binary);

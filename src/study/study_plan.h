@@ -38,6 +38,10 @@ std::vector<PlannedRun> select_runs(const std::vector<PlannedRun>& runs,
 const PlannedRun& find_run(const Study& study, const std::vector<PlannedRun>& runs,
                            const std::string& name);
 
+// Whether `name` can be a run's name: a single file name (no '/', not "." or ".."), so that
+// a name from the command line cannot reach outside the study directory.
+bool is_run_name(const std::string& name);
+
 // `text` quoted for bash, so that any path reaches the program as given.
 std::string shell_quote(const std::string& text);
 

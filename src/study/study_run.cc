@@ -121,20 +121,26 @@ int run_study_run(const StudyRunOptions& options) {
   if (!fs::exists(layout.study_file())) {
     throw std::runtime_error("'" + options.dir + "' is no study directory (no study.yaml)");
   }
-  const Study study = read_study_file(layout.study_file());
-  const std::vector<PlannedRun> runs = plan_runs(study);
-  const PlannedRun& run = find_run(study, runs, options.name);
-  fs::create_directories(layout.runs());
+  if (!is_run_name(options.name)) {
+    throw std::invalid_argument("'" + options.name + "' is no run name of a study");
+  }
   fs::create_directories(layout.logs());
-  const FileLock lock(layout.log(run.name, "lock"));
+  const FileLock lock(layout.log(options.name, "lock"));
   if (!lock.held()) {
-    throw std::runtime_error("run '" + run.name + "' of the study in '" + layout.dir +
+    throw std::runtime_error("run '" + options.name + "' of the study in '" + layout.dir +
                              "' is being run by another process");
   }
-  const std::string exit_file = layout.log(run.name, "exit");
+  const std::string exit_file = layout.log(options.name, "exit");
   fs::remove(exit_file);
+  // Everything from reading the study on is inside: a run that cannot start (its spec gone,
+  // say) leaves an exit code, so the status lists it as failed with its error, not as
+  // "not started".
   int code = 1;
   try {
+    const Study study = read_study_file(layout.study_file());
+    const std::vector<PlannedRun> runs = plan_runs(study);
+    const PlannedRun& run = find_run(study, runs, options.name);
+    fs::create_directories(layout.runs());
     code = run_and_steps(options, study, run, layout.run_dir(run.name));
   } catch (const std::exception& e) {
     std::cerr << "study-run: " << e.what() << "\n";

@@ -130,6 +130,28 @@ rc=0
 "$CURIOUS" study "$TMP/broken" --status >/dev/null || rc=$?
 ((rc != 0)) || fail "--status of a failed study exited 0"
 
+# --- a spec given relative to the study file, the study run from elsewhere; a run that
+# cannot start (its spec gone) leaves its exit code and error, so it shows as failed --------
+mkdir -p "$TMP/rel/studies" "$TMP/rel/experiments" "$TMP/elsewhere"
+cp "$SOURCE/experiments/icub-single-arm.yaml" "$TMP/rel/experiments/arm.yaml"
+printf 'name: rel\nspec: ../experiments/arm.yaml\nseeds: [1]\nset:\n  transitions: 20\n' \
+  >"$TMP/rel/studies/rel.yaml"
+(cd "$TMP/rel" && "$CURIOUS" study studies/rel.yaml --out ../elsewhere/rel --jobs 1) \
+  >"$TMP/stdout" 2>&1 || fail "a relative spec path: $(cat "$TMP/stdout")"
+grep -q "^spec: $TMP/rel/experiments/arm.yaml$" "$TMP/elsewhere/rel/study.yaml" ||
+  fail "the study directory's copy does not name the spec absolutely: $(cat "$TMP/elsewhere/rel/study.yaml")"
+rm -r "$TMP/elsewhere/rel/runs/seed1"
+mv "$TMP/rel/experiments/arm.yaml" "$TMP/rel/experiments/gone.yaml"
+(cd "$TMP/elsewhere" && "$CURIOUS" study-run rel seed1) >/dev/null 2>"$TMP/stderr" && fail "a run without its spec ran"
+grep -q "no spec file '$TMP/rel/experiments/arm.yaml'" "$TMP/stderr" || fail "study-run's error: $(cat "$TMP/stderr")"
+[[ $(cat "$TMP/elsewhere/rel/logs/seed1.exit") == 1 ]] || fail "a run that could not start left no exit code"
+"$CURIOUS" study "$TMP/elsewhere/rel" --status >/dev/null 2>"$TMP/stderr" && fail "--status: the spec is gone"
+[[ $(wc -l <"$TMP/stderr") -eq 1 ]] && grep -q "no spec file" "$TMP/stderr" || fail "--status: $(cat "$TMP/stderr")"
+rc=0
+"$CURIOUS" study-run "$TMP/elsewhere/rel" ../escape >"$TMP/stdout" 2>&1 || rc=$?
+((rc != 0)) && grep -q "'../escape' is no run name" "$TMP/stdout" || fail "study-run accepted '../escape'"
+[[ ! -e $TMP/elsewhere/escape.lock ]] || fail "study-run wrote outside the study directory"
+
 # --- killed midway, run again ----------------------------------------------------------------
 cat >"$TMP/kill.yaml" <<'EOF'
 name: kill
