@@ -17,3 +17,6 @@ stats:
   - name: study
     script: study_stats.py
     args: [single-arm, --cap, 20000, --experiment, humanoid-arm, --json, "{stats}/study.json", "{run_dirs}"]
+  - name: figures
+    script: report.py
+    args: ["{run_dirs}", --out, "{stats}/figures"]

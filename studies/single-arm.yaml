@@ -17,3 +17,12 @@ stats:
   - name: study
     script: study_stats.py
     args: [single-arm, --cap, 20000, --json, "{stats}/study.json", "{run_dirs}"]
+  - name: interest
+    script: interest.py
+    args: [--aggregate, --json, "{stats}/interest.json", "{run_dirs}"]
+  - name: figures
+    script: report.py
+    args: ["{run_dirs}", --out, "{stats}/figures"]
+  - name: figures-seed1
+    script: report.py
+    args: ["{runs}/curious-seed1", --out, "{stats}/figures-seed1"]

@@ -15,3 +15,15 @@ stats:
   - name: study
     script: study_stats.py
     args: [table, --json, "{stats}/study.json", "{run_dirs}"]
+  - name: interest
+    script: interest.py
+    args: [--aggregate, --json, "{stats}/interest.json", "{run_dirs}"]
+  - name: interest-per-run
+    script: interest.py
+    args: ["{run_dirs}"]
+  - name: figures
+    script: report.py
+    args: ["{run_dirs}", --out, "{stats}/figures"]
+  - name: figures-seed1
+    script: report.py
+    args: ["{runs}/curious-schedule_lockstep-seed1", --out, "{stats}/figures-seed1"]
