@@ -8,7 +8,7 @@ spec: ../experiments/mujoco-humanoid-arm.yaml
 seeds: 1-10
 cases:
   - name: curious
-    set: {explorer: curious, transitions: 4000}
+    set: {explorer: curious, transitions: 20000, until_covered: true}
   - name: least-tried
     set: {explorer: least-tried, transitions: 20000, until_covered: true}
   - name: random
