@@ -451,6 +451,12 @@ void execute_prm(const TrialPlanners& planners, const PlanTrialOptions& options,
       outcome.run.cause = "step limit";
       break;
     }
+    // The check sees the world as the robot measures it now, not as it was when the roadmap
+    // was built: the torso a resting hand has pushed back (by up to 4 degrees at the table)
+    // or that has wandered, the moving bodies where they are. Held in the build's
+    // snapshot, a start the reactive layer rests in was refused as a hand inside the table.
+    planners.validity->set_held(bench.held_configuration());
+    planners.validity->set_moving_bodies(bench.controller().robot().moving_obstacles());
     const auto plan_start = Clock::now();
     const planning::PrmQueryResult query =
         planners.prm->plan(bench.learned_deg(), goal_deg, options.prm.query_time_limit_s);
@@ -460,6 +466,12 @@ void execute_prm(const TrialPlanners& planners, const PlanTrialOptions& options,
     ++outcome.queries;
     if (!query.found()) {
       outcome.run.cause = std::string("prm: ") + planning::to_string(query.status);
+      // A refused start is where the robot really rests: the check's reason says which of
+      // its tests the reactive layer let the arm past ("range", "rule", "contact").
+      if (query.status == planning::PrmStatus::kInvalidStart) {
+        const std::string why = planners.validity->why_invalid(bench.learned_deg());
+        if (!why.empty()) outcome.run.cause += " (" + why + ")";
+      }
       break;
     }
     bool on_plan = true;

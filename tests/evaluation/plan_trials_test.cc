@@ -226,6 +226,20 @@ TEST(PlanTrials, TorsoDisturbsTheTable) {
   EXPECT_NE(error_of(options).find("has no such agent"), std::string::npos);
 }
 
+// PRM plans from where the arm rests, in the world as measured then. At the table a hand
+// resting on the top pushes the torso back by up to 4 degrees from where the roadmap's
+// snapshot holds it; checked in the snapshot, such a start was refused as the hand inside
+// the table ("prm: invalid start (contact r_hand|table)").
+TEST(PlanTrials, PrmAcceptsTheStartsTheArmRestsInAtTheTable) {
+  PlanTrialOptions options = trial_options("prm", 20);
+  options.disturb_part = "torso";
+  options.seed = 1;
+  const PlanTrialResult result = run_plan_trials(options);
+  for (const auto& [cause, count] : result.failures) {
+    EXPECT_EQ(cause.rfind("prm: invalid start", 0), std::string::npos) << cause << ": " << count;
+  }
+}
+
 // A run of a robot none of whose shipped worlds has the disturbing agent: refused in one
 // line that says to choose the world, never another robot's world.
 TEST(PlanTrials, ADisturbingAgentNoWorldOfTheRobotHasIsRefused) {
