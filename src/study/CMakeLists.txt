@@ -7,6 +7,7 @@ add_library(curious_study
   run_files.cc
   study_status.cc
   study_run.cc
+  study_after.cc
   study_runner.cc
 )
 target_include_directories(curious_study PUBLIC ${CMAKE_SOURCE_DIR}/src)

@@ -27,6 +27,7 @@ std::string step_output(const std::string& run_dir, const Step& step) {
 }
 
 bool run_finished(const Study& study, const std::string& run_dir) {
+  if (study.run) return std::filesystem::exists(step_output(run_dir, *study.run));
   if (run_end(run_dir) != "complete") return false;
   for (const Step& step : study.steps) {
     if (!std::filesystem::exists(step_output(run_dir, step))) return false;

@@ -22,7 +22,8 @@ int committed_transitions(const std::string& run_dir);
 // NAME/ folder).
 std::string step_output(const std::string& run_dir, const Step& step);
 
-// Whether the run ended complete and every step has its output.
+// Whether the run ended complete and every step has its output; for a study whose runs are
+// a command (Study::run), whether that command's output is there.
 bool run_finished(const Study& study, const std::string& run_dir);
 
 }  // namespace curious::study

@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "common/parse_number.h"
 #include "spec/experiment_spec.h"
 #include "spec/spec_keys.h"
 #include "spec/spec_node.h"
@@ -24,7 +25,7 @@ constexpr const char* kExperimentAxis = "experiment";
 
 // What an option of a step takes: checked here so that a typo fails before hours of
 // exploring, not after.
-enum class OptionType { kCount, kSeed, kNumber, kText, kFlag };
+enum class OptionType { kCount, kSeed, kNumber, kCostList, kText, kFlag };
 
 struct StepOption {
   const char* name;
@@ -56,7 +57,7 @@ const std::vector<StepDescription>& step_descriptions() {
        "compare-planners",
        {{"trials", OptionType::kCount},
         {"agent", OptionType::kText},
-        {"off-plan-costs", OptionType::kText},
+        {"off-plan-costs", OptionType::kCostList},
         {"seed", OptionType::kSeed}}},
       {StepCommand::kCheckSafety,
        "check-safety",
@@ -239,6 +240,20 @@ std::vector<Case> read_cases(const SpecNode& node, const std::string& folder) {
   return cases;
 }
 
+// compare-planners' extra off-plan costs, "0.3,1,3": each in (0, 100], as it checks them.
+void check_cost_list(const SpecNode& value) {
+  std::stringstream in(value.text());
+  int count = 0;
+  for (std::string word; std::getline(in, word, ',');) {
+    const std::optional<double> cost = common::parse_number(word);
+    if (!cost || *cost <= 0.0 || *cost > 100.0) {
+      value.fail("expected costs in (0, 100] separated by commas, got '" + word + "'");
+    }
+    ++count;
+  }
+  if (count == 0) value.fail("expected costs in (0, 100] separated by commas, got nothing");
+}
+
 void check_option(const StepOption& option, const SpecNode& value) {
   switch (option.type) {
     case OptionType::kCount:
@@ -250,6 +265,9 @@ void check_option(const StepOption& option, const SpecNode& value) {
     case OptionType::kNumber:
       value.number(-1e300, 1e300);
       break;
+    case OptionType::kCostList:
+      check_cost_list(value);
+      break;
     case OptionType::kFlag:
       value.boolean();
       break;
@@ -259,40 +277,131 @@ void check_option(const StepOption& option, const SpecNode& value) {
   }
 }
 
+// The description of `command` among the commands a place of the study file takes; `what`
+// names the place in the message ("step", "after command", "run command").
+const StepDescription& find_command(const std::string& command, const SpecNode& at,
+                                    const std::vector<StepCommand>& allowed,
+                                    const std::string& what) {
+  std::vector<std::string> known;
+  const StepDescription* found = nullptr;
+  for (const auto& d : step_descriptions()) {
+    if (std::find(allowed.begin(), allowed.end(), d.command) == allowed.end()) continue;
+    known.push_back(d.name);
+    if (command == d.name) found = &d;
+  }
+  if (found == nullptr) at.fail("unknown " + what + " (known: " + join(known) + ")");
+  return *found;
+}
+
+// A command's options, each checked; `seed_from_runs`: the command takes the run's seed,
+// so the file may not give one.
+std::vector<Setting> read_options(const StepDescription& description, const SpecNode& options,
+                                  bool seed_from_runs) {
+  std::vector<std::string> names;
+  for (const auto& option : description.options) names.push_back(option.name);
+  options.expect_keys(names);
+  std::vector<Setting> settings;
+  for (const auto& [key, value] : options.entries()) {
+    if (seed_from_runs && key == "seed") {
+      value.fail("the runs' seed comes from seeds:, not from here");
+    }
+    for (const auto& option : description.options) {
+      if (key == option.name) check_option(option, value);
+    }
+    const bool flag = step_option_is_flag(description.command, key);
+    settings.push_back({key, flag ? (value.boolean() ? "true" : "false") : value_text(value)});
+  }
+  return settings;
+}
+
+const std::vector<StepCommand> kStepCommands = {StepCommand::kPlan, StepCommand::kComparePlanners,
+                                                StepCommand::kCheckSafety};
+// The commands that read several runs' models at once.
+const std::vector<StepCommand> kAfterCommands = {StepCommand::kComparePlanners};
+// The commands that need no model: a run can be one of them instead of an exploration.
+const std::vector<StepCommand> kRunCommands = {StepCommand::kCheckSafety};
+
 std::vector<Step> read_steps(const SpecNode& node) {
   std::vector<Step> steps;
   std::map<std::string, int> count;
-  std::vector<std::string> known;
-  for (const auto& d : step_descriptions()) known.push_back(d.name);
   for (const SpecNode& item : node.items()) {
     const auto entries = item.entries();
-    if (entries.size() != 1)
-      item.fail("expected one command (" + join(known) + ") and its options");
-    const auto& [command, options] = entries.front();
-    const auto description =
-        std::find_if(step_descriptions().begin(), step_descriptions().end(),
-                     [&](const StepDescription& d) { return command == d.name; });
-    if (description == step_descriptions().end()) {
-      options.fail("unknown step (known: " + join(known) + ")");
+    if (entries.size() != 1) {
+      item.fail("expected one command (plan, compare-planners, check-safety) and its options");
     }
+    const auto& [command, options] = entries.front();
+    const StepDescription& description = find_command(command, options, kStepCommands, "step");
     Step step;
-    step.command = description->command;
+    step.command = description.command;
     const int nth = ++count[command];
     step.name = nth == 1 ? command : command + "-" + std::to_string(nth);
-    std::vector<std::string> names;
-    for (const auto& option : description->options) names.push_back(option.name);
-    options.expect_keys(names);
-    for (const auto& [key, value] : options.entries()) {
-      for (const auto& option : description->options) {
-        if (key == option.name) check_option(option, value);
-      }
-      const bool flag = step_option_is_flag(step.command, key);
-      step.options.push_back(
-          {key, flag ? (value.boolean() ? "true" : "false") : value_text(value)});
-    }
+    step.options = read_options(description, options, false);
     steps.push_back(step);
   }
   return steps;
+}
+
+// `run`: one command and its options, run instead of an exploration.
+std::optional<Step> read_run(const SpecNode& node) {
+  if (!node.present()) return std::nullopt;
+  const auto entries = node.entries();
+  if (entries.size() != 1) node.fail("expected one command (check-safety) and its options");
+  const auto& [command, options] = entries.front();
+  const StepDescription& description = find_command(command, options, kRunCommands, "run command");
+  return Step{description.command, command, read_options(description, options, true)};
+}
+
+// An `after` entry's group_by: axes of this study (`explorer` for explorer.kind), or
+// `case` when it has cases; none twice.
+std::vector<std::string> read_group_by(const SpecNode& node, const std::vector<Axis>& axes,
+                                       bool has_cases) {
+  std::vector<std::string> known;
+  for (const Axis& axis : axes) known.push_back(axis.key);
+  if (has_cases) known.push_back("case");
+  std::vector<std::string> keys;
+  for (const SpecNode& item : node.items()) {
+    const std::string given = item.text();
+    const std::string key = given == kExplorerShorthand ? kExplorerKey : given;
+    if (std::find(known.begin(), known.end(), key) == known.end()) {
+      item.fail("names no axis of this study (its axes: " +
+                (known.empty() ? std::string("none") : join(known)) + ")");
+    }
+    if (std::find(keys.begin(), keys.end(), key) != keys.end()) item.fail("given twice");
+    keys.push_back(key);
+  }
+  return keys;
+}
+
+std::vector<After> read_after(const SpecNode& node, const std::vector<Axis>& axes, bool has_cases) {
+  std::vector<After> after;
+  std::set<std::string> names;
+  for (const SpecNode& item : node.items()) {
+    if (!item.yaml().IsMap()) {
+      item.fail("expected a map: a command (compare-planners) and its options, group_by, name");
+    }
+    const StepDescription* description = nullptr;
+    SpecNode options = item;
+    for (const auto& [key, value] : item.entries()) {
+      if (key == "name" || key == "group_by") continue;
+      if (description != nullptr) {
+        value.fail(std::string("one command per after entry (it has ") + description->name +
+                   "); give another entry");
+      }
+      description = &find_command(key, value, kAfterCommands, "after command");
+      options = value;
+    }
+    if (description == nullptr) item.fail("an after entry needs a command (compare-planners)");
+    After entry;
+    entry.step.command = description->command;
+    entry.step.name = item["name"].present() ? read_label(item["name"]) : description->name;
+    if (!names.insert(entry.step.name).second) {
+      item.fail("after '" + entry.step.name + "' given twice (name: tells them apart)");
+    }
+    entry.step.options = read_options(*description, options, false);
+    entry.group_by = read_group_by(item["group_by"], axes, has_cases);
+    after.push_back(entry);
+  }
+  return after;
 }
 
 std::string scripts_dir() { return std::string(CURIOUS_SOURCE_DIR) + "/scripts"; }
@@ -320,8 +429,8 @@ std::vector<Stats> read_stats(const SpecNode& node) {
 }
 
 Study read_study(const SpecNode& root, const std::string& path) {
-  root.expect_keys(
-      {"name", "spec", "experiment", "seeds", "axes", "set", "cases", "steps", "stats"});
+  root.expect_keys({"name", "spec", "experiment", "seeds", "axes", "set", "cases", "run", "steps",
+                    "after", "stats"});
   if (!root.yaml().IsMap()) root.fail("expected a map of a study's keys (docs/study-format.md)");
   const std::string folder = fs::path(path).parent_path().string();
   Study study;
@@ -333,7 +442,18 @@ Study read_study(const SpecNode& root, const std::string& path) {
   study.axes = read_axes(root["axes"]);
   study.set = read_settings(root["set"]);
   study.cases = read_cases(root["cases"], folder);
+  study.run = read_run(root["run"]);
   study.steps = read_steps(root["steps"]);
+  study.after = read_after(root["after"], study.axes, !study.cases.empty());
+  if (study.run) {
+    // Steps and after entries read an exploration's model, which such a run has not.
+    for (const char* key : {"steps", "after"}) {
+      if (root[key].present()) {
+        root[key].fail(std::string("a study whose runs are ") + study.run->name +
+                       " (run:) explores nothing, so it has no " + key);
+      }
+    }
+  }
   study.stats = read_stats(root["stats"]);
   if (!study.spec.given()) {
     const bool every_case =
@@ -355,6 +475,12 @@ void emit_settings(YAML::Emitter& out, const std::vector<Setting>& settings) {
   out << YAML::BeginMap;
   for (const Setting& s : settings) out << YAML::Key << s.key << YAML::Value << YAML::Load(s.value);
   out << YAML::EndMap;
+}
+
+// `command: {options}`, as a step, a run or an after entry writes it.
+void emit_command(YAML::Emitter& out, const Step& step) {
+  out << YAML::Key << step_command_name(step.command) << YAML::Value;
+  emit_settings(out, step.options);
 }
 
 void emit_source(YAML::Emitter& out, const SpecSource& source) {
@@ -422,11 +548,26 @@ std::string study_to_yaml(const Study& study) {
     }
     out << YAML::EndSeq;
   }
+  if (study.run) {
+    out << YAML::Key << "run" << YAML::Value << YAML::BeginMap;
+    emit_command(out, *study.run);
+    out << YAML::EndMap;
+  }
   if (!study.steps.empty()) {
     out << YAML::Key << "steps" << YAML::Value << YAML::BeginSeq;
     for (const Step& step : study.steps) {
-      out << YAML::BeginMap << YAML::Key << step_command_name(step.command) << YAML::Value;
-      emit_settings(out, step.options);
+      out << YAML::BeginMap;
+      emit_command(out, step);
+      out << YAML::EndMap;
+    }
+    out << YAML::EndSeq;
+  }
+  if (!study.after.empty()) {
+    out << YAML::Key << "after" << YAML::Value << YAML::BeginSeq;
+    for (const After& after : study.after) {
+      out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << after.step.name;
+      out << YAML::Key << "group_by" << YAML::Value << YAML::Flow << after.group_by;
+      emit_command(out, after.step);
       out << YAML::EndMap;
     }
     out << YAML::EndSeq;

@@ -1,5 +1,7 @@
-// A study file (studies/NAME.yaml, docs/study-format.md): a grid of explorations over seeds,
-// the steps run on each run after it, and the statistics made of them all. Read with the
+// A study file (studies/NAME.yaml, docs/study-format.md): a grid of explorations over seeds
+// (or of commands run instead of an exploration, `run:`), the steps run on each run after
+// it, the commands run over a group of runs once they are all finished (`after:`), and the
+// statistics made of them all. Read with the
 // spec layer's YAML reader, so that a mistake is one line naming the file, the line and the
 // key, before anything runs:
 //
@@ -14,6 +16,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -60,13 +63,23 @@ struct Step {
   std::vector<Setting> options;  // the command's option (without --) and its value
 };
 
+// A command run over several runs' models once every run of its group is finished: one
+// command per combination of the `group_by` axes' values, over the runs of that
+// combination (every seed, and every value of the other axes) in the grid's order.
+struct After {
+  Step step;  // its name: the entry's `name`, default the command's ("compare-planners")
+  // Axis keys as Axis::key has them (`explorer` resolved to explorer.kind), or "case" for
+  // the cases; empty: one command over every run of the study.
+  std::vector<std::string> group_by;
+};
+
 // One statistics script run once every run and step is done.
 struct Stats {
   std::string name;    // its output: DIR/stats/NAME.out (stdout); default the script's stem
   std::string script;  // a file of the source tree's scripts/
-  // Its arguments; `{dir}`, `{runs}` and `{stats}` in one stand for the study directory, its
-  // runs/ and its stats/; an argument that is exactly `{run_dirs}` becomes every run's
-  // directory, one argument each.
+  // Its arguments; `{dir}`, `{runs}`, `{after}` and `{stats}` in one stand for the study
+  // directory, its runs/, after/ and stats/; an argument that is exactly `{run_dirs}` becomes every
+  // run's directory, one argument each.
   std::vector<std::string> args;
 };
 
@@ -78,7 +91,12 @@ struct Study {
   std::vector<Axis> axes;
   std::vector<Setting> set;
   std::vector<Case> cases;
+  // Given: each run is this command (check-safety) on the run's filled spec with the run's
+  // seed, not an exploration; then the study has no steps and no after entries, which need
+  // a model. Its name is the command's; its output RUN/NAME.json.
+  std::optional<Step> run;
   std::vector<Step> steps;
+  std::vector<After> after;
   std::vector<Stats> stats;
 };
 

@@ -34,6 +34,7 @@ std::string axis_part(const Axis& axis, const std::string& value) {
 // One combination of the grid before seeds: its name's parts, its spec and its settings.
 struct Combination {
   std::vector<std::string> parts;
+  std::vector<std::pair<std::string, std::string>> coordinates;
   SpecSource spec;
   std::vector<Setting> set;
 };
@@ -41,10 +42,11 @@ struct Combination {
 std::vector<Combination> combinations(const Study& study) {
   std::vector<Combination> out;
   if (study.cases.empty()) {
-    out.push_back({{}, study.spec, study.set});
+    out.push_back({{}, {}, study.spec, study.set});
   } else {
     for (const Case& c : study.cases) {
-      Combination combination{{c.name}, c.spec.given() ? c.spec : study.spec, study.set};
+      Combination combination{
+          {c.name}, {{"case", c.name}}, c.spec.given() ? c.spec : study.spec, study.set};
       combination.set.insert(combination.set.end(), c.set.begin(), c.set.end());
       out.push_back(combination);
     }
@@ -55,6 +57,7 @@ std::vector<Combination> combinations(const Study& study) {
       for (const std::string& value : axis.values) {
         Combination combination = before;
         combination.parts.push_back(axis_part(axis, value));
+        combination.coordinates.emplace_back(axis.key, combination.parts.back());
         if (axis.key == kExperimentAxis) {
           combination.spec = {"", value};
         } else {
@@ -88,6 +91,8 @@ std::vector<PlannedRun> plan_runs(const Study& study) {
       run.spec = combination.spec;
       run.set = combination.set;
       run.set.push_back({"seed", std::to_string(seed)});
+      run.coordinates = combination.coordinates;
+      run.seed = seed;
       if (!names.insert(run.name).second) {
         throw spec::SpecError("study '" + study.file + "': two runs would be named '" + run.name +
                               "' (values that differ only in characters a name cannot hold)");
@@ -96,6 +101,33 @@ std::vector<PlannedRun> plan_runs(const Study& study) {
     }
   }
   return runs;
+}
+
+std::vector<AfterGroup> plan_after_groups(const Study& study, const std::vector<PlannedRun>& runs) {
+  std::vector<AfterGroup> groups;
+  std::set<std::string> names;
+  for (const After& after : study.after) {
+    std::map<std::string, size_t> index;  // a group's name -> its place in groups
+    for (const PlannedRun& run : runs) {
+      std::vector<std::string> parts = {after.step.name};
+      for (const std::string& key : after.group_by) {
+        for (const auto& [axis, part] : run.coordinates) {
+          if (axis == key) parts.push_back(part);
+        }
+      }
+      const std::string name = join(parts, "-");
+      if (!index.contains(name)) {
+        if (!names.insert(name).second) {
+          throw spec::SpecError("study '" + study.file + "': two after groups would be named '" +
+                                name + "' (name: tells the entries apart)");
+        }
+        index[name] = groups.size();
+        groups.push_back({name, &after, {}});
+      }
+      groups[index[name]].runs.push_back(run.name);
+    }
+  }
+  return groups;
 }
 
 void check_runs_against_specs(const Study& study, const std::vector<PlannedRun>& runs,

@@ -7,7 +7,9 @@
 // seedS. Characters of a value other than letters, digits and _ . + - become '_'.
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "study/study_file.h"
@@ -18,7 +20,24 @@ struct PlannedRun {
   std::string name;          // "curious-seed3", "least-tried-ties_index-seed1"
   SpecSource spec;           // the case's, the experiment axis's, or the study's
   std::vector<Setting> set;  // the study's set, the case's, the axes', then the seed
+  // Its place in the grid: each axis's key (and "case") with its part of the run's name.
+  std::vector<std::pair<std::string, std::string>> coordinates = {};
+  std::uint64_t seed = 0;
 };
+
+// One command of an `after` entry: over the runs of one combination of its group_by
+// axes' values.
+struct AfterGroup {
+  // The entry's name, then the group's values as in run names, joined with '-'
+  // ("compare-planners-table"); the entry's name alone when it groups by nothing.
+  std::string name;
+  const After* after = nullptr;   // the entry, of the Study given to plan_after_groups
+  std::vector<std::string> runs;  // the group's run names, in the grid's order
+};
+
+// Every after entry's groups, in the order of the entries, then of each group's first run.
+// Throws spec::SpecError naming the study file when two groups would share a name.
+std::vector<AfterGroup> plan_after_groups(const Study& study, const std::vector<PlannedRun>& runs);
 
 // Every run of the grid: cases x axes (the first axis outermost) x seeds (innermost).
 // Throws spec::SpecError naming the study file when two runs would share a name.
@@ -54,6 +73,13 @@ struct StudyLayout {
   std::string runs() const { return dir + "/runs"; }
   std::string logs() const { return dir + "/logs"; }
   std::string stats() const { return dir + "/stats"; }
+  std::string after() const { return dir + "/after"; }
+  // An after group's folder (the command's --out) and its stdout, whose presence means done.
+  std::string after_dir(const std::string& group) const { return after() + "/" + group; }
+  std::string after_output(const std::string& group) const { return after_dir(group) + ".out"; }
+  std::string after_log(const std::string& group, const char* ending) const {
+    return logs() + "/after/" + group + "." + ending;
+  }
   std::string run_dir(const std::string& name) const { return runs() + "/" + name; }
   std::string log(const std::string& name, const char* ending) const {
     return logs() + "/" + name + "." + ending;

@@ -1,10 +1,13 @@
-// `curious study-run DIR NAME`: one run of a study and its steps, doing only what is left.
+// `curious study-run DIR NAME`: one run of a study and its steps, or the command a run is,
+// doing only what is left.
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <stdexcept>
 
+#include "run_store/output_dir.h"
 #include "run_store/run_database.h"
+#include "spec/experiment_spec.h"
 #include "study/process.h"
 #include "study/run_files.h"
 #include "study/study_runner.h"
@@ -82,10 +85,12 @@ std::vector<std::string> step_command(const StudyRunOptions& options, const Step
 
 // A step's stdout goes to a temporary file renamed into place when it succeeds, so that
 // its output's presence means it is done.
-int run_step(const StudyRunOptions& options, const Step& step, const std::string& run_dir) {
+int run_step(const StudyRunOptions& options, const Step& step, const std::string& run_dir,
+             const std::vector<std::string>& extra = {}) {
   const std::string output = step_output(run_dir, step);
   if (fs::exists(output)) return 0;
-  const std::vector<std::string> argv = step_command(options, step, run_dir);
+  std::vector<std::string> argv = step_command(options, step, run_dir);
+  argv.insert(argv.end(), extra.begin(), extra.end());
   std::cout << "study-run: " << command_text(argv) << " >" << shell_quote(output) << std::endl;
   const std::string partial = output + ".partial";
   const int code = run_process(argv, {.out = partial});
@@ -97,6 +102,26 @@ int run_step(const StudyRunOptions& options, const Step& step, const std::string
   }
   fs::rename(partial, output);
   return 0;
+}
+
+// A run that is a command, not an exploration: the run's spec, its overrides applied and
+// every default filled (what an exploration would store), written as RUN/spec.yaml for the
+// command, which is then given the run's seed.
+int run_command(const StudyRunOptions& options, const Study& study, const PlannedRun& run,
+                const std::string& run_dir) {
+  if (fs::exists(step_output(run_dir, *study.run))) {
+    std::cout << "study-run: '" << run.name << "' has its " << study.run->name
+              << " output; nothing to do\n";
+    return 0;
+  }
+  const std::string path =
+      run.spec.path.empty() ? spec::shipped_spec_by_name(run.spec.experiment) : run.spec.path;
+  spec::SpecOverrides overrides{.set = {}, .robots_dir = options.robots_dir};
+  for (const Setting& s : run.set) overrides.set.emplace_back(s.key, s.value);
+  fs::create_directories(run_dir);
+  experiments::write_file_atomically(
+      run_dir + "/spec.yaml", spec::spec_to_yaml(spec::load_experiment_spec(path, overrides)));
+  return run_step(options, *study.run, run_dir, {"--seed", std::to_string(run.seed)});
 }
 
 int run_and_steps(const StudyRunOptions& options, const Study& study, const PlannedRun& run,
@@ -141,7 +166,9 @@ int run_study_run(const StudyRunOptions& options) {
     const std::vector<PlannedRun> runs = plan_runs(study);
     const PlannedRun& run = find_run(study, runs, options.name);
     fs::create_directories(layout.runs());
-    code = run_and_steps(options, study, run, layout.run_dir(run.name));
+    const std::string run_dir = layout.run_dir(run.name);
+    code = study.run ? run_command(options, study, run, run_dir)
+                     : run_and_steps(options, study, run, run_dir);
   } catch (const std::exception& e) {
     std::cerr << "study-run: " << e.what() << "\n";
   }

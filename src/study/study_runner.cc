@@ -14,6 +14,7 @@
 
 #include "run_store/output_dir.h"
 #include "study/process.h"
+#include "study/study_after.h"
 
 namespace curious::study {
 namespace {
@@ -58,7 +59,8 @@ std::string progress_line(const std::string& name, const Tally& t, int runs) {
 void print_statuses(const Study& study, const std::vector<RunStatus>& statuses) {
   for (const RunStatus& s : statuses) {
     std::cout << s.name << "  " << run_state_name(s.state);
-    if (s.state == RunState::kPartial || s.state == RunState::kRunning) {
+    // A run that is a command has no transitions to count.
+    if (!study.run && (s.state == RunState::kPartial || s.state == RunState::kRunning)) {
       std::cout << " (" << s.transitions << " transitions so far)";
     }
     if (s.state == RunState::kFailed) std::cout << ": " << s.error;
@@ -167,8 +169,10 @@ int run_stats(const Checked& c, const StudyOptions& options) {
   fs::create_directories(c.layout.stats());
   std::vector<std::string> run_dirs;
   for (const PlannedRun& run : c.all) run_dirs.push_back(c.layout.run_dir(run.name));
-  const std::map<std::string, std::string> places = {
-      {"{dir}", c.layout.dir}, {"{runs}", c.layout.runs()}, {"{stats}", c.layout.stats()}};
+  const std::map<std::string, std::string> places = {{"{dir}", c.layout.dir},
+                                                     {"{runs}", c.layout.runs()},
+                                                     {"{after}", c.layout.after()},
+                                                     {"{stats}", c.layout.stats()}};
   int failed = 0;
   for (const Stats& stats : c.study.stats) {
     std::vector<std::string> args;
@@ -196,18 +200,36 @@ int run_stats(const Checked& c, const StudyOptions& options) {
   return failed == 0 ? 0 : 1;
 }
 
-// The end of a run here or of a waited-for job array: the status, then the stats.
+std::vector<std::string> finished_names(const std::vector<RunStatus>& statuses) {
+  std::vector<std::string> names;
+  for (const RunStatus& s : statuses) {
+    if (s.state == RunState::kFinished) names.push_back(s.name);
+  }
+  return names;
+}
+
+// The end of a run here or of a waited-for job array: the status, then each after group
+// whose runs are all finished (of the whole study, not only the selected ones), then the
+// stats once every run is.
 int finish(const Checked& c, const StudyOptions& options) {
   const std::vector<RunStatus> statuses = run_statuses(c.study, c.layout, c.selected);
   print_statuses(c.study, statuses);
-  if (tally(statuses).finished != static_cast<int>(statuses.size())) return 1;
-  const Tally all = tally(run_statuses(c.study, c.layout, c.all));
+  const bool selected_done = tally(statuses).finished == static_cast<int>(statuses.size());
+  const std::vector<RunStatus> every = run_statuses(c.study, c.layout, c.all);
+  const int after_failed = run_after_groups(
+      c.layout, plan_after_groups(c.study, c.all), finished_names(every),
+      {.curious_binary = options.curious_binary, .robots_dir = options.robots_dir});
+  if (!selected_done) return 1;
+  const Tally all = tally(every);
   if (all.finished != static_cast<int>(c.all.size())) {
-    std::cerr << "stats: not yet, " << c.all.size() - all.finished
-              << " runs of the study are not finished\n";
-    return 0;
+    if (!c.study.stats.empty()) {
+      std::cerr << "stats: not yet, " << c.all.size() - all.finished
+                << " runs of the study are not finished\n";
+    }
+    return after_failed == 0 ? 0 : 1;
   }
-  return run_stats(c, options);
+  const int stats = run_stats(c, options);
+  return stats == 0 && after_failed == 0 ? 0 : 1;
 }
 
 }  // namespace
@@ -234,9 +256,23 @@ int show_study_status(const std::string& dir) {
     throw std::runtime_error("'" + dir + "' is no study directory (no study.yaml)");
   }
   const Study study = read_study_file(layout.study_file());
-  const std::vector<RunStatus> statuses = run_statuses(study, layout, plan_runs(study));
+  const std::vector<PlannedRun> runs = plan_runs(study);
+  const std::vector<RunStatus> statuses = run_statuses(study, layout, runs);
   print_statuses(study, statuses);
-  return tally(statuses).failed > 0 ? 1 : 0;
+  int after_failed = 0;
+  for (const AfterStatus& a :
+       after_statuses(layout, plan_after_groups(study, runs), finished_names(statuses))) {
+    std::cout << "after " << a.name << "  " << after_state_name(a.state);
+    if (a.state == AfterState::kWaiting) {
+      std::cout << " (" << a.finished << " of " << a.runs << " runs finished)";
+    }
+    if (a.state == AfterState::kFailed) {
+      std::cout << ": " << a.error;
+      ++after_failed;
+    }
+    std::cout << "\n";
+  }
+  return tally(statuses).failed > 0 || after_failed > 0 ? 1 : 0;
 }
 
 }  // namespace curious::study

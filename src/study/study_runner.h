@@ -8,10 +8,13 @@
 //   DIR/study.sbatch   with --slurm: the job array
 //   DIR/runs/NAME/     each run's directory, its steps' outputs in it
 //   DIR/logs/NAME.out, .err, .exit (study-run's exit code), .lock (held while it runs)
+//   DIR/after/GROUP/   each after group's command's files; GROUP.out, its stdout, means done
+//   DIR/logs/after/GROUP.err, .exit
 //   DIR/stats/         the stats scripts' outputs
 //
 // What is finished is read from each run's database (meta `ended`, RunDatabase::kEndedKey)
-// and its steps' outputs, never from text, so that running the manifest again skips
+// and its steps' outputs (a run that is a command: from that command's output), never from
+// text, so that running the manifest again skips
 // finished runs and continues interrupted ones (`explore --resume`).
 #pragma once
 
@@ -77,12 +80,14 @@ struct StudyOptions {
 
 // Reads and checks the study (every run's spec with its overrides) before anything is
 // written, then per the options: prints the manifest (dry run), submits the job array, or
-// runs the manifest here with progress, then the stats. Returns 0 when every selected run
-// is finished (and the stats ran), 1 when one failed or is unfinished. Throws
+// runs the manifest here with progress, then the after groups whose runs are all finished
+// (study/study_after.h), then the stats. Returns 0 when every selected run is finished (and
+// the after groups and stats that could run succeeded), 1 otherwise. Throws
 // spec::SpecError, std::invalid_argument or std::runtime_error, one line.
 int run_study(const StudyOptions& options);
 
-// `curious study DIR --status`: every run's state, printed; 1 if one failed, else 0.
+// `curious study DIR --status`: every run's state and every after group's, printed; 1 if
+// one failed, else 0.
 int show_study_status(const std::string& dir);
 
 }  // namespace curious::study
