@@ -380,7 +380,8 @@ std::vector<After> read_after(const SpecNode& node, const std::vector<Axis>& axe
       item.fail("expected a map: a command (compare-planners) and its options, group_by, name");
     }
     const StepDescription* description = nullptr;
-    SpecNode options = item;
+    // Not a SpecNode assigned later: assigning a YAML::Node rewrites the node it refers to.
+    std::optional<SpecNode> options;
     for (const auto& [key, value] : item.entries()) {
       if (key == "name" || key == "group_by") continue;
       if (description != nullptr) {
@@ -388,7 +389,7 @@ std::vector<After> read_after(const SpecNode& node, const std::vector<Axis>& axe
                    "); give another entry");
       }
       description = &find_command(key, value, kAfterCommands, "after command");
-      options = value;
+      options.emplace(value);
     }
     if (description == nullptr) item.fail("an after entry needs a command (compare-planners)");
     After entry;
@@ -397,7 +398,7 @@ std::vector<After> read_after(const SpecNode& node, const std::vector<Axis>& axe
     if (!names.insert(entry.step.name).second) {
       item.fail("after '" + entry.step.name + "' given twice (name: tells them apart)");
     }
-    entry.step.options = read_options(*description, options, false);
+    entry.step.options = read_options(*description, *options, false);
     entry.group_by = read_group_by(item["group_by"], axes, has_cases);
     after.push_back(entry);
   }
