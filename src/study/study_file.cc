@@ -131,7 +131,9 @@ SpecSource read_spec_source(const SpecNode& map, const std::string& folder) {
   if (path.present() && name.present()) name.fail("give spec or experiment, not both");
   if (path.present()) {
     const fs::path given = path.text();
-    source.path = (given.is_absolute() ? given : fs::absolute(folder) / given).lexically_normal();
+    // A study file named without a folder ("x.yaml") is in the working directory.
+    const fs::path base = fs::absolute(folder.empty() ? fs::path(".") : fs::path(folder));
+    source.path = (given.is_absolute() ? given : base / given).lexically_normal();
     if (!spec::is_file(source.path)) path.fail("no spec file '" + source.path + "'");
   }
   if (name.present()) {

@@ -74,7 +74,7 @@ TEST(StudyFile, EachMistakeIsOneLineNamingFileLineAndKey) {
   const std::string head = "name: bad\nexperiment: single-arm\n";
   EXPECT_EQ(error(head + "seeds: [1]\ncolour: red\n"),
             "study 's.yaml' line 4: key 'colour': unknown key (known: name, spec, experiment, "
-            "seeds, axes, set, cases, steps, stats)");
+            "seeds, axes, set, cases, run, steps, after, stats)");
   EXPECT_EQ(error(head + "seeds: [1]\naxes:\n  explorer.kindd: [curious]\n"),
             "study 's.yaml' line 5: key 'axes.explorer.kindd': names no spec key (the keys are in "
             "docs/spec-format.md; or the shorthand explorer)");
@@ -85,7 +85,8 @@ TEST(StudyFile, EachMistakeIsOneLineNamingFileLineAndKey) {
             "study 's.yaml' line 3: key 'seeds': an empty seed list: a study needs at least one "
             "seed");
   EXPECT_EQ(error("name: bad\nspec: nowhere/spec.yaml\nseeds: [1]\n"),
-            "study 's.yaml' line 2: key 'spec': no spec file 'nowhere/spec.yaml'");
+            "study 's.yaml' line 2: key 'spec': no spec file '" +
+                (std::filesystem::current_path() / "nowhere/spec.yaml").string() + "'");
   EXPECT_NE(error("name: bad\nexperiment: no-such\nseeds: [1]\n").find("key 'experiment'"),
             std::string::npos);
   EXPECT_NE(error("name: bad\nseeds: [1]\n").find("required: spec"), std::string::npos);
@@ -107,6 +108,117 @@ TEST(StudyFile, EachMistakeIsOneLineNamingFileLineAndKey) {
             std::string::npos);
   EXPECT_EQ(error_of<spec::SpecError>([] { read_study_file("/no/such/study.yaml"); }),
             "study '/no/such/study.yaml' does not exist");
+}
+
+TEST(StudyFile, ARunCanBeACommandInsteadOfAnExploration) {
+  const Study study = read(
+      "name: soak\nseeds: 11-12\naxes:\n  experiment: [single-arm, table]\n"
+      "run:\n  check-safety: {attractors: 20}\n");
+  ASSERT_TRUE(study.run.has_value());
+  EXPECT_EQ(study.run->command, StepCommand::kCheckSafety);
+  EXPECT_EQ(study.run->name, "check-safety");
+  ASSERT_EQ(study.run->options.size(), 1u);
+  EXPECT_EQ(study.run->options[0].value, "20");
+  const auto runs = plan_runs(study);
+  EXPECT_EQ(names(runs), (std::vector<std::string>{"single-arm-seed11", "single-arm-seed12",
+                                                   "table-seed11", "table-seed12"}));
+  EXPECT_EQ(runs[3].seed, 12u);
+  const Study again = read_study_text(study_to_yaml(study), "copy.yaml");
+  ASSERT_TRUE(again.run.has_value());
+  EXPECT_EQ(again.run->options[0].key, "attractors");
+  EXPECT_FALSE(read("name: e\nexperiment: single-arm\nseeds: [1]\n").run.has_value());
+}
+
+TEST(StudyFile, ARunCommandsMistakesAreOneLineEach) {
+  const std::string head = "name: bad\nexperiment: single-arm\nseeds: [1]\n";
+  EXPECT_EQ(error(head + "run:\n  check-safety: {attractor: 20}\n"),
+            "study 's.yaml' line 5: key 'run.check-safety.attractor': unknown key (known: "
+            "attractors, seed)");
+  EXPECT_EQ(error(head + "run:\n  check-safety: {seed: 3}\n"),
+            "study 's.yaml' line 5: key 'run.check-safety.seed': the runs' seed comes from seeds:, "
+            "not from here");
+  EXPECT_EQ(error(head + "run:\n  plan: {trials: 3}\n"),
+            "study 's.yaml' line 5: key 'run.plan': unknown run command (known: check-safety)");
+  EXPECT_NE(
+      error(head + "run:\n  check-safety: {attractors: 0}\n").find("run.check-safety.attractors"),
+      std::string::npos);
+  EXPECT_EQ(error(head + "run:\n  check-safety: {}\nsteps:\n  - plan: {}\n"),
+            "study 's.yaml' line 7: key 'steps': a study whose runs are check-safety (run:) "
+            "explores nothing, so it has no steps");
+  EXPECT_NE(error(head + "run:\n  check-safety: {}\nafter:\n  - compare-planners: {}\n")
+                .find("key 'after': a study whose runs are check-safety"),
+            std::string::npos);
+}
+
+TEST(StudyPlan, AfterGroupsHoldEverySeedOfEachValueOfTheirAxes) {
+  const Study study = read(
+      "name: p\nseeds: 1-3\naxes:\n  experiment: [table, moving-box]\n  explorer: [curious, "
+      "random]\nafter:\n  - compare-planners: {trials: 100, off-plan-costs: '0.3,1,3,10'}\n"
+      "    group_by: [experiment]\n  - name: all\n    compare-planners: {seed: 2}\n"
+      "  - name: by-both\n    group_by: [explorer, experiment]\n    compare-planners: {}\n");
+  ASSERT_EQ(study.after.size(), 3u);
+  EXPECT_EQ(study.after[0].step.name, "compare-planners");
+  EXPECT_EQ(study.after[0].group_by, (std::vector<std::string>{"experiment"}));
+  EXPECT_EQ(study.after[2].group_by, (std::vector<std::string>{"explorer.kind", "experiment"}));
+  const auto groups = plan_after_groups(study, plan_runs(study));
+  std::vector<std::string> group_names;
+  for (const AfterGroup& g : groups) group_names.push_back(g.name);
+  EXPECT_EQ(group_names,
+            (std::vector<std::string>{"compare-planners-table", "compare-planners-moving-box",
+                                      "all", "by-both-curious-table", "by-both-random-table",
+                                      "by-both-curious-moving-box", "by-both-random-moving-box"}));
+  EXPECT_EQ(groups[0].runs, (std::vector<std::string>{"table-curious-seed1", "table-curious-seed2",
+                                                      "table-curious-seed3", "table-random-seed1",
+                                                      "table-random-seed2", "table-random-seed3"}));
+  EXPECT_EQ(groups[2].runs.size(), 12u);
+  EXPECT_EQ(groups[0].after, &study.after[0]);
+  EXPECT_EQ(groups[6].runs,
+            (std::vector<std::string>{"moving-box-random-seed1", "moving-box-random-seed2",
+                                      "moving-box-random-seed3"}));
+  // Written out, the entries read back with their names, groups and options.
+  const Study again = read_study_text(study_to_yaml(study), "copy.yaml");
+  ASSERT_EQ(again.after.size(), 3u);
+  EXPECT_EQ(again.after[2].group_by, study.after[2].group_by);
+  EXPECT_EQ(again.after[1].step.name, "all");
+  EXPECT_EQ(again.after[0].step.options[1].value, "0.3,1,3,10");
+}
+
+TEST(StudyPlan, AfterGroupsByCase) {
+  const Study study = read(
+      "name: c\nexperiment: single-arm\nseeds: [1, 2]\ncases:\n  - name: a\n  - name: b\n"
+      "after:\n  - compare-planners: {}\n    group_by: [case]\n");
+  const auto groups = plan_after_groups(study, plan_runs(study));
+  ASSERT_EQ(groups.size(), 2u);
+  EXPECT_EQ(groups[1].name, "compare-planners-b");
+  EXPECT_EQ(groups[1].runs, (std::vector<std::string>{"b-seed1", "b-seed2"}));
+}
+
+TEST(StudyFile, AfterMistakesAreOneLineEach) {
+  const std::string head = "name: bad\nseeds: [1]\naxes:\n  experiment: [table]\nafter:\n";
+  EXPECT_EQ(error(head + "  - compare-planners: {trial: 3}\n"),
+            "study 's.yaml' line 6: key 'after.0.compare-planners.trial': unknown key (known: "
+            "trials, agent, off-plan-costs, seed)");
+  EXPECT_EQ(error(head + "  - compare-planners: {}\n    group_by: [explorer]\n"),
+            "study 's.yaml' line 7: key 'after.0.group_by.0': names no axis of this study (its "
+            "axes: experiment)");
+  EXPECT_NE(error(head + "  - compare-planners: {}\n    group_by: [case]\n").find("names no axis"),
+            std::string::npos);
+  EXPECT_EQ(error(head + "  - plan: {}\n"),
+            "study 's.yaml' line 6: key 'after.0.plan': unknown after command (known: "
+            "compare-planners)");
+  EXPECT_NE(error(head + "  - group_by: [experiment]\n").find("needs a command"),
+            std::string::npos);
+  EXPECT_NE(error(head + "  - compare-planners: {}\n  - compare-planners: {}\n")
+                .find("after 'compare-planners' given twice"),
+            std::string::npos);
+  EXPECT_NE(error(head + "  - compare-planners: {off-plan-costs: '0.3,0'}\n")
+                .find("expected costs in (0, 100] separated by commas, got '0'"),
+            std::string::npos);
+  EXPECT_NE(error(head + "  - compare-planners: {off-plan-costs: 'x'}\n").find("got 'x'"),
+            std::string::npos);
+  EXPECT_NE(error(head + "  - compare-planners: {}\n    group_by: [experiment, experiment]\n")
+                .find("given twice"),
+            std::string::npos);
 }
 
 TEST(StudyFile, ValuesTheSpecRefusesFailBeforeAnythingRuns) {
