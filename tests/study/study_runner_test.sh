@@ -4,6 +4,12 @@
 #   - every file of studies/ passes --dry-run with the expected number of runs;
 #   - a tiny study (2 explorers x 2 seeds, 30 transitions, one plan step) runs with --jobs 2,
 #     --status reports it, and a rerun redoes nothing;
+#   - a study whose runs are check-safety (run:) writes each run's result, equal to
+#     check-safety's own, and the table summed per experiment; a missing result is redone,
+#     the others not; --only, --dry-run, --status and --slurm --wait know such runs;
+#   - an after entry compares the planners on both runs' models at once; a rerun does not
+#     repeat it; under --slurm --wait the runner runs it after the array; a failing one is
+#     listed with its error;
 #   - a run that fails is listed with its one-line error and does not stop the others;
 #   - a run stopped by SIGTERM is partial, not failed;
 #   - a study killed midway (SIGKILL to the runner and every process under it) and run again
@@ -46,7 +52,7 @@ expect_refused value "run 'greedy-seed1': spec '"
 
 # --- every shipped study reads, with its number of runs ------------------------------------
 declare -A expected_runs=([single-arm]=30 [humanoid]=30 [table]=20 [whole-arm]=3 [planners]=6
-  [growth]=18 [k]=15)
+  [growth]=18 [k]=15 [safety-soak]=10)
 for file in "$SOURCE"/studies/*.yaml; do
   name=$(basename "$file" .yaml)
   [[ -n ${expected_runs[$name]:-} ]] || fail "studies/$name.yaml: no expected run count in this test"
@@ -116,6 +122,107 @@ CURIOUS_SBATCH=$TMP/fake-sbatch "$CURIOUS" study "$TMP/tiny.yaml" --out "$TMP/sl
   >"$TMP/stdout" 2>&1 || fail "--slurm failed: $(cat "$TMP/stdout")"
 grep -q "submitted job 4242 (4 tasks); watch it with: curious study $TMP/slurm --status" \
   "$TMP/stdout" || fail "--slurm without --wait: $(cat "$TMP/stdout")"
+
+# --- runs that are a command (run: check-safety), and their table --------------------------
+# The stats script reads runs through the built package (scripts/curious_import.py).
+export PYTHONPATH
+PYTHONPATH=$(dirname "$CURIOUS")/python${PYTHONPATH:+:$PYTHONPATH}
+cat >"$TMP/soak.yaml" <<'EOF'
+name: soak
+seeds: [11, 12]
+axes:
+  experiment: [single-arm, table]
+run:
+  check-safety: {attractors: 20}
+stats:
+  - name: safety
+    script: safety_table.py
+    args: [--json, "{stats}/safety.json", --markdown, "{stats}/safety.md", "{run_dirs}"]
+EOF
+"$CURIOUS" study "$TMP/soak.yaml" --out "$TMP/soak" --only 'table-*' --dry-run >"$TMP/only"
+[[ $(wc -l <"$TMP/only") -eq 2 && ! -e $TMP/soak ]] || fail "soak --only --dry-run: $(cat "$TMP/only")"
+"$CURIOUS" study "$TMP/soak.yaml" --out "$TMP/soak" --only 'table-*' --jobs 2 >"$TMP/stdout" 2>&1 ||
+  fail "the soak's table runs failed: $(cat "$TMP/stdout")"
+grep -q "stats: not yet, 2 runs of the study are not finished" "$TMP/stdout" || fail "soak stats ran early"
+"$CURIOUS" study "$TMP/soak" --status >"$TMP/status" || fail "soak --status failed"
+grep -q '^table-seed12  finished$' "$TMP/status" && grep -q '^single-arm-seed11  not started$' \
+  "$TMP/status" || fail "soak --status: $(cat "$TMP/status")"
+"$CURIOUS" study "$TMP/soak.yaml" --out "$TMP/soak" --jobs 2 >"$TMP/stdout" 2>&1 ||
+  fail "the soak failed: $(cat "$TMP/stdout")"
+grep -q "study soak: 4 finished, 0 running, 0 failed, of 4" "$TMP/stdout" || fail "soak tally"
+for run in single-arm-seed11 single-arm-seed12 table-seed11 table-seed12; do
+  [[ -s $TMP/soak/runs/$run/check-safety.json && ! -e $TMP/soak/runs/$run/run.sqlite ]] ||
+    fail "$run: no check-safety result, or it explored"
+done
+"$CURIOUS" check-safety --scene table --seed 12 --attractors 20 >"$TMP/direct.json"
+cmp -s <(grep -v wall_seconds "$TMP/direct.json") \
+  <(grep -v wall_seconds "$TMP/soak/runs/table-seed12/check-safety.json") ||
+  fail "the study's check-safety differs from check-safety --scene table --seed 12"
+grep -q '^| table | 2 | 40 | ' "$TMP/soak/stats/safety.md" || fail "soak table: $(cat "$TMP/soak/stats/safety.md")"
+grep -q '"group": "single-arm"' "$TMP/soak/stats/safety.json" || fail "soak JSON"
+md5sum "$TMP"/soak/runs/*/check-safety.json >"$TMP/soak.md5"
+rm "$TMP/soak/runs/single-arm-seed12/check-safety.json"
+"$CURIOUS" study "$TMP/soak.yaml" --out "$TMP/soak" --jobs 2 >/dev/null 2>&1 || fail "the soak's rerun failed"
+"$CURIOUS" check-safety --scene alone --seed 12 --attractors 20 >"$TMP/direct.json"
+cmp -s <(grep -v wall_seconds "$TMP/direct.json") \
+  <(grep -v wall_seconds "$TMP/soak/runs/single-arm-seed12/check-safety.json") ||
+  fail "the redone check differs from check-safety --scene alone --seed 12"
+grep -v single-arm-seed12 "$TMP/soak.md5" | md5sum -c --quiet || fail "the soak's rerun redid a finished check"
+grep -q "has its check-safety output; nothing to do" "$TMP/soak/logs/table-seed11.out" ||
+  fail "the rerun redid a finished check"
+CURIOUS_SBATCH=$TMP/fake-sbatch "$CURIOUS" study "$TMP/soak.yaml" --out "$TMP/soak-slurm" --slurm \
+  --wait >"$TMP/stdout" 2>&1 || fail "the soak under --slurm --wait: $(cat "$TMP/stdout")"
+cmp -s <(grep -v wall "$TMP/soak/stats/safety.json") <(grep -v wall "$TMP/soak-slurm/stats/safety.json") ||
+  fail "the soak's table differs under --slurm"
+
+# --- after: the planners compared on every model of a group at once -------------------------
+cat >"$TMP/pooled.yaml" <<'EOF'
+name: pooled
+seeds: [1, 2]
+axes:
+  experiment: [single-arm]
+set:
+  explorer: curious
+  transitions: 30
+after:
+  - name: planners
+    group_by: [experiment]
+    compare-planners: {trials: 2, seed: 1, off-plan-costs: "0.3,1"}
+EOF
+"$CURIOUS" study "$TMP/pooled.yaml" --out "$TMP/pooled" --jobs 2 >"$TMP/stdout" 2>&1 ||
+  fail "the pooled study failed: $(cat "$TMP/stdout")"
+grep -qF -- "'--model' '$TMP/pooled/runs/single-arm-seed1' '--model' '$TMP/pooled/runs/single-arm-seed2'" \
+  "$TMP/stdout" || fail "after: not one command over both models: $(cat "$TMP/stdout")"
+for file in planners.md planners.json planners.png; do
+  [[ -s $TMP/pooled/after/planners-single-arm/$file ]] || fail "after: no $file"
+done
+[[ -s $TMP/pooled/after/planners-single-arm.out ]] || fail "after: no output"
+[[ $(grep -c '"run_dir"' "$TMP/pooled/after/planners-single-arm/planners.json") -eq 2 ]] ||
+  fail "after: not both models"
+"$CURIOUS" study "$TMP/pooled" --status >"$TMP/status" || fail "pooled --status failed"
+grep -q '^after planners-single-arm  done$' "$TMP/status" || fail "pooled --status: $(cat "$TMP/status")"
+md5sum "$TMP/pooled/after/planners-single-arm/planners.json" >"$TMP/pooled.md5"
+"$CURIOUS" study "$TMP/pooled.yaml" --out "$TMP/pooled" --jobs 2 >"$TMP/stdout" 2>&1 || fail "pooled rerun"
+grep -q "^after " "$TMP/stdout" && fail "the rerun ran the after entry again: $(cat "$TMP/stdout")"
+md5sum -c --quiet "$TMP/pooled.md5" || fail "the rerun changed the comparison"
+# Under --slurm --wait the runner runs it once the array has returned.
+rm -r "$TMP/pooled/after"
+CURIOUS_SBATCH=$TMP/fake-sbatch "$CURIOUS" study "$TMP/pooled.yaml" --out "$TMP/pooled" --slurm --wait \
+  >"$TMP/stdout" 2>&1 || fail "pooled --slurm --wait: $(cat "$TMP/stdout")"
+md5sum -c --quiet "$TMP/pooled.md5" || fail "the comparison under --slurm differs"
+# A failing one: listed with its error, the exit 1.
+sed 's/seed: 1, off/agent: nobody, seed: 1, off/; s/name: planners/name: broken/' "$TMP/pooled.yaml" \
+  >"$TMP/broken-after.yaml"
+rc=0
+"$CURIOUS" study "$TMP/broken-after.yaml" --out "$TMP/pooled" --jobs 2 >"$TMP/stdout" 2>&1 || rc=$?
+((rc == 1)) || fail "a failed after entry: exit $rc"
+grep -q "^after broken-single-arm: failed (exit [0-9]*): .*nobody" "$TMP/stdout" ||
+  fail "the failed after entry: $(cat "$TMP/stdout")"
+rc=0
+"$CURIOUS" study "$TMP/pooled" --status >"$TMP/status" || rc=$?
+((rc == 1)) && grep -q "^after broken-single-arm  failed: .*nobody" "$TMP/status" ||
+  fail "--status of a failed after entry: $(cat "$TMP/status")"
+[[ ! -e $TMP/pooled/after/broken-single-arm.out ]] || fail "a failed after entry left its output"
 
 # --- a failed run is listed with its error; the others go on -------------------------------
 mkdir -p "$TMP/broken/runs/curious-seed1"
