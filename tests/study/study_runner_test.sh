@@ -202,6 +202,9 @@ done
 "$CURIOUS" study "$TMP/pooled" --status >"$TMP/status" || fail "pooled --status failed"
 grep -q '^after planners-single-arm  done$' "$TMP/status" || fail "pooled --status: $(cat "$TMP/status")"
 md5sum "$TMP/pooled/after/planners-single-arm/planners.json" >"$TMP/pooled.md5"
+# Wall times aside (plan_wall_ms, build times), a comparison made again is the same.
+untimed() { grep -Ev '_ms"|wall|seconds_to_build' "$1"; }
+untimed "$TMP/pooled/after/planners-single-arm/planners.json" >"$TMP/pooled.json"
 "$CURIOUS" study "$TMP/pooled.yaml" --out "$TMP/pooled" --jobs 2 >"$TMP/stdout" 2>&1 || fail "pooled rerun"
 grep -q "^after " "$TMP/stdout" && fail "the rerun ran the after entry again: $(cat "$TMP/stdout")"
 md5sum -c --quiet "$TMP/pooled.md5" || fail "the rerun changed the comparison"
@@ -209,7 +212,8 @@ md5sum -c --quiet "$TMP/pooled.md5" || fail "the rerun changed the comparison"
 rm -r "$TMP/pooled/after"
 CURIOUS_SBATCH=$TMP/fake-sbatch "$CURIOUS" study "$TMP/pooled.yaml" --out "$TMP/pooled" --slurm --wait \
   >"$TMP/stdout" 2>&1 || fail "pooled --slurm --wait: $(cat "$TMP/stdout")"
-md5sum -c --quiet "$TMP/pooled.md5" || fail "the comparison under --slurm differs"
+cmp -s "$TMP/pooled.json" <(untimed "$TMP/pooled/after/planners-single-arm/planners.json") ||
+  fail "the comparison under --slurm differs"
 # A failing one: listed with its error, the exit 1.
 sed 's/seed: 1, off/agent: nobody, seed: 1, off/; s/name: planners/name: broken/' "$TMP/pooled.yaml" \
   >"$TMP/broken-after.yaml"
