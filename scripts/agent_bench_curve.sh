@@ -4,21 +4,28 @@
 # incremental solver, and the full solver's decisions up to 10^5 (beyond, a decision is a
 # full solve, which full_solve_ms already gives). One JSON object a line into
 # OUT_DIR/agent_bench.jsonl, the curve into OUT_DIR/agent_bench.png. A benchmark: run it on a
-# quiet machine.
-#   bash scripts/agent_bench_curve.sh [BUILD_DIR] [OUT_DIR]
+# quiet machine. SIZES and FULL_SIZES replace the state-action counts of each solver (the
+# test gives tiny ones).
+#   bash scripts/agent_bench_curve.sh [BUILD_DIR] [OUT_DIR] ["SIZES"] ["FULL_SIZES"]
 set -euo pipefail
 build=${1:-build}
 out=${2:-runs/agent-bench}
+sizes=${3:-1000 10000 100000 279936 1000000}
+full_sizes=${4:-1000 10000 100000}
+for n in $sizes $full_sizes; do
+  [[ $n =~ ^[1-9][0-9]*$ ]] || { echo "agent_bench_curve: '$n' is not a state-action count" >&2; exit 2; }
+done
+[ -x "$build/curious" ] || { echo "agent_bench_curve: no $build/curious (BUILD_DIR)" >&2; exit 2; }
 mkdir -p "$out"
 # PLOT_ONLY=1 draws the curve of the measurements already in OUT_DIR.
 if [ "${PLOT_ONLY:-0}" != 1 ]; then
 : >"$out/agent_bench.jsonl"
-for n in 1000 10000 100000 279936 1000000; do
+for n in $sizes; do
   decisions=$((n < 300000 ? n + n / 5 : 300000))  # from the start through (most of) coverage
   "$build/curious" bench-agent --state-actions "$n" --decisions "$decisions" | tr -d '\n' >>"$out/agent_bench.jsonl"
   echo >>"$out/agent_bench.jsonl"
 done
-for n in 1000 10000 100000; do
+for n in $full_sizes; do
   "$build/curious" bench-agent --state-actions "$n" --decisions 300 --solver full | tr -d '\n' \
     >>"$out/agent_bench.jsonl"
   echo >>"$out/agent_bench.jsonl"

@@ -1,17 +1,16 @@
-"""Statistics of scripts/k_study.sh's runs: per k, first full coverage, robot time until
-full coverage, and the learned model as a planner (first-attempt rate, reach rate, steps
-against the graph's fewest) on the same start/goal pairs; medians with quartiles over
-seeds (curious.stats), every seed listed. Markdown on stdout.
-    /usr/bin/python3 scripts/k_study_stats.py OUT_DIR
-Bad input: one line `k_study_stats: ...` on stderr, exit 2."""
+"""Statistics of the connectivity study (studies/k.yaml): per k, first full coverage, robot
+time until full coverage, and the learned model as a planner (first-attempt rate, reach
+rate, steps against the graph's fewest) on the same start/goal pairs; medians with
+quartiles over seeds (curious.stats), every seed listed. Markdown on stdout.
+    /usr/bin/python3 scripts/k_study_stats.py RUN_DIR... | STUDY_DIR
+Each run is a one-agent run with RUN/plan.json (the study's plan step); its k and seed are
+its summary's. Bad input: one line `k_study_stats: ...` on stderr, exit 2."""
 
-import glob
-import os
-import re
 import statistics
 import sys
 
 from curious_import import import_curious
+from study_runs import run_dirs
 
 stats = import_curious("k_study_stats").stats
 
@@ -25,18 +24,24 @@ def median(values):
     return stats.spread(list(values)).median
 
 
-def read_runs(out):
+def quartile_cell(values, digits):
+    """'median (q25-q75)', or 'none' when no seed has the measure (a k that never covered
+    within the cap)."""
+    if not values:
+        return "none"
+    q1, q2, q3 = quartiles(values)
+    return f"{q2:.{digits}f} ({q1:.{digits}f}-{q3:.{digits}f})"
+
+
+def read_runs(paths):
     rows = {}
-    for run in sorted(glob.glob(os.path.join(out, "k*-seed*"))):
-        match = re.match(r"k(.+)-seed(\d+)$", os.path.basename(run))
-        if not match:
-            continue
+    for run in run_dirs(paths):
         summary = stats.read_summary(run)
         plan = stats.read_json_object(run, "plan.json")
         try:
             extra = [r["steps"] - r["graph_steps"] for r in plan["runs"] if r["reached"]]
             rows.setdefault(summary["k"], []).append({
-                "seed": int(match.group(2)),
+                "seed": summary["seed"],
                 # The actions per state times the states: the run's own count of them.
                 "actions": summary["state_actions_total"],
                 "coverage": summary["first_full_coverage"],
@@ -48,16 +53,19 @@ def read_runs(out):
                 "deflected": summary["deflected"] / summary["transitions"],
             })
         except KeyError as e:
-            raise ValueError(f"{run}: summary.json or plan.json has no '{e.args[0]}'") from None
-    if not rows:
-        raise ValueError(f"{out}: no runs named kK-seedN")
+            raise ValueError(f"{run}: summary.json or plan.json has no '{e.args[0]}' (a "
+                             "one-agent run and its plan step)") from None
+    for k, runs in rows.items():
+        seeds = [r["seed"] for r in runs]
+        if len(set(seeds)) != len(seeds):
+            raise ValueError(f"k {k}: seed {max(seeds, key=seeds.count)} twice")
     return rows
 
 
 def main():
-    if len(sys.argv) != 2:
-        raise ValueError("usage: k_study_stats.py OUT_DIR")
-    rows = read_runs(sys.argv[1])
+    if len(sys.argv) < 2:
+        raise ValueError("usage: k_study_stats.py RUN_DIR... | STUDY_DIR")
+    rows = read_runs(sys.argv[1:])
     print("| k | actions | first full coverage: median (25-75 %) | every seed | robot time to "
           "coverage, h: median (25-75 %) | first-attempt rate: median (range) | reach rate | "
           "mean steps | steps beyond the fewest | transitions deflected |")
@@ -67,15 +75,14 @@ def main():
         cov = [x["coverage"] for x in r if x["coverage"]]
         hours = [x["robot_s"] / 3600 for x in r if x["robot_s"]]
         fa = [x["first_attempt"] for x in r]
-        c1, c2, c3 = quartiles(cov)
-        h1, h2, h3 = quartiles(hours)
+        extra = [x["extra_steps"] for x in r if x["extra_steps"] is not None]
         actions = "/".join(str(a) for a in sorted({x["actions"] for x in r}))
-        print(f"| {k} | {actions} | {c2:.0f} ({c1:.0f}-{c3:.0f}) | "
-              f"{', '.join(str(x['coverage']) for x in r)} | {h2:.2f} ({h1:.2f}-{h3:.2f}) | "
+        print(f"| {k} | {actions} | {quartile_cell(cov, 0)} | "
+              f"{', '.join(str(x['coverage']) for x in r)} | {quartile_cell(hours, 2)} | "
               f"{median(fa):.2f} ({min(fa):.2f}-{max(fa):.2f}) | "
               f"{median(x['reach'] for x in r):.2f} | "
               f"{median(x['steps'] for x in r):.2f} | "
-              f"{median(x['extra_steps'] for x in r if x['extra_steps'] is not None):.2f} | "
+              f"{f'{median(extra):.2f}' if extra else 'none'} | "
               f"{median(x['deflected'] for x in r):.3f} |")
 
 

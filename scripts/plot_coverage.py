@@ -1,8 +1,10 @@
 """Coverage over time of one run of any size: the share of state-actions tried and of
 states visited against transitions and robot hours, from summary.json and the run
 database (through curious.load_run). For runs whose space `curious report` cannot draw
-(more than 4 learned joints).
-    PYTHONPATH=build/python /usr/bin/python3 scripts/plot_coverage.py RUN_DIR OUT.png"""
+(more than 4 learned joints), for one-agent runs. Prints when 50, 90, 99 and 100 % of the
+state-actions had been tried.
+    PYTHONPATH=build/python /usr/bin/python3 scripts/plot_coverage.py RUN_DIR OUT.png
+Bad input: one line `plot_coverage: ...` on stderr, exit 2."""
 
 import sys
 
@@ -12,13 +14,20 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-import curious  # noqa: E402
+from curious_import import import_curious  # noqa: E402
+
+curious = import_curious("plot_coverage")
 
 
 def main():
+    if len(sys.argv) != 3:
+        raise ValueError("usage: plot_coverage.py RUN_DIR OUT.png")
     run_dir, out = sys.argv[1], sys.argv[2]
     run = curious.load_run(run_dir)
     summary = run.summary
+    if "agents" in summary:
+        raise ValueError(f"{run_dir}: a run of several agents; plot_coverage draws one-agent "
+                         "runs (curious report draws the others)")
     coverage = np.array(summary["coverage"])  # transitions, states visited, state-actions tried
     t = run.transitions
     hours = (t["start_robot_s"] + t["duration_s"]) / 3600.0
@@ -41,10 +50,19 @@ def main():
     fig.savefig(out, dpi=150)
     tried = coverage[:, 2] / summary["state_actions_total"]
     for share in (0.5, 0.9, 0.99, 1.0):
+        if not (tried >= share).any():
+            print(f"{share:.0%} of state-actions tried: not within {int(coverage[-1, 0])} "
+                  "transitions")
+            continue
         n = int(coverage[np.argmax(tried >= share), 0])
         print(f"{share:.0%} of state-actions tried after {n} transitions, "
               f"{hours[n - 1]:.1f} h of robot time")
 
 
 if __name__ == "__main__":
-    main()
+    try:
+        main()
+    except (ValueError, OSError, KeyError, curious.Error) as e:
+        print(f"plot_coverage: {str(e).splitlines()[0] if str(e) else type(e).__name__}",
+              file=sys.stderr)
+        sys.exit(2)

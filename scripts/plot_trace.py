@@ -5,6 +5,8 @@ motion, and how many fields act. Several traces are drawn side by side, one colu
 on shared axes, so that a before and an after can be compared.
 
     /usr/bin/python3 scripts/plot_trace.py OUT.png TRACE.csv[=TITLE] [TRACE.csv[=TITLE] ...]
+
+Bad input: one line `plot_trace: ...` on stderr, exit 2.
 """
 import csv
 import sys
@@ -16,17 +18,28 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 
+def fail(message):
+    print(f"plot_trace: {message}", file=sys.stderr)
+    sys.exit(2)
+
+
 def read_trace(path):
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
+    try:
+        with open(path, newline="") as f:
+            rows = list(csv.DictReader(f))
+    except (OSError, UnicodeDecodeError, csv.Error) as e:
+        fail(f"{path}: cannot read ({getattr(e, 'strerror', None) or e})")
     if not rows:
-        sys.exit(f"plot_trace: {path} has no rows")
+        fail(f"{path} has no rows")
     joints = [key[: -len(".q_deg")] for key in rows[0] if key.endswith(".q_deg")]
     if not joints or "t_s" not in rows[0]:
-        sys.exit(f"plot_trace: {path} is not a check-safety trace (no t_s and J.q_deg columns)")
+        fail(f"{path} is not a check-safety trace (no t_s and J.q_deg columns)")
 
     def column(name):
-        return np.array([float(r[name]) for r in rows])
+        try:
+            return np.array([float(r[name]) for r in rows])
+        except (KeyError, TypeError, ValueError):
+            fail(f"{path}: column {name} is missing or not all numbers")
 
     def per_joint(term):
         return np.stack([column(f"{j}.{term}") for j in joints], axis=1)
@@ -44,7 +57,7 @@ def read_trace(path):
 
 def main(argv):
     if len(argv) < 3:
-        sys.exit(__doc__.strip().splitlines()[-1].strip())
+        fail("usage: plot_trace.py OUT.png TRACE.csv[=TITLE] [TRACE.csv[=TITLE] ...]")
     out, specs = argv[1], argv[2:]
     traces = []
     for spec in specs:

@@ -4,9 +4,6 @@ target_link_libraries(experiments_test PRIVATE curious_exploration curious_spec 
 
 add_test(NAME cli_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:curious>)
 include(${CMAKE_CURRENT_SOURCE_DIR}/report.cmake)
-add_test(NAME study_scripts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study_test.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE:curious>)
-# study_stats.py's statistics are the built package's (curious.stats).
-set_tests_properties(study_scripts PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
 add_test(NAME spec_runs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/spec_run_test.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE:curious>)
 
 # The run database (run.sqlite); SQLite itself too, to make foreign and newer files.
