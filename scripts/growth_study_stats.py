@@ -89,14 +89,16 @@ def read_run(run):
 
 
 def read_runs(paths):
-    runs = []
+    runs, unplanned = [], []
     for run in run_dirs(paths):
-        if not os.path.isfile(os.path.join(run, "plan.json")):
-            print(f"{run}: not planned yet, left out", file=sys.stderr)
-            continue
-        runs.append(read_run(run))
+        if os.path.isfile(os.path.join(run, "plan.json")):
+            runs.append(read_run(run))
+        else:
+            unplanned.append(run)
     if not runs:
         raise ValueError(f"{' '.join(paths)}: no run with plan.json")
+    for run in unplanned:
+        print(f"{run}: not planned yet, left out", file=sys.stderr)
     seen = {}
     for r in runs:
         key = (r["world"], r["space"], r["seed"])

@@ -14,8 +14,10 @@ KILLS=${2:-20}
 N=${3:-4000}
 SEED=${KILL_SEED:-4000}
 [ -x "$CURIOUS" ] || { echo "kill_bench: '$CURIOUS' is not an executable" >&2; exit 2; }
-[[ $KILLS =~ ^[1-9][0-9]*$ && $N =~ ^[1-9][0-9]*$ ]] && ((N >= 4)) ||
-  { echo "kill_bench: KILLS '$KILLS' must be >= 1 and TRANSITIONS '$N' >= 4" >&2; exit 2; }
+if ! [[ $KILLS =~ ^[1-9][0-9]*$ && $N =~ ^[1-9][0-9]*$ ]] || ((N < 4)); then
+  echo "kill_bench: KILLS '$KILLS' must be >= 1 and TRANSITIONS '$N' >= 4" >&2
+  exit 2
+fi
 TMP=$(mktemp -d "${TMPDIR:-/tmp}/kill_bench.XXXXXX")
 trap 'rm -rf "$TMP"' EXIT
 cp "$CURIOUS" "$TMP/curious"  # one binary throughout, whatever is rebuilt meanwhile

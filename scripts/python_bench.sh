@@ -8,6 +8,10 @@ build=${1:-build}
 transitions=${2:-1000}
 repeats=${3:-5}
 root=$(cd "$(dirname "$0")/.." && pwd)
+[ -x "$build/bench/environment_bench" ] ||
+  { echo "python_bench: no $build/bench/environment_bench (BUILD_DIR)" >&2; exit 2; }
+[[ $transitions =~ ^[1-9][0-9]*$ && $repeats =~ ^[1-9][0-9]*$ ]] ||
+  { echo "python_bench: TRANSITIONS '$transitions' and REPEATS '$repeats' must be whole numbers >= 1" >&2; exit 2; }
 cpp=() py=()
 for ((i = 0; i < repeats; i++)); do
   read -r c c_check < <("$build/bench/environment_bench" single-arm "$transitions" 1)

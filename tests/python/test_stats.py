@@ -353,14 +353,18 @@ def robot_group(folder):
 # ------------------------------------------------------------------ a script on it
 
 def test_k_study_stats_on_fabricated_runs(tmp_path):
+    # A study directory's layout (DIR/runs/NAME); the names say nothing, k and seed are
+    # read from the summaries.
+    runs = []
     for k in (8, 16):
         for seed in range(1, 4):
-            run = fake_run(tmp_path, f"k{k}-seed{seed}", k=k, seed=seed,
+            run = fake_run(tmp_path / "runs", f"run{len(runs)}", k=k, seed=seed,
                            first_full_coverage=1000 * seed + k, finished_robot_s=3600.0 * seed,
                            deflected=seed, transitions=100, state_actions_total=10 * k)
             (run / "plan.json").write_text(json.dumps({
                 "first_attempt_rate": 0.1 * seed, "reach_rate": 0.5, "mean_steps": 3.0,
                 "runs": [{"reached": True, "steps": 4, "graph_steps": 2}]}))
+            runs.append(str(run))
     script = os.path.join(os.environ["CURIOUS_SOURCE_DIR"], "scripts", "k_study_stats.py")
     done = subprocess.run([sys.executable, script, str(tmp_path)], capture_output=True,
                           text=True)
@@ -368,7 +372,19 @@ def test_k_study_stats_on_fabricated_runs(tmp_path):
     rows = [line for line in done.stdout.splitlines() if line.startswith("| 8 ")]
     assert rows == ["| 8 | 80 | 2008 (1508-2508) | 1008, 2008, 3008 | 2.00 (1.50-2.50) | "
                     "0.20 (0.10-0.30) | 0.50 | 3.00 | 2.00 | 0.020 |"]
+    # The runs one argument each (a study's {run_dirs}), in any order: the same table.
+    again = subprocess.run([sys.executable, script, *reversed(runs)], capture_output=True,
+                           text=True)
+    assert again.returncode == 0 and again.stdout == done.stdout, again.stderr
     done = subprocess.run([sys.executable, script, str(tmp_path / "none")],
                           capture_output=True, text=True)
     assert done.returncode == 2 and done.stderr.startswith("k_study_stats: ")
     assert len(done.stderr.splitlines()) == 1
+    # A seed twice for one k is named.
+    fake_run(tmp_path / "runs", "twice", k=8, seed=1, first_full_coverage=1,
+             finished_robot_s=1.0, deflected=0, transitions=1, state_actions_total=80)
+    (tmp_path / "runs" / "twice" / "plan.json").write_text(json.dumps({
+        "first_attempt_rate": 0.1, "reach_rate": 0.5, "mean_steps": 3.0, "runs": []}))
+    done = subprocess.run([sys.executable, script, str(tmp_path)], capture_output=True,
+                          text=True)
+    assert done.returncode == 2 and done.stderr == "k_study_stats: k 8: seed 1 twice\n"

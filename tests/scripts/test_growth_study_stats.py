@@ -1,0 +1,128 @@
+"""scripts/growth_study_stats.py and scripts/k_study_stats.py as their studies run them:
+studies/growth.yaml and studies/k.yaml name them in `stats:`, and a tiny real growth study
+(the runner, real runs, a plan step) gives growth_study_stats its tables and figures, with
+the state spaces told apart from the runs' own files (its case names say nothing). Both
+take a study directory or its runs through scripts/study_runs.py."""
+
+import os
+import shutil
+import subprocess
+
+import pytest
+import yaml
+
+from conftest import one_line_error
+
+PNG = b"\x89PNG\r\n\x1a\n"
+
+# Case names that carry no meaning, so the script must read the lattice and growth from
+# each run's spec.yaml. Seed 7 grows one state within 100 transitions (issue 16).
+TINY_GROWTH = """\
+name: growth-tiny
+seeds: [7]
+cases:
+  - {name: a, experiment: single-arm}
+  - {name: b, experiment: single-arm, set: {agents.right_arm.lattice: [0.2, 0.4, 0.6, 0.8]}}
+  - {name: c, experiment: single-arm, set: {agents.right_arm.grow: true, transitions: 100}}
+  - {name: d, experiment: table, set: {transitions: 8}}
+  - {name: e, experiment: table, set: {transitions: 8, agents.right_arm.grow: true}}
+set:
+  transitions: 30
+steps:
+  - plan: {agent: right_arm, target: random, trials: 2, seed: 101}
+stats:
+  - name: growth
+    script: growth_study_stats.py
+    args: ["{stats}", "{run_dirs}"]
+"""
+
+
+@pytest.fixture(scope="module")
+def growth_study(tmp_path_factory, curious_bin):
+    root = tmp_path_factory.mktemp("growth")
+    (root / "growth-tiny.yaml").write_text(TINY_GROWTH)
+    done = subprocess.run([curious_bin, "study", str(root / "growth-tiny.yaml"), "--out",
+                           str(root / "study"), "--jobs", "2"], capture_output=True, text=True,
+                          timeout=240)
+    assert done.returncode == 0, done.stdout + done.stderr
+    return root / "study"
+
+
+def test_the_studies_name_their_statistics(source_dir, curious_bin, tmp_path):
+    for study, script in (("growth", "growth_study_stats.py"), ("k", "k_study_stats.py")):
+        path = os.path.join(source_dir, "studies", f"{study}.yaml")
+        with open(path) as f:
+            entries = yaml.safe_load(f)["stats"]
+        assert [e["script"] for e in entries] == [script]
+        assert "{run_dirs}" in entries[0]["args"]
+        # The runner accepts the file as it is, stats entry included.
+        done = subprocess.run([curious_bin, "study", path, "--out", str(tmp_path / study),
+                               "--dry-run"], capture_output=True, text=True)
+        assert done.returncode == 0, done.stderr
+        assert not (tmp_path / study).exists()
+
+
+def table_rows(text, world):
+    """The measure -> cells of the table under '## WORLD, ...'."""
+    lines = text.splitlines()
+    start = next(i for i, line in enumerate(lines) if line.startswith(f"## {world},"))
+    header = next(line for line in lines[start:] if line.startswith("| measure |"))
+    rows = {}
+    for line in lines[lines.index(header, start) + 2:]:
+        if not line.startswith("| "):
+            break
+        cells = [c.strip() for c in line.strip("|").split("|")]
+        rows[cells[0]] = cells[1:]
+    return [c.strip() for c in header.strip("|").split("|")][1:], rows
+
+
+def test_growth_tables_come_from_the_runs(growth_study):
+    out = (growth_study / "stats" / "growth.out").read_text()
+    spaces, rows = table_rows(out, "single-arm")
+    assert spaces == ["fixed 3^4", "fixed 4^4", "grown from 3^4"]
+    assert rows["states"] == ["81 ± 0 (81)", "256 ± 0 (256)", "82 ± 0 (82)"]
+    assert rows["states added"] == ["0 ± 0 (0)", "0 ± 0 (0)", "1 ± 0 (1)"]
+    assert rows["transitions"] == ["30 ± 0 (30)", "30 ± 0 (30)", "100 ± 0 (100)"]
+    assert len(rows) == 13
+    spaces, rows = table_rows(out, "table")
+    assert spaces == ["fixed 3^4", "grown from 3^4"]
+    assert rows["transitions"] == ["8 ± 0 (8)", "8 ± 0 (8)"]
+    assert "## single-arm, agent right_arm (seeds 7; 2 targets per model" in out
+
+
+def test_growth_figures_are_written_and_listed(growth_study):
+    figures = growth_study / "stats"
+    names = ["growth_samples_single-arm.png", "growth_samples_table.png", "growth_states.png",
+             "growth_planning.png"]
+    out = (figures / "growth.out").read_text().splitlines()
+    for name in names:
+        assert (figures / name).read_bytes()[:8] == PNG, name
+        assert str(figures / name) in out
+
+
+def test_growth_stats_by_hand_on_the_study_directory(growth_study, script, tmp_path):
+    # The study directory stands for its runs; a run without its plan is left out, named.
+    study = tmp_path / "study"
+    shutil.copytree(growth_study, study)
+    os.remove(study / "runs" / "e-seed7" / "plan.json")
+    done = script("growth_study_stats.py", tmp_path / "figs", study)
+    assert done.returncode == 0, done.stderr
+    assert "e-seed7: not planned yet, left out" in done.stderr
+    assert table_rows(done.stdout, "table")[0] == ["fixed 3^4"]
+    assert (tmp_path / "figs" / "growth_states.png").is_file()
+    assert not (tmp_path / "figs" / "growth_samples_table.png").exists()
+
+
+def test_growth_stats_bad_input_is_one_line(script, tmp_path, tiny_run):
+    one_line_error(script("growth_study_stats.py", tmp_path / "figs"), "growth_study_stats")
+    line = one_line_error(script("growth_study_stats.py", tmp_path / "figs",
+                                 tmp_path / "nowhere"), "growth_study_stats")
+    assert "nowhere: no such directory" in line
+    line = one_line_error(script("growth_study_stats.py", tmp_path / "figs", tmp_path),
+                          "growth_study_stats")
+    assert "neither a run (no summary.json) nor a study directory (no runs/)" in line
+    # A run that was never planned: nothing to compare.
+    line = one_line_error(script("growth_study_stats.py", tmp_path / "figs", tiny_run),
+                          "growth_study_stats")
+    assert "no run with plan.json" in line
+    assert not (tmp_path / "figs").exists()
