@@ -14,11 +14,11 @@ PNG = b"\x89PNG\r\n\x1a\n"
 
 def test_agent_bench_curve(script, build_dir, tmp_path):
     out = tmp_path / "bench"
-    done = script("agent_bench_curve.sh", build_dir, out, "272 300", "272")
+    done = script("agent_bench_curve.sh", build_dir, out, "272 288", "272")
     assert done.returncode == 0, done.stderr
     rows = [json.loads(line) for line in (out / "agent_bench.jsonl").read_text().splitlines()]
     assert [(r["solver"], r["state_actions"]) for r in rows] == [
-        ("incremental", 272), ("incremental", 300), ("full", 272)]
+        ("incremental", 272), ("incremental", 288), ("full", 272)]
     assert (out / "agent_bench.png").read_bytes()[:8] == PNG
     assert len(done.stdout.splitlines()) == 3
     # PLOT_ONLY draws the measurements already there, measuring nothing.
