@@ -126,3 +126,29 @@ def test_growth_stats_bad_input_is_one_line(script, tmp_path, tiny_run):
                           "growth_study_stats")
     assert "no run with plan.json" in line
     assert not (tmp_path / "figs").exists()
+
+
+def test_the_statistics_of_growth_and_k_name_no_robot(source_dir, tmp_path):
+    # The scan reads a folder's files: these scripts alone, copied into one.
+    for name in ("growth_study_stats.py", "k_study_stats.py", "study_runs.py"):
+        shutil.copy(os.path.join(source_dir, "scripts", name), tmp_path / name)
+    robots = os.path.join(source_dir, "robots")
+    scanned = 0
+    for robot in sorted(os.listdir(robots)):
+        if not os.path.isfile(os.path.join(robots, robot, "robot.yaml")):
+            continue
+        done = subprocess.run(["/usr/bin/python3",
+                               os.path.join(source_dir, "tests/layering/no_robot_names.py"),
+                               os.path.join(robots, robot), str(tmp_path)],
+                              capture_output=True, text=True)
+        assert done.returncode == 0, done.stdout + done.stderr
+        scanned += 1
+    assert scanned >= 2
+    # The scan finds a name planted in one of them.
+    with open(tmp_path / "k_study_stats.py", "a") as f:
+        f.write('\nAGENT = "right_arm"\n')
+    done = subprocess.run(["/usr/bin/python3",
+                           os.path.join(source_dir, "tests/layering/no_robot_names.py"),
+                           os.path.join(robots, "icub"), str(tmp_path)],
+                          capture_output=True, text=True)
+    assert done.returncode == 1, done.stdout
