@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "common/duration_text.h"
+
 namespace curious::experiments {
 namespace {
 
@@ -57,7 +59,7 @@ int run_demo(Rig& rig, std::ostream& out, const DemoWatcher& watch) {
     const reactive::ActionOutcome& outcome = *ended;
     if (outcome.end == reactive::ActionEnd::kTimedOut) ++timeouts;
     out << move.part << ": " << move.what << " -> " << reactive::action_end_name(outcome.end)
-        << " after " << outcome.duration_s << " s\n  attractor";
+        << " after " << common::duration_text(outcome.duration_s) << "\n  attractor";
     for (double a : outcome.attractor_deg) out << ' ' << a;
     out << "\n  reached  ";
     for (double q : outcome.final_deg) out << ' ' << q;
@@ -78,7 +80,8 @@ int run_demo(Rig& rig, std::ostream& out, const DemoWatcher& watch) {
       out << '\n';
     }
   }
-  out << "robot time " << rig.robot->time_s() << " s, " << timeouts << " timeouts\n";
+  out << "robot time " << common::duration_text(rig.robot->time_s()) << ", " << timeouts
+      << " timeouts\n";
   return timeouts;
 }
 

@@ -6,17 +6,20 @@
 #include <atomic>
 #include <cctype>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <string>
 #include <tuple>
+#include <type_traits>
 #include <vector>
 
 #include "cli/agent_bench.h"
@@ -25,6 +28,8 @@
 #include "cli/graph_study.h"
 #include "cli/physics_bench.h"
 #include "cli/run_replay.h"
+#include "common/directories.h"
+#include "common/duration_text.h"
 #include "common/json_file.h"
 #include "common/parse_number.h"
 #include "evaluation/plan_report.h"
@@ -77,6 +82,13 @@ void apply_reactive_config(spec::ExperimentSpec& spec, const std::string& path) 
   }
 }
 
+// A run's wall and robot times for people: "36.5 s (3.1 h of robot time)"; summary.json
+// keeps them in seconds.
+std::string run_times(const nlohmann::json& s) {
+  return common::duration_text(s["wall_seconds"].get<double>()) + " (" +
+         common::duration_text(s["robot_seconds"].get<double>()) + " of robot time)";
+}
+
 // What a run did, in a few lines; each event the spec counts is named with its count.
 void print_exploration(const nlohmann::json& s, const std::vector<experiments::EventSpec>& events,
                        const std::string& out_dir) {
@@ -84,7 +96,7 @@ void print_exploration(const nlohmann::json& s, const std::vector<experiments::E
     int all = 0;
     for (const auto& [name, agent] : s["agents"].items()) all += agent["transitions"].get<int>();
     std::cout << "explored " << all << " transitions of " << s["agents"].size() << " agents in "
-              << s["wall_seconds"] << " s (" << s["robot_seconds"] << " s of robot time)\n";
+              << run_times(s) << "\n";
     for (const auto& [name, agent] : s["agents"].items()) {
       std::cout << "  " << name << ": " << agent["transitions"]
                 << " transitions, first full coverage at " << agent["first_full_coverage"];
@@ -94,11 +106,90 @@ void print_exploration(const nlohmann::json& s, const std::vector<experiments::E
       std::cout << "\n";
     }
   } else {
-    std::cout << "explored " << s["transitions"] << " transitions in " << s["wall_seconds"]
-              << " s (" << s["robot_seconds"] << " s of robot time)\n";
+    std::cout << "explored " << s["transitions"] << " transitions in " << run_times(s) << "\n";
     std::cout << "first full coverage at " << s["first_full_coverage"] << "\n";
   }
   std::cout << "run written to " << out_dir << "\n";
+}
+
+// --- numbers: every numeric option is added with its range, and refused outside it in the
+// one form of a bad value, "--transitions: 99999999999 is out of range (1 to 10^9)".
+
+// A bound as people read it: 10^9 for a large power of ten, else the number.
+std::string bound_text(long double x, bool whole) {
+  long double power = 1e6L;
+  for (int exponent = 6; power <= x; ++exponent, power *= 10) {
+    if (power == x) return "10^" + std::to_string(exponent);
+  }
+  if (whole) {
+    const bool negative = x < 0;
+    return (negative ? "-" : "") +
+           std::to_string(static_cast<unsigned long long>(negative ? -x : x));
+  }
+  return spec::number_text(static_cast<double>(x));
+}
+
+// " (1 to 10^9)", or "" for any number.
+std::string range_text(const spec::NumberRange& range) {
+  if (std::isinf(range.lower) && std::isinf(range.upper)) return "";
+  return " (" + bound_text(range.lower, range.whole) + " to " +
+         bound_text(range.upper, range.whole) + ")";
+}
+
+// Ranges of options that set no spec key (a spec key's range is spec::key_range's).
+constexpr spec::NumberRange kCount{1, 1000000000, true};  // trials, attractors, steps, ...
+constexpr spec::NumberRange kPixels{16, 4096, true};      // a picture's or video's side
+// Any finite number: the options whose range the library checks once it knows the run.
+constexpr spec::NumberRange kAnyNumber{-std::numeric_limits<long double>::infinity(),
+                                       std::numeric_limits<long double>::infinity(), false};
+
+// The range of the spec key an option sets: one source for the spec and its flag.
+spec::NumberRange spec_range(const std::string& key) {
+  const auto range = spec::key_range(key);
+  if (!range) throw std::logic_error("spec key '" + key + "' has no range");
+  return *range;
+}
+
+// "" when `text` is a number of the range's kind within it, else why not (without the
+// option's name, which CLI11 puts before it).
+std::string out_of_range(const std::string& text, const spec::NumberRange& range) {
+  const char* kind = range.whole ? "a whole number" : "a number";
+  const std::string refused = "'" + text + "' is not " + kind + range_text(range);
+  long double value = 0;
+  if (range.whole) {
+    const size_t first = !text.empty() && text[0] == '-' ? 1 : 0;
+    if (text.size() == first || text.find_first_not_of("0123456789", first) != std::string::npos) {
+      return refused;
+    }
+    value = std::strtold(text.c_str(), nullptr);  // any length: 40 digits are out of range too
+  } else {
+    const bool spaced = text.find_first_of(" \t\n") != std::string::npos;
+    const std::optional<double> number = spaced ? std::nullopt : common::parse_number(text);
+    if (!number) return refused;
+    value = *number;
+  }
+  if (value < range.lower || value > range.upper) {
+    return text + " is out of range" + range_text(range);
+  }
+  return "";
+}
+
+// Adds a numeric option whose every value is checked against `range` before CLI11 converts
+// it, so that no value reaches a conversion that could fail or wrap.
+template <typename T>
+CLI::Option* add_number(CLI::App* command, const std::string& flag, T& value,
+                        const std::string& description, const spec::NumberRange& range) {
+  static_assert(std::is_arithmetic_v<T>);
+  // A floating option's bounds may be infinite: every finite value fits its type.
+  const bool fits = std::is_floating_point_v<T> ||
+                    (range.lower >= static_cast<long double>(std::numeric_limits<T>::lowest()) &&
+                     range.upper <= static_cast<long double>(std::numeric_limits<T>::max()));
+  if (range.whole != std::is_integral_v<T> || !fits) {
+    throw std::logic_error(flag + ": its range does not fit its type");
+  }
+  const CLI::Validator in_range([range](std::string& text) { return out_of_range(text, range); },
+                                range.whole ? "INT" : "NUMBER");
+  return command->add_option(flag, value, description)->check(in_range);
 }
 
 // CLI11 validator: a whole number >= 1, with a message a person reads.
@@ -114,28 +205,23 @@ const CLI::Validator kPositive(
     },
     "POSITIVE");
 
-// CLI11 validator: a seed, a whole number >= 0 (an unsigned parse would wrap -1 around).
-const CLI::Validator kSeed(
-    [](std::string& text) -> std::string {
-      const bool digits =
-          !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
-      return digits && text.size() <= 19 ? "" : "must be a whole number >= 0, not '" + text + "'";
-    },
-    "SEED");
-
-// CLI11 validator: a file to write, in a directory that exists (checked before any work).
+// CLI11 validator: a file to write, in a directory that exists or can be made with its
+// parents (checked before any work; made when the file is written).
 const CLI::Validator kNewFilePath(
     [](std::string& text) -> std::string {
       const std::filesystem::path path(text);
       if (text.empty()) return "needs a file name";
       if (std::filesystem::is_directory(path)) return "'" + text + "' is a directory";
-      const auto parent = path.parent_path();
-      if (!parent.empty() && !std::filesystem::is_directory(parent)) {
-        return "directory '" + parent.string() + "' does not exist";
-      }
-      return "";
+      return common::directory_obstacle(path.parent_path().string());
     },
     "FILE");
+
+// Writes a file a command was asked for, its directory made with missing parents first.
+void write_output_file(const std::string& path, const std::string& text) {
+  const auto parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty()) common::make_directories(parent.string());
+  experiments::write_file_atomically(path, text);
+}
 
 // --- one struct of arguments, one function that declares them, one that runs, per command.
 
@@ -211,7 +297,7 @@ struct BenchArgs {
 CLI::App* add_bench(CLI::App& app, BenchArgs& args) {
   auto* bench = app.add_subcommand("bench", "physics and control speed, as one JSON object");
   add_world_options(bench, args.world, "a spec file: its world and first agent");
-  bench->add_option("--steps", args.steps, "physics steps per measurement")->check(kPositive);
+  add_number(bench, "--steps", args.steps, "physics steps per measurement", kCount);
   return bench;
 }
 
@@ -232,15 +318,15 @@ struct AgentBenchArgs {
 CLI::App* add_agent_bench(CLI::App& app, AgentBenchArgs& args) {
   auto* bench = app.add_subcommand(
       "bench-agent", "the cost of one curious decision on a synthetic model, as JSON");
-  bench
-      ->add_option("--state-actions", args.state_actions,
-                   "size of the state-action space (src/experiments/agent_bench.h: how it "
-                   "becomes states x k)")
-      ->check(CLI::Range(272LL, 10000000LL));
-  bench->add_option("--decisions", args.decisions, "decisions timed")->check(kPositive);
+  add_number(bench, "--state-actions", args.state_actions,
+             "size of the state-action space (src/experiments/agent_bench.h: how it "
+             "becomes states x k)",
+             {272, 10000000, true});
+  add_number(bench, "--decisions", args.decisions, "decisions timed", kCount);
   bench->add_option("--solver", args.solver, "incremental (default) or full")
       ->check(CLI::IsMember({"full", "incremental"}));
-  bench->add_option("--seed", args.seed, "seed of the samples and the outcomes")->check(kSeed);
+  add_number(bench, "--seed", args.seed, "seed of the samples and the outcomes",
+             spec_range("seed"));
   return bench;
 }
 
@@ -263,9 +349,8 @@ struct SafetyArgs {
 
 CLI::App* add_safety(CLI::App& app, SafetyArgs& args) {
   auto* safety = app.add_subcommand("check-safety", "fire random attractors, report violations");
-  safety->add_option("--attractors", args.attractors, "number of random attractors")
-      ->check(kPositive);
-  safety->add_option("--seed", args.seed, "random seed")->check(kSeed);
+  add_number(safety, "--attractors", args.attractors, "number of random attractors", kCount);
+  add_number(safety, "--seed", args.seed, "random seed", spec_range("seed"));
   add_world_options(safety, args.world, "a spec file: its robot and scene");
   safety
       ->add_option("--reactive-config", args.reactive_config,
@@ -317,7 +402,7 @@ int run_safety_command(const SafetyArgs& args, const Common& common) {
                         : "no body touched another")
                 << "); " << args.trace_csv << " not written\n";
     } else {
-      experiments::write_file_atomically(args.trace_csv, evaluation::to_csv(result.trace));
+      write_output_file(args.trace_csv, evaluation::to_csv(result.trace));
     }
   }
   std::cout << evaluation::to_json(result).dump(1) << "\n";
@@ -377,8 +462,8 @@ CLI::App* add_explore(CLI::App& app, ExploreArgs& args) {
   explore->add_option("--set", args.set, "KEY=VALUE: override any key of the spec (repeatable)");
   explore->add_option("--explorer", args.explorer, "curious, random or least-tried")
       ->check(CLI::IsMember({"curious", "random", "least-tried"}));
-  explore->add_option("--transitions", args.transitions, "transitions of each agent")
-      ->check(kPositive);
+  add_number(explore, "--transitions", args.transitions, "transitions of each agent",
+             spec_range("transitions"));
   explore->add_option("--k", args.k,
                       "actions per state of every agent: a number, 2n or 2^n (the paper's, "
                       "default)");
@@ -396,13 +481,12 @@ CLI::App* add_explore(CLI::App& app, ExploreArgs& args) {
       ->add_option("--schedule", args.schedule,
                    "several agents: lockstep (default; all start together) or async")
       ->check(CLI::IsMember({"lockstep", "async"}));
-  explore
-      ->add_option("--imperfection", args.imperfection,
-                   "scale of the simulated robot's imperfections (noise, backlash, cable "
-                   "compliance, friction): 0 ideal, 1 default")
-      ->check(CLI::Range(0.0, 10.0));
-  explore->add_option("--seed", args.seed, "random seed (robot noise and explorer choices)")
-      ->check(kSeed);
+  add_number(explore, "--imperfection", args.imperfection,
+             "scale of the simulated robot's imperfections (noise, backlash, cable "
+             "compliance, friction): 0 ideal, 1 default",
+             spec_range("imperfection"));
+  add_number(explore, "--seed", args.seed, "random seed (robot noise and explorer choices)",
+             spec_range("seed"));
   auto* out = explore->add_option("--out", args.out_dir, "run directory to write");
   explore
       ->add_option("--resume", args.resume,
@@ -424,11 +508,10 @@ CLI::App* add_explore(CLI::App& app, ExploreArgs& args) {
                     "pace robot time with the wall clock (to watch it; the result is the same)");
   explore->add_flag("--until-covered", args.until_covered,
                     "stop once every state-action was tried (--transitions is then a cap)");
-  explore
-      ->add_option("--robot-seconds", args.robot_seconds,
-                   "each agent stops once this much robot time has passed (s; --transitions is "
-                   "then a cap)")
-      ->check(CLI::Range(0.001, 1e9));
+  add_number(explore, "--robot-seconds", args.robot_seconds,
+             "each agent stops once this much robot time has passed (s; 0: no budget; "
+             "--transitions is then a cap)",
+             spec_range("robot_seconds"));
   explore->add_flag("--grow", args.grow,
                     "every agent adds states where its experience shows the lattice is blind "
                     "(the spec's agents.NAME.grow, defaults where it says none)");
@@ -673,6 +756,10 @@ int run_report_command(const ReportArgs& args, const Common& common) {
     if (out_dir.empty() && args.runs.size() == 1) out_dir = dir + "/figures";
   }
   if (!out_dir.empty()) {
+    // The script makes the figure directory itself, in a parent that exists: made here.
+    auto figures = std::filesystem::absolute(out_dir).lexically_normal();
+    if (!figures.has_filename()) figures = figures.parent_path();  // "figs/" names figs
+    common::make_directories(figures.parent_path().string());
     script_args.push_back("--out");
     script_args.push_back(out_dir);
   }
@@ -722,11 +809,11 @@ int run_status_command(const StatusArgs& args, const Common& common) {
     std::cout << "  " << agent.name << ": " << rows.size() << "/" << asked << " transitions, "
               << tried.size() << "/" << total << " state-actions tried\n";
   }
-  std::cout << "  robot time " << robot_s << " s";
+  std::cout << "  robot time " << common::duration_text(robot_s);
   if (const auto last = database.last_commit_unix_s()) {
     const double now =
         std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-    std::cout << ", last commit " << static_cast<long>(now - *last) << " s ago";
+    std::cout << ", last commit " << common::duration_text(now - *last) << " ago";
   }
   std::cout << "\n";
   return 0;
@@ -779,21 +866,25 @@ CLI::App* add_render(CLI::App& app, RenderArgs& args) {
   auto* video =
       render->add_option("--video", args.video,
                          "write an MP4 of the run replayed from its trajectory instead (ffmpeg)");
-  render->add_option("--from", args.from_s, "video: robot time to start at, s (default: the start)")
+  // The video's times and rates are checked against the run when it is known (plan_video).
+  add_number(render, "--from", args.from_s, "video: robot time to start at, s (default: the start)",
+             kAnyNumber)
       ->needs(video);
-  render->add_option("--to", args.to_s, "video: robot time to end at, s (default: the end)")
+  add_number(render, "--to", args.to_s, "video: robot time to end at, s (default: the end)",
+             kAnyNumber)
       ->needs(video);
-  render
-      ->add_option("--speed", args.speed,
-                   "video: robot seconds per second of video (default: the whole span in at "
-                   "most a minute, never slower than real time)")
+  add_number(render, "--speed", args.speed,
+             "video: robot seconds per second of video (default: the whole span in at most a "
+             "minute, never slower than real time)",
+             kAnyNumber)
       ->needs(video);
-  render->add_option("--fps", args.video_options.fps, "video: frames per second (default 30)")
+  add_number(render, "--fps", args.video_options.fps, "video: frames per second (default 30)",
+             kAnyNumber)
       ->needs(video);
-  render->add_option("--width", args.width,
-                     "width in pixels (default 1024 for pictures, 960 for a video, even)");
-  render->add_option("--height", args.height,
-                     "height in pixels (default 768 for pictures, 720 for a video, even)");
+  add_number(render, "--width", args.width,
+             "width in pixels (default 1024 for pictures, 960 for a video, even)", kPixels);
+  add_number(render, "--height", args.height,
+             "height in pixels (default 768 for pictures, 720 for a video, even)", kPixels);
   render
       ->add_option("--views", args.views,
                    "pictures: views fitted to the robot and its workspace, of perspective, "
@@ -803,8 +894,8 @@ CLI::App* add_render(CLI::App& app, RenderArgs& args) {
       ->add_flag("--transparent", args.transparent, "pictures: a transparent background, no ground")
       ->excludes(video);
   render->add_flag("--no-ground", args.no_floor, "no ground plane and no shadows");
-  render->add_option("--poses", args.poses, "pictures: poses in each composite (default 200)")
-      ->check(kPositive)
+  add_number(render, "--poses", args.poses, "pictures: poses in each composite (default 200)",
+             kCount)
       ->excludes(video);
   args.command = render;
   return render;
@@ -952,25 +1043,24 @@ CLI::App* add_plan(CLI::App& app, PlanArgs& args) {
   plan->add_option("--model", o.run_dir, "run directory holding the model")->required();
   plan->add_option("--agent", o.agent, "an agent of the run (default: its first)");
   plan->add_option("--goal", o.goal, "goal state index, or random");
-  plan->add_option("--trials", o.trials, "start/goal trials")->check(kPositive);
-  plan->add_option("--seed", o.seed, "random seed")->check(kSeed);
+  add_number(plan, "--trials", o.trials, "start/goal trials", kCount);
+  add_number(plan, "--seed", o.seed, "random seed", spec_range("seed"));
   plan->add_option("--planner", args.planner, "mdp, graph or prm")
       ->check(CLI::IsMember({"mdp", "graph", "prm"}));
   plan->add_option("--scene", o.scene,
                    "the world of the shipped experiment with this scene (default: the run's)");
   plan->add_option("--disturb", o.disturb_part,
                    "an agent of the world whose part moves on its own meanwhile");
-  plan->add_option("--off-plan-cost", o.off_plan_cost,
-                   "mdp: cost of the learned chance of ending off the plan (0: none)")
-      ->check(CLI::Range(0.0, 100.0));
+  add_number(plan, "--off-plan-cost", o.off_plan_cost,
+             "mdp: cost of the learned chance of ending off the plan (0: none)", {0, 100, false});
   plan->add_flag("!--hold-obstacles", o.obstacles_move,
                  "keep the scene's moving bodies where its model puts them");
   plan->add_option("--target", args.target,
                    "plan to configurations, not states: random, or \"q1 q2 ...\" (degrees, the "
                    "model's joints); the arm plans to the target's state, then to the target");
-  plan->add_option("--tolerance", args.tolerance_deg,
-                   "with --target: degrees from the target that count as reached (default 5)")
-      ->check(CLI::Range(0.001, 360.0));
+  add_number(plan, "--tolerance", args.tolerance_deg,
+             "with --target: degrees from the target that count as reached (default 5)",
+             {0.001, 360, false});
   args.command = plan;
   return plan;
 }
@@ -1064,13 +1154,13 @@ CLI::App* add_compare(CLI::App& app, CompareArgs& args) {
                    "run directory holding the model; repeat for models of other seeds")
       ->required();
   compare->add_option("--agent", o.agent, "an agent of the run (default: its first)");
-  compare->add_option("--trials", o.trials, "start/goal pairs per model")->check(kPositive);
+  add_number(compare, "--trials", o.trials, "start/goal pairs per model", kCount);
   compare
       ->add_option("--off-plan-costs", o.off_plan_costs,
                    "mdp also at these off-plan costs, for the trade-off figure")
       ->check(extra_cost)
       ->delimiter(',');
-  compare->add_option("--seed", o.seed, "random seed")->check(kSeed);
+  add_number(compare, "--seed", o.seed, "random seed", spec_range("seed"));
   compare->add_option("--out", args.out_dir, "directory for planners.md, .json, .png")->required();
   return compare;
 }
@@ -1115,11 +1205,12 @@ CLI::App* add_graph(CLI::App& app, GraphArgs& args) {
       "graph", "the state graph's shape and idealised coverage (no robot), as JSON, per seed");
   graph->add_option("--samples", args.options.samples_path, "a sample file instead of the lattice")
       ->check(CLI::ExistingFile);
-  graph->add_option("--dims", args.options.dims, "lattice dimensions (default 4, the arm)")
-      ->check(CLI::Range(1, 5));  // 3^5 states, 7776 state-actions: seconds
+  // 3^5 states, 7776 state-actions: seconds
+  add_number(graph, "--dims", args.options.dims, "lattice dimensions (default 4, the arm)",
+             {1, 5, true});
   graph->add_option("--ties", args.ties, "random, index, reciprocal or balanced")
       ->check(CLI::IsMember({"random", "index", "reciprocal", "balanced"}));
-  graph->add_option("--seeds", args.seeds, "seeds 1..N (default 10)")->check(kPositive);
+  add_number(graph, "--seeds", args.seeds, "seeds 1..N (default 10)", kCount);
   return graph;
 }
 
@@ -1150,8 +1241,7 @@ CLI::App* add_study(CLI::App& app, StudyArgs& args) {
   study->add_option("target", args.target, "a study file (studies/NAME.yaml); with --status, DIR")
       ->required();
   study->add_option("--out", args.out_dir, "the study directory to write");
-  study->add_option("--jobs", args.jobs, "runs at a time here (default: the cores)")
-      ->check(kPositive);
+  add_number(study, "--jobs", args.jobs, "runs at a time here (default: the cores)", kCount);
   auto* slurm = study->add_flag("--slurm", args.slurm,
                                 "submit the runs as one Slurm job array (sbatch) instead");
   study->add_flag("--wait", args.wait, "with --slurm: wait for the job array, then the stats")

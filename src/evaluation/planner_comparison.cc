@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "common/directories.h"
 #include "common/seed_streams.h"
 #include "evaluation/plan_report.h"
 #include "evaluation/run_model.h"
@@ -151,14 +152,7 @@ PlannerComparison run_planner_comparison(const ComparisonOptions& options,
   if (out_dir.empty()) throw std::invalid_argument("output directory: none given");
   PlannerComparison comparison;
   const ComparisonSetup setup = resolve_comparison(options, comparison);
-  const fs::path out(out_dir);
-  std::error_code error;
-  if (!fs::is_directory(out)) {
-    fs::create_directory(out, error);
-    if (error || !fs::is_directory(out)) {
-      throw std::runtime_error("cannot create output directory '" + out_dir + "'");
-    }
-  }
+  common::make_directories(out_dir, "output directory '" + out_dir + "'");
   run_comparison_trials(options, setup, comparison);
   summarise_comparison(options, comparison);
   comparison.files = write_comparison_files(comparison, out_dir);

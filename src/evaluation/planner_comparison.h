@@ -66,8 +66,8 @@ struct PlannerComparison {
 
 // Runs mdp, graph and prm (and mdp at each extra off-plan cost) on the same start/goal pairs
 // of each model, in each scenario that applies to the runs' world, and writes
-// out_dir/planners.json and out_dir/planners.md (files). Creates out_dir if its parent
-// exists; an out_dir that cannot be made is refused before any trial.
+// out_dir/planners.json and out_dir/planners.md (files). Creates out_dir and its missing
+// parents (as mkdir -p); an out_dir that cannot be made is refused before any trial.
 PlannerComparison run_planner_comparison(const ComparisonOptions& options,
                                          const std::string& out_dir);
 

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "agent/model_io.h"
+#include "common/duration_text.h"
 #include "run_store/output_dir.h"
 #include "run_store/run_database.h"
 
@@ -41,8 +42,10 @@ struct AgentRun {
 void draw_progress(int done, int total, double wall_s) {
   const int width = 40;
   const int filled = total > 0 ? width * done / total : width;
-  std::fprintf(stderr, "\r[%.*s%*s] %d/%d transitions, %.1f s", filled,
-               "########################################", width - filled, "", done, total, wall_s);
+  // Padded: a shorter time text ("1.0 min" after "59.9 s") must not leave characters behind.
+  std::fprintf(stderr, "\r[%.*s%*s] %d/%d transitions, %-9s", filled,
+               "########################################", width - filled, "", done, total,
+               common::duration_text(wall_s).c_str());
   if (done == total) std::fprintf(stderr, "\n");
   std::fflush(stderr);
 }

@@ -16,6 +16,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/directories.h"
+
 extern char** environ;
 
 namespace curious::render {
@@ -179,12 +181,13 @@ void check_video_path(const std::string& path) {
   if (p.extension() != ".mp4") {
     throw std::invalid_argument("video path '" + path + "': the file must end in .mp4");
   }
-  const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
-  std::error_code error;
-  if (!fs::is_directory(dir, error)) {
-    throw std::invalid_argument("video path '" + path + "': directory '" + dir.string() +
-                                "' does not exist");
+  // A missing directory is made when the video is written (as mkdir -p); a file in the
+  // way is refused now.
+  if (const std::string obstacle = common::directory_obstacle(p.parent_path().string());
+      !obstacle.empty()) {
+    throw std::invalid_argument("video path '" + path + "': " + obstacle);
   }
+  std::error_code error;
   if (fs::is_directory(p, error)) {
     throw std::invalid_argument("video path '" + path + "' is a directory");
   }
@@ -242,6 +245,9 @@ void write_video(Renderer& renderer, const Trajectory& trajectory, const Caption
                  const Camera& camera, const VideoPlan& plan, const std::string& path,
                  std::ostream& log) {
   check_video_path(path);
+  if (fs::path(path).has_parent_path()) {
+    common::make_directories(fs::path(path).parent_path().string(), "video path '" + path + "'");
+  }
   // ffmpeg gone mid-stream must be an error we report, not a SIGPIPE that kills us.
   struct sigaction ignore {
   }, previous{};

@@ -74,15 +74,16 @@ struct VideoPlan {
 // longer than an hour.
 VideoPlan plan_video(const Trajectory& trajectory, const VideoOptions& options);
 
-// Renders the plan's frames and pipes them to ffmpeg, which writes `path` (an .mp4 in an
-// existing directory, replaced if it exists). Prints progress lines to `log`. Throws
-// std::runtime_error with one line when ffmpeg is missing or fails.
+// Renders the plan's frames and pipes them to ffmpeg, which writes `path` (an .mp4, its
+// directory made with missing parents, the file replaced if it exists). Prints progress lines to
+// `log`. Throws std::runtime_error with one line when ffmpeg is missing or fails.
 void write_video(Renderer& renderer, const Trajectory& trajectory, const Captions& captions,
                  const Camera& camera, const VideoPlan& plan, const std::string& path,
                  std::ostream& log);
 
 // That `path` can be written as a video before anything is rendered: it ends in .mp4 and
-// its directory exists. Throws std::invalid_argument with one line.
+// its directory exists or can be made (write_video makes it and its missing parents).
+// Throws std::invalid_argument with one line.
 void check_video_path(const std::string& path);
 
 }  // namespace curious::render

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "common/directories.h"
 #include "run_store/run_database.h"
 
 namespace curious::experiments {
@@ -61,14 +62,8 @@ void prepare_run_directory(const std::string& dir, bool overwrite) {
     }
     if (overwrite && access(dir.c_str(), W_OK | X_OK) == 0) remove_previous_run(path);
   } else {
-    const fs::path parent = fs::absolute(path).parent_path();
-    if (!fs::is_directory(parent, error)) {
-      throw std::runtime_error("cannot create output directory '" + dir + "': its parent '" +
-                               parent.string() + "' does not exist");
-    }
-    if (!fs::create_directory(path, error)) {
-      throw std::runtime_error("cannot create output directory '" + dir + "': " + error.message());
-    }
+    // Missing parents are made as mkdir -p makes them: only a file in the way refuses.
+    common::make_directories(path.string(), "output directory '" + dir + "'");
   }
   if (access(dir.c_str(), W_OK | X_OK) != 0) {
     throw std::runtime_error("output directory '" + dir + "' is not writable");

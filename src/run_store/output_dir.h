@@ -19,10 +19,10 @@ struct RunDirectoryError : std::runtime_error {
   Remedy remedy;
 };
 
-// Makes `dir` ready to receive a run: creates it if its parent exists, refuses one that
-// already holds a run (a summary.json) or a partial one (a run.sqlite) unless `overwrite`
-// (RunDirectoryError), never replaces a run another process is writing, and checks it is
-// writable.
+// Makes `dir` ready to receive a run: creates it and its missing parents (as mkdir -p),
+// refuses one that already holds a run (a summary.json) or a partial one (a run.sqlite)
+// unless `overwrite` (RunDirectoryError), never replaces a run another process is writing,
+// and checks it is writable.
 // Throws std::runtime_error with a one-line message naming the directory.
 void prepare_run_directory(const std::string& dir, bool overwrite);
 

@@ -16,6 +16,21 @@ namespace fs = std::filesystem;
 
 constexpr double kHuge = 1e12;  // bounds for numbers whose only constraint is a sign
 
+// The ranges of the keys a command line also sets by a flag of its own (key_range).
+constexpr NumberRange kTransitionsRange{1, 1000000000, true};
+// SpecNode::seed's: up to 19 digits, so that every seed fits in 64 bits.
+constexpr NumberRange kSeedRange{0, 9999999999999999999.0L, true};
+constexpr NumberRange kRobotSecondsRange{0, 1e9, false};  // 0: no budget
+constexpr NumberRange kImperfectionRange{0, 10, false};
+
+int whole_in(const SpecNode& value, const NumberRange& range) {
+  return value.integer(static_cast<int>(range.lower), static_cast<int>(range.upper));
+}
+
+double number_in(const SpecNode& value, const NumberRange& range) {
+  return value.number(static_cast<double>(range.lower), static_cast<double>(range.upper));
+}
+
 // How a key's value is shaped, for listing and comparing what lies beneath it.
 enum class Shape {
   kValue,    // compared whole
@@ -48,6 +63,7 @@ struct Key {
   std::function<std::optional<YAML::Node>(const R& record)> write;
   Shape shape = Shape::kValue;
   std::function<std::vector<KeyTree>()> children = nullptr;
+  std::optional<NumberRange> range = std::nullopt;  // what `read` checks a number against
 };
 
 template <typename R>
@@ -80,7 +96,7 @@ template <typename R>
 std::vector<KeyTree> trees_of(const Keys<R>& keys) {
   std::vector<KeyTree> trees;
   for (const auto& key : keys) {
-    trees.push_back({{key.name, key.type, key.default_value, key.doc},
+    trees.push_back({{key.name, key.type, key.default_value, key.doc, key.range},
                      key.shape,
                      key.children ? key.children() : std::vector<KeyTree>{}});
   }
@@ -982,11 +998,12 @@ const Keys<ExperimentSpec>& top_keys() {
        .doc = "The transitions each agent makes (a cap with until_covered or robot_seconds).",
        .read =
            [](const SpecNode& value, const SpecNode&, ExperimentSpec& spec, const ReadContext&) {
-             if (value.present()) spec.transitions = value.integer(1, 1000000000);
+             if (value.present()) spec.transitions = whole_in(value, kTransitionsRange);
            },
        .write = [](const ExperimentSpec& spec) -> std::optional<YAML::Node> {
          return YAML::Node(spec.transitions);
-       }},
+       },
+       .range = kTransitionsRange},
       {.name = "seed",
        .type = "whole number",
        .default_value = std::to_string(defaults.seed),
@@ -997,7 +1014,8 @@ const Keys<ExperimentSpec>& top_keys() {
            },
        .write = [](const ExperimentSpec& spec) -> std::optional<YAML::Node> {
          return YAML::Node(spec.seed);
-       }},
+       },
+       .range = kSeedRange},
       {.name = "schedule",
        .type = "choice",
        .default_value = experiments::schedule_name(defaults.schedule),
@@ -1027,24 +1045,26 @@ const Keys<ExperimentSpec>& top_keys() {
        .doc = "A robot time budget per agent, in seconds.",
        .read =
            [](const SpecNode& value, const SpecNode&, ExperimentSpec& spec, const ReadContext&) {
-             if (value.present()) spec.robot_seconds = value.number(0.0, 1e9);
+             if (value.present()) spec.robot_seconds = number_in(value, kRobotSecondsRange);
            },
        // Only when set, so that a run without a budget stores the spec it always did.
        .write = [](const ExperimentSpec& spec) -> std::optional<YAML::Node> {
          if (spec.robot_seconds <= 0.0) return std::nullopt;
          return number_node(spec.robot_seconds);
-       }},
+       },
+       .range = kRobotSecondsRange},
       {.name = "imperfection",
        .type = "number",
        .default_value = number_text(experiments::WorldSpec{}.imperfection),
        .doc = "Scales the hardware's imperfections together: 0 ideal, 1 the description's.",
        .read =
            [](const SpecNode& value, const SpecNode&, ExperimentSpec& spec, const ReadContext&) {
-             if (value.present()) spec.world.imperfection = value.number(0.0, 10.0);
+             if (value.present()) spec.world.imperfection = number_in(value, kImperfectionRange);
            },
        .write = [](const ExperimentSpec& spec) -> std::optional<YAML::Node> {
          return number_node(spec.world.imperfection);
-       }},
+       },
+       .range = kImperfectionRange},
       {.name = "trajectory_hz",
        .type = "number",
        .default_value = number_text(defaults.trajectory_hz),
@@ -1262,6 +1282,14 @@ bool is_spec_key(const std::string& dotted) {
     if (matches(segments(description.path), key)) return true;
   }
   return false;
+}
+
+std::optional<NumberRange> key_range(const std::string& dotted) {
+  const std::vector<std::string> key = segments(dotted);
+  for (const KeyDescription& description : spec_keys()) {
+    if (matches(segments(description.path), key)) return description.range;
+  }
+  return std::nullopt;
 }
 
 }  // namespace curious::spec

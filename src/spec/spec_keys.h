@@ -11,6 +11,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,11 +22,21 @@ namespace curious::spec {
 
 struct ExperimentSpec;
 
+// The values a numeric key takes, bounds included: what the key's reading checks, and what
+// a front end that takes the value by another road (the CLI's --transitions) checks too,
+// so that both refuse the same values. long double: a seed's bound is exact in it.
+struct NumberRange {
+  long double lower = 0;
+  long double upper = 0;
+  bool whole = false;  // only whole numbers
+};
+
 struct KeyDescription {
   std::string path;           // "explorer.gamma", "agents.*.k", "events.N.name"
   std::string type;           // "number", "text", "map", "list", ...
   std::string default_value;  // what an absent key means: "0.9", "required", "none"
   std::string doc;            // one line
+  std::optional<NumberRange> range = std::nullopt;  // the numbers it takes, when it has a range
 };
 
 // Every key, parents before their children, in the order spec.yaml writes them.
@@ -34,6 +45,10 @@ std::vector<KeyDescription> spec_keys();
 // Whether `dotted` names a key of the table (agents.right_arm.k matches agents.*.k,
 // events.0.name matches events.N.name), as --set would take it.
 bool is_spec_key(const std::string& dotted);
+
+// The range of the key `dotted` names (as is_spec_key matches it); nullopt when it names no
+// key or one without a range.
+std::optional<NumberRange> key_range(const std::string& dotted);
 
 // The dotted paths of the keys whose filled values differ between `a` and `b`, in the
 // table's order: the deepest key that tells them apart (agents.right_arm.k), or a list or

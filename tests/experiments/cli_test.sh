@@ -40,7 +40,9 @@ refuses "needs its name" explore --experiment single-arm --set explorer.kind=ext
 refuses "only an external explorer" explore --experiment single-arm --set explorer.name=x --out "$TMP/a"
 refuses "out" explore --transitions 5
 refuses "experiment" explore --experiment maze --out "$TMP/a"
-refuses "parent" explore --transitions 5 --out "$TMP/missing/run"
+# Missing parents of --out are made (below); only a file in the way refuses.
+echo "not a directory" >"$TMP/afile"
+refuses "afile' is a file, not a directory" explore --transitions 5 --out "$TMP/afile/run"
 refuses "attractors" check-safety --attractors 0
 refuses "seed" explore --seed -1 --out "$TMP/a"
 refuses "seed" check-safety --seed 1.5
@@ -52,7 +54,7 @@ echo '{ "dampnig": 3 }' >"$TMP/key.json"
 refuses "dampnig" check-safety --attractors 3 --reactive-config "$TMP/key.json"
 echo '{ "field_barrier_m": 0 }' >"$TMP/barrier.json"
 refuses "field_barrier_m" check-safety --attractors 3 --reactive-config "$TMP/barrier.json"
-refuses "does not exist" check-safety --attractors 3 --trace "$TMP/missing/trace.csv"
+refuses "afile' is a file, not a directory" check-safety --attractors 3 --trace "$TMP/afile/t.csv"
 refuses "directory" check-safety --attractors 3 --trace "$TMP"
 refuses "trace-of" check-safety --attractors 3 --trace "$TMP/t.csv" --trace-of worst
 refuses "beyond --attractors" check-safety --attractors 3 --trace "$TMP/t.csv" --trace-of 4
@@ -94,13 +96,59 @@ refuses "resume" explore --resume "$TMP/nowhere"
 refuses "excludes" explore --resume "$TMP" --out "$TMP/a"
 [ -e "$TMP/a" ] && { echo "FAIL: a refused run created its directory"; failures=$((failures + 1)); }
 
-# A trailing slash names the same directory.
-if "$CURIOUS" explore --transitions 2 --out "$TMP/slash/" --no-progress >/dev/null 2>"$TMP/err" &&
-  [ -f "$TMP/slash/summary.json" ]; then
-  echo "ok: --out DIR/ with a trailing slash"
+# A trailing slash names the same directory, and missing parents are made as mkdir -p does.
+if "$CURIOUS" explore --transitions 2 --out "$TMP/made/for/slash/" --no-progress >"$TMP/out" \
+  2>"$TMP/err" && [ -f "$TMP/made/for/slash/summary.json" ]; then
+  echo "ok: --out DIR/ with a trailing slash, its parents made"
 else
-  echo "FAIL: --out DIR/ with a trailing slash:"; cat "$TMP/err"; failures=$((failures + 1))
+  echo "FAIL: --out DIR/ with a trailing slash and missing parents:"; cat "$TMP/err"
+  failures=$((failures + 1))
 fi
+mv "$TMP/made/for/slash" "$TMP/slash"
+# Times printed for people, while summary.json keeps its seconds at full precision.
+TIMES='^explored 2 transitions in [0-9]+(\.[0-9])? (ms|s|min) \([0-9]+(\.[0-9])? (ms|s|min) of robot time\)$'
+if grep -Eq "$TIMES" "$TMP/out" &&
+  grep -Eq '"robot_seconds": [0-9]+\.[0-9]{4,}' "$TMP/slash/summary.json"; then
+  echo "ok: $(head -1 "$TMP/out")"
+else
+  echo "FAIL: times not printed for people, or summary.json rounded:"; cat "$TMP/out"
+  grep robot_seconds "$TMP/slash/summary.json"; failures=$((failures + 1))
+fi
+# A file of check-safety's in a directory that does not exist yet.
+if "$CURIOUS" check-safety --attractors 1 --trace "$TMP/traces/of/one.csv" --trace-of 1 \
+  >/dev/null 2>"$TMP/err" && [ -s "$TMP/traces/of/one.csv" ]; then
+  echo "ok: --trace into missing directories"
+else
+  echo "FAIL: --trace into missing directories:"; cat "$TMP/err"; failures=$((failures + 1))
+fi
+
+# Numbers: every numeric option of these commands refuses a value that is not a number of
+# its kind, or is out of its range, in the one form that names the option and the range.
+refuses "^curious: --transitions: 99999999999 is out of range (1 to 10^9)$" \
+  explore --transitions 99999999999 --out "$TMP/a"
+refuses "^curious: --seed: -1 is out of range (0 to 9999999999999999999)$" \
+  explore --seed -1 --out "$TMP/a"
+refuses "^curious: --imperfection: 'nan' is not a number (0 to 10)$" \
+  explore --imperfection nan --out "$TMP/a"
+for option in "explore --transitions" "explore --seed" "explore --imperfection" \
+  "explore --robot-seconds" "check-safety --attractors" "check-safety --seed" \
+  "plan --trials" "plan --seed" "plan --off-plan-cost" "plan --tolerance" \
+  "compare-planners --trials" "compare-planners --seed"; do
+  read -r command flag <<<"$option"
+  case $command in
+    explore) rest=(--out "$TMP/a") ;;
+    plan) rest=(--model "$TMP/slash") ;;
+    compare-planners) rest=(--model "$TMP/slash" --out "$TMP/c") ;;
+    *) rest=() ;;
+  esac
+  refuses "^curious: $flag: 99999999999999999999 is out of range ([0-9.]* to [0-9.^]*)$" \
+    "$command" "$flag" 99999999999999999999 "${rest[@]}"
+  refuses "^curious: $flag: -1 is out of range (" "$command" "$flag" -1 "${rest[@]}"
+  refuses "^curious: $flag: 'lots' is not a \(whole \)\?number (" \
+    "$command" "$flag" lots "${rest[@]}"
+  refuses "^curious: $flag: '1x' is not a \(whole \)\?number (" "$command" "$flag" 1x "${rest[@]}"
+done
+[ -e "$TMP/a" ] && { echo "FAIL: a refused number created a run"; failures=$((failures + 1)); }
 
 # Planning on that run: the knob and the models are checked before anything moves.
 refuses "off-plan-cost" plan --model "$TMP/slash" --off-plan-cost -1
@@ -110,6 +158,7 @@ refuses "off-plan-costs" compare-planners --model "$TMP/slash" --off-plan-costs 
 refuses "model" compare-planners --out "$TMP/c"
 refuses "not a run directory" compare-planners --model "$TMP/slash" --model "$TMP/nowhere" \
   --out "$TMP/c"
+refuses "afile' is a file, not a directory" compare-planners --model "$TMP/slash" --out "$TMP/afile/c"
 [ -e "$TMP/c" ] && { echo "FAIL: a refused comparison created its directory"; failures=$((failures + 1)); }
 
 if [ "$failures" -ne 0 ]; then

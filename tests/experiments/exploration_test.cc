@@ -115,8 +115,12 @@ TEST(Exploration, ExistingRunIsNotOverwrittenSilently) {
   EXPECT_NE(read_all((dir / "summary.json").string()), before);
 }
 
-TEST(Exploration, MissingParentAndUnknownExplorerAreRefusedBeforeAnythingIsWritten) {
-  const fs::path dir = fresh_dir("no_such_parent") / "run";
+// Missing parents are made as mkdir -p makes them; a file where a parent should be is not.
+TEST(Exploration, AFileForAParentAndUnknownExplorerAreRefusedBeforeAnythingIsWritten) {
+  const fs::path parent = fresh_dir("file_for_parent");
+  fs::create_directories(parent);
+  std::ofstream(parent / "file") << "not a directory";
+  const fs::path dir = parent / "file" / "run";
   EXPECT_THROW(explore(dir, 5, 1), std::runtime_error);
   EXPECT_FALSE(fs::exists(dir));
   const fs::path other = fresh_dir("bad_explorer");
