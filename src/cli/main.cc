@@ -47,6 +47,7 @@
 #include "spec/experiment_spec.h"
 #include "spec/prepare_exploration.h"
 #include "spec/robot_description.h"
+#include "spec/spec_keys.h"
 #include "spec/spec_run.h"
 #include "spec/stop_on_signal.h"
 #include "study/study_runner.h"

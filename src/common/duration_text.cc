@@ -29,7 +29,7 @@ double displayed(double value) {
 std::string duration_text(double seconds) {
   if (!std::isfinite(seconds)) return "unknown";
   if (seconds == 0.0) return "0 s";
-  if (seconds < 0.0) return "-" + duration_text(-seconds);
+  if (seconds < 0.0) return std::string(1, '-').append(duration_text(-seconds));
   for (const Unit& unit : kUnits) {
     const double value = displayed(seconds / unit.seconds);
     if (value >= unit.next) continue;

@@ -21,11 +21,12 @@ probe() {
     -of default=noprint_wrappers=1 "$1"
 }
 
-# 6 s of robot time at 2x and 10 fps: 3 s of video, 30 frames.
-if ! "$C" render "$TMP/run" --video "$TMP/clip.mp4" --from 2 --to 8 --speed 2 --fps 10 \
-  --width 320 --height 240 >"$TMP/out" 2>"$TMP/err"; then
+# 6 s of robot time at 2x and 10 fps: 3 s of video, 30 frames; its directories made.
+if ! "$C" render "$TMP/run" --video "$TMP/clips/new/clip.mp4" --from 2 --to 8 --speed 2 \
+  --fps 10 --width 320 --height 240 >"$TMP/out" 2>"$TMP/err"; then
   fail "render --video: $(cat "$TMP/err")"
 else
+  mv "$TMP/clips/new/clip.mp4" "$TMP/clip.mp4"
   info=$(probe "$TMP/clip.mp4")
   echo "$info" | tr '\n' ' '; echo
   echo "$info" | grep -qx "avg_frame_rate=10/1" || fail "frame rate is not 10: $info"
@@ -90,9 +91,10 @@ refused "more than an hour" render "$TMP/run" --video "$TMP/bad.mp4" --speed 0.0
 refused "fps" render "$TMP/run" --video "$TMP/bad.mp4" --fps 0
 refused "even" render "$TMP/run" --video "$TMP/bad.mp4" --width 321
 refused "must end in .mp4" render "$TMP/run" --video "$TMP/bad.avi"
-refused "does not exist" render "$TMP/run" --video "$TMP/nowhere/bad.mp4"
+echo "not a directory" >"$TMP/afile"
+refused "afile' is a file, not a directory" render "$TMP/run" --video "$TMP/afile/bad.mp4"
 refused "speed" render "$TMP/run" --speed 2
-refused "convert" render "$TMP/run" --video "$TMP/bad.mp4" --speed fast
+refused "--speed: 'fast' is not a number" render "$TMP/run" --video "$TMP/bad.mp4" --speed fast
 
 # A run made before trajectories (schema 1, its poses once a second in a table `poses`) is
 # still read: a video of it; continuing it is refused in one line.
