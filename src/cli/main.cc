@@ -116,25 +116,10 @@ void print_exploration(const nlohmann::json& s, const std::vector<experiments::E
 // --- numbers: every numeric option is added with its range, and refused outside it in the
 // one form of a bad value, "--transitions: 99999999999 is out of range (1 to 10^9)".
 
-// A bound as people read it: 10^9 for a large power of ten, else the number.
-std::string bound_text(long double x, bool whole) {
-  long double power = 1e6L;
-  for (int exponent = 6; power <= x; ++exponent, power *= 10) {
-    if (power == x) return "10^" + std::to_string(exponent);
-  }
-  if (whole) {
-    const bool negative = x < 0;
-    return (negative ? "-" : "") +
-           std::to_string(static_cast<unsigned long long>(negative ? -x : x));
-  }
-  return spec::number_text(static_cast<double>(x));
-}
-
 // " (1 to 10^9)", or "" for any number.
-std::string range_text(const spec::NumberRange& range) {
-  if (std::isinf(range.lower) && std::isinf(range.upper)) return "";
-  return " (" + bound_text(range.lower, range.whole) + " to " +
-         bound_text(range.upper, range.whole) + ")";
+std::string range_note(const spec::NumberRange& range) {
+  const std::string text = spec::range_text(range);
+  return text.empty() ? "" : " (" + text + ")";
 }
 
 // Ranges of options that set no spec key (a spec key's range is spec::key_range's).
@@ -155,7 +140,7 @@ spec::NumberRange spec_range(const std::string& key) {
 // option's name, which CLI11 puts before it).
 std::string out_of_range(const std::string& text, const spec::NumberRange& range) {
   const char* kind = range.whole ? "a whole number" : "a number";
-  const std::string refused = "'" + text + "' is not " + kind + range_text(range);
+  const std::string refused = "'" + text + "' is not " + kind + range_note(range);
   long double value = 0;
   if (range.whole) {
     const size_t first = !text.empty() && text[0] == '-' ? 1 : 0;
@@ -170,7 +155,7 @@ std::string out_of_range(const std::string& text, const spec::NumberRange& range
     value = *number;
   }
   if (value < range.lower || value > range.upper) {
-    return text + " is out of range" + range_text(range);
+    return text + " is out of range" + range_note(range);
   }
   return "";
 }

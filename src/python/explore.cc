@@ -9,6 +9,7 @@
 #include "common/state_buffer.h"
 #include "python/bindings.h"
 #include "spec/prepare_exploration.h"
+#include "spec/spec_keys.h"
 
 namespace curious::python {
 
@@ -201,6 +202,17 @@ void bind_explore(py::module_& m) {
       py::arg("experiment"), py::arg("explorer"), py::arg("transitions"), py::arg("seed"),
       py::arg("out"), py::arg("overwrite"), py::arg("resume"), py::arg("set"),
       py::arg("robots_dir"), py::arg("progress"));
+  // A spec key's range, for the keyword arguments that set the key: (lower, upper, its text
+  // "1 to 10^9"), so that Python refuses what the spec and the command line refuse.
+  m.def(
+      "_key_range",
+      [](const std::string& key) {
+        const auto range = spec::key_range(key);
+        if (!range) throw std::invalid_argument("spec key '" + key + "' has no range");
+        return py::make_tuple(static_cast<double>(range->lower), static_cast<double>(range->upper),
+                              spec::range_text(*range));
+      },
+      py::arg("key"));
   m.def("explorer_names", [] {
     std::vector<std::string> names;
     for (auto kind : {agent::ExplorerKind::kCurious, agent::ExplorerKind::kRandom,

@@ -1284,6 +1284,28 @@ bool is_spec_key(const std::string& dotted) {
   return false;
 }
 
+namespace {
+
+// A bound: 10^9 for a large power of ten, else the number.
+std::string bound_text(long double x, bool whole) {
+  long double power = 1e6L;
+  for (int exponent = 6; power <= x; ++exponent, power *= 10) {
+    if (power == x) return "10^" + std::to_string(exponent);
+  }
+  if (!whole) return number_text(static_cast<double>(x));
+  const bool negative = x < 0;
+  std::string digits = std::to_string(static_cast<unsigned long long>(negative ? -x : x));
+  if (negative) digits.insert(digits.begin(), '-');
+  return digits;
+}
+
+}  // namespace
+
+std::string range_text(const NumberRange& range) {
+  if (std::isinf(range.lower) && std::isinf(range.upper)) return "";
+  return bound_text(range.lower, range.whole) + " to " + bound_text(range.upper, range.whole);
+}
+
 std::optional<NumberRange> key_range(const std::string& dotted) {
   const std::vector<std::string> key = segments(dotted);
   for (const KeyDescription& description : spec_keys()) {

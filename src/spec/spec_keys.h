@@ -46,6 +46,10 @@ std::vector<KeyDescription> spec_keys();
 // events.0.name matches events.N.name), as --set would take it.
 bool is_spec_key(const std::string& dotted);
 
+// The range as people read it, "1 to 10^9" (a large power of ten as such), "0.001 to 360";
+// "" when both bounds are infinite (any number).
+std::string range_text(const NumberRange& range);
+
 // The range of the key `dotted` names (as is_spec_key matches it); nullopt when it names no
 // key or one without a range.
 std::optional<NumberRange> key_range(const std::string& dotted);

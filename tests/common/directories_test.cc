@@ -41,7 +41,9 @@ TEST_F(Directories, MissingParentsAreMade) {
 }
 
 TEST_F(Directories, AFileInThePathIsRefusedByName) {
-  const std::string blocked = "'" + at("file") + "' is a file, not a directory";
+  // Built by append: GCC 12 warns (-Wrestrict) on "'" + a temporary string at -O2.
+  const std::string blocked =
+      std::string("'").append(at("file")).append("' is a file, not a directory");
   EXPECT_EQ(directory_obstacle(at("file/x/y")), blocked);
   EXPECT_EQ(directory_obstacle(at("file")), blocked);
   EXPECT_EQ(error_of<std::runtime_error>([&] { make_directories(at("file/x")); }),

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <iomanip>
 #include <set>
 #include <sstream>
 
@@ -152,6 +153,42 @@ TEST(SpecKeys, IsSpecKeyMatchesEntriesAndItemsButNotMistakes) {
   EXPECT_FALSE(is_spec_key("events.first.distance_m"));
   EXPECT_FALSE(is_spec_key("agents.right_arm.k.x"));
   EXPECT_FALSE(is_spec_key(""));
+}
+
+// The ranges a front end checks a key's flag against are the ones reading the key checks:
+// each bound is read, one past it is refused.
+TEST(SpecKeys, KeyRangesAreTheRangesReadingChecks) {
+  const auto transitions = key_range("transitions");
+  ASSERT_TRUE(transitions);
+  EXPECT_TRUE(transitions->whole);
+  EXPECT_EQ(range_text(*transitions), "1 to 10^9");
+  EXPECT_EQ(range_text(*key_range("imperfection")), "0 to 10");
+  EXPECT_EQ(range_text(*key_range("seed")), "0 to 9999999999999999999");
+  EXPECT_EQ(range_text({.lower = 0.001L, .upper = 360, .whole = false}), "0.001 to 360");
+  EXPECT_FALSE(key_range("agents.right_arm.k"));  // text: a number, 2n or 2^n
+  EXPECT_FALSE(key_range("transitons"));
+  const auto reads = [](const std::string& key, const std::string& value) {
+    try {
+      shipped("single-arm", {.set = {{key, value}}});
+      return true;
+    } catch (const SpecError&) {
+      return false;
+    }
+  };
+  for (const char* key : {"transitions", "imperfection", "robot_seconds", "seed"}) {
+    const NumberRange range = *key_range(key);
+    const auto text = [](long double x) {
+      std::ostringstream out;
+      out << std::setprecision(20) << x;
+      return out.str();
+    };
+    EXPECT_TRUE(reads(key, text(range.lower))) << key;
+    EXPECT_TRUE(reads(key, text(range.upper))) << key;
+    EXPECT_FALSE(reads(key, text(range.upper + 1))) << key;
+    if (range.lower > 0) {
+      EXPECT_FALSE(reads(key, text(range.lower - 1))) << key;
+    }
+  }
 }
 
 TEST(ShippedSpecs, AreFoundByTheNamesTheyGiveThemselves) {

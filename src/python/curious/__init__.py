@@ -6,8 +6,9 @@ the same run directories as `curious explore`, and the agent layer's classes are
 ones.
 
 Errors: ValueError for bad values and specs, FileNotFoundError for a path that is not
-there, TypeError for a wrong type, curious.Error for everything else; the messages are the
-command line's one-line ones. curious.stats: statistics over a study's seeds.
+there, TypeError for a wrong type, curious.Error for everything else; each message is one
+line that names the keyword argument, or the spec key, at fault (never a command-line
+flag). curious.stats: statistics over a study's seeds.
 """
 
 import json
@@ -44,7 +45,7 @@ __all__ = [
 
 
 def _spec_value(key, value):
-    """One override as the spec's YAML reads it (--set KEY=VALUE)."""
+    """One override as the spec's YAML reads it (a value of `set`)."""
     if isinstance(value, bool):
         return "true" if value else "false"
     if isinstance(value, numbers.Integral):
@@ -62,7 +63,7 @@ def _spec_value(key, value):
 
 
 def _overrides(set, options):
-    """--set pairs from `set` (dotted keys) and keyword options (top-level keys)."""
+    """(key, value) pairs from `set` (dotted keys) and keyword options (top-level keys)."""
     if set is None:
         set = {}
     if not isinstance(set, dict):
@@ -110,6 +111,17 @@ def _check_int(value, what, kind="an int"):
     if not -2**31 <= value < 2**31:
         raise ValueError(f"{what}: {value} is out of range")
     return value
+
+
+def _check_key_number(value, key):
+    """A whole-number argument that sets the spec key `key`, within the key's range: the range
+    the spec and the command line check, said in the same form."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise TypeError(f"{key}: expected an int, not {type(value).__name__}")
+    lower, upper, text = _core._key_range(key)
+    if not lower <= value <= upper:
+        raise ValueError(f"{key}: {value} is out of range ({text})")
+    return int(value)
 
 
 def _check_action(action, what="action"):
@@ -284,10 +296,12 @@ def explore(experiment=None, explorer=None, transitions=None, seed=None, out=Non
     if explorer is not None and not isinstance(explorer, str) and not hasattr(explorer, "choose"):
         raise TypeError("explorer: expected a built-in explorer's name or an object with "
                         "choose(state, model)")
+    if isinstance(explorer, str) and explorer not in explorer_names():
+        raise ValueError(f"explorer: '{explorer}' is not a built-in explorer (known: "
+                         f"{', '.join(explorer_names())}); or give an object with "
+                         "choose(state, model)")
     if transitions is not None:
-        transitions = _check_int(transitions, "transitions")
-        if transitions < 1:
-            raise ValueError("transitions must be positive")
+        transitions = _check_key_number(transitions, "transitions")
     if seed is not None:
         seed = _check_seed(seed)
     pairs = _overrides(set, options)
