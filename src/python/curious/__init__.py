@@ -132,7 +132,7 @@ def _robots_dir(robots_dir):
     if robots_dir is None:
         return ""
     if not os.path.isdir(robots_dir):
-        raise FileNotFoundError(f"robots directory '{robots_dir}' does not exist")
+        raise FileNotFoundError(f"robots_dir: robots directory '{robots_dir}' does not exist")
     return os.fspath(robots_dir)
 
 
@@ -372,7 +372,7 @@ def load_run(path, robots_dir=None):
     """Loads a run directory the CLI or explore() wrote, finished or not (docs/python.md)."""
     path = os.fspath(path)
     if not os.path.isdir(path):
-        raise FileNotFoundError(f"run directory '{path}' does not exist")
+        raise FileNotFoundError(f"path: run directory '{path}' does not exist")
     _core._require_path(os.path.join(path, "run.sqlite"), "run database")
     columns = _core._run_transitions(path)
     fields = _transition_fields(columns)
