@@ -48,9 +48,19 @@ class Reader {
 
   int integer(const json& object, const char* key, const std::string& where = {}) const {
     const json& value = common::require(object, key, json::value_t::number_integer, source_, where);
-    const auto n = value.get<int64_t>();
-    if (n < -2147483647 || n > 2147483647) fail(where + "'" + key + "' is out of range");
-    return static_cast<int>(n);
+    return in_int_range(value, where + "'" + key + "'");
+  }
+
+  // The counts and indices this reader keeps are ints: a whole number beyond them, or beyond
+  // int64 (which nlohmann holds as unsigned, and get<int64_t> would wrap to a negative
+  // one), is refused rather than wrapped or truncated.
+  int in_int_range(const json& value, const std::string& what) const {
+    constexpr std::int64_t kMax = 2147483647;
+    const bool fits = value.is_number_unsigned()
+                          ? value.get<std::uint64_t>() <= static_cast<std::uint64_t>(kMax)
+                          : value.get<std::int64_t>() >= -kMax && value.get<std::int64_t>() <= kMax;
+    if (!fits) fail(what + " is out of range (" + value.dump() + "; at most 2147483647)");
+    return value.get<int>();
   }
 
   double number(const json& object, const char* key, const std::string& where = {}) const {
@@ -299,7 +309,7 @@ LoadedModel model_from_json(const json& j, const std::string& source) {
   std::vector<int> visits;
   for (const json& v : visits_json) {
     if (!v.is_number_integer()) read.fail("'visits' entries must be integers");
-    visits.push_back(v.get<int>());
+    visits.push_back(read.in_int_range(v, "'visits' entry " + std::to_string(visits.size())));
   }
 
   const json metadata = j.contains("metadata") ? j.at("metadata") : json();

@@ -7,6 +7,7 @@ add_library(curious_cli_commands
   agent_bench.cc
   graph_study.cc
   figure_scripts.cc
+  run_verification.cc
 )
 target_include_directories(curious_cli_commands PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_definitions(curious_cli_commands PRIVATE CURIOUS_SOURCE_DIR="${CURIOUS_SOURCE_DIR}")

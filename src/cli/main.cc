@@ -25,6 +25,7 @@
 #include "cli/graph_study.h"
 #include "cli/physics_bench.h"
 #include "cli/run_replay.h"
+#include "cli/run_verification.h"
 #include "common/json_file.h"
 #include "common/parse_number.h"
 #include "evaluation/plan_report.h"
@@ -37,6 +38,7 @@
 #include "exploration/world.h"
 #include "render/render_run.h"
 #include "render/video.h"
+#include "run_store/derived_files.h"
 #include "run_store/output_dir.h"
 #include "run_store/run_database.h"
 #include "spec/experiment_spec.h"
@@ -340,14 +342,15 @@ struct ExploreArgs {
   bool no_progress = false;
   bool until_covered = false;
   std::string reactive_config;
-  std::string k;                // actions per state of every agent: a number, 2n or 2^n
-  std::string solver = "full";  // the curious explorer's value iteration
-  std::string resume;           // a run directory to continue
-  bool view = false;            // the live viewer
-  bool real_time = false;       // paced by the wall clock, to watch it
-  bool grow = false;            // growing the state space (issue 16)
-  double robot_seconds = 0.0;   // a robot time budget per agent
-  CLI::App* command = nullptr;  // to ask which flags were given
+  std::string k;                        // actions per state of every agent: a number, 2n or 2^n
+  std::string solver = "full";          // the curious explorer's value iteration
+  std::string resume;                   // a run directory to continue
+  bool allow_changed_dynamics = false;  // resume across a changed dynamics fingerprint
+  bool view = false;                    // the live viewer
+  bool real_time = false;               // paced by the wall clock, to watch it
+  bool grow = false;                    // growing the state space (issue 16)
+  double robot_seconds = 0.0;           // a robot time budget per agent
+  CLI::App* command = nullptr;          // to ask which flags were given
 };
 
 CLI::App* add_explore(CLI::App& app, ExploreArgs& args) {
@@ -411,6 +414,10 @@ CLI::App* add_explore(CLI::App& app, ExploreArgs& args) {
       ->check(CLI::ExistingDirectory)
       ->excludes(out)
       ->excludes(experiment);
+  explore->add_flag("--allow-changed-dynamics", args.allow_changed_dynamics,
+                    "with --resume: continue even if the robot description, its model, the "
+                    "scene, the reactive layer or MuJoCo changed since the run began "
+                    "(recorded in the run)");
   explore->add_flag("--overwrite", args.overwrite, "replace a run already in --out");
   explore
       ->add_option("--samples", args.samples,
@@ -510,6 +517,8 @@ spec::ExplorationRequest explore_request(const ExploreArgs& args, const Common& 
   request.progress = !args.no_progress && isatty(STDERR_FILENO);
   request.pacing = args.real_time ? robot::Pacing::kRealTime : robot::Pacing::kAsFastAsPossible;
   request.external_explorer_remedy = "run it with curious.explore";
+  request.allow_changed_dynamics = args.allow_changed_dynamics;
+  request.changed_dynamics_remedy = "--allow-changed-dynamics to resume anyway";
   return request;
 }
 
@@ -626,7 +635,11 @@ int run_explore_command(const ExploreArgs& args, const Common& common) {
   if (resume && !args.spec.empty()) {
     throw std::invalid_argument("--resume takes the run's own spec: drop --spec");
   }
+  if (args.allow_changed_dynamics && !resume) {
+    throw std::invalid_argument("--allow-changed-dynamics applies to --resume only");
+  }
   spec::PreparedExploration prepared = spec::prepare_exploration(explore_request(args, common));
+  for (const std::string& warning : prepared.warnings) std::cerr << "warning: " << warning << "\n";
   if (prepared.complete) {
     std::cout << "the run in '" << args.resume << "' is complete; nothing to do\n";
     return 0;
@@ -664,6 +677,8 @@ int run_report_command(const ReportArgs& args, const Common& common) {
   std::string out_dir = args.out_dir;
   for (const std::string& dir : args.runs) {
     if (!in_progress(dir)) {
+      // The figures are drawn from the derived files: never from ones changed since.
+      experiments::require_derived_files_unchanged(dir);
       script_args.push_back(dir);
       continue;
     }
@@ -681,11 +696,13 @@ int run_report_command(const ReportArgs& args, const Common& common) {
 
 struct StatusArgs {
   std::string run;
+  bool verify = false;  // and the verdict of `curious verify`
 };
 
 CLI::App* add_status(CLI::App& app, StatusArgs& args) {
   auto* status = app.add_subcommand("status", "how far a run is, also while it is going");
   status->add_option("run", args.run, "run directory")->required()->check(CLI::ExistingDirectory);
+  status->add_flag("--verify", args.verify, "check the run as `curious verify` does, last");
   return status;
 }
 
@@ -729,6 +746,26 @@ int run_status_command(const StatusArgs& args, const Common& common) {
     std::cout << ", last commit " << static_cast<long>(now - *last) << " s ago";
   }
   std::cout << "\n";
+  if (args.verify) std::cout << cli::verify_run(args.run) << "\n";
+  return 0;
+}
+
+struct VerifyArgs {
+  std::string run;
+};
+
+CLI::App* add_verify(CLI::App& app, VerifyArgs& args) {
+  auto* verify = app.add_subcommand(
+      "verify",
+      "check a run can be trusted: its database's integrity, its derived files against the "
+      "digests the database recorded, its models against its transitions");
+  verify->add_option("run", args.run, "run directory")->required()->check(CLI::ExistingDirectory);
+  return verify;
+}
+
+// verify: one line, "DIR: sound: ..." (exit 0), or the fault naming its file (exit 1).
+int run_verify_command(const VerifyArgs& args) {
+  std::cout << cli::verify_run(args.run) << "\n";
   return 0;
 }
 
@@ -753,7 +790,18 @@ int run_export_command(const ExportArgs& args, const Common& common) {
       std::filesystem::equivalent(args.out_dir, args.run)) {
     throw std::invalid_argument("--out must be another directory than the run's");
   }
-  write_run_view(args.run, args.out_dir, common);
+  if (experiments::RunDatabase::exists(args.out_dir)) {
+    throw std::invalid_argument("--out '" + args.out_dir +
+                                "' already holds a run database; choose another directory");
+  }
+  // A whole run directory: a copy of the database (a snapshot, should the run be going on),
+  // the files written from that copy, and their digests, so that `curious verify D` and
+  // report's check hold for it as for a run.
+  std::filesystem::create_directories(args.out_dir);
+  experiments::RunDatabase::open_for_reading(args.run).copy_to(args.out_dir);
+  write_run_view(args.out_dir, args.out_dir, common);
+  experiments::RunDatabase::open_for_writing(args.out_dir)
+      .set_derived_files(experiments::digest_derived_files(args.out_dir));
   std::cout << "exported " << args.run << " to " << args.out_dir << "\n";
   return 0;
 }
@@ -1028,6 +1076,9 @@ int run_plan_command(PlanArgs args, const Common& common) {
 
 int plan_command(PlanArgs args, const Common& common) {
   std::unique_ptr<TemporaryDirectory> view;
+  if (!in_progress(args.options.run_dir)) {
+    experiments::require_derived_files_unchanged(args.options.run_dir);
+  }
   if (in_progress(args.options.run_dir)) {
     view = std::make_unique<TemporaryDirectory>();
     write_run_view(args.options.run_dir, view->path, common);
@@ -1079,6 +1130,9 @@ CLI::App* add_compare(CLI::App& app, CompareArgs& args) {
 // which scenarios did not apply.
 int compare_command(CompareArgs args, const Common& common) {
   args.options.robots_dir = common.robots_dir;
+  for (const std::string& dir : args.options.run_dirs) {
+    experiments::require_derived_files_unchanged(dir);
+  }
   const evaluation::PlannerComparison comparison =
       evaluation::run_planner_comparison(args.options, args.out_dir);
   for (const std::string& why : comparison.skipped) std::cerr << "skipped " << why << "\n";
@@ -1267,6 +1321,7 @@ int main(int argc, char** argv) {
   ReportArgs report;
   StatusArgs status;
   ExportArgs export_args;
+  VerifyArgs verify;
   RenderArgs render;
   PlanArgs plan;
   CompareArgs compare;
@@ -1281,6 +1336,7 @@ int main(int argc, char** argv) {
   const auto* report_command = add_report(app, report);
   const auto* status_command = add_status(app, status);
   const auto* export_command = add_export(app, export_args);
+  const auto* verify_command = add_verify(app, verify);
   const auto* render_command = add_render(app, render);
   const auto* plan_command = add_plan(app, plan);
   const auto* compare_command = add_compare(app, compare);
@@ -1312,6 +1368,7 @@ int main(int argc, char** argv) {
     if (*report_command) return run_report_command(report, common);
     if (*status_command) return run_status_command(status, common);
     if (*export_command) return run_export_command(export_args, common);
+    if (*verify_command) return run_verify_command(verify);
     if (*render_command) return run_render_command(render, common);
     if (*plan_command) return run_plan_command(plan, common);
     if (*compare_command) return run_compare_command(compare, common);

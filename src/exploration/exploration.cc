@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "agent/model_io.h"
+#include "run_store/derived_files.h"
 #include "run_store/output_dir.h"
 #include "run_store/run_database.h"
 
@@ -612,6 +613,8 @@ ExplorationResult run_exploration(Rig& rig, const std::vector<AgentSpec>& specs,
     for (const auto& [key, value] : options.meta) opened.set_meta(key, value);
     // Until it ends again, the directory holds a partial run.
     opened.erase_meta(RunDatabase::kEndedKey);
+    // The files are rewritten when it ends: until then no digest vouches for them.
+    opened.set_derived_files({});
     std::filesystem::remove(options.out_dir + "/summary.json");
     before = replay_run(opened, controller, runs, poses, observer, true);
     // An agent that was done may have more to do now (a larger --transitions).
@@ -647,6 +650,7 @@ ExplorationResult run_exploration(Rig& rig, const std::vector<AgentSpec>& specs,
   // Last, once every file of the run is written: a run whose process dies before this has
   // no end in its database, and a study's runner continues it.
   if (!view) {
+    database.set_derived_files(digest_derived_files(options.out_dir));
     database.set_meta(RunDatabase::kEndedKey, end.interrupted ? "interrupted" : "complete");
   }
   return {summary, end.interrupted, before};

@@ -44,8 +44,9 @@ struct CameraView {
 // What a robot is, as data: its model, how to hold it, its joint groups, its hardware's
 // servos and imperfections, the rules the reactive layer enforces on it, and named bodies.
 struct RobotDescription {
-  std::string name;    // the folder's name, by convention
-  std::string folder;  // the folder it was read from
+  std::string name;              // the folder's name, by convention
+  std::string folder;            // the folder it was read from
+  std::string description_file;  // the file it was read from (robot.yaml), absolute
   std::string mjcf_path;
   // Its own edits to the model (a root fixed to the world, body pairs never in contact);
   // a scene's obstacles are added by the world, not here.

@@ -149,7 +149,7 @@ experiments::ExplorerFactory explorer_overrides(
 spec::ExplorationRequest explore_request(const std::string& experiment_or_spec,
                                          const py::object& explorer, std::optional<int> transitions,
                                          std::optional<std::uint64_t> seed, const std::string& out,
-                                         bool overwrite, bool resume,
+                                         bool overwrite, bool resume, bool allow_changed_dynamics,
                                          std::vector<std::pair<std::string, std::string>> set,
                                          const std::string& robots_dir, bool progress) {
   if (out.empty()) throw std::invalid_argument("out: a run directory is required");
@@ -169,6 +169,8 @@ spec::ExplorationRequest explore_request(const std::string& experiment_or_spec,
   request.overwrite = overwrite;
   request.progress = progress;
   request.external_explorer_remedy = "give the object as explorer";
+  request.allow_changed_dynamics = allow_changed_dynamics;
+  request.changed_dynamics_remedy = "allow_changed_dynamics=True to resume anyway";
   return request;
 }
 
@@ -179,11 +181,15 @@ void bind_explore(py::module_& m) {
       "_explore",
       [](const std::string& experiment_or_spec, const py::object& explorer,
          std::optional<int> transitions, std::optional<std::uint64_t> seed, const std::string& out,
-         bool overwrite, bool resume, std::vector<std::pair<std::string, std::string>> set,
-         const std::string& robots_dir, bool progress) {
+         bool overwrite, bool resume, bool allow_changed_dynamics,
+         std::vector<std::pair<std::string, std::string>> set, const std::string& robots_dir,
+         bool progress) {
         spec::PreparedExploration prepared = spec::prepare_exploration(
             explore_request(experiment_or_spec, explorer, transitions, seed, out, overwrite, resume,
-                            std::move(set), robots_dir, progress));
+                            allow_changed_dynamics, std::move(set), robots_dir, progress));
+        // Shown by Python's warnings, before the run starts.
+        const py::object warn = py::module_::import("warnings").attr("warn");
+        for (const std::string& warning : prepared.warnings) warn(warning);
         if (prepared.complete) {
           // As the CLI's "nothing to do": the run is what it was.
           return py::make_tuple(common::read_json_file(out + "/summary.json", "run summary").dump(),
@@ -199,8 +205,8 @@ void bind_explore(py::module_& m) {
         return py::make_tuple(result.summary.dump(), result.interrupted);
       },
       py::arg("experiment"), py::arg("explorer"), py::arg("transitions"), py::arg("seed"),
-      py::arg("out"), py::arg("overwrite"), py::arg("resume"), py::arg("set"),
-      py::arg("robots_dir"), py::arg("progress"));
+      py::arg("out"), py::arg("overwrite"), py::arg("resume"), py::arg("allow_changed_dynamics"),
+      py::arg("set"), py::arg("robots_dir"), py::arg("progress"));
   m.def("explorer_names", [] {
     std::vector<std::string> names;
     for (auto kind : {agent::ExplorerKind::kCurious, agent::ExplorerKind::kRandom,

@@ -23,6 +23,13 @@
 
 namespace curious::reactive {
 
+// The version of what this layer does to a robot's motion, recorded in every run's dynamics
+// fingerprint (docs/run-format.md): a resume refuses a run begun under another. Bump it with
+// any change that can move a joint differently for the same encoders and attractors (the
+// integration, a field's law, a limit's band, the settle or blocked tests, a default of
+// ReactiveConfig), never for refactoring, logging or speed alone.
+inline constexpr int kReactiveLayerVersion = 1;
+
 // How an action ended. kBlocked: the part met the settle thresholds while something pushed
 // it back (a field, a rule's or a joint limit's band) with some joint farther than
 // ReactiveConfig::blocked_distance_deg from its attractor: it rests against an obstacle or

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "run_store/derived_files.h"
 #include "run_store/run_database.h"
 
 namespace curious::experiments {
@@ -19,11 +20,7 @@ namespace {
 // leaves no directory that claims to hold a finished run.
 bool is_run_file(const fs::path& file) {
   const std::string name = file.filename().string();
-  auto starts = [&](const char* prefix) { return name.rfind(prefix, 0) == 0; };
-  const std::string ext = file.extension().string();
-  return name == "poses.csv" || name == "spec.yaml" || starts("run.sqlite") ||
-         (ext == ".json" && starts("model")) ||
-         (ext == ".csv" && (starts("transitions") || starts("rewards")));
+  return name == "poses.csv" || name.rfind("run.sqlite", 0) == 0 || is_derived_file(name);
 }
 
 void remove_previous_run(const fs::path& dir) {

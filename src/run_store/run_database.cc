@@ -38,6 +38,13 @@ constexpr int kApplicationId = 0x43555249;
 // ({"name": true, ...}, in the order given), readable as they are and by SQLite's json_*.
 // Not STRICT tables, so that SQLite older than 3.37 (on the machine a run is copied to)
 // still reads the file.
+// The derived files' digests, added to schema version 2 without a new version: a database
+// without the table (made before it) is read as one whose files have no digests, an older
+// build reads a database with it, and a writer of this build adds it when a run ends.
+constexpr const char* kDerivedFilesTable =
+    "CREATE TABLE IF NOT EXISTS derived_files ("
+    "name TEXT PRIMARY KEY NOT NULL, sha256 TEXT NOT NULL)";
+
 constexpr const char* kSchema = R"sql(
 CREATE TABLE meta (
   key   TEXT PRIMARY KEY NOT NULL,
@@ -233,6 +240,25 @@ struct RunDatabase::Impl {
     const int rc = sqlite3_open_v2(path.c_str(), &db, flags | SQLITE_OPEN_EXRESCODE, nullptr);
     if (rc != SQLITE_OK) fail_open(rc, "cannot open");
     sqlite3_busy_timeout(db, 5000);
+    defend();
+  }
+
+  // A run database may come from someone else (a colleague, a cluster): it is read as an
+  // untrusted file, before anything of its schema is used (SQLite 3.40's
+  // "defense against dark arts" settings, all there since 3.31).
+  void defend() {
+    // No direct writes to the schema or the pages (writable_schema, PRAGMA
+    // journal_mode=OFF tricks): a statement of ours can never be made to damage the file.
+    if (sqlite3_db_config(db, SQLITE_DBCONFIG_DEFENSIVE, 1, nullptr) != SQLITE_OK) {
+      fail_open(sqlite3_errcode(db), "cannot turn on SQLite's defensive mode");
+    }
+    // A view or trigger the file brings may call only functions marked innocuous: a planted
+    // trigger cannot run load_extension, fts3_tokenizer or anything with side effects when
+    // our inserts or reads fire it.
+    exec("PRAGMA trusted_schema = OFF", "cannot distrust its schema");
+    // A page whose cells overlap or run past its end is reported as corruption when it is
+    // read, rather than read out of bounds.
+    exec("PRAGMA cell_size_check = ON", "cannot turn on cell size checks");
   }
 
   // That the file is a run database of the schema this build reads.
@@ -270,6 +296,17 @@ struct RunDatabase::Impl {
                                "' is not a curious run database (no table " + table + ")");
       }
     }
+  }
+
+  bool has_table(const char* table) {
+    sqlite3_stmt* s =
+        statement("SELECT count(*) FROM sqlite_schema WHERE type = 'table' AND name = ?");
+    sqlite3_bind_text(s, 1, table, -1, SQLITE_STATIC);
+    const int rc = sqlite3_step(s);
+    if (rc != SQLITE_ROW) fail_open(rc, "cannot read its schema");
+    const bool present = sqlite3_column_int(s, 0) == 1;
+    sqlite3_reset(s);
+    return present;
   }
 
   void quick_check() {
@@ -603,6 +640,7 @@ RunDatabase RunDatabase::create(const std::string& dir, const Meta& meta, RunDat
     impl->configure_writer(sync);
     impl->exec("BEGIN IMMEDIATE", "cannot create the schema");
     impl->exec(kSchema, "cannot create the schema");
+    impl->exec(kDerivedFilesTable, "cannot create the schema");
     impl->exec(("PRAGMA application_id = " + std::to_string(kApplicationId)).c_str(),
                "cannot create the schema");
     impl->exec(("PRAGMA user_version = " + std::to_string(kSchemaVersion)).c_str(),
@@ -732,6 +770,65 @@ void RunDatabase::commit(const std::vector<TransitionRow>& rows,
     throw;
   }
   impl_->committing = false;
+}
+
+std::vector<DerivedFileDigest> RunDatabase::derived_files() const {
+  std::vector<DerivedFileDigest> digests;
+  if (!impl_->has_table("derived_files")) return digests;  // made before digests
+  impl_->for_each_row(
+      impl_->statement("SELECT name, sha256 FROM derived_files ORDER BY name"), "derived_files",
+      [&](sqlite3_stmt* r) {
+        digests.push_back({.name = impl_->column_text(r, 0), .sha256 = impl_->column_text(r, 1)});
+      });
+  return digests;
+}
+
+void RunDatabase::set_derived_files(const std::vector<DerivedFileDigest>& digests) {
+  impl_->require_writable("record the derived files' digests");
+  try {
+    impl_->step_done(impl_->statement("BEGIN IMMEDIATE"), "cannot begin a transaction");
+    // A run made before digests gets the table when it is continued.
+    impl_->exec(kDerivedFilesTable, "cannot add the table derived_files");
+    impl_->step_done(impl_->statement("DELETE FROM derived_files"), "derived files");
+    sqlite3_stmt* s = impl_->statement("INSERT INTO derived_files (name, sha256) VALUES (?, ?)");
+    for (const DerivedFileDigest& digest : digests) {
+      sqlite3_reset(s);
+      impl_->bind_text(s, 1, digest.name);
+      impl_->bind_text(s, 2, digest.sha256);
+      impl_->step_done(s, "digest of '" + digest.name + "' (given twice?)");
+    }
+    impl_->step_done(impl_->statement("COMMIT"), "cannot commit");
+  } catch (...) {
+    impl_->rollback();
+    throw;
+  }
+}
+
+void RunDatabase::copy_to(const std::string& dir) const {
+  const std::string target = database_path(dir);
+  if (exists(dir)) throw RunDatabaseError("run database '" + target + "' already exists");
+  sqlite3* copy = nullptr;
+  int rc =
+      sqlite3_open_v2(target.c_str(), &copy, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr);
+  if (rc == SQLITE_OK) {
+    sqlite3_backup* backup = sqlite3_backup_init(copy, "main", impl_->db, "main");
+    if (backup == nullptr) {
+      rc = sqlite3_errcode(copy);
+    } else {
+      sqlite3_backup_step(backup, -1);
+      rc = sqlite3_backup_finish(backup);
+    }
+  }
+  const std::string message = copy != nullptr ? sqlite3_errmsg(copy) : sqlite3_errstr(rc);
+  sqlite3_close_v2(copy);
+  if (rc != SQLITE_OK) {
+    for (const char* suffix : {"", "-wal", "-shm", "-journal"}) {
+      std::error_code ignored;
+      fs::remove(target + suffix, ignored);
+    }
+    throw RunDatabaseError("cannot copy run database '" + impl_->path + "' to '" + target +
+                           "': " + message);
+  }
 }
 
 std::vector<TransitionRow> RunDatabase::transitions() const {

@@ -55,6 +55,15 @@ struct PoseRow {
   bool operator==(const PoseRow&) const = default;
 };
 
+// A file of the run directory written from the database (summary.json, a model, a CSV
+// export, spec.yaml; derived_files.h) and its SHA-256, as written.
+struct DerivedFileDigest {
+  std::string name{};    // the file's name within the run directory
+  std::string sha256{};  // 64 lowercase hexadecimal digits
+
+  bool operator==(const DerivedFileDigest&) const = default;
+};
+
 // How a writer syncs a commit to the disk. `normal` (SQLite's synchronous=NORMAL in WAL
 // mode): a killed process loses nothing committed, a power cut may lose the last commits
 // but never corrupts the database. `full`: a power cut loses nothing committed either, at
@@ -104,6 +113,16 @@ class RunDatabase {
   // goes on or when its process was killed. How a study's runner tells a finished run.
   static constexpr const char* kEndedKey = "ended";
 
+  // The digests of the derived files as they were last written, ordered by name; empty for a
+  // run made before digests, or one whose files are being rewritten (a resume clears them).
+  std::vector<DerivedFileDigest> derived_files() const;
+  // Replaces every recorded digest with `digests` (empty: none), in one transaction.
+  void set_derived_files(const std::vector<DerivedFileDigest>& digests);
+
+  // Writes a consistent copy of this database to DIR/run.sqlite (SQLite's online backup:
+  // a snapshot, even while a writer goes on). DIR must exist and hold no run database.
+  void copy_to(const std::string& dir) const;
+
   // One transaction: the rows, the reward snapshots, the trajectory's samples since the last
   // commit, and the checkpoint, which
   // replaces the one stored (only the latest is kept; an empty `checkpoint` removes it, for
@@ -132,6 +151,9 @@ class RunDatabase {
   static constexpr int kSchemaVersion = 2;
   // The schema version of this open database.
   int schema_version() const;
+  // Every database is opened as an untrusted file (a run may come from someone else): SQLite's
+  // defensive mode, trusted_schema=OFF and cell_size_check=ON (run_database.cc says why).
+  //
   // SQLite's quick_check, as a continued run gets it: throws RunDatabaseError "... is corrupt
   // (quick_check: ...)". For a reader that reads only some tables (render), which would
   // otherwise not meet the damage.

@@ -8,6 +8,7 @@ add_library(curious_spec
   experiment_spec.cc
   spec_run.cc
   prepare_exploration.cc
+  dynamics_fingerprint.cc
   stop_on_signal.cc
 )
 target_include_directories(curious_spec PUBLIC ${CMAKE_SOURCE_DIR}/src)

@@ -9,6 +9,7 @@
 
 #include "common/json_file.h"
 #include "run_store/run_database.h"
+#include "spec/dynamics_fingerprint.h"
 #include "spec/spec_keys.h"
 #include "spec/spec_node.h"
 #include "spec/spec_run.h"
@@ -17,6 +18,8 @@
 namespace curious::spec {
 
 namespace {
+
+constexpr const char* kDynamicsChangesKey = "dynamics.changes";
 
 // --- the key-by-key comparison of two specs' texts ----------------------------------------
 
@@ -146,6 +149,37 @@ ExperimentSpec read_resumed_spec(const ExplorationRequest& request) {
   return as_made;
 }
 
+// The dynamics a resume continues under are the run's, or the change is the caller's
+// explicit choice and is recorded: meta pairs to add to the run's, and warnings to show.
+void check_resume_dynamics(const ExplorationRequest& request, const DynamicsFingerprint& current,
+                           PreparedExploration& prepared) {
+  const auto database = experiments::RunDatabase::open_for_reading(request.out_dir);
+  const auto recorded = recorded_fingerprint(database.all_meta());
+  if (!recorded) {
+    prepared.warnings.push_back("resume: the run in '" + request.out_dir +
+                                "' predates the dynamics fingerprint; its robot, reactive layer "
+                                "and MuJoCo cannot be checked against this one");
+    return;
+  }
+  const std::string change =
+      first_dynamics_change(*recorded, current, prepared.rig->world.robot.description_file);
+  if (change.empty()) return;
+  if (!request.allow_changed_dynamics) {
+    throw std::invalid_argument("resume: " + change + "; " + request.changed_dynamics_remedy);
+  }
+  int transitions = 0;
+  for (const auto& [agent, count] : database.transition_counts()) transitions += count;
+  nlohmann::json changes = nlohmann::json::array();
+  if (const auto earlier = database.find_meta(kDynamicsChangesKey)) {
+    changes = nlohmann::json::parse(*earlier, nullptr, false);
+    if (!changes.is_array()) changes = nlohmann::json::array();
+  }
+  changes.push_back({{"after_transitions", transitions}, {"change", change}});
+  prepared.options.meta.emplace_back(kDynamicsChangesKey, changes.dump());
+  prepared.warnings.push_back("resume: " + change + "; resumed anyway, as asked (recorded in " +
+                              database.path() + ", meta " + kDynamicsChangesKey + ")");
+}
+
 // An external explorer comes from the caller, and only for a spec that asks for one.
 void check_explorer(const ExperimentSpec& spec, const ExplorationRequest& request) {
   if (!spec.external_explorer.empty() && !request.make_explorer) {
@@ -194,6 +228,10 @@ PreparedExploration prepare_exploration(const ExplorationRequest& request) {
   options.resume = request.resume;
   options.progress = request.progress;
   options.meta = run_meta(spec, *prepared.rig);
+  const DynamicsFingerprint fingerprint = dynamics_fingerprint(*prepared.rig);
+  if (request.resume) check_resume_dynamics(request, fingerprint, prepared);
+  // Recorded again at each resume: after an allowed change, the run goes on under these.
+  for (auto& pair : fingerprint_meta(fingerprint)) options.meta.push_back(std::move(pair));
   if (request.make_explorer) options.make_explorer = request.make_explorer;
   prepared.events = event_observer(spec, *prepared.rig);
   return prepared;

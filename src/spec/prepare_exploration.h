@@ -39,6 +39,12 @@ struct ExplorationRequest {
   // Continue the run in out_dir from its last checkpoint. The overrides may then only
   // extend `transitions`; any other key they change is refused (see prepare_exploration).
   bool resume = false;
+  // Resume even if the run's dynamics fingerprint (dynamics_fingerprint.h) differs from
+  // this build's and this robot's; the change is recorded in the run's meta.
+  bool allow_changed_dynamics = false;
+  // What to tell a user whose resume is refused for changed dynamics, in the caller's terms
+  // ("--allow-changed-dynamics to resume anyway").
+  std::string changed_dynamics_remedy = "allow changed dynamics to resume anyway";
   bool progress = false;  // a progress bar on stderr
   robot::Pacing pacing = robot::Pacing::kAsFastAsPossible;
   // The explorer for a spec whose explorer is external (kind: external), which only the
@@ -56,6 +62,9 @@ struct PreparedExploration {
   std::optional<experiments::Rig> rig;
   experiments::ExplorationOptions options;  // with the run database's meta; stop: unset
   std::unique_ptr<experiments::BodyEventObserver> events;  // the spec's events; null: none
+  // One-line warnings for the caller to show (a resume of a run made before fingerprints,
+  // one allowed across changed dynamics); nothing was refused.
+  std::vector<std::string> warnings;
 };
 
 // The spec file `experiment` names: itself when it is a file, or looks like a path (a

@@ -114,6 +114,7 @@ experiments::RobotDescription load_robot_description(const std::string& given) {
                     "hardware", "reactive", "constraints", "strict_constraints", "demo", "camera"});
   experiments::RobotDescription robot;
   robot.folder = fs::absolute(fs::path(path)).parent_path().lexically_normal().string();
+  robot.description_file = fs::absolute(fs::path(path)).lexically_normal().string();
   if (!root.has("name")) root.fail("expected name: the robot's name");
   robot.name = root["name"].text();
   if (!root.has("mjcf")) root.fail("expected mjcf: the robot's MJCF file");

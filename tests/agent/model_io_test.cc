@@ -208,6 +208,37 @@ TEST_F(ModelIoTest, ErrorsNameTheFileAndTheProblemOnOneLine) {
   }
 }
 
+// Whole numbers beyond what the reader keeps (ints) are refused naming the key, never
+// wrapped (above int64, nlohmann holds a number as unsigned: read as int64 it was -1) nor
+// truncated (a visit count of 2^32 became 0).
+TEST_F(ModelIoTest, WholeNumbersOutOfRangeAreRefusedNamingTheKey) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {error_after([](json& j) { j["state_actions"][9]["tries"] = 18446744073709551615ull; }),
+       "state_actions[9]: 'tries' is out of range (18446744073709551615; at most 2147483647)"},
+      {error_after([](json& j) { j["state_actions"][9]["tries"] = 9223372036854775808ull; }),
+       "'tries' is out of range (9223372036854775808"},
+      {error_after([](json& j) { j["state_actions"][9]["tries"] = 2147483648ll; }),
+       "'tries' is out of range (2147483648"},
+      {error_after([](json& j) { j["state_actions"][9]["outcomes"][0]["count"] = 1ull << 63; }),
+       "'count' is out of range"},
+      {error_after([](json& j) { j["dims"] = 18446744073709551615ull; }), "'dims' is out of range"},
+      {error_after([](json& j) { j["visits"][4] = 4294967296ll; }),
+       "'visits' entry 4 is out of range (4294967296; at most 2147483647)"},
+      {error_after([](json& j) { j["visits"][4] = 18446744073709551615ull; }),
+       "'visits' entry 4 is out of range"},
+  };
+  for (const auto& [message, expected] : cases) {
+    EXPECT_NE(message.find(expected), std::string::npos) << message;
+    EXPECT_NE(message.find(dir_.string()), std::string::npos) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  }
+  // The largest count kept is still read.
+  json j = model_to_json("torso", explored_model(), metadata());
+  j["visits"][4] = 2147483647;
+  std::ofstream(path("largest.json")) << j.dump(1);
+  EXPECT_EQ(load_model(path("largest.json")).model.visits(4), 2147483647);
+}
+
 TEST_F(ModelIoTest, TheStoredGoalListsAreTheGraph) {
   // A random-tie graph is not what the samples imply under the index rule; it must come
   // back exactly, with its rule and seed, or plan and report would refuse the run.

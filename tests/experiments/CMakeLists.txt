@@ -18,6 +18,9 @@ add_test(NAME kill_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_test.sh 
 # The run database's failures from the command line: corrupt, foreign, second writer,
 # contradicting flags, a full disk.
 add_test(NAME run_db_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_db_cli_test.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE:curious>)
+# Runs from someone else (issue 27): verify, the derived files' digests, report's and
+# plan's refusal, export; and the dynamics fingerprint across a changed robot description.
+add_test(NAME verify_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verify_test.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE:curious>)
 # Growing the state space (issue 16): growth off is today's run, growth on is logged and
 # bounded, bad keys and targets are refused, plan --target measures.
 add_test(NAME growth_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/growth_test.sh $<TARGET_FILE:curious>)

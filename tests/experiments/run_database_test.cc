@@ -23,6 +23,8 @@
 #include <random>
 #include <string>
 
+#include "run_store/derived_files.h"
+
 namespace curious::experiments {
 namespace {
 namespace fs = std::filesystem;
@@ -608,6 +610,147 @@ TEST_F(RunDatabaseTest, AFullDiskLosesNothingCommitted) {
     // And a writer continues it.
     RunDatabase writer = RunDatabase::open_for_writing(dir_);
     writer.commit({row_of("a", 9)}, {}, {}, "9");
+  }
+}
+
+}  // namespace
+}  // namespace curious::experiments
+
+namespace curious::experiments {
+namespace {
+
+// --- an untrusted file: SQLite's defences --------------------------------------------------
+
+// A trigger planted in a run database that calls a function with side effects outside the
+// database (fts3_tokenizer hands out a pointer, the classic first step of an exploit) when
+// our own insert fires it: with trusted_schema=OFF the statement is refused, and the
+// trigger's work never lands.
+TEST_F(RunDatabaseTest, APlantedTriggerMayNotCallAnUnsafeFunction) {
+  make_run(1);
+  RawSqlite(path_).exec(
+      "CREATE TRIGGER planted AFTER INSERT ON meta WHEN new.key <> 'leaked' BEGIN "
+      "INSERT INTO meta (key, value) VALUES ('leaked', hex(fts3_tokenizer('simple'))); END");
+  {
+    RunDatabase writer = RunDatabase::open_for_writing(dir_);
+    expect_one_line_with(one_line_error([&] { writer.set_meta("note", "x"); }),
+                         "unsafe use of fts3_tokenizer()");
+  }
+  EXPECT_FALSE(RunDatabase::open_for_reading(dir_).find_meta("leaked"));
+  EXPECT_FALSE(RunDatabase::open_for_reading(dir_).find_meta("note"));
+}
+
+// In defensive mode a statement cannot write what only SQLite itself should: here a
+// full-text index's shadow table, through a trigger the file brings.
+TEST_F(RunDatabaseTest, APlantedTriggerMayNotWriteAShadowTable) {
+  make_run(1);
+  {
+    RawSqlite raw(path_);
+    raw.exec("CREATE VIRTUAL TABLE notes USING fts4(body)");
+    raw.exec(
+        "CREATE TRIGGER planted AFTER INSERT ON meta BEGIN "
+        "INSERT INTO notes_content (docid, c0body) VALUES (7, new.value); END");
+  }
+  {
+    RunDatabase writer = RunDatabase::open_for_writing(dir_);
+    expect_one_line_with(one_line_error([&] { writer.set_meta("note", "x"); }),
+                         "may not be modified");
+  }
+  EXPECT_EQ(RawSqlite(path_).integer("SELECT count(*) FROM notes_content"), 0);
+}
+
+// --- the derived files' digests ------------------------------------------------------------
+
+TEST_F(RunDatabaseTest, DerivedFileDigestsRoundTripAndAreReplaced) {
+  RunDatabase db = create();
+  EXPECT_TRUE(db.derived_files().empty());
+  const std::vector<DerivedFileDigest> digests = {{"model.json", std::string(64, 'a')},
+                                                  {"summary.json", std::string(64, 'b')}};
+  db.set_derived_files(digests);
+  EXPECT_EQ(db.derived_files(), digests);
+  EXPECT_EQ(RunDatabase::open_for_reading(dir_).derived_files(), digests);
+  db.set_derived_files({{"spec.yaml", std::string(64, 'c')}});
+  EXPECT_EQ(db.derived_files(),
+            (std::vector<DerivedFileDigest>{{"spec.yaml", std::string(64, 'c')}}));
+  db.set_derived_files({});
+  EXPECT_TRUE(db.derived_files().empty());
+}
+
+// A run made before digests has no table for them: read as having none, and given the table
+// when a writer records them.
+TEST_F(RunDatabaseTest, ARunMadeBeforeDigestsReadsAsHavingNone) {
+  make_run(2);
+  RawSqlite(path_).exec("DROP TABLE derived_files");
+  EXPECT_TRUE(RunDatabase::open_for_reading(dir_).derived_files().empty());
+  EXPECT_EQ(RunDatabase::open_for_reading(dir_).transitions().size(), 2u);
+  RunDatabase::open_for_writing(dir_).set_derived_files({{"summary.json", std::string(64, 'd')}});
+  EXPECT_EQ(RunDatabase::open_for_reading(dir_).derived_files().size(), 1u);
+}
+
+TEST_F(RunDatabaseTest, AReaderCannotRecordDigests) {
+  make_run(1);
+  expect_one_line_with(
+      one_line_error([&] { RunDatabase::open_for_reading(dir_).set_derived_files({}); }),
+      "open for reading only");
+}
+
+TEST_F(RunDatabaseTest, ACopyHoldsTheSameRun) {
+  make_run(3);
+  const std::string copy = dir_ + "/copy";
+  fs::create_directories(copy);
+  RunDatabase::open_for_reading(dir_).copy_to(copy);
+  const RunDatabase copied = RunDatabase::open_for_reading(copy);
+  EXPECT_EQ(copied.transitions(), RunDatabase::open_for_reading(dir_).transitions());
+  EXPECT_EQ(copied.meta("seed"), "7");
+  EXPECT_EQ(copied.checkpoint(), std::optional<std::string>("cp3"));
+  expect_one_line_with(one_line_error([&] { RunDatabase::open_for_reading(dir_).copy_to(copy); }),
+                       "already exists");
+}
+
+void write_text(const fs::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+TEST_F(RunDatabaseTest, ADerivedFileChangedOrMissingIsNamed) {
+  write_text(fs::path(dir_) / "model.json", "{\"model\": 1}\n");
+  write_text(fs::path(dir_) / "transitions.csv", "transition\n1\n");
+  write_text(fs::path(dir_) / "figures.txt", "not derived\n");
+  RunDatabase db = create();
+  const auto digests = digest_derived_files(dir_);
+  ASSERT_EQ(digests.size(), 2u);
+  EXPECT_EQ(digests[0].name, "model.json");
+  EXPECT_EQ(digests[1].name, "transitions.csv");
+  db.set_derived_files(digests);
+  EXPECT_FALSE(first_changed_derived_file(db, dir_));
+  require_derived_files_unchanged(dir_);
+
+  write_text(fs::path(dir_) / "transitions.csv", "transition\n2\n");
+  auto fault = first_changed_derived_file(db, dir_);
+  ASSERT_TRUE(fault);
+  EXPECT_EQ(fault->path, dir_ + "/transitions.csv");
+  EXPECT_EQ(fault->what, "does not match its recorded digest");
+  try {
+    require_derived_files_unchanged(dir_);
+    ADD_FAILURE() << "a changed file was not refused";
+  } catch (const std::runtime_error& e) {
+    expect_one_line_with(e.what(), dir_ + "/transitions.csv does not match its recorded digest");
+    expect_one_line_with(e.what(), "curious export " + dir_ + " --out D");
+  }
+  fs::remove(fs::path(dir_) / "model.json");
+  fault = first_changed_derived_file(db, dir_);
+  ASSERT_TRUE(fault);
+  EXPECT_EQ(fault->path, dir_ + "/model.json");
+  EXPECT_EQ(fault->what, "is missing");
+}
+
+TEST(DerivedFiles, TheFilesWrittenFromTheDatabase) {
+  for (const char* name :
+       {"summary.json", "spec.yaml", "model.json", "model_torso.json", "transitions.csv",
+        "transitions_left_arm.csv", "rewards.csv", "growth.json"}) {
+    EXPECT_TRUE(is_derived_file(name)) << name;
+  }
+  for (const char* name :
+       {"run.sqlite", "run.lock", "poses.csv", "planners.md", "model.txt", "notes.json"}) {
+    EXPECT_FALSE(is_derived_file(name)) << name;
   }
 }
 

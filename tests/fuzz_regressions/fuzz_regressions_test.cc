@@ -44,6 +44,11 @@ const Finding kFindings[] = {
      "unknown tie rule 'random index'"},
     {"ModelNestedTenThousandDeep", Loader::kModel, "model/nested-10000-deep.json",
      "model file is nested deeper than 100 levels"},
+    // Whole numbers beyond what the reader keeps (issue 27): wrapped to -1, or truncated.
+    {"ModelTriesBeyondInt64", Loader::kModel, "model/tries-beyond-int64.json",
+     "state_actions[0]: 'tries' is out of range (18446744073709551615"},
+    {"ModelVisitsBeyondInt", Loader::kModel, "model/visits-beyond-int.json",
+     "'visits' entry 0 is out of range (4294967296"},
 };
 
 // A failure names the finding, not the struct's bytes.

@@ -262,8 +262,8 @@ class Env:
 
 
 def explore(experiment=None, explorer=None, transitions=None, seed=None, out=None, *,
-            overwrite=False, resume=False, set=None, robots_dir=None, progress=False,
-            **options):
+            overwrite=False, resume=False, allow_changed_dynamics=False, set=None,
+            robots_dir=None, progress=False, **options):
     """Runs an exploration and writes its run directory, as `curious explore` does.
 
     explorer: a built-in one's name (explorer_names()), or an object with
@@ -271,7 +271,10 @@ def explore(experiment=None, explorer=None, transitions=None, seed=None, out=Non
     get_state() -> bytes and set_state(bytes) (saved in every checkpoint, so that a
     resumed run continues as if never stopped), and `name` (else its class's name).
     None: the spec's. resume=True continues the run in `out` from its last checkpoint;
-    only `transitions` (more of them) may then differ. Ctrl-C stops after the transitions
+    only `transitions` (more of them) may then differ, and a run whose dynamics changed
+    since it began (its robot description, model, scene, reactive layer or MuJoCo: the
+    run's dynamics fingerprint) is refused with ValueError unless
+    allow_changed_dynamics=True, which the run records. Ctrl-C stops after the transitions
     under way and raises KeyboardInterrupt once the run is written. Returns summary.json
     as a dict.
     """
@@ -293,7 +296,8 @@ def explore(experiment=None, explorer=None, transitions=None, seed=None, out=Non
     pairs = _overrides(set, options)
     summary, interrupted = _core._explore(
         os.fspath(experiment), explorer,
-        transitions, seed, os.fspath(out), bool(overwrite), bool(resume), pairs,
+        transitions, seed, os.fspath(out), bool(overwrite), bool(resume),
+        bool(allow_changed_dynamics), pairs,
         _robots_dir(robots_dir), bool(progress))
     summary = json.loads(summary)
     if interrupted:
