@@ -621,21 +621,25 @@ namespace {
 
 // --- an untrusted file: SQLite's defences --------------------------------------------------
 
-// A trigger planted in a run database that calls a function with side effects outside the
-// database (fts3_tokenizer hands out a pointer, the classic first step of an exploit) when
-// our own insert fires it: with trusted_schema=OFF the statement is refused, and the
-// trigger's work never lands.
-TEST_F(RunDatabaseTest, APlantedTriggerMayNotCallAnUnsafeFunction) {
+// A trigger planted in a run database that our own insert fires, and that uses a virtual
+// table (code of SQLite's extensions, full-text search here, where memory-safety bugs have
+// been found and exploited through crafted files): with trusted_schema=OFF the statement is
+// refused and the trigger's work never lands.
+TEST_F(RunDatabaseTest, APlantedTriggerMayNotUseAVirtualTable) {
   make_run(1);
-  RawSqlite(path_).exec(
-      "CREATE TRIGGER planted AFTER INSERT ON meta WHEN new.key <> 'leaked' BEGIN "
-      "INSERT INTO meta (key, value) VALUES ('leaked', hex(fts3_tokenizer('simple'))); END");
+  {
+    RawSqlite raw(path_);
+    raw.exec("CREATE VIRTUAL TABLE notes USING fts4(body)");
+    raw.exec(
+        "CREATE TRIGGER planted AFTER INSERT ON meta BEGIN "
+        "INSERT INTO notes (body) VALUES (new.value); END");
+  }
   {
     RunDatabase writer = RunDatabase::open_for_writing(dir_);
     expect_one_line_with(one_line_error([&] { writer.set_meta("note", "x"); }),
-                         "unsafe use of fts3_tokenizer()");
+                         "unsafe use of virtual table \"notes\"");
   }
-  EXPECT_FALSE(RunDatabase::open_for_reading(dir_).find_meta("leaked"));
+  EXPECT_EQ(RawSqlite(path_).integer("SELECT count(*) FROM notes"), 0);
   EXPECT_FALSE(RunDatabase::open_for_reading(dir_).find_meta("note"));
 }
 

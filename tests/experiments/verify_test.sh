@@ -19,7 +19,7 @@ TMP=$(mktemp -d "${TMPDIR:-/tmp}/verify_test.XXXXXX")
 BACKGROUND=()
 cleanup() {
   for pid in "${BACKGROUND[@]}"; do kill -9 "$pid" 2>/dev/null; wait "$pid" 2>/dev/null; done
-  rm -rf "$TMP"
+  [ -n "${KEEP:-}" ] || rm -rf "$TMP"
 }
 trap cleanup EXIT
 cp "$CURIOUS" "$TMP/curious"
@@ -130,11 +130,11 @@ cp -r "$FP" "$TMP/fp_old"
 sed -i 's/{joints: \[r_elbow, l_elbow\], kp: 120,/{joints: [r_elbow, l_elbow], kp: 121,/' "$TMP/robots/icub/robot.yaml"
 cmp -s "$SOURCE/robots/icub/robot.yaml" "$TMP/robots/icub/robot.yaml" && fail "the gain was not changed"
 DESCRIPTION=$(realpath "$TMP/robots/icub/robot.yaml")
-refuses resume_changed --robots "$TMP/robots" explore --resume "$FP" --transitions 30 --no-progress -- \
+refuses resume_changed --robots "$TMP/robots" explore --resume "$FP" --transitions 150 --no-progress -- \
   "resume: the robot description changed since the run began ($DESCRIPTION)" \
   "--allow-changed-dynamics to resume anyway"
 [ "$(sql "$FP" "SELECT value FROM meta WHERE key = 'ended'")" = interrupted ] || fail "the refused resume touched the run"
-"$C" --robots "$TMP/robots" explore --resume "$FP" --transitions 30 --no-progress --allow-changed-dynamics \
+"$C" --robots "$TMP/robots" explore --resume "$FP" --transitions 150 --no-progress --allow-changed-dynamics \
   >"$TMP/allowed.out" 2>"$TMP/allowed.err" || fail "--allow-changed-dynamics: $(cat "$TMP/allowed.err")"
 grep -qF "resumed anyway" "$TMP/allowed.err" || fail "no warning of the allowed change: '$(cat "$TMP/allowed.err")'"
 sql "$FP" "SELECT value FROM meta WHERE key = 'dynamics.changes'" | grep -qF "the robot description changed" ||
@@ -145,7 +145,7 @@ refuses allow_without_resume explore --experiment single-arm --out "$TMP/new" --
 
 # A run made before fingerprints resumes, with one line of warning.
 sql "$TMP/fp_old" "DELETE FROM meta WHERE key LIKE 'dynamics.%'" >/dev/null
-"$C" --robots "$TMP/robots" explore --resume "$TMP/fp_old" --transitions 30 --no-progress \
+"$C" --robots "$TMP/robots" explore --resume "$TMP/fp_old" --transitions 150 --no-progress \
   >"$TMP/old_resume.out" 2>"$TMP/old_resume.err" || fail "a run without a fingerprint: $(cat "$TMP/old_resume.err")"
 [ "$(grep -c . "$TMP/old_resume.err")" -eq 1 ] && grep -qF "predates the dynamics fingerprint" "$TMP/old_resume.err" ||
   fail "a run without a fingerprint: stderr '$(cat "$TMP/old_resume.err")'"

@@ -32,8 +32,10 @@ const Finding kFindings[] = {
      "line 2: not valid YAML: unknown escape character"},
     {"RobotDescriptionScalarHoldsACarriageReturn", Loader::kRobotDescription,
      "robot_description/carriage-return.yaml", "expected a map of name, mjcf"},
+    // Since cell_size_check (issue 27) the damaged page is found before its schema is
+    // parsed: SQLite's message no longer quotes the SQL, and is still one line.
     {"RunDatabaseCorruptSchemaQuotesItsSql", Loader::kRunDatabase,
-     "run_database/corrupt-schema.sqlite", "is corrupt (malformed database schema (ite,"},
+     "run_database/corrupt-schema.sqlite", "is corrupt (database disk image is malformed)"},
     // A path longer than the system allows: std::filesystem threw its own error.
     {"RobotDescriptionModelFileNameTooLong", Loader::kRobotDescription,
      "robot_description/file-name-too-long.yaml", "key 'mjcf': the model file"},

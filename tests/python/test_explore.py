@@ -3,7 +3,9 @@
 import csv
 import os
 import random
+import shutil
 import signal
+import sqlite3
 import subprocess
 
 import pytest
@@ -133,6 +135,39 @@ def test_a_resume_names_the_first_key_its_arguments_change(cli_run):
     same = curious.explore(out=str(cli_run), resume=True, seed=3, explorer="curious",
                            transitions=20)
     assert same["transitions"] == 20
+
+
+def test_a_resume_onto_changed_dynamics_is_refused_unless_allowed(tmp_path, curious_bin):
+    robots = tmp_path / "robots"
+    shutil.copytree(os.path.join(os.environ["CURIOUS_SOURCE_DIR"], "robots"), robots)
+    out = tmp_path / "run"
+    curious.explore("single-arm", transitions=10, seed=2, out=str(out), robots_dir=str(robots))
+    description = robots / "icub" / "robot.yaml"
+    text = description.read_text()
+    changed = text.replace("{joints: [r_elbow, l_elbow], kp: 120,",
+                           "{joints: [r_elbow, l_elbow], kp: 121,")
+    assert changed != text
+    description.write_text(changed)
+    before = (out / "run.sqlite").read_bytes()
+    with pytest.raises(ValueError) as refused:
+        curious.explore(out=str(out), resume=True, transitions=15, robots_dir=str(robots))
+    assert str(refused.value) == (
+        f"resume: the robot description changed since the run began ({description.resolve()}); "
+        "allow_changed_dynamics=True to resume anyway")
+    assert (out / "run.sqlite").read_bytes() == before
+    # The CLI refuses it alike, in its own terms.
+    cli = subprocess.run([curious_bin, "--robots", str(robots), "explore", "--resume", str(out),
+                          "--transitions", "15", "--no-progress"], capture_output=True, text=True)
+    assert cli.returncode == 1
+    assert cli.stderr == (f"curious: {str(refused.value).split('; ')[0]}; "
+                          "--allow-changed-dynamics to resume anyway\n")
+    with pytest.warns(UserWarning, match="resumed anyway"):
+        summary = curious.explore(out=str(out), resume=True, transitions=15,
+                                  robots_dir=str(robots), allow_changed_dynamics=True)
+    assert summary["transitions"] == 15
+    con = sqlite3.connect(f"file:{out / 'run.sqlite'}?mode=ro", uri=True)
+    (changes,), = con.execute("SELECT value FROM meta WHERE key = 'dynamics.changes'")
+    assert "the robot description changed" in changes and '"after_transitions":10' in changes
 
 
 class SignalsItself(LowestLeastTried):
