@@ -800,8 +800,12 @@ int run_export_command(const ExportArgs& args, const Common& common) {
   std::filesystem::create_directories(args.out_dir);
   experiments::RunDatabase::open_for_reading(args.run).copy_to(args.out_dir);
   write_run_view(args.out_dir, args.out_dir, common);
-  experiments::RunDatabase::open_for_writing(args.out_dir)
-      .set_derived_files(experiments::digest_derived_files(args.out_dir));
+  // A run of schema 1 is read but never written to: its copy goes without digests.
+  if (experiments::RunDatabase::open_for_reading(args.out_dir).schema_version() ==
+      experiments::RunDatabase::kSchemaVersion) {
+    experiments::RunDatabase::open_for_writing(args.out_dir)
+        .set_derived_files(experiments::digest_derived_files(args.out_dir));
+  }
   std::cout << "exported " << args.run << " to " << args.out_dir << "\n";
   return 0;
 }
