@@ -776,7 +776,9 @@ struct ExportArgs {
 
 CLI::App* add_export(CLI::App& app, ExportArgs& args) {
   auto* command = app.add_subcommand(
-      "export", "the files of a finished run (summary, models, CSV files) from a run's database");
+      "export",
+      "a run directory written afresh from a run's database: a copy of it, the files of a "
+      "finished run (summary, models, CSV files) and their digests, which verify checks");
   command->add_option("run", args.run, "run directory")->required()->check(CLI::ExistingDirectory);
   command->add_option("--out", args.out_dir, "where to write them")->required();
   return command;
