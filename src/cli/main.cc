@@ -342,15 +342,17 @@ struct ExploreArgs {
   bool no_progress = false;
   bool until_covered = false;
   std::string reactive_config;
-  std::string k;                        // actions per state of every agent: a number, 2n or 2^n
-  std::string solver = "full";          // the curious explorer's value iteration
-  std::string resume;                   // a run directory to continue
-  bool allow_changed_dynamics = false;  // resume across a changed dynamics fingerprint
-  bool view = false;                    // the live viewer
-  bool real_time = false;               // paced by the wall clock, to watch it
-  bool grow = false;                    // growing the state space (issue 16)
-  double robot_seconds = 0.0;           // a robot time budget per agent
-  CLI::App* command = nullptr;          // to ask which flags were given
+  std::string k;                // actions per state of every agent: a number, 2n or 2^n
+  std::string solver = "full";  // the curious explorer's value iteration
+  std::string resume;           // a run directory to continue
+  bool view = false;            // the live viewer
+  bool real_time = false;       // paced by the wall clock, to watch it
+  bool grow = false;            // growing the state space (issue 16)
+  double robot_seconds = 0.0;   // a robot time budget per agent
+  CLI::App* command = nullptr;  // to ask which flags were given
+
+  // With resume: continue across a changed dynamics fingerprint (recorded in the run).
+  bool allow_changed_dynamics = false;
 };
 
 CLI::App* add_explore(CLI::App& app, ExploreArgs& args) {
