@@ -32,8 +32,10 @@ const Finding kFindings[] = {
      "line 2: not valid YAML: unknown escape character"},
     {"RobotDescriptionScalarHoldsACarriageReturn", Loader::kRobotDescription,
      "robot_description/carriage-return.yaml", "expected a map of name, mjcf"},
+    // Since cell_size_check (issue 27) the damaged page is found before its schema is
+    // parsed: SQLite's message no longer quotes the SQL, and is still one line.
     {"RunDatabaseCorruptSchemaQuotesItsSql", Loader::kRunDatabase,
-     "run_database/corrupt-schema.sqlite", "is corrupt (malformed database schema (ite,"},
+     "run_database/corrupt-schema.sqlite", "is corrupt (database disk image is malformed)"},
     // A path longer than the system allows: std::filesystem threw its own error.
     {"RobotDescriptionModelFileNameTooLong", Loader::kRobotDescription,
      "robot_description/file-name-too-long.yaml", "key 'mjcf': the model file"},
@@ -44,6 +46,11 @@ const Finding kFindings[] = {
      "unknown tie rule 'random index'"},
     {"ModelNestedTenThousandDeep", Loader::kModel, "model/nested-10000-deep.json",
      "model file is nested deeper than 100 levels"},
+    // Whole numbers beyond what the reader keeps (issue 27): wrapped to -1, or truncated.
+    {"ModelTriesBeyondInt64", Loader::kModel, "model/tries-beyond-int64.json",
+     "state_actions[0]: 'tries' is out of range (18446744073709551615"},
+    {"ModelVisitsBeyondInt", Loader::kModel, "model/visits-beyond-int.json",
+     "'visits' entry 0 is out of range (4294967296"},
 };
 
 // A failure names the finding, not the struct's bytes.
