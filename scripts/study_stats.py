@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""Seed statistics of a study (scripts/single_arm_study.sh, scripts/table_study.sh).
+"""Seed statistics of a study (studies/single-arm.yaml, table.yaml, humanoid.yaml, ...: their
+`study` stats entry).
 
 Usage:
     /usr/bin/python3 scripts/study_stats.py single-arm [--cap N] [--experiment NAME] [--json FILE] RUN_DIR...

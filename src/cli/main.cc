@@ -742,6 +742,15 @@ CLI::App* add_report(CLI::App& app, ReportArgs& args) {
 
 // report: the figure script on each run; a run in progress is drawn from a view of its
 // database as it is now, its figures in its own figures/ unless --out says otherwise.
+// The library's refusal of a run whose derived files changed, with the command that mends it.
+void require_unchanged_run_files(const std::string& dir) {
+  try {
+    experiments::require_derived_files_unchanged(dir);
+  } catch (const experiments::DerivedFilesChanged& e) {
+    throw std::runtime_error(std::string(e.what()) + ": curious export " + dir + " --out D");
+  }
+}
+
 int run_report_command(const ReportArgs& args, const Common& common) {
   std::vector<std::unique_ptr<TemporaryDirectory>> views;
   std::vector<std::string> script_args;
@@ -749,7 +758,7 @@ int run_report_command(const ReportArgs& args, const Common& common) {
   for (const std::string& dir : args.runs) {
     if (!in_progress(dir)) {
       // The figures are drawn from the derived files: never from ones changed since.
-      experiments::require_derived_files_unchanged(dir);
+      require_unchanged_run_files(dir);
       script_args.push_back(dir);
       continue;
     }
@@ -1161,7 +1170,7 @@ int run_plan_command(PlanArgs args, const Common& common) {
 int plan_command(PlanArgs args, const Common& common) {
   std::unique_ptr<TemporaryDirectory> view;
   if (!in_progress(args.options.run_dir)) {
-    experiments::require_derived_files_unchanged(args.options.run_dir);
+    require_unchanged_run_files(args.options.run_dir);
   }
   if (in_progress(args.options.run_dir)) {
     view = std::make_unique<TemporaryDirectory>();
@@ -1215,7 +1224,7 @@ CLI::App* add_compare(CLI::App& app, CompareArgs& args) {
 int compare_command(CompareArgs args, const Common& common) {
   args.options.robots_dir = common.robots_dir;
   for (const std::string& dir : args.options.run_dirs) {
-    experiments::require_derived_files_unchanged(dir);
+    require_unchanged_run_files(dir);
   }
   const evaluation::PlannerComparison comparison =
       evaluation::run_planner_comparison(args.options, args.out_dir);

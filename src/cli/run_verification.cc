@@ -139,7 +139,14 @@ std::string check_models(const RunDatabase& database, const std::string& dir) {
 std::string verify_run(const std::string& dir) {
   const RunDatabase database = open_sound_database(dir);
   std::string line = dir + ": sound: run.sqlite passes quick_check";
-  if (!fs::exists(fs::path(dir) / "summary.json")) {
+  // Whether the run ended is the database's word, not the files': a deleted summary.json
+  // must not turn an ended run with edited files into "not ended".
+  const bool ended = database.find_meta(RunDatabase::kEndedKey).has_value();
+  if (ended && !fs::exists(fs::path(dir) / "summary.json")) {
+    throw RunFault((fs::path(dir) / "summary.json").string() +
+                   " is missing (the run ended; an export of it writes its files again)");
+  }
+  if (!ended && !fs::exists(fs::path(dir) / "summary.json")) {
     const auto counts = database.transition_counts();
     int transitions = 0;
     for (const auto& [agent, count] : counts) transitions += count;

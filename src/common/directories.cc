@@ -13,7 +13,11 @@ std::string directory_obstacle(const std::string& dir) {
   for (fs::path path = fs::path(dir).lexically_normal(); !path.empty(); path = path.parent_path()) {
     if (fs::exists(path, error)) {
       if (fs::is_directory(path, error)) return "";
-      return "'" + path.string() + "' is a file, not a directory";
+      // Appended, not "'" + path: GCC 12 warns falsely (-Wrestrict) on that concatenation.
+      std::string text = "'";
+      text += path.string();
+      text += "' is a file, not a directory";
+      return text;
     }
     if (path == path.parent_path()) break;  // the root
   }

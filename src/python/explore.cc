@@ -215,6 +215,14 @@ void bind_explore(py::module_& m) {
       [](const std::string& key) {
         const auto range = spec::key_range(key);
         if (!range) throw std::invalid_argument("spec key '" + key + "' has no range");
+        // Whole-number ranges as Python ints: a double cannot hold the seed's upper end.
+        if (range->whole) {
+          const py::int_ upper = range->upper > 9.0e18L
+                                     ? py::int_(static_cast<unsigned long long>(range->upper))
+                                     : py::int_(static_cast<long long>(range->upper));
+          return py::make_tuple(py::int_(static_cast<long long>(range->lower)), upper,
+                                spec::range_text(*range));
+        }
         return py::make_tuple(static_cast<double>(range->lower), static_cast<double>(range->upper),
                               spec::range_text(*range));
       },

@@ -28,6 +28,13 @@
 
 namespace curious::robot {
 
+// The version of the simulated hardware's behaviour, recorded in every run's dynamics
+// fingerprint beside the reactive layer's (docs/run-format.md): a resume refuses a run
+// begun under another. Bump it with any change that can move a joint differently for the
+// same commands (the servos' PID or torque limits, the cable's spring and backlash, the
+// encoder noise, friction, contact distances), never for refactoring or speed alone.
+inline constexpr int kSimulatedHardwareVersion = 1;
+
 enum class Pacing {
   kAsFastAsPossible,  // simulated time runs as fast as the machine allows
   kRealTime,          // advance() waits so simulated time keeps pace with the wall clock

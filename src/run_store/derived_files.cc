@@ -32,6 +32,11 @@ std::vector<DerivedFileDigest> digest_derived_files(const std::string& dir) {
 std::optional<DerivedFileFault> first_changed_derived_file(const RunDatabase& database,
                                                            const std::string& dir) {
   for (const DerivedFileDigest& recorded : database.derived_files()) {
+    // A name from someone else's database must not send the check outside the run.
+    if (!is_derived_file(recorded.name)) {
+      return DerivedFileFault{(fs::path(dir) / "run.sqlite").string(),
+                              "records a digest of '" + recorded.name + "', no derived file"};
+    }
     const std::string path = (fs::path(dir) / recorded.name).string();
     std::error_code error;
     if (!fs::is_regular_file(path, error)) return DerivedFileFault{path, "is missing"};
@@ -46,9 +51,9 @@ void require_derived_files_unchanged(const std::string& dir) {
   if (!RunDatabase::exists(dir)) return;
   const auto fault = first_changed_derived_file(RunDatabase::open_for_reading(dir), dir);
   if (!fault) return;
-  throw std::runtime_error("run '" + dir + "': " + fault->path + " " + fault->what +
-                           " (changed since the run wrote it); curious export " + dir +
-                           " --out D writes fresh files from the run's database");
+  throw DerivedFilesChanged("run '" + dir + "': " + fault->path + " " + fault->what +
+                            " (changed since the run wrote it); an export of the run writes "
+                            "fresh files from its database");
 }
 
 }  // namespace curious::experiments

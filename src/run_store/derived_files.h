@@ -5,6 +5,7 @@
 #pragma once
 
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,12 @@ std::optional<DerivedFileFault> first_changed_derived_file(const RunDatabase& da
 // does not match its recorded digest (changed since the run wrote it); curious export DIR
 // --out D writes fresh files from the run's database". A directory without a run database,
 // or a run without digests, passes.
+// What require_derived_files_unchanged throws; its message names no front end's command.
+class DerivedFilesChanged : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 void require_derived_files_unchanged(const std::string& dir);
 
 }  // namespace curious::experiments

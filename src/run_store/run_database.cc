@@ -296,6 +296,20 @@ struct RunDatabase::Impl {
                                "' is not a curious run database (no table " + table + ")");
       }
     }
+    // The schema has no triggers or views. One in a file from elsewhere would run this
+    // build's writes through someone else's SQL (a trigger may delete committed rows on
+    // every insert), which the defensive settings above do not forbid.
+    sqlite3_stmt* planted =
+        statement("SELECT type, name FROM sqlite_schema WHERE type IN ('trigger', 'view') LIMIT 1");
+    const int rc = sqlite3_step(planted);
+    if (rc == SQLITE_ROW) {
+      const std::string what = column_text(planted, 0) + " '" + column_text(planted, 1) + "'";
+      sqlite3_reset(planted);
+      throw RunDatabaseError("run database '" + path + "' holds a " + what +
+                             ", which no curious run database has; it is refused");
+    }
+    if (rc != SQLITE_DONE) fail_open(rc, "cannot read its schema");
+    sqlite3_reset(planted);
   }
 
   bool has_table(const char* table) {

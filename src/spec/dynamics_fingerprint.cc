@@ -6,12 +6,14 @@
 
 #include "common/sha256.h"
 #include "reactive/controller.h"
+#include "robot/sim_robot.h"
 
 namespace curious::spec {
 namespace {
 
 constexpr const char* kReactiveKey = "dynamics.reactive_version";
 constexpr const char* kMujocoKey = "dynamics.mujoco_version";
+constexpr const char* kHardwareKey = "dynamics.hardware_version";
 constexpr const char* kDescriptionKey = "dynamics.robot_description_sha256";
 constexpr const char* kModelKey = "dynamics.model_sha256";
 constexpr const char* kSceneKey = "dynamics.scene";
@@ -29,6 +31,7 @@ std::string model_digest(const mjModel* model) {
 DynamicsFingerprint dynamics_fingerprint(const experiments::Rig& rig) {
   return {.reactive_version = std::to_string(reactive::kReactiveLayerVersion),
           .mujoco_version = std::to_string(mj_version()),
+          .hardware_version = std::to_string(robot::kSimulatedHardwareVersion),
           // A description made in code, from no file, has nothing to digest.
           .robot_description = rig.world.robot.description_file.empty()
                                    ? std::string()
@@ -40,6 +43,7 @@ DynamicsFingerprint dynamics_fingerprint(const experiments::Rig& rig) {
 std::vector<std::pair<std::string, std::string>> fingerprint_meta(const DynamicsFingerprint& f) {
   return {{kReactiveKey, f.reactive_version},
           {kMujocoKey, f.mujoco_version},
+          {kHardwareKey, f.hardware_version},
           {kDescriptionKey, f.robot_description},
           {kModelKey, f.model},
           {kSceneKey, f.scene}};
@@ -57,6 +61,7 @@ std::optional<DynamicsFingerprint> recorded_fingerprint(
   // A part missing from a recorded fingerprint reads as empty: it differs from any real one.
   return DynamicsFingerprint{.reactive_version = *value(kReactiveKey),
                              .mujoco_version = value(kMujocoKey).value_or(""),
+                             .hardware_version = value(kHardwareKey).value_or(""),
                              .robot_description = value(kDescriptionKey).value_or(""),
                              .model = value(kModelKey).value_or(""),
                              .scene = value(kSceneKey).value_or("")};
@@ -69,6 +74,10 @@ std::string first_dynamics_change(const DynamicsFingerprint& recorded,
   if (recorded.reactive_version != current.reactive_version) {
     return "the reactive layer's version" + since + " (" + recorded.reactive_version + ", now " +
            current.reactive_version + ")";
+  }
+  if (!recorded.hardware_version.empty() && recorded.hardware_version != current.hardware_version) {
+    return "the simulated hardware's version" + since + " (" + recorded.hardware_version +
+           ", now " + current.hardware_version + ")";
   }
   if (recorded.mujoco_version != current.mujoco_version) {
     return "MuJoCo's version" + since + " (" + recorded.mujoco_version + ", now " +

@@ -14,8 +14,11 @@
 namespace curious::spec {
 
 struct DynamicsFingerprint {
-  std::string reactive_version{};   // reactive::kReactiveLayerVersion
-  std::string mujoco_version{};     // mj_version() of the library the run is linked with
+  std::string reactive_version{};  // reactive::kReactiveLayerVersion
+  std::string mujoco_version{};    // mj_version() of the library the run is linked with
+  // robot::kSimulatedHardwareVersion; "" in a fingerprint recorded before it was kept,
+  // which then is not compared.
+  std::string hardware_version{};
   std::string robot_description{};  // SHA-256 of the robot description file's bytes
   // SHA-256 of MuJoCo's compiled model as loaded (mj_saveModel's bytes): the robot's MJCF
   // with every file it includes, its meshes, the description's edits and the scene's

@@ -80,6 +80,14 @@ int run_group(const StudyLayout& layout, const AfterGroup& group, const AfterOpt
   fs::create_directories(layout.after());
   fs::create_directories(fs::path(layout.after_log(group.name, "err")).parent_path());
   const std::string output = layout.after_output(group.name);
+  // Two runners on one study directory (two --only subsets, a local run beside --slurm
+  // --wait) may both find a group ready: one runs it, the other leaves it alone.
+  const FileLock lock(layout.after_log(group.name, "lock"));
+  if (!lock.held()) {
+    std::cerr << "after " << group.name << ": being run by another process; left to it\n";
+    return 0;
+  }
+  if (fs::exists(output)) return 0;  // finished by that process before the lock was free
   const std::string partial = output + ".partial";
   const std::vector<std::string> argv = after_command(layout, group, options);
   std::string text;

@@ -2,7 +2,8 @@
 # Runs from someone else, and resumes onto changed dynamics (issue 27), from the command line:
 #   - verify: a sound run (exit 0, one line), and status --verify; a tampered derived file,
 #     a model that disagrees with the database's transitions, a truncated database, a
-#     foreign SQLite database and a directory without one: each exits non-zero with one
+#     foreign SQLite database, a directory without one, an ended run without its summary and
+#     a planted trigger: each exits non-zero with one
 #     line naming the file at fault; a run made before digests still verifies;
 #   - report and plan refuse the tampered run naming the file and export; export's files
 #     then verify;
@@ -87,6 +88,18 @@ refuses export_twice export "$TMP/tampered" --out "$TMP/exported" -- "already ho
 cp -r "$RUN" "$TMP/disagrees"
 sql "$TMP/disagrees" "DELETE FROM transitions WHERE n = 40" >/dev/null
 refuses verify_disagrees verify "$TMP/disagrees" -- "$TMP/disagrees/model.json disagrees with the run database" "tries"
+
+# An ended run whose summary.json is gone: not "has not ended", whatever else was edited.
+cp -r "$RUN" "$TMP/nosummary"
+rm "$TMP/nosummary/summary.json"
+echo >>"$TMP/nosummary/model.json"
+refuses verify_nosummary verify "$TMP/nosummary" -- "$TMP/nosummary/summary.json is missing"
+
+# A planted trigger in plain SQL (it would delete committed rows on a resume's inserts).
+cp -r "$RUN" "$TMP/trigger"
+sql "$TMP/trigger" "CREATE TRIGGER eat AFTER INSERT ON transitions BEGIN DELETE FROM transitions; END" >/dev/null
+refuses verify_trigger verify "$TMP/trigger" -- "holds a trigger 'eat'"
+refuses resume_trigger explore --resume "$TMP/trigger" -- "holds a trigger 'eat'"
 
 # A truncated database.
 cp -r "$RUN" "$TMP/truncated"

@@ -65,6 +65,7 @@ TEST(DynamicsFingerprint, AChangedGainOrSceneChangesIt) {
 TEST(DynamicsFingerprint, MetaRoundTripsAndAnOldRunHasNone) {
   const DynamicsFingerprint f{.reactive_version = "1",
                               .mujoco_version = "222",
+                              .hardware_version = "1",
                               .robot_description = std::string(64, 'a'),
                               .model = std::string(64, 'b'),
                               .scene = "alone"};
@@ -77,6 +78,7 @@ TEST(DynamicsFingerprint, MetaRoundTripsAndAnOldRunHasNone) {
 TEST(DynamicsFingerprint, TheFirstChangeIsNamedInOrder) {
   const DynamicsFingerprint f{.reactive_version = "1",
                               .mujoco_version = "222",
+                              .hardware_version = "1",
                               .robot_description = "d",
                               .model = "m",
                               .scene = "alone"};
@@ -93,9 +95,20 @@ TEST(DynamicsFingerprint, TheFirstChangeIsNamedInOrder) {
   g.mujoco_version = "300";
   EXPECT_EQ(first_dynamics_change(f, g, "R"),
             "MuJoCo's version changed since the run began (222, now 300)");
+  g.hardware_version = "2";
+  EXPECT_EQ(first_dynamics_change(f, g, "R"),
+            "the simulated hardware's version changed since the run began (1, now 2)");
   g.reactive_version = "2";
   EXPECT_EQ(first_dynamics_change(f, g, "R"),
             "the reactive layer's version changed since the run began (1, now 2)");
+}
+
+// A fingerprint recorded before the hardware's version was kept does not compare it.
+TEST(DynamicsFingerprint, AFingerprintWithoutTheHardwareVersionIgnoresIt) {
+  DynamicsFingerprint recorded{.reactive_version = "1", .mujoco_version = "222"};
+  DynamicsFingerprint current = recorded;
+  current.hardware_version = "1";
+  EXPECT_EQ(first_dynamics_change(recorded, current, "R"), "");
 }
 
 }  // namespace

@@ -97,11 +97,7 @@ def _refuse_run_only(pairs):
 
 
 def _check_seed(seed):
-    if isinstance(seed, bool) or not isinstance(seed, numbers.Integral):
-        raise TypeError(f"seed: expected an int, not {type(seed).__name__}")
-    if seed < 0 or seed >= 2**64:
-        raise ValueError(f"seed: {seed} is not in [0, 2^64)")
-    return int(seed)
+    return _check_key_number(seed, "seed")
 
 
 def _check_int(value, what, kind="an int"):
