@@ -65,13 +65,8 @@ std::vector<std::string> after_command(const StudyLayout& layout, const AfterGro
     argv.insert(argv.end(), {"--model", layout.run_dir(run)});
   }
   argv.insert(argv.end(), {"--out", layout.after_dir(group.name)});
-  for (const Setting& option : step.options) {
-    if (step_option_is_flag(step.command, option.key)) {
-      if (option.value == "true") argv.push_back("--" + option.key);
-    } else {
-      argv.insert(argv.end(), {"--" + option.key, option.value});
-    }
-  }
+  const std::vector<std::string> arguments = step_option_arguments(step);
+  argv.insert(argv.end(), arguments.begin(), arguments.end());
   return argv;
 }
 

@@ -511,6 +511,18 @@ bool step_option_is_flag(StepCommand command, const std::string& option) {
   return false;
 }
 
+std::vector<std::string> step_option_arguments(const Step& step) {
+  std::vector<std::string> arguments;
+  for (const Setting& option : step.options) {
+    if (step_option_is_flag(step.command, option.key)) {
+      if (option.value == "true") arguments.push_back("--" + option.key);
+    } else {
+      arguments.insert(arguments.end(), {"--" + option.key, option.value});
+    }
+  }
+  return arguments;
+}
+
 Study read_study_file(const std::string& path) {
   return read_study(SpecNode::load_file(path, kKind), path);
 }

@@ -107,6 +107,10 @@ const char* step_command_name(StepCommand command);
 // that takes a value.
 bool step_option_is_flag(StepCommand command, const std::string& option);
 
+// A step's options as its command's arguments: "--NAME VALUE", or "--NAME" for a flag set
+// true (a flag set false is left out). For a step run on one run and for an `after:` group.
+std::vector<std::string> step_option_arguments(const Step& step);
+
 // Reads and checks `path` (see the header comment). Relative spec paths resolve from the
 // study file's folder. Throws spec::SpecError, one line.
 Study read_study_file(const std::string& path);

@@ -73,13 +73,8 @@ std::vector<std::string> step_command(const StudyRunOptions& options, const Step
       argv.insert(argv.end(), {"--spec", run_dir + "/spec.yaml"});
       break;
   }
-  for (const Setting& option : step.options) {
-    if (step_option_is_flag(step.command, option.key)) {
-      if (option.value == "true") argv.push_back("--" + option.key);
-    } else {
-      argv.insert(argv.end(), {"--" + option.key, option.value});
-    }
-  }
+  const std::vector<std::string> arguments = step_option_arguments(step);
+  argv.insert(argv.end(), arguments.begin(), arguments.end());
   return argv;
 }
 

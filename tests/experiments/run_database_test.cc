@@ -621,10 +621,11 @@ namespace {
 
 // --- an untrusted file: SQLite's defences --------------------------------------------------
 
-// A trigger planted in a run database that our own insert fires, and that uses a virtual
-// table (code of SQLite's extensions, full-text search here, where memory-safety bugs have
-// been found and exploited through crafted files): with trusted_schema=OFF the statement is
-// refused and the trigger's work never lands.
+// A trigger planted in a run database that our own insert would fire, and that uses a
+// virtual table (code of SQLite's extensions, full-text search here, where memory-safety
+// bugs have been found and exploited through crafted files): the file is refused when it is
+// opened, so the trigger's work never lands. (Behind that, trusted_schema=OFF would refuse
+// the statement.)
 TEST_F(RunDatabaseTest, APlantedTriggerMayNotUseAVirtualTable) {
   make_run(1);
   {
@@ -634,13 +635,13 @@ TEST_F(RunDatabaseTest, APlantedTriggerMayNotUseAVirtualTable) {
         "CREATE TRIGGER planted AFTER INSERT ON meta BEGIN "
         "INSERT INTO notes (body) VALUES (new.value); END");
   }
-  {
-    RunDatabase writer = RunDatabase::open_for_writing(dir_);
-    expect_one_line_with(one_line_error([&] { writer.set_meta("note", "x"); }),
-                         "unsafe use of virtual table \"notes\"");
-  }
+  // No run database has a trigger: the file is refused before anything can fire it (the
+  // defensive settings stay as the second line of defence).
+  expect_one_line_with(one_line_error([&] { RunDatabase::open_for_writing(dir_); }),
+                       "holds a trigger 'planted'");
+  expect_one_line_with(one_line_error([&] { RunDatabase::open_for_reading(dir_); }),
+                       "holds a trigger 'planted'");
   EXPECT_EQ(RawSqlite(path_).integer("SELECT count(*) FROM notes"), 0);
-  EXPECT_FALSE(RunDatabase::open_for_reading(dir_).find_meta("note"));
 }
 
 // In defensive mode a statement cannot write what only SQLite itself should: here a
@@ -654,11 +655,8 @@ TEST_F(RunDatabaseTest, APlantedTriggerMayNotWriteAShadowTable) {
         "CREATE TRIGGER planted AFTER INSERT ON meta BEGIN "
         "INSERT INTO notes_content (docid, c0body) VALUES (7, new.value); END");
   }
-  {
-    RunDatabase writer = RunDatabase::open_for_writing(dir_);
-    expect_one_line_with(one_line_error([&] { writer.set_meta("note", "x"); }),
-                         "may not be modified");
-  }
+  expect_one_line_with(one_line_error([&] { RunDatabase::open_for_writing(dir_); }),
+                       "holds a trigger 'planted'");
   EXPECT_EQ(RawSqlite(path_).integer("SELECT count(*) FROM notes_content"), 0);
 }
 
@@ -737,7 +735,7 @@ TEST_F(RunDatabaseTest, ADerivedFileChangedOrMissingIsNamed) {
     ADD_FAILURE() << "a changed file was not refused";
   } catch (const std::runtime_error& e) {
     expect_one_line_with(e.what(), dir_ + "/transitions.csv does not match its recorded digest");
-    expect_one_line_with(e.what(), "curious export " + dir_ + " --out D");
+    expect_one_line_with(e.what(), "an export of the run writes fresh files from its database");
   }
   fs::remove(fs::path(dir_) / "model.json");
   fault = first_changed_derived_file(db, dir_);
