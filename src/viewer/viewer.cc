@@ -22,6 +22,10 @@ constexpr float kGhostRgba[4] = {0.3f, 0.95f, 0.35f, 0.3f};
 // spaced so that drawing takes at most a quarter of the wall time, and the run goes on
 // faster than real time.
 constexpr double kMaxDrawingShare = 0.25;
+// Events (a close, the mouse) are read this often, however far apart frames are: on a
+// loaded machine a software-rendered frame can take seconds, and frames then come tens of
+// seconds apart, and a closed window would be noticed only at the next one.
+constexpr double kEventInterval_s = 0.1;
 // A body whose envelope touches something, in a colour of its own.
 constexpr float kTouchingRgba[4] = {1.0f, 0.85f, 0.0f, 1.0f};  // yellow, unlike the shipped robots
 
@@ -57,6 +61,7 @@ struct Viewer::State {
   std::vector<bool> geom_moves;
   bool closed = false;
   std::chrono::steady_clock::time_point last_frame{};
+  std::chrono::steady_clock::time_point last_events{};
   double frame_interval_s = kFrameInterval_s;
   // The mouse, as MuJoCo's sample viewer tracks it.
   bool left = false, right = false, middle = false;
@@ -234,14 +239,20 @@ bool Viewer::update(std::span<const double> q_deg,
   State& s = *state_;
   if (s.closed) return false;
   const auto now = std::chrono::steady_clock::now();
-  if (std::chrono::duration<double>(now - s.last_frame).count() < s.frame_interval_s) return true;
-  s.last_frame = now;
+  const auto since = [&](std::chrono::steady_clock::time_point then) {
+    return std::chrono::duration<double>(now - then).count();
+  };
+  const bool frame_due = since(s.last_frame) >= s.frame_interval_s;
+  if (!frame_due && since(s.last_events) < kEventInterval_s) return true;
+  s.last_events = now;
   glfwPollEvents();
   if (glfwWindowShouldClose(s.window)) {
     s.closed = true;
     glfwHideWindow(s.window);
     return false;
   }
+  if (!frame_due) return true;
+  s.last_frame = now;
   for (std::size_t j = 0; j < q_deg.size() && j < s.joint_qpos.size(); ++j) {
     s.data->qpos[s.joint_qpos[j]] = q_deg[j] * kRadPerDeg;
   }
