@@ -468,10 +468,14 @@ void execute_prm(const TrialPlanners& planners, const PlanTrialOptions& options,
       outcome.run.cause = std::string("prm: ") + planning::to_string(query.status);
       // A refused start is where the robot really rests: the check's reason says which of
       // its tests the reactive layer let the arm past ("range", "rule", "contact").
-      if (query.status == planning::PrmStatus::kInvalidStart) {
-        const std::string why = planners.validity->why_invalid(bench.learned_deg());
-        if (!why.empty()) outcome.run.cause += " (" + why + ")";
-      }
+      // A refused goal is the fair goal, valid in the roadmap's snapshot but not in the
+      // world as measured now (the torso leaning further than its middle state).
+      const std::string why = query.status == planning::PrmStatus::kInvalidStart
+                                  ? planners.validity->why_invalid(bench.learned_deg())
+                              : query.status == planning::PrmStatus::kInvalidGoal
+                                  ? planners.validity->why_invalid(goal_deg)
+                                  : std::string();
+      if (!why.empty()) outcome.run.cause += " (" + why + ")";
       break;
     }
     bool on_plan = true;
