@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <span>
 #include <stdexcept>
 
 namespace curious::evaluation {
@@ -31,8 +32,9 @@ nlohmann::json to_json(const SafetyCheckResult& result) {
 }
 
 std::string to_csv(const ActionTrace& trace) {
-  static const char* kColumns[] = {"attractor_deg", "q_deg",        "v_deg_s",     "a_deg_s2",
-                                   "attractor",     "joint_limits", "constraints", "fields"};
+  static const char* kColumns[] = {"attractor_deg",    "q_deg",        "v_deg_s",     "a_deg_s2",
+                                   "attractor",        "joint_limits", "constraints", "fields",
+                                   "v_measured_deg_s", "effort"};
   std::string csv = "t_s,field_contacts,deepest_overlap_m,pairs";
   for (const auto& joint : trace.joints) {
     for (const char* column : kColumns) csv += "," + joint + "." + column;
@@ -49,8 +51,9 @@ std::string to_csv(const ActionTrace& trace) {
     csv += buffer + row.pairs;
     for (size_t j = 0; j < trace.joints.size(); ++j) {
       put(trace.attractor_deg[j]);
-      for (const auto* values : {&row.q_deg, &row.v_deg_s, &row.a_deg_s2, &row.attractor,
-                                 &row.joint_limits, &row.constraints, &row.fields}) {
+      for (const auto* values :
+           {&row.q_deg, &row.v_deg_s, &row.a_deg_s2, &row.attractor, &row.joint_limits,
+            &row.constraints, &row.fields, &row.v_measured_deg_s, &row.effort}) {
         put((*values)[j]);
       }
     }
@@ -61,8 +64,40 @@ std::string to_csv(const ActionTrace& trace) {
 
 namespace {
 
+constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
+
+// Where the simulator keeps one joint's motion and its motor, for the trace's measured
+// velocity and effort; the hardware hides its servos, the model does not.
+struct JointMotor {
+  int dof = -1;
+  int actuator = -1;
+  double control_limit = 0.0;  // the larger |ctrlrange| bound; 0 when unlimited
+};
+
+std::vector<JointMotor> joint_motors(const robot::SimRobot& robot) {
+  const mjModel* model = robot.model();
+  std::vector<JointMotor> motors;
+  for (const auto& spec : robot.joints()) {
+    JointMotor motor;
+    const int joint = mj_name2id(model, mjOBJ_JOINT, spec.name.c_str());
+    if (joint >= 0) motor.dof = model->jnt_dofadr[joint];
+    for (int a = 0; a < model->nu && joint >= 0; ++a) {
+      if (model->actuator_trntype[a] != mjTRN_JOINT || model->actuator_trnid[2 * a] != joint)
+        continue;
+      motor.actuator = a;
+      if (model->actuator_ctrllimited[a]) {
+        motor.control_limit = std::max(std::abs(model->actuator_ctrlrange[2 * a]),
+                                       std::abs(model->actuator_ctrlrange[2 * a + 1]));
+      }
+    }
+    motors.push_back(motor);
+  }
+  return motors;
+}
+
 // The row of the tick just run for `part`, read from the controller after tick().
-ActionTraceRow trace_row(const reactive::ReactiveController& controller, int part,
+ActionTraceRow trace_row(const reactive::ReactiveController& controller,
+                         const robot::SimRobot& robot, std::span<const JointMotor> motors, int part,
                          double started_s) {
   ActionTraceRow row;
   const auto& forces = controller.forces();
@@ -78,6 +113,12 @@ ActionTraceRow trace_row(const reactive::ReactiveController& controller, int par
     row.joint_limits.push_back(forces.joint_limits[j]);
     row.constraints.push_back(forces.constraints[j]);
     row.fields.push_back(forces.fields[j]);
+    const JointMotor& motor = motors[j];
+    row.v_measured_deg_s.push_back(motor.dof >= 0 ? robot.data()->qvel[motor.dof] * kDegPerRad
+                                                  : std::nan(""));
+    row.effort.push_back(motor.actuator >= 0 && motor.control_limit > 0.0
+                             ? robot.data()->ctrl[motor.actuator] / motor.control_limit
+                             : std::nan(""));
     part_mask |= std::uint64_t{1} << std::min(joint, 63);
   }
   for (const auto& contact : controller.geometric_model().field_contacts()) {
@@ -103,6 +144,7 @@ SafetyCheckResult run_safety_check(experiments::Rig& rig, const SafetyCheckOptio
   std::mt19937_64 rng(options.seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const int parts = controller.part_count();
+  const std::vector<JointMotor> motors = joint_motors(robot);
 
   int fired = 0, settled = 0, blocked = 0, timeouts = 0;
   long joint_violations = 0, constraint_violations = 0;
@@ -156,7 +198,7 @@ SafetyCheckResult run_safety_check(experiments::Rig& rig, const SafetyCheckOptio
       const auto ended = controller.tick();
       for (int p : traced) {
         Recording& recording = recordings[static_cast<size_t>(p)];
-        recording.rows.push_back(trace_row(controller, p, recording.started_s));
+        recording.rows.push_back(trace_row(controller, robot, motors, p, recording.started_s));
       }
       for (const auto& outcome : ended) {
         const bool timed_out = outcome.end == reactive::ActionEnd::kTimedOut;

@@ -42,10 +42,15 @@ struct SafetyCheckOptions {
 
 // One control tick of one part's action, its joints in the part's order. Forces are the
 // controller's terms (ForceTerms); field_contacts and deepest_overlap_m are of the
-// envelopes that push this part.
+// envelopes that push this part. v_deg_s is the velocity the controller commands (its
+// integrated v); v_measured_deg_s the joint's true velocity at the tick's end, so that
+// the two show how far the motors lag. effort is the motor's control over its limit
+// (ctrlrange) at the tick's last physics step: beyond +-1 the motor is saturated and
+// MuJoCo clips it.
 struct ActionTraceRow {
   double t_s = 0.0;  // robot time since the action started
   std::vector<double> q_deg, v_deg_s, a_deg_s2, attractor, joint_limits, constraints, fields;
+  std::vector<double> v_measured_deg_s, effort;
   int field_contacts = 0;
   double deepest_overlap_m = 0.0;
   std::string pairs;  // "body1|body2" of each of those contacts, separated by spaces
@@ -58,7 +63,8 @@ struct ActionTrace {
 };
 // The trace as CSV: t_s, field_contacts, deepest_overlap_m, pairs, then per joint J the columns
 // J.attractor_deg (the action's q*, the same on every row), J.q_deg, J.v_deg_s, J.a_deg_s2,
-// and the force terms J.attractor, J.joint_limits, J.constraints, J.fields.
+// the force terms J.attractor, J.joint_limits, J.constraints, J.fields, then
+// J.v_measured_deg_s and J.effort.
 std::string to_csv(const ActionTrace& trace);
 
 // The worst case of each kind seen during the check (JSON: "worst").
