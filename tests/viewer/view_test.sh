@@ -119,7 +119,7 @@ demo_pid=$!
 sleep 8
 $PY "$(dirname "$0")/x11.py" "$display" close "curious: " || fail "no window to close"
 # On a clean clone under ctest -j2 the first close was now and then not acted on at all (the
-# run went on until SIGTERM; cause not found, see docs/results.md's changelog): a person
+# run went on until SIGTERM; the cause was not found): a person
 # clicks again, and so does this test, once, saying so. Two lost closes fail it.
 for attempt in 1 2; do
   for _ in $(seq 150); do
