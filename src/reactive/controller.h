@@ -30,7 +30,8 @@ namespace curious::reactive {
 // ReactiveConfig), never for refactoring, logging or speed alone.
 // 2: the approach-speed bound (ReactiveConfig::field_approach_time_s) and the stall ending
 // (ReactiveConfig::stall_time_s).
-inline constexpr int kReactiveLayerVersion = 2;
+// 3: box-box distances, normals and points computed by robot/box_contact.h, not MuJoCo's.
+inline constexpr int kReactiveLayerVersion = 3;
 
 // How an action ended. kBlocked: the part met the settle thresholds while something pushed
 // it back (a field, a rule's or a joint limit's band), or stalled (its encoders stood still

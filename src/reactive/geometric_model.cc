@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "robot/contact_distance.h"
+#include "robot/box_contact.h"
 #include "robot/mjcf.h"
 
 namespace curious::reactive {
@@ -44,6 +44,12 @@ GeometricModel::GeometricModel(const robot::MjcfSource& model,
     model_->geom_margin[g] = watch_distance_m_;
     model_->geom_gap[g] = watch_distance_m_;
   }
+  box_pairs_ = robot::box_pairs(model_);
+  for (auto& pair : box_pairs_) {
+    // Keep only the pairs an envelope can reach, as for MuJoCo's contacts above.
+    if (!robot_geom_[pair[0]] && !robot_geom_[pair[1]]) pair = {-1, -1};
+  }
+  std::erase(box_pairs_, std::array<int, 2>{-1, -1});
   jacobian1_.resize(3 * static_cast<size_t>(model_->nv));
   jacobian2_.resize(3 * static_cast<size_t>(model_->nv));
 }
@@ -77,51 +83,53 @@ void GeometricModel::set_positions(std::span<const double> q_deg) {
   mj_collision(model_, data_);
 
   near_.clear();
-  listed_distance_.clear();
   for (int i = 0; i < data_->ncon; ++i) {
     const mjContact& c = data_->contact[i];
     // An envelope reaching into another body (robot or obstacle), as in the original
     // layer: one envelope's depth, not two envelopes meeting.
     if (!robot_geom_[c.geom1] && !robot_geom_[c.geom2]) continue;
-    const double distance = robot::contact_distance(model_, data_, c);
-    const double overlap = envelope_margin_m_ - distance;
-    if (distance >= watch_distance_m_) continue;
-    FieldContact contact;
-    contact.body1 = model_->geom_bodyid[c.geom1];
-    contact.body2 = model_->geom_bodyid[c.geom2];
-    contact.distance_m = distance;
-    contact.overlap_m = overlap;
-    for (int k = 0; k < 3; ++k) {
-      contact.normal[k] = c.frame[k];
-      contact.point[k] = c.pos[k];
-    }
-    // One field per pair of bodies, at its deepest contact, as in the original layer's
-    // closest points. MuJoCo lists a box face resting on another as up to four corner
-    // contacts: summed, their push would grow fourfold, and jump, as the face tilts flat,
-    // and a palm pressed onto the table oscillates (docs/design-notes.md, "Contact").
-    auto same_pair = [&](const FieldContact& other) {
-      return (other.body1 == contact.body1 && other.body2 == contact.body2) ||
-             (other.body1 == contact.body2 && other.body2 == contact.body1);
-    };
-    // The corrected distance of a box face is its deepest corner's for every corner
-    // (robot/contact_distance.h), so equal distances are ranked by MuJoCo's own, which
-    // keeps the corners' order: the field acts at the corner that is deepest.
-    const auto known = std::find_if(near_.begin(), near_.end(), same_pair);
-    if (known == near_.end()) {
-      near_.push_back(contact);
-      listed_distance_.push_back(c.dist);
-      continue;
-    }
-    double& known_listed = listed_distance_[static_cast<size_t>(known - near_.begin())];
-    if (contact.overlap_m > known->overlap_m ||
-        (contact.overlap_m == known->overlap_m && c.dist < known_listed)) {
-      *known = contact;
-      known_listed = c.dist;
-    }
+    if (robot::is_box_box(model_, c)) continue;  // box_pairs_', below
+    if (c.dist >= watch_distance_m_) continue;
+    add_near(model_->geom_bodyid[c.geom1], model_->geom_bodyid[c.geom2], c.dist, c.frame, c.pos);
+  }
+  for (const auto& [g1, g2] : box_pairs_) {
+    const auto separation = robot::box_separation(
+        robot::geom_box(model_, data_, g1), robot::geom_box(model_, data_, g2), watch_distance_m_);
+    if (!separation) continue;
+    add_near(model_->geom_bodyid[g1], model_->geom_bodyid[g2], separation->distance_m,
+             separation->normal.data(), separation->point.data());
   }
   const auto watched = std::stable_partition(
       near_.begin(), near_.end(), [](const FieldContact& c) { return c.overlap_m > 0.0; });
   in_envelope_ = static_cast<size_t>(watched - near_.begin());
+}
+
+void GeometricModel::add_near(int body1, int body2, double distance_m, const double normal[3],
+                              const double point[3]) {
+  FieldContact contact;
+  contact.body1 = body1;
+  contact.body2 = body2;
+  contact.distance_m = distance_m;
+  contact.overlap_m = envelope_margin_m_ - distance_m;
+  for (int k = 0; k < 3; ++k) {
+    contact.normal[k] = normal[k];
+    contact.point[k] = point[k];
+  }
+  // One field per pair of bodies, at its deepest contact, as in the original layer's
+  // closest points: summed over a body's geoms (or, before box pairs were computed here,
+  // over MuJoCo's up to four corner contacts of a box face), the push would jump as the
+  // contacts come and go, and a palm pressed onto the table oscillates
+  // (docs/design-notes.md, "Contact").
+  auto same_pair = [&](const FieldContact& other) {
+    return (other.body1 == body1 && other.body2 == body2) ||
+           (other.body1 == body2 && other.body2 == body1);
+  };
+  const auto known = std::find_if(near_.begin(), near_.end(), same_pair);
+  if (known == near_.end()) {
+    near_.push_back(contact);
+  } else if (contact.overlap_m > known->overlap_m) {
+    *known = contact;
+  }
 }
 
 std::span<const GeometricModel::FieldSpring> GeometricModel::field_springs(double force_at_contact,

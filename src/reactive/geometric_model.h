@@ -6,7 +6,8 @@
 // Every robot geom carries an envelope (a "field") `envelope_margin_m` thick. Where an
 // envelope reaches into a body it may collide with (another robot body, or an obstacle),
 // the model reports how deep and turns that into joint forces through the Jacobian
-// transpose. Pairs that may collide are MuJoCo's: contype/conaffinity and <exclude>.
+// transpose. Pairs that may collide are MuJoCo's: contype/conaffinity and <exclude>;
+// box-box distances are computed here (robot/box_contact.h).
 // Pairs nearer than `watch_distance_m` (at least the envelope) are reported as well,
 // without force, so that the controller can bound how fast they close before their
 // envelopes meet.
@@ -16,6 +17,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -92,6 +94,11 @@ class GeometricModel {
   const mjModel* model() const { return model_; }
 
  private:
+  // Counts a pair nearer than the watch distance, keeping the deepest contact per pair of
+  // bodies.
+  void add_near(int body1, int body2, double distance_m, const double normal[3],
+                const double point[3]);
+
   mjModel* model_ = nullptr;
   mjData* data_ = nullptr;
   double envelope_margin_m_;
@@ -101,10 +108,12 @@ class GeometricModel {
   std::vector<char> robot_geom_;   // whether a geom belongs to a body that moves
   // Every pair nearer than the watch distance, at its deepest contact: the first
   // in_envelope_ are those within the envelope (field_contacts()), then the rest, each
-  // group in the order MuJoCo first listed it.
+  // group in the order first found: MuJoCo's contacts, then box_pairs_'.
   std::vector<FieldContact> near_;
   size_t in_envelope_ = 0;
-  std::vector<double> listed_distance_;  // MuJoCo's own distance of each of near_, while built
+  // The box-box pairs an envelope can reach, whose distances are computed here
+  // (robot/box_contact.h says why MuJoCo's are not used).
+  std::vector<std::array<int, 2>> box_pairs_;
   std::vector<FieldSpring> springs_;
   std::vector<double> jacobian1_, jacobian2_;
 };

@@ -3,7 +3,7 @@ add_library(curious_robot
   robot.cc
   mjcf.cc
   sim_robot.cc
-  contact_distance.cc
+  box_contact.cc
   moving_body.cc
 )
 target_include_directories(curious_robot PUBLIC ${CMAKE_SOURCE_DIR}/src)

@@ -7,7 +7,7 @@
 #include <thread>
 
 #include "common/seed_streams.h"
-#include "robot/contact_distance.h"
+#include "robot/box_contact.h"
 #include "robot/mjcf.h"
 
 namespace curious::robot {
@@ -55,6 +55,7 @@ SimRobot::SimRobot(const SimRobotConfig& config)
   } catch (const std::runtime_error& e) {
     throw RobotError(e.what());
   }
+  box_pairs_ = box_pairs(model_.get());
   if (config.timestep_s != 0.0) {
     if (!std::isfinite(config.timestep_s) || config.timestep_s < 1e-4 || config.timestep_s > 0.02) {
       throw RobotError("timestep_s must be within [0.0001, 0.02] seconds (or 0 for the model's)");
@@ -418,13 +419,21 @@ void SimRobot::restore_state(common::StateReader& in) {
 
 std::vector<Contact> SimRobot::contacts() const {
   std::vector<Contact> result;
+  auto add = [&](int geom1, int geom2, double distance) {
+    const char* body1 = mj_id2name(model_.get(), mjOBJ_BODY, model_->geom_bodyid[geom1]);
+    const char* body2 = mj_id2name(model_.get(), mjOBJ_BODY, model_->geom_bodyid[geom2]);
+    result.push_back({body1 ? body1 : "", body2 ? body2 : "", -distance});
+  };
   for (int i = 0; i < data_->ncon; ++i) {
     const mjContact& contact = data_->contact[i];
-    const double distance = contact_distance(model_.get(), data_.get(), contact);
-    if (distance > 0.0) continue;
-    const char* body1 = mj_id2name(model_.get(), mjOBJ_BODY, model_->geom_bodyid[contact.geom1]);
-    const char* body2 = mj_id2name(model_.get(), mjOBJ_BODY, model_->geom_bodyid[contact.geom2]);
-    result.push_back({body1 ? body1 : "", body2 ? body2 : "", -distance});
+    // MuJoCo's box-box contacts still act in the physics, but their depths are not read.
+    if (is_box_box(model_.get(), contact) || contact.dist > 0.0) continue;
+    add(contact.geom1, contact.geom2, contact.dist);
+  }
+  for (const auto& [geom1, geom2] : box_pairs_) {
+    const auto separation = box_separation(geom_box(model_.get(), data_.get(), geom1),
+                                           geom_box(model_.get(), data_.get(), geom2), 1e-9);
+    if (separation && separation->distance_m <= 0.0) add(geom1, geom2, separation->distance_m);
   }
   return result;
 }

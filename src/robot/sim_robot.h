@@ -15,6 +15,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <array>
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -166,6 +167,8 @@ class SimRobot final : public Robot {
   std::vector<MovingBodyMotion> motions_;
   std::vector<int> motion_mocap_;  // each motion's mocap index in the model
   std::vector<ObstaclePosition> obstacles_;
+  // The box-box pairs whose depths contacts() computes itself (robot/box_contact.h).
+  std::vector<std::array<int, 2>> box_pairs_;
   std::chrono::steady_clock::time_point wall_start_;
   double sim_start_s_ = 0.0;
 };

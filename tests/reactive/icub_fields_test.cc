@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "common/shipped.h"
+#include "exploration/world.h"
 #include "reactive/controller.h"
 #include "robot/sim_robot.h"
 
@@ -94,6 +95,36 @@ INSTANTIATE_TEST_SUITE_P(LeaningTorso, HandsPressedOntoTheTable,
                                            PressCase{{-30, 30, 40, 80, 0, -40, 0}, {50, -20, 40}},
                                            PressCase{{-30, 30, 40, 80, 0, -40, 0}, {70, -30, 30}},
                                            PressCase{{-70, 20, 0, 20, 0, 0, 0}, {50, -20, 40}}));
+
+// Check-safety's table seed 18, attractor 3958: with the left palm 6 mm from the table,
+// under its front edge, MuJoCo's box-box collider listed no contact for the pair at all
+// (the pose below), and at the tick before one 0.52 m deep 30 cm off the palm. The field
+// let go for those ticks and the palm went 1.46 mm in. The pair's distance is now
+// computed from the boxes (robot/box_contact.h).
+TEST(IcubFields, ThePalmNearTheTablesEdgeIsSeenWhereMujocoListedNothing) {
+  const experiments::WorldSpec world = testing_support::shipped("table").world;
+  experiments::Rig rig = experiments::make_rig(world, 1);
+  std::vector<std::string> names;
+  for (const auto& joint : rig.robot->joints()) names.push_back(joint.name);
+  GeometricModel model(experiments::world_model(world), names, 0.02, 0.05);
+  const std::vector<double> q = {53.31405856772632,   -18.492100131091995, 6.9565212269747425,
+                                 -81.483507055440597, 7.5342337710911433,  31.560994106826136,
+                                 39.435191799317316,  2.8807535468761118,  -72.570781012178728,
+                                 -15.786562340218705, -22.515034494649321, 4.9011845183208544,
+                                 64.999400869231465,  26.034986719782374,  52.64807937652526,
+                                 -70.78869642108657,  -13.220241804547531};
+  ASSERT_EQ(names.size(), q.size());
+  ASSERT_EQ(names[15], "l_wrist_pitch");
+  model.set_positions(q);
+  double palm_to_table = 1.0;
+  for (const auto& contact : model.field_contacts()) {
+    if (model.body_name(contact.body1) + "|" + model.body_name(contact.body2) == "l_hand|table" ||
+        model.body_name(contact.body2) + "|" + model.body_name(contact.body1) == "l_hand|table") {
+      palm_to_table = contact.distance_m;
+    }
+  }
+  EXPECT_NEAR(palm_to_table, 0.006, 0.001) << "the palm is 5-7 mm from the table";
+}
 
 TEST(IcubFields, OneArmIsKeptOffTheOther) {
   Icub icub("single-arm");
