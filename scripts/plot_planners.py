@@ -34,7 +34,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 # Okabe-Ito colours, one per planner; markers tell them apart in grey too.
 STYLE = {"direct": ("#D55E00", "D"), "mdp": ("#0072B2", "o"), "graph": ("#E69F00", "s"),
-         "prm": ("#009E73", "^")}
+         "prm": ("#009E73", "^"), "rrt-connect": ("#CC79A7", "v")}
 
 
 def fail(path, what):

@@ -5,6 +5,9 @@
 # start/goal pairs pooled, the tests trial by trial over the pooled pairs. This is the
 # comparison docs/results.md reports (runs/planner-study/planners-EXPERIMENT there;
 # DIR/after/planners-EXPERIMENT/ here: planners.md, planners.json and the figures).
+# The planners: the direct move, mdp (and the knob), graph, PRM and OMPL's RRTConnect
+# (rrt-connect, MoveIt's default, 5 s a query); PRM and RRTConnect are told the scene's true
+# geometry, which the learner had to find out. Before issue 28 the list was mdp, graph, prm.
 # A per-run comparison is left out: it would repeat each model's trials of the pooled one.
 # Was scripts/planner_study.sh (its defaults: seeds 1-3, 18 000 transitions, random ties,
 # 100 trials, costs 0.3 1 3 10). Run it:
@@ -20,4 +23,5 @@ set:
 after:
   - name: planners
     group_by: [experiment]
-    compare-planners: {agent: right_arm, trials: 100, seed: 1, off-plan-costs: "0.3,1,3,10"}
+    compare-planners: {agent: right_arm, trials: 100, seed: 1, off-plan-costs: "0.3,1,3,10",
+                       planners: "direct,mdp,graph,prm,rrt-connect"}

@@ -5,12 +5,17 @@
 # goals the direct move does not? Five exploration seeds per scene; each model gets its own
 # pairs (compare-planners draws model i's pairs from seed 1 + i), at least 3 actions apart,
 # and every planner runs on the same pairs: the direct move, graph, mdp with no off-plan
-# cost and with the knob, and PRM. PRM is given the scene's true geometry (its validity
-# check is the reactive layer's geometric model), which the learner had to find out.
-# A skeleton: not yet run at scale. Left for item 6: OMPL's RRTConnect (not a planner of
-# compare-planners yet), the moving-box scenario where it applies, tests paired within
-# each model and success against query distance (stats/), the 4000 transitions of the
-# sizing may be too few for 2048 state-actions (tried about twice each).
+# cost and with the knob, PRM and OMPL's RRTConnect (rrt-connect, MoveIt's default, 5 s a
+# query). PRM and RRTConnect are given the scene's true geometry (their validity check is
+# the reactive layer's geometric model, the world as measured at each query): they know
+# what the learner had to find out.
+# The stats: each planner against the direct move on the same pairs (McNemar's exact test
+# within each model, and pooled over the models without counting a pair twice;
+# DIR/stats/planner-tests.out, a Markdown table, and .json), and success against query
+# distance per scene (DIR/stats/success-distance.png, .json).
+# A skeleton: not yet run at scale. Left for item 6: the moving-box scenario where it
+# applies; the 4000 transitions of the sizing may be too few for 2048 state-actions (tried
+# about twice each).
 # Run it:
 #   build/curious study studies/where-a-plan-is-needed.yaml --out runs/where-a-plan --jobs 2
 name: where-a-plan-is-needed
@@ -25,9 +30,18 @@ after:
     group_by: [experiment]
     compare-planners:
       agent: right_arm
-      planners: "direct,graph,mdp,prm"
+      planners: "direct,graph,mdp,prm,rrt-connect"
       min-distance: 3
       trials: 40
       seed: 1
       tolerance: 5
       off-plan-costs: "0.3,1,3"
+stats:
+  - name: planner-tests
+    script: planner_tests.py
+    args: ["{after}/planners-shelf/planners.json", "{after}/planners-panel/planners.json",
+           --json, "{stats}/planner-tests.json"]
+  - name: success-distance
+    script: plot_success_distance.py
+    args: ["{stats}/success-distance.png", "{after}/planners-shelf/planners.json",
+           "{after}/planners-panel/planners.json", --json, "{stats}/success-distance.json"]

@@ -1224,6 +1224,11 @@ struct PlanArgs {
 
 // The query distance's flag as plan and compare-planners take it.
 constexpr spec::NumberRange kDistance{0, 1000000, true};
+// RRTConnect's time per query, s, likewise.
+constexpr spec::NumberRange kRrtTime{0.001, 3600, false};
+constexpr const char* kRrtTimeHelp =
+    "rrt-connect: seconds of wall time one query may take before it fails as \"no path in T "
+    "s\" (default 5)";
 
 CLI::App* add_plan(CLI::App& app, PlanArgs& args) {
   auto* plan = app.add_subcommand("plan", "use a learned model as a motion planner, measured");
@@ -1235,7 +1240,8 @@ CLI::App* add_plan(CLI::App& app, PlanArgs& args) {
   add_number(plan, "--seed", o.seed, "random seed", spec_range("seed"));
   // Checked by the evaluation layer's parser, whose one line names the planners it knows.
   plan->add_option("--planner", args.planner,
-                   "direct (one move to the goal, no model), mdp, graph or prm");
+                   "direct (one move to the goal, no model), mdp, graph, prm or rrt-connect (prm "
+                   "and rrt-connect are told the scene's geometry)");
   plan->add_option("--belief", args.belief,
                    "what mdp and graph believe: observed (real tries only; untried actions left "
                    "out; the default) or explorer (with the explorer's start-up observations)");
@@ -1252,6 +1258,7 @@ CLI::App* add_plan(CLI::App& app, PlanArgs& args) {
   plan->add_option("--target", args.target,
                    "plan to configurations, not states: random, or \"q1 q2 ...\" (degrees, the "
                    "model's joints); the arm plans to the target's state, then to the target");
+  add_number(plan, "--rrt-time", o.rrt.time_limit_s, kRrtTimeHelp, kRrtTime);
   add_number(plan, "--tolerance", o.tolerance_deg,
              "degrees from the goal's configuration (with --target: the target) that count as "
              "reached within tolerance (default 5)",
@@ -1292,6 +1299,7 @@ const std::vector<std::pair<std::string, std::string>> kPlanFlags = {
     {"trials", "--trials"},
     {"tolerance_deg", "--tolerance"},
     {"min_distance", "--min-distance"},
+    {"rrt.time_limit_s", "--rrt-time"},
     {"planners:", "--planners:"},
     {"off_plan_costs", "--off-plan-costs"},
     {"off_plan_cost", "--off-plan-cost"},
@@ -1342,7 +1350,8 @@ struct CompareArgs {
 
 CLI::App* add_compare(CLI::App& app, CompareArgs& args) {
   auto* compare = app.add_subcommand("compare-planners",
-                                     "the direct move, mdp, graph and PRM on the same pairs");
+                                     "the direct move, mdp, graph, PRM and RRTConnect on the "
+                                     "same pairs");
   // An extra cost is in (0, 100]: 0 is always run.
   const CLI::Validator extra_cost(
       [](std::string& text) -> std::string {
@@ -1360,12 +1369,14 @@ CLI::App* add_compare(CLI::App& app, CompareArgs& args) {
   add_number(compare, "--trials", o.trials, "start/goal pairs per model", kCount);
   compare
       ->add_option("--planners", args.planners,
-                   "the planners to run, in this order: of direct, mdp, graph, prm (default: all)")
+                   "the planners to run, in this order: of direct, mdp, graph, prm, rrt-connect "
+                   "(default: all)")
       ->delimiter(',');
   compare->add_option("--belief", args.belief,
                       "what mdp and graph believe: observed (the default) or explorer");
   add_number(compare, "--min-distance", o.min_distance,
              "start/goal pairs at least this many tried actions apart (default 0: any)", kDistance);
+  add_number(compare, "--rrt-time", o.rrt.time_limit_s, kRrtTimeHelp, kRrtTime);
   add_number(compare, "--tolerance", o.tolerance_deg,
              "degrees from the goal's configuration that count as reached within tolerance "
              "(default 5)",

@@ -60,7 +60,7 @@ PlannerSummary pool(const std::vector<const PlanTrialResult*>& parts) {
   summarise_trials(pooled, 0, 0, false);
   pooled.queries = queries;
   pooled.plan_wall_ms = queries > 0 ? plan_ms / queries : 0.0;
-  if (first.planner == Planner::kPrm && queries > 0) {
+  if (is_geometric(first.planner) && queries > 0) {
     pooled.query_validity_checks = checks / queries;
   }
   return summary;
@@ -109,7 +109,7 @@ std::vector<PlanTrialResult> distance_bins(const PlanTrialResult& result) {
     }
     bin.goals_skipped = static_cast<int>(
         std::count(result.skipped_distances.begin(), result.skipped_distances.end(), distance));
-    summarise_trials(bin, checks, queries, result.planner == Planner::kPrm);
+    summarise_trials(bin, checks, queries, is_geometric(result.planner));
     bins.push_back(std::move(bin));
   }
   return bins;
@@ -236,16 +236,20 @@ std::vector<TestPair> comparison_test_pairs(const std::vector<std::string>& scen
     const SummaryKey graph = key(scenario, Planner::kGraph, 0.0);
     const SummaryKey prm = key(scenario, Planner::kPrm, 0.0);
     const SummaryKey direct = key(scenario, Planner::kDirect, 0.0);
+    const SummaryKey rrt = key(scenario, Planner::kRrtConnect, 0.0);
     const auto test = [&](const SummaryKey& first, const SummaryKey& second) {
       if (ran(first.planner) && ran(second.planner)) tests.push_back(TestPair{first, second});
     };
     test(mdp, graph);
     test(mdp, prm);
     test(graph, prm);
+    test(mdp, rrt);
+    test(graph, rrt);
     for (double cost : extra_costs) test(key(scenario, Planner::kMdp, cost), graph);
     test(mdp, direct);
     test(graph, direct);
     test(prm, direct);
+    test(rrt, direct);
   }
   return tests;
 }

@@ -25,9 +25,9 @@ namespace curious::evaluation {
 // Counts and means over result.runs, in trial order (so the sums, and the printed numbers,
 // are the same as when they were summed while running): reached, first attempts, off-plan
 // share, means and quartiles of the trials that reached, events, timeouts, replans,
-// projected goals, failures by cause; the queries' mean wall time, and with `prm` the
-// validity checks per query (`query_checks` over `queries`). Unless `result` is a distance
-// bin, its by_distance too (distance_bins).
+// projected goals, failures by cause; the queries' mean wall time, and with `prm` (true for
+// any geometric planner: prm, rrt-connect) the validity checks per query (`query_checks` over
+// `queries`). Unless `result` is a distance bin, its by_distance too (distance_bins).
 void summarise_trials(PlanTrialResult& result, std::uint64_t query_checks, int queries, bool prm);
 
 // `result`'s trials per query distance (TrialRun::distance), in increasing distance, no path
@@ -87,8 +87,9 @@ struct TestPair {
 };
 
 // What a comparison of `planners` tests, per scenario in the given order, of the pairs whose
-// planners both ran: mdp against graph, mdp against prm, graph against prm, then mdp at each
-// of `extra_costs` against graph (the knob), then mdp, graph and prm each against direct.
+// planners both ran: mdp against graph, mdp against prm, graph against prm, mdp against
+// rrt-connect, graph against rrt-connect, then mdp at each of `extra_costs` against graph
+// (the knob), then mdp, graph, prm and rrt-connect each against direct.
 std::vector<TestPair> comparison_test_pairs(const std::vector<std::string>& scenarios,
                                             const std::vector<Planner>& planners,
                                             const std::vector<double>& extra_costs);

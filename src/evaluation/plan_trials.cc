@@ -21,6 +21,7 @@
 #include "exploration/world.h"
 #include "planning/planner.h"
 #include "planning/prm_planner.h"
+#include "planning/rrt_connect_planner.h"
 #include "spec/experiment_spec.h"
 
 namespace curious::evaluation {
@@ -249,12 +250,18 @@ const char* planner_name(Planner planner) {
       return "prm";
     case Planner::kDirect:
       return "direct";
+    case Planner::kRrtConnect:
+      return "rrt-connect";
   }
   return "?";
 }
 
 std::vector<Planner> all_planners() {
-  return {Planner::kDirect, Planner::kMdp, Planner::kGraph, Planner::kPrm};
+  return {Planner::kDirect, Planner::kMdp, Planner::kGraph, Planner::kPrm, Planner::kRrtConnect};
+}
+
+bool is_geometric(Planner planner) {
+  return planner == Planner::kPrm || planner == Planner::kRrtConnect;
 }
 
 Planner parse_planner(const std::string& name) {
@@ -304,6 +311,12 @@ void check_options(const PlanTrialOptions& options) {
   }
   if (options.start_attempts < 1 || options.start_redraws < 0) {
     throw std::invalid_argument("start_attempts must be >= 1 and start_redraws >= 0");
+  }
+  if (!(options.rrt.time_limit_s > 0.0) || !std::isfinite(options.rrt.time_limit_s)) {
+    throw std::invalid_argument("rrt.time_limit_s must be a number of seconds > 0");
+  }
+  if (!(options.rrt.range_deg >= 0.0) || !std::isfinite(options.rrt.range_deg)) {
+    throw std::invalid_argument("rrt.range_deg must be a number of degrees >= 0");
   }
 }
 
@@ -452,14 +465,22 @@ std::vector<planning::JointInterval> joint_bounds(const agent::LoadedModel& load
   return bounds;
 }
 
-// The planner under test (a discrete one, or the PRM; the direct move needs none), and the
-// validity check that both the PRM and the fair goals use.
+// The planner under test (a discrete one, or a geometric one: the PRM or RRTConnect; the
+// direct move needs none), and the validity check that the geometric planners and the fair
+// goals use.
 struct TrialPlanners {
   std::unique_ptr<planning::DiscretePlanner> discrete;
   std::unique_ptr<PartValidity> validity;
-  std::unique_ptr<planning::PrmPlanner> prm;
+  std::unique_ptr<planning::GeometricPlanner> geometric;
+  double query_time_limit_s = 0.0;  // the geometric planner's, per query
   std::optional<planning::PrmBuildCost> build;
 };
+
+// RRTConnect's seed, from the trials' seed: a stream of its own (OMPL refuses 0).
+std::uint32_t rrt_seed(std::uint64_t seed) {
+  return static_cast<std::uint32_t>(common::seed_stream(seed, "plan rrt-connect") % 0xFFFFFFFFull) +
+         1;
+}
 
 // Stage 4, the planner: the PRM is built here, once, before any trial, with the other
 // joints where the bench holds them and the moving bodies where they are; its build cost is
@@ -487,9 +508,19 @@ TrialPlanners make_planners(const PlanTrialOptions& options, const TrialSetup& s
     prm_options.build_vertices = options.prm.vertices;
     prm_options.build_time_s = options.prm.build_cap_s;
     prm_options.resolution_deg = options.prm.resolution_deg;
-    planners.prm = std::make_unique<planning::PrmPlanner>(bounds, *planners.validity, prm_options);
-    planners.prm->build();
-    planners.build = planners.prm->build_cost();
+    auto prm = std::make_unique<planning::PrmPlanner>(bounds, *planners.validity, prm_options);
+    prm->build();
+    planners.build = prm->build_cost();
+    planners.geometric = std::move(prm);
+    planners.query_time_limit_s = options.prm.query_time_limit_s;
+  } else if (options.planner == Planner::kRrtConnect) {
+    planning::RrtConnectOptions rrt_options;
+    rrt_options.seed = rrt_seed(options.seed);
+    rrt_options.resolution_deg = options.prm.resolution_deg;
+    rrt_options.range_deg = options.rrt.range_deg;
+    planners.geometric =
+        std::make_unique<planning::RrtConnectPlanner>(bounds, *planners.validity, rrt_options);
+    planners.query_time_limit_s = options.rrt.time_limit_s;
   }
   return planners;
 }
@@ -569,11 +600,12 @@ void execute_discrete(const TrialPlanners& planners, const agent::StateSpace& sp
   }
 }
 
-// The PRM: a path from the arm's measured configuration to the goal's, its waypoints sent
-// one by one; a step that ends off the plan starts a new query from where the arm is.
-void execute_prm(const TrialPlanners& planners, const PlanTrialOptions& options, TrialBench& bench,
-                 StepCounter& counter, int start, int goal, const std::vector<double>& goal_deg,
-                 int limit, TrialOutcome& outcome) {
+// A geometric planner (the PRM, RRTConnect): a path from the arm's measured configuration
+// to the goal's, its waypoints sent one by one; a step that ends off the plan starts a new
+// query from where the arm is.
+void execute_geometric(const TrialPlanners& planners, TrialBench& bench, StepCounter& counter,
+                       int start, int goal, const std::vector<double>& goal_deg, int limit,
+                       TrialOutcome& outcome) {
   const PartAgent& arm = bench.planned();
   int state = start;
   while (state != goal) {
@@ -588,14 +620,15 @@ void execute_prm(const TrialPlanners& planners, const PlanTrialOptions& options,
     planners.validity->set_held(bench.held_configuration());
     planners.validity->set_moving_bodies(bench.controller().robot().moving_obstacles());
     const auto plan_start = Clock::now();
-    const planning::PrmQueryResult query =
-        planners.prm->plan(bench.learned_deg(), goal_deg, options.prm.query_time_limit_s);
+    const planning::PathQueryResult query =
+        planners.geometric->plan(bench.learned_deg(), goal_deg, planners.query_time_limit_s);
     outcome.run.plan_wall_ms += ms_since(plan_start);
     outcome.query_checks += query.validity_checks;
     outcome.run.replans += outcome.queries > 0 ? 1 : 0;
     ++outcome.queries;
     if (!query.found()) {
-      outcome.run.cause = std::string("prm: ") + planning::to_string(query.status);
+      outcome.run.cause =
+          std::string(planners.geometric->name()) + ": " + planners.geometric->failure(query);
       // A refused start is where the robot really rests: the check's reason says which of
       // its tests the reactive layer let the arm past ("range", "rule", "contact").
       // A refused goal is the fair goal, valid in the roadmap's snapshot but not in the
@@ -668,8 +701,8 @@ TrialOutcome run_trial(TrialBench& bench, const TrialPlanners& planners,
   } else if (planners.discrete) {
     execute_discrete(planners, space, bench, counter, start, goal, goal_attractor, limit, outcome);
   } else {
-    execute_prm(planners, options, bench, counter, start, goal, goal_configuration.q_deg, limit,
-                outcome);
+    execute_geometric(planners, bench, counter, start, goal, goal_configuration.q_deg, limit,
+                      outcome);
   }
   outcome.run.reached = outcome.final_state == goal;
   if (outcome.run.reached) outcome.run.cause.clear();
@@ -756,7 +789,7 @@ PlanTrialResult run_plan_trials(const PlanTrialOptions& options) {
   if (result.runs.empty()) {
     throw std::runtime_error("no trial could be run: no goal's region has a valid configuration");
   }
-  summarise_trials(result, query_checks, queries, planners.prm != nullptr);
+  summarise_trials(result, query_checks, queries, planners.geometric != nullptr);
   if (!options.disturb_part.empty()) result.disturb_moves = bench.disturber_moves();
   return result;
 }

@@ -13,6 +13,12 @@
 //              planned from the arm's measured configuration and its waypoints are sent as
 //              successive attractors; when a step ends off the plan it plans again from
 //              where the arm is (the time counts).
+//   - "rrt-connect": OMPL's RRTConnect (MoveIt's default) over the same joints, with the
+//              same validity check, the same world as measured at each query and the same
+//              execution as prm's (the two share one seam, planning/geometric_planner.h);
+//              it builds nothing ahead: every query grows its own trees, in at most
+//              RrtTrialOptions::time_limit_s. prm and rrt-connect are told the scene's true
+//              geometry: they know what the learner had to find out by acting.
 //   - "direct": the direct move, the first thing a user would try and the baseline every
 //              plan must beat: one action whose attractor is the goal's configuration, the
 //              reactive layer alone keeping the arm safe. It uses no model. It fails as the
@@ -23,8 +29,8 @@
 // only (agent::tried_model), so that a state-action tried once and successfully is
 // certain rather than 40 % off plan, and state-actions never tried are left out of every
 // plan (mdp and graph alike); or "explorer", the explorer's own estimate, Algorithm 2's
-// two optimistic start-up observations included, every state-action an edge. prm and
-// direct use no model, whatever the belief.
+// two optimistic start-up observations included, every state-action an edge. prm,
+// rrt-connect and direct use no model, whatever the belief.
 // Query distance: the fewest actions from start to goal on the graph of the intended goals
 // of the state-actions the exploration tried (QueryDistances), whatever the belief. With a
 // minimum distance, pairs are drawn among visited states at least that far apart.
@@ -42,8 +48,8 @@
 // too. A goal whose region has no valid configuration is skipped by every planner.
 //
 // Off plan, for every planner alike: a step whose end state is not the state it aimed at
-// (the intended goal of a discrete action; the state of a PRM waypoint). A first-attempt
-// success reaches the goal with no step off the plan.
+// (the intended goal of a discrete action; the state of a PRM or RRTConnect waypoint). A
+// first-attempt success reaches the goal with no step off the plan.
 //
 // Reached, at two levels: the goal state (the arm's state is the goal when execution
 // stops), and within tolerance (the learned joints end within tolerance_deg, Euclidean, of
@@ -81,19 +87,22 @@
 namespace curious::evaluation {
 
 enum class Planner {
-  kMdp,     // "mdp": value iteration on the learned model, closed loop
-  kGraph,   // "graph": fewest actions on the graph of intended goals, closed loop
-  kPrm,     // "prm": OMPL's PRM on the learned joints, open loop
-  kDirect,  // "direct": one action to the goal's configuration, no model
+  kMdp,         // "mdp": value iteration on the learned model, closed loop
+  kGraph,       // "graph": fewest actions on the graph of intended goals, closed loop
+  kPrm,         // "prm": OMPL's PRM on the learned joints, open loop
+  kDirect,      // "direct": one action to the goal's configuration, no model
+  kRrtConnect,  // "rrt-connect": OMPL's RRTConnect on the learned joints, open loop
 };
 
-// "mdp", "graph", "prm", "direct".
+// "mdp", "graph", "prm", "direct", "rrt-connect".
 const char* planner_name(Planner planner);
 // The inverse of planner_name. Throws std::invalid_argument
-// "unknown planner 'x' (known: direct, mdp, graph, prm)".
+// "unknown planner 'x' (known: direct, mdp, graph, prm, rrt-connect)".
 Planner parse_planner(const std::string& name);
-// Every planner, in the order a comparison runs them: direct, mdp, graph, prm.
+// Every planner, in the order a comparison runs them: direct, mdp, graph, prm, rrt-connect.
 std::vector<Planner> all_planners();
+// prm and rrt-connect: OMPL's planners over joint angles, told the scene's geometry.
+bool is_geometric(Planner planner);
 
 enum class Belief {
   kObserved,  // "observed": outcome frequencies of real tries; untried state-actions left out
@@ -142,6 +151,15 @@ struct PrmTrialOptions {
   double query_time_limit_s = 5.0;
 };
 
+// Options of RRTConnect that are the experiment's to choose (planning::RrtConnectOptions;
+// its edge checking step and its seed are the PRM's resolution_deg and the trials' seed).
+struct RrtTrialOptions {
+  // Wall time one query may take, s, before it fails as "rrt-connect: no path in T s".
+  double time_limit_s = 5.0;
+  // The longest edge its trees grow by, degrees; 0: OMPL's (a fifth of the box's diagonal).
+  double range_deg = 0.0;
+};
+
 struct PlanTrialOptions {
   std::string run_dir;  // a run directory: model_<agent>.json or model.json in it
   std::string agent;    // empty: the run's first agent
@@ -179,6 +197,7 @@ struct PlanTrialOptions {
   int start_attempts = 3;
   int start_redraws = 20;
   PrmTrialOptions prm;
+  RrtTrialOptions rrt;
   std::string robots_dir;            // robot descriptions; empty: spec::default_robots_dir()
   std::string reactive_config_path;  // optional JSON overriding the world's reactive parameters
 };
@@ -196,9 +215,9 @@ struct TrialRun {
   bool first_attempt = false;         // reached with no step off the plan
   int steps = 0;                      // actions executed
   int off_plan_steps = 0;             // steps that ended elsewhere than the state they aimed at
-  int replans = 0;                    // prm: queries after the first
+  int replans = 0;                    // prm, rrt-connect: queries after the first
   int queries = 0;                    // planning queries made (0 for direct)
-  std::uint64_t validity_checks = 0;  // prm: the queries' validity checks
+  std::uint64_t validity_checks = 0;  // prm, rrt-connect: the queries' validity checks
   int start_redraws = 0;              // starts replaced before this one was reached
   int contacts = 0;                   // steps during which one of the world's events happened
   int timeouts = 0;                   // steps that timed out
@@ -218,7 +237,8 @@ struct TrialFailure {
   int steps = 0;        // actions executed
   // "step limit" (execution: arrived nowhere within the limit), "no action from here"
   // (planning: the model knows no way from where the arm is), "prm: <query status>"
-  // (planning: the first query or a replanning one found no path); direct: "blocked",
+  // (planning: the first query or a replanning one found no path), "rrt-connect: no path
+  // in T s" (its query ran out of time) or "rrt-connect: <query status>"; direct: "blocked",
   // "timeout" or "settled elsewhere" (how its one action ended).
   std::string cause;
 };
@@ -257,7 +277,7 @@ struct PlanTrialResult {
   int contacts = 0;             // steps with one of the world's events of the planned agent
   int trials_with_contact = 0;  // trials with at least one
   int timeouts = 0;             // steps that timed out
-  int replans = 0;              // prm's queries after each trial's first
+  int replans = 0;              // prm's, rrt-connect's queries after each trial's first
   int goals_projected = 0;      // trials whose goal sample was invalid (fair goals)
   int goals_skipped = 0;        // pairs skipped: no valid configuration in the goal's region
   // Trials that did not reach, by cause (TrialFailure::cause); they add up to
@@ -267,7 +287,7 @@ struct PlanTrialResult {
   // included). Robot time does not include it: the robot waits while a planner plans.
   double plan_wall_ms = 0;
   int queries = 0;
-  // prm only: validity checks per query, mean over the queries.
+  // prm and rrt-connect only: validity checks per query, mean over the queries.
   std::optional<double> query_validity_checks;
   // With a disturbing part only: its actions started.
   std::optional<int> disturb_moves;

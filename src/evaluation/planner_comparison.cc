@@ -36,6 +36,7 @@ void check_options(const ComparisonOptions& options) {
   PlanTrialOptions trial;
   trial.min_distance = options.min_distance;
   trial.tolerance_deg = options.tolerance_deg;
+  trial.rrt = options.rrt;
   evaluation::check_options(trial);
 }
 
@@ -110,7 +111,7 @@ ComparisonSetup resolve_comparison(const ComparisonOptions& options,
     model.model = find_model_file(run_dir, comparison.agent);
     const agent::LoadedModel loaded = load_model_file(model.model);
     // Each model its own pairs and world seed: the models are replicates, and a planner
-    // that ignores the model (prm) must not see the same trials once per model.
+    // that ignores the model (prm, rrt-connect) must not see the same trials once per model.
     model.seed = common::legacy::comparison_model(options.seed, comparison.models.size());
     try {
       model.pairs = draw_trial_pairs(loaded.model, std::nullopt, options.trials, model.seed,
@@ -143,6 +144,7 @@ void run_comparison_trials(const ComparisonOptions& options, const ComparisonSet
         trial.obstacles_move = scenario.obstacles_move || !setup.moving_bodies;
         trial.pairs = model.pairs;
         trial.prm = options.prm;
+        trial.rrt = options.rrt;
         trial.robots_dir = options.robots_dir;
         trial.reactive_config_path = options.reactive_config_path;
         model.runs.push_back(run_plan_trials(trial));

@@ -1,8 +1,9 @@
-// Every planner on the same start/goal pairs (plan_trials.h): direct, mdp, graph and prm (or
-// those chosen), and mdp at extra off-plan costs, on one or more models of one experiment, in every
-// scenario that applies to its world, pooled per (scenario, planner, cost) with paired tests
-// (plan_statistics.h), the results written as planners.json and planners.md
-// (plan_report.h). Drawing the figures is the caller's: the files are named in the result.
+// Every planner on the same start/goal pairs (plan_trials.h): direct, mdp, graph, prm and
+// rrt-connect (or those chosen), and mdp at extra off-plan costs, on one or more models of one
+// experiment, in every scenario that applies to its world, pooled per (scenario, planner,
+// cost) with paired tests (plan_statistics.h), the results written as planners.json and
+// planners.md (plan_report.h). Drawing the figures is the caller's: the files are named in the
+// result.
 //
 // Units as in plan_trials.h. Invalid options throw std::invalid_argument naming the option
 // (ComparisonOptions' field), before any file is written or any robot moves.
@@ -35,6 +36,7 @@ struct ComparisonOptions {
   int min_distance = 0;
   double tolerance_deg = 5.0;
   PrmTrialOptions prm;
+  RrtTrialOptions rrt;
   std::string robots_dir;
   std::string reactive_config_path;
 };

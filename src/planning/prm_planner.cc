@@ -1,15 +1,8 @@
 #include "planning/prm_planner.h"
 
-#include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/ProblemDefinition.h>
-#include <ompl/base/ScopedState.h>
-#include <ompl/base/SpaceInformation.h>
-#include <ompl/base/StateValidityChecker.h>
-#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/planners/prm/PRM.h>
-#include <ompl/util/Console.h>
-#include <ompl/util/RandomNumbers.h>
 
 #include <algorithm>
 #include <atomic>
@@ -23,95 +16,23 @@
 #include <tuple>
 #include <utility>
 
+#include "planning/ompl_box.h"
+
 namespace curious::planning {
 namespace {
 
+using detail::Clock;
+using detail::distance;
+using detail::OmplBox;
+using detail::seconds_since;
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-double distance(const double* a, const double* b, int dims) {
-  double sum = 0.0;
-  for (int i = 0; i < dims; ++i) {
-    const double d = a[i] - b[i];
-    sum += d * d;
-  }
-  return std::sqrt(sum);
-}
-
-// The caller's check, counted. OMPL asks it about every sample and every point along an edge.
-class CountingValidityChecker final : public ob::StateValidityChecker {
- public:
-  CountingValidityChecker(const ob::SpaceInformationPtr& si, const ConfigurationValidity& validity,
-                          int dims, std::atomic<std::uint64_t>& checks)
-      : ob::StateValidityChecker(si), validity_(validity), dims_(dims), checks_(checks) {}
-
-  bool isValid(const ob::State* state) const override {
-    const double* q = state->as<ob::RealVectorStateSpace::StateType>()->values;
-    checks_.fetch_add(1, std::memory_order_relaxed);
-    return validity_.is_valid(std::span<const double>(q, static_cast<size_t>(dims_)));
-  }
-
- private:
-  const ConfigurationValidity& validity_;
-  int dims_;
-  std::atomic<std::uint64_t>& checks_;
-};
-
-void check_configuration(const char* what, std::span<const double> q, int dims) {
-  if (q.size() != static_cast<size_t>(dims)) {
-    throw std::invalid_argument(std::string("PrmPlanner::plan: ") + what + " has " +
-                                std::to_string(q.size()) + " angles, expected " +
-                                std::to_string(dims));
-  }
-  for (size_t i = 0; i < q.size(); ++i) {
-    if (!std::isfinite(q[i])) {
-      throw std::invalid_argument(std::string("PrmPlanner::plan: ") + what + " angle " +
-                                  std::to_string(i) + " is not finite");
-    }
-  }
-}
-
 }  // namespace
-
-const char* to_string(PrmStatus status) {
-  switch (status) {
-    case PrmStatus::kFound:
-      return "found";
-    case PrmStatus::kInvalidStart:
-      return "invalid start";
-    case PrmStatus::kInvalidGoal:
-      return "invalid goal";
-    case PrmStatus::kNoPath:
-      return "no path";
-    case PrmStatus::kTimeout:
-      return "timeout";
-  }
-  return "unknown";
-}
 
 struct PrmPlanner::Impl {
   Impl(std::vector<JointInterval> bounds, const ConfigurationValidity& validity, PrmOptions options)
       : bounds_deg(std::move(bounds)), validity(validity), options(options) {}
-
-  bool in_box(std::span<const double> q) const {
-    for (size_t i = 0; i < q.size(); ++i) {
-      if (q[i] < bounds_deg[i].low_deg || q[i] > bounds_deg[i].high_deg) return false;
-    }
-    return true;
-  }
-
-  // What OMPL's checker would say, counted the same way.
-  bool is_valid(std::span<const double> q) {
-    if (!in_box(q)) return false;
-    checks.fetch_add(1, std::memory_order_relaxed);
-    return validity.is_valid(q);
-  }
 
   void create_ompl_objects();
   void grow(Clock::time_point build_start);
@@ -121,10 +42,8 @@ struct PrmPlanner::Impl {
   const ConfigurationValidity& validity;
   PrmOptions options;
   int dims = 0;
-  std::atomic<std::uint64_t> checks{0};
 
-  std::shared_ptr<ob::RealVectorStateSpace> space;
-  ob::SpaceInformationPtr si;
+  std::unique_ptr<OmplBox> box;  // from build() on
   ob::ProblemDefinitionPtr problem;
   std::shared_ptr<og::PRM> prm;
   bool built = false;
@@ -141,37 +60,14 @@ struct PrmPlanner::Impl {
 };
 
 void PrmPlanner::Impl::create_ompl_objects() {
-  if (options.quiet_ompl) ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-  // Reseeding after OMPL has handed out seeds (an earlier planner in this process) logs an
-  // error, but the seeds handed out from here on still follow from `seed`, which is all this
-  // planner needs: every random generator it uses is created below or during growth.
-  const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
-  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-  ompl::RNG::setSeed(options.seed);
-  ompl::msg::setLogLevel(level);
-
-  space = std::make_shared<ob::RealVectorStateSpace>(dims);
-  ob::RealVectorBounds bounds(dims);
-  for (int i = 0; i < dims; ++i) {
-    bounds.setLow(i, bounds_deg[i].low_deg);
-    bounds.setHigh(i, bounds_deg[i].high_deg);
-  }
-  space->setBounds(bounds);
-
-  si = std::make_shared<ob::SpaceInformation>(space);
-  si->setStateValidityChecker(
-      std::make_shared<CountingValidityChecker>(si, validity, dims, checks));
-  si->setMotionValidator(std::make_shared<ob::DiscreteMotionValidator>(si));
-  // OMPL takes the step along an edge as a fraction of the space's maximum extent, which for
-  // a box is its diagonal; edge lengths are measured the same (Euclidean) way, so this makes
-  // the step resolution_deg.
-  si->setStateValidityCheckingResolution(options.resolution_deg / space->getMaximumExtent());
-  si->setup();
+  // Every random generator this planner uses is created below or during growth.
+  detail::seed_ompl(options.seed, options.quiet_ompl);
+  box = std::make_unique<OmplBox>(bounds_deg, validity, options.resolution_deg);
 
   // PRM's setup picks its cost (path length) from a problem definition; it needs no start or
   // goal for building.
-  problem = std::make_shared<ob::ProblemDefinition>(si);
-  prm = std::make_shared<og::PRM>(si);
+  problem = std::make_shared<ob::ProblemDefinition>(box->si());
+  prm = std::make_shared<og::PRM>(box->si());
   prm->setProblemDefinition(problem);
   prm->setMaxNearestNeighbors(static_cast<unsigned>(options.max_neighbours));
   prm->setup();
@@ -273,21 +169,7 @@ void PrmPlanner::Impl::take_snapshot() {
 
 PrmPlanner::PrmPlanner(std::vector<JointInterval> bounds_deg, const ConfigurationValidity& validity,
                        PrmOptions options) {
-  if (bounds_deg.empty()) throw std::invalid_argument("PrmPlanner: no dimensions (empty bounds)");
-  double diagonal_squared = 0.0;
-  for (size_t i = 0; i < bounds_deg.size(); ++i) {
-    const JointInterval& b = bounds_deg[i];
-    if (!std::isfinite(b.low_deg) || !std::isfinite(b.high_deg) || !(b.low_deg < b.high_deg)) {
-      throw std::invalid_argument("PrmPlanner: bounds of dimension " + std::to_string(i) +
-                                  " must be finite with low < high");
-    }
-    diagonal_squared += (b.high_deg - b.low_deg) * (b.high_deg - b.low_deg);
-  }
-  if (!(options.resolution_deg > 0.0) || !std::isfinite(options.resolution_deg) ||
-      !(options.resolution_deg < std::sqrt(diagonal_squared))) {
-    throw std::invalid_argument(
-        "PrmPlanner: resolution_deg must be > 0 and below the box's diagonal");
-  }
+  detail::check_box("PrmPlanner", bounds_deg, options.resolution_deg);
   if (options.build_vertices < 0) {
     throw std::invalid_argument("PrmPlanner: build_vertices must be >= 0");
   }
@@ -312,11 +194,11 @@ void PrmPlanner::build() {
   Impl& p = *impl_;
   if (p.built) throw std::logic_error("PrmPlanner::build: the roadmap is already built");
   p.create_ompl_objects();
-  const std::uint64_t checks_before = p.checks.load();
+  const std::uint64_t checks_before = p.box->checks();
   const Clock::time_point start = Clock::now();
   p.grow(start);
   p.cost.wall_time_s = seconds_since(start);
-  p.cost.validity_checks = p.checks.load() - checks_before;
+  p.cost.validity_checks = p.box->checks() - checks_before;
   p.take_snapshot();
   p.built = true;
 }
@@ -335,22 +217,24 @@ int PrmPlanner::roadmap_edges() const {
   return impl_->prm ? static_cast<int>(impl_->prm->edgeCount()) : 0;
 }
 
-std::uint64_t PrmPlanner::validity_checks() const { return impl_->checks.load(); }
+std::uint64_t PrmPlanner::validity_checks() const { return impl_->box ? impl_->box->checks() : 0; }
+
+std::string PrmPlanner::failure(const PrmQueryResult& result) const {
+  return to_string(result.status);
+}
 
 PrmQueryResult PrmPlanner::plan(std::span<const double> start_deg, std::span<const double> goal_deg,
                                 double time_limit_s) {
   Impl& p = *impl_;
   const int dims = p.dims;
-  check_configuration("start", start_deg, dims);
-  check_configuration("goal", goal_deg, dims);
-  if (!(time_limit_s > 0.0)) {
-    throw std::invalid_argument("PrmPlanner::plan: time_limit_s must be > 0");
-  }
+  detail::check_query("PrmPlanner::plan", start_deg, goal_deg, dims, time_limit_s);
   if (!p.built) throw std::logic_error("PrmPlanner::plan: no roadmap; call build() first");
 
   const Clock::time_point started = Clock::now();
-  const std::uint64_t checks_before = p.checks.load();
+  OmplBox& box = *p.box;
+  const std::uint64_t checks_before = box.checks();
   PrmQueryResult result;
+  result.time_limit_s = time_limit_s;
   auto finish = [&](PrmStatus status) {
     result.status = status;
     if (status != PrmStatus::kFound) {
@@ -358,20 +242,16 @@ PrmQueryResult PrmPlanner::plan(std::span<const double> start_deg, std::span<con
       result.length_deg = 0.0;
     }
     result.wall_time_s = seconds_since(started);
-    result.validity_checks = p.checks.load() - checks_before;
+    result.validity_checks = box.checks() - checks_before;
     return result;
   };
   auto out_of_time = [&] { return seconds_since(started) > time_limit_s; };
 
-  if (!p.is_valid(start_deg)) return finish(PrmStatus::kInvalidStart);
-  if (!p.is_valid(goal_deg)) return finish(PrmStatus::kInvalidGoal);
+  if (!box.is_valid(start_deg)) return finish(PrmStatus::kInvalidStart);
+  if (!box.is_valid(goal_deg)) return finish(PrmStatus::kInvalidGoal);
 
-  ob::ScopedState<ob::RealVectorStateSpace> start_state(p.space);
-  ob::ScopedState<ob::RealVectorStateSpace> goal_state(p.space);
-  for (int i = 0; i < dims; ++i) {
-    start_state[i] = start_deg[i];
-    goal_state[i] = goal_deg[i];
-  }
+  const ob::ScopedState<ob::RealVectorStateSpace> start_state = box.state(start_deg);
+  const ob::ScopedState<ob::RealVectorStateSpace> goal_state = box.state(goal_deg);
 
   const int vertices = static_cast<int>(p.vertex_state.size());
   const double* coordinates = p.vertex_deg.data();
@@ -404,7 +284,7 @@ PrmQueryResult PrmPlanner::plan(std::span<const double> start_deg, std::span<con
   // edge is the shortest path there is, so if it is valid it is the answer.
   if (k < p.options.max_neighbours || direct_length <= start_near.back().first) {
     if (out_of_time()) return finish(PrmStatus::kTimeout);
-    if (p.si->checkMotion(start_state.get(), goal_state.get())) {
+    if (box.si()->checkMotion(start_state.get(), goal_state.get())) {
       set_path({}, direct_length);
       return finish(PrmStatus::kFound);
     }
@@ -416,7 +296,7 @@ PrmQueryResult PrmPlanner::plan(std::span<const double> start_deg, std::span<con
   std::vector<std::pair<int, double>> start_links;  // (vertex, edge length)
   for (const auto& [length, v] : start_near) {
     if (out_of_time()) return finish(PrmStatus::kTimeout);
-    if (p.si->checkMotion(p.vertex_state[v], start_state.get()))
+    if (box.si()->checkMotion(p.vertex_state[v], start_state.get()))
       start_links.emplace_back(v, length);
   }
   if (start_links.empty()) return finish(PrmStatus::kNoPath);
@@ -424,7 +304,7 @@ PrmQueryResult PrmPlanner::plan(std::span<const double> start_deg, std::span<con
   bool any_goal_link = false;
   for (const auto& [length, v] : goal_near) {
     if (out_of_time()) return finish(PrmStatus::kTimeout);
-    if (p.si->checkMotion(p.vertex_state[v], goal_state.get())) {
+    if (box.si()->checkMotion(p.vertex_state[v], goal_state.get())) {
       goal_link_length[v] = length;
       any_goal_link = true;
     }

@@ -5,7 +5,8 @@
 // Units and conventions:
 //   - Configurations are joint angles in degrees, one per dimension of the box.
 //   - Distances are Euclidean in degrees over all dimensions; path length likewise.
-//   - Validity is the caller's ConfigurationValidity (collision geometry, joint limits,
+//   - Validity is the caller's ConfigurationValidity (geometric_planner.h) (collision geometry,
+//   joint limits,
 //     linear constraints, ...). A configuration outside the box is invalid without asking it.
 //   - An edge is valid when every configuration checked along it is: OMPL's discrete motion
 //     validator checks points spaced at most resolution_deg apart (Euclidean, degrees), so
@@ -44,24 +45,12 @@
 #include <cstdint>
 #include <memory>
 #include <span>
+#include <string>
 #include <vector>
 
+#include "planning/geometric_planner.h"
+
 namespace curious::planning {
-
-// The validity check the planner calls; the iCub's is implemented with its collision
-// geometry, joint limits and linear constraints. Must be callable from the thread that calls
-// build() and plan(); the planner never calls it from another thread.
-class ConfigurationValidity {
- public:
-  virtual ~ConfigurationValidity() = default;
-  // q_deg: one angle per dimension of the planner's box, inside the box.
-  virtual bool is_valid(std::span<const double> q_deg) const = 0;
-};
-
-struct JointInterval {
-  double low_deg = 0.0;
-  double high_deg = 0.0;
-};
 
 struct PrmOptions {
   // OMPL's seed generator refuses 0.
@@ -89,33 +78,17 @@ struct PrmBuildCost {
   int components = 0;  // connected components of the roadmap, isolated vertices included
 };
 
-enum class PrmStatus {
-  kFound,
-  kInvalidStart,  // outside the box or rejected by the validity check
-  kInvalidGoal,   // likewise
-  kNoPath,        // start and goal do not connect through the roadmap
-  kTimeout,       // time_limit_s ran out first
-};
+// The PRM's statuses and answers are the geometric planners' (geometric_planner.h): kNoPath
+// means start and goal do not connect through the roadmap.
+using PrmStatus = PathStatus;
+using PrmQueryResult = PathQueryResult;
 
-const char* to_string(PrmStatus status);
-
-struct PrmQueryResult {
-  PrmStatus status = PrmStatus::kNoPath;
-  // The start, the roadmap vertices passed through, the goal; empty unless kFound.
-  std::vector<std::vector<double>> waypoints_deg;
-  double length_deg = 0.0;
-  double wall_time_s = 0.0;
-  std::uint64_t validity_checks = 0;  // made by this query
-
-  bool found() const { return status == PrmStatus::kFound; }
-};
-
-class PrmPlanner {
+class PrmPlanner final : public GeometricPlanner {
  public:
   // `validity` must outlive the planner. Checks the arguments; builds nothing yet.
   PrmPlanner(std::vector<JointInterval> bounds_deg, const ConfigurationValidity& validity,
              PrmOptions options);
-  ~PrmPlanner();
+  ~PrmPlanner() override;
   PrmPlanner(const PrmPlanner&) = delete;
   PrmPlanner& operator=(const PrmPlanner&) = delete;
 
@@ -129,7 +102,10 @@ class PrmPlanner {
   // A path from start to goal through the roadmap. time_limit_s > 0 (infinity allowed) caps
   // this query's work. Throws std::logic_error before build().
   PrmQueryResult plan(std::span<const double> start_deg, std::span<const double> goal_deg,
-                      double time_limit_s);
+                      double time_limit_s) override;
+  const char* name() const override { return "prm"; }
+  // The status's name: "no path", "timeout", "invalid start", "invalid goal".
+  std::string failure(const PrmQueryResult& result) const override;
 
   int dims() const;
   // Vertices and edges of OMPL's roadmap now; equal to the build cost's, as queries add none.

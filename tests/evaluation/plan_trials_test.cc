@@ -318,6 +318,49 @@ TEST(PlanTrials, PrmBuildsOnceAndExecutesItsPaths) {
   EXPECT_EQ(failed, result["trials"].get<int>() - result["reached"].get<int>());
 }
 
+// A record without its wall-clock timings, which no seed repeats.
+nlohmann::json without_timings(nlohmann::json j) {
+  if (j.is_object()) {
+    j.erase("plan_wall_ms");
+    for (auto& [key, value] : j.items()) value = without_timings(value);
+  } else if (j.is_array()) {
+    for (auto& value : j) value = without_timings(value);
+  }
+  return j;
+}
+
+// RRTConnect: the PRM's seam (validity check, world as measured, execution, record), no
+// roadmap; the same seed gives the same trials.
+TEST(PlanTrials, RrtConnectExecutesItsPathsAndRepeatsWithTheSeed) {
+  const nlohmann::json result = to_json(run_plan_trials(trial_options("rrt-connect", 4)));
+  EXPECT_EQ(result["planner"], "rrt-connect");
+  EXPECT_FALSE(result.contains("build"));
+  EXPECT_GT(result["query_validity_checks"].get<double>(), 0.0);
+  EXPECT_GE(result["reached"].get<int>(), 2) << result["failures"].dump();
+  int failed = 0;
+  for (const auto& [cause, count] : result["failures"].items()) failed += count.get<int>();
+  EXPECT_EQ(failed, result["trials"].get<int>() - result["reached"].get<int>());
+  for (const auto& run : result["runs"]) {
+    EXPECT_GE(run["queries"].get<int>(), 1);
+    EXPECT_GT(run["validity_checks"].get<std::uint64_t>(), 0u);
+    EXPECT_EQ(run["first_attempt"].get<bool>(),
+              run["reached"].get<bool>() && run["off_plan_steps"].get<int>() == 0);
+  }
+  const nlohmann::json again = to_json(run_plan_trials(trial_options("rrt-connect", 4)));
+  EXPECT_EQ(without_timings(again), without_timings(result));
+
+  // A query that cannot finish in its time fails with its cause, counted like PRM's.
+  PlanTrialOptions hurried = trial_options("rrt-connect", 2);
+  hurried.rrt.time_limit_s = 1e-9;
+  const PlanTrialResult rushed = run_plan_trials(hurried);
+  EXPECT_EQ(rushed.reached, 0);
+  ASSERT_EQ(rushed.failures.size(), 1u);
+  EXPECT_EQ(rushed.failures.begin()->first, "rrt-connect: no path in 1e-09 s");
+  EXPECT_EQ(rushed.failures.begin()->second, 2);
+  hurried.rrt.time_limit_s = 0.0;
+  EXPECT_NE(error_of(hurried).find("rrt.time_limit_s"), std::string::npos) << error_of(hurried);
+}
+
 TEST(PlanTrials, TorsoDisturbsTheTable) {
   PlanTrialOptions options = trial_options("mdp", 2);
   options.disturb_part = "torso";
@@ -694,6 +737,36 @@ TEST(PlannerComparison, TheDirectMoveBesideThePlannersOnLongQueries) {
     EXPECT_NE(std::string(e.what()).find("min_distance 40"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists(out / "never"));
+}
+
+// rrt-connect in a comparison: tested against the direct move, and the same command gives
+// the same planners.json (its wall-clock timings aside).
+TEST(PlannerComparison, RrtConnectBesideTheDirectMoveReproducibly) {
+  ComparisonOptions options;
+  options.run_dirs = {arm_run().string()};
+  options.trials = 2;
+  options.seed = 2;
+  options.planners = {Planner::kDirect, Planner::kRrtConnect};
+  const fs::path first = fresh_dir("rrt_comparison_a");
+  const fs::path second = fresh_dir("rrt_comparison_b");
+  const PlannerComparison result = run_planner_comparison(options, first.string());
+  run_planner_comparison(options, second.string());
+  ASSERT_EQ(result.tests.size(), 1u);
+  EXPECT_EQ(result.tests[0].first.planner, Planner::kRrtConnect);
+  EXPECT_EQ(result.tests[0].second.planner, Planner::kDirect);
+  const auto read = [](const fs::path& file) {
+    std::ifstream in(file);
+    return nlohmann::json::parse(in);
+  };
+  const nlohmann::json a = read(first / "planners.json");
+  const nlohmann::json b = read(second / "planners.json");
+  ASSERT_EQ(a["runs"].size(), 2u);
+  EXPECT_EQ(a["runs"][1]["planner"], "rrt-connect");
+  EXPECT_EQ(without_timings(a), without_timings(b));
+  std::ifstream md(first / "planners.md");
+  std::stringstream text;
+  text << md.rdbuf();
+  EXPECT_NE(text.str().find("| rrt-connect | "), std::string::npos) << text.str();
 }
 
 // A model of the table's world: the wandering scenario applies, and the torso does wander.

@@ -134,7 +134,7 @@ for option in "explore --transitions" "explore --seed" "explore --imperfection" 
   "explore --robot-seconds" "check-safety --attractors" "check-safety --seed" \
   "plan --trials" "plan --seed" "plan --off-plan-cost" "plan --tolerance" "plan --min-distance" \
   "compare-planners --trials" "compare-planners --seed" "compare-planners --min-distance" \
-  "compare-planners --tolerance"; do
+  "compare-planners --tolerance" "plan --rrt-time" "compare-planners --rrt-time"; do
   read -r command flag <<<"$option"
   case $command in
     explore) rest=(--out "$TMP/a") ;;
@@ -158,7 +158,7 @@ refuses "off-plan-costs" compare-planners --model "$TMP/slash" --off-plan-costs 
 refuses "off-plan-costs" compare-planners --model "$TMP/slash" --off-plan-costs 0 --out "$TMP/c"
 refuses "model" compare-planners --out "$TMP/c"
 # Planners, beliefs and query distances, by name and before anything moves.
-refuses "^curious: unknown planner 'astar' (known: direct, mdp, graph, prm)$" \
+refuses "^curious: unknown planner 'astar' (known: direct, mdp, graph, prm, rrt-connect)$" \
   plan --model "$TMP/slash" --planner astar
 refuses "unknown planner 'astar'" compare-planners --model "$TMP/slash" --planners direct,astar \
   --out "$TMP/c"
@@ -180,6 +180,17 @@ refuses "not a run directory" compare-planners --model "$TMP/slash" --model "$TM
   --out "$TMP/c"
 refuses "afile' is a file, not a directory" compare-planners --model "$TMP/slash" --out "$TMP/afile/c"
 [ -e "$TMP/c" ] && { echo "FAIL: a refused comparison created its directory"; failures=$((failures + 1)); }
+
+# RRTConnect is a planner of compare-planners like the others: by name, with its time limit.
+if "$CURIOUS" compare-planners --model "$TMP/slash" --planners direct,rrt-connect --trials 2 \
+  --rrt-time 2 --out "$TMP/rrt" >"$TMP/out" 2>"$TMP/err" &&
+  grep -q '"planner": "rrt-connect"' "$TMP/rrt/planners.json" &&
+  grep -q '"first": "rrt-connect"' "$TMP/rrt/planners.json"; then
+  echo "ok: compare-planners --planners direct,rrt-connect"
+else
+  echo "FAIL: compare-planners --planners direct,rrt-connect:"; cat "$TMP/err"
+  failures=$((failures + 1))
+fi
 
 if [ "$failures" -ne 0 ]; then
   echo "$failures failed"; exit 1

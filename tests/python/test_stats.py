@@ -388,3 +388,100 @@ def test_k_study_stats_on_fabricated_runs(tmp_path):
     done = subprocess.run([sys.executable, script, str(tmp_path)], capture_output=True,
                           text=True)
     assert done.returncode == 2 and done.stderr == "k_study_stats: k 8: seed 1 twice\n"
+
+
+# ------------------------------------------------------------------ planner comparisons
+
+def trial(pair, start, goal, distance, reached, within=None):
+    return {"pair": pair, "start": start, "goal": goal, "distance": distance,
+            "reached": reached,
+            "reached_within_tolerance": reached if within is None else within}
+
+
+def record(planner, trials, scenario="static", cost=None):
+    r = {"planner": planner, "scenario": scenario, "scene": "shelf", "runs": trials}
+    if cost is not None:
+        r["off_plan_cost"] = cost
+    return r
+
+
+def comparison_of(*models):
+    return {"models": [{"run_dir": f"m{i}", "runs": list(runs)} for i, runs in enumerate(models)]}
+
+
+def test_mcnemar_exact_against_hand_computed_values():
+    # 1 against 6 discordant: 2 * (C(7,0) + C(7,1)) / 2^7 = 2 * 8 / 128.
+    m = stats.mcnemar_exact(1, 6, both=3, neither=2)
+    assert (m.pairs, m.both, m.only_first, m.only_second, m.neither) == (12, 3, 1, 6, 2)
+    assert m.p_value == pytest.approx(0.125)
+    assert stats.mcnemar_exact(0, 5).p_value == pytest.approx(2 / 32)
+    assert stats.mcnemar_exact(5, 0).p_value == pytest.approx(2 / 32)
+    # 3 against 3: 2 * 42/64 > 1, capped.
+    assert stats.mcnemar_exact(3, 3).p_value == 1.0
+    assert stats.mcnemar_exact(0, 0, both=4).p_value == 1.0
+    with pytest.raises(ValueError, match="whole numbers >= 0"):
+        stats.mcnemar_exact(-1, 2)
+
+
+def test_wilson_interval_against_hand_computed_values():
+    w = stats.wilson_interval(3, 10)
+    assert (w.successes, w.n, w.share) == (3, 10, 0.3)
+    assert w.low == pytest.approx(0.10779, abs=1e-4)
+    assert w.high == pytest.approx(0.60322, abs=1e-4)
+    zero = stats.wilson_interval(0, 5)
+    assert zero.low == 0.0
+    assert zero.high == pytest.approx(0.43448, abs=1e-4)
+    full = stats.wilson_interval(5, 5)
+    assert full.high == 1.0
+    assert full.low == pytest.approx(1 - 0.43448, abs=1e-4)
+    with pytest.raises(ValueError, match="0 <= successes <= n"):
+        stats.wilson_interval(4, 3)
+    with pytest.raises(TypeError):
+        stats.wilson_interval(1.5, 3)
+
+
+def test_planner_pairs_count_each_pair_once_per_model_and_pool_without_doubling():
+    # Model 0: trial 3 repeats trial 0's pair (left out), trial 4's starts differ (unpaired).
+    direct0 = [trial(0, 1, 2, 3, False), trial(1, 4, 5, 3, False), trial(2, 6, 7, 4, True),
+               trial(3, 1, 2, 3, True), trial(4, 8, 9, 5, False)]
+    graph0 = [trial(0, 1, 2, 3, True), trial(1, 4, 5, 3, True), trial(2, 6, 7, 4, True),
+              trial(3, 1, 2, 3, False), trial(4, 10, 9, 5, True)]
+    # Model 1: its own pairs; the same state numbers are other states of another model.
+    direct1 = [trial(0, 1, 2, 3, True), trial(1, 3, 5, 4, False), trial(2, 5, 6, 4, False)]
+    graph1 = [trial(0, 1, 2, 3, False), trial(1, 3, 5, 4, True), trial(2, 5, 6, 4, False)]
+    comparison = comparison_of([record("direct", direct0), record("graph", graph0)],
+                               [record("direct", direct1), record("graph", graph1)])
+    result = stats.planner_pairs(comparison, "graph", "direct", "static")
+    m0, m1 = result.per_model
+    assert (m0.pairs, m0.both, m0.only_first, m0.only_second, m0.neither) == (3, 1, 2, 0, 0)
+    assert (m1.pairs, m1.both, m1.only_first, m1.only_second, m1.neither) == (3, 0, 1, 1, 1)
+    assert (result.unpaired, result.repeats) == (1, 1)
+    # Pooled: 3 against 1 discordant, 2 * (1 + 4) / 16.
+    assert (result.pooled.pairs, result.pooled.only_first, result.pooled.only_second) == (6, 3, 1)
+    assert result.pooled.p_value == pytest.approx(0.625)
+    assert m0.p_value == pytest.approx(0.5)
+    [versus] = stats.versus_direct(comparison)
+    assert (versus.first, versus.second, versus.pooled) == ("graph", "direct", result.pooled)
+    with pytest.raises(ValueError, match="0 records of 'prm'"):
+        stats.planner_pairs(comparison, "prm", "direct", "static")
+    with pytest.raises(ValueError, match="measure"):
+        stats.planner_pairs(comparison, "graph", "direct", "static", measure="speed")
+
+
+def test_success_by_distance_per_model_and_pooled():
+    runs0 = [trial(0, 1, 2, 3, True), trial(1, 1, 3, 3, False), trial(2, 1, 4, 5, True),
+             trial(3, 1, 5, None, False)]
+    runs1 = [trial(0, 2, 2, 3, True, within=False), trial(1, 2, 3, 4, False)]
+    comparison = comparison_of([record("mdp", runs0, cost=0.0), record("mdp", runs0, cost=0.5)],
+                               [record("mdp", runs1, cost=0.0), record("mdp", runs1, cost=0.5)])
+    assert stats.comparison_keys(comparison) == [("shelf", "static", "mdp"),
+                                                 ("shelf", "static", "mdp (cost 0.5)")]
+    curve = stats.success_by_distance(comparison, "static", "mdp")
+    assert curve["models"] == [{3: (1, 2), 5: (1, 1)}, {3: (1, 1), 4: (0, 1)}]
+    pooled = curve["pooled"]
+    assert list(pooled) == [3, 4, 5]
+    assert (pooled[3].successes, pooled[3].n) == (2, 3)
+    assert (pooled[4].successes, pooled[4].n) == (0, 1)
+    assert pooled[3] == stats.wilson_interval(2, 3)
+    within = stats.success_by_distance(comparison, "static", "mdp", "reached_within_tolerance")
+    assert within["models"][1] == {3: (0, 1), 4: (0, 1)}

@@ -28,6 +28,14 @@ correction of the variance and a continuity correction of 0.5) and the sign test
 binomial, zeros dropped). Both p-values are two-sided. Paired statistics refuse fewer than
 MIN_PAIRED_SEEDS (5) seeds: an interval or a p-value over 2 or 3 seeds says nothing.
 
+Planner comparisons (a planners.json of `curious compare-planners`, read with json.load):
+`success_by_distance` gives each planner's share of goals reached per query distance, per
+model and pooled with Wilson's score interval (`wilson_interval`); `planner_pairs` and
+`versus_direct` compare two planners on the same pairs with McNemar's exact test, within
+each model (each start/goal pair counted once per model) and pooled over models by the
+exact test on the summed discordant pairs (`mcnemar_pooled`: Cochran-Mantel-Haenszel with a
+stratum per pair; no pair counts twice, since every model draws its own).
+
 Errors are one line: RunFileError (a ValueError; FileNotFoundError's message for a missing
 file is the same) names the run directory, the file and what is wrong with it; ValueError
 an unknown measure or condition, a duplicated seed, mismatched or too few seeds; TypeError
@@ -50,6 +58,9 @@ MIN_PAIRED_SEEDS = 5
 EXACT_MAX = 25
 
 __all__ = [
+    "BinomialInterval", "McNemar", "PlannerPairs", "comparison_keys", "mcnemar_exact",
+    "mcnemar_pooled", "planner_label", "planner_pairs", "success_by_distance",
+    "versus_direct", "wilson_interval",
     "Condition", "Interval", "PairedSeeds", "RunFileError", "SeedTable", "SignTest",
     "Spread", "Wilcoxon", "bootstrap_difference", "bootstrap_median", "bootstrap_ratio",
     "curve_figure", "coverage_curves", "key_path", "paired", "per_seed", "percentile",
@@ -564,6 +575,203 @@ def sign_test(a, b=None):
     k = min(positive, negative)
     tail = sum(math.comb(n, i) for i in range(k + 1)) / 2 ** n
     return SignTest(n, len(d) - n, positive, negative, min(1.0, 2 * tail))
+
+
+# ------------------------------------------------------------------ planner comparisons
+#
+# What `curious compare-planners` writes (planners.json): per model, one record per planner
+# (mdp at each off-plan cost) and scenario, each with its trials ("runs": pair, start, goal,
+# distance, reached, reached_within_tolerance, ...). The models are replicates (exploration
+# seeds), each with its own start/goal pairs.
+
+@dataclasses.dataclass(frozen=True)
+class BinomialInterval:
+    """Wilson's score interval of a share: successes of n, at `level`."""
+    successes: int
+    n: int
+    share: float
+    low: float
+    high: float
+    level: float
+
+
+def wilson_interval(successes, n, level=LEVEL):
+    """Wilson's score interval of successes / n (n >= 1, 0 <= successes <= n): unlike the
+    normal approximation it stays inside [0, 1] and is not empty at 0 or n."""
+    if not isinstance(successes, numbers.Integral) or not isinstance(n, numbers.Integral):
+        raise TypeError("wilson_interval: successes and n must be whole numbers")
+    if n < 1 or not 0 <= successes <= n:
+        raise ValueError(f"wilson_interval: need 0 <= successes <= n and n >= 1, not "
+                         f"{successes} of {n}")
+    if not 0.0 < level < 1.0:
+        raise ValueError(f"level must be in (0, 1), not {level}")
+    z = statistics.NormalDist().inv_cdf(0.5 + level / 2)
+    share = successes / n
+    centre = (share + z * z / (2 * n)) / (1 + z * z / n)
+    half = z / (1 + z * z / n) * math.sqrt(share * (1 - share) / n + z * z / (4 * n * n))
+    return BinomialInterval(int(successes), int(n), share, max(0.0, centre - half),
+                            min(1.0, centre + half), level)
+
+
+@dataclasses.dataclass(frozen=True)
+class McNemar:
+    """Two planners on the same pairs: pairs counted, how many both, only the first, only the
+    second and neither reached; p_value two-sided, McNemar's exact (binomial) test of
+    only_first against only_second."""
+    pairs: int
+    both: int
+    only_first: int
+    only_second: int
+    neither: int
+    p_value: float
+
+
+def mcnemar_exact(only_first, only_second, both=0, neither=0):
+    """McNemar's exact test: under no difference each discordant pair is the first's or the
+    second's with chance 1/2, so p = 2 P(X <= min) for X ~ Binomial(discordant, 1/2), at
+    most 1; 1 when no pair is discordant."""
+    counts = (only_first, only_second, both, neither)
+    if any(not isinstance(c, numbers.Integral) or c < 0 for c in counts):
+        raise ValueError(f"mcnemar_exact: counts must be whole numbers >= 0, not {counts}")
+    n = only_first + only_second
+    k = min(only_first, only_second)
+    p = 1.0 if n == 0 else min(1.0, 2 * sum(math.comb(n, i) for i in range(k + 1)) / 2 ** n)
+    return McNemar(sum(counts), both, only_first, only_second, neither, p)
+
+
+def mcnemar_pooled(per_model):
+    """The pooled view over models of per-model McNemar results: the exact test on their
+    summed discordant pairs. Every pair belongs to one model (each draws its own), so no pair
+    counts twice. This is the Cochran-Mantel-Haenszel test with each matched pair its own
+    stratum, which for 1:1 matched pairs is McNemar's on the discordant pairs of all strata;
+    taken here in its exact form, so that a few discordant pairs give an honest p-value."""
+    per_model = list(per_model)
+    if not per_model:
+        raise ValueError("mcnemar_pooled: no model")
+    return mcnemar_exact(sum(m.only_first for m in per_model),
+                         sum(m.only_second for m in per_model),
+                         sum(m.both for m in per_model), sum(m.neither for m in per_model))
+
+
+MEASURES = ("reached", "reached_within_tolerance")
+
+
+def planner_label(record):
+    """A planners.json record's planner as tables name it: "mdp (cost 0.3)" for mdp at an
+    extra off-plan cost, else its name."""
+    cost = float(record.get("off_plan_cost", 0.0) or 0.0)
+    name = str(record["planner"])
+    return f"{name} (cost {cost:g})" if cost > 0.0 else name
+
+
+def _models(comparison):
+    models = comparison.get("models") if isinstance(comparison, dict) else None
+    if not isinstance(models, list) or not models:
+        raise ValueError('planners.json: no "models" list')
+    return models
+
+
+def _record(model, scenario, label):
+    found = [r for r in model.get("runs", []) if r.get("scenario") == scenario
+             and planner_label(r) == label]
+    if len(found) != 1:
+        raise ValueError(f"planners.json: model {model.get('run_dir', '?')!r} has "
+                         f"{len(found)} records of {label!r} in scenario {scenario!r}")
+    return found[0]
+
+
+def _check_measure(measure):
+    if measure not in MEASURES:
+        raise ValueError(f"measure: expected one of {', '.join(MEASURES)}, not {measure!r}")
+
+
+def comparison_keys(comparison):
+    """The (scene, scenario, planner label) of every record of the first model, in order."""
+    keys = []
+    for record in _models(comparison)[0].get("runs", []):
+        key = (str(record.get("scene", "")), str(record["scenario"]), planner_label(record))
+        if key not in keys:
+            keys.append(key)
+    return keys
+
+
+@dataclasses.dataclass(frozen=True)
+class PlannerPairs:
+    """Two planners of one scenario on the same pairs, per model and pooled over models.
+    unpaired: trials left out because the two ran them from different starts (a start one
+    could not reach was redrawn); repeats: trials left out because their (start, goal) pair
+    was already counted in the model."""
+    scenario: str
+    first: str
+    second: str
+    measure: str
+    per_model: tuple
+    pooled: McNemar
+    unpaired: int
+    repeats: int
+
+
+def planner_pairs(comparison, first, second, scenario, measure="reached"):
+    """McNemar's exact test of planner `first` against `second` (labels, as planner_label)
+    on `measure` ("reached": the goal state; "reached_within_tolerance"), per model and
+    pooled (mcnemar_pooled). Within a model, trial t of the two planners is a pair when both
+    started from the same state; each (start, goal) pair counts once per model, by its first
+    trial, since a pair drawn twice is not a new query."""
+    _check_measure(measure)
+    per_model, unpaired, repeats = [], 0, 0
+    for model in _models(comparison):
+        a = {run["pair"]: run for run in _record(model, scenario, first)["runs"]}
+        b = {run["pair"]: run for run in _record(model, scenario, second)["runs"]}
+        seen = set()
+        counts = {(True, True): 0, (True, False): 0, (False, True): 0, (False, False): 0}
+        for t in sorted(set(a) | set(b)):
+            if t not in a or t not in b or a[t]["start"] != b[t]["start"]:
+                unpaired += 1
+                continue
+            query = (a[t]["start"], a[t]["goal"])
+            if query in seen:
+                repeats += 1
+                continue
+            seen.add(query)
+            counts[(bool(a[t][measure]), bool(b[t][measure]))] += 1
+        per_model.append(mcnemar_exact(counts[(True, False)], counts[(False, True)],
+                                       counts[(True, True)], counts[(False, False)]))
+    return PlannerPairs(scenario, first, second, measure, tuple(per_model),
+                        mcnemar_pooled(per_model), unpaired, repeats)
+
+
+def versus_direct(comparison, measure="reached"):
+    """planner_pairs of every planner against the direct move, per scenario, in the order of
+    comparison_keys; empty when the comparison has no direct move."""
+    keys = comparison_keys(comparison)
+    out = []
+    for _, scenario, label in keys:
+        if label != "direct" and any(s == scenario and p == "direct" for _, s, p in keys):
+            out.append(planner_pairs(comparison, label, "direct", scenario, measure))
+    return out
+
+
+def success_by_distance(comparison, scenario, planner, measure="reached"):
+    """Per query distance, the share of trials of `planner` (a label) in `scenario` that
+    reached: {"models": [{distance: (successes, trials)} per model], "pooled": {distance:
+    BinomialInterval over every model's trials}}. Trials whose pair has no path (distance
+    null) are left out."""
+    _check_measure(measure)
+    per_model, pooled = [], {}
+    for model in _models(comparison):
+        bins = {}
+        for run in _record(model, scenario, planner)["runs"]:
+            if run.get("distance") is None:
+                continue
+            d = int(run["distance"])
+            hit, n = bins.get(d, (0, 0))
+            bins[d] = (hit + bool(run[measure]), n + 1)
+        per_model.append(dict(sorted(bins.items())))
+        for d, (hit, n) in bins.items():
+            total = pooled.get(d, (0, 0))
+            pooled[d] = (total[0] + hit, total[1] + n)
+    return {"models": per_model,
+            "pooled": {d: wilson_interval(*pooled[d]) for d in sorted(pooled)}}
 
 
 # ------------------------------------------------------------------ figures
