@@ -151,13 +151,26 @@ TEST(PlanStatistics, TestsOnlyThePlannersThatRanAndEachAgainstTheDirectMove) {
     return out;
   };
   using P = std::vector<std::pair<Planner, Planner>>;
-  EXPECT_EQ(planners_of(comparison_test_pairs({"static"}, all_planners(), {})),
+  const std::vector<Planner> before_rrt = {Planner::kDirect, Planner::kMdp, Planner::kGraph,
+                                           Planner::kPrm};
+  EXPECT_EQ(planners_of(comparison_test_pairs({"static"}, before_rrt, {})),
             (P{{Planner::kMdp, Planner::kGraph},
                {Planner::kMdp, Planner::kPrm},
                {Planner::kGraph, Planner::kPrm},
                {Planner::kMdp, Planner::kDirect},
                {Planner::kGraph, Planner::kDirect},
                {Planner::kPrm, Planner::kDirect}}));
+  // rrt-connect, among all: against mdp and graph as prm is, and against the direct move.
+  EXPECT_EQ(planners_of(comparison_test_pairs({"static"}, all_planners(), {})),
+            (P{{Planner::kMdp, Planner::kGraph},
+               {Planner::kMdp, Planner::kPrm},
+               {Planner::kGraph, Planner::kPrm},
+               {Planner::kMdp, Planner::kRrtConnect},
+               {Planner::kGraph, Planner::kRrtConnect},
+               {Planner::kMdp, Planner::kDirect},
+               {Planner::kGraph, Planner::kDirect},
+               {Planner::kPrm, Planner::kDirect},
+               {Planner::kRrtConnect, Planner::kDirect}}));
   EXPECT_EQ(
       planners_of(comparison_test_pairs({"static"}, {Planner::kGraph, Planner::kDirect}, {1.0})),
       (P{{Planner::kGraph, Planner::kDirect}}));

@@ -30,18 +30,26 @@ std::string error_of_parse(const std::string& name) {
 }
 
 TEST(Planner, NamesRoundTripAndUnknownNamesAreRefused) {
-  for (Planner planner : {Planner::kMdp, Planner::kGraph, Planner::kPrm, Planner::kDirect}) {
+  for (Planner planner :
+       {Planner::kMdp, Planner::kGraph, Planner::kPrm, Planner::kDirect, Planner::kRrtConnect}) {
     EXPECT_EQ(parse_planner(planner_name(planner)), planner);
   }
   EXPECT_STREQ(planner_name(Planner::kMdp), "mdp");
   EXPECT_STREQ(planner_name(Planner::kGraph), "graph");
   EXPECT_STREQ(planner_name(Planner::kPrm), "prm");
   EXPECT_STREQ(planner_name(Planner::kDirect), "direct");
-  EXPECT_EQ(error_of_parse("astar"), "unknown planner 'astar' (known: direct, mdp, graph, prm)");
-  EXPECT_EQ(error_of_parse(""), "unknown planner '' (known: direct, mdp, graph, prm)");
-  EXPECT_EQ(error_of_parse("MDP"), "unknown planner 'MDP' (known: direct, mdp, graph, prm)");
+  EXPECT_STREQ(planner_name(Planner::kRrtConnect), "rrt-connect");
+  const std::string known = " (known: direct, mdp, graph, prm, rrt-connect)";
+  EXPECT_EQ(error_of_parse("astar"), "unknown planner 'astar'" + known);
+  EXPECT_EQ(error_of_parse(""), "unknown planner ''" + known);
+  EXPECT_EQ(error_of_parse("MDP"), "unknown planner 'MDP'" + known);
+  EXPECT_EQ(error_of_parse("rrt"), "unknown planner 'rrt'" + known);
   EXPECT_EQ(all_planners(), (std::vector<Planner>{Planner::kDirect, Planner::kMdp, Planner::kGraph,
-                                                  Planner::kPrm}));
+                                                  Planner::kPrm, Planner::kRrtConnect}));
+  EXPECT_TRUE(is_geometric(Planner::kPrm));
+  EXPECT_TRUE(is_geometric(Planner::kRrtConnect));
+  EXPECT_FALSE(is_geometric(Planner::kGraph));
+  EXPECT_FALSE(is_geometric(Planner::kDirect));
 }
 
 TEST(Belief, NamesRoundTripAndUnknownNamesAreRefused) {
