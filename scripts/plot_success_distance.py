@@ -82,6 +82,7 @@ def as_json(drawn, measure):
 
 def draw(drawn, measure, path):
     plt = stats._pyplot()
+    from matplotlib.ticker import MaxNLocator
     fig, axes = plt.subplots(1, len(drawn), figsize=(5.0 * len(drawn), 4.0), dpi=100,
                              squeeze=False)
     try:
@@ -97,17 +98,20 @@ def draw(drawn, measure, path):
                 ax.fill_between(xs, [100.0 * w.low for w in pooled.values()],
                                 [100.0 * w.high for w in pooled.values()], color=colour,
                                 alpha=0.12, lw=0)
+                models = len(curve["models"])
                 ax.plot(xs, [100.0 * w.share for w in pooled.values()], color=colour, lw=2.4,
-                        marker="o", label=f"{planner} ({len(curve['models'])} models)")
+                        marker="o",
+                        label=f"{planner} ({models} model{'' if models == 1 else 's'})")
             ax.set_title(f"{scene}: {scenario}" if scene else scenario)
             ax.set_xlabel("query distance (actions)")
             ax.set_ylabel("goal state reached (%)" if measure == "reached"
                           else "goal configuration reached within tolerance (%)")
             ax.set_ylim(-3, 103)
+            ax.xaxis.set_major_locator(MaxNLocator(integer=True))
             ax.grid(alpha=0.3)
             ax.legend(fontsize=8, loc="lower left")
-        fig.suptitle("success against query distance: models faint, pooled bold "
-                     "(band: Wilson 95 %)", fontsize=10)
+        fig.suptitle("success against query distance\nmodels faint, pooled bold, band: "
+                     "Wilson 95 %", fontsize=9)
         fig.tight_layout()
         fig.savefig(path, facecolor="white")
     finally:
