@@ -388,3 +388,67 @@ def test_k_study_stats_on_fabricated_runs(tmp_path):
     done = subprocess.run([sys.executable, script, str(tmp_path)], capture_output=True,
                           text=True)
     assert done.returncode == 2 and done.stderr == "k_study_stats: k 8: seed 1 twice\n"
+
+
+# ------------------------------------------------------------------ unpaired tests, time courses
+
+def test_the_permutation_test_counts_every_split_or_draws_them_seeded():
+    exact = stats.permutation_test([1, 2, 3, 4, 5], [6, 7, 8, 9, 10])
+    # Of the 252 splits of 1..10 into five and five, only this one and its mirror are as far.
+    assert (exact.difference, exact.method, exact.permutations) == (-5.0, "exact", 252)
+    assert exact.p_value == pytest.approx(2 / 252)
+    assert stats.permutation_test([1, 2, 3], [1, 2, 3]).p_value == 1.0
+    # 10 and 5 seeds (the ablation's): 3003 splits, every one counted.
+    assert stats.permutation_test(list(range(10)), [20, 21, 22, 23, 24]).p_value == \
+        pytest.approx(1 / 3003)
+    # Too many splits: random ones, from a seeded generator, so the number repeats.
+    a, b = list(range(10)), list(range(5, 15))
+    drawn = stats.permutation_test(a, b)
+    assert drawn.method == "monte-carlo" and drawn.permutations == stats.RESAMPLES
+    assert drawn == stats.permutation_test(a, b)
+    assert 0.001 < drawn.p_value < 0.02
+    with pytest.raises(ValueError, match="inf"):
+        stats.permutation_test([1, math.inf], [2, 3])
+
+
+def test_window_shares_and_their_band_over_seeds():
+    assert stats.window_shares([1, 0] * 500 + [1] * 500 + [0] * 20, 500) == [0.5, 0.5, 1.0]
+    with pytest.raises(ValueError, match="window"):
+        stats.window_shares([1, 0], 0)
+    with pytest.raises(ValueError, match="flags"):
+        stats.window_shares([1, 2], 1)
+    b = stats.band([[0.1, 0.5], [0.3, 0.7], [0.2, 0.6]])
+    assert b.median == pytest.approx((0.2, 0.6)) and b.seeds == 3
+    assert b.q25 == pytest.approx((0.15, 0.55)) and b.q75 == pytest.approx((0.25, 0.65))
+    with pytest.raises(ValueError, match="lengths 1, 2"):
+        stats.band([[1], [1, 2]])
+
+
+def sine(periods, n=36, level=0.2, amplitude=0.05):
+    return [level + amplitude * math.sin(2 * math.pi * periods * t / n) for t in range(n)]
+
+
+def test_a_sine_reads_cyclic_a_step_does_not():
+    cyclic = stats.interest_course(sine(4))
+    assert cyclic.verdict == "cyclic"
+    assert cyclic.crossings == 7  # twice a period, the first excursion setting the side
+    assert cyclic.lag1 == pytest.approx(math.cos(2 * math.pi * 4 / 36), abs=0.01)
+    step = stats.interest_course([0.1] * 12 + [0.3] * 24)
+    assert (step.verdict, step.crossings) == ("rise-and-stay", 1)
+    assert step.lag1 > 0.8
+    # Noise on the plateau does not make the step cyclic: the band is the hysteresis.
+    rng = np.random.default_rng(7)
+    noisy = np.array([0.1] * 12 + [0.3] * 24) + 0.02 * rng.standard_normal(36)
+    assert stats.interest_course(noisy.tolist()).verdict == "rise-and-stay"
+    # One period of interest that came and went.
+    bump = stats.interest_course([0.1] * 12 + [0.3] * 12 + [0.1] * 12)
+    assert (bump.verdict, bump.crossings) == ("rise and fall", 2)
+    # Window-to-window noise, as a random explorer's share: no lasting course.
+    flat = (0.14 + 0.01 * rng.standard_normal(36)).tolist()
+    course = stats.interest_course(flat)
+    assert course.verdict == "no lasting course" and course.lag1 < stats.PERSISTENCE
+    assert stats.interest_course([0.2] * 10).verdict == "no lasting course"  # constant
+    assert math.isnan(stats.autocorrelation([0.2] * 10))
+    assert stats.quartile_crossings([0.2] * 10) == 0
+    with pytest.raises(ValueError, match="lag"):
+        stats.autocorrelation([1, 2, 3], 3)

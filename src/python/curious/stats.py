@@ -27,6 +27,15 @@ for at most EXACT_MAX non-zero differences, else the normal approximation with t
 correction of the variance and a continuity correction of 0.5) and the sign test (exact
 binomial, zeros dropped). Both p-values are two-sided. Paired statistics refuse fewer than
 MIN_PAIRED_SEEDS (5) seeds: an interval or a p-value over 2 or 3 seeds says nothing.
+Unpaired groups (conditions run on different seeds) take a permutation test of the
+difference of means (exact over every split up to EXACT_PERMUTATIONS, else RESAMPLES
+random splits from RNG_SEED).
+
+Time courses. `window_shares` turns per-transition flags into the share of each window of
+500 (say) transitions; `band` gives the median and IQR over seeds window by window;
+`interest_course` names how a series goes: "cyclic", "rise and fall", "rise-and-stay" or
+"no lasting course", from its up-and-down crossings of the median (with the interquartile
+band as hysteresis, `quartile_crossings`) and its lag-1 autocorrelation.
 
 Errors are one line: RunFileError (a ValueError; FileNotFoundError's message for a missing
 file is the same) names the run directory, the file and what is wrong with it; ValueError
@@ -54,6 +63,9 @@ __all__ = [
     "Spread", "Wilcoxon", "bootstrap_difference", "bootstrap_median", "bootstrap_ratio",
     "curve_figure", "coverage_curves", "key_path", "paired", "per_seed", "percentile",
     "ranks", "read_model", "read_summary", "sign_test", "spread", "strip_figure", "wilcoxon",
+    # unpaired tests and time courses (issue 30)
+    "Band", "Course", "PermutationTest", "autocorrelation", "band", "interest_course",
+    "permutation_test", "quartile_crossings", "window_shares",
 ]
 
 
@@ -700,3 +712,163 @@ def strip_figure(table, path, *, ylabel=None, title=None, size=(6.0, 4.0), dpi=1
         plt.close(fig)
     return path
 
+
+
+# ------------------------------------------------------------------ unpaired tests, time courses
+#
+# Issue 30's ablation compares conditions run on different numbers of seeds (10 for the two
+# it compares most, 5 for the others), so its test between two conditions is unpaired; and
+# it asks whether interest comes and goes over a run, which these windowed shares and their
+# statistics decide.
+
+EXACT_PERMUTATIONS = 20_000  # at most this many splits: every one; more: RESAMPLES drawn
+CYCLIC_CROSSINGS = 4  # two whole up-and-down courses or more
+PERSISTENCE = 0.5  # lag-1 autocorrelation at least this: excursions outlast one window
+
+
+def _finite(values, what):
+    a = _finite_or_inf(values, what)
+    if any(math.isinf(x) for x in a):
+        raise ValueError(f"{what}: inf among them; a mean of censored values is undefined")
+    return [float(x) for x in a]
+
+
+@dataclasses.dataclass(frozen=True)
+class PermutationTest:
+    """Two-sided permutation test of mean(a) - mean(b), the groups unpaired.
+
+    difference: the observed mean(a) - mean(b); p_value: the share of splits of the pooled
+    values into groups of a's and b's sizes whose difference is at least as far from 0;
+    method: "exact" (every split) or "monte-carlo" (`permutations` random splits from a
+    generator seeded with rng_seed, p = (hits + 1) / (permutations + 1))."""
+    difference: float
+    p_value: float
+    method: str
+    permutations: int
+    rng_seed: object  # None for "exact"
+
+
+def permutation_test(a, b, *, resamples=RESAMPLES, seed=RNG_SEED):
+    """Permutation test of two unpaired groups of finite values (see PermutationTest)."""
+    _check_boot(resamples, LEVEL)
+    a, b = _finite(a, "first group"), _finite(b, "second group")
+    pooled = np.asarray(a + b)
+    n, total = len(a), len(a) + len(b)
+    observed = statistics.mean(a) - statistics.mean(b)
+    # A split whose difference equals the observed one up to rounding counts as as far.
+    tolerance = 1e-9 * max(1.0, float(np.abs(pooled).max()))
+    splits = math.comb(total, n)
+    if splits <= EXACT_PERMUTATIONS:
+        import itertools
+        picks = np.array(list(itertools.combinations(range(total), n)), dtype=int)
+        chosen = np.zeros((splits, total), dtype=bool)
+        np.put_along_axis(chosen, picks, True, axis=1)
+    else:
+        rng = np.random.default_rng(seed)
+        order = np.argsort(rng.random((resamples, total)), axis=1)
+        chosen = np.zeros((resamples, total), dtype=bool)
+        np.put_along_axis(chosen, order[:, :n], True, axis=1)
+    sums = chosen @ pooled
+    differences = sums / n - (pooled.sum() - sums) / (total - n)
+    hits = int((np.abs(differences) >= abs(observed) - tolerance).sum())
+    if splits <= EXACT_PERMUTATIONS:
+        return PermutationTest(observed, hits / splits, "exact", splits, None)
+    return PermutationTest(observed, (hits + 1) / (resamples + 1), "monte-carlo", resamples, seed)
+
+
+def window_shares(flags, window=500):
+    """The share of flagged transitions in each whole window of `window` consecutive ones,
+    in order (a last, partial window is left out). flags: one truth value per transition."""
+    if isinstance(window, bool) or not isinstance(window, numbers.Integral) or window < 1:
+        raise ValueError(f"window: {window!r} is not a positive integer")
+    a = np.asarray(list(flags))
+    if a.ndim != 1 or (a.size and not np.isin(a, (0, 1)).all()):
+        raise ValueError("flags: expected one truth value (0 or 1) per transition")
+    whole = len(a) // window
+    return a[:whole * window].astype(float).reshape(whole, window).mean(axis=1).tolist()
+
+
+@dataclasses.dataclass(frozen=True)
+class Band:
+    """Per window, over seeds: the median and the 25th and 75th percentiles; `seeds` the
+    number of series."""
+    median: tuple
+    q25: tuple
+    q75: tuple
+    seeds: int
+
+
+def band(series):
+    """The median and IQR band of several seeds' series of one length, window by window."""
+    series = [list(s) for s in series]
+    if not series:
+        raise ValueError("band: no series")
+    lengths = sorted({len(s) for s in series})
+    if len(lengths) != 1 or lengths[0] == 0:
+        raise ValueError(f"band: series of lengths {', '.join(map(str, lengths))}: expected one "
+                         "non-zero length")
+    columns = list(zip(*series))
+    return Band(tuple(percentile(c, 0.5) for c in columns),
+                tuple(percentile(c, 0.25) for c in columns),
+                tuple(percentile(c, 0.75) for c in columns), len(series))
+
+
+def autocorrelation(series, lag=1):
+    """The sample autocorrelation of series at `lag`: sum over t of (x_t - m)(x_t+lag - m),
+    over sum of (x_t - m)^2, m the mean; NaN for a constant series (it has no course)."""
+    x = np.asarray(_finite(series, "series"))
+    if isinstance(lag, bool) or not isinstance(lag, numbers.Integral) or not 0 < lag < len(x):
+        raise ValueError(f"lag: {lag!r} is not in [1, {len(x) - 1}]")
+    d = x - x.mean()
+    denominator = float((d * d).sum())
+    if denominator == 0.0:
+        return math.nan
+    return float((d[:-lag] * d[lag:]).sum()) / denominator
+
+
+def quartile_crossings(series):
+    """Up-and-down crossings of the series' median, with its interquartile band as
+    hysteresis: the times it passes from at or below its own 25th percentile to at or above
+    its 75th, or back. A step crosses once, a sine twice a period; 0 when the quartiles
+    coincide (a series flat but for a quarter of it)."""
+    x = _finite(series, "series")
+    low, high = percentile(x, 0.25), percentile(x, 0.75)
+    if high <= low:
+        return 0
+    side, crossings = None, 0
+    for v in x:
+        now = "low" if v <= low else "high" if v >= high else None
+        if now is None:
+            continue
+        if side is not None and now != side:
+            crossings += 1
+        side = now
+    return crossings
+
+
+@dataclasses.dataclass(frozen=True)
+class Course:
+    """How a windowed share goes over a run.
+
+    crossings: quartile_crossings; lag1: autocorrelation at lag 1; verdict: "cyclic" (at
+    least CYCLIC_CROSSINGS crossings, each excursion lasting: lag1 >= PERSISTENCE), "rise and
+    fall" (2 or 3), "rise-and-stay" (at most 1), or "no lasting course" (lag1 below
+    PERSISTENCE, or a constant series: window-to-window noise, as a random explorer's share
+    should read)."""
+    crossings: int
+    lag1: float
+    verdict: str
+
+
+def interest_course(series):
+    """The statistic that decides "cyclic or rise-and-stay" (see Course), for one series."""
+    crossings, lag1 = quartile_crossings(series), autocorrelation(series, 1)
+    if not lag1 >= PERSISTENCE:  # NaN too
+        verdict = "no lasting course"
+    elif crossings >= CYCLIC_CROSSINGS:
+        verdict = "cyclic"
+    elif crossings >= 2:
+        verdict = "rise and fall"
+    else:
+        verdict = "rise-and-stay"
+    return Course(crossings, lag1, verdict)
