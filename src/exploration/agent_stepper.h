@@ -47,6 +47,10 @@ struct AgentSpec {
   // agent/state_growth.h); unset: the space stays as it starts, and the run is what it
   // was before growth existed.
   std::optional<agent::GrowthOptions> growth;
+  // The agent's own built-in explorer (a mixed run: curious torso, random arms); unset: the
+  // run's (ExplorationOptions::explorer or make_explorer), so a run whose agents name none
+  // is what it was before agents could.
+  std::optional<agent::ExplorerKind> explorer;
 };
 
 // The seed of the tie rule's generator for a run (agent::Connectivity::tie_seed): from

@@ -62,9 +62,11 @@ std::vector<AgentRun> make_agent_runs(const reactive::ReactiveController& contro
     const AgentSpec& spec = specs[i];
     const agent::StateSpace space = state_space_for(spec, options.seed);
     const std::uint64_t seed = explorer_seed_for_run(options.seed, static_cast<int>(i));
-    auto explorer = options.make_explorer ? options.make_explorer(space, seed, static_cast<int>(i))
-                                          : agent::make_explorer(options.explorer, space, seed,
-                                                                 options.value_iteration);
+    // An agent's own explorer wins over the run's, the caller's factory included.
+    auto explorer = !spec.explorer && options.make_explorer
+                        ? options.make_explorer(space, seed, static_cast<int>(i))
+                        : agent::make_explorer(spec.explorer.value_or(options.explorer), space,
+                                               seed, options.value_iteration);
     if (!explorer) {
       throw std::invalid_argument("agent '" + spec.name + "': the explorer factory gave none");
     }
@@ -231,6 +233,7 @@ nlohmann::json finish_agent(AgentRun& run, const Rig& rig, const ExplorationOpti
   nlohmann::json section;
   section["agent"] = run.name();
   section["joints"] = stepper.part_map().learned_joints();
+  section["explorer"] = std::string(stepper.explorer().name());
   section["transitions"] = counts.transitions;
   section["finished_robot_s"] = run.finished_s ? nlohmann::json(*run.finished_s) : nlohmann::json();
   section["states_total"] = model.space().num_states();
@@ -490,6 +493,17 @@ LoopEnd run_loop(reactive::ReactiveController& controller, std::vector<AgentRun>
   return end;
 }
 
+// The run's explorer, which every agent that names none of its own has: as an agent that
+// has it names it (a caller's factory gives its own name), else the built-in kind's.
+std::string default_explorer_name(const std::vector<AgentSpec>& specs,
+                                  const std::vector<AgentRun>& runs,
+                                  const ExplorationOptions& options) {
+  for (size_t i = 0; i < specs.size(); ++i) {
+    if (!specs[i].explorer) return std::string(runs[i].stepper->explorer().name());
+  }
+  return agent::explorer_name(options.explorer);
+}
+
 // Stage 5: summary.json, the run's settings and every agent's section.
 nlohmann::json run_summary(const Rig& rig, const std::vector<AgentSpec>& specs,
                            const std::vector<AgentRun>& runs, nlohmann::json agents,
@@ -497,7 +511,7 @@ nlohmann::json run_summary(const Rig& rig, const std::vector<AgentSpec>& specs,
                            double robot_s) {
   nlohmann::json summary;
   summary["experiment"] = options.experiment;
-  summary["explorer"] = std::string(runs[0].stepper->explorer().name());
+  summary["explorer"] = default_explorer_name(specs, runs, options);
   summary["seed"] = options.seed;
   summary["scene"] = rig.world.scene.name;
   // One rule for the run when its agents share it (every shipped experiment), else "mixed";

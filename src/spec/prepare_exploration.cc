@@ -191,7 +191,8 @@ void check_explorer(const ExperimentSpec& spec, const ExplorationRequest& reques
   }
   if (spec.external_explorer.empty() && request.make_explorer) {
     throw std::invalid_argument("an explorer was given, but the spec's is the built-in '" +
-                                explorer_label(spec) + "' (explorer.kind: external takes one)");
+                                default_explorer_label(spec) +
+                                "' (explorer.kind: external takes one)");
   }
 }
 

@@ -467,6 +467,41 @@ double lattice_states(const experiments::AgentSpec& agent) {
                   static_cast<double>(agent.learned_joints.size()));
 }
 
+std::vector<std::string> builtin_explorer_names() {
+  std::vector<std::string> names;
+  for (agent::ExplorerKind kind : agent::kExplorerKinds)
+    names.push_back(agent::explorer_name(kind));
+  return names;
+}
+
+// An agent's own explorer: a built-in kind only. Value iteration's gamma, delta and solver
+// stay the run's (explorer.*), so that every curious agent of a run plans alike; an external
+// explorer is the caller's one object for the run, so it is the run's alone.
+const Keys<experiments::AgentSpec>& agent_explorer_keys() {
+  using experiments::AgentSpec;
+  static const Keys<AgentSpec> keys = {
+      {.name = "kind",
+       .type = "choice",
+       .default_value = "required",
+       .doc = "The agent's explorer: curious, random, least-tried, pig, pig-greedy, count-bonus.",
+       .read =
+           [](const SpecNode& value, const SpecNode& section, AgentSpec& agent,
+              const ReadContext&) {
+             if (!section.present()) return;
+             if (!value.present()) section.fail("expected kind: the agent's explorer");
+             if (value.yaml().IsScalar() && value.yaml().Scalar() == "external") {
+               value.fail(
+                   "an external explorer is the run's alone (explorer.kind), not one agent's");
+             }
+             agent.explorer = agent::parse_explorer(value.choice(builtin_explorer_names()));
+           },
+       .write = [](const AgentSpec& agent) -> std::optional<YAML::Node> {
+         return YAML::Node(agent::explorer_name(*agent.explorer));
+       }},
+  };
+  return keys;
+}
+
 const Keys<experiments::AgentSpec>& agent_keys() {
   using experiments::AgentSpec;
   static const Keys<AgentSpec> keys = {
@@ -601,6 +636,23 @@ const Keys<experiments::AgentSpec>& agent_keys() {
        },
        .shape = Shape::kSection,
        .children = [] { return trees_of(growth_keys()); }},
+      {.name = "explorer",
+       .type = "map",
+       .default_value = "the run's (explorer.kind)",
+       .doc = "The agent's own explorer, {kind: ...}; the run's gamma, delta and solver apply.",
+       .read =
+           [](const SpecNode& value, const SpecNode&, AgentSpec& agent,
+              const ReadContext& context) {
+             read_keys(agent_explorer_keys(), value, agent, context);
+           },
+       // Only when the agent has its own, so that a run whose agents name none stores the
+       // spec it always did.
+       .write = [](const AgentSpec& agent) -> std::optional<YAML::Node> {
+         if (!agent.explorer) return std::nullopt;
+         return write_keys(agent_explorer_keys(), agent);
+       },
+       .shape = Shape::kSection,
+       .children = [] { return trees_of(agent_explorer_keys()); }},
   };
   return keys;
 }
@@ -722,8 +774,8 @@ const Keys<ExperimentSpec>& explorer_keys() {
       {.name = "kind",
        .type = "choice",
        .default_value = agent::explorer_name(defaults.explorer),
-       .doc = "The exploration strategy of every agent: curious, random, least-tried, pig, "
-              "pig-greedy, count-bonus, external.",
+       .doc = "The exploration strategy of every agent that names none of its own: curious, "
+              "random, least-tried, pig, pig-greedy, count-bonus, external.",
        .read =
            [](const SpecNode& value, const SpecNode& section, ExperimentSpec& spec,
               const ReadContext&) {
@@ -968,6 +1020,17 @@ const Keys<ExperimentSpec>& top_keys() {
            [](const SpecNode& value, const SpecNode&, ExperimentSpec& spec,
               const ReadContext& context) {
              for (const auto& [name, node] : value.entries()) {
+               // An override that names an agent the spec has not (agents.head.explorer.kind)
+               // makes an agent of nothing but that key: say so, not that joints are missing.
+               if (node.yaml().IsMap() && !node.has("joints")) {
+                 std::string known;
+                 for (const auto& [other, entry] : value.entries()) {
+                   if (entry.has("joints")) known += (known.empty() ? "" : ", ") + other;
+                 }
+                 if (known.empty()) node["joints"].fail("expected the joints the agent learns");
+                 node.fail("no agent '" + name + "' in the spec (agents: " + known +
+                           "); a new agent needs its joints");
+               }
                experiments::AgentSpec agent;
                agent.name = name;
                read_keys(agent_keys(), node, agent, context);

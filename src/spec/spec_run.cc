@@ -7,9 +7,25 @@
 
 namespace curious::spec {
 
-std::string explorer_label(const ExperimentSpec& spec) {
+std::string default_explorer_label(const ExperimentSpec& spec) {
   return spec.external_explorer.empty() ? agent::explorer_name(spec.explorer)
                                         : spec.external_explorer;
+}
+
+std::string agent_explorer_label(const ExperimentSpec& spec, const experiments::AgentSpec& agent) {
+  return agent.explorer ? agent::explorer_name(*agent.explorer) : default_explorer_label(spec);
+}
+
+std::string explorer_label(const ExperimentSpec& spec) {
+  std::string each;
+  bool mixed = false;
+  for (const auto& agent : spec.agents) {
+    const std::string label = agent_explorer_label(spec, agent);
+    mixed = mixed || label != agent_explorer_label(spec, spec.agents.front());
+    each += (each.empty() ? "" : ", ") + agent.name + " " + label;
+  }
+  if (!mixed) return agent_explorer_label(spec, spec.agents.front());
+  return "mixed (" + each + ")";
 }
 
 experiments::ExplorationOptions exploration_options(const ExperimentSpec& spec) {

@@ -20,7 +20,13 @@ namespace curious::spec {
 // replays a record but cannot choose: whoever runs such a spec sets make_explorer.
 experiments::ExplorationOptions exploration_options(const ExperimentSpec& spec);
 
-// The explorer's name as records give it: the built-in kind's, or the external one's.
+// The run's default explorer as records give it (explorer.kind): the built-in kind's, or
+// the external one's.
+std::string default_explorer_label(const ExperimentSpec& spec);
+// The explorer of one of the spec's agents: its own (agents.NAME.explorer.kind) or the run's.
+std::string agent_explorer_label(const ExperimentSpec& spec, const experiments::AgentSpec& agent);
+// What explores in the run, for records and reports that name one: the explorer every agent
+// has, or "mixed (torso curious, left_arm random, right_arm random)" when agents differ.
 std::string explorer_label(const ExperimentSpec& spec);
 
 // What a run database records about its run (docs/run-format.md, "meta").

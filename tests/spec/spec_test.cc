@@ -10,6 +10,8 @@
 
 #include "spec/experiment_spec.h"
 #include "spec/robot_description.h"
+#include "spec/spec_keys.h"
+#include "spec/spec_run.h"
 
 namespace curious::spec {
 namespace {
@@ -272,6 +274,68 @@ TEST(Spec, ARunMadeBeforeSpecsIsReadWithItsSummarysSettings) {
   std::ofstream(run / "summary.json") << R"({"experiment": "maze"})";
   EXPECT_THROW(load_run_spec(run.string()), std::runtime_error);
   EXPECT_THROW(load_run_spec((run / "missing").string()), std::runtime_error);
+}
+
+using Paths = std::vector<std::string>;
+
+// A mixed run (issue 30): each agent may name its own explorer, the run's being the default
+// of the others; the filled spec says it, and reads back as itself.
+TEST(Spec, AnAgentMayNameItsOwnExplorer) {
+  const fs::path table = shipped_spec_path("table");
+  const SpecOverrides arms_random = {.set = {{"agents.left_arm.explorer.kind", "random"},
+                                             {"agents.right_arm.explorer", "{kind: random}"}}};
+  const ExperimentSpec mixed = load_experiment_spec(table, arms_random);
+  ASSERT_EQ(mixed.agents.size(), 3u);
+  EXPECT_FALSE(mixed.agents[0].explorer.has_value());
+  EXPECT_EQ(mixed.agents[1].explorer, agent::ExplorerKind::kRandom);
+  EXPECT_EQ(mixed.agents[2].explorer, agent::ExplorerKind::kRandom);
+  EXPECT_EQ(mixed.explorer, agent::ExplorerKind::kCurious);
+  EXPECT_EQ(explorer_label(mixed), "mixed (torso curious, left_arm random, right_arm random)");
+  EXPECT_EQ(agent_explorer_label(mixed, mixed.agents[0]), "curious");
+  EXPECT_EQ(default_explorer_label(mixed), "curious");
+  const std::string filled = spec_to_yaml(mixed);
+  EXPECT_NE(filled.find("explorer:\n      kind: random"), std::string::npos) << filled;
+  EXPECT_EQ(spec_to_yaml(load_experiment_spec_text(filled, "mixed.yaml")), filled);
+  EXPECT_EQ(differing_keys(mixed, load_experiment_spec_text(filled, "mixed.yaml")), Paths{});
+
+  // The run's explorer (what --explorer sets) is the default only: the arms keep theirs.
+  auto default_changed = arms_random;
+  default_changed.set.emplace_back("explorer.kind", "least-tried");
+  const ExperimentSpec least = load_experiment_spec(table, default_changed);
+  EXPECT_EQ(least.explorer, agent::ExplorerKind::kLeastTried);
+  EXPECT_EQ(least.agents[1].explorer, agent::ExplorerKind::kRandom);
+  EXPECT_EQ(explorer_label(least), "mixed (torso least-tried, left_arm random, right_arm random)");
+
+  // Agents that all name one explorer make a run of that explorer, whatever the default.
+  const ExperimentSpec all_random =
+      load_experiment_spec(table, {.set = {{"agents.*.explorer.kind", "random"}}});
+  EXPECT_EQ(explorer_label(all_random), "random");
+
+  // A spec that names none writes what it always did: one explorer section, the run's.
+  const std::string plain = spec_to_yaml(load_experiment_spec(table));
+  EXPECT_EQ(plain.find("explorer:"), plain.rfind("explorer:"));
+  const ExperimentSpec torso_random =
+      load_experiment_spec(table, {.set = {{"agents.torso.explorer.kind", "random"}}});
+  const ExperimentSpec torso_least =
+      load_experiment_spec(table, {.set = {{"agents.torso.explorer.kind", "least-tried"}}});
+  EXPECT_EQ(differing_keys(torso_random, torso_least), Paths{"agents.torso.explorer.kind"});
+  EXPECT_EQ(differing_keys(load_experiment_spec(table), torso_random).size(), 1u);
+}
+
+TEST(Spec, AnAgentsExplorerMistakesAreOneLine) {
+  const fs::path table = shipped_spec_path("table");
+  expect_refused(table, {"agents.torso.explorer.kind", "least-tried", "greedy"},
+                 {.set = {{"agents.torso.explorer.kind", "greedy"}}});
+  expect_refused(table, {"agents.torso.explorer.kind", "external", "explorer.kind"},
+                 {.set = {{"agents.torso.explorer.kind", "external"}}});
+  expect_refused(table, {"agents.torso.explorer", "map", "kind"},
+                 {.set = {{"agents.torso.explorer", "random"}}});
+  expect_refused(table, {"agents.torso.explorer", "kind"},
+                 {.set = {{"agents.torso.explorer", "{gamma: 0.5}"}}});
+  expect_refused(table, {"agents.torso.explorer", "expected kind"},
+                 {.set = {{"agents.torso.explorer", "{}"}}});
+  expect_refused(table, {"agents.head", "no agent 'head'", "torso, left_arm, right_arm"},
+                 {.set = {{"agents.head.explorer.kind", "random"}}});
 }
 
 TEST(Spec, BrokenFilesAreRefused) {
