@@ -234,7 +234,7 @@ std::vector<Case> read_cases(const SpecNode& node, const std::string& folder) {
   std::vector<Case> cases;
   std::set<std::string> names;
   for (const SpecNode& item : node.items()) {
-    item.expect_keys({"name", "spec", "experiment", "set"});
+    item.expect_keys({"name", "spec", "experiment", "set", "seeds"});
     Case entry;
     if (!item["name"].present()) item.fail("a case needs a name");
     entry.name = read_label(item["name"]);
@@ -242,6 +242,7 @@ std::vector<Case> read_cases(const SpecNode& node, const std::string& folder) {
       item["name"].fail("case '" + entry.name + "' given twice");
     entry.spec = read_spec_source(item, folder);
     entry.set = read_settings(item["set"]);
+    if (item.has("seeds")) entry.seeds = read_seeds(item["seeds"]);
     cases.push_back(entry);
   }
   if (node.present() && cases.empty()) node.fail("expected a list of one or more cases");
@@ -565,6 +566,7 @@ std::string study_to_yaml(const Study& study) {
         out << YAML::Key << "set" << YAML::Value;
         emit_settings(out, c.set);
       }
+      if (!c.seeds.empty()) out << YAML::Key << "seeds" << YAML::Value << YAML::Flow << c.seeds;
       out << YAML::EndMap;
     }
     out << YAML::EndSeq;

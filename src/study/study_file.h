@@ -50,6 +50,8 @@ struct Case {
   std::string name;
   SpecSource spec;  // not given: the study's
   std::vector<Setting> set;
+  // Its own seeds (more seeds for the conditions compared most); empty: the study's.
+  std::vector<std::uint64_t> seeds;
 };
 
 // A `curious` command run on each run directory after its exploration.

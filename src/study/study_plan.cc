@@ -26,6 +26,15 @@ std::string name_part(const std::string& value) {
 
 std::string axis_part(const Axis& axis, const std::string& value) {
   if (axis.key == "explorer.kind" || axis.key == kExperimentAxis) return name_part(value);
+  // An agent's own explorer (agents.torso.explorer.kind) is named by the agent, whose
+  // explorer it is: torso_random, not kind_random; every agent's (agents.*): all_random.
+  const std::string own = ".explorer.kind";
+  if (axis.key.starts_with("agents.") && axis.key.ends_with(own)) {
+    const std::string agent = axis.key.substr(7, axis.key.size() - 7 - own.size());
+    if (!agent.empty() && agent.find('.') == std::string::npos) {
+      return (agent == "*" ? "all" : name_part(agent)) + "_" + name_part(value);
+    }
+  }
   const auto dot = axis.key.rfind('.');
   const std::string leaf = dot == std::string::npos ? axis.key : axis.key.substr(dot + 1);
   return leaf + "_" + name_part(value);
@@ -37,16 +46,20 @@ struct Combination {
   std::vector<std::pair<std::string, std::string>> coordinates;
   SpecSource spec;
   std::vector<Setting> set;
+  std::vector<std::uint64_t> seeds;
 };
 
 std::vector<Combination> combinations(const Study& study) {
   std::vector<Combination> out;
   if (study.cases.empty()) {
-    out.push_back({{}, {}, study.spec, study.set});
+    out.push_back({{}, {}, study.spec, study.set, study.seeds});
   } else {
     for (const Case& c : study.cases) {
-      Combination combination{
-          {c.name}, {{"case", c.name}}, c.spec.given() ? c.spec : study.spec, study.set};
+      Combination combination{{c.name},
+                              {{"case", c.name}},
+                              c.spec.given() ? c.spec : study.spec,
+                              study.set,
+                              c.seeds.empty() ? study.seeds : c.seeds};
       combination.set.insert(combination.set.end(), c.set.begin(), c.set.end());
       out.push_back(combination);
     }
@@ -83,7 +96,7 @@ std::vector<PlannedRun> plan_runs(const Study& study) {
   std::vector<PlannedRun> runs;
   std::set<std::string> names;
   for (const Combination& combination : combinations(study)) {
-    for (std::uint64_t seed : study.seeds) {
+    for (std::uint64_t seed : combination.seeds) {
       PlannedRun run;
       std::vector<std::string> parts = combination.parts;
       parts.push_back("seed" + std::to_string(seed));

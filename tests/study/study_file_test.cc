@@ -63,6 +63,32 @@ TEST(StudyFile, CasesAreNamedSetsEachWithItsOwnSettings) {
   EXPECT_EQ(runs[0].set.size(), 3u);
 }
 
+TEST(StudyFile, ACaseMayGiveItsOwnSeeds) {
+  const Study study = read(
+      "name: c\nexperiment: table\nseeds: 1-3\ncases:\n"
+      "  - name: curious\n"
+      "  - name: mixed\n    seeds: [2]\n    set: {agents.torso.explorer.kind: random}\n");
+  const auto runs = plan_runs(study);
+  EXPECT_EQ(names(runs), (std::vector<std::string>{"curious-seed1", "curious-seed2",
+                                                   "curious-seed3", "mixed-seed2"}));
+  EXPECT_EQ(runs.back().seed, 2u);
+  EXPECT_EQ(runs.back().set.back().value, "2");
+  // Written out, the case keeps its seeds.
+  EXPECT_EQ(names(plan_runs(read_study_text(study_to_yaml(study), "again.yaml"))), names(runs));
+  EXPECT_NE(error("name: c\nexperiment: table\nseeds: [1]\ncases:\n  - name: a\n    seeds: []\n")
+                .find("key 'cases.0.seeds': an empty seed list"),
+            std::string::npos);
+}
+
+TEST(StudyFile, AnAxisOfOneAgentsExplorerIsNamedByTheAgent) {
+  const Study study = read(
+      "name: m\nexperiment: table\nseeds: [1]\naxes:\n  agents.torso.explorer.kind: [curious, "
+      "random]\n  agents.*.explorer.kind: [least-tried]\n");
+  EXPECT_EQ(names(plan_runs(study)),
+            (std::vector<std::string>{"torso_curious-all_least-tried-seed1",
+                                      "torso_random-all_least-tried-seed1"}));
+}
+
 TEST(StudyFile, AnExperimentAxisChoosesTheSpec) {
   const Study study = read("name: e\nseeds: [1]\naxes:\n  experiment: [single-arm, table]\n");
   const auto runs = plan_runs(study);
