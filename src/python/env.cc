@@ -59,6 +59,13 @@ struct PyEnvironment {
           "robot_seconds: an environment cannot take it: the caller "
           "decides when to stop");
     }
+    for (const auto& agent : spec.agents) {
+      if (agent.explorer) {
+        throw std::invalid_argument("agents." + agent.name +
+                                    ".explorer: an environment cannot take it: the caller "
+                                    "chooses every action");
+      }
+    }
     return spec.world;
   }
 

@@ -6,8 +6,9 @@
 #include <nlohmann/json.hpp>
 
 #include "exploration/exploration.h"
-#include "run_store/run_database.h"
+#include "exploration/part_agent.h"
 #include "python/bindings.h"
+#include "run_store/run_database.h"
 
 namespace curious::python {
 
@@ -73,6 +74,46 @@ py::dict replayed_models(const std::string& dir, const std::string& robots_dir) 
   return models;
 }
 
+// For each normalised sample of an agent's learned joints, the reactive layer's rules it
+// breaks (margin < 0, ReactiveController::constraint_margins), the rest of the robot at the
+// run's starting pose: the run's constrained goals (issue 30's time course), read from the
+// layer that enforces the rules rather than worked out a second way.
+std::vector<std::vector<std::string>> broken_rules(const std::string& dir, const std::string& name,
+                                                   const std::vector<std::vector<double>>& samples,
+                                                   const std::string& robots_dir) {
+  const spec::ExperimentSpec spec = spec::load_run_spec(dir, robots_dir);
+  const auto agent_spec = std::find_if(spec.agents.begin(), spec.agents.end(),
+                                       [&](const auto& a) { return a.name == name; });
+  if (agent_spec == spec.agents.end()) {
+    std::string known;
+    for (const auto& a : spec.agents) known += (known.empty() ? "" : ", ") + a.name;
+    throw std::invalid_argument("agent: the run in '" + dir + "' has no agent '" + name +
+                                "' (agents: " + known + ")");
+  }
+  const experiments::Rig rig = experiments::make_rig(spec.world, spec.seed);
+  const reactive::ReactiveController& controller = *rig.controller;
+  const experiments::PartAgent part(name, controller, agent_spec->part, agent_spec->learned_joints);
+  const std::vector<int>& joints = controller.part_joints(part.part());
+  std::vector<std::vector<std::string>> broken;
+  for (const auto& sample : samples) {
+    if (static_cast<int>(sample.size()) != part.dims()) {
+      throw std::invalid_argument("samples: a sample of " + std::to_string(sample.size()) +
+                                  " values, agent '" + name + "' learns " +
+                                  std::to_string(part.dims()) + " joints");
+    }
+    std::vector<double> q(controller.positions_deg().begin(), controller.positions_deg().end());
+    const std::vector<double> attractor = part.attractor_at(part.learned_deg_of(sample));
+    for (size_t j = 0; j < joints.size(); ++j) q[static_cast<size_t>(joints[j])] = attractor[j];
+    const std::vector<double> margins = controller.constraint_margins(q);
+    std::vector<std::string> names;
+    for (size_t r = 0; r < margins.size(); ++r) {
+      if (margins[r] < 0.0) names.push_back(controller.constraint_names()[r]);
+    }
+    broken.push_back(names);
+  }
+  return broken;
+}
+
 }  // namespace
 
 void bind_runs(py::module_& m) {
@@ -129,6 +170,8 @@ void bind_runs(py::module_& m) {
       },
       py::arg("dir"));
   m.def("_require_path", &require_path, py::arg("path"), py::arg("what"));
+  m.def("_broken_rules", &broken_rules, py::arg("dir"), py::arg("agent"), py::arg("samples"),
+        py::arg("robots_dir"));
 }
 
 }  // namespace curious::python

@@ -196,7 +196,7 @@ def test_env_on_a_growing_spec_grows_as_explore_does(tmp_path):
 
 @pytest.mark.parametrize("option", [
     {"until_covered": True}, {"transitions": 10}, {"schedule": "async"},
-    {"set": {"explorer.kind": "random"}},
+    {"set": {"explorer.kind": "random"}}, {"set": {"agents.right_arm.explorer.kind": "random"}},
 ])
 def test_env_refuses_what_only_a_run_can_do_in_one_line(option):
     with pytest.raises(ValueError) as info:
@@ -212,4 +212,15 @@ def test_env_refuses_a_spec_files_stopping_rule_in_one_line(tmp_path):
     with pytest.raises(ValueError) as info:
         curious.Env(str(spec), seed=1)
     assert str(info.value).startswith("until_covered: an environment cannot take it")
+    assert "\n" not in str(info.value)
+
+
+def test_env_refuses_a_spec_files_agent_explorer_in_one_line(tmp_path):
+    source = os.path.join(os.environ["CURIOUS_SOURCE_DIR"], "experiments", "icub-single-arm.yaml")
+    spec = tmp_path / "own.yaml"
+    text = open(source).read().replace("../", os.environ["CURIOUS_SOURCE_DIR"] + "/")
+    spec.write_text(text.replace("    ties: random", "    ties: random\n    explorer: {kind: random}"))
+    with pytest.raises(ValueError) as info:
+        curious.Env(str(spec), seed=1)
+    assert str(info.value).startswith("agents.right_arm.explorer: an environment cannot take it")
     assert "\n" not in str(info.value)

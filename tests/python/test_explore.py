@@ -1,12 +1,14 @@
 """curious.explore with built-in and Python explorers: the same run directory as the CLI."""
 
 import csv
+import json
 import os
 import random
 import shutil
 import signal
 import sqlite3
 import subprocess
+import sys
 
 import pytest
 
@@ -322,3 +324,74 @@ def test_built_in_count_bonus_is_the_python_examples_rule(tmp_path):
     assert transitions(py) == transitions(cpp)
     with open(py / "model.json") as a, open(cpp / "model.json") as b:
         assert a.read() == b.read()
+
+
+def test_an_agents_own_explorer_is_honoured_over_the_runs(tmp_path):
+    own = {"agents.right_arm.explorer.kind": "random"}
+    plain = curious.explore("single-arm", explorer="random", transitions=12, seed=2,
+                            out=str(tmp_path / "plain"))
+    mine = curious.explore("single-arm", transitions=12, seed=2, out=str(tmp_path / "own"),
+                           set=own)
+    assert mine["explorer"] == plain["explorer"] == "random"  # one agent: its explorer is the run's
+    assert transitions(tmp_path / "own") == transitions(tmp_path / "plain")
+    # A Python explorer is the run's default: the agent that names its own keeps it.
+    python = curious.explore("single-arm", explorer=SeededRandom(1), transitions=12, seed=2,
+                             out=str(tmp_path / "python"), set=own)
+    assert transitions(tmp_path / "python") == transitions(tmp_path / "plain")
+    assert python["explorer"] == "random"
+
+
+def test_a_mixed_run_records_each_agents_explorer_and_resume_keeps_it(tmp_path, curious_bin):
+    out = tmp_path / "mixed"
+    summary = curious.explore("table", transitions=4, seed=3, out=str(out),
+                              set={"agents.torso.explorer.kind": "random",
+                                   "agents.left_arm.explorer.kind": "random"})
+    assert summary["explorer"] == "curious"  # the run's default
+    assert {name: a["explorer"] for name, a in summary["agents"].items()} == {
+        "torso": "random", "left_arm": "random", "right_arm": "curious"}
+    assert "explorer:\n      kind: random" in (out / "spec.yaml").read_text()
+    for agent, explorer in (("torso", "random"), ("right_arm", "curious")):
+        with open(out / f"model_{agent}.json") as f:
+            assert json.load(f)["metadata"]["explorer"] == explorer
+    # What names the run's explorer names each agent's.
+    status = subprocess.run([curious_bin, "status", str(out)], capture_output=True, text=True)
+    assert "mixed (torso random, left_arm random, right_arm curious)" in status.stdout
+    interest = subprocess.run(
+        [sys.executable, os.path.join(os.environ["CURIOUS_SOURCE_DIR"], "scripts", "interest.py"),
+         "--json", str(tmp_path / "interest.json"), str(out)], capture_output=True, text=True)
+    assert interest.returncode == 0, interest.stderr
+    rows = json.loads((tmp_path / "interest.json").read_text())["runs"]
+    assert {r["agent"]: r["explorer"] for r in rows} == {"left_arm": "random",
+                                                         "right_arm": "curious"}
+    # The constrained goals, as the reactive layer's margins say: the cable corner (states
+    # 24-26, shoulder pitch 25 %, roll and yaw 75 %, docs/results.md), the torso's none.
+    for arm, rule in (("left_arm", "l_cable_2_lower"), ("right_arm", "r_cable_2_lower")):
+        rules = curious.broken_rules(str(out), arm)
+        assert len(rules) == 81
+        assert {s: r for s, r in enumerate(rules) if r} == {s: [rule] for s in (24, 25, 26)}
+    assert not any(curious.broken_rules(str(out), "torso"))
+    assert curious.broken_rules(str(out), "right_arm", samples=[[0.25, 0.75, 0.75, 0.5],
+                                                                 [0.5, 0.5, 0.5, 0.5]]) == [
+        ["r_cable_2_lower"], []]
+    with pytest.raises(ValueError, match="has no agent 'head'"):
+        curious.broken_rules(str(out), "head")
+    with pytest.raises(ValueError, match="learns 4 joints"):
+        curious.broken_rules(str(out), "right_arm", samples=[[0.5]])
+    before = (out / "run.sqlite").read_bytes()
+    # The key named is the deepest that tells the specs apart: the kind where both have one,
+    # the agent's explorer where only the override gives one.
+    for key, value, named in (("agents.torso.explorer.kind", "curious", "agents.torso.explorer.kind"),
+                              ("agents.right_arm.explorer.kind", "random", "agents.right_arm.explorer")):
+        with pytest.raises(ValueError, match=f"resume: {named} contradicts"):
+            curious.explore(out=str(out), resume=True, transitions=6, set={key: value})
+        cli = subprocess.run([curious_bin, "explore", "--resume", str(out), "--no-progress",
+                              "--transitions", "6", "--set", f"{key}={value}"],
+                             capture_output=True, text=True)
+        assert cli.returncode == 1
+        assert cli.stderr.startswith(f"curious: resume: {named} contradicts"), cli.stderr
+        assert len(cli.stderr.strip().splitlines()) == 1
+    assert (out / "run.sqlite").read_bytes() == before
+    # The run's own setting, said again, is no contradiction.
+    again = curious.explore(out=str(out), resume=True, transitions=5,
+                            set={"agents.left_arm.explorer.kind": "random"})
+    assert again["agents"]["torso"]["explorer"] == "random"

@@ -35,6 +35,7 @@ __all__ = [
     "Run",
     "StateSpace",
     "TransitionModel",
+    "broken_rules",
     "explore",
     "explorer_names",
     "kl_divergence",
@@ -92,7 +93,9 @@ _RUN_ONLY_KEYS = {
 def _refuse_run_only(pairs):
     """An environment refuses, in one line, a run's option it cannot honour."""
     for key, _ in pairs:
-        top = key.split(".")[0]
+        parts = key.split(".")
+        # An agent's own explorer (agents.NAME.explorer) is the run's explorer key too.
+        top = "explorer" if parts[0] == "agents" and parts[2:3] == ["explorer"] else parts[0]
         if top in _RUN_ONLY_KEYS:
             raise ValueError(f"{key}: an environment cannot take it: {_RUN_ONLY_KEYS[top]}")
     return pairs
@@ -408,6 +411,31 @@ def load_run(path, robots_dir=None):
     trajectory = {"robot_s": robot_s, "q_deg": q_deg}
     return Run(path, summary, table, configurations, list(columns["events"]), models,
                trajectory)
+
+
+def broken_rules(run, agent, samples=None, robots_dir=None):
+    """For each state of one agent of a run, the reactive layer's rules its sample breaks.
+
+    A list, one entry per sample (default: the states of the agent's model file), each the
+    names of the rules (the robot's cable rules, the spec's added ones) whose margin is
+    negative there, as the layer that enforces them computes it (ReactiveController::
+    constraint_margins), with the learned joints at the sample, the part's held joints where
+    the agent holds them and the rest of the robot at the run's starting pose. An action
+    whose goal breaks a rule is a constrained one: it runs the part into that rule.
+    samples: normalised configurations of the learned joints (rows of [0, 1] values).
+    """
+    run = os.fspath(run)
+    if not os.path.isdir(run):
+        raise FileNotFoundError(f"run: run directory '{run}' does not exist")
+    if samples is None:
+        names = _core._run_agents(run)
+        if agent not in names:
+            raise ValueError(f"agent: the run in '{run}' has no agent '{agent}' (agents: "
+                             f"{', '.join(names)})")
+        file = "model.json" if len(names) == 1 else f"model_{agent}.json"
+        samples = TransitionModel.load(os.path.join(run, file)).space.samples
+    rows = [[float(x) for x in row] for row in np.asarray(samples, dtype=float)]
+    return _core._broken_rules(run, agent, rows, _robots_dir(robots_dir))
 
 
 def oracle(out, experiment=None, *, repeats=20, seed=1, agent=None, states=None, starts=None,
