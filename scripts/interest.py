@@ -200,6 +200,15 @@ def median_range(values):
     return {"median": s.median, "min": s.min, "max": s.max}
 
 
+def agent_explorer(summary, agent):
+    """The agent's own explorer (a mixed run's, issue 30), else the run's."""
+    section = summary.get("agents", {}).get(agent) if isinstance(summary.get("agents"), dict) \
+        else None
+    if isinstance(section, dict) and isinstance(section.get("explorer"), str):
+        return section["explorer"]
+    return summary.get("explorer")
+
+
 def analyse(run, summary, agent, tries, model):
     entries = model["state_actions"]
     outcomes = [real_outcomes(sa) for sa in entries]
@@ -225,7 +234,7 @@ def analyse(run, summary, agent, tries, model):
     used = [d for d in in_degree if d > 0]
     result = {
         "run": str(run), "name": run.name,
-        "experiment": summary.get("experiment"), "explorer": summary.get("explorer"),
+        "experiment": summary.get("experiment"), "explorer": agent_explorer(summary, agent),
         "seed": summary.get("seed"), "transitions": summary.get("transitions"),
         "tie_rule": summary.get("tie_rule", "index"),
         "imperfection": whole(summary.get("imperfection", 1)),

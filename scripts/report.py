@@ -343,6 +343,15 @@ class Run:
         ctx = "summary.json"
         self.experiment = self.rd.field(s, "experiment", "str", ctx)
         self.explorer = self.rd.field(s, "explorer", "str", ctx)
+        # A run whose agents explored with their own explorers (issue 30) is named for them,
+        # not for the run's default.
+        agents = s.get("agents") if isinstance(s.get("agents"), dict) else {}
+        own = {n: a.get("explorer") for n, a in agents.items() if isinstance(a, dict)}
+        if own and all(isinstance(e, str) for e in own.values()):
+            if len(set(own.values())) > 1:
+                self.explorer = "mixed (" + ", ".join(f"{n} {e}" for n, e in own.items()) + ")"
+            else:
+                self.explorer = next(iter(own.values()))
         self.seed = self.rd.field(s, "seed", "int", ctx)
         self.transitions = self.rd.field(s, "transitions", "int", ctx)
         self.wall_seconds = self.rd.field(s, "wall_seconds", "num", ctx)
