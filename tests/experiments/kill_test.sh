@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Runs that survive SIGKILL (issue 11): single-arm (300 transitions), table (60 per
 # agent), single-arm with the incremental solver (200), single-arm growing its state
-# space (300), the moving box (200: the box's motion is in the checkpoint, issue 13) and
-# single-arm with issue 29's pig and count-bonus explorers (200 each) are each killed with
-# SIGKILL at random moments (4, 4, 3, 3, 3, 3 and 3) and resumed with
+# space (300), the moving box (200: the box's motion is in the checkpoint, issue 13),
+# single-arm with issue 29's pig and count-bonus explorers (200 each) and a mixed table run
+# (curious torso, random arms, 100 per agent; issue 30) are each killed with SIGKILL at
+# random moments (4, 4, 3, 3, 3, 3, 3 and 3) and resumed with
 # `explore --resume DIR` each time; no committed transition may be lost, and the resumed
 # run must equal the uninterrupted one byte for byte (transitions*.csv, rewards*.csv,
 # model*.json, and the database's transitions and trajectory rows). The kill moments come from
@@ -48,8 +49,14 @@ failures=0
   --kills 3 --seed "$((SEED + 6))" --label count-bonus -- --explorer count-bonus \
   --transitions 200 --seed 9 ||
   failures=$((failures + 1))
+# A mixed run (issue 30): a curious torso with random arms; each agent's explorer is made
+# again from the stored spec at every resume, and each generator comes back from the checkpoint.
+/usr/bin/python3 "$SOURCE/tests/experiments/kill_resume.py" "$TMP/curious" "$TMP" \
+  --kills 3 --seed "$((SEED + 7))" --label mixed -- --experiment table --transitions 100 \
+  --seed 10 --set agents.left_arm.explorer.kind=random --set agents.right_arm.explorer.kind=random ||
+  failures=$((failures + 1))
 if [ "$failures" -ne 0 ]; then
-  echo "kill_test: $failures of 7 experiments failed (kill-time seed $SEED)"
+  echo "kill_test: $failures of 8 experiments failed (kill-time seed $SEED)"
   exit 1
 fi
 echo "kill_test: ok"
