@@ -110,6 +110,13 @@ def load(run_dir, mode, experiment=None):
         run["robot_to_coverage"] = robot_time_to(run_dir, s, run["first"])
     else:
         agents = field(s, "agents", dict, where)
+        # A mixed run (agents with explorers of their own, issue 30) is a condition of its
+        # own, named for them: never grouped under the run's default explorer.
+        own = {n: a.get("explorer") for n, a in agents.items() if isinstance(a, dict)}
+        if own and all(isinstance(e, str) for e in own.values()):
+            kinds = set(own.values())
+            run["explorer"] = (kinds.pop() if len(kinds) == 1 else
+                               "mixed (" + ", ".join(f"{n} {e}" for n, e in own.items()) + ")")
         run["shares"] = {}
         run["graphs"] = {}
         for name in TABLE_AGENTS:

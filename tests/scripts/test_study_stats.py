@@ -117,6 +117,24 @@ def test_table_shares_difference_and_slowest_run(script, tmp_path):
     assert "every run under 15 minutes: NO" in markdown
 
 
+def test_a_mixed_table_run_is_a_condition_of_its_own(script, tmp_path):
+    runs = []
+    for i in (1, 2):
+        for name, own in (("curious", ("curious",) * 3),
+                          ("mixed", ("curious", "random", "random"))):
+            agents = {"torso": {"transitions": 200, "explorer": own[0]}}
+            for arm, explorer in zip(("left_arm", "right_arm"), own[1:]):
+                agents[arm] = {"transitions": 100, "near_table": 10 * i, "explorer": explorer}
+            runs.append(summary(tmp_path, f"{name}{i}", experiment="table", explorer="curious",
+                                seed=i, transitions=600, wall_seconds=10, interrupted=False,
+                                schedule="lockstep", agents=agents))
+    data, _ = stats_json(script, tmp_path, "m", "table", *runs)
+    explorers = data["groups"][0]["explorers"]
+    assert sorted(explorers) == ["curious", "mixed (torso curious, left_arm random, right_arm random)"]
+    assert explorers["curious"]["seeds"] == [1, 2]
+    assert explorers["curious"]["left_arm"]["near_table_share"] == [0.1, 0.2]
+
+
 def test_bad_input_is_one_line(script, tmp_path, fabricated):
     (tmp_path / "empty").mkdir()
     (tmp_path / "broken").mkdir()
