@@ -48,7 +48,7 @@ target_link_libraries(curious_loaders PUBLIC
 
 # One harness per loader: name, and its Loader in fuzz/loaders.h.
 foreach(pair model:kModel samples:kSamples reactive_config:kReactiveConfig spec:kSpec
-             robot_description:kRobotDescription run_database:kRunDatabase)
+             robot_description:kRobotDescription run_database:kRunDatabase oracle:kOracle)
   string(REPLACE ":" ";" pair "${pair}")
   list(GET pair 0 name)
   list(GET pair 1 loader)

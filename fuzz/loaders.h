@@ -17,9 +17,10 @@
 #include <typeinfo>
 
 #include "agent/model_io.h"
+#include "agent/oracle_model.h"
 #include "agent/state_space.h"
-#include "run_store/run_database.h"
 #include "reactive/reactive_config.h"
+#include "run_store/run_database.h"
 #include "spec/experiment_spec.h"
 #include "spec/robot_description.h"
 #include "spec/spec_node.h"
@@ -33,6 +34,7 @@ enum class Loader {
   kSpec,              // --spec FILE: spec::load_experiment_spec
   kRobotDescription,  // robots/NAME/robot.yaml, which a spec names: spec::load_robot_description
   kRunDatabase,       // DIR/run.sqlite: RunDatabase::open_for_reading and every reader
+  kOracle,            // oracle.json (missing-information --oracle): agent::load_oracle
 };
 
 // The reactive layer's parameters and the robot's strict rules a --reactive-config file
@@ -86,6 +88,8 @@ inline std::filesystem::path input_path(Loader loader, const std::filesystem::pa
       return dir / "robot" / "robot.yaml";
     case Loader::kRunDatabase:
       return dir / "run.sqlite";
+    case Loader::kOracle:
+      return dir / "oracle.json";
   }
   return dir / "input";
 }
@@ -111,6 +115,9 @@ inline void load(Loader loader, std::string_view bytes, const std::filesystem::p
   switch (loader) {
     case Loader::kModel:
       agent::load_model(path.string());
+      return;
+    case Loader::kOracle:
+      agent::load_oracle(path.string());
       return;
     case Loader::kSamples:
       // A spec's agent without k or ties, seed 1, as `explore --samples` gives it.

@@ -6,7 +6,7 @@
 #
 #   scripts/fuzz.sh SECONDS [HARNESS ...]
 #
-# Harnesses: model samples reactive_config spec robot_description run_database (default:
+# Harnesses: model samples reactive_config spec robot_description run_database oracle (default:
 # all, one after the other). A finding is a crash or sanitizer report, an input taking over
 # a second (-timeout=1), a leak, more than FUZZ_RSS_MB of memory (default 2048), or an error
 # that is not the one-line error of the type the caller expects (fuzz/loaders.h).
@@ -28,7 +28,7 @@ shift
   echo "fuzz.sh: SECONDS must be a whole number >= 1, not '$SECONDS_EACH'" >&2
   exit 2
 }
-ALL=(model samples reactive_config spec robot_description run_database)
+ALL=(model samples reactive_config spec robot_description run_database oracle)
 HARNESSES=("${ALL[@]}")
 if [ $# -gt 0 ]; then
   HARNESSES=("$@")
@@ -71,6 +71,13 @@ make_run single-arm --spec experiments/icub-single-arm.yaml --transitions 30 --s
 make_run samples --spec experiments/icub-single-arm.yaml --transitions 5 --seed 2 \
   --samples fuzz/seeds/run-samples.txt --set agents.right_arm.k=2
 make_run table --spec experiments/icub-table.yaml --transitions 3 --seed 3
+# An oracle of a small world (the shoulder pitch and elbow: 9 states, k 4), made once.
+if [ ! -f "$FUZZ/seed-oracle/oracle.json" ]; then
+  rm -rf "$FUZZ/seed-oracle"
+  "$BUILD/curious" oracle --experiment single-arm --set "agents.right_arm.joints=[r_shoulder_pitch, r_elbow]" \
+    --set agents.right_arm.k=4 --repeats 2 --seed 3 --reference-transitions 40 \
+    --out "$FUZZ/seed-oracle" >/dev/null
+fi
 
 SEEDS="$FUZZ/seeds"
 rm -rf "$SEEDS"
@@ -95,6 +102,8 @@ done
 cp fuzz/seeds/samples/* "$SEEDS/samples/"
 cp fuzz/seeds/run-samples.txt "$SEEDS/samples/"
 cp fuzz/seeds/reactive_config/* "$SEEDS/reactive_config/"
+cp fuzz/seeds/oracle/* "$SEEDS/oracle/"
+cp "$FUZZ/seed-oracle/oracle.json" "$SEEDS/oracle/small-world.json"
 cp experiments/*.yaml "$SEEDS/spec/"
 for robot in robots/*/robot.yaml; do
   cp "$robot" "$SEEDS/robot_description/$(basename "$(dirname "$robot")").yaml"

@@ -170,7 +170,9 @@ OracleModel oracle_from_json(const json& j, const std::string& source) {
   const json& format = common::require(j, "format", Type::string, source);
   if (format.get<std::string>() != kFormat) {
     fail(source,
-         "not an oracle (format '" + format.get<std::string>() + "', not '" + kFormat + "')");
+         // A format of the file's own may hold line breaks; the message stays one line.
+         "not an oracle (format '" + common::one_line(format.get<std::string>()) + "', not '" +
+             kFormat + "')");
   }
   const json& version = common::require(j, "version", Type::number_integer, source);
   if (version != kOracleFormatVersion) {

@@ -912,6 +912,34 @@ int run_missing_information_command(MissingInformationArgs& args, const Common& 
   return 0;
 }
 
+// accuracy: the missing information of several runs summarised over seeds (a study's
+// `after:`), by scripts/accuracy_stats.py from each run's missing-information.csv.
+struct AccuracyArgs {
+  std::vector<std::string> runs;
+  std::string out_dir;
+  std::string levels = "0.5,0.1,0.01";
+};
+
+CLI::App* add_accuracy(CLI::App& app, AccuracyArgs& args) {
+  auto* command = app.add_subcommand(
+      "accuracy",
+      "the missing information of several runs over seeds: curves, levels reached, figure");
+  command
+      ->add_option("--model,--run", args.runs, "a run directory with its missing-information.csv")
+      ->required();
+  command->add_option("--out", args.out_dir, "the directory of the table and figures")->required();
+  command->add_option("--levels", args.levels,
+                      "shares of the initial missing information to reach (default 0.5,0.1,0.01)");
+  return command;
+}
+
+int run_accuracy_command(const AccuracyArgs& args) {
+  common::make_directories(args.out_dir);
+  std::vector<std::string> script_args = {"--out", args.out_dir, "--levels", args.levels};
+  script_args.insert(script_args.end(), args.runs.begin(), args.runs.end());
+  return experiments::run_figure_script("accuracy_stats.py", script_args);
+}
+
 struct StatusArgs {
   std::string run;
   bool verify = false;  // and the verdict of `curious verify`
@@ -1620,6 +1648,7 @@ int main(int argc, char** argv) {
   StudyRunArgs study_run;
   OracleArgs oracle;
   MissingInformationArgs missing_information;
+  AccuracyArgs accuracy;
   const auto* demo_command = add_demo(app, demo);
   const auto* bench_command = add_bench(app, bench);
   const auto* agent_bench_command = add_agent_bench(app, agent_bench);
@@ -1638,6 +1667,7 @@ int main(int argc, char** argv) {
   const auto* study_run_command = add_study_run(app, study_run);
   const auto* oracle_command = add_oracle(app, oracle);
   const auto* missing_information_command = add_missing_information(app, missing_information);
+  const auto* accuracy_command = add_accuracy(app, accuracy);
 
   if (!known_command(app, argc, argv)) return 2;
   // A file-size limit (ulimit -f) would kill the process mid-commit; ignored, the write
@@ -1678,6 +1708,7 @@ int main(int argc, char** argv) {
     if (*missing_information_command) {
       return run_missing_information_command(missing_information, common);
     }
+    if (*accuracy_command) return run_accuracy_command(accuracy);
   } catch (const experiments::RunDirectoryError& e) {
     std::cerr << "curious: " << e.what() << ": " << remedy_in_flags(e) << "\n";
     return 1;

@@ -13,4 +13,4 @@ add_library(curious_study
 target_include_directories(curious_study PUBLIC ${CMAKE_SOURCE_DIR}/src)
 # Stats scripts are files of the source tree's scripts/.
 target_compile_definitions(curious_study PRIVATE CURIOUS_SOURCE_DIR="${CURIOUS_SOURCE_DIR}")
-target_link_libraries(curious_study PUBLIC curious_spec PRIVATE curious_run_store curious_common)
+target_link_libraries(curious_study PUBLIC curious_spec PRIVATE curious_evaluation curious_run_store curious_common)

@@ -22,7 +22,9 @@ int committed_transitions(const std::string& run_dir) {
 }
 
 std::string step_output(const std::string& run_dir, const Step& step) {
-  const char* ending = step.command == StepCommand::kComparePlanners ? ".out" : ".json";
+  const char* ending = step.command == StepCommand::kComparePlanners      ? ".out"
+                       : step.command == StepCommand::kMissingInformation ? ".csv"
+                                                                          : ".json";
   return run_dir + "/" + step.name + ending;
 }
 

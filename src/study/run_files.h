@@ -19,7 +19,7 @@ int committed_transitions(const std::string& run_dir);
 
 // The file whose presence says a step is done: its stdout, renamed into place when the
 // step succeeded (plan, check-safety: NAME.json; compare-planners: NAME.out beside its
-// NAME/ folder).
+// NAME/ folder; missing-information: NAME.csv).
 std::string step_output(const std::string& run_dir, const Step& step);
 
 // Whether the run ended complete and every step has its output; for a study whose runs are

@@ -25,7 +25,7 @@ constexpr const char* kExperimentAxis = "experiment";
 
 // What an option of a step takes: checked here so that a typo fails before hours of
 // exploring, not after.
-enum class OptionType { kCount, kSeed, kNumber, kCostList, kText, kFlag };
+enum class OptionType { kCount, kSeed, kNumber, kCostList, kFractionList, kText, kFlag };
 
 struct StepOption {
   const char* name;
@@ -68,6 +68,15 @@ const std::vector<StepDescription>& step_descriptions() {
       {StepCommand::kCheckSafety,
        "check-safety",
        {{"attractors", OptionType::kCount}, {"seed", OptionType::kSeed}}},
+      {StepCommand::kMissingInformation, "missing-information", {{"every", OptionType::kCount}}},
+      {StepCommand::kAccuracy, "accuracy", {{"levels", OptionType::kFractionList}}},
+      {StepCommand::kOracle,
+       "oracle",
+       {{"repeats", OptionType::kCount},
+        {"seed", OptionType::kSeed},
+        {"reference-transitions", OptionType::kCount},
+        {"start-attempts", OptionType::kCount},
+        {"agent", OptionType::kText}}},
   };
   return steps;
 }
@@ -262,6 +271,21 @@ void check_cost_list(const SpecNode& value) {
   if (count == 0) value.fail("expected costs in (0, 100] separated by commas, got nothing");
 }
 
+// accuracy's levels, "0.5,0.1,0.01": shares of the initial missing information, each in
+// (0, 1).
+void check_fraction_list(const SpecNode& value) {
+  std::stringstream in(value.text());
+  int count = 0;
+  for (std::string word; std::getline(in, word, ',');) {
+    const std::optional<double> level = common::parse_number(word);
+    if (!level || *level <= 0.0 || *level >= 1.0) {
+      value.fail("expected shares in (0, 1) separated by commas, got '" + word + "'");
+    }
+    ++count;
+  }
+  if (count == 0) value.fail("expected shares in (0, 1) separated by commas, got nothing");
+}
+
 void check_option(const StepOption& option, const SpecNode& value) {
   switch (option.type) {
     case OptionType::kCount:
@@ -275,6 +299,9 @@ void check_option(const StepOption& option, const SpecNode& value) {
       break;
     case OptionType::kCostList:
       check_cost_list(value);
+      break;
+    case OptionType::kFractionList:
+      check_fraction_list(value);
       break;
     case OptionType::kFlag:
       value.boolean();
@@ -323,9 +350,11 @@ std::vector<Setting> read_options(const StepDescription& description, const Spec
 }
 
 const std::vector<StepCommand> kStepCommands = {StepCommand::kPlan, StepCommand::kComparePlanners,
-                                                StepCommand::kCheckSafety};
-// The commands that read several runs' models at once.
-const std::vector<StepCommand> kAfterCommands = {StepCommand::kComparePlanners};
+                                                StepCommand::kCheckSafety,
+                                                StepCommand::kMissingInformation};
+// The commands that read several runs at once.
+const std::vector<StepCommand> kAfterCommands = {StepCommand::kComparePlanners,
+                                                 StepCommand::kAccuracy};
 // The commands that need no model: a run can be one of them instead of an exploration.
 const std::vector<StepCommand> kRunCommands = {StepCommand::kCheckSafety};
 
@@ -335,7 +364,9 @@ std::vector<Step> read_steps(const SpecNode& node) {
   for (const SpecNode& item : node.items()) {
     const auto entries = item.entries();
     if (entries.size() != 1) {
-      item.fail("expected one command (plan, compare-planners, check-safety) and its options");
+      item.fail(
+          "expected one command (plan, compare-planners, check-safety, missing-information) and "
+          "its options");
     }
     const auto& [command, options] = entries.front();
     const StepDescription& description = find_command(command, options, kStepCommands, "step");
@@ -385,7 +416,9 @@ std::vector<After> read_after(const SpecNode& node, const std::vector<Axis>& axe
   std::set<std::string> names;
   for (const SpecNode& item : node.items()) {
     if (!item.yaml().IsMap()) {
-      item.fail("expected a map: a command (compare-planners) and its options, group_by, name");
+      item.fail(
+          "expected a map: a command (compare-planners, accuracy) and its options, group_by, "
+          "name");
     }
     const StepDescription* description = nullptr;
     // Not a SpecNode assigned later: assigning a YAML::Node rewrites the node it refers to.
@@ -399,7 +432,9 @@ std::vector<After> read_after(const SpecNode& node, const std::vector<Axis>& axe
       description = &find_command(key, value, kAfterCommands, "after command");
       options.emplace(value);
     }
-    if (description == nullptr) item.fail("an after entry needs a command (compare-planners)");
+    if (description == nullptr) {
+      item.fail("an after entry needs a command (compare-planners, accuracy)");
+    }
     After entry;
     entry.step.command = description->command;
     entry.step.name = item["name"].present() ? read_label(item["name"]) : description->name;
@@ -411,6 +446,64 @@ std::vector<After> read_after(const SpecNode& node, const std::vector<Axis>& axe
     after.push_back(entry);
   }
   return after;
+}
+
+// `oracle`: `curious oracle`'s options, the axes it is grouped by and the settings of its
+// world.
+std::optional<Oracle> read_oracle(const SpecNode& node, const std::vector<Axis>& axes,
+                                  bool has_cases) {
+  if (!node.present()) return std::nullopt;
+  if (!node.yaml().IsMap()) {
+    node.fail(
+        "expected a map: repeats, seed, reference-transitions, start-attempts, agent, "
+        "group_by, set");
+  }
+  const StepDescription& description =
+      find_command("oracle", node, {StepCommand::kOracle}, "oracle command");
+  std::vector<std::string> keys = {"group_by", "set"};
+  for (const auto& option : description.options) keys.push_back(option.name);
+  node.expect_keys(keys);
+  Oracle oracle;
+  for (const auto& [key, value] : node.entries()) {
+    if (key == "group_by" || key == "set") continue;
+    for (const auto& option : description.options) {
+      if (key == option.name) check_option(option, value);
+    }
+    oracle.options.push_back({key, value_text(value)});
+  }
+  oracle.set = read_settings(node["set"]);
+  for (const Setting& s : oracle.set) {
+    if (s.key == "seed") node["set"].fail("the oracle's seed is its option seed:, not a setting");
+  }
+  oracle.group_by = read_group_by(node["group_by"], axes, has_cases);
+  return oracle;
+}
+
+bool has_step(const std::vector<Step>& steps, StepCommand command) {
+  return std::any_of(steps.begin(), steps.end(),
+                     [&](const Step& step) { return step.command == command; });
+}
+
+// What the oracle, the missing-information steps and the accuracy summary need of each
+// other, said where the file has what is missing.
+void check_oracle_use(const Study& study, const SpecNode& root) {
+  const bool measured = has_step(study.steps, StepCommand::kMissingInformation);
+  if (measured && !study.oracle) {
+    root["steps"].fail(
+        "a missing-information step needs the study's oracle: (docs/study-format.md)");
+  }
+  const std::vector<SpecNode> entries = root["after"].items();
+  for (size_t nth = 0; nth < study.after.size(); ++nth) {
+    if (study.after[nth].step.command == StepCommand::kAccuracy && !measured) {
+      entries[nth].fail(
+          "accuracy reads each run's missing-information.csv: the study needs "
+          "a missing-information step");
+    }
+  }
+  if (study.oracle && study.run) {
+    root["oracle"].fail(std::string("a study whose runs are ") + study.run->name +
+                        " (run:) explores nothing to judge against an oracle");
+  }
 }
 
 std::string scripts_dir() { return std::string(CURIOUS_SOURCE_DIR) + "/scripts"; }
@@ -438,8 +531,8 @@ std::vector<Stats> read_stats(const SpecNode& node) {
 }
 
 Study read_study(const SpecNode& root, const std::string& path) {
-  root.expect_keys({"name", "spec", "experiment", "seeds", "axes", "set", "cases", "run", "steps",
-                    "after", "stats"});
+  root.expect_keys({"name", "spec", "experiment", "seeds", "axes", "set", "cases", "run", "oracle",
+                    "steps", "after", "stats"});
   if (!root.yaml().IsMap()) root.fail("expected a map of a study's keys (docs/study-format.md)");
   const std::string folder = fs::path(path).parent_path().string();
   Study study;
@@ -454,6 +547,8 @@ Study read_study(const SpecNode& root, const std::string& path) {
   study.run = read_run(root["run"]);
   study.steps = read_steps(root["steps"]);
   study.after = read_after(root["after"], study.axes, !study.cases.empty());
+  study.oracle = read_oracle(root["oracle"], study.axes, !study.cases.empty());
+  check_oracle_use(study, root);
   if (study.run) {
     // Steps and after entries read an exploration's model, which such a run has not.
     for (const char* key : {"steps", "after"}) {
@@ -572,6 +667,18 @@ std::string study_to_yaml(const Study& study) {
   if (study.run) {
     out << YAML::Key << "run" << YAML::Value << YAML::BeginMap;
     emit_command(out, *study.run);
+    out << YAML::EndMap;
+  }
+  if (study.oracle) {
+    out << YAML::Key << "oracle" << YAML::Value << YAML::BeginMap;
+    for (const Setting& s : study.oracle->options) {
+      out << YAML::Key << s.key << YAML::Value << YAML::Load(s.value);
+    }
+    out << YAML::Key << "group_by" << YAML::Value << YAML::Flow << study.oracle->group_by;
+    if (!study.oracle->set.empty()) {
+      out << YAML::Key << "set" << YAML::Value;
+      emit_settings(out, study.oracle->set);
+    }
     out << YAML::EndMap;
   }
   if (!study.steps.empty()) {

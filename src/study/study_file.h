@@ -53,7 +53,14 @@ struct Case {
 };
 
 // A `curious` command run on each run directory after its exploration.
-enum class StepCommand { kPlan, kComparePlanners, kCheckSafety };
+enum class StepCommand {
+  kPlan,
+  kComparePlanners,
+  kCheckSafety,
+  kMissingInformation,  // a step: the run's missing information against its world's oracle
+  kAccuracy,            // an after command: the missing information summarised over runs
+  kOracle,              // the study's `oracle:`, its options as `curious oracle` takes them
+};
 
 struct Step {
   StepCommand command = StepCommand::kPlan;
@@ -71,6 +78,19 @@ struct After {
   // Axis keys as Axis::key has them (`explorer` resolved to explorer.kind), or "case" for
   // the cases; empty: one command over every run of the study.
   std::vector<std::string> group_by;
+};
+
+// The study's `oracle:` (docs/study-format.md, "Oracles"): an oracle model of each world
+// its runs explore (`curious oracle`), built once into DIR/oracles/NAME/ and shared by the
+// missing-information steps of that world's runs. One oracle per combination of the
+// `group_by` axes' values (none: one for the study), made with the spec of the group's
+// first run, the group's values of those axes and `set`; every run must be of its
+// oracle's world (evaluation/oracle_world.h), checked before anything runs.
+struct Oracle {
+  // repeats, seed, reference-transitions, start-attempts, agent: `curious oracle`'s options.
+  std::vector<Setting> options;
+  std::vector<Setting> set;           // spec keys of its world beyond the grouped axes'
+  std::vector<std::string> group_by;  // as After::group_by
 };
 
 // One statistics script run once every run and step is done.
@@ -95,6 +115,7 @@ struct Study {
   // seed, not an exploration; then the study has no steps and no after entries, which need
   // a model. Its name is the command's; its output RUN/NAME.json.
   std::optional<Step> run;
+  std::optional<Oracle> oracle;
   std::vector<Step> steps;
   std::vector<After> after;
   std::vector<Stats> stats;

@@ -2,10 +2,12 @@
 
 #include <fnmatch.h>
 
+#include <algorithm>
 #include <map>
 #include <set>
 #include <stdexcept>
 
+#include "evaluation/oracle_world.h"
 #include "spec/experiment_spec.h"
 #include "spec/spec_node.h"
 
@@ -128,6 +130,108 @@ std::vector<AfterGroup> plan_after_groups(const Study& study, const std::vector<
     }
   }
   return groups;
+}
+
+std::vector<PlannedOracle> plan_oracles(const Study& study, const std::vector<PlannedRun>& runs) {
+  std::vector<PlannedOracle> oracles;
+  if (!study.oracle) return oracles;
+  std::set<std::string> run_names;
+  for (const PlannedRun& run : runs) run_names.insert(run.name);
+  std::map<std::string, size_t> index;  // an oracle's name -> its place in oracles
+  for (const PlannedRun& run : runs) {
+    std::vector<std::string> parts = {"oracle"};
+    std::vector<Setting> set;
+    for (const std::string& key : study.oracle->group_by) {
+      for (const auto& [axis, part] : run.coordinates) {
+        if (axis == key) parts.push_back(part);
+      }
+      if (key == "case") {
+        for (const Case& c : study.cases) {
+          if (run.coordinates.front().second == c.name)
+            set.insert(set.end(), c.set.begin(), c.set.end());
+        }
+        continue;
+      }
+      if (key == kExperimentAxis) continue;  // its spec is the run's
+      // The axis's value is the run's own setting of that key (the last one: axes win).
+      for (const Setting& s : run.set) {
+        if (s.key == key) {
+          std::erase_if(set, [&](const Setting& t) { return t.key == key; });
+          set.push_back(s);
+        }
+      }
+    }
+    const std::string name = join(parts, "-");
+    if (!index.contains(name)) {
+      if (run_names.contains(name)) {
+        throw spec::SpecError("study '" + study.file + "': oracle '" + name +
+                              "' would share a run's name (rename the case)");
+      }
+      set.insert(set.end(), study.oracle->set.begin(), study.oracle->set.end());
+      index[name] = oracles.size();
+      oracles.push_back({name, run.spec, set, {}});
+    }
+    oracles[index[name]].runs.push_back(run.name);
+  }
+  return oracles;
+}
+
+const PlannedOracle* oracle_of(const std::vector<PlannedOracle>& oracles, const std::string& run) {
+  for (const PlannedOracle& oracle : oracles) {
+    if (std::find(oracle.runs.begin(), oracle.runs.end(), run) != oracle.runs.end()) return &oracle;
+  }
+  return nullptr;
+}
+
+std::string oracle_option(const Oracle& oracle, const std::string& name,
+                          const std::string& fallback) {
+  for (const Setting& s : oracle.options) {
+    if (s.key == name) return s.value;
+  }
+  return fallback;
+}
+
+namespace {
+
+spec::ExperimentSpec load_spec(const SpecSource& source, const std::vector<Setting>& set,
+                               const std::string& robots_dir) {
+  const std::string path =
+      source.path.empty() ? spec::shipped_spec_by_name(source.experiment) : source.path;
+  spec::SpecOverrides overrides{.set = {}, .robots_dir = robots_dir};
+  for (const Setting& s : set) overrides.set.emplace_back(s.key, s.value);
+  return spec::load_experiment_spec(path, overrides);
+}
+
+}  // namespace
+
+void check_oracle_worlds(const Study& study, const std::vector<PlannedRun>& runs,
+                         const std::vector<PlannedOracle>& oracles, const std::string& robots_dir) {
+  const std::string first_seed = std::to_string(study.seeds.front());
+  for (const PlannedOracle& oracle : oracles) {
+    std::vector<Setting> set = oracle.set;
+    // As `curious oracle` reads it: the spec's seed is the oracle's.
+    set.push_back({"seed", oracle_option(*study.oracle, "seed", "1")});
+    spec::ExperimentSpec world;
+    try {
+      world = load_spec(oracle.spec, set, robots_dir);
+    } catch (const std::exception& e) {
+      throw spec::SpecError("study '" + study.file + "': oracle '" + oracle.name +
+                            "': " + e.what());
+    }
+    for (const PlannedRun& run : runs) {
+      if (run.set.back().value != first_seed) continue;
+      if (std::find(oracle.runs.begin(), oracle.runs.end(), run.name) == oracle.runs.end()) {
+        continue;
+      }
+      const std::string differs =
+          evaluation::world_difference(world, load_spec(run.spec, run.set, robots_dir));
+      if (!differs.empty()) {
+        throw spec::SpecError("study '" + study.file + "': run '" + run.name +
+                              "' is not of the world of oracle '" + oracle.name + "': " + differs +
+                              " (group the oracle by that axis, or give it in oracle.set)");
+      }
+    }
+  }
 }
 
 void check_runs_against_specs(const Study& study, const std::vector<PlannedRun>& runs,

@@ -35,6 +35,35 @@ struct AfterGroup {
   std::vector<std::string> runs;  // the group's run names, in the grid's order
 };
 
+// One oracle of the study's `oracle:`: of the world of the runs of one combination of its
+// group_by axes' values.
+struct PlannedOracle {
+  // "oracle", then the group's values as in run names, joined with '-'
+  // ("oracle-imperfection_1"). Also its manifest line's name: it is refused as a run's.
+  std::string name;
+  SpecSource spec;                // the group's first run's
+  std::vector<Setting> set;       // the grouped axes' values (a case's set), then oracle.set
+  std::vector<std::string> runs;  // the runs judged against it, in the grid's order
+};
+
+// The study's oracles, in the order of their first runs; none without `oracle:`. Throws
+// spec::SpecError naming the study file when an oracle would share a run's name.
+std::vector<PlannedOracle> plan_oracles(const Study& study, const std::vector<PlannedRun>& runs);
+
+// The oracle the run `run` is judged against; nullptr when the study has none.
+const PlannedOracle* oracle_of(const std::vector<PlannedOracle>& oracles, const std::string& run);
+
+// Reads every oracle's spec (its settings, its seed) and the spec of each of its runs'
+// combinations (at the first seed), and refuses a run of another world than its oracle's:
+// spec::SpecError, "study 'FILE': run 'NAME' is not of the world of oracle 'ORACLE':
+// imperfection differs ...".
+void check_oracle_worlds(const Study& study, const std::vector<PlannedRun>& runs,
+                         const std::vector<PlannedOracle>& oracles, const std::string& robots_dir);
+
+// The option `name` of the study's oracle (`repeats`, `seed`), or `fallback`.
+std::string oracle_option(const Oracle& oracle, const std::string& name,
+                          const std::string& fallback);
+
 // Every after entry's groups, in the order of the entries, then of each group's first run.
 // Throws spec::SpecError naming the study file when two groups would share a name.
 std::vector<AfterGroup> plan_after_groups(const Study& study, const std::vector<PlannedRun>& runs);
@@ -81,6 +110,12 @@ struct StudyLayout {
     return logs() + "/after/" + group + "." + ending;
   }
   std::string run_dir(const std::string& name) const { return runs() + "/" + name; }
+  // An oracle's directory (`curious oracle --out`) and its file, whose presence means done.
+  std::string oracles() const { return dir + "/oracles"; }
+  std::string oracle_dir(const std::string& oracle) const { return oracles() + "/" + oracle; }
+  std::string oracle_file(const std::string& oracle) const {
+    return oracle_dir(oracle) + "/oracle.json";
+  }
   std::string log(const std::string& name, const char* ending) const {
     return logs() + "/" + name + "." + ending;
   }

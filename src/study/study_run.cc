@@ -1,9 +1,11 @@
 // `curious study-run DIR NAME`: one run of a study and its steps, or the command a run is,
 // doing only what is left.
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <stdexcept>
+#include <thread>
 
 #include "run_store/output_dir.h"
 #include "run_store/run_database.h"
@@ -72,6 +74,12 @@ std::vector<std::string> step_command(const StudyRunOptions& options, const Step
     case StepCommand::kCheckSafety:
       argv.insert(argv.end(), {"--spec", run_dir + "/spec.yaml"});
       break;
+    case StepCommand::kMissingInformation:
+      argv.push_back(run_dir);  // the oracle comes with the step's extra arguments
+      break;
+    case StepCommand::kAccuracy:
+    case StepCommand::kOracle:
+      throw std::logic_error(std::string(step_command_name(step.command)) + " is not a step");
   }
   const std::vector<std::string> arguments = step_option_arguments(step);
   argv.insert(argv.end(), arguments.begin(), arguments.end());
@@ -119,19 +127,98 @@ int run_command(const StudyRunOptions& options, const Study& study, const Planne
   return run_step(options, *study.run, run_dir, {"--seed", std::to_string(run.seed)});
 }
 
+// `curious oracle` into DIR/oracles/NAME: resumed where a killed build stopped.
+std::vector<std::string> oracle_command(const StudyRunOptions& options, const Study& study,
+                                        const StudyLayout& layout, const PlannedOracle& oracle) {
+  std::vector<std::string> argv = program(options);
+  argv.push_back("oracle");
+  if (!oracle.spec.path.empty()) {
+    argv.insert(argv.end(), {"--spec", oracle.spec.path});
+  } else {
+    argv.insert(argv.end(), {"--experiment", oracle.spec.experiment});
+  }
+  for (const Setting& s : oracle.set) argv.insert(argv.end(), {"--set", s.key + "=" + s.value});
+  const std::vector<std::string> arguments =
+      step_option_arguments({StepCommand::kOracle, "oracle", study.oracle->options});
+  argv.insert(argv.end(), arguments.begin(), arguments.end());
+  argv.insert(argv.end(), {"--out", layout.oracle_dir(oracle.name)});
+  return argv;
+}
+
+// The oracle built, by this process or another: while another holds its lock (its own
+// manifest line, or a run that needed it first), this one waits, so that one process
+// builds it and no two explore its reference run at once; then whatever is left is built
+// here. Its oracle.json's presence means done.
+int ensure_oracle(const StudyRunOptions& options, const Study& study, const StudyLayout& layout,
+                  const PlannedOracle& oracle) {
+  bool told = false;
+  for (;;) {
+    if (fs::exists(layout.oracle_file(oracle.name))) return 0;
+    const FileLock lock(layout.log(oracle.name, "lock"));
+    if (lock.held()) {
+      if (fs::exists(layout.oracle_file(oracle.name))) return 0;
+      fs::create_directories(layout.oracles());
+      const std::vector<std::string> argv = oracle_command(options, study, layout, oracle);
+      std::cout << "study-run: " << command_text(argv) << std::endl;
+      const int code = run_process(argv);
+      if (code == 0 && !fs::exists(layout.oracle_file(oracle.name))) {
+        std::cerr << "study-run: oracle '" << oracle.name << "' was not merged\n";
+        return 1;
+      }
+      return code;
+    }
+    if (!told) {
+      std::cout << "study-run: waiting for oracle '" << oracle.name
+                << "', being built by another process" << std::endl;
+      told = true;
+    }
+    std::this_thread::sleep_for(std::chrono::seconds(2));
+  }
+}
+
 int run_and_steps(const StudyRunOptions& options, const Study& study, const PlannedRun& run,
-                  const std::string& run_dir) {
+                  const std::string& run_dir, const StudyLayout& layout) {
   if (run_end(run_dir) != "complete") {
     const int code = explore(options, run, run_dir);
     if (code != 0) return code;
   } else {
     std::cout << "study-run: '" << run.name << "' is explored; nothing to explore\n";
   }
+  const std::vector<PlannedOracle> oracles = plan_oracles(study, plan_runs(study));
   for (const Step& step : study.steps) {
-    const int code = run_step(options, step, run_dir);
+    std::vector<std::string> extra;
+    if (step.command == StepCommand::kMissingInformation &&
+        !fs::exists(step_output(run_dir, step))) {
+      const PlannedOracle* oracle = oracle_of(oracles, run.name);
+      if (oracle == nullptr) throw std::logic_error("run '" + run.name + "' has no oracle");
+      const int code = ensure_oracle(options, study, layout, *oracle);
+      if (code != 0) return code;
+      extra = {"--oracle", layout.oracle_dir(oracle->name)};
+    }
+    const int code = run_step(options, step, run_dir, extra);
     if (code != 0) return code;
   }
   return 0;
+}
+
+// A manifest line that is an oracle: built (or waited for) under its lock; DIR/logs/NAME.exit
+// written as a run's.
+int run_study_oracle(const StudyRunOptions& options, const Study& study, const StudyLayout& layout,
+                     const PlannedOracle& oracle) {
+  const std::string exit_file = layout.log(oracle.name, "exit");
+  int code = 1;
+  try {
+    if (fs::exists(layout.oracle_file(oracle.name))) {
+      std::cout << "study-run: oracle '" << oracle.name << "' is built; nothing to do\n";
+      code = 0;
+    } else {
+      code = ensure_oracle(options, study, layout, oracle);
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "study-run: " << e.what() << "\n";
+  }
+  std::ofstream(exit_file) << code << "\n";
+  return code;
 }
 
 }  // namespace
@@ -145,6 +232,15 @@ int run_study_run(const StudyRunOptions& options) {
     throw std::invalid_argument("'" + options.name + "' is no run name of a study");
   }
   fs::create_directories(layout.logs());
+  {
+    // An oracle's line: its lock is taken by whoever builds it (ensure_oracle), waited for
+    // by the others.
+    const Study study = read_study_file(layout.study_file());
+    const std::vector<PlannedOracle> oracles = plan_oracles(study, plan_runs(study));
+    for (const PlannedOracle& oracle : oracles) {
+      if (oracle.name == options.name) return run_study_oracle(options, study, layout, oracle);
+    }
+  }
   const FileLock lock(layout.log(options.name, "lock"));
   if (!lock.held()) {
     throw std::runtime_error("run '" + options.name + "' of the study in '" + layout.dir +
@@ -163,7 +259,7 @@ int run_study_run(const StudyRunOptions& options) {
     fs::create_directories(layout.runs());
     const std::string run_dir = layout.run_dir(run.name);
     code = study.run ? run_command(options, study, run, run_dir)
-                     : run_and_steps(options, study, run, run_dir);
+                     : run_and_steps(options, study, run, run_dir, layout);
   } catch (const std::exception& e) {
     std::cerr << "study-run: " << e.what() << "\n";
   }

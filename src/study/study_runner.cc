@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -71,11 +72,23 @@ void print_statuses(const Study& study, const std::vector<RunStatus>& statuses) 
             << " partial, " << t.not_started << " not started\n";
 }
 
+void print_oracle_statuses(const std::vector<OracleStatus>& statuses) {
+  for (const OracleStatus& o : statuses) {
+    std::cout << o.name << "  " << oracle_state_name(o.state);
+    if (o.state == OracleState::kBuilding || o.state == OracleState::kPartial) {
+      std::cout << " (" << o.states_done << " states done)";
+    }
+    if (o.state == OracleState::kFailed) std::cout << ": " << o.error;
+    std::cout << "\n";
+  }
+}
+
 // The runs this invocation is about, checked before anything is written.
 struct Checked {
   Study study;
   std::vector<PlannedRun> all = {};
   std::vector<PlannedRun> selected = {};
+  std::vector<PlannedOracle> oracles = {};  // those the selected runs need
   StudyLayout layout = {};
 };
 
@@ -90,13 +103,27 @@ Checked check(const StudyOptions& options) {
     throw std::invalid_argument("--only '" + options.only + "' matches no run (they are named " +
                                 "like '" + c.all.front().name + "')");
   }
+  const std::vector<PlannedOracle> oracles = plan_oracles(c.study, c.all);
+  check_oracle_worlds(c.study, c.all, oracles, options.robots_dir);
+  for (const PlannedOracle& oracle : oracles) {
+    const bool needed = std::any_of(c.selected.begin(), c.selected.end(), [&](const PlannedRun& r) {
+      return std::find(oracle.runs.begin(), oracle.runs.end(), r.name) != oracle.runs.end();
+    });
+    if (needed) c.oracles.push_back(oracle);
+  }
   c.layout.dir = fs::absolute(options.out_dir).lexically_normal().string();
   if (c.layout.dir.size() > 1 && c.layout.dir.back() == '/') c.layout.dir.pop_back();
   return c;
 }
 
+// The oracles' lines first: GNU parallel starts lines in order, so the oracles are under
+// way before any run needs one (a run that needs one being built waits for it).
 std::vector<std::string> manifest(const Checked& c, const StudyOptions& options) {
   std::vector<std::string> lines;
+  for (const PlannedOracle& oracle : c.oracles) {
+    lines.push_back(
+        manifest_line(c.layout, oracle.name, options.curious_binary, options.robots_dir));
+  }
   for (const PlannedRun& run : c.selected) {
     lines.push_back(manifest_line(c.layout, run.name, options.curious_binary, options.robots_dir));
   }
@@ -214,6 +241,7 @@ std::vector<std::string> finished_names(const std::vector<RunStatus>& statuses) 
 int finish(const Checked& c, const StudyOptions& options) {
   const std::vector<RunStatus> statuses = run_statuses(c.study, c.layout, c.selected);
   print_statuses(c.study, statuses);
+  print_oracle_statuses(oracle_statuses(c.layout, c.oracles));
   const bool selected_done = tally(statuses).finished == static_cast<int>(statuses.size());
   const std::vector<RunStatus> every = run_statuses(c.study, c.layout, c.all);
   const int after_failed = run_after_groups(
@@ -259,7 +287,12 @@ int show_study_status(const std::string& dir) {
   const std::vector<PlannedRun> runs = plan_runs(study);
   const std::vector<RunStatus> statuses = run_statuses(study, layout, runs);
   print_statuses(study, statuses);
-  int after_failed = 0;
+  const std::vector<OracleStatus> oracles = oracle_statuses(layout, plan_oracles(study, runs));
+  print_oracle_statuses(oracles);
+  const bool oracle_failed = std::any_of(oracles.begin(), oracles.end(), [](const OracleStatus& o) {
+    return o.state == OracleState::kFailed;
+  });
+  int after_failed = oracle_failed ? 1 : 0;
   for (const AfterStatus& a :
        after_statuses(layout, plan_after_groups(study, runs), finished_names(statuses))) {
     std::cout << "after " << a.name << "  " << after_state_name(a.state);

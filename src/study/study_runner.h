@@ -7,6 +7,7 @@
 //   DIR/manifest.txt   one command per run
 //   DIR/study.sbatch   with --slurm: the job array
 //   DIR/runs/NAME/     each run's directory, its steps' outputs in it
+//   DIR/oracles/NAME/  each oracle (`oracle:`), built by its own manifest line
 //   DIR/logs/NAME.out, .err, .exit (study-run's exit code), .lock (held while it runs)
 //   DIR/after/GROUP/   each after group's command's files; GROUP.out, its stdout, means done
 //   DIR/logs/after/GROUP.err, .exit
@@ -42,6 +43,22 @@ struct RunStatus {
 std::vector<RunStatus> run_statuses(const Study& study, const StudyLayout& layout,
                                     const std::vector<PlannedRun>& runs);
 
+enum class OracleState { kDone, kBuilding, kPartial, kFailed, kNotStarted };
+
+const char* oracle_state_name(OracleState state);  // "done", "building", ...
+
+struct OracleStatus {
+  std::string name;
+  OracleState state = OracleState::kNotStarted;
+  int states_done = 0;     // states of DIR/oracles/NAME/states/ written so far
+  std::string error = {};  // failed: the last line of its stderr log
+};
+
+// Each oracle's state: done (its oracle.json exists), building (its lock is held),
+// failed (its line exited non-zero), partial (some states written) or not started.
+std::vector<OracleStatus> oracle_statuses(const StudyLayout& layout,
+                                          const std::vector<PlannedOracle>& oracles);
+
 // One manifest line's work (`curious study-run DIR NAME`).
 struct StudyRunOptions {
   std::string dir;             // the study directory
@@ -50,8 +67,9 @@ struct StudyRunOptions {
   std::string robots_dir;      // passed on as --robots; empty: the default
 };
 
-// Takes the run's lock (refused if another process has it), then: nothing if its database
-// says it ended complete, `explore --resume` if it has a database, else a fresh `explore`;
+// NAME may be an oracle's (plan_oracles): it is built, or waited for while another process
+// builds it. A run: takes the run's lock (refused if another process has it), then: nothing if its
+// database says it ended complete, `explore --resume` if it has a database, else a fresh `explore`;
 // then each step whose output is missing. Writes DIR/logs/NAME.exit. Returns the exit code
 // of what failed, 0 when the run and its steps are done. Throws spec::SpecError or
 // std::runtime_error (one line) for an unreadable study directory or an unknown run.

@@ -94,6 +94,52 @@ const char* run_state_name(RunState state) {
   return "";
 }
 
+const char* oracle_state_name(OracleState state) {
+  switch (state) {
+    case OracleState::kDone:
+      return "done";
+    case OracleState::kBuilding:
+      return "building";
+    case OracleState::kPartial:
+      return "partial";
+    case OracleState::kFailed:
+      return "failed";
+    case OracleState::kNotStarted:
+      return "not started";
+  }
+  return "";
+}
+
+std::vector<OracleStatus> oracle_statuses(const StudyLayout& layout,
+                                          const std::vector<PlannedOracle>& oracles) {
+  std::vector<OracleStatus> statuses;
+  for (const PlannedOracle& oracle : oracles) {
+    OracleStatus status{oracle.name};
+    const fs::path states = fs::path(layout.oracle_dir(oracle.name)) / "states";
+    std::error_code ignored;
+    if (fs::is_directory(states, ignored)) {
+      for (const auto& entry : fs::directory_iterator(states, ignored)) {
+        if (entry.path().extension() == ".json") ++status.states_done;
+      }
+    }
+    const std::string exit_file = layout.log(oracle.name, "exit");
+    const std::string code = fs::exists(exit_file) ? read_first_line(exit_file) : "";
+    if (fs::exists(layout.oracle_file(oracle.name))) {
+      status.state = OracleState::kDone;
+    } else if (lock_is_held(layout.log(oracle.name, "lock"))) {
+      status.state = OracleState::kBuilding;
+    } else if (!code.empty() && code != "0") {
+      status.state = OracleState::kFailed;
+      status.error = last_line(layout.log(oracle.name, "err"));
+      if (status.error.empty()) status.error = "exit " + code;
+    } else if (status.states_done > 0 || fs::exists(layout.oracle_dir(oracle.name))) {
+      status.state = OracleState::kPartial;
+    }
+    statuses.push_back(status);
+  }
+  return statuses;
+}
+
 std::vector<RunStatus> run_statuses(const Study& study, const StudyLayout& layout,
                                     const std::vector<PlannedRun>& runs) {
   std::vector<RunStatus> statuses;

@@ -51,6 +51,10 @@ const Finding kFindings[] = {
      "state_actions[0]: 'tries' is out of range (18446744073709551615"},
     {"ModelVisitsBeyondInt", Loader::kModel, "model/visits-beyond-int.json",
      "'visits' entry 0 is out of range (4294967296"},
+    // The oracle's reader (issue 29), found by reading it: a format of the file's own was
+    // quoted with its line breaks.
+    {"OracleFormatHoldsALineBreak", Loader::kOracle, "oracle/format-line-break.json",
+     "not an oracle (format 'curious-oracle or not', not 'curious-oracle')"},
 };
 
 // A failure names the finding, not the struct's bytes.
@@ -88,6 +92,24 @@ TEST_P(FuzzRegression, RefusedWithAOneLineError) {
   EXPECT_EQ(check(finding.loader, read_bytes(input), dir_, &error), "");
   EXPECT_NE(error.find(finding.expected), std::string::npos)
       << "error: '" << error << "', expected it to say '" << finding.expected << "'";
+}
+
+// The oracle harness's hand-made seeds (fuzz/seeds/oracle/) are oracles the reader takes:
+// a seed it refused would start the fuzzer from an error path alone.
+TEST(FuzzSeeds, TheOracleSeedsLoad) {
+  const fs::path seeds = fs::path(CURIOUS_SOURCE_DIR) / "fuzz" / "seeds" / "oracle";
+  const fs::path dir = fs::path(::testing::TempDir()) / ("fuzz_seeds_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  int count = 0;
+  for (const auto& entry : fs::directory_iterator(seeds)) {
+    std::string error;
+    EXPECT_EQ(check(Loader::kOracle, read_bytes(entry.path()), dir, &error), "") << entry.path();
+    EXPECT_EQ(error, "") << entry.path();
+    ++count;
+  }
+  EXPECT_GT(count, 0);
+  fs::remove_all(dir);
 }
 
 INSTANTIATE_TEST_SUITE_P(Findings, FuzzRegression, ::testing::ValuesIn(kFindings),

@@ -74,7 +74,7 @@ TEST(StudyFile, EachMistakeIsOneLineNamingFileLineAndKey) {
   const std::string head = "name: bad\nexperiment: single-arm\n";
   EXPECT_EQ(error(head + "seeds: [1]\ncolour: red\n"),
             "study 's.yaml' line 4: key 'colour': unknown key (known: name, spec, experiment, "
-            "seeds, axes, set, cases, run, steps, after, stats)");
+            "seeds, axes, set, cases, run, oracle, steps, after, stats)");
   EXPECT_EQ(error(head + "seeds: [1]\naxes:\n  explorer.kindd: [curious]\n"),
             "study 's.yaml' line 5: key 'axes.explorer.kindd': names no spec key (the keys are in "
             "docs/spec-format.md; or the shorthand explorer)");
@@ -206,7 +206,7 @@ TEST(StudyFile, AfterMistakesAreOneLineEach) {
             std::string::npos);
   EXPECT_EQ(error(head + "  - plan: {}\n"),
             "study 's.yaml' line 6: key 'after.0.plan': unknown after command (known: "
-            "compare-planners)");
+            "compare-planners, accuracy)");
   EXPECT_NE(error(head + "  - group_by: [experiment]\n").find("needs a command"),
             std::string::npos);
   EXPECT_NE(error(head + "  - compare-planners: {}\n  - compare-planners: {}\n")
@@ -219,6 +219,97 @@ TEST(StudyFile, AfterMistakesAreOneLineEach) {
             std::string::npos);
   EXPECT_NE(error(head + "  - compare-planners: {}\n    group_by: [experiment, experiment]\n")
                 .find("given twice"),
+            std::string::npos);
+}
+
+// The study's oracle (issue 29): one per value of its group_by axes, its world the
+// group's, each run's missing information judged against its own world's.
+const char* kOracleStudy =
+    "name: acc\nexperiment: single-arm\nseeds: 1-2\naxes:\n  imperfection: [1, 3]\n"
+    "  explorer: [curious, pig]\nset:\n  transitions: 30\noracle:\n  repeats: 20\n"
+    "  seed: 4\n  group_by: [imperfection]\nsteps:\n  - missing-information: {every: 10}\n"
+    "after:\n  - accuracy: {levels: '0.5,0.1'}\n";
+
+TEST(StudyPlan, AnOraclePerValueOfItsAxesServesThatValuesRuns) {
+  const Study study = read(kOracleStudy);
+  ASSERT_TRUE(study.oracle.has_value());
+  EXPECT_EQ(study.oracle->group_by, (std::vector<std::string>{"imperfection"}));
+  EXPECT_EQ(oracle_option(*study.oracle, "repeats", "?"), "20");
+  EXPECT_EQ(oracle_option(*study.oracle, "start-attempts", "5"), "5");
+  ASSERT_EQ(study.steps.size(), 1u);
+  EXPECT_EQ(study.steps[0].command, StepCommand::kMissingInformation);
+  const auto runs = plan_runs(study);
+  const auto oracles = plan_oracles(study, runs);
+  ASSERT_EQ(oracles.size(), 2u);
+  EXPECT_EQ(oracles[0].name, "oracle-imperfection_1");
+  EXPECT_EQ(oracles[1].name, "oracle-imperfection_3");
+  EXPECT_EQ(oracles[1].runs, (std::vector<std::string>{
+                                 "imperfection_3-curious-seed1", "imperfection_3-curious-seed2",
+                                 "imperfection_3-pig-seed1", "imperfection_3-pig-seed2"}));
+  ASSERT_EQ(oracles[1].set.size(), 1u);
+  EXPECT_EQ(oracles[1].set[0].key, "imperfection");
+  EXPECT_EQ(oracles[1].set[0].value, "3");
+  EXPECT_EQ(oracle_of(oracles, "imperfection_1-pig-seed2")->name, "oracle-imperfection_1");
+  EXPECT_EQ(oracle_of(oracles, "nowhere"), nullptr);
+  EXPECT_NO_THROW(check_oracle_worlds(study, runs, oracles, ""));
+  // Written out and read back, the study keeps its oracle.
+  const Study again = read_study_text(study_to_yaml(study), "copy.yaml");
+  ASSERT_TRUE(again.oracle.has_value());
+  EXPECT_EQ(plan_oracles(again, plan_runs(again))[1].set[0].value, "3");
+  EXPECT_EQ(oracle_option(*again.oracle, "seed", "?"), "4");
+  EXPECT_EQ(again.after[0].step.command, StepCommand::kAccuracy);
+}
+
+TEST(StudyPlan, ARunOfAnotherWorldThanItsOraclesIsRefusedBeforeAnythingRuns) {
+  // Not grouped by imperfection: the one oracle is of imperfection 1 (the spec's), and
+  // the runs at 3 are of another world.
+  std::string text = kOracleStudy;
+  text.replace(text.find("  group_by: [imperfection]\n"), 27, "");
+  const Study study = read(text);
+  const auto runs = plan_runs(study);
+  const auto oracles = plan_oracles(study, runs);
+  ASSERT_EQ(oracles.size(), 1u);
+  EXPECT_EQ(oracles[0].name, "oracle");
+  const std::string message =
+      error_of<spec::SpecError>([&] { check_oracle_worlds(study, runs, oracles, ""); });
+  EXPECT_NE(message.find("study 's.yaml': run 'imperfection_3-curious-seed1' is not of the world "
+                         "of oracle 'oracle': imperfection"),
+            std::string::npos)
+      << message;
+  EXPECT_EQ(message.find('\n'), std::string::npos);
+}
+
+TEST(StudyFile, OracleMistakesAreOneLineEach) {
+  const std::string head = "name: bad\nexperiment: single-arm\nseeds: [1]\n";
+  const std::string step = "steps:\n  - missing-information: {every: 5}\n";
+  EXPECT_EQ(error(head + "oracle: {repeat: 20}\n" + step),
+            "study 's.yaml' line 4: key 'oracle.repeat': unknown key (known: group_by, set, "
+            "repeats, seed, reference-transitions, start-attempts, agent)");
+  EXPECT_NE(error(head + "oracle: {repeats: 0}\n" + step).find("key 'oracle.repeats'"),
+            std::string::npos);
+  EXPECT_NE(error(head + "oracle: {group_by: [imperfection]}\n" + step)
+                .find("key 'oracle.group_by.0': names no axis of this study"),
+            std::string::npos);
+  EXPECT_NE(error(head + "oracle: {set: {seed: 3}}\n" + step).find("key 'oracle.set.seed'"),
+            std::string::npos);
+  EXPECT_NE(error(head + "oracle: {set: {imperfectionn: 3}}\n" + step)
+                .find("key 'oracle.set.imperfectionn': names no spec key"),
+            std::string::npos);
+  EXPECT_NE(error(head + step)
+                .find("key 'steps': a missing-information step needs the study's "
+                      "oracle:"),
+            std::string::npos);
+  EXPECT_NE(error(head + "oracle: {}\nsteps:\n  - missing-information: {evry: 5}\n")
+                .find("key 'steps.0.missing-information.evry': unknown key (known: every)"),
+            std::string::npos);
+  EXPECT_NE(error(head + "after:\n  - accuracy: {}\n")
+                .find("accuracy reads each run's missing-information.csv"),
+            std::string::npos);
+  EXPECT_NE(error(head + "oracle: {}\n" + step + "after:\n  - accuracy: {levels: '0.5,1'}\n")
+                .find("expected shares in (0, 1) separated by commas, got '1'"),
+            std::string::npos);
+  EXPECT_NE(error(head + "oracle: {}\nrun:\n  check-safety: {attractors: 3}\n")
+                .find("key 'oracle': a study whose runs are check-safety"),
             std::string::npos);
 }
 

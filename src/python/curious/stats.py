@@ -54,6 +54,9 @@ __all__ = [
     "Spread", "Wilcoxon", "bootstrap_difference", "bootstrap_median", "bootstrap_ratio",
     "curve_figure", "coverage_curves", "key_path", "paired", "per_seed", "percentile",
     "ranks", "read_model", "read_summary", "sign_test", "spread", "strip_figure", "wilcoxon",
+    # missing information (issue 29)
+    "curve_band", "curve_panels_figure", "level_reached", "read_missing_information",
+    "robot_seconds_at",
 ]
 
 
@@ -619,16 +622,37 @@ def coverage_curves(run_dirs, *, by=("explorer",), agent=None, of="state_actions
     return out
 
 
-def _median_curve(curves):
-    """The median over seeds at every x any seed has, each seed's curve held at its last
-    value after its end (a run that stopped early stays where it stopped)."""
+def _held_curves(curves):
+    """Every x any seed has, and each seed's y there, held at its last value after its end
+    (a run that stopped early stays where it stopped); NaN before a seed's first x."""
     xs = np.unique(np.concatenate([x for x, _ in curves]))
     ys = []
     for x, y in curves:
         idx = np.searchsorted(x, xs, side="right") - 1
         held = np.where(idx >= 0, y[np.clip(idx, 0, None)], np.nan)
         ys.append(held)
-    return xs, np.nanmedian(np.vstack(ys), axis=0)
+    return xs, np.vstack(ys)
+
+
+def _median_curve(curves):
+    """The median over seeds at every x any seed has, each seed's curve held at its last
+    value after its end (a run that stopped early stays where it stopped)."""
+    xs, ys = _held_curves(curves)
+    return xs, np.nanmedian(ys, axis=0)
+
+
+def _plot_curves(ax, curves, what):
+    """curve_figure's lines on one axis: per condition each seed faint, the median bold."""
+    for i, (condition, seeds) in enumerate(sorted(curves.items(), key=lambda c: str(c[0]))):
+        colour = COLOURS[i % len(COLOURS)]
+        label = condition.label if isinstance(condition, Condition) else str(condition)
+        pairs = [(np.asarray(x, float), np.asarray(y, float)) for x, y in seeds.values()]
+        if not pairs or any(len(x) == 0 or len(x) != len(y) for x, y in pairs):
+            raise ValueError(f"{what}: {label}: empty or ragged curves")
+        for x, y in pairs:
+            ax.plot(x, y, color=colour, alpha=SEED_ALPHA, lw=0.8)
+        mx, my = _median_curve(pairs)
+        ax.plot(mx, my, color=colour, lw=2.4, label=f"{label} (median of {len(pairs)})")
 
 
 def curve_figure(curves, path, *, xlabel="transitions", ylabel="share of state-actions tried",
@@ -641,16 +665,7 @@ def curve_figure(curves, path, *, xlabel="transitions", ylabel="share of state-a
     plt = _pyplot()
     fig, ax = plt.subplots(figsize=size, dpi=dpi)
     try:
-        for i, (condition, seeds) in enumerate(sorted(curves.items(), key=lambda c: str(c[0]))):
-            colour = COLOURS[i % len(COLOURS)]
-            label = condition.label if isinstance(condition, Condition) else str(condition)
-            pairs = [(np.asarray(x, float), np.asarray(y, float)) for x, y in seeds.values()]
-            if not pairs or any(len(x) == 0 or len(x) != len(y) for x, y in pairs):
-                raise ValueError(f"curve_figure: {label}: empty or ragged curves")
-            for x, y in pairs:
-                ax.plot(x, y, color=colour, alpha=SEED_ALPHA, lw=0.8)
-            mx, my = _median_curve(pairs)
-            ax.plot(mx, my, color=colour, lw=2.4, label=f"{label} (median of {len(pairs)})")
+        _plot_curves(ax, curves, "curve_figure")
         ax.set_xlabel(xlabel)
         ax.set_ylabel(ylabel)
         if title:
@@ -700,3 +715,128 @@ def strip_figure(table, path, *, ylabel=None, title=None, size=(6.0, 4.0), dpi=1
         plt.close(fig)
     return path
 
+
+# ------------------------------------------------------------------ missing information
+# Issue 29: how well a run's model is learned, from `curious missing-information`'s CSV
+# (docs/run-format.md) of each run of a study. Kept apart from the blocks above.
+
+MISSING_INFORMATION_COLUMNS = ("transition", "total", "untried", "deterministic", "varying")
+
+
+def read_missing_information(run_dir, file="missing-information.csv"):
+    """RUN_DIR/FILE, a `curious missing-information` CSV, as {column: numpy array} for
+    MISSING_INFORMATION_COLUMNS (nats; transition an int array, rising from 0). Every value
+    must be finite: RunFileError naming the file and what is wrong."""
+    run_dir = os.fspath(run_dir)
+    path = os.path.join(run_dir, file)
+    if not os.path.isfile(path):
+        raise RunFileError(run_dir, file, "missing (the study's missing-information step)")
+    try:
+        with open(path, encoding="utf-8") as f:
+            header = f.readline().strip().split(",")
+            rows = [line.strip().split(",") for line in f if line.strip()]
+    except (OSError, UnicodeDecodeError) as e:
+        raise RunFileError(run_dir, file,
+                           f"cannot read ({getattr(e, 'strerror', None) or e})") from None
+    index = {}
+    for column in MISSING_INFORMATION_COLUMNS:
+        if column not in header:
+            raise RunFileError(run_dir, file, f"no column '{column}' (header: {','.join(header)})")
+        index[column] = header.index(column)
+    if not rows:
+        raise RunFileError(run_dir, file, "no rows")
+    out = {}
+    for column, i in index.items():
+        try:
+            values = [float(r[i]) for r in rows]
+        except (ValueError, IndexError):
+            raise RunFileError(run_dir, file, f"a row whose '{column}' is not a number") from None
+        a = np.asarray(values, dtype=float)
+        if not np.all(np.isfinite(a)):
+            raise RunFileError(run_dir, file, f"a '{column}' that is not finite")
+        out[column] = a
+    t = out["transition"]
+    if t[0] != 0 or np.any(np.diff(t) <= 0) or np.any(t != np.round(t)):
+        raise RunFileError(run_dir, file, "transitions must be whole numbers rising from 0")
+    out["transition"] = t.astype(int)
+    return out
+
+
+def robot_seconds_at(run_dir, transitions, file="transitions.csv"):
+    """Robot time (s, from the run's start) at the end of each of `transitions` (counts of
+    transitions done; 0 is the start, 0 s), from RUN_DIR/FILE's start_robot_s and
+    duration_s. A count beyond the file's rows is RunFileError."""
+    run_dir = os.fspath(run_dir)
+    path = os.path.join(run_dir, file)
+    if not os.path.isfile(path):
+        raise RunFileError(run_dir, file, "missing")
+    with open(path, encoding="utf-8") as f:
+        header = f.readline().strip().split(",")
+        try:
+            start, duration = header.index("start_robot_s"), header.index("duration_s")
+        except ValueError:
+            raise RunFileError(run_dir, file, "no start_robot_s or duration_s column") from None
+        try:
+            ends = [float(r[start]) + float(r[duration])
+                    for r in (line.strip().split(",") for line in f if line.strip())]
+        except (ValueError, IndexError):
+            raise RunFileError(run_dir, file, "a row that is not numbers") from None
+    ends = np.concatenate([[0.0], np.asarray(ends, dtype=float)])
+    counts = np.asarray(transitions, dtype=int)
+    if len(counts) and (counts.min() < 0 or counts.max() >= len(ends)):
+        raise RunFileError(run_dir, file, f"{len(ends) - 1} transitions, fewer than "
+                                          f"{int(counts.max())}")
+    return ends[counts]
+
+
+def level_reached(x, y, share):
+    """The first x at which y has fallen to `share` (0 < share < 1) of y[0] or below;
+    math.inf when it never does (a censored value, ranked above every finite one)."""
+    if not 0 < share < 1:
+        raise ValueError(f"share: {share!r} is not in (0, 1)")
+    y = np.asarray(y, dtype=float)
+    if len(y) == 0 or len(y) != len(x):
+        raise ValueError("level_reached: empty or ragged curve")
+    below = np.nonzero(y <= share * y[0])[0]
+    return float(x[below[0]]) if len(below) else math.inf
+
+
+def curve_band(curves):
+    """Per x of any seed, the median and quartiles over seeds of {seed: (x, y)} curves,
+    each held at its last value after its end: (x, q25, median, q75) arrays."""
+    pairs = [(np.asarray(x, float), np.asarray(y, float)) for x, y in curves.values()]
+    if not pairs or any(len(x) == 0 or len(x) != len(y) for x, y in pairs):
+        raise ValueError("curve_band: empty or ragged curves")
+    xs, ys = _held_curves(pairs)
+    q25, median, q75 = np.nanpercentile(ys, [25, 50, 75], axis=0)
+    return xs, q25, median, q75
+
+
+def curve_panels_figure(panels, path, *, xlabel="transitions", ylabel="missing information (nats)",
+                        title=None, logy=False, size_per_panel=(5.5, 4.2), dpi=100):
+    """curve_figure's lines (seeds faint, the median bold, per condition) in one panel per
+    key of `panels` ({panel label: {condition: {seed: (x, y)}}}), side by side, sharing
+    the y axis. Writes a PNG to path and returns path."""
+    if not panels:
+        raise ValueError("curve_panels_figure: no panels")
+    plt = _pyplot()
+    labels = sorted(panels, key=str)
+    fig, axes = plt.subplots(1, len(labels), squeeze=False, sharey=True, dpi=dpi,
+                             figsize=(size_per_panel[0] * len(labels), size_per_panel[1]))
+    try:
+        for ax, label in zip(axes[0], labels):
+            _plot_curves(ax, panels[label], "curve_panels_figure")
+            ax.set_xlabel(xlabel)
+            ax.set_title(str(label))
+            if logy:
+                ax.set_yscale("log")
+            ax.legend(loc="upper right", fontsize=8)
+            ax.grid(alpha=0.3, which="both")
+        axes[0][0].set_ylabel(ylabel)
+        if title:
+            fig.suptitle(title)
+        fig.tight_layout()
+        fig.savefig(path, dpi=dpi, facecolor="white")
+    finally:
+        plt.close(fig)
+    return path
