@@ -10,6 +10,10 @@
 #   - an after entry compares the planners on both runs' models at once; a rerun does not
 #     repeat it; under --slurm --wait the runner runs it after the array; a failing one is
 #     listed with its error;
+#   - a study's oracle is built once by its own manifest line, equal to `curious oracle`'s,
+#     each run's missing-information step equals `curious missing-information`'s, the
+#     accuracy summary covers every explorer; a rerun redoes nothing, an oracle stopped midway
+#     is completed to the same file; runs of another world than the oracle's are refused;
 #   - a run that fails is listed with its one-line error and does not stop the others;
 #   - a run stopped by SIGTERM is partial, not failed;
 #   - a study killed midway (SIGKILL to the runner and every process under it) and run again
@@ -53,7 +57,7 @@ expect_refused value "run 'greedy-seed1': spec '"
 # --- every shipped study reads, with its number of runs ------------------------------------
 declare -A expected_runs=([single-arm]=30 [humanoid]=30 [table]=20 [whole-arm]=3 [planners]=6
   [growth]=18 [k]=15 [tie-rules]=10 [imperfection]=15 [solver]=10 [safety-soak]=20 [safety-soak-humanoid]=5
-  [where-a-plan-is-needed]=10)
+  [where-a-plan-is-needed]=10 [model-accuracy]=122)  # model-accuracy: 120 runs and 2 oracles
 for file in "$SOURCE"/studies/*.yaml; do
   name=$(basename "$file" .yaml)
   [[ -n ${expected_runs[$name]:-} ]] || fail "studies/$name.yaml: no expected run count in this test"
@@ -228,6 +232,86 @@ rc=0
 ((rc == 1)) && grep -q "^after broken-single-arm  failed: .*nobody" "$TMP/status" ||
   fail "--status of a failed after entry: $(cat "$TMP/status")"
 [[ ! -e $TMP/pooled/after/broken-single-arm.out ]] || fail "a failed after entry left its output"
+
+# --- an oracle, each run's missing information against it, and the accuracy summary ---------
+# A small world (the shoulder pitch and elbow: 9 states, k 4), as tests/experiments/oracle_test.sh.
+cat >"$TMP/acc.yaml" <<'EOF'
+name: acc
+experiment: single-arm
+seeds: 1-2
+axes:
+  explorer: [curious, random]
+set:
+  transitions: 30
+  agents.right_arm.joints: [r_shoulder_pitch, r_elbow]
+  agents.right_arm.k: 4
+oracle:
+  repeats: 2
+  seed: 3
+  reference-transitions: 40
+  set:
+    agents.right_arm.joints: [r_shoulder_pitch, r_elbow]
+    agents.right_arm.k: 4
+steps:
+  - missing-information: {every: 5}
+after:
+  - accuracy: {levels: "0.9,0.5"}
+EOF
+"$CURIOUS" study "$TMP/acc.yaml" --out "$TMP/acc" --dry-run >"$TMP/manifest" || fail "acc --dry-run"
+[[ $(wc -l <"$TMP/manifest") -eq 5 ]] && head -1 "$TMP/manifest" | grep -q "study-run '$TMP/acc' 'oracle' " ||
+  fail "acc: the oracle is not the manifest's first line: $(cat "$TMP/manifest")"
+"$CURIOUS" study "$TMP/acc.yaml" --out "$TMP/acc" --jobs 2 >"$TMP/stdout" 2>&1 ||
+  fail "the accuracy study failed: $(cat "$TMP/stdout")"
+grep -q "study acc: 4 finished, 0 running, 0 failed, of 4" "$TMP/stdout" || fail "acc tally: $(cat "$TMP/stdout")"
+SMALL=(--experiment single-arm --set "agents.right_arm.joints=[r_shoulder_pitch, r_elbow]"
+  --set agents.right_arm.k=4)
+"$CURIOUS" oracle "${SMALL[@]}" --repeats 2 --seed 3 --reference-transitions 40 \
+  --out "$TMP/acc-oracle" >/dev/null 2>&1 || fail "curious oracle"
+cmp -s "$TMP/acc/oracles/oracle/oracle.json" "$TMP/acc-oracle/oracle.json" ||
+  fail "the study's oracle differs from curious oracle's"
+for run in curious-seed1 curious-seed2 random-seed1 random-seed2; do
+  "$CURIOUS" missing-information "$TMP/acc/runs/$run" --oracle "$TMP/acc-oracle" --every 5 \
+    >"$TMP/mi.csv" 2>/dev/null || fail "$run: curious missing-information"
+  cmp -s "$TMP/mi.csv" "$TMP/acc/runs/$run/missing-information.csv" ||
+    fail "$run: the step's missing information differs from curious missing-information's"
+done
+for file in accuracy.json accuracy.md missing_information.png missing_information_robot_time.png; do
+  [[ -s $TMP/acc/after/accuracy/$file ]] || fail "accuracy: no $file"
+done
+/usr/bin/python3 - "$TMP/acc/after/accuracy/accuracy.json" "$TMP/acc/runs" <<'PYEOF' || fail "accuracy.json"
+import json, sys
+result = json.load(open(sys.argv[1]))
+assert result["levels"] == [0.9, 0.5], result["levels"]
+groups = result["panels"]["all runs"]
+assert sorted(groups) == ["curious", "random"], sorted(groups)
+for explorer, g in groups.items():
+    assert g["seeds"] == [1, 2], g["seeds"]
+    # The initial missing information is the first row's total, the same for every run.
+    first = [float(open(f"{sys.argv[2]}/{explorer}-seed{s}/missing-information.csv").readlines()[1]
+                   .split(",")[1]) for s in (1, 2)]
+    assert abs(g["initial"] - sum(first) / 2) < 1e-9, (g["initial"], first)
+    assert g["final_total"]["median"] < g["initial"], g
+    assert g["by_transitions"]["x"][0] == 0 and g["by_transitions"]["x"][-1] == 30
+    assert [lv["share"] for lv in g["levels"]] == [0.9, 0.5]
+PYEOF
+"$CURIOUS" study "$TMP/acc" --status >"$TMP/status" || fail "acc --status failed"
+grep -q '^oracle  done$' "$TMP/status" && grep -q '^after accuracy  done$' "$TMP/status" ||
+  fail "acc --status: $(cat "$TMP/status")"
+md5sum "$TMP"/acc/oracles/oracle/oracle.json "$TMP"/acc/runs/*/missing-information.csv >"$TMP/acc.md5"
+"$CURIOUS" study "$TMP/acc.yaml" --out "$TMP/acc" --jobs 2 >"$TMP/stdout" 2>&1 || fail "acc rerun"
+md5sum -c --quiet "$TMP/acc.md5" || fail "the rerun changed the oracle or a run's missing information"
+grep -q "oracle 'oracle' is built; nothing to do" "$TMP/acc/logs/oracle.out" || fail "the rerun rebuilt the oracle"
+# An oracle stopped midway (its merge and two states not yet written) is completed, to the
+# same file, by the study run again.
+rm "$TMP/acc/oracles/oracle/oracle.json" "$TMP"/acc/oracles/oracle/states/state-000[45].json
+"$CURIOUS" study "$TMP/acc" --status >"$TMP/status" || true
+grep -q '^oracle  partial (7 states done)$' "$TMP/status" || fail "a stopped oracle: $(cat "$TMP/status")"
+"$CURIOUS" study "$TMP/acc.yaml" --out "$TMP/acc" --jobs 2 >"$TMP/stdout" 2>&1 || fail "acc resumed"
+md5sum -c --quiet "$TMP/acc.md5" || fail "the completed oracle differs from the uninterrupted one"
+grep -q "2 states tried now, 9 of 9 done" "$TMP/acc/logs/oracle.out" || fail "the oracle was not resumed"
+# Runs of another world than their oracle's are refused before anything runs.
+sed 's/  explorer: \[curious, random\]/  imperfection: [1, 3]/' "$TMP/acc.yaml" >"$TMP/worlds.yaml"
+expect_refused worlds "run 'imperfection_3-seed1' is not of the world of oracle 'oracle': imperfection"
 
 # --- a failed run is listed with its error; the others go on -------------------------------
 mkdir -p "$TMP/broken/runs/curious-seed1"
