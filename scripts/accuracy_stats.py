@@ -149,6 +149,9 @@ def dataclass_json(spread):
 
 
 def cell(summary, scale=1.0, digits=0):
+    if summary["never"] == summary["n"]:
+        return f"never ({summary['n']} of {summary['n']})"
+
     def num(v):
         return "never" if v is None else f"{v / scale:,.{digits}f}"
     text = f"{num(summary['median'])} [{num(summary['q25'])}, {num(summary['q75'])}]"
