@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
@@ -232,13 +233,19 @@ int run_study_run(const StudyRunOptions& options) {
     throw std::invalid_argument("'" + options.name + "' is no run name of a study");
   }
   fs::create_directories(layout.logs());
-  {
-    // An oracle's line: its lock is taken by whoever builds it (ensure_oracle), waited for
-    // by the others.
-    const Study study = read_study_file(layout.study_file());
-    const std::vector<PlannedOracle> oracles = plan_oracles(study, plan_runs(study));
-    for (const PlannedOracle& oracle : oracles) {
-      if (oracle.name == options.name) return run_study_oracle(options, study, layout, oracle);
+  // An oracle's line: its lock is taken by whoever builds it (ensure_oracle), waited for
+  // by the others. A study that cannot be read is left to the run's path below, which
+  // says why and leaves the exit code the status reads.
+  std::optional<Study> study_read;
+  try {
+    study_read = read_study_file(layout.study_file());
+  } catch (const std::exception&) {
+  }
+  if (study_read) {
+    for (const PlannedOracle& oracle : plan_oracles(*study_read, plan_runs(*study_read))) {
+      if (oracle.name == options.name) {
+        return run_study_oracle(options, *study_read, layout, oracle);
+      }
     }
   }
   const FileLock lock(layout.log(options.name, "lock"));
