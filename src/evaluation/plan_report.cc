@@ -29,6 +29,11 @@ nlohmann::json to_json(const PlanTrialResult& result) {
   };
   nlohmann::json runs = nlohmann::json::array();
   for (const TrialRun& run : result.runs) {
+    nlohmann::json path = nlohmann::json::array();
+    for (const TrialStep& step : run.path) {
+      path.push_back(
+          {{"aimed", step.aimed}, {"state", step.state}, {"end", step.end}, {"deg", step.deg}});
+    }
     runs.push_back({{"pair", run.pair},
                     {"start", run.start},
                     {"goal", run.goal},
@@ -49,7 +54,8 @@ nlohmann::json to_json(const PlanTrialResult& result) {
                     {"graph_steps", run.graph_steps},
                     {"robot_seconds", run.robot_seconds},
                     {"plan_wall_ms", run.plan_wall_ms},
-                    {"cause", run.cause}});
+                    {"cause", run.cause},
+                    {"path", path}});
   }
   nlohmann::json failed = nlohmann::json::array();
   for (const TrialFailure& failure : result.failed_trials) {

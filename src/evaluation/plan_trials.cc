@@ -542,6 +542,8 @@ struct StepCounter {
     run.off_plan_steps += done.state != intended ? 1 : 0;
     run.contacts += done.event ? 1 : 0;
     run.timeouts += done.end == reactive::ActionEnd::kTimedOut ? 1 : 0;
+    run.path.push_back(
+        {intended, done.state, reactive::action_end_name(done.end), bench.learned_deg()});
     return done.state;
   }
 };

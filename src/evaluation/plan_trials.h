@@ -183,6 +183,15 @@ struct PlanTrialOptions {
   std::string reactive_config_path;  // optional JSON overriding the world's reactive parameters
 };
 
+// One action of a trial (JSON: an entry of a run's "path"), so that a failing trial can be
+// read step by step: where it aimed, where it came to rest and how.
+struct TrialStep {
+  int aimed = 0;            // the state the step aimed at (the goal for the direct move)
+  int state = 0;            // the state it ended in
+  std::string end;          // reactive::action_end_name: "settled", "blocked", "timeout"
+  std::vector<double> deg;  // the learned joints where it ended, degrees, the model's order
+};
+
 // One trial as it ran (JSON: an entry of "runs").
 struct TrialRun {
   int pair = 0;                 // index of its start/goal pair
@@ -203,10 +212,11 @@ struct TrialRun {
   int contacts = 0;                   // steps during which one of the world's events happened
   int timeouts = 0;                   // steps that timed out
   bool goal_projected = false;        // the goal's sample was invalid (fair goals)
-  int graph_steps = 0;       // fewest actions on the graph of intended goals, start to goal
-  double robot_seconds = 0;  // simulated time of execution, s
-  double plan_wall_ms = 0;   // wall time of every planning query of the trial, ms
-  std::string cause;         // why it did not reach (TrialFailure::cause); empty if it did
+  int graph_steps = 0;          // fewest actions on the graph of intended goals, start to goal
+  double robot_seconds = 0;     // simulated time of execution, s
+  double plan_wall_ms = 0;      // wall time of every planning query of the trial, ms
+  std::string cause;            // why it did not reach (TrialFailure::cause); empty if it did
+  std::vector<TrialStep> path;  // every action executed, in order (steps of them)
 };
 
 // A trial that did not reach its goal (JSON: an entry of "failed_trials").
