@@ -50,6 +50,7 @@ nlohmann::json to_json(const PlanTrialResult& result) {
                     {"start_redraws", run.start_redraws},
                     {"contacts", run.contacts},
                     {"timeouts", run.timeouts},
+                    {"set_aside", run.set_aside},
                     {"goal_projected", run.goal_projected},
                     {"graph_steps", run.graph_steps},
                     {"robot_seconds", run.robot_seconds},

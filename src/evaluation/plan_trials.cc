@@ -549,7 +549,9 @@ struct StepCounter {
 };
 
 // The discrete planners: closed loop on states. Actions into the goal state aim at the
-// goal's configuration (its sample, or the fair goal that replaces an invalid one).
+// goal's configuration (its sample, or the fair goal that replaces an invalid one). A step
+// that ends off plan is set aside for the rest of the trial (planning::ExecutionOptions):
+// the arm rests where that step left it, and from there it fails again.
 void execute_discrete(const TrialPlanners& planners, const agent::StateSpace& space,
                       TrialBench& bench, StepCounter& counter, int start, int goal,
                       const std::vector<double>& goal_attractor, int limit, TrialOutcome& outcome) {
@@ -564,7 +566,8 @@ void execute_discrete(const TrialPlanners& planners, const agent::StateSpace& sp
         return counter.step(intended == goal ? goal_attractor : bench.attractor_for(intended),
                             intended);
       },
-      limit);
+      limit, planning::ExecutionOptions{.set_aside_failed_steps = true});
+  outcome.run.set_aside = static_cast<int>(run.set_aside.size());
   outcome.final_state = run.states.back();
   if (!run.reached_goal) {
     outcome.run.cause = outcome.run.steps >= limit ? "step limit" : "no action from here";

@@ -43,7 +43,10 @@
 //
 // Off plan, for every planner alike: a step whose end state is not the state it aimed at
 // (the intended goal of a discrete action; the state of a PRM waypoint). A first-attempt
-// success reaches the goal with no step off the plan.
+// success reaches the goal with no step off the plan. mdp and graph set an off-plan step's
+// state-action aside for the rest of the trial and plan again without it (from where the
+// arm rests it fails again: docs/design-notes.md, "Why the plans did not go round"); with
+// no way left, the trial ends "no action from here".
 //
 // Reached, at two levels: the goal state (the arm's state is the goal when execution
 // stops), and within tolerance (the learned joints end within tolerance_deg, Euclidean, of
@@ -211,7 +214,10 @@ struct TrialRun {
   int start_redraws = 0;              // starts replaced before this one was reached
   int contacts = 0;                   // steps during which one of the world's events happened
   int timeouts = 0;                   // steps that timed out
-  bool goal_projected = false;        // the goal's sample was invalid (fair goals)
+  // mdp and graph: state-actions set aside after their step ended off plan, each then left
+  // out of the trial's later plans (planning::ExecutionOptions::set_aside_failed_steps).
+  int set_aside = 0;
+  bool goal_projected = false;  // the goal's sample was invalid (fair goals)
   int graph_steps = 0;          // fewest actions on the graph of intended goals, start to goal
   double robot_seconds = 0;     // simulated time of execution, s
   double plan_wall_ms = 0;      // wall time of every planning query of the trial, ms

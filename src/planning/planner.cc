@@ -33,6 +33,15 @@ std::optional<int> action_or_none(int action) {
 
 }  // namespace
 
+void DiscretePlanner::set_excluded(std::vector<bool> excluded) {
+  const int n = space().num_state_actions();
+  if (!excluded.empty() && excluded.size() != static_cast<size_t>(n)) {
+    throw std::invalid_argument("set_excluded: " + std::to_string(excluded.size()) + " flags for " +
+                                std::to_string(n) + " state-actions");
+  }
+  excluded_ = std::move(excluded);
+}
+
 MdpPlanner::MdpPlanner(const agent::TransitionModel& model, MdpPlannerOptions options)
     : model_(model), options_(options) {
   // value_iteration checks these too, but only at the first plan(); a bad option is a
@@ -68,7 +77,11 @@ void MdpPlanner::plan(int goal_state) {
     }
     vi.action_factor = factor_;
   }
-  agent::value_iteration(model_, {}, vi, solution_);
+  if (excluded().empty()) {
+    agent::value_iteration(model_, {}, vi, solution_);
+  } else {
+    agent::value_iteration(without_excluded(), {}, vi, solution_);
+  }
 
   const int m = space.num_states();
   policy_.assign(m, -1);
@@ -83,6 +96,24 @@ void MdpPlanner::plan(int goal_state) {
     policy_[s] = best;
   }
   goal_ = goal_state;
+}
+
+// An excluded state-action is given no outcomes, as agent::tried_model gives one never tried:
+// it leads nowhere, so value iteration gives it no value and no plan takes it.
+agent::TransitionModel MdpPlanner::without_excluded() const {
+  const agent::StateSpace& space = model_.space();
+  const int n = space.num_state_actions();
+  std::vector<std::vector<agent::Bin>> outcomes(n);
+  for (int sa = 0; sa < n; ++sa) {
+    if (is_excluded(sa)) continue;
+    const std::span<const agent::Bin> bins = model_.outcomes(sa);
+    outcomes[sa].assign(bins.begin(), bins.end());
+  }
+  const std::span<const int> tries = model_.tries();
+  const std::span<const int> visits = model_.visits();
+  return agent::TransitionModel(
+      space, std::move(outcomes), std::vector<int>(tries.begin(), tries.end()),
+      std::vector<double>(n, 0.0), std::vector<int>(visits.begin(), visits.end()));
 }
 
 std::optional<int> MdpPlanner::next_action(int state) const {
@@ -106,10 +137,14 @@ GraphPlanner::GraphPlanner(const agent::StateSpace& space, std::vector<bool> usa
   }
   for (int t = 0; t < m; ++t) predecessor_begin_[t + 1] += predecessor_begin_[t];
   predecessors_.resize(predecessor_begin_[m]);
+  predecessor_actions_.resize(predecessor_begin_[m]);
   std::vector<int> fill(predecessor_begin_.begin(), predecessor_begin_.end() - 1);
   for (int s = 0; s < m; ++s) {
     for (int a = 0; a < space.num_actions(s); ++a) {
-      if (is_edge(s, a)) predecessors_[fill[space.goal(s, a)]++] = s;
+      if (!is_edge(s, a)) continue;
+      const int slot = fill[space.goal(s, a)]++;
+      predecessors_[slot] = s;
+      predecessor_actions_[slot] = space.state_action_index(s, a);
     }
   }
 }
@@ -129,7 +164,7 @@ void GraphPlanner::plan(int goal_state) {
     const int t = queue[head];
     for (int i = predecessor_begin_[t]; i < predecessor_begin_[t + 1]; ++i) {
       const int s = predecessors_[i];
-      if (steps_[s] >= 0) continue;
+      if (steps_[s] >= 0 || is_excluded(predecessor_actions_[i])) continue;
       steps_[s] = steps_[t] + 1;
       queue.push_back(s);
     }
@@ -141,7 +176,8 @@ void GraphPlanner::plan(int goal_state) {
   for (int s = 0; s < m; ++s) {
     if (s == goal_state || steps_[s] < 0) continue;
     for (int a = 0; a < space_.num_actions(s); ++a) {
-      if (is_edge(s, a) && steps_[space_.goal(s, a)] == steps_[s] - 1) {
+      if (is_edge(s, a) && !is_excluded(space_.state_action_index(s, a)) &&
+          steps_[space_.goal(s, a)] == steps_[s] - 1) {
         policy_[s] = a;
         break;
       }
@@ -155,23 +191,42 @@ std::optional<int> GraphPlanner::next_action(int state) const {
   return action_or_none(policy_[state]);
 }
 
-Execution execute_plan(const DiscretePlanner& planner, int start,
-                       const std::function<int(int state, int action)>& act, int max_actions) {
+Execution execute_plan(DiscretePlanner& planner, int start,
+                       const std::function<int(int state, int action)>& act, int max_actions,
+                       const ExecutionOptions& options) {
   if (!planner.goal()) {
     throw std::logic_error("execute_plan: the planner has no plan; call plan(goal) first");
   }
   if (max_actions < 0) throw std::invalid_argument("execute_plan: max_actions must be >= 0");
+  const int goal = *planner.goal();
+  const std::vector<bool> callers_excluded = planner.excluded();
+  std::vector<bool> excluded = callers_excluded;
   Execution run;
   run.states.push_back(start);
   int state = start;
   for (int taken = 0; taken < max_actions; ++taken) {
     const std::optional<int> action = planner.next_action(state);
     if (!action) break;
+    const int from = state;
     state = act(state, *action);
     run.actions.push_back(*action);
     run.states.push_back(state);
+    const agent::StateSpace& space = planner.space();
+    if (options.set_aside_failed_steps && state != space.goal(from, *action)) {
+      // Retried from where it left the arm, a failed step nearly always fails again.
+      if (excluded.empty()) excluded.assign(space.num_state_actions(), false);
+      const int sa = space.state_action_index(from, *action);
+      excluded[sa] = true;
+      run.set_aside.push_back(sa);
+      planner.set_excluded(excluded);
+      planner.plan(goal);
+    }
   }
-  run.reached_goal = state == *planner.goal();
+  if (!run.set_aside.empty()) {
+    planner.set_excluded(callers_excluded);
+    planner.plan(goal);
+  }
+  run.reached_goal = state == goal;
   return run;
 }
 

@@ -9,6 +9,8 @@
 //     cost), ignoring what was learned: the plan a PRM-like roadmap of the same states gives.
 //     Optionally on some state-actions only (those tried, say): the others are no edges.
 // execute_plan is the execution loop both share.
+// Both can be told to leave some state-actions out of their plans (set_excluded), which is
+// how an execution sets aside a step that went wrong (ExecutionOptions).
 //
 // Conventions:
 //   - States and actions are the StateSpace's indices (actions of a state 0..k-1, closest goal
@@ -44,6 +46,20 @@ class DiscretePlanner {
   virtual std::optional<int> goal() const = 0;
   // A short lower-case name for reports: "mdp", "graph".
   virtual std::string_view name() const = 0;
+  // The states and actions it plans on.
+  virtual const agent::StateSpace& space() const = 0;
+
+  // The state-actions (the space's dense index) that every later plan() leaves out, as if
+  // they led nowhere; empty: none. Takes effect at the next plan(). A mask of another size
+  // than the space's state-actions throws std::invalid_argument.
+  void set_excluded(std::vector<bool> excluded);
+  const std::vector<bool>& excluded() const { return excluded_; }
+
+ protected:
+  bool is_excluded(int state_action) const { return !excluded_.empty() && excluded_[state_action]; }
+
+ private:
+  std::vector<bool> excluded_;
 };
 
 struct MdpPlannerOptions {
@@ -71,6 +87,7 @@ class MdpPlanner final : public DiscretePlanner {
   std::optional<int> next_action(int state) const override;
   std::optional<int> goal() const override { return goal_; }
   std::string_view name() const override { return "mdp"; }
+  const agent::StateSpace& space() const override { return model_.space(); }
 
   // Per state, the best action, or -1 at the goal and where the goal cannot be reached.
   std::span<const int> policy() const { return policy_; }
@@ -84,6 +101,8 @@ class MdpPlanner final : public DiscretePlanner {
   const agent::ValueIterationResult& solution() const { return solution_; }
 
  private:
+  agent::TransitionModel without_excluded() const;
+
   const agent::TransitionModel& model_;
   MdpPlannerOptions options_;
   std::optional<int> goal_;
@@ -102,6 +121,7 @@ class GraphPlanner final : public DiscretePlanner {
   std::optional<int> next_action(int state) const override;
   std::optional<int> goal() const override { return goal_; }
   std::string_view name() const override { return "graph"; }
+  const agent::StateSpace& space() const override { return space_; }
 
   // Per state, the best action, or -1 at the goal and where the goal cannot be reached.
   std::span<const int> policy() const { return policy_; }
@@ -118,7 +138,8 @@ class GraphPlanner final : public DiscretePlanner {
   // Reverse edges, grouped by target: the (state, action) pairs whose intended goal is t are
   // predecessors_[predecessor_begin_[t] .. predecessor_begin_[t+1]).
   std::vector<int> predecessor_begin_;
-  std::vector<int> predecessors_;  // source states
+  std::vector<int> predecessors_;         // source states
+  std::vector<int> predecessor_actions_;  // their state-actions, the space's dense index
   std::optional<int> goal_;
   std::vector<int> steps_;
   std::vector<int> policy_;
@@ -128,11 +149,28 @@ struct Execution {
   std::vector<int> states;  // the start, then the state after each action
   std::vector<int> actions;
   bool reached_goal = false;
+  // ExecutionOptions::set_aside_failed_steps: the state-actions set aside (the space's dense
+  // index), in the order their steps failed.
+  std::vector<int> set_aside;
+};
+
+struct ExecutionOptions {
+  // A state-action whose step ended elsewhere than its intended goal is set aside for the
+  // rest of the execution: the planner plans again without it, from wherever the arm is.
+  // Without this, a closed loop on a fixed plan asks the same question after a blocked step
+  // and gets the same answer: in the shelf and panel scenes every failing plan trial had
+  // repeated a step that had already failed from the same state until the step limit, and
+  // 5 of 954 such repeats arrived (docs/design-notes.md, "Why the plans did not go round").
+  bool set_aside_failed_steps = false;
 };
 
 // Runs a plan: from `start`, takes next_action and lets `act(state, action)` say where the
-// robot ended, until the goal, a state with no action, or `max_actions` actions.
-Execution execute_plan(const DiscretePlanner& planner, int start,
-                       const std::function<int(int state, int action)>& act, int max_actions);
+// robot ended, until the goal, a state with no action, or `max_actions` actions. With
+// options.set_aside_failed_steps the planner is planned again (to its goal) after every
+// failed step, and when the execution ends its excluded() mask is restored and it is
+// planned once more, so that it leaves the planner as it found it.
+Execution execute_plan(DiscretePlanner& planner, int start,
+                       const std::function<int(int state, int action)>& act, int max_actions,
+                       const ExecutionOptions& options = {});
 
 }  // namespace curious::planning

@@ -177,7 +177,7 @@ TEST(PlannerTest, OnTheKnownModelTheDetourIsNeverOffPlanAndTheShortcutOftenIs) {
                                                                                       : state;
   };
   int first_attempt[2] = {0, 0}, steps[2] = {0, 0};
-  const DiscretePlanner* planners[2] = {&mdp, &graph};
+  DiscretePlanner* planners[2] = {&mdp, &graph};
   for (int trial = 0; trial < 1000; ++trial) {
     for (int p = 0; p < 2; ++p) {
       const Execution run = execute_plan(*planners[p], Shortcut::kS, act, 100);
@@ -256,6 +256,76 @@ TEST(PlannerTest, ExecutionFollowsWhereTheRobotActuallyEnds) {
   EXPECT_EQ(run.states, (std::vector<int>{Shortcut::kS, Shortcut::kA, Shortcut::kS, Shortcut::kA,
                                           Shortcut::kG}));
   EXPECT_EQ(run.actions.size(), 4u);
+}
+
+// The flaw the shelf and panel trials showed: the world blocks a step the plan believes in
+// (the arm stays where it was), and a closed loop on a fixed plan asks again, gets the same
+// step, and is blocked again until its actions run out. Setting the step aside makes both
+// planners go the other way round.
+TEST(PlannerTest, AFailedStepSetAsideMakesThePlanGoTheOtherWayRound) {
+  const Shortcut f;
+  const TransitionModel believes_every_step = reliable(f.space);
+  MdpPlanner mdp(believes_every_step);
+  GraphPlanner graph(f.space);
+  DiscretePlanner* planners[] = {&mdp, &graph};
+  // The world: the shortcut S -> G is blocked, every other step arrives.
+  auto act = [&](int s, int a) {
+    return s == Shortcut::kS && a == Shortcut::kShortcut ? s : f.space.goal(s, a);
+  };
+  for (DiscretePlanner* planner : planners) {
+    planner->plan(Shortcut::kG);
+    ASSERT_EQ(planner->next_action(Shortcut::kS), Shortcut::kShortcut) << planner->name();
+    const Execution stuck = execute_plan(*planner, Shortcut::kS, act, 10);
+    EXPECT_FALSE(stuck.reached_goal) << planner->name();
+    EXPECT_EQ(stuck.actions, std::vector<int>(10, Shortcut::kShortcut)) << planner->name();
+    EXPECT_TRUE(stuck.set_aside.empty());
+
+    const Execution round = execute_plan(*planner, Shortcut::kS, act, 10,
+                                         ExecutionOptions{.set_aside_failed_steps = true});
+    EXPECT_TRUE(round.reached_goal) << planner->name();
+    EXPECT_EQ(round.states,
+              (std::vector<int>{Shortcut::kS, Shortcut::kS, Shortcut::kA, Shortcut::kG}))
+        << planner->name();
+    EXPECT_EQ(round.set_aside,
+              (std::vector<int>{f.space.state_action_index(Shortcut::kS, Shortcut::kShortcut)}));
+    // The planner is left as the execution found it: the shortcut is its plan again.
+    EXPECT_TRUE(planner->excluded().empty()) << planner->name();
+    EXPECT_EQ(planner->next_action(Shortcut::kS), Shortcut::kShortcut) << planner->name();
+  }
+}
+
+// With every way from a state set aside, the execution stops there rather than retrying.
+TEST(PlannerTest, WithEveryWaySetAsideTheExecutionStops) {
+  const Shortcut f;
+  GraphPlanner graph(f.space);
+  graph.plan(Shortcut::kG);
+  // Both of S's steps are blocked.
+  auto act = [&](int s, int a) { return s == Shortcut::kS ? s : f.space.goal(s, a); };
+  const Execution run =
+      execute_plan(graph, Shortcut::kS, act, 10, ExecutionOptions{.set_aside_failed_steps = true});
+  EXPECT_FALSE(run.reached_goal);
+  EXPECT_EQ(run.actions, (std::vector<int>{Shortcut::kShortcut, Shortcut::kToA}));
+  EXPECT_EQ(run.set_aside.size(), 2u);
+}
+
+TEST(PlannerTest, ExcludedStateActionsAreLeftOutOfPlans) {
+  const Shortcut f;
+  const TransitionModel model = reliable(f.space);
+  MdpPlanner mdp(model);
+  GraphPlanner graph(f.space);
+  std::vector<bool> excluded(f.space.num_state_actions(), false);
+  excluded[f.space.state_action_index(Shortcut::kS, Shortcut::kShortcut)] = true;
+  DiscretePlanner* planners[] = {&mdp, &graph};
+  for (DiscretePlanner* planner : planners) {
+    planner->set_excluded(excluded);
+    planner->plan(Shortcut::kG);
+    EXPECT_EQ(planner->next_action(Shortcut::kS), Shortcut::kToA) << planner->name();
+    EXPECT_THROW(planner->set_excluded(std::vector<bool>(5, true)), std::invalid_argument);
+    planner->set_excluded({});
+    planner->plan(Shortcut::kG);
+    EXPECT_EQ(planner->next_action(Shortcut::kS), Shortcut::kShortcut) << planner->name();
+  }
+  EXPECT_EQ(graph.steps_to_goal()[Shortcut::kS], 1);
 }
 
 TEST(PlannerTest, GraphReportsAGoalNoActionLeadsTo) {
