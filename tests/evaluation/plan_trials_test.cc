@@ -287,6 +287,47 @@ TEST(PlanTrials, TheObservedBeliefLeavesUntriedActionsOutOfPlans) {
   }
 }
 
+// In the shelf scene with a model that believes every step arrives, the shelf blocks some
+// of them. A step that ended off plan is set aside for the rest of its trial: no trial
+// takes a state-action again from the state where it failed, every off-plan step is one
+// set aside, and each run's path holds every step. Before the set-aside, the closed loop
+// repeated a blocked step until the step limit.
+TEST(PlanTrials, AStepThatFailedIsNotRetriedInItsTrial) {
+  const AgentSpec arm = shipped_agent("shelf", "right_arm");
+  Rig rig = shipped_rig("shelf");
+  PartAgent part(arm.name, *rig.controller, arm.part, arm.learned_joints);
+  nlohmann::json metadata = part.metadata();
+  metadata["experiment"] = "shelf";
+  metadata["explorer"] = "curious";
+  metadata["seed"] = 1;
+  metadata["scene"] = "shelf";
+  const fs::path run = fresh_dir("shelf_believer");
+  agent::save_model((run / "model.json").string(), "right_arm", all_succeed(4), metadata);
+  int off_plan = 0;
+  for (const char* planner : {"graph", "mdp"}) {
+    PlanTrialOptions options = trial_options(planner, 6);
+    options.run_dir = run.string();
+    options.min_distance = 3;
+    const PlanTrialResult result = run_plan_trials(options);
+    for (const TrialRun& trial : result.runs) {
+      ASSERT_EQ(trial.path.size(), static_cast<size_t>(trial.steps)) << planner;
+      EXPECT_EQ(trial.set_aside, trial.off_plan_steps) << planner << " pair " << trial.pair;
+      std::set<std::pair<int, int>> failed;
+      int state = trial.start;
+      for (const TrialStep& step : trial.path) {
+        EXPECT_FALSE(failed.count({state, step.aimed}))
+            << planner << " pair " << trial.pair << " retried " << state << " -> " << step.aimed;
+        if (step.state != step.aimed) failed.insert({state, step.aimed});
+        EXPECT_EQ(step.deg.size(), 4u);
+        state = step.state;
+      }
+      off_plan += trial.off_plan_steps;
+    }
+  }
+  // The shelf did block steps the model believed in, or the test shows nothing.
+  EXPECT_GT(off_plan, 0);
+}
+
 TEST(PlanTrials, PrmBuildsOnceAndExecutesItsPaths) {
   const nlohmann::json result = to_json(run_plan_trials(trial_options("prm", 4)));
   EXPECT_EQ(result["planner"], "prm");
