@@ -2,7 +2,7 @@
 """Why plan trials failed: each failing trial of a compare-planners run read against the
 exploration that made its model (issue 28, "Why the plans did not go round").
 
-Usage: plan_failures.py RUN_DIR PLANNERS_JSON [--planner graph] [--trials]
+Usage: plan_failures.py RUN_DIR PLANNERS_JSON [--planner graph] [--trials] [--starts]
 
 RUN_DIR is the exploration (its transitions.csv: the real tries, none of the explorer's
 start-up observations); PLANNERS_JSON a compare-planners result on that run's model, with
@@ -18,6 +18,13 @@ cause of each (the first that applies, in this order) and their counts:
 
 and beside them how many failing trials ended where the direct move on the same pair ended
 (within 2 degrees over the learned joints), and the successful route's length.
+
+With --starts, where the planner's steps began against where exploration began the same
+state-action (run.sqlite's start_deg): for each off-plan step, whether exploration saw that
+state-action only arrive, only fail, or both, and then whether the trial's start was nearer
+a failed or a successful try's start; and the median distance (degrees, the learned
+joints) from a step's start to the nearest start of a successful try, for off-plan steps
+that exploration saw only arrive and for on-plan steps.
 A one-line error names a file that cannot be read.
 """
 
@@ -25,6 +32,9 @@ import argparse
 import csv
 import json
 import math
+import sqlite3
+import statistics
+import struct
 import sys
 from collections import defaultdict, deque
 
@@ -96,6 +106,52 @@ def repeated_step(run, tries):
     return aimed == run["goal"], successes, n
 
 
+def exploration_starts(run_dir, dims):
+    """Per (state, intended goal): the learned joints where exploration's tries began, split
+    by whether they arrived (True) or not (False)."""
+    starts = defaultdict(lambda: {True: [], False: []})
+    with sqlite3.connect(f"file:{run_dir}/run.sqlite?mode=ro", uri=True) as db:
+        rows = db.execute("SELECT state, goal, outcome, start_deg FROM transitions")
+        for state, goal, outcome, blob in rows:
+            joints = struct.unpack(f"<{len(blob) // 8}d", blob)[:dims]
+            starts[(state, goal)][outcome == goal].append(joints)
+    return starts
+
+
+def where_steps_began(planned, starts):
+    """--starts: off-plan steps by what exploration saw of their state-action, and the
+    distances from a step's start to the nearest start of an arriving try."""
+    kinds = defaultdict(int)
+    off_plan, on_plan = [], []
+    for run in planned["runs"]:
+        state, begun = run["start"], None
+        for step in run["path"]:
+            seen = starts.get((state, step["aimed"]))
+            if begun is not None and seen is not None:
+                nearest = {ok: min((math.dist(begun, q) for q in seen[ok]), default=None)
+                           for ok in (True, False)}
+                if step["state"] == step["aimed"]:
+                    if nearest[True] is not None:
+                        on_plan.append(nearest[True])
+                elif nearest[True] is not None and nearest[False] is not None:
+                    kinds["both in exploration, nearer a failed try" if nearest[False] <
+                          nearest[True] else "both in exploration, nearer an arriving try"] += 1
+                elif nearest[True] is not None:
+                    kinds["only arrived in exploration"] += 1
+                    off_plan.append(nearest[True])
+                else:
+                    kinds["only failed in exploration"] += 1
+            begun, state = step["deg"], step["state"]
+    print("  off-plan steps after the first step, by what exploration saw of them:")
+    for kind, count in sorted(kinds.items(), key=lambda item: -item[1]):
+        print(f"    {kind}: {count}")
+    for name, values in (("off-plan steps that only arrived in exploration", off_plan),
+                         ("on-plan steps", on_plan)):
+        if values:
+            print(f"  {name}: start to the nearest arriving try's start, median "
+                  f"{statistics.median(values):.1f} deg (n={len(values)})")
+
+
 def record(comparison, planner):
     for entry in comparison["models"][0]["runs"]:
         if entry["planner"] == planner and entry["scenario"] == "static":
@@ -110,6 +166,8 @@ def main():
     parser.add_argument("planners_json")
     parser.add_argument("--planner", default="graph")
     parser.add_argument("--trials", action="store_true", help="print every failing trial")
+    parser.add_argument("--starts", action="store_true",
+                        help="where off-plan steps began against exploration's tries")
     args = parser.parse_args()
     try:
         tries = read_tries(args.run_dir)
@@ -150,6 +208,16 @@ def main():
                 f"{run['final_distance_deg']:.1f}deg direct_reached={other and other['reached']} "
                 f"same_place={near} cause={cause}; off plan: {failing[:6]}"
             )
+    # The pairs themselves, failing or not: is there a way at all in what exploration saw?
+    goals_reached = sum(
+        any(g == run["goal"] and ok > 0 for (_, ok, g) in tries.values()) for run in planned["runs"])
+    longer = defaultdict(int)
+    for run in planned["runs"]:
+        route = route_length(tries, run["start"], run["goal"])
+        longer["none" if route is None or run["distance"] is None else route - run["distance"]] += 1
+    print(f"pairs: {goals_reached} of {len(planned['runs'])} goals reached by a try aimed at "
+          f"them; a route of arriving tries longer than the query distance by "
+          f"{dict(sorted(longer.items(), key=str))}")
     failures = sum(counts.values())
     print(f"{args.planner}: {planned['reached']}/{planned['trials']} goal states reached, "
           f"{failures} failed")
@@ -159,6 +227,12 @@ def main():
     print("  the step repeated most:")
     for kind, count in sorted(kinds.items(), key=lambda item: -item[1]):
         print(f"    {kind}: {count}")
+    if args.starts:
+        try:
+            starts = exploration_starts(args.run_dir, len(planned["runs"][0]["path"][0]["deg"]))
+        except (sqlite3.Error, IndexError) as error:
+            sys.exit(f"plan_failures: {args.run_dir}/run.sqlite: {error}")
+        where_steps_began(planned, starts)
 
 
 if __name__ == "__main__":
