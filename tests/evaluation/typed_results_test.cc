@@ -100,6 +100,8 @@ PlanTrialResult two_trials() {
   failed.goal_projected = true;
   failed.robot_seconds = 30.5;
   failed.cause = "step limit";
+  failed.set_aside = 9;
+  failed.path = {{22, 11, "blocked", {1.5, 2.0, -3.0, 40.0}}};
   result.runs = {reached, failed};
   result.failed_trials = {{1, 11, 21, 12, 16, "step limit"}};
   result.failures = {{"step limit", 1}};
@@ -155,17 +157,13 @@ TEST(PlanTrialResultJson, HasExactlyTheDocumentedKeysAndValues) {
   EXPECT_EQ(j["robot_seconds_quartiles"], nlohmann::json::parse("[4.25, 4.25, 4.25]"));
   ASSERT_EQ(j["runs"].size(), 2u);
   EXPECT_EQ(keys_of(j["runs"][1]),
-            (std::set<std::string>{"cause",          "contacts",
-                                   "distance",       "final_distance_deg",
-                                   "first_attempt",  "goal",
-                                   "goal_projected", "graph_steps",
-                                   "off_plan_steps", "pair",
-                                   "plan_wall_ms",   "queries",
-                                   "reached",        "reached_within_tolerance",
-                                   "replans",        "robot_seconds",
-                                   "start",          "start_redraws",
-                                   "steps",          "timeouts",
-                                   "validity_checks"}));
+            (std::set<std::string>{
+                "cause",          "contacts",      "distance",       "final_distance_deg",
+                "first_attempt",  "goal",          "goal_projected", "graph_steps",
+                "off_plan_steps", "pair",          "path",           "set_aside",
+                "plan_wall_ms",   "queries",       "reached",        "reached_within_tolerance",
+                "replans",        "robot_seconds", "start",          "start_redraws",
+                "steps",          "timeouts",      "validity_checks"}));
   EXPECT_TRUE(j["runs"][1]["distance"].is_null());  // no path recorded
   EXPECT_EQ(j["runs"][1]["off_plan_steps"], 9);
   EXPECT_EQ(j["first_attempt_rate"], 0.0);
@@ -173,6 +171,10 @@ TEST(PlanTrialResultJson, HasExactlyTheDocumentedKeysAndValues) {
   EXPECT_EQ(j["runs"][1]["reached"], false);
   EXPECT_EQ(j["runs"][1]["cause"], "step limit");
   EXPECT_EQ(j["runs"][1]["robot_seconds"], 30.5);
+  EXPECT_EQ(j["runs"][1]["set_aside"], 9);
+  EXPECT_EQ(j["runs"][1]["path"], nlohmann::json::parse(
+                                      R"([{"aimed": 22, "state": 11, "end": "blocked",
+                                           "deg": [1.5, 2.0, -3.0, 40.0]}])"));
   ASSERT_EQ(j["failed_trials"].size(), 1u);
   EXPECT_EQ(keys_of(j["failed_trials"][0]),
             (std::set<std::string>{"cause", "final_state", "goal", "start", "steps", "trial"}));

@@ -7,6 +7,7 @@ add_test(NAME scripts_stats
          COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
                  ${CMAKE_CURRENT_SOURCE_DIR}/test_study_stats.py
                  ${CMAKE_CURRENT_SOURCE_DIR}/test_growth_study_stats.py
+                 ${CMAKE_CURRENT_SOURCE_DIR}/test_plan_failures.py
                  ${CMAKE_CURRENT_SOURCE_DIR}/test_every_script_tested.py)
 add_test(NAME scripts_tools
          COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
