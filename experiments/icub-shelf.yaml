@@ -14,6 +14,9 @@
 # The events count the transitions during which the right hand came within 2 cm of the
 # shelf. `curious explore --experiment shelf` runs this file. Every key:
 # docs/spec-format.md.
+# How the planners fare here, and why they first did no better than the direct move (a
+# blocked step retried until the step limit): docs/design-notes.md, "Why the plans did not
+# go round".
 name: shelf
 robot: icub
 scene:
