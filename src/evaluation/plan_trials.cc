@@ -573,12 +573,16 @@ struct StepCounter {
     run.off_plan_steps += done.state != intended ? 1 : 0;
     run.contacts += done.event ? 1 : 0;
     run.timeouts += done.end == reactive::ActionEnd::kTimedOut ? 1 : 0;
+    run.path.push_back(
+        {intended, done.state, reactive::action_end_name(done.end), bench.learned_deg()});
     return done.state;
   }
 };
 
 // The discrete planners: closed loop on states. Actions into the goal state aim at the
-// goal's configuration (its sample, or the fair goal that replaces an invalid one).
+// goal's configuration (its sample, or the fair goal that replaces an invalid one). A step
+// that ends off plan is set aside for the rest of the trial (planning::ExecutionOptions):
+// the arm rests where that step left it, and from there it fails again.
 void execute_discrete(const TrialPlanners& planners, const agent::StateSpace& space,
                       TrialBench& bench, StepCounter& counter, int start, int goal,
                       const std::vector<double>& goal_attractor, int limit, TrialOutcome& outcome) {
@@ -593,7 +597,8 @@ void execute_discrete(const TrialPlanners& planners, const agent::StateSpace& sp
         return counter.step(intended == goal ? goal_attractor : bench.attractor_for(intended),
                             intended);
       },
-      limit);
+      limit, planning::ExecutionOptions{.set_aside_failed_steps = true});
+  outcome.run.set_aside = static_cast<int>(run.set_aside.size());
   outcome.final_state = run.states.back();
   if (!run.reached_goal) {
     outcome.run.cause = outcome.run.steps >= limit ? "step limit" : "no action from here";

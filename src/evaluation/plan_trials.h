@@ -49,7 +49,10 @@
 //
 // Off plan, for every planner alike: a step whose end state is not the state it aimed at
 // (the intended goal of a discrete action; the state of a PRM or RRTConnect waypoint). A
-// first-attempt success reaches the goal with no step off the plan.
+// first-attempt success reaches the goal with no step off the plan. mdp and graph set an off-plan
+// step's state-action aside for the rest of the trial and plan again without it (from where the arm
+// rests it fails again: docs/design-notes.md, "Why the plans did not go round"); with no way left,
+// the trial ends "no action from here".
 //
 // Reached, at two levels: the goal state (the arm's state is the goal when execution
 // stops), and within tolerance (the learned joints end within tolerance_deg, Euclidean, of
@@ -202,6 +205,15 @@ struct PlanTrialOptions {
   std::string reactive_config_path;  // optional JSON overriding the world's reactive parameters
 };
 
+// One action of a trial (JSON: an entry of a run's "path"), so that a failing trial can be
+// read step by step: where it aimed, where it came to rest and how.
+struct TrialStep {
+  int aimed = 0;            // the state the step aimed at (the goal for the direct move)
+  int state = 0;            // the state it ended in
+  std::string end;          // reactive::action_end_name: "settled", "blocked", "timeout"
+  std::vector<double> deg;  // the learned joints where it ended, degrees, the model's order
+};
+
 // One trial as it ran (JSON: an entry of "runs").
 struct TrialRun {
   int pair = 0;                 // index of its start/goal pair
@@ -221,11 +233,15 @@ struct TrialRun {
   int start_redraws = 0;              // starts replaced before this one was reached
   int contacts = 0;                   // steps during which one of the world's events happened
   int timeouts = 0;                   // steps that timed out
-  bool goal_projected = false;        // the goal's sample was invalid (fair goals)
-  int graph_steps = 0;       // fewest actions on the graph of intended goals, start to goal
-  double robot_seconds = 0;  // simulated time of execution, s
-  double plan_wall_ms = 0;   // wall time of every planning query of the trial, ms
-  std::string cause;         // why it did not reach (TrialFailure::cause); empty if it did
+  // mdp and graph: state-actions set aside after their step ended off plan, each then left
+  // out of the trial's later plans (planning::ExecutionOptions::set_aside_failed_steps).
+  int set_aside = 0;
+  bool goal_projected = false;  // the goal's sample was invalid (fair goals)
+  int graph_steps = 0;          // fewest actions on the graph of intended goals, start to goal
+  double robot_seconds = 0;     // simulated time of execution, s
+  double plan_wall_ms = 0;      // wall time of every planning query of the trial, ms
+  std::string cause;            // why it did not reach (TrialFailure::cause); empty if it did
+  std::vector<TrialStep> path;  // every action executed, in order (steps of them)
 };
 
 // A trial that did not reach its goal (JSON: an entry of "failed_trials").
