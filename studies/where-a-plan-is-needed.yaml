@@ -13,9 +13,9 @@
 # within each model, and pooled over the models without counting a pair twice;
 # DIR/stats/planner-tests.out, a Markdown table, and .json), and success against query
 # distance per scene (DIR/stats/success-distance.png, .json).
-# A skeleton: not yet run at scale. Left for item 6: the moving-box scenario where it
-# applies; the 4000 transitions of the sizing may be too few for 2048 state-actions (tried
-# about twice each).
+# Its figures: docs/results.md, "Where a plan is needed" (24 min on the 2-core machine).
+# Not in it yet: the moving-box scenario. 12000 transitions and a 5^4 lattice were tried on
+# single seeds and changed little (docs/design-notes.md, "Why the plans did not go round").
 # Run it:
 #   build/curious study studies/where-a-plan-is-needed.yaml --out runs/where-a-plan --jobs 2
 name: where-a-plan-is-needed
