@@ -73,7 +73,7 @@ double sampled_distance(const Box& a, const Box& b) {
 
 TEST(BoxSeparation, ACornerOverTheTableIsItsHeight) {
   const Box palm = box({0.1, 0.2, 0.0}, {0.0325, 0.0345, 0.011}, rotation(0.09, 0.05, 0.3));
-  // Lift it until its lowest corner is 7 mm above the table.
+  // Its lowest corner, to place it that far above the table at each gap below.
   double lowest = 1e9;
   for (int k = 0; k < 8; ++k) {
     double z = palm.centre[2];
