@@ -106,7 +106,19 @@ def read_runs(paths):
             raise ValueError(f"{r['path']}: the same experiment, state space and seed as "
                              f"{seen[key]}")
         seen[key] = r["path"]
+    check_same_trials(runs)
     return runs
+
+
+def check_same_trials(runs):
+    """Runs of one world and seed are paired trial by trial (print_paired), so their plans
+    must have met the same targets from the same starts."""
+    first = {}
+    for r in runs:
+        ref = first.setdefault((r["world"], r["seed"]), r)
+        if r is not ref and not same_trials(r, ref):
+            raise ValueError(f"{r['path']}: its targets or starts differ from "
+                             f"{ref['path']}'s (plan with the same seed and trials)")
 
 
 def worlds(runs):
@@ -124,10 +136,28 @@ def colour_of(runs):
 
 
 def mean_sd_cell(values):
-    """'mean ± sd (v1, v2, ...)'; sd is the sample standard deviation (0 for one seed)."""
+    """'mean ± sd (v1, v2, ...)'; sd is the sample standard deviation (0 for one seed).
+    A seed with nothing to measure (None) is shown as '-' and left out of the mean."""
+    shown = ", ".join("-" if v is None else "%.4g" % v for v in values)
+    values = [v for v in values if v is not None]
+    if not values:
+        return "- (%s)" % shown
     s = stats.spread(values)
-    shown = ", ".join("%.4g" % v for v in values)
     return "%.4g ± %.2g (%s)" % (s.mean, s.sd, shown)
+
+
+def direct_missed(run):
+    """The trials whose direct move (no model, the attractor on the target from the same
+    start) ended outside the tolerance: the targets the reactive layer alone cannot reach,
+    those behind an obstacle."""
+    return [x for x in run["plan"]["runs"] if not x["direct_within_tolerance"]]
+
+
+def within_where_direct_missed(run):
+    missed = direct_missed(run)
+    if not missed:
+        return None
+    return 100.0 * sum(x["within_tolerance"] for x in missed) / len(missed)
 
 
 MEASURES = [
@@ -147,6 +177,8 @@ MEASURES = [
      lambda r: 100.0 * r["plan"]["direct_within_rate"]),
     ("direct move, no model: mean final distance (°)",
      lambda r: r["plan"]["direct_mean_final_distance_deg"]),
+    ("targets the direct move missed (n)", lambda r: len(direct_missed(r))),
+    ("of those, within tolerance (%)", within_where_direct_missed),
     ("target's state reached (%)",
      lambda r: 100.0 * sum(x["reached_goal_state"] for x in r["plan"]["runs"])
      / len(r["plan"]["runs"])),
@@ -178,6 +210,49 @@ def print_tables(runs):
             cells = [mean_sd_cell([measure(of, r) for r in mine if r["space"] == s])
                      for s in shown]
             print("| %s | %s |" % (label, " | ".join(cells)))
+        print_paired(mine, shown)
+
+
+def same_trials(a, b):
+    """Whether two runs' plans met the same targets from the same starts."""
+    ta, tb = a["plan"]["runs"], b["plan"]["runs"]
+    return len(ta) == len(tb) and all(
+        x["target_deg"] == y["target_deg"] and x["start_deg"] == y["start_deg"]
+        for x, y in zip(ta, tb))
+
+
+def print_paired(mine, shown):
+    """Each state space against the first (the coarsest fixed one) on the same trials: a
+    trial is a pair (seed, target), within tolerance or not, pooled over the seeds (McNemar,
+    exact), over all targets and over those the direct move missed."""
+    if len(shown) < 2:
+        return
+    reference = shown[0]
+    by_seed = {r["seed"]: r for r in mine if r["space"] == reference}
+    print("\nAgainst %s on the same targets (pairs pooled over seeds; McNemar exact):\n"
+          % reference)
+    print("| state space | targets | only it within | only %s within | p | direct missed: "
+          "only it / only %s | p |" % (reference, reference))
+    print("|---|---|---|---|---|---|---|")
+    for space in shown[1:]:
+        counts = {"all": [0, 0, 0], "missed": [0, 0]}
+        for r in (r for r in mine if r["space"] == space):
+            ref = by_seed.get(r["seed"])
+            if ref is None:
+                continue
+            for x, y in zip(r["plan"]["runs"], ref["plan"]["runs"]):
+                counts["all"][0] += 1
+                first, second = x["within_tolerance"], y["within_tolerance"]
+                counts["all"][1] += first and not second
+                counts["all"][2] += second and not first
+                if not x["direct_within_tolerance"]:
+                    counts["missed"][0] += first and not second
+                    counts["missed"][1] += second and not first
+        n, a, b = counts["all"]
+        ma, mb = counts["missed"]
+        print("| %s | %d | %d | %d | %.3g | %d / %d | %.3g |"
+              % (space, n, a, b, stats.mcnemar_exact(a, b).p_value, ma, mb,
+                 stats.mcnemar_exact(ma, mb).p_value))
 
 
 def model_of(run):

@@ -4,6 +4,7 @@ studies/growth.yaml and studies/k.yaml name them in `stats:`, and a tiny real gr
 the state spaces told apart from the runs' own files (its case names say nothing). Both
 take a study directory or its runs through scripts/study_runs.py."""
 
+import json
 import os
 import shutil
 import subprocess
@@ -49,7 +50,8 @@ def growth_study(tmp_path_factory, curious_bin):
 
 
 def test_the_studies_name_their_statistics(source_dir, curious_bin, tmp_path):
-    for study, script in (("growth", "growth_study_stats.py"), ("k", "k_study_stats.py")):
+    for study, script in (("growth", "growth_study_stats.py"), ("growth-scenes",
+                          "growth_study_stats.py"), ("k", "k_study_stats.py")):
         path = os.path.join(source_dir, "studies", f"{study}.yaml")
         with open(path) as f:
             entries = yaml.safe_load(f)["stats"]
@@ -83,11 +85,57 @@ def test_growth_tables_come_from_the_runs(growth_study):
     assert rows["states"] == ["81 ± 0 (81)", "256 ± 0 (256)", "82 ± 0 (82)"]
     assert rows["states added"] == ["0 ± 0 (0)", "0 ± 0 (0)", "1 ± 0 (1)"]
     assert rows["transitions"] == ["30 ± 0 (30)", "30 ± 0 (30)", "100 ± 0 (100)"]
-    assert len(rows) == 13
+    assert len(rows) == 15
     spaces, rows = table_rows(out, "table")
     assert spaces == ["fixed 3^4", "grown from 3^4"]
     assert rows["transitions"] == ["8 ± 0 (8)", "8 ± 0 (8)"]
     assert "## single-arm, agent right_arm (seeds 7; 2 targets per model" in out
+
+
+def paired_rows(text, world):
+    """The state space -> cells of the paired table under '## WORLD, ...'."""
+    lines = text.splitlines()
+    start = next(i for i, line in enumerate(lines) if line.startswith(f"## {world},"))
+    header = next(i for i in range(start, len(lines)) if lines[i].startswith("| state space |"))
+    rows = {}
+    for line in lines[header + 2:]:
+        if not line.startswith("| "):
+            break
+        cells = [c.strip() for c in line.strip("|").split("|")]
+        rows[cells[0]] = cells[1:]
+    return lines[header - 2], rows
+
+
+def test_growth_pairs_each_space_with_the_coarsest_on_the_same_targets(growth_study):
+    out = (growth_study / "stats" / "growth.out").read_text()
+    title, rows = paired_rows(out, "single-arm")
+    assert title.startswith("Against fixed 3^4 on the same targets")
+    assert list(rows) == ["fixed 4^4", "grown from 3^4"]
+    for cells in rows.values():
+        targets, only_it, only_ref, p = int(cells[0]), int(cells[1]), int(cells[2]), cells[3]
+        assert targets == 2 and only_it + only_ref <= targets
+        assert 0 < float(p) <= 1
+        missed_it, missed_ref = (int(c) for c in cells[4].split(" / "))
+        assert missed_it <= only_it and missed_ref <= only_ref
+    # The missed targets counted in the table match the plans' own direct moves.
+    _, table = table_rows(out, "single-arm")
+    plans = [yaml.safe_load((growth_study / "runs" / run / "plan.json").read_text())
+             for run in ("a-seed7", "b-seed7", "c-seed7")]
+    missed = [sum(not x["direct_within_tolerance"] for x in p["runs"]) for p in plans]
+    assert table["targets the direct move missed (n)"] == ["%d ± 0 (%d)" % (m, m) for m in missed]
+    assert len(set(missed)) == 1  # the same targets and starts for every state space
+
+
+def test_growth_refuses_to_pair_runs_with_other_targets(growth_study, script, tmp_path):
+    study = tmp_path / "study"
+    shutil.copytree(growth_study, study)
+    path = study / "runs" / "b-seed7" / "plan.json"
+    plan = yaml.safe_load(path.read_text())
+    plan["runs"][0]["target_deg"][0] += 1.0
+    path.write_text(json.dumps(plan))
+    line = one_line_error(script("growth_study_stats.py", tmp_path / "figs", study),
+                          "growth_study_stats")
+    assert "b-seed7: its targets or starts differ from" in line
 
 
 def test_growth_figures_are_written_and_listed(growth_study):

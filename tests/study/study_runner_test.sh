@@ -57,7 +57,7 @@ expect_refused value "run 'greedy-seed1': spec '"
 # --- every shipped study reads, with its number of runs ------------------------------------
 declare -A expected_runs=([single-arm]=30 [humanoid]=30 [table]=20 [whole-arm]=3 [planners]=6
   [growth]=18 [k]=15 [tie-rules]=10 [imperfection]=15 [solver]=10 [safety-soak]=20 [safety-soak-humanoid]=5
-  [where-a-plan-is-needed]=10 [table-ablation]=40 [model-accuracy]=122)  # model-accuracy: 120 runs and 2 oracles
+  [where-a-plan-is-needed]=10 [growth-scenes]=30 [table-ablation]=40 [model-accuracy]=122)  # model-accuracy: 120 runs and 2 oracles
 for file in "$SOURCE"/studies/*.yaml; do
   name=$(basename "$file" .yaml)
   [[ -n ${expected_runs[$name]:-} ]] || fail "studies/$name.yaml: no expected run count in this test"
