@@ -14,7 +14,7 @@ target_include_directories(curious_cli_commands PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_definitions(curious_cli_commands PRIVATE CURIOUS_SOURCE_DIR="${CURIOUS_SOURCE_DIR}")
 target_link_libraries(curious_cli_commands PUBLIC curious_exploration nlohmann_json::nlohmann_json)
 
-add_executable(curious main.cc run_replay.cc)
+add_executable(curious main.cc run_replay.cc trial_recordings.cc)
 target_include_directories(curious PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(curious PRIVATE curious_cli_commands curious_spec curious_evaluation curious_study
   curious_render curious_viewer)

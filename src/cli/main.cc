@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <cctype>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -30,6 +31,7 @@
 #include "cli/physics_bench.h"
 #include "cli/run_replay.h"
 #include "cli/run_verification.h"
+#include "cli/trial_recordings.h"
 #include "common/directories.h"
 #include "common/duration_text.h"
 #include "common/json_file.h"
@@ -1337,6 +1339,7 @@ const std::vector<std::pair<std::string, std::string>> kPlanFlags = {
     {"goal must", "--goal must"},
     {"goal:", "--goal:"},
     {"run_dirs", "--model"},
+    {"record_trials", "--record-trials"},
     {"by its scene", "by its scene (--scene)"},
 };
 
@@ -1415,6 +1418,21 @@ CLI::App* add_compare(CLI::App& app, CompareArgs& args) {
       ->check(extra_cost)
       ->delimiter(',');
   add_number(compare, "--seed", o.seed, "random seed", spec_range("seed"));
+  // A trial's index: a whole number; whether it is one of the trials is the library's check.
+  const CLI::Validator trial_index(
+      [](std::string& text) -> std::string {
+        int value = 0;
+        const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (!text.empty() && error == std::errc() && end == text.data() + text.size()) return "";
+        return "each must be a trial's index (a whole number), not '" + text + "'";
+      },
+      "INDEX");
+  compare
+      ->add_option("--record-trials", o.record_trials,
+                   "record these trials (pair indices from 0) as motion, every planner and model: "
+                   "OUT/trials/*/, each a directory `curious render DIR --video` replays")
+      ->check(trial_index)
+      ->delimiter(',');
   compare->add_option("--out", args.out_dir, "directory for planners.md, .json, .png")->required();
   return compare;
 }
@@ -1447,6 +1465,7 @@ int compare_command(CompareArgs args, const Common& common) {
   }
   std::cout << "wrote " << args.out_dir
             << "/planners.md, planners.json, planners.png, planner_tradeoff.png\n";
+  cli::write_trial_recordings(comparison, args.out_dir, std::cout);
   return 0;
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <memory>
 #include <random>
+#include <set>
 #include <span>
 #include <sstream>
 #include <stdexcept>
@@ -317,6 +318,20 @@ void check_options(const PlanTrialOptions& options) {
   }
   if (!(options.rrt.range_deg >= 0.0) || !std::isfinite(options.rrt.range_deg)) {
     throw std::invalid_argument("rrt.range_deg must be a number of degrees >= 0");
+  }
+  const int pairs = options.pairs.empty() ? options.trials : static_cast<int>(options.pairs.size());
+  std::set<int> recorded;
+  for (int t : options.record_trials) {
+    if (t < 0 || t >= pairs) {
+      throw std::invalid_argument("record_trials: " + std::to_string(t) +
+                                  " is not a pair's index (0.." + std::to_string(pairs - 1) + ")");
+    }
+    if (!recorded.insert(t).second) {
+      throw std::invalid_argument("record_trials: " + std::to_string(t) + " given twice");
+    }
+  }
+  if (!(options.record_rate_hz > 0.0) || !std::isfinite(options.record_rate_hz)) {
+    throw std::invalid_argument("record_rate_hz must be a number of samples a second > 0");
   }
 }
 
@@ -750,6 +765,9 @@ PlanTrialResult run_plan_trials(const PlanTrialOptions& options) {
   result.disturb_part = options.disturb_part;
   result.seed = options.seed;
   result.build = planners.build;
+  for (const auto& joint : bench.controller().robot().joints()) {
+    result.joint_names.push_back(joint.name);
+  }
   // Fair goals, decided before any trial and so the same for every planner: the world is
   // where the bench put it, the validity check the PRM's.
   std::map<int, std::optional<GoalConfiguration>> goals;
@@ -778,8 +796,12 @@ PlanTrialResult run_plan_trials(const PlanTrialOptions& options) {
         reach_start(bench, options, visited, t, setup.pairs[t], query_distances, redraws);
     result.start_redraws += redraws;
     const int goal = setup.pairs[t].goal;
+    const bool recorded = std::find(options.record_trials.begin(), options.record_trials.end(),
+                                    static_cast<int>(t)) != options.record_trials.end();
+    if (recorded) bench.start_recording(options.record_rate_hz);
     TrialOutcome outcome =
         run_trial(bench, planners, distances, space, options, start, goal, *goal_configuration);
+    if (recorded) outcome.run.trajectory = bench.stop_recording();
     outcome.run.pair = static_cast<int>(t);
     outcome.run.start_redraws = redraws;
     outcome.run.distance = query_distances(start, goal);

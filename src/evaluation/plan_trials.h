@@ -86,6 +86,7 @@
 #include "agent/transition_model.h"
 #include "planning/planner.h"
 #include "planning/prm_planner.h"
+#include "run_store/run_database.h"
 
 namespace curious::evaluation {
 
@@ -203,6 +204,11 @@ struct PlanTrialOptions {
   RrtTrialOptions rrt;
   std::string robots_dir;            // robot descriptions; empty: spec::default_robots_dir()
   std::string reactive_config_path;  // optional JSON overriding the world's reactive parameters
+  // The pairs (indices, from 0) whose trials are recorded as motion (TrialRun::trajectory),
+  // every joint at record_rate_hz of robot time: to watch a trial (render --video). Each
+  // index < trials, none twice.
+  std::vector<int> record_trials;
+  double record_rate_hz = 10.0;  // > 0
 };
 
 // One action of a trial (JSON: an entry of a run's "path"), so that a failing trial can be
@@ -242,6 +248,10 @@ struct TrialRun {
   double plan_wall_ms = 0;      // wall time of every planning query of the trial, ms
   std::string cause;            // why it did not reach (TrialFailure::cause); empty if it did
   std::vector<TrialStep> path;  // every action executed, in order (steps of them)
+  // Only for the pairs of PlanTrialOptions::record_trials (not in its JSON): every joint of
+  // the robot (PlanTrialResult::joint_names' order, degrees) from the moment the start was
+  // reached to the trial's end, robot time as the world's clock reads it.
+  std::vector<experiments::PoseRow> trajectory;
 };
 
 // A trial that did not reach its goal (JSON: an entry of "failed_trials").
@@ -310,6 +320,9 @@ struct PlanTrialResult {
   int start_redraws = 0;  // starts replaced because the arm could not reach them
   std::vector<TrialFailure> failed_trials;
   std::vector<TrialRun> runs;
+  // Every joint of the robot, in its order: the columns of the runs' trajectories (not in
+  // the JSON).
+  std::vector<std::string> joint_names;
   // The query distance of each pair skipped (goals_skipped), for the bins' counts.
   std::vector<std::optional<int>> skipped_distances;
   // The same measures per query distance (JSON "by_distance", each without runs and

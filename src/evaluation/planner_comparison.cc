@@ -37,6 +37,8 @@ void check_options(const ComparisonOptions& options) {
   trial.min_distance = options.min_distance;
   trial.tolerance_deg = options.tolerance_deg;
   trial.rrt = options.rrt;
+  trial.trials = options.trials;
+  trial.record_trials = options.record_trials;
   evaluation::check_options(trial);
 }
 
@@ -145,6 +147,7 @@ void run_comparison_trials(const ComparisonOptions& options, const ComparisonSet
         trial.pairs = model.pairs;
         trial.prm = options.prm;
         trial.rrt = options.rrt;
+        trial.record_trials = options.record_trials;
         trial.robots_dir = options.robots_dir;
         trial.reactive_config_path = options.reactive_config_path;
         model.runs.push_back(run_plan_trials(trial));

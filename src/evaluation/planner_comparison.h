@@ -39,6 +39,9 @@ struct ComparisonOptions {
   RrtTrialOptions rrt;
   std::string robots_dir;
   std::string reactive_config_path;
+  // Trials (pair indices, each < trials) recorded as motion for every planner and model:
+  // their TrialRun::trajectory, for the caller to write (PlanTrialOptions::record_trials).
+  std::vector<int> record_trials;
 };
 
 // Refuses what the options alone get wrong (no run directory, trials, no planner or one twice,

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <random>
+#include <stdexcept>
 #include <utility>
 
 #include "common/seed_streams.h"
@@ -116,6 +117,7 @@ BenchStep TrialBench::act(const std::vector<double>& attractor, bool disturbed) 
   while (true) {
     const std::vector<reactive::ActionOutcome> outcomes = controller_.tick();
     if (events_) events_->on_tick(controller_);
+    if (record_interval_s_ > 0.0) record_pose();
     for (const reactive::ActionOutcome& outcome : outcomes) {
       if (disturber_ && outcome.part == disturber_->part()) {
         disturber_->finish(outcome);
@@ -134,6 +136,32 @@ BenchStep TrialBench::act(const std::vector<double>& attractor, bool disturbed) 
       }
     }
   }
+}
+
+void TrialBench::start_recording(double rate_hz) {
+  if (!(rate_hz > 0.0) || !std::isfinite(rate_hz)) {
+    throw std::invalid_argument("recording rate must be a positive number of samples a second");
+  }
+  record_interval_s_ = 1.0 / rate_hz;
+  recorded_.clear();
+  next_record_s_ = robot_s();
+  record_pose();
+}
+
+std::vector<experiments::PoseRow> TrialBench::stop_recording() {
+  record_interval_s_ = 0.0;
+  return std::exchange(recorded_, {});
+}
+
+// As the exploration's trajectory samples (exploration.cc's PoseRecorder): on the first
+// tick at or after each multiple of the interval, so that a replay interpolates between
+// samples no further apart than it.
+void TrialBench::record_pose() {
+  const double now = robot_s();
+  if (now + 1e-9 < next_record_s_) return;
+  next_record_s_ += record_interval_s_;
+  const auto q = controller_.positions_deg();
+  recorded_.push_back({now, {q.begin(), q.end()}});
 }
 
 // Lets the robot come to rest where the reactive layer holds it before anything is

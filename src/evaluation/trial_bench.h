@@ -22,6 +22,7 @@
 #include "exploration/part_agent.h"
 #include "exploration/world.h"
 #include "reactive/controller.h"
+#include "run_store/run_database.h"
 
 namespace curious::evaluation {
 
@@ -78,7 +79,15 @@ class TrialBench {
   // part ended and whether one of its events happened.
   BenchStep act(const std::vector<double>& attractor, bool disturbed);
 
+  // Records every joint (the robot's order, as the encoders read them) once per 1/rate_hz of
+  // robot time during the actions from now on, from a first sample now: one trial's motion,
+  // to be replayed as a run's trajectory is (render). rate_hz > 0.
+  void start_recording(double rate_hz);
+  // Ends the recording, returning its samples (empty if none was started).
+  std::vector<experiments::PoseRow> stop_recording();
+
  private:
+  void record_pose();
   void settle();
   void start_disturber_move();
   int disturber_transitions() const;
@@ -92,6 +101,9 @@ class TrialBench {
   std::string start_state_;     // keep_start's checkpoint
   std::vector<int> learned_robot_;
   std::unique_ptr<experiments::BodyEventObserver> events_;
+  double record_interval_s_ = 0.0;  // 0: not recording
+  double next_record_s_ = 0.0;
+  std::vector<experiments::PoseRow> recorded_;
 };
 
 }  // namespace curious::evaluation

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -148,6 +149,31 @@ Trajectory read_pose_csv(const std::string& path, const std::vector<std::string>
   }
   if (table.robot_s.empty()) fail("no pose rows after the header");
   return table;
+}
+
+void write_pose_csv(const std::string& path, const Trajectory& trajectory) {
+  std::ostringstream text;
+  text << "robot_s";
+  for (const std::string& name : trajectory.joint_names) text << "," << name;
+  text << "\n";
+  char field[64];
+  for (std::size_t i = 0; i < trajectory.size(); ++i) {
+    if (trajectory.q_deg[i].size() != trajectory.joint_names.size()) {
+      throw std::invalid_argument(path + ": row " + std::to_string(i) + " has " +
+                                  std::to_string(trajectory.q_deg[i].size()) + " angles for " +
+                                  std::to_string(trajectory.joint_names.size()) + " joints");
+    }
+    std::snprintf(field, sizeof field, "%.6f", trajectory.robot_s[i]);
+    text << field;
+    for (double q : trajectory.q_deg[i]) {
+      std::snprintf(field, sizeof field, ",%.6f", q);
+      text << field;
+    }
+    text << "\n";
+  }
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text.str();
+  if (!out.flush()) throw std::runtime_error(path + ": cannot be written");
 }
 
 }  // namespace curious::render

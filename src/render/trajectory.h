@@ -33,4 +33,10 @@ void check_trajectory(const Trajectory& trajectory, const std::vector<std::strin
 // Throws std::runtime_error naming the file and line.
 Trajectory read_pose_csv(const std::string& path, const std::vector<std::string>& model_joints);
 
+// Writes `trajectory` as a poses.csv that read_pose_csv reads back (robot time to the
+// microsecond, angles to 1e-6 degrees): how a plan trial's recorded motion becomes a
+// directory `curious render` replays. Throws std::runtime_error naming the file when it
+// cannot be written, and std::invalid_argument for rows of the wrong length.
+void write_pose_csv(const std::string& path, const Trajectory& trajectory);
+
 }  // namespace curious::render

@@ -179,6 +179,15 @@ refuses "--target does not take --belief" plan --model "$TMP/slash" --target ran
 refuses "not a run directory" compare-planners --model "$TMP/slash" --model "$TMP/nowhere" \
   --out "$TMP/c"
 refuses "afile' is a file, not a directory" compare-planners --model "$TMP/slash" --out "$TMP/afile/c"
+refuses "^curious: --record-trials: 2 is not a pair.s index (0..1)$" compare-planners \
+  --model "$TMP/slash" --trials 2 --record-trials 2 --out "$TMP/c"
+refuses "^curious: --record-trials: -1 is not a pair.s index (0..1)$" compare-planners \
+  --model "$TMP/slash" --trials 2 --record-trials -1 --out "$TMP/c"
+refuses "^curious: --record-trials: 0 given twice$" compare-planners --model "$TMP/slash" \
+  --trials 2 --record-trials 0,0 --out "$TMP/c"
+refuses "^curious: --record-trials: each must be a trial.s index (a whole number), not .x.$" \
+  compare-planners --model "$TMP/slash" --record-trials x \
+  --out "$TMP/c"
 [ -e "$TMP/c" ] && { echo "FAIL: a refused comparison created its directory"; failures=$((failures + 1)); }
 
 # RRTConnect is a planner of compare-planners like the others: by name, with its time limit.
@@ -189,6 +198,40 @@ if "$CURIOUS" compare-planners --model "$TMP/slash" --planners direct,rrt-connec
   echo "ok: compare-planners --planners direct,rrt-connect"
 else
   echo "FAIL: compare-planners --planners direct,rrt-connect:"; cat "$TMP/err"
+  failures=$((failures + 1))
+fi
+
+# A recorded trial is a directory render replays: its world's spec and its motion, ending
+# where planners.json says the trial's last step ended.
+if "$CURIOUS" compare-planners --model "$TMP/slash" --planners direct,graph --trials 2 \
+  --record-trials 1 --out "$TMP/rec" >"$TMP/out" 2>"$TMP/err" &&
+  grep -qx "$TMP/rec/trials/model0-direct-static-trial1" "$TMP/out" &&
+  grep -qx "$TMP/rec/trials/model0-graph-static-trial1" "$TMP/out" &&
+  [ "$(ls "$TMP/rec/trials" | wc -l)" -eq 2 ] &&
+  cmp -s "$TMP/slash/spec.yaml" "$TMP/rec/trials/model0-graph-static-trial1/spec.yaml" &&
+  "$CURIOUS" render "$TMP/rec/trials/model0-direct-static-trial1" --views front --width 64 \
+    --height 48 --out "$TMP/rec/fig" >>"$TMP/out" 2>>"$TMP/err" &&
+  [ -s "$TMP/rec/fig/snapshot_front.png" ] &&
+  /usr/bin/python3 - "$TMP/rec" <<'PY' 2>>"$TMP/err"
+import csv, json, sys
+root = sys.argv[1]
+spec = open(root + "/trials/model0-direct-static-trial1/spec.yaml").read()
+for record in json.load(open(root + "/planners.json"))["models"][0]["runs"]:
+    trial = record["runs"][1]
+    rows = list(csv.DictReader(open(f"{root}/trials/model0-{record['planner']}-static-trial1/poses.csv")))
+    times = [float(r["robot_s"]) for r in rows]
+    assert times == sorted(times) and len(rows) >= 2, record["planner"]
+    # 10 samples a second over the trial's robot time, within a sample either way.
+    assert abs(len(rows) - 10 * trial["robot_seconds"]) <= 2, (len(rows), trial["robot_seconds"])
+    last = trial["path"][-1]["deg"]
+    joints = ["r_shoulder_pitch", "r_shoulder_roll", "r_shoulder_yaw", "r_elbow"]
+    moved = [float(rows[-1][j]) for j in joints]
+    assert max(abs(a - b) for a, b in zip(moved, last)) < 1.0, (moved, last)
+PY
+then
+  echo "ok: compare-planners --record-trials: $(ls "$TMP/rec/trials" | tr '\n' ' ')"
+else
+  echo "FAIL: compare-planners --record-trials:"; cat "$TMP/out" "$TMP/err"
   failures=$((failures + 1))
 fi
 
