@@ -39,18 +39,11 @@ class Parser(argparse.ArgumentParser):
 
 def tests_of(path, measure):
     try:
-        with open(path) as f:
-            comparison = json.load(f)
-    except OSError as e:
-        fail(f"{path}: cannot read ({e.strerror})")
-    except json.JSONDecodeError as e:
-        fail(f"{path}: not valid JSON ({e.msg}, line {e.lineno})")
-    try:
-        keys = stats.comparison_keys(comparison)
-        scenes = {scenario: scene for scene, scenario, _ in keys}
+        comparison = stats.read_planners(path)
+        scenes = {scenario: scene for scene, scenario, _ in stats.comparison_keys(comparison)}
         return [(scenes[t.scenario], t) for t in stats.versus_direct(comparison, measure)]
-    except (KeyError, TypeError, ValueError) as e:
-        fail(f"{path}: {f'no {e}' if isinstance(e, KeyError) else e}")
+    except ValueError as e:
+        fail(str(e))
 
 
 def counts(m):

@@ -35,31 +35,18 @@ def fail(what):
     sys.exit(2)
 
 
-def load(path):
-    try:
-        with open(path) as f:
-            data = json.load(f)
-    except OSError as e:
-        fail(f"{path}: cannot read ({e.strerror})")
-    except json.JSONDecodeError as e:
-        fail(f"{path}: not valid JSON ({e.msg}, line {e.lineno})")
-    return data
-
-
 def panels(paths, measure):
     """[(scene, scenario, [(planner, curve)])] over the files, in their order."""
     out = []
     for path in paths:
-        comparison = load(path)
         try:
-            keys = stats.comparison_keys(comparison)
+            comparison = stats.read_planners(path)
             scenes = {}
-            for scene, scenario, planner in keys:
+            for scene, scenario, planner in stats.comparison_keys(comparison):
                 curve = stats.success_by_distance(comparison, scenario, planner, measure)
                 scenes.setdefault((scene, scenario), []).append((planner, curve))
-        except (KeyError, TypeError, ValueError) as e:
-            what = f"no {e}" if isinstance(e, KeyError) else str(e)
-            fail(f"{path}: {what}")
+        except ValueError as e:
+            fail(str(e))
         for (scene, scenario), curves in scenes.items():
             if any(p[0] == scene and p[1] == scenario for p in out):
                 fail(f"{path}: scene {scene!r}, scenario {scenario!r} is in another file too")

@@ -406,7 +406,9 @@ def record(planner, trials, scenario="static", cost=None):
 
 
 def comparison_of(*models):
-    return {"models": [{"run_dir": f"m{i}", "runs": list(runs)} for i, runs in enumerate(models)]}
+    return stats.planners_of(
+        {"models": [{"run_dir": f"m{i}", "runs": list(runs)} for i, runs in enumerate(models)]},
+        "comparison.json")
 
 
 def test_mcnemar_exact_against_hand_computed_values():
@@ -466,6 +468,56 @@ def test_planner_pairs_count_each_pair_once_per_model_and_pool_without_doubling(
         stats.planner_pairs(comparison, "prm", "direct", "static")
     with pytest.raises(ValueError, match="measure"):
         stats.planner_pairs(comparison, "graph", "direct", "static", measure="speed")
+
+
+def test_read_planners_refuses_a_bad_file_in_one_line_naming_it(tmp_path):
+    good = {"models": [{"run_dir": "m0", "runs": [
+        record("direct", [trial(0, 1, 2, 3, False)]),
+        record("mdp", [trial(0, 1, 2, None, True, within=False)], cost=0.5)]}]}
+    path = tmp_path / "planners.json"
+    path.write_text(json.dumps(good))
+    read = stats.read_planners(path)
+    assert read.source == str(path)
+    [model] = read.models
+    assert [(r.scene, r.scenario, r.label) for r in model.records] == [
+        ("shelf", "static", "direct"), ("shelf", "static", "mdp (cost 0.5)")]
+    assert model.record("static", "mdp (cost 0.5)").trials == (
+        stats.PlannerTrial(0, 1, 2, None, True, False),)
+
+    def refused(text, *words):
+        bad = tmp_path / "bad.json"
+        bad.write_text(text)
+        with pytest.raises(ValueError) as e:
+            stats.read_planners(bad)
+        line = str(e.value)
+        assert "\n" not in line and line.startswith(f"{bad}: "), line
+        for word in words:
+            assert word in line, line
+
+    whole = json.dumps(good)
+    refused(whole[:len(whole) // 2], "not valid JSON")
+    no_trials = json.loads(whole)
+    del no_trials["models"][0]["runs"][1]["runs"]
+    refused(json.dumps(no_trials), 'models[0].runs[1]: no "runs"')
+    wrong = json.loads(whole)
+    wrong["models"][0]["runs"][0]["runs"][0]["reached"] = "yes"
+    refused(json.dumps(wrong), "models[0].runs[0].runs[0].reached: expected true or false")
+    wrong = json.loads(whole)
+    wrong["models"][0]["runs"][0]["runs"][0]["start"] = True
+    refused(json.dumps(wrong), "runs[0].start: expected a whole number")
+    wrong = json.loads(whole)
+    wrong["models"][0]["runs"][0]["runs"][0]["distance"] = -1
+    refused(json.dumps(wrong), "runs[0].distance")
+    wrong = json.loads(whole)
+    wrong["models"][0]["runs"] = {"planner": "direct"}
+    refused(json.dumps(wrong), "models[0].runs: expected a list of records")
+    wrong = json.loads(whole)
+    del wrong["models"][0]["runs"][0]["scenario"]
+    refused(json.dumps(wrong), 'models[0].runs[0]: no "scenario"')
+    refused("[]", "expected a JSON object")
+    refused(json.dumps({"runs": []}), 'no "models" list')
+    with pytest.raises(ValueError, match="none.json: cannot read"):
+        stats.read_planners(tmp_path / "none.json")
 
 
 def test_success_by_distance_per_model_and_pooled():

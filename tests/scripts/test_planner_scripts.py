@@ -112,3 +112,16 @@ def test_planner_tests_compare_each_planner_with_the_direct_move(script, tmp_pat
     line = one_line_error(script("planner_tests.py", planners_json(
         tmp_path, "alone.json", planners={"graph": REACHED["graph"]})), "planner_tests")
     assert "no planner beside the direct move" in line
+
+
+def test_both_scripts_refuse_a_bad_planners_json_alike(script, tmp_path):
+    # One reader: the same bad file gives the two scripts the same line after their names.
+    bad = tmp_path / "bad.json"
+    bad.write_text(json.dumps({"models": [{"run_dir": "m", "runs": [
+        {"planner": "direct", "scenario": "static", "runs": [{"pair": 0}]}]}]}))
+    plot = one_line_error(script("plot_success_distance.py", tmp_path / "x.png", bad),
+                          "plot_success_distance")
+    tests = one_line_error(script("planner_tests.py", bad), "planner_tests")
+    assert plot.split(": ", 1)[1] == tests.split(": ", 1)[1]
+    assert f'{bad}: models[0].runs[0].runs[0]: no "start"' in tests
+    assert not (tmp_path / "x.png").exists()

@@ -37,7 +37,9 @@ Time courses. `window_shares` turns per-transition flags into the share of each 
 "no lasting course", from its up-and-down crossings of the median (with the interquartile
 band as hysteresis, `quartile_crossings`) and its lag-1 autocorrelation.
 
-Planner comparisons (a planners.json of `curious compare-planners`, read with json.load):
+Planner comparisons: `read_planners(path)` is the one reader of a planners.json of `curious
+compare-planners` (`planners_of` for its value already loaded), giving a `PlannersFile`
+(models, each planner's record per scenario, its trials) with every key read here checked;
 `success_by_distance` gives each planner's share of goals reached per query distance, per
 model and pooled with Wilson's score interval (`wilson_interval`); `planner_pairs` and
 `versus_direct` compare two planners on the same pairs with McNemar's exact test, within
@@ -45,7 +47,8 @@ each model (each start/goal pair counted once per model) and pooled over models 
 exact test on the summed discordant pairs (`mcnemar_pooled`: Cochran-Mantel-Haenszel with a
 stratum per pair; no pair counts twice, since every model draws its own).
 
-Errors are one line: RunFileError (a ValueError; FileNotFoundError's message for a missing
+Errors are one line: read_planners' ValueError names the file and the key path
+(`models[0].runs[2].runs[1]: no "reached"`); RunFileError (a ValueError; FileNotFoundError's message for a missing
 file is the same) names the run directory, the file and what is wrong with it; ValueError
 an unknown measure or condition, a duplicated seed, mismatched or too few seeds; TypeError
 a measure or value of the wrong type.
@@ -67,7 +70,8 @@ MIN_PAIRED_SEEDS = 5
 EXACT_MAX = 25
 
 __all__ = [
-    "BinomialInterval", "McNemar", "PlannerPairs", "comparison_keys", "mcnemar_exact",
+    "BinomialInterval", "McNemar", "PlannerModel", "PlannerPairs", "PlannerRecord",
+    "PlannerTrial", "PlannersFile", "comparison_keys", "planners_of", "read_planners", "mcnemar_exact",
     "mcnemar_pooled", "planner_label", "planner_pairs", "success_by_distance",
     "versus_direct", "wilson_interval",
     "Condition", "Interval", "PairedSeeds", "RunFileError", "SeedTable", "SignTest",
@@ -673,26 +677,135 @@ MEASURES = ("reached", "reached_within_tolerance")
 
 def planner_label(record):
     """A planners.json record's planner as tables name it: "mdp (cost 0.3)" for mdp at an
-    extra off-plan cost, else its name."""
+    extra off-plan cost, else its name. `record` is a record's JSON object."""
     cost = float(record.get("off_plan_cost", 0.0) or 0.0)
     name = str(record["planner"])
     return f"{name} (cost {cost:g})" if cost > 0.0 else name
 
 
-def _models(comparison):
-    models = comparison.get("models") if isinstance(comparison, dict) else None
+@dataclasses.dataclass(frozen=True)
+class PlannerTrial:
+    """One trial of a planner: its pair's index in the model, start and goal states, the
+    pair's query distance (None: no path through tried actions), and whether the arm ended
+    in the goal state (reached) or within the tolerance of the goal's configuration."""
+    pair: int
+    start: int
+    goal: int
+    distance: object
+    reached: bool
+    reached_within_tolerance: bool
+
+
+@dataclasses.dataclass(frozen=True)
+class PlannerRecord:
+    """One planner in one scenario of one model: label as planner_label names it."""
+    scene: str
+    scenario: str
+    label: str
+    trials: tuple
+
+
+@dataclasses.dataclass(frozen=True)
+class PlannerModel:
+    """One explored model of a comparison and its planners' records, in the file's order;
+    source: the file it was read from, for errors."""
+    run_dir: str
+    records: tuple
+    source: str = "planners.json"
+
+    def record(self, scenario, label):
+        """The one record of planner `label` in `scenario`, or ValueError."""
+        found = [r for r in self.records if r.scenario == scenario and r.label == label]
+        if len(found) != 1:
+            raise ValueError(f"{self.source}: model {self.run_dir!r} has {len(found)} records "
+                             f"of {label!r} in scenario {scenario!r}")
+        return found[0]
+
+
+@dataclasses.dataclass(frozen=True)
+class PlannersFile:
+    """A planners.json as the statistics read it: where it came from, and its models."""
+    source: str
+    models: tuple
+
+
+def _planners_field(obj, key, kinds, where, source, what):
+    if not isinstance(obj, dict) or key not in obj:
+        raise ValueError(f'{source}: {where}: no "{key}"')
+    value = obj[key]
+    # bool is an int to Python; a count or a state given as true is still the wrong type.
+    if not isinstance(value, kinds) or (bool not in kinds and isinstance(value, bool)):
+        raise ValueError(f'{source}: {where}.{key}: expected {what}, not '
+                         f'{type(value).__name__} {json.dumps(value)[:40]}')
+    return value
+
+
+def _planner_trial(obj, where, source):
+    def whole(key):
+        value = _planners_field(obj, key, (int,), where, source, "a whole number >= 0")
+        if value < 0:
+            raise ValueError(f"{source}: {where}.{key}: expected a whole number >= 0, not "
+                             f"{value}")
+        return value
+
+    distance = _planners_field(obj, "distance", (int, type(None)), where, source,
+                               "a whole number >= 0 or null")
+    if distance is not None and distance < 0:
+        raise ValueError(f"{source}: {where}.distance: expected a whole number >= 0 or null, "
+                         f"not {distance}")
+    return PlannerTrial(
+        whole("pair"), whole("start"), whole("goal"), distance,
+        _planners_field(obj, "reached", (bool,), where, source, "true or false"),
+        _planners_field(obj, "reached_within_tolerance", (bool,), where, source,
+                        "true or false"))
+
+
+def _planner_record(obj, where, source):
+    planner = _planners_field(obj, "planner", (str,), where, source, "a string")
+    scenario = _planners_field(obj, "scenario", (str,), where, source, "a string")
+    scene = _planners_field(obj, "scene", (str,), where, source, "a string") \
+        if isinstance(obj, dict) and "scene" in obj else ""
+    if "off_plan_cost" in obj:
+        _planners_field(obj, "off_plan_cost", (int, float), where, source, "a number")
+    # The record's trials are its "runs" (docs/run-format.md).
+    trials = _planners_field(obj, "runs", (list,), where, source, "a list of trials")
+    return PlannerRecord(scene, scenario, planner_label({**obj, "planner": planner}), tuple(
+        _planner_trial(t, f"{where}.runs[{i}]", source) for i, t in enumerate(trials)))
+
+
+def planners_of(data, source="planners.json"):
+    """A planners.json's value (as json.load gives it) as a PlannersFile, every key the
+    statistics read checked: ValueError 'SOURCE: KEY PATH: what is wrong', one line."""
+    if not isinstance(data, dict):
+        raise ValueError(f"{source}: expected a JSON object at the top level")
+    models = data.get("models")
     if not isinstance(models, list) or not models:
-        raise ValueError('planners.json: no "models" list')
-    return models
+        raise ValueError(f'{source}: no "models" list')
+    out = []
+    for m, model in enumerate(models):
+        where = f"models[{m}]"
+        records = _planners_field(model, "runs", (list,), where, source, "a list of records")
+        run_dir = model.get("run_dir", f"model {m}")
+        out.append(PlannerModel(str(run_dir), tuple(
+            _planner_record(r, f"{where}.runs[{i}]", source) for i, r in enumerate(records)),
+            str(source)))
+    return PlannersFile(str(source), tuple(out))
 
 
-def _record(model, scenario, label):
-    found = [r for r in model.get("runs", []) if r.get("scenario") == scenario
-             and planner_label(r) == label]
-    if len(found) != 1:
-        raise ValueError(f"planners.json: model {model.get('run_dir', '?')!r} has "
-                         f"{len(found)} records of {label!r} in scenario {scenario!r}")
-    return found[0]
+def read_planners(path):
+    """The planners.json at `path` (what `curious compare-planners` writes) as a
+    PlannersFile, or ValueError naming the file and what is wrong: unreadable, not JSON
+    (a truncated file), a key missing or of the wrong type."""
+    path = os.fspath(path)
+    try:
+        with open(path, encoding="utf-8") as f:
+            data = json.load(f)
+    except json.JSONDecodeError as e:
+        raise ValueError(f"{path}: not valid JSON (line {e.lineno} column {e.colno}: "
+                         f"{e.msg})") from None
+    except (OSError, UnicodeDecodeError) as e:
+        raise ValueError(f"{path}: cannot read ({getattr(e, 'strerror', None) or e})") from None
+    return planners_of(data, path)
 
 
 def _check_measure(measure):
@@ -701,10 +814,11 @@ def _check_measure(measure):
 
 
 def comparison_keys(comparison):
-    """The (scene, scenario, planner label) of every record of the first model, in order."""
+    """The (scene, scenario, planner label) of every record of the first model of a
+    PlannersFile, in order."""
     keys = []
-    for record in _models(comparison)[0].get("runs", []):
-        key = (str(record.get("scene", "")), str(record["scenario"]), planner_label(record))
+    for record in comparison.models[0].records:
+        key = (record.scene, record.scenario, record.label)
         if key not in keys:
             keys.append(key)
     return keys
@@ -734,21 +848,21 @@ def planner_pairs(comparison, first, second, scenario, measure="reached"):
     trial, since a pair drawn twice is not a new query."""
     _check_measure(measure)
     per_model, unpaired, repeats = [], 0, 0
-    for model in _models(comparison):
-        a = {run["pair"]: run for run in _record(model, scenario, first)["runs"]}
-        b = {run["pair"]: run for run in _record(model, scenario, second)["runs"]}
+    for model in comparison.models:
+        a = {run.pair: run for run in model.record(scenario, first).trials}
+        b = {run.pair: run for run in model.record(scenario, second).trials}
         seen = set()
         counts = {(True, True): 0, (True, False): 0, (False, True): 0, (False, False): 0}
         for t in sorted(set(a) | set(b)):
-            if t not in a or t not in b or a[t]["start"] != b[t]["start"]:
+            if t not in a or t not in b or a[t].start != b[t].start:
                 unpaired += 1
                 continue
-            query = (a[t]["start"], a[t]["goal"])
+            query = (a[t].start, a[t].goal)
             if query in seen:
                 repeats += 1
                 continue
             seen.add(query)
-            counts[(bool(a[t][measure]), bool(b[t][measure]))] += 1
+            counts[(getattr(a[t], measure), getattr(b[t], measure))] += 1
         per_model.append(mcnemar_exact(counts[(True, False)], counts[(False, True)],
                                        counts[(True, True)], counts[(False, False)]))
     return PlannerPairs(scenario, first, second, measure, tuple(per_model),
@@ -773,14 +887,13 @@ def success_by_distance(comparison, scenario, planner, measure="reached"):
     null) are left out."""
     _check_measure(measure)
     per_model, pooled = [], {}
-    for model in _models(comparison):
+    for model in comparison.models:
         bins = {}
-        for run in _record(model, scenario, planner)["runs"]:
-            if run.get("distance") is None:
+        for run in model.record(scenario, planner).trials:
+            if run.distance is None:
                 continue
-            d = int(run["distance"])
-            hit, n = bins.get(d, (0, 0))
-            bins[d] = (hit + bool(run[measure]), n + 1)
+            hit, n = bins.get(run.distance, (0, 0))
+            bins[run.distance] = (hit + getattr(run, measure), n + 1)
         per_model.append(dict(sorted(bins.items())))
         for d, (hit, n) in bins.items():
             total = pooled.get(d, (0, 0))
