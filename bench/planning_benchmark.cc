@@ -115,7 +115,7 @@ void BM_PrmQuery4d(benchmark::State& state) {
   int found = 0, queries = 0;
   double checks = 0.0;
   for (auto _ : state) {
-    const planning::PrmQueryResult result = planner.plan(starts[i], goals[i], 1.0);
+    const planning::PathQueryResult result = planner.plan(starts[i], goals[i], 1.0);
     found += result.found();
     checks += static_cast<double>(result.validity_checks);
     ++queries;

@@ -638,9 +638,9 @@ void execute_geometric(const TrialPlanners& planners, TrialBench& bench, StepCou
       // its tests the reactive layer let the arm past ("range", "rule", "contact").
       // A refused goal is the fair goal, valid in the roadmap's snapshot but not in the
       // world as measured now (the torso leaning further than its middle state).
-      const std::string why = query.status == planning::PrmStatus::kInvalidStart
+      const std::string why = query.status == planning::PathStatus::kInvalidStart
                                   ? planners.validity->why_invalid(bench.learned_deg())
-                              : query.status == planning::PrmStatus::kInvalidGoal
+                              : query.status == planning::PathStatus::kInvalidGoal
                                   ? planners.validity->why_invalid(goal_deg)
                                   : std::string();
       if (!why.empty()) outcome.run.cause += " (" + why + ")";

@@ -219,12 +219,12 @@ int PrmPlanner::roadmap_edges() const {
 
 std::uint64_t PrmPlanner::validity_checks() const { return impl_->box ? impl_->box->checks() : 0; }
 
-std::string PrmPlanner::failure(const PrmQueryResult& result) const {
+std::string PrmPlanner::failure(const PathQueryResult& result) const {
   return to_string(result.status);
 }
 
-PrmQueryResult PrmPlanner::plan(std::span<const double> start_deg, std::span<const double> goal_deg,
-                                double time_limit_s) {
+PathQueryResult PrmPlanner::plan(std::span<const double> start_deg,
+                                 std::span<const double> goal_deg, double time_limit_s) {
   Impl& p = *impl_;
   const int dims = p.dims;
   detail::check_query("PrmPlanner::plan", start_deg, goal_deg, dims, time_limit_s);
@@ -233,11 +233,11 @@ PrmQueryResult PrmPlanner::plan(std::span<const double> start_deg, std::span<con
   const Clock::time_point started = Clock::now();
   OmplBox& box = *p.box;
   const std::uint64_t checks_before = box.checks();
-  PrmQueryResult result;
+  PathQueryResult result;
   result.time_limit_s = time_limit_s;
-  auto finish = [&](PrmStatus status) {
+  auto finish = [&](PathStatus status) {
     result.status = status;
-    if (status != PrmStatus::kFound) {
+    if (status != PathStatus::kFound) {
       result.waypoints_deg.clear();
       result.length_deg = 0.0;
     }
@@ -247,8 +247,8 @@ PrmQueryResult PrmPlanner::plan(std::span<const double> start_deg, std::span<con
   };
   auto out_of_time = [&] { return seconds_since(started) > time_limit_s; };
 
-  if (!box.is_valid(start_deg)) return finish(PrmStatus::kInvalidStart);
-  if (!box.is_valid(goal_deg)) return finish(PrmStatus::kInvalidGoal);
+  if (!box.is_valid(start_deg)) return finish(PathStatus::kInvalidStart);
+  if (!box.is_valid(goal_deg)) return finish(PathStatus::kInvalidGoal);
 
   const ob::ScopedState<ob::RealVectorStateSpace> start_state = box.state(start_deg);
   const ob::ScopedState<ob::RealVectorStateSpace> goal_state = box.state(goal_deg);
@@ -283,10 +283,10 @@ PrmQueryResult PrmPlanner::plan(std::span<const double> start_deg, std::span<con
   // same when the goal is at least as close as the start's k-th nearest vertex. A straight
   // edge is the shortest path there is, so if it is valid it is the answer.
   if (k < p.options.max_neighbours || direct_length <= start_near.back().first) {
-    if (out_of_time()) return finish(PrmStatus::kTimeout);
+    if (out_of_time()) return finish(PathStatus::kTimeout);
     if (box.si()->checkMotion(start_state.get(), goal_state.get())) {
       set_path({}, direct_length);
-      return finish(PrmStatus::kFound);
+      return finish(PathStatus::kFound);
     }
   }
 
@@ -295,21 +295,21 @@ PrmQueryResult PrmPlanner::plan(std::span<const double> start_deg, std::span<con
   constexpr double kNone = std::numeric_limits<double>::infinity();
   std::vector<std::pair<int, double>> start_links;  // (vertex, edge length)
   for (const auto& [length, v] : start_near) {
-    if (out_of_time()) return finish(PrmStatus::kTimeout);
+    if (out_of_time()) return finish(PathStatus::kTimeout);
     if (box.si()->checkMotion(p.vertex_state[v], start_state.get()))
       start_links.emplace_back(v, length);
   }
-  if (start_links.empty()) return finish(PrmStatus::kNoPath);
+  if (start_links.empty()) return finish(PathStatus::kNoPath);
   std::vector<double> goal_link_length(vertices, kNone);
   bool any_goal_link = false;
   for (const auto& [length, v] : goal_near) {
-    if (out_of_time()) return finish(PrmStatus::kTimeout);
+    if (out_of_time()) return finish(PathStatus::kTimeout);
     if (box.si()->checkMotion(p.vertex_state[v], goal_state.get())) {
       goal_link_length[v] = length;
       any_goal_link = true;
     }
   }
-  if (!any_goal_link) return finish(PrmStatus::kNoPath);
+  if (!any_goal_link) return finish(PathStatus::kNoPath);
 
   // A* from the start's links to the goal's. The straight-line distance to the goal never
   // overestimates (edge costs are straight-line lengths), so the first time the best way to
@@ -335,7 +335,7 @@ PrmQueryResult PrmPlanner::plan(std::span<const double> start_deg, std::span<con
     if (bound >= best_length) break;
     open.pop();
     if (cost_so_far > cost_to[v]) continue;  // v was reached more cheaply since
-    if ((popped & 255) == 255 && out_of_time()) return finish(PrmStatus::kTimeout);
+    if ((popped & 255) == 255 && out_of_time()) return finish(PathStatus::kTimeout);
     if (goal_link_length[v] < kNone && cost_to[v] + goal_link_length[v] < best_length) {
       best_length = cost_to[v] + goal_link_length[v];
       last_vertex = v;
@@ -350,13 +350,13 @@ PrmQueryResult PrmPlanner::plan(std::span<const double> start_deg, std::span<con
       }
     }
   }
-  if (last_vertex < 0) return finish(PrmStatus::kNoPath);
+  if (last_vertex < 0) return finish(PathStatus::kNoPath);
 
   std::vector<int> through;
   for (int v = last_vertex; v != kFromStart; v = came_from[v]) through.push_back(v);
   std::reverse(through.begin(), through.end());
   set_path(through, best_length);
-  return finish(PrmStatus::kFound);
+  return finish(PathStatus::kFound);
 }
 
 }  // namespace curious::planning

@@ -78,11 +78,6 @@ struct PrmBuildCost {
   int components = 0;  // connected components of the roadmap, isolated vertices included
 };
 
-// The PRM's statuses and answers are the geometric planners' (geometric_planner.h): kNoPath
-// means start and goal do not connect through the roadmap.
-using PrmStatus = PathStatus;
-using PrmQueryResult = PathQueryResult;
-
 class PrmPlanner final : public GeometricPlanner {
  public:
   // `validity` must outlive the planner. Checks the arguments; builds nothing yet.
@@ -101,11 +96,11 @@ class PrmPlanner final : public GeometricPlanner {
 
   // A path from start to goal through the roadmap. time_limit_s > 0 (infinity allowed) caps
   // this query's work. Throws std::logic_error before build().
-  PrmQueryResult plan(std::span<const double> start_deg, std::span<const double> goal_deg,
-                      double time_limit_s) override;
+  PathQueryResult plan(std::span<const double> start_deg, std::span<const double> goal_deg,
+                       double time_limit_s) override;
   const char* name() const override { return "prm"; }
   // The status's name: "no path", "timeout", "invalid start", "invalid goal".
-  std::string failure(const PrmQueryResult& result) const override;
+  std::string failure(const PathQueryResult& result) const override;
 
   int dims() const;
   // Vertices and edges of OMPL's roadmap now; equal to the build cost's, as queries add none.

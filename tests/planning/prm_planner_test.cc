@@ -42,7 +42,7 @@ TEST(PrmPlannerTest, PathsGoAroundTheWallAndAreValidAtTheResolution) {
   for (int query = 0; query < 20; ++query) {
     const std::vector<double> start{left(rng), y(rng)};
     const std::vector<double> goal{right(rng), y(rng)};
-    const PrmQueryResult result = planner.plan(start, goal, 5.0);
+    const PathQueryResult result = planner.plan(start, goal, 5.0);
     expect_sound_path(result, start, goal, w.validity, Wall2d::kResolution);
     // Over the wall: some waypoint is above it.
     bool over = false;
@@ -80,7 +80,7 @@ TEST(PrmPlannerTest, OneBuildServesManyQueries) {
   int found = 0;
   for (int query = 0; query < 20; ++query) {
     const std::vector<double> start = random_valid(), goal = random_valid();
-    const PrmQueryResult result = planner.plan(start, goal, 5.0);
+    const PathQueryResult result = planner.plan(start, goal, 5.0);
     query_checks += result.validity_checks;
     found += result.found();
     // A query checks start and goal, and at most 2k + 1 edges of at most the box's diagonal.
@@ -108,18 +108,18 @@ TEST(PrmPlannerTest, InvalidStartsAndGoalsAreResultsNotErrors) {
   const std::vector<double> free_left{10.0, 10.0}, free_right{90.0, 10.0};
   const std::vector<double> inside{50.0, 40.0}, outside_box{-5.0, 10.0};
 
-  PrmQueryResult r = planner.plan(free_left, inside, 1.0);
-  EXPECT_EQ(r.status, PrmStatus::kInvalidGoal);
+  PathQueryResult r = planner.plan(free_left, inside, 1.0);
+  EXPECT_EQ(r.status, PathStatus::kInvalidGoal);
   EXPECT_TRUE(r.waypoints_deg.empty());
   EXPECT_FALSE(r.found());
   r = planner.plan(inside, free_right, 1.0);
-  EXPECT_EQ(r.status, PrmStatus::kInvalidStart);
+  EXPECT_EQ(r.status, PathStatus::kInvalidStart);
   EXPECT_TRUE(r.waypoints_deg.empty());
   r = planner.plan(outside_box, free_right, 1.0);
-  EXPECT_EQ(r.status, PrmStatus::kInvalidStart);
+  EXPECT_EQ(r.status, PathStatus::kInvalidStart);
   r = planner.plan(free_left, outside_box, 1.0);
-  EXPECT_EQ(r.status, PrmStatus::kInvalidGoal);
-  EXPECT_STREQ(to_string(PrmStatus::kInvalidGoal), "invalid goal");
+  EXPECT_EQ(r.status, PathStatus::kInvalidGoal);
+  EXPECT_STREQ(to_string(PathStatus::kInvalidGoal), "invalid goal");
 
   r = planner.plan(free_left, free_right, 1.0);
   expect_sound_path(r, free_left, free_right, w.validity, Wall2d::kResolution);
@@ -169,12 +169,12 @@ TEST(PrmPlannerTest, ASealedGoalHasNoPath) {
   PrmPlanner planner(bounds, validity, o);
   planner.build();
   EXPECT_GE(planner.build_cost().components, 2);
-  const PrmQueryResult r =
+  const PathQueryResult r =
       planner.plan(std::vector<double>{10.0, 50.0}, std::vector<double>{90.0, 50.0}, 2.0);
-  EXPECT_EQ(r.status, PrmStatus::kNoPath);
+  EXPECT_EQ(r.status, PathStatus::kNoPath);
   EXPECT_TRUE(r.waypoints_deg.empty());
   // Same side: fine.
-  const PrmQueryResult same =
+  const PathQueryResult same =
       planner.plan(std::vector<double>{10.0, 10.0}, std::vector<double>{30.0, 90.0}, 2.0);
   EXPECT_TRUE(same.found());
 }
@@ -184,13 +184,13 @@ TEST(PrmPlannerTest, VertexBudgetBuildsAreReproducible) {
   const std::vector<double> start{10.0, 10.0}, goal{90.0, 20.0};
   PrmPlanner a(w.bounds, w.validity, w.options(300, 17));
   a.build();
-  const PrmQueryResult path_a = a.plan(start, goal, 5.0);
+  const PathQueryResult path_a = a.plan(start, goal, 5.0);
   PrmPlanner b(w.bounds, w.validity, w.options(300, 17));
   b.build();
-  const PrmQueryResult path_b = b.plan(start, goal, 5.0);
+  const PathQueryResult path_b = b.plan(start, goal, 5.0);
   PrmPlanner c(w.bounds, w.validity, w.options(300, 18));
   c.build();
-  const PrmQueryResult path_c = c.plan(start, goal, 5.0);
+  const PathQueryResult path_c = c.plan(start, goal, 5.0);
 
   EXPECT_EQ(a.build_cost().vertices, b.build_cost().vertices);
   EXPECT_EQ(a.build_cost().edges, b.build_cost().edges);
@@ -223,9 +223,9 @@ TEST(PrmPlannerTest, TimeBudgetBuildAndQueryTimeLimit) {
   // timings belong in benchmarks).
   EXPECT_GT(planner.build_cost().vertices, 0);
   EXPECT_GT(planner.build_cost().validity_checks, 0u);
-  const PrmQueryResult r =
+  const PathQueryResult r =
       planner.plan(std::vector<double>{10.0, 10.0}, std::vector<double>{90.0, 10.0}, 1e-12);
-  EXPECT_EQ(r.status, PrmStatus::kTimeout);
+  EXPECT_EQ(r.status, PathStatus::kTimeout);
   EXPECT_TRUE(r.waypoints_deg.empty());
 }
 
@@ -257,14 +257,14 @@ TEST(PrmPlannerTest, FourDimensionalBoxWithABoxObstacle) {
     do {
       for (double& q : goal) q = angle(rng);
     } while (!validity.accepts(goal));
-    const PrmQueryResult r = planner.plan(start, goal, 5.0);
+    const PathQueryResult r = planner.plan(start, goal, 5.0);
     if (!r.found()) continue;
     ++found;
     expect_sound_path(r, start, goal, validity, resolution);
   }
   EXPECT_GE(found, 18);
   const std::vector<double> centre{45.0, 45.0, 45.0, 45.0};
-  EXPECT_EQ(planner.plan(low_corner, centre, 5.0).status, PrmStatus::kInvalidGoal);
+  EXPECT_EQ(planner.plan(low_corner, centre, 5.0).status, PathStatus::kInvalidGoal);
 }
 
 }  // namespace
