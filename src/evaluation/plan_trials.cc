@@ -581,7 +581,7 @@ struct StepCounter {
 
 // The discrete planners: closed loop on states. Actions into the goal state aim at the
 // goal's configuration (its sample, or the fair goal that replaces an invalid one). A step
-// that ends off plan is set aside for the rest of the trial (planning::ExecutionOptions):
+// that ends off plan is set aside for the rest of the trial (planning::execute_trial_plan):
 // the arm rests where that step left it, and from there it fails again.
 void execute_discrete(const TrialPlanners& planners, const agent::StateSpace& space,
                       TrialBench& bench, StepCounter& counter, int start, int goal,
@@ -590,14 +590,14 @@ void execute_discrete(const TrialPlanners& planners, const agent::StateSpace& sp
   planners.discrete->plan(goal);
   outcome.run.plan_wall_ms += ms_since(plan_start);
   outcome.queries = 1;
-  const planning::Execution run = planning::execute_plan(
+  const planning::Execution run = planning::execute_trial_plan(
       *planners.discrete, start,
       [&](int state, int action) {
         const int intended = space.goal(state, action);
         return counter.step(intended == goal ? goal_attractor : bench.attractor_for(intended),
                             intended);
       },
-      limit, planning::ExecutionOptions{.set_aside_failed_steps = true});
+      limit);
   outcome.run.set_aside = static_cast<int>(run.set_aside.size());
   outcome.final_state = run.states.back();
   if (!run.reached_goal) {

@@ -234,7 +234,7 @@ struct TrialRun {
   int contacts = 0;                   // steps during which one of the world's events happened
   int timeouts = 0;                   // steps that timed out
   // mdp and graph: state-actions set aside after their step ended off plan, each then left
-  // out of the trial's later plans (planning::ExecutionOptions::set_aside_failed_steps).
+  // out of the trial's later plans (planning::execute_trial_plan).
   int set_aside = 0;
   bool goal_projected = false;  // the goal's sample was invalid (fair goals)
   int graph_steps = 0;          // fewest actions on the graph of intended goals, start to goal

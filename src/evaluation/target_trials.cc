@@ -172,6 +172,7 @@ TargetTrialRun run_trial(const TargetTrialOptions& options, const TargetSetup& s
   run.goal_state = plan.goal_state;
   run.reached_goal_state = plan.execution.reached_goal;
   run.steps = static_cast<int>(plan.execution.actions.size());
+  run.set_aside = static_cast<int>(plan.execution.set_aside.size());
   controller.run_action(arm.part(), arm.attractor_at(target));
   run.final_deg = arm.learned_deg(controller.positions_deg());
   run.final_distance_deg = agent::distance(run.final_deg, target);
@@ -258,6 +259,7 @@ nlohmann::json to_json(const TargetTrialResult& result) {
                     {"goal_state", run.goal_state},
                     {"reached_goal_state", run.reached_goal_state},
                     {"steps", run.steps},
+                    {"set_aside", run.set_aside},
                     {"final_distance_deg", run.final_distance_deg},
                     {"within_tolerance", run.within_tolerance},
                     {"robot_seconds", run.robot_seconds},

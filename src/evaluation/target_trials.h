@@ -3,7 +3,9 @@
 // given) and a start configuration, both valid (PartValidity: in range, no contact, every
 // rule kept), from the seed alone; a fresh rig moves the arm to the start (not timed);
 // the learned model plans to the state whose region contains the target
-// (planning::plan_to_target, closed loop); then the attractor is set on the target itself.
+// (planning::plan_to_target, closed loop, executed as plan trials execute theirs: a step
+// that ends off plan is set aside for the rest of the trial); then the attractor is set on
+// the target itself.
 // Measured: whether the arm ends within `tolerance_deg` of the target, the final distance,
 // and the robot time from the plan's start to the end of the last action. Beside it, the
 // same trial without a model: from the same start on a fresh rig, the attractor set on the
@@ -49,6 +51,9 @@ struct TargetTrialRun {
   int goal_state = 0;               // the state containing the target
   bool reached_goal_state = false;  // the plan ended in it
   int steps = 0;                    // the plan's actions (the last move not counted)
+  // The plan's steps that ended off plan and were then left out of its later plans
+  // (planning::execute_trial_plan), as plan trials count theirs.
+  int set_aside = 0;
   double final_distance_deg = 0;
   bool within_tolerance = false;
   double robot_seconds = 0;  // the plan and the last move

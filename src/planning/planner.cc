@@ -230,4 +230,11 @@ Execution execute_plan(DiscretePlanner& planner, int start,
   return run;
 }
 
+Execution execute_trial_plan(DiscretePlanner& planner, int start,
+                             const std::function<int(int state, int action)>& act,
+                             int max_actions) {
+  return execute_plan(planner, start, act, max_actions,
+                      ExecutionOptions{.set_aside_failed_steps = true});
+}
+
 }  // namespace curious::planning

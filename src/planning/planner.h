@@ -8,7 +8,7 @@
 //   - GraphPlanner: fewest actions on the graph of intended goals (edge s -> goal(s,a), unit
 //     cost), ignoring what was learned: the plan a PRM-like roadmap of the same states gives.
 //     Optionally on some state-actions only (those tried, say): the others are no edges.
-// execute_plan is the execution loop both share.
+// execute_plan is the execution loop both share; execute_trial_plan, the one every trial runs.
 // Both can be told to leave some state-actions out of their plans (set_excluded), which is
 // how an execution sets aside a step that went wrong (ExecutionOptions).
 //
@@ -172,5 +172,12 @@ struct ExecutionOptions {
 Execution execute_plan(DiscretePlanner& planner, int start,
                        const std::function<int(int state, int action)>& act, int max_actions,
                        const ExecutionOptions& options = {});
+
+// The closed loop of every trial that runs a discrete plan on a robot (plan trials' mdp and
+// graph, evaluation/plan_trials.cc; `plan --target`, target_plan.h): execute_plan with failed
+// steps set aside. One function, so that how a trial treats a step that ended off plan is
+// decided in one place.
+Execution execute_trial_plan(DiscretePlanner& planner, int start,
+                             const std::function<int(int state, int action)>& act, int max_actions);
 
 }  // namespace curious::planning

@@ -9,7 +9,7 @@ TargetPlan plan_to_target(const agent::TransitionModel& model, std::span<const d
   result.goal_state = model.space().nearest_state(target);  // checks the target's size
   MdpPlanner planner(model, options);
   planner.plan(result.goal_state);
-  result.execution = execute_plan(planner, start, act, max_actions);
+  result.execution = execute_trial_plan(planner, start, act, max_actions);
   return result;
 }
 

@@ -19,7 +19,9 @@ struct TargetPlan {
 
 // Plans with an MdpPlanner on `model` to the state containing `target` (normalised
 // coordinates, the model's dims) and executes it from `start` with `act`, for at most
-// `max_actions` actions. Throws std::invalid_argument for a target of the wrong size.
+// `max_actions` actions, as plan trials execute theirs (execute_trial_plan): a step that
+// ends off plan is set aside for the rest of the execution (execution.set_aside). Throws
+// std::invalid_argument for a target of the wrong size.
 TargetPlan plan_to_target(const agent::TransitionModel& model, std::span<const double> target,
                           int start, const std::function<int(int state, int action)>& act,
                           int max_actions, const MdpPlannerOptions& options = {});

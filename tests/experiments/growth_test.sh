@@ -98,6 +98,8 @@ for run in r["runs"]:
     assert run["target_deg"] == [-40, 30, 20, 50]
     assert run["within_tolerance"] == (run["final_distance_deg"] <= r["tolerance_deg"])
     assert run["robot_seconds"] > 0
+    # Plan trials' closed loop: each step that ended off plan is set aside once at most.
+    assert isinstance(run["set_aside"], int) and 0 <= run["set_aside"] <= run["steps"]
     # The direct move is one action, ending by the reactive layer's timeout at the latest.
     assert 0 < run["direct_robot_seconds"] <= 20.5
 assert abs(r["direct_mean_robot_seconds"] -

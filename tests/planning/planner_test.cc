@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "planning/target_plan.h"
+
 namespace curious::planning {
 namespace {
 
@@ -292,6 +294,35 @@ TEST(PlannerTest, AFailedStepSetAsideMakesThePlanGoTheOtherWayRound) {
     EXPECT_TRUE(planner->excluded().empty()) << planner->name();
     EXPECT_EQ(planner->next_action(Shortcut::kS), Shortcut::kShortcut) << planner->name();
   }
+}
+
+// `plan --target` runs its plan as plan trials run theirs: where the old loop (execute_plan
+// without the set-aside, what plan_to_target ran) repeats the blocked shortcut until its
+// actions run out, the target's plan sets it aside and goes round.
+TEST(PlannerTest, APlanToATargetSetsAFailedStepAsidePlanTrialsAlike) {
+  const Shortcut f;
+  const TransitionModel believes_every_step = reliable(f.space);
+  auto act = [&](int s, int a) {
+    return s == Shortcut::kS && a == Shortcut::kShortcut ? s : f.space.goal(s, a);
+  };
+  const std::vector<double> target = {0.62};  // in G's region
+  const TargetPlan plan = plan_to_target(believes_every_step, target, Shortcut::kS, act, 10);
+  EXPECT_EQ(plan.goal_state, Shortcut::kG);
+  EXPECT_TRUE(plan.execution.reached_goal);
+  EXPECT_EQ(plan.execution.states,
+            (std::vector<int>{Shortcut::kS, Shortcut::kS, Shortcut::kA, Shortcut::kG}));
+  EXPECT_EQ(plan.execution.set_aside,
+            (std::vector<int>{f.space.state_action_index(Shortcut::kS, Shortcut::kShortcut)}));
+
+  // The same plan in the old loop, and in the trials' loop on the planner plan trials use.
+  MdpPlanner mdp(believes_every_step);
+  mdp.plan(plan.goal_state);
+  const Execution retried = execute_plan(mdp, Shortcut::kS, act, 10);
+  EXPECT_FALSE(retried.reached_goal);
+  EXPECT_EQ(retried.actions, std::vector<int>(10, Shortcut::kShortcut));
+  const Execution trial = execute_trial_plan(mdp, Shortcut::kS, act, 10);
+  EXPECT_EQ(trial.states, plan.execution.states);
+  EXPECT_EQ(trial.set_aside, plan.execution.set_aside);
 }
 
 // With every way from a state set aside, the execution stops there rather than retrying.
