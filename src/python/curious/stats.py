@@ -748,13 +748,15 @@ def _planner_trial(obj, where, source):
                              f"{value}")
         return value
 
+    # In the file's order of keys, so the first wrong one is the one named.
+    pair, start, goal = whole("pair"), whole("start"), whole("goal")
     distance = _planners_field(obj, "distance", (int, type(None)), where, source,
                                "a whole number >= 0 or null")
     if distance is not None and distance < 0:
         raise ValueError(f"{source}: {where}.distance: expected a whole number >= 0 or null, "
                          f"not {distance}")
     return PlannerTrial(
-        whole("pair"), whole("start"), whole("goal"), distance,
+        pair, start, goal, distance,
         _planners_field(obj, "reached", (bool,), where, source, "true or false"),
         _planners_field(obj, "reached_within_tolerance", (bool,), where, source,
                         "true or false"))
