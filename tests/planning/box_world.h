@@ -1,5 +1,6 @@
-// Test helpers of the geometric planners (prm_planner_test.cc, rrt_connect_planner_test.cc):
-// box obstacles in a box of joint angles, and a check that a found path is sound.
+// Test helpers of the geometric planners (prm_planner_test.cc, rrt_connect_planner_test.cc,
+// geometric_planner_test.cc): box obstacles in a box of joint angles, the wall world they
+// share, and a check that a found path is sound.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -53,6 +54,14 @@ class BoxObstacle final : public ConfigurationValidity {
   std::thread::id owner_ = std::this_thread::get_id();
   mutable std::atomic<std::uint64_t> calls_{0};
   mutable std::atomic<std::uint64_t> other_thread_calls_{0};
+};
+
+// A 2-D box of 100 x 100 degrees with a wall x in [40, 60], y in [0, 80]: the way from the
+// left to the right goes over the wall's top. Checked at kResolution degrees.
+struct WallWorld {
+  static constexpr double kResolution = 1.0;
+  std::vector<JointInterval> bounds{{0.0, 100.0}, {0.0, 100.0}};
+  BoxObstacle validity{Box{{40.0, 0.0}, {60.0, 80.0}}, kResolution};
 };
 
 inline std::vector<double> lerp(const std::vector<double>& a, const std::vector<double>& b,

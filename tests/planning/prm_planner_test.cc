@@ -17,13 +17,8 @@ namespace {
 
 using namespace curious::planning::testing;
 
-// A 2-D box of 100 x 100 degrees with a wall x in [40, 60], y in [0, 80]: the way from the
-// left to the right goes over the wall's top.
-struct Wall2d {
-  static constexpr double kResolution = 1.0;
-  std::vector<JointInterval> bounds{{0.0, 100.0}, {0.0, 100.0}};
-  BoxObstacle validity{Box{{40.0, 0.0}, {60.0, 80.0}}, kResolution};
-
+// The wall world with the PRM's options.
+struct Wall2d : WallWorld {
   PrmOptions options(int vertices, std::uint32_t seed = 3) const {
     PrmOptions o;
     o.seed = seed;
@@ -32,24 +27,6 @@ struct Wall2d {
     return o;
   }
 };
-
-TEST(PrmPlannerTest, PathsGoAroundTheWallAndAreValidAtTheResolution) {
-  Wall2d w;
-  PrmPlanner planner(w.bounds, w.validity, w.options(600));
-  planner.build();
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> left(0.0, 35.0), right(65.0, 100.0), y(0.0, 100.0);
-  for (int query = 0; query < 20; ++query) {
-    const std::vector<double> start{left(rng), y(rng)};
-    const std::vector<double> goal{right(rng), y(rng)};
-    const PathQueryResult result = planner.plan(start, goal, 5.0);
-    expect_sound_path(result, start, goal, w.validity, Wall2d::kResolution);
-    // Over the wall: some waypoint is above it.
-    bool over = false;
-    for (const auto& q : result.waypoints_deg) over = over || q[1] > 80.0;
-    EXPECT_TRUE(over) << "query " << query;
-  }
-}
 
 TEST(PrmPlannerTest, OneBuildServesManyQueries) {
   Wall2d w;

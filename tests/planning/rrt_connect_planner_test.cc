@@ -16,13 +16,8 @@ using testing::Box;
 using testing::BoxObstacle;
 using testing::expect_sound_path;
 
-// The PRM tests' scene: a 100 x 100 degree box with a wall x in [40, 60], y in [0, 80]; the
-// way from the left to the right goes over the wall's top.
-struct Wall2d {
-  static constexpr double kResolution = 1.0;
-  std::vector<JointInterval> bounds{{0.0, 100.0}, {0.0, 100.0}};
-  BoxObstacle validity{Box{{40.0, 0.0}, {60.0, 80.0}}, kResolution};
-
+// The wall world with RRTConnect's options.
+struct Wall2d : testing::WallWorld {
   RrtConnectOptions options(std::uint32_t seed = 3) const {
     RrtConnectOptions o;
     o.seed = seed;
@@ -30,26 +25,6 @@ struct Wall2d {
     return o;
   }
 };
-
-TEST(RrtConnectPlannerTest, PathsGoAroundTheWallAndAreValidAtTheResolution) {
-  Wall2d w;
-  RrtConnectPlanner planner(w.bounds, w.validity, w.options());
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> left(0.0, 35.0), right(65.0, 100.0), y(0.0, 70.0);
-  for (int query = 0; query < 20; ++query) {
-    const std::vector<double> start{left(rng), y(rng)};
-    const std::vector<double> goal{right(rng), y(rng)};
-    const PathQueryResult result = planner.plan(start, goal, 10.0);
-    expect_sound_path(result, start, goal, w.validity, Wall2d::kResolution);
-    // Over the wall: a segment crosses x in [40, 60] only above it, so some waypoint is.
-    bool over = false;
-    for (const auto& q : result.waypoints_deg) over = over || q[1] > 80.0;
-    EXPECT_TRUE(over) << "query " << query;
-    EXPECT_GT(result.validity_checks, 0u);
-    EXPECT_DOUBLE_EQ(result.time_limit_s, 10.0);
-  }
-  EXPECT_EQ(planner.queries(), 20);
-}
 
 TEST(RrtConnectPlannerTest, FindsAPathRoundACubeThatBlocksTheStraightLine) {
   // Four joints of 90 degrees each, a 40-degree cube in the middle; opposite corners.
