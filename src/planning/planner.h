@@ -161,6 +161,8 @@ struct ExecutionOptions {
   // and gets the same answer: in the shelf and panel scenes every failing plan trial had
   // repeated a step that had already failed from the same state until the step limit, and
   // 5 of 954 such repeats arrived (docs/design-notes.md, "Why the plans did not go round").
+  // Every trial runs with it (execute_trial_plan); off is the old loop, which the planner
+  // tests keep to show the difference.
   bool set_aside_failed_steps = false;
 };
 
