@@ -1066,8 +1066,9 @@ struct RenderArgs {
   double from_s = 0.0, to_s = 0.0, speed = 0.0;
   int width = 0, height = 0;
   std::string views = "perspective,front,side,top";
-  bool transparent = false, no_floor = false;
+  bool transparent = false, no_floor = false, no_stand = false, heights = false;
   int poses = 200;
+  double every_s = 0.0;
   CLI::App* command = nullptr;
 };
 
@@ -1079,13 +1080,14 @@ CLI::App* add_render(CLI::App& app, RenderArgs& args) {
   auto* video =
       render->add_option("--video", args.video,
                          "write an MP4 of the run replayed from its trajectory instead (ffmpeg)");
-  // The video's times and rates are checked against the run when it is known (plan_video).
-  add_number(render, "--from", args.from_s, "video: robot time to start at, s (default: the start)",
-             kAnyNumber)
-      ->needs(video);
-  add_number(render, "--to", args.to_s, "video: robot time to end at, s (default: the end)",
-             kAnyNumber)
-      ->needs(video);
+  // The window and the video's rates are checked against the run when it is known
+  // (render::select_poses, render::plan_video).
+  add_number(render, "--from", args.from_s,
+             "robot time the pictures' or the video's window starts at, s (default: the start)",
+             kAnyNumber);
+  add_number(render, "--to", args.to_s,
+             "robot time the window ends at, s (default: the end; cut at the run's end)",
+             kAnyNumber);
   add_number(render, "--speed", args.speed,
              "video: robot seconds per second of video (default: the whole span in at most a "
              "minute, never slower than real time)",
@@ -1107,8 +1109,24 @@ CLI::App* add_render(CLI::App& app, RenderArgs& args) {
       ->add_flag("--transparent", args.transparent, "pictures: a transparent background, no ground")
       ->excludes(video);
   render->add_flag("--no-ground", args.no_floor, "no ground plane and no shadows");
-  add_number(render, "--poses", args.poses, "pictures: poses in each composite (default 200)",
-             kCount)
+  auto* poses =
+      add_number(render, "--poses", args.poses,
+                 "pictures: poses in each composite, evenly over the window (default 200)", kCount)
+          ->excludes(video);
+  add_number(render, "--every", args.every_s,
+             "pictures: one pose every this many seconds of robot time in the composite, from "
+             "--from (the paper's Figure 8: --from 0 --to 3600 --every 30)",
+             kAnyNumber)
+      ->excludes(video)
+      ->excludes(poses);
+  render->add_flag("--no-stand", args.no_stand,
+                   "no pedestal under the robot and no legs under tables, the floor just under "
+                   "the lowest thing (the old look; by default both are drawn, pictures and "
+                   "videos alike, never in the model)");
+  render
+      ->add_flag("--heights", args.heights,
+                 "print each hand's height above the table in the composite's poses (the "
+                 "window, --every or --poses) as JSON, and draw nothing")
       ->excludes(video);
   args.command = render;
   return render;
@@ -1147,6 +1165,29 @@ std::vector<render::ViewDirection> view_directions(const std::string& names,
 
 int render_video(const RenderArgs& args, const spec::ExperimentSpec& spec);
 
+render::WindowRequest render_window(const RenderArgs& args) {
+  render::WindowRequest window;
+  if (args.command->count("--from")) window.from_s = args.from_s;
+  if (args.command->count("--to")) window.to_s = args.to_s;
+  return window;
+}
+
+// The run's body parts with their joints, in its agents' order: whose hands are measured.
+std::vector<render::BodyPartChain> agent_chains(const spec::ExperimentSpec& spec) {
+  std::vector<render::BodyPartChain> chains;
+  for (const auto& agent : spec.agents) {
+    for (const auto& part : spec.world.reactive.parts) {
+      if (part.name == agent.part) chains.push_back({agent.name, part.joints});
+    }
+  }
+  return chains;
+}
+
+// The flags of the options the render layer names in its errors.
+const std::vector<std::pair<std::string, std::string>> kRenderFlags = {
+    {"video path", "--video"}, {"from_s", "--from"},   {"to_s", "--to"},        {"fps", "--fps"},
+    {"speed", "--speed"},      {"every_s", "--every"}, {"max_poses", "--poses"}};
+
 // A library error about options, said in the command line's terms: each option's name as
 // the library's typed options call it becomes the flag that sets it (whole words only).
 std::string in_flag_terms(std::string message,
@@ -1172,11 +1213,7 @@ int run_render_video(const RenderArgs& args, const spec::ExperimentSpec& spec) {
   try {
     return render_video(args, spec);
   } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(in_flag_terms(e.what(), {{"video path", "--video"},
-                                                         {"from_s", "--from"},
-                                                         {"to_s", "--to"},
-                                                         {"fps", "--fps"},
-                                                         {"speed", "--speed"}}));
+    throw std::invalid_argument(in_flag_terms(e.what(), kRenderFlags));
   }
 }
 
@@ -1186,9 +1223,11 @@ int render_video(const RenderArgs& args, const spec::ExperimentSpec& spec) {
   render::VideoOptions options = args.video_options;
   if (args.command->count("--width")) options.width = args.width;
   if (args.command->count("--height")) options.height = args.height;
-  if (args.command->count("--from")) options.from_s = args.from_s;
-  if (args.command->count("--to")) options.to_s = args.to_s;
   if (args.command->count("--speed")) options.speed = args.speed;
+  // The same window as the pictures': checked alike, cut at the run's end.
+  const render::TimeWindow window = render::resolve_window(replay.trajectory, render_window(args));
+  options.from_s = window.from_s;
+  options.to_s = window.to_s;
   const render::VideoPlan plan = render::plan_video(replay.trajectory, options);
   const auto model = experiments::world_model(spec.world);
   render::Renderer renderer(model, options.width, options.height, 1);
@@ -1205,11 +1244,12 @@ int render_video(const RenderArgs& args, const spec::ExperimentSpec& spec) {
   const render::Bounds bounds = renderer.workspace(sampled);
   render::RenderStyle style;
   style.floor = !args.no_floor;
+  style.stand = !args.no_stand;
   style.shadow_lights = 2;  // a video's frames: soft enough, and each light is a pass
-  renderer.set_style(style, bounds);
+  const render::Bounds framed = renderer.set_style(style, bounds);
   const auto direction = view_directions("perspective", spec.world).front();
   const render::Camera camera =
-      renderer.fit(bounds, direction.azimuth_deg, direction.elevation_deg);
+      renderer.fit(framed, direction.azimuth_deg, direction.elevation_deg);
   std::cout << "video of robot time " << plan.from_s << " s to " << plan.to_s << " s at "
             << plan.speed << "x: " << plan.frames << " frames, " << plan.video_s() << " s at "
             << plan.fps << " fps\n"
@@ -1222,9 +1262,34 @@ int render_video(const RenderArgs& args, const spec::ExperimentSpec& spec) {
 
 // render: the run's world from its spec, its robot's camera; the trajectory from its run
 // database (a run in progress too: readers never disturb the writer).
+int render_pictures(const RenderArgs& args, const spec::ExperimentSpec& spec);
+
 int run_render_command(const RenderArgs& args, const Common& common) {
   const auto spec = spec::load_run_spec(args.run, common.robots_dir);
   if (!args.video.empty()) return run_render_video(args, spec);
+  try {
+    return render_pictures(args, spec);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(in_flag_terms(e.what(), kRenderFlags));
+  }
+}
+
+// render --heights: the composite's poses, measured instead of drawn.
+int print_hand_heights(const RenderArgs& args, const spec::ExperimentSpec& spec,
+                       const cli::RunReplay& replay, const render::RenderRunOptions& options) {
+  const render::SelectedPoses poses =
+      render::select_poses(replay.trajectory, {.window = options.window,
+                                               .every_s = options.every_s,
+                                               .max_poses = options.max_composite_poses});
+  const render::HandHeights heights = render::measure_hand_heights(
+      experiments::world_model(spec.world), replay.trajectory, poses, options.parts);
+  nlohmann::json out = render::to_json(heights, poses);
+  out["run"] = args.run;
+  std::cout << out.dump(2) << "\n";
+  return 0;
+}
+
+int render_pictures(const RenderArgs& args, const spec::ExperimentSpec& spec) {
   const auto& world = spec.world;
   render::RenderRunOptions options;
   if (args.command->count("--width")) options.width = args.width;
@@ -1235,9 +1300,14 @@ int run_render_command(const RenderArgs& args, const Common& common) {
   options.views = view_directions(args.views, world);
   options.style.floor = !args.no_floor;
   options.style.transparent = args.transparent;
+  options.style.stand = !args.no_stand;
   options.max_composite_poses = args.poses;
+  options.window = render_window(args);
+  if (args.command->count("--every")) options.every_s = args.every_s;
+  options.parts = agent_chains(spec);
   const std::string out_dir = args.out_dir.empty() ? args.run + "/figures" : args.out_dir;
   const cli::RunReplay replay = cli::read_run_replay(args.run, spec);
+  if (args.heights) return print_hand_heights(args, spec, replay, options);
   return render::render_trajectory(replay.trajectory, out_dir, experiments::world_model(world),
                                    std::nullopt, std::cout, options);
 }

@@ -10,10 +10,13 @@ add_library(curious_render
   png.cc
   render_run.cc
   trajectory.cc
+  pose_window.cc
+  stand.cc
+  hand_heights.cc
   video.cc
 )
 target_include_directories(curious_render PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_include_directories(curious_render PRIVATE ${OSMESA_INCLUDE_DIR})
 target_link_libraries(curious_render
-  PUBLIC mujoco::mujoco curious_robot
-  PRIVATE ${OSMESA_LIBRARY} PNG::PNG curious_common nlohmann_json::nlohmann_json)
+  PUBLIC mujoco::mujoco curious_robot nlohmann_json::nlohmann_json
+  PRIVATE ${OSMESA_LIBRARY} PNG::PNG curious_common)

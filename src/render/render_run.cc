@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -20,16 +21,39 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// `count` row indices spread evenly from the first row to the last.
-std::vector<std::size_t> evenly_spaced(std::size_t rows, std::size_t count) {
-  if (count >= rows) count = rows;
-  std::vector<std::size_t> indices;
-  if (count == 1) return {rows - 1};
-  for (std::size_t i = 0; i < count; ++i) {
-    indices.push_back(static_cast<std::size_t>(std::llround(
-        static_cast<double>(i) * static_cast<double>(rows - 1) / static_cast<double>(count - 1))));
-  }
-  return indices;
+nlohmann::json or_null(const std::optional<double>& value) {
+  return value ? nlohmann::json(*value) : nlohmann::json(nullptr);
+}
+
+// What the composite shows, for its caption: the window asked for and shown, the spacing,
+// the poses' rows and times, the stand, and the hands' heights when there is a table.
+nlohmann::json sidecar(const Trajectory& trajectory, const SelectedPoses& selected,
+                       const RenderRunOptions& options, const Renderer& renderer,
+                       const std::optional<HandHeights>& heights) {
+  nlohmann::json window = {{"from_s", selected.window.from_s},
+                           {"to_s", selected.window.to_s},
+                           {"asked_from_s", or_null(options.window.from_s)},
+                           {"asked_to_s", or_null(options.window.to_s)},
+                           {"cut_at_end", selected.window.cut_at_end}};
+  nlohmann::json times = nlohmann::json::array();
+  for (const std::size_t row : selected.rows) times.push_back(trajectory.robot_s[row]);
+  const Stand& stand = renderer.stand();
+  nlohmann::json composite = {
+      {"window", window},
+      {"every_s", or_null(selected.every_s)},
+      {"max_poses",
+       selected.every_s ? nlohmann::json(nullptr) : nlohmann::json(options.max_composite_poses)},
+      {"poses", selected.rows.size()},
+      {"pose_rows", selected.rows},
+      {"pose_robot_s", times},
+      {"stand",
+       {{"drawn", options.style.stand},
+        {"pedestals", stand.pedestal_bodies.size()},
+        {"legged_tops", stand.legged_geoms.size()},
+        {"floor_z_m", stand.floor_z_m}}},
+  };
+  if (heights) composite["hand_heights"] = to_json(*heights, selected);
+  return {{"composite", composite}};
 }
 
 }  // namespace
@@ -58,6 +82,20 @@ int render_trajectory(const Trajectory& trajectory, const std::string& out_dir,
     throw std::runtime_error("max_composite_poses must be at least 1");
   }
   check_trajectory(trajectory, hinge_joint_names(model), "trajectory");
+  // The trajectory's samples are evenly spaced in robot time, and so are these: the
+  // composite is densest where the robot spent its time.
+  const SelectedPoses selected =
+      select_poses(trajectory, {.window = options.window,
+                                .every_s = options.every_s,
+                                .max_poses = options.max_composite_poses});
+  std::optional<HandHeights> heights;
+  if (!options.parts.empty()) {
+    try {
+      heights = measure_hand_heights(model, trajectory, selected, options.parts);
+    } catch (const std::runtime_error&) {
+      // No table, or no hand: a composite all the same, its sidecar without heights.
+    }
+  }
   const fs::path figures(out_dir);
   std::error_code error;
   fs::create_directories(figures, error);
@@ -67,36 +105,39 @@ int render_trajectory(const Trajectory& trajectory, const std::string& out_dir,
   }
 
   Renderer renderer(model, options.width, options.height);
-  const std::size_t rows = trajectory.size();
   auto write = [&](const Image& image, const std::string& name) {
     const std::string path = (figures / name).string();
     write_png(image, path);
     out << path << "\n";
   };
-  // The trajectory's samples are evenly spaced in robot time, and so are these: the
-  // composite is densest where the robot spent its time.
   std::vector<JointPose> sampled;
-  for (const std::size_t row :
-       evenly_spaced(rows, static_cast<std::size_t>(options.max_composite_poses))) {
-    sampled.push_back(trajectory.sample(row));
-  }
-  const Bounds bounds = renderer.workspace(sampled);
-  renderer.set_style(options.style, bounds);
+  for (const std::size_t row : selected.rows) sampled.push_back(trajectory.sample(row));
+  const JointPose first = trajectory.sample(selected.first_row);
+  const JointPose last = trajectory.sample(selected.last_row);
+  const Bounds bounds = renderer.set_style(options.style, renderer.workspace(sampled));
   if (options.views.empty()) {
     const Camera camera = view ? *view : renderer.framing();
-    write(renderer.render(trajectory.sample(rows - 1), camera), "snapshot.png");
-    write(renderer.render(trajectory.sample(0), camera), "snapshot_first.png");
+    write(renderer.render(last, camera), "snapshot.png");
+    write(renderer.render(first, camera), "snapshot_first.png");
     write(composite(renderer, sampled, camera), "composite.png");
-    return 0;
   }
   for (const ViewDirection& direction : options.views) {
     const Camera camera = renderer.fit(bounds, direction.azimuth_deg, direction.elevation_deg);
     const bool main = direction.name == "perspective";
     const std::string suffix = main ? "" : "_" + direction.name;
-    write(renderer.render(trajectory.sample(rows - 1), camera), "snapshot" + suffix + ".png");
-    if (main) write(renderer.render(trajectory.sample(0), camera), "snapshot_first.png");
+    write(renderer.render(last, camera), "snapshot" + suffix + ".png");
+    if (main) write(renderer.render(first, camera), "snapshot_first.png");
     write(composite(renderer, sampled, camera), "composite" + suffix + ".png");
   }
+  nlohmann::json about = sidecar(trajectory, selected, options, renderer, heights);
+  nlohmann::json views = nlohmann::json::array();
+  for (const ViewDirection& direction : options.views) views.push_back(direction.name);
+  about["composite"]["views"] = views;
+  const std::string path = (figures / "composite.json").string();
+  std::ofstream file(path);
+  file << about.dump(2) << "\n";
+  if (!file) throw std::runtime_error("cannot write " + path);
+  out << path << "\n";
   return 0;
 }
 

@@ -7,6 +7,8 @@
 #include <ostream>
 #include <string>
 
+#include "render/hand_heights.h"
+#include "render/pose_window.h"
 #include "render/renderer.h"
 #include "render/trajectory.h"
 #include "robot/mjcf.h"
@@ -29,14 +31,23 @@ struct RenderRunOptions {
   // snapshot_NAME.png and composite_NAME.png for the others.
   std::vector<ViewDirection> views;
   RenderStyle style;
-  // The composite samples at most this many poses, evenly over the run, first and last
-  // included: beyond a few hundred the cloud only gets more opaque.
+  // The composite samples at most this many poses, evenly over the run (or the window),
+  // first and last included: beyond a few hundred the cloud only gets more opaque.
   int max_composite_poses = 200;
+  // The window of robot time the composite shows (default: the whole run), and instead
+  // of max_composite_poses one pose every every_s seconds of it (pose_window.h).
+  WindowRequest window;
+  std::optional<double> every_s;
+  // The run's body parts: with a table in the world, the sidecar gives each hand's height
+  // above it in every pose drawn (hand_heights.h). Empty: no heights.
+  std::vector<BodyPartChain> parts;
 };
 
 // Writes into out_dir (run_dir/figures when out_dir is empty; created if need be):
-// snapshot.png (the last pose), snapshot_first.png (the first) and composite.png (see
-// composite.h), and prints each path written to `out`, one per line. `model` is the run's
+// snapshot.png (the last pose of the window), snapshot_first.png (its first) and
+// composite.png (see composite.h), and composite.json, the sidecar that says what the
+// composite shows (docs/run-format.md, "Figures"), and prints each path written to
+// `out`, one per line. `model` is the run's
 // world model; `camera` its robot's framing (unset: Renderer::framing()). Returns 0.
 // Throws std::runtime_error with a one-line message naming the file (and line) for a
 // missing run directory, a missing or malformed poses.csv, a row with the wrong number of
@@ -48,7 +59,9 @@ int render_run(const std::string& run_dir, const std::string& out_dir,
 
 // The same pictures of a trajectory (a run database's), into out_dir. Throws
 // std::runtime_error (one line) for an empty trajectory or one whose joints the model
-// does not have (check_trajectory).
+// does not have (check_trajectory), std::invalid_argument (one line, naming from_s, to_s,
+// every_s or max_poses) for a window or spacing select_poses refuses; nothing is
+// written then.
 int render_trajectory(const Trajectory& trajectory, const std::string& out_dir,
                       const robot::MjcfSource& model, const std::optional<Camera>& camera,
                       std::ostream& out, const RenderRunOptions& options = {});

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "render/stand.h"
 #include "robot/mjcf.h"
 
 namespace curious::render {
@@ -110,6 +111,7 @@ struct Renderer::State {
   std::vector<int> joint_ids;  // parallel to joint_names
   RenderStyle style;
   Bounds style_bounds;
+  Stand stand;  // drawn when style.stand
   // Geoms on bodies that joints move: what "the robot" is.
   std::vector<bool> geom_moves;
 
@@ -147,6 +149,7 @@ struct Renderer::State {
 
     make_current();
     mjv_updateScene(model, data, &option, nullptr, &view, mjCAT_ALL, &scene);
+    if (style.stand) add_stand();
     if (style.floor && !style.transparent) add_floor_and_lights(shadows, camera.elevation_deg);
     if (!with_robot) {
       int kept = 0;
@@ -170,6 +173,26 @@ struct Renderer::State {
                   &context);
       captioned_rgb.resize(drawn_rgb.size());
       mjr_readPixels(captioned_rgb.data(), nullptr, viewport, &context);
+    }
+  }
+
+  // The pedestal and legs (stand.h), as static geoms of no model object: the picture
+  // without the robot keeps them, and no robot pixel is taken for them.
+  void add_stand() {
+    const mjtNum identity[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    for (const StandPiece& piece : stand.pieces) {
+      if (scene.ngeom >= scene.maxgeom) return;
+      mjvGeom& geom = scene.geoms[scene.ngeom++];
+      const bool cylinder = piece.shape == StandPiece::Shape::kCylinder;
+      // mjv_initGeom reads a cylinder's size as (radius, half height), a box's as half sizes.
+      const mjtNum size[3] = {piece.half_m[0], cylinder ? piece.half_m[2] : piece.half_m[1],
+                              piece.half_m[2]};
+      const mjtNum center[3] = {piece.center_m[0], piece.center_m[1], piece.center_m[2]};
+      mjv_initGeom(&geom, cylinder ? mjGEOM_CYLINDER : mjGEOM_BOX, size, center, identity,
+                   piece.rgba.data());
+      geom.category = mjCAT_STATIC;
+      geom.objtype = mjOBJ_UNKNOWN;
+      geom.objid = -1;
     }
   }
 
@@ -545,11 +568,35 @@ Camera Renderer::fit(const Bounds& bounds, double azimuth_deg, double elevation_
   return camera;
 }
 
-void Renderer::set_style(const RenderStyle& style, const Bounds& bounds) {
-  state_->style = style;
-  state_->style_bounds = bounds;
-  state_->has_static_depth = false;
+Bounds Renderer::set_style(const RenderStyle& style, const Bounds& bounds) {
+  State& s = *state_;
+  s.style = style;
+  s.style_bounds = bounds;
+  s.has_static_depth = false;
+  s.stand = Stand{};
+  if (style.stand) {
+    mj_resetData(s.model, s.data);
+    mj_kinematics(s.model, s.data);
+    s.stand = derive_stand(s.model, s.data, bounds.lower[2]);
+    // The floor goes under the stand, and a camera fitted to these bounds shows it whole.
+    Bounds& b = s.style_bounds;
+    for (const StandPiece& piece : s.stand.pieces) {
+      for (int corner = 0; corner < 8; ++corner) {
+        std::array<double, 3> point;
+        for (int k = 0; k < 3; ++k) {
+          point[k] = piece.center_m[k] + ((corner >> k) & 1 ? piece.half_m[k] : -piece.half_m[k]);
+          b.lower[k] = std::min(b.lower[k], point[k]);
+          b.upper[k] = std::max(b.upper[k], point[k]);
+        }
+        b.corners.push_back(point);
+      }
+    }
+    b.lower[2] = std::min(b.lower[2], s.stand.floor_z_m);
+  }
+  return s.style_bounds;
 }
+
+const Stand& Renderer::stand() const { return state_->stand; }
 
 std::vector<std::string> hinge_joint_names(const robot::MjcfSource& source) {
   mjModel* model = load_model(source);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "render/image.h"
+#include "render/stand.h"
 #include "robot/mjcf.h"
 
 namespace curious::render {
@@ -52,6 +53,9 @@ struct RenderStyle {
   // The background left transparent (Image::alpha); no floor then.
   bool transparent = false;
   int shadow_lights = 4;  // 1..8; more give softer shadow edges and cost a pass each
+  // A pedestal under a legless robot and legs under floating tables, down to one floor
+  // (stand.h): drawn only, never in the model. Off keeps the floor under the lowest thing.
+  bool stand = false;
 };
 
 // A picture of a pose together with which of its pixels show the robot, for compositing.
@@ -123,8 +127,12 @@ class Renderer {
   // workspace fill the frame. The floor's height goes with the bounds (set_style).
   Camera fit(const Bounds& bounds, double azimuth_deg, double elevation_deg,
              double fovy_deg = 45.0) const;
-  // Applies to every later picture; the floor stands at `bounds`' lower z.
-  void set_style(const RenderStyle& style, const Bounds& bounds);
+  // Applies to every later picture; the floor stands at `bounds`' lower z, or under the
+  // stand with style.stand. Returns the bounds with what the style adds (the stand's
+  // pieces, down to the floor): what a camera should be fitted to.
+  Bounds set_style(const RenderStyle& style, const Bounds& bounds);
+  // The stand the style draws (empty without style.stand).
+  const Stand& stand() const;
 
   // The colour of pixels where nothing is drawn.
   static constexpr std::uint8_t kBackgroundRgb[3] = {242, 242, 242};
