@@ -8,7 +8,8 @@ window and viewpoint) side by side, each with its hands' heights above the table
 LEFT_FIGURES and RIGHT_FIGURES are what `curious render RUN --out DIR --from 0 --to 3600
 --every 30` writes: composite.png (composite_VIEW.png for another view) and its sidecar
 composite.json, which says the window and spacing shown and holds each hand's height in
-every pose drawn. The two must show the same window and spacing. Under each picture: its
+every pose drawn. The two must have been asked for the same window and spacing (each
+is cut at its own run's end). Under each picture: its
 label, the window and spacing, and per hand the median height above the table top (IQR)
 and the share of poses within --near metres (default 0.05) of it, as scripts/hand_heights.py
 computes them. Also writes FILE.json with both summaries.
@@ -74,6 +75,14 @@ def read_side(folder, view, near):
     return image, about, heights
 
 
+def asked(about):
+    """The window and spacing asked for: two runs of different lengths, both cut at their
+    ends, still show the same request."""
+    window = about["window"]
+    return (window.get("asked_from_s", window["from_s"]), window.get("asked_to_s", window["to_s"]),
+            about["every_s"])
+
+
 def shown(about):
     """The window and spacing, as the caption says them."""
     window = about["window"]
@@ -122,8 +131,7 @@ def main(argv=None):
         fail(f"--near {args.near}: must be a distance >= 0, metres")
     sides = [read_side(folder, args.view, args.near) for folder in (args.left, args.right)]
     (_, left, _), (_, right, _) = sides
-    if (left["window"]["from_s"], left["window"]["to_s"], left["every_s"]) != (
-            right["window"]["from_s"], right["window"]["to_s"], right["every_s"]):
+    if asked(left) != asked(right):
         fail(f"the two composites show different windows or spacings: {shown(left)}; "
              f"{shown(right)}")
     out_dir = os.path.dirname(os.path.abspath(args.out))

@@ -67,20 +67,21 @@ else
 fi
 
 # A composite over a window inside the run: its sidecar says the window and the spacing.
-if "$C" "${R[@]}" --from 2 --to 12 --every 5 >"$TMP/out" 2>"$TMP/err"; then
+if "$C" "${R[@]}" --from 1 --to 8 --every 3 >"$TMP/out" 2>"$TMP/err"; then
   $PY - "$TMP/figs/composite.json" <<'PY' || fail "the sidecar: $(cat "$TMP/figs/composite.json")"
 import json, sys
 c = json.load(open(sys.argv[1]))["composite"]
-assert c["window"]["from_s"] == 2 and c["window"]["to_s"] == 12, c["window"]
-assert c["every_s"] == 5 and c["poses"] == 3 and c["max_poses"] is None, c
-assert all(abs(t - want) < 0.06 for t, want in zip(c["pose_robot_s"], (2, 7, 12))), c["pose_robot_s"]
+assert c["window"]["from_s"] == 1 and c["window"]["to_s"] == 8, c["window"]
+assert not c["window"]["cut_at_end"], c["window"]
+assert c["every_s"] == 3 and c["poses"] == 3 and c["max_poses"] is None, c
+assert all(abs(t - want) < 0.06 for t, want in zip(c["pose_robot_s"], (1, 4, 7))), c["pose_robot_s"]
 assert c["stand"]["drawn"] and c["stand"]["pedestals"] == 1 and c["stand"]["legged_tops"] == 1, c["stand"]
 assert len(c["hand_heights"]["poses"]) == 3
 print("ok: the sidecar:", c["window"], c["every_s"], c["stand"])
 PY
   [ -s "$TMP/figs/composite_front.png" ] || fail "no composite_front.png"
 else
-  fail "render --from 2 --to 12 --every 5: $(cat "$TMP/err")"
+  fail "render --from 1 --to 8 --every 3: $(cat "$TMP/err")"
 fi
 # --no-stand: the old look, recorded.
 rm -rf "$TMP/figs"
