@@ -106,20 +106,22 @@ def caption(label, about, heights):
     return "\n".join(lines)
 
 
+class Parser(argparse.ArgumentParser):
+    """Its errors in one line, as every other error here."""
+
+    def error(self, message):
+        fail(f"{message} (see --help)")
+
+
 def main(argv=None):
-    parser = argparse.ArgumentParser(prog=PROG, description=__doc__.splitlines()[0])
+    parser = Parser(prog=PROG, description=__doc__.splitlines()[0])
     parser.add_argument("left")
     parser.add_argument("right")
     parser.add_argument("--out", required=True, help="the picture to write (.png)")
     parser.add_argument("--labels", default="curious,random")
     parser.add_argument("--view", default="perspective")
     parser.add_argument("--near", type=float, default=0.05)
-    try:
-        args = parser.parse_args(argv)
-    except SystemExit as e:
-        if e.code == 0:
-            raise
-        fail("bad arguments (see --help)")
+    args = parser.parse_args(argv)
     if not args.out.endswith(".png"):
         fail(f"--out {args.out}: must end in .png")
     if args.view not in VIEWS:

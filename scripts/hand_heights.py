@@ -98,8 +98,15 @@ def summarise(heights, near_m):
     return out
 
 
+class Parser(argparse.ArgumentParser):
+    """Its errors in one line, as every other error here."""
+
+    def error(self, message):
+        fail(f"{message} (see --help)")
+
+
 def main(argv=None):
-    parser = argparse.ArgumentParser(prog=PROG, description=__doc__.splitlines()[0])
+    parser = Parser(prog=PROG, description=__doc__.splitlines()[0])
     parser.add_argument("run", nargs="?", help="run directory")
     parser.add_argument("--sidecar", help="a composite's composite.json instead of a run")
     parser.add_argument("--from", dest="from_s", type=float)
@@ -109,12 +116,7 @@ def main(argv=None):
     spacing.add_argument("--poses", type=int)
     parser.add_argument("--near", type=float, default=0.05, help="metres (default 0.05)")
     parser.add_argument("--json", help="also write the JSON to this file")
-    try:
-        args = parser.parse_args(argv)
-    except SystemExit as e:
-        if e.code == 0:
-            raise
-        fail("bad arguments (see --help)")
+    args = parser.parse_args(argv)
     if (args.run is None) == (args.sidecar is None):
         fail("give a run directory or --sidecar FILE, one of them")
     if args.sidecar is not None:

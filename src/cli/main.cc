@@ -1069,6 +1069,7 @@ struct RenderArgs {
   bool transparent = false, no_floor = false, no_stand = false, heights = false;
   int poses = 200;
   double every_s = 0.0;
+  std::string camera_from;
   CLI::App* command = nullptr;
 };
 
@@ -1123,6 +1124,11 @@ CLI::App* add_render(CLI::App& app, RenderArgs& args) {
                    "no pedestal under the robot and no legs under tables, the floor just under "
                    "the lowest thing (the old look; by default both are drawn, pictures and "
                    "videos alike, never in the model)");
+  render
+      ->add_option("--camera-from", args.camera_from,
+                   "pictures: the cameras another render recorded in its composite.json, so that "
+                   "two runs are seen from the same viewpoint (default: fitted to this run)")
+      ->excludes(video);
   render
       ->add_flag("--heights", args.heights,
                  "print each hand's height above the table in the composite's poses (the "
@@ -1246,10 +1252,13 @@ int render_video(const RenderArgs& args, const spec::ExperimentSpec& spec) {
   style.floor = !args.no_floor;
   style.stand = !args.no_stand;
   style.shadow_lights = 2;  // a video's frames: soft enough, and each light is a pass
-  const render::Bounds framed = renderer.set_style(style, bounds);
+  // Framed to the robot and the table, not to the stand down to the floor: the caption
+  // covers the frame's top left, and a frame fitted to the floor leaves the robot small
+  // under it. The stand's legs run out of the frame.
+  renderer.set_style(style, bounds);
   const auto direction = view_directions("perspective", spec.world).front();
   const render::Camera camera =
-      renderer.fit(framed, direction.azimuth_deg, direction.elevation_deg);
+      renderer.fit(bounds, direction.azimuth_deg, direction.elevation_deg);
   std::cout << "video of robot time " << plan.from_s << " s to " << plan.to_s << " s at "
             << plan.speed << "x: " << plan.frames << " frames, " << plan.video_s() << " s at "
             << plan.fps << " fps\n"
@@ -1305,6 +1314,15 @@ int render_pictures(const RenderArgs& args, const spec::ExperimentSpec& spec) {
   options.window = render_window(args);
   if (args.command->count("--every")) options.every_s = args.every_s;
   options.parts = agent_chains(spec);
+  if (!args.camera_from.empty()) {
+    options.cameras = render::read_sidecar_cameras(args.camera_from);
+    for (const auto& view : options.views) {
+      if (!options.cameras.count(view.name)) {
+        throw std::invalid_argument("--camera-from " + args.camera_from +
+                                    " has no camera for view '" + view.name + "'");
+      }
+    }
+  }
   const std::string out_dir = args.out_dir.empty() ? args.run + "/figures" : args.out_dir;
   const cli::RunReplay replay = cli::read_run_replay(args.run, spec);
   if (args.heights) return print_hand_heights(args, spec, replay, options);

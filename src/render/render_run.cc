@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "common/json_file.h"
 #include "render/composite.h"
 #include "render/png.h"
 #include "render/renderer.h"
@@ -54,6 +55,14 @@ nlohmann::json sidecar(const Trajectory& trajectory, const SelectedPoses& select
   };
   if (heights) composite["hand_heights"] = to_json(*heights, selected);
   return {{"composite", composite}};
+}
+
+nlohmann::json camera_json(const Camera& camera) {
+  return {{"lookat_m", camera.lookat_m},
+          {"distance_m", camera.distance_m},
+          {"azimuth_deg", camera.azimuth_deg},
+          {"elevation_deg", camera.elevation_deg},
+          {"fovy_deg", camera.fovy_deg}};
 }
 
 }  // namespace
@@ -121,8 +130,14 @@ int render_trajectory(const Trajectory& trajectory, const std::string& out_dir,
     write(renderer.render(first, camera), "snapshot_first.png");
     write(composite(renderer, sampled, camera), "composite.png");
   }
+  nlohmann::json cameras = nlohmann::json::object();
   for (const ViewDirection& direction : options.views) {
-    const Camera camera = renderer.fit(bounds, direction.azimuth_deg, direction.elevation_deg);
+    const auto given = options.cameras.find(direction.name);
+    const Camera camera =
+        given != options.cameras.end()
+            ? given->second
+            : renderer.fit(bounds, direction.azimuth_deg, direction.elevation_deg);
+    cameras[direction.name] = camera_json(camera);
     const bool main = direction.name == "perspective";
     const std::string suffix = main ? "" : "_" + direction.name;
     write(renderer.render(last, camera), "snapshot" + suffix + ".png");
@@ -133,12 +148,47 @@ int render_trajectory(const Trajectory& trajectory, const std::string& out_dir,
   nlohmann::json views = nlohmann::json::array();
   for (const ViewDirection& direction : options.views) views.push_back(direction.name);
   about["composite"]["views"] = views;
+  about["composite"]["cameras"] = cameras;
   const std::string path = (figures / "composite.json").string();
   std::ofstream file(path);
   file << about.dump(2) << "\n";
   if (!file) throw std::runtime_error("cannot write " + path);
   out << path << "\n";
   return 0;
+}
+
+std::map<std::string, Camera> read_sidecar_cameras(const std::string& path) {
+  const nlohmann::json sidecar = common::read_json_file(path, "composite sidecar");
+  const auto& composite =
+      common::require(sidecar, "composite", nlohmann::json::value_t::object, path);
+  const auto& cameras =
+      common::require(composite, "cameras", nlohmann::json::value_t::object, path, "composite: ");
+  std::map<std::string, Camera> out;
+  for (const auto& [name, value] : cameras.items()) {
+    const std::string where = "composite.cameras." + name + ": ";
+    Camera camera;
+    const auto& lookat =
+        common::require(value, "lookat_m", nlohmann::json::value_t::array, path, where);
+    if (lookat.size() != 3 ||
+        !std::all_of(lookat.begin(), lookat.end(), [](const auto& v) { return v.is_number(); })) {
+      throw std::runtime_error(path + ": " + where + "'lookat_m' must be [x, y, z], metres");
+    }
+    for (int k = 0; k < 3; ++k) camera.lookat_m[k] = lookat[k].get<double>();
+    const auto number = [&](const char* key) {
+      return common::require(value, key, nlohmann::json::value_t::number_float, path, where)
+          .get<double>();
+    };
+    camera.distance_m = number("distance_m");
+    camera.azimuth_deg = number("azimuth_deg");
+    camera.elevation_deg = number("elevation_deg");
+    camera.fovy_deg = number("fovy_deg");
+    if (!(camera.distance_m > 0.0 && camera.fovy_deg > 0.0 && camera.fovy_deg < 180.0)) {
+      throw std::runtime_error(path + ": " + where +
+                               "distance_m must be > 0 and fovy_deg within (0, 180)");
+    }
+    out[name] = camera;
+  }
+  return out;
 }
 
 }  // namespace curious::render

@@ -3,6 +3,7 @@
 // run database's, or the poses.csv of a run made before the database).
 #pragma once
 
+#include <map>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -38,6 +39,9 @@ struct RenderRunOptions {
   // of max_composite_poses one pose every every_s seconds of it (pose_window.h).
   WindowRequest window;
   std::optional<double> every_s;
+  // Cameras by view name (ViewDirection::name), used as given instead of fitted: another
+  // render's (read_sidecar_cameras), so that two runs are seen from the same viewpoint.
+  std::map<std::string, Camera> cameras;
   // The run's body parts: with a table in the world, the sidecar gives each hand's height
   // above it in every pose drawn (hand_heights.h). Empty: no heights.
   std::vector<BodyPartChain> parts;
@@ -65,5 +69,10 @@ int render_run(const std::string& run_dir, const std::string& out_dir,
 int render_trajectory(const Trajectory& trajectory, const std::string& out_dir,
                       const robot::MjcfSource& model, const std::optional<Camera>& camera,
                       std::ostream& out, const RenderRunOptions& options = {});
+
+// The cameras a composite's sidecar (composite.json) records, by view name. Throws
+// std::runtime_error with one line starting with the path for a missing or malformed
+// file, or one without composite.cameras.
+std::map<std::string, Camera> read_sidecar_cameras(const std::string& path);
 
 }  // namespace curious::render

@@ -83,6 +83,21 @@ PY
 else
   fail "render --from 1 --to 8 --every 3: $(cat "$TMP/err")"
 fi
+# --camera-from: another render's cameras, so that two runs are seen from the same viewpoint.
+cp "$TMP/figs/composite.json" "$TMP/cameras.json"
+if "$C" render "$TMP/run" --out "$TMP/figs2" --views front --width 64 --height 48 --poses 2 \
+  --camera-from "$TMP/cameras.json" >"$TMP/out" 2>"$TMP/err"; then
+  $PY -c "import json,sys; a,b=(json.load(open(f))['composite']['cameras'] for f in sys.argv[1:]); assert a == b, (a, b)" \
+    "$TMP/cameras.json" "$TMP/figs2/composite.json" || fail "--camera-from did not keep the cameras"
+else
+  fail "render --camera-from: $(cat "$TMP/err")"
+fi
+refused "no such file" "${R[@]}" --camera-from "$TMP/none.json"
+refused "has no camera for view 'top'" render "$TMP/run" --out "$TMP/figs" --views top \
+  --camera-from "$TMP/cameras.json"
+echo '{"composite": {}}' >"$TMP/bad.json"
+refused "missing field 'cameras'" "${R[@]}" --camera-from "$TMP/bad.json"
+
 # --no-stand: the old look, recorded.
 rm -rf "$TMP/figs"
 if "$C" "${R[@]}" --poses 3 --no-stand >"$TMP/out" 2>"$TMP/err"; then

@@ -111,7 +111,7 @@ def test_side_by_side_bad_arguments(script, tmp_path):
     out = tmp_path / "out.png"
     prog = "figure8_side_by_side"
     cases = [
-        ((left, right), "bad arguments"),  # no --out
+        ((left, right), "required: --out"),
         ((left, right, "--out", tmp_path / "out.jpg"), "must end in .png"),
         ((left, right, "--out", out, "--view", "under"), "not one of"),
         ((left, right, "--out", out, "--labels", "one"), "two names"),
@@ -133,3 +133,30 @@ def test_side_by_side_bad_arguments(script, tmp_path):
     (bare / "composite.json").write_text(json.dumps({"composite": {"window": {}}}))
     assert "not a composite's sidecar" in one_line_error(
         script("figure8_side_by_side.py", left, bare, "--out", out), prog)
+
+
+@pytest.fixture(scope="module")
+def table_run(tmp_path_factory, curious_bin):
+    """Three transitions of each agent at the table: some seconds of robot time."""
+    import subprocess
+    out = tmp_path_factory.mktemp("table") / "run"
+    subprocess.run([curious_bin, "explore", "--experiment", "table", "--transitions", "3",
+                    "--seed", "1", "--out", str(out), "--no-progress"],
+                   check=True, capture_output=True)
+    return out
+
+
+def test_hand_heights_of_a_run(script, table_run, tiny_run):
+    done = script("hand_heights.py", table_run, "--from", "0", "--to", "3600", "--every", "2")
+    assert done.returncode == 0, done.stderr
+    out = json.loads(done.stdout)
+    assert out["window"]["cut_at_end"] and out["every_s"] == 2
+    assert sorted(out["parts"]) == ["left_arm", "right_arm"]
+    summary = out["summary"]["all"]
+    assert summary["n"] == 2 * len(out["poses"])
+    # The arms start raised forward, clear of the table: none within 5 cm of it.
+    assert summary["near_share"] == 0 and 0 < summary["median_m"] < 1
+    # The program's one-line errors come through: a world without a table, a bad window.
+    assert "no table" in one_line_error(script("hand_heights.py", tiny_run), "hand_heights")
+    assert "--every must be a positive" in one_line_error(
+        script("hand_heights.py", table_run, "--every", "0"), "hand_heights")
