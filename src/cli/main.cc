@@ -1121,7 +1121,7 @@ CLI::App* add_render(CLI::App& app, RenderArgs& args) {
       ->excludes(video)
       ->excludes(poses);
   render->add_flag("--no-stand", args.no_stand,
-                   "no pedestal under the robot and no legs under tables, the floor just under "
+                   "no pedestal under the robot and no legs under tables, the ground just under "
                    "the lowest thing (the old look; by default both are drawn, pictures and "
                    "videos alike, never in the model)");
   render
@@ -1131,8 +1131,9 @@ CLI::App* add_render(CLI::App& app, RenderArgs& args) {
       ->excludes(video);
   render
       ->add_flag("--heights", args.heights,
-                 "print each hand's height above the table in the composite's poses (the "
-                 "window, --every or --poses) as JSON, and draw nothing")
+                 "print, as JSON, how high the end of each arm (each part's last body) is above "
+                 "the table in the composite's poses (the window, --every or --poses), and "
+                 "draw nothing")
       ->excludes(video);
   args.command = render;
   return render;

@@ -119,7 +119,7 @@ HandHeights measure_hand_heights(const robot::MjcfSource& source, const Trajecto
     const char* name = mj_id2name(m, mjOBJ_BODY, hand);
     heights.hand_bodies.push_back(name ? name : "body " + std::to_string(hand));
   }
-  if (hands.empty()) throw std::runtime_error("no body part of the run ends in a hand");
+  if (hands.empty()) throw std::runtime_error("no body part of the run ends in a body with nothing below it");
 
   std::vector<int> address;  // qpos address of each trajectory column
   for (const std::string& name : trajectory.joint_names) {

@@ -203,7 +203,7 @@ TEST(HandHeights, AWorldWithoutATableOrAPartWithoutAHandIsAOneLineError) {
     measure_hand_heights(robot::MjcfSource{world.string(), ""}, w, poses, {{"trunk", {"j0"}}});
     ADD_FAILURE() << "no hand, no error";
   } catch (const std::runtime_error& e) {
-    EXPECT_STREQ(e.what(), "no body part of the run ends in a hand");
+    EXPECT_STREQ(e.what(), "no body part of the run ends in a body with nothing below it");
   }
   EXPECT_THROW(
       measure_hand_heights(robot::MjcfSource{world.string(), ""}, w, poses, {{"arm", {"nope"}}}),
