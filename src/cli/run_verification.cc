@@ -3,9 +3,11 @@
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <span>
 #include <vector>
 
 #include "agent/model_io.h"
+#include "agent/transition_model.h"
 #include "run_store/derived_files.h"
 #include "run_store/run_database.h"
 
@@ -53,7 +55,11 @@ std::vector<std::string> agent_names(const RunDatabase& database) {
 }
 
 // The model's counters as the transitions imply them, compared with the file's; throws at
-// the first disagreement, naming the model file.
+// the first disagreement, naming the model file. What the transitions imply is what the
+// model itself makes of them: a fresh model on the file's space, optimistically started
+// (Algorithm 2) and given every transition in order (Algorithm 1), so that the update rule
+// has one owner. An outcome first seen is binned at 1 and then counted, so its bin holds 2
+// after one try, as the start-up bins do: a rule written out again here got that wrong.
 void check_model_counters(const agent::LoadedModel& loaded, const std::vector<TransitionRow>& rows,
                           const std::string& path) {
   const agent::StateSpace& space = loaded.space();
@@ -61,42 +67,38 @@ void check_model_counters(const agent::LoadedModel& loaded, const std::vector<Tr
   auto fault = [&](const std::string& what) {
     throw RunFault(path + " disagrees with the run database: " + what);
   };
-  std::vector<int> tries(space.num_state_actions(), 0);
-  std::vector<std::map<int, int>> bins(space.num_state_actions());
-  std::vector<int> visits(space.num_states(), 0);
+  agent::TransitionModel expected(space);
+  expected.initialise_optimistic();
   for (const TransitionRow& row : rows) {
-    const std::string which = "transition " + std::to_string(row.n);
     if (row.state < 0 || row.state >= space.num_states() || row.outcome < 0 ||
         row.outcome >= space.num_states() || row.action < 0 ||
         row.action >= space.num_actions(row.state)) {
-      fault(which + " has a state or action outside the model's");
+      fault("transition " + std::to_string(row.n) + " has a state or action outside the model's");
     }
-    const int sa = space.state_action_index(row.state, row.action);
-    ++tries[sa];
-    ++bins[sa][row.outcome];
-    ++visits[row.outcome];
+    expected.observe(row.state, row.action, row.outcome);
   }
+  const auto counts = [](std::span<const agent::Bin> bins) {
+    std::map<int, int> by_state;
+    for (const agent::Bin& bin : bins) by_state[bin.state] += bin.count;
+    return by_state;
+  };
   for (int s = 0; s < space.num_states(); ++s) {
     for (int a = 0; a < space.num_actions(s); ++a) {
-      const int sa = space.state_action_index(s, a);
       const std::string which = "state " + std::to_string(s) + " action " + std::to_string(a);
-      if (model.tries(s, a) != tries[sa]) {
+      if (model.tries(s, a) != expected.tries(s, a)) {
         fault(which + " has " + std::to_string(model.tries(s, a)) + " tries, the database " +
-              std::to_string(tries[sa]) + " transitions");
+              std::to_string(expected.tries(s, a)) + " transitions");
       }
-      // Algorithm 2's optimistic start: two pseudo-observations each of staying and of the goal.
-      std::map<int, int> expected = bins[sa];
-      expected[s] += 2;
-      expected[space.goal(s, a)] += 2;
-      std::map<int, int> recorded;
-      for (const agent::Bin& bin : model.outcomes(s, a)) recorded[bin.state] += bin.count;
-      if (recorded != expected) fault(which + "'s outcome counts differ from its transitions'");
+      if (counts(model.outcomes(s, a)) != counts(expected.outcomes(s, a))) {
+        fault(which + "'s outcome counts differ from its transitions'");
+      }
     }
   }
   for (int s = 0; s < space.num_states(); ++s) {
-    if (model.visits(s) != visits[s]) {
+    if (model.visits(s) != expected.visits(s)) {
       fault("state " + std::to_string(s) + " has " + std::to_string(model.visits(s)) +
-            " visits, the database " + std::to_string(visits[s]) + " transitions ending there");
+            " visits, the database " + std::to_string(expected.visits(s)) +
+            " transitions ending there");
     }
   }
 }

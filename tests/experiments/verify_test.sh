@@ -66,6 +66,20 @@ RUN=$TMP/run
 grep -qF "$RUN: sound: run.sqlite passes quick_check" "$TMP/sound.out" || fail "verify: '$(cat "$TMP/sound.out")'"
 grep -qF "derived files match their digests" "$TMP/sound.out" || fail "verify checked no digests: '$(cat "$TMP/sound.out")'"
 grep -qF "model.json agrees with 40 transitions" "$TMP/sound.out" || fail "verify checked no model: '$(cat "$TMP/sound.out")'"
+# A run long enough that some action ended in a third state (neither where it started nor its
+# goal): Algorithm 1 bins such an outcome at 1 and then counts it, so it holds 2 after one
+# try. Verify once expected 1 and refused every run of a few hundred transitions.
+LONG=$TMP/long
+"$C" explore --experiment single-arm --transitions 300 --seed 1 --out "$LONG" --no-progress \
+  >/dev/null 2>"$TMP/long.err" || fail "the long run failed: $(cat "$TMP/long.err")"
+$PY - "$LONG/model.json" <<'PY' || fail "the long run has no outcome besides start and goal: the check below tests nothing"
+import json, sys
+model = json.load(open(sys.argv[1]))
+third = [e for e in model["state_actions"] if e["tries"] > 0 and
+         any(o["state"] not in (e["state"], e["goal"]) for o in e["outcomes"])]
+sys.exit(0 if third else 1)
+PY
+"$C" verify "$LONG" >"$TMP/long.out" 2>&1 || fail "verify of a sound run with third outcomes: $(cat "$TMP/long.out")"
 "$C" status "$RUN" --verify >"$TMP/status.out" 2>&1 || fail "status --verify: $(cat "$TMP/status.out")"
 grep -qF "$RUN: sound:" "$TMP/status.out" || fail "status --verify gives no verdict: '$(cat "$TMP/status.out")'"
 
