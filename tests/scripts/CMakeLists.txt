@@ -16,6 +16,7 @@ add_test(NAME scripts_tools
          COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
                  ${CMAKE_CURRENT_SOURCE_DIR}/test_plots.py
                  ${CMAKE_CURRENT_SOURCE_DIR}/test_figure8.py
-                 ${CMAKE_CURRENT_SOURCE_DIR}/test_benchmarks.py)
+                 ${CMAKE_CURRENT_SOURCE_DIR}/test_benchmarks.py
+                 ${CMAKE_CURRENT_SOURCE_DIR}/test_trial_strip.py)
 set_tests_properties(scripts_stats scripts_tools PROPERTIES ENVIRONMENT "${CURIOUS_SCRIPT_TEST_ENV}"
                      TIMEOUT 300)
