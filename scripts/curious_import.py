@@ -1,7 +1,9 @@
-"""The built Python package `curious` for the scripts beside this file.
+"""The built Python package `curious`, and the built program, for the scripts beside this
+file.
 
 PYTHONPATH's `curious` if it has one (ctest sets it to the build's), else the source
-tree's build/python (`make build`). Not built: one line `PROG: ...` on stderr, exit 2.
+tree's build/python (`make build`); the program is $CURIOUS_BIN, else build/curious. Not
+built: one line `PROG: ...` on stderr, exit 2.
 """
 
 import os
@@ -20,3 +22,14 @@ def import_curious(prog):
               "set PYTHONPATH=BUILD_DIR/python", file=sys.stderr)
         sys.exit(2)
     return curious
+
+
+def curious_program(prog):
+    """The path of the `curious` program the scripts run."""
+    program = os.environ.get("CURIOUS_BIN") or os.path.join(
+        os.path.dirname(os.path.abspath(__file__)), os.pardir, "build", "curious")
+    if not os.access(program, os.X_OK):
+        print(f"{prog}: {program}: the curious program is not built (make build, or set "
+              "CURIOUS_BIN)", file=sys.stderr)
+        sys.exit(2)
+    return program

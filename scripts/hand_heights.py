@@ -29,7 +29,7 @@ import os
 import subprocess
 import sys
 
-from curious_import import import_curious
+from curious_import import curious_program as find_curious, import_curious
 
 PROG = "hand_heights"
 stats = import_curious(PROG).stats
@@ -41,11 +41,7 @@ def fail(what):
 
 
 def curious_program():
-    program = os.environ.get("CURIOUS_BIN") or os.path.join(
-        os.path.dirname(os.path.abspath(__file__)), os.pardir, "build", "curious")
-    if not os.access(program, os.X_OK):
-        fail(f"{program}: the curious program is not built (make build, or set CURIOUS_BIN)")
-    return program
+    return find_curious(PROG)
 
 
 def measured(run, window_args):

@@ -31,6 +31,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.image as mpimg  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
+from curious_import import curious_program as find_curious  # noqa: E402
 
 PROG = "trial_strip"
 PLANNERS = ("direct", "graph", "mdp", "prm", "rrt-connect")
@@ -42,11 +43,7 @@ def fail(what):
 
 
 def curious_program():
-    program = os.environ.get("CURIOUS_BIN") or os.path.join(
-        os.path.dirname(os.path.abspath(__file__)), os.pardir, "build", "curious")
-    if not os.access(program, os.X_OK):
-        fail(f"{program}: the curious program is not built (make build, or set CURIOUS_BIN)")
-    return program
+    return find_curious(PROG)
 
 
 def render(args):

@@ -12,6 +12,7 @@ add_library(curious_render
   trajectory.cc
   pose_window.cc
   stand.cc
+  geom_extent.cc
   hand_heights.cc
   video.cc
 )

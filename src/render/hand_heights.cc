@@ -7,6 +7,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "render/geom_extent.h"
 #include "render/stand.h"
 
 namespace curious::render {
@@ -60,28 +61,7 @@ double lowest_point(const mjModel* m, const mjData* d, int body) {
   bool any = false;
   for (int g = 0; g < m->ngeom; ++g) {
     if (m->geom_bodyid[g] != body || m->geom_type[g] == mjGEOM_PLANE) continue;
-    const mjtNum* size = m->geom_size + 3 * g;
-    mjtNum half[3];
-    switch (m->geom_type[g]) {
-      case mjGEOM_BOX:
-      case mjGEOM_ELLIPSOID:
-        for (int k = 0; k < 3; ++k) half[k] = size[k];
-        break;
-      case mjGEOM_CAPSULE:
-        half[0] = half[1] = size[0];
-        half[2] = size[1] + size[0];
-        break;
-      case mjGEOM_CYLINDER:
-        half[0] = half[1] = size[0];
-        half[2] = size[1];
-        break;
-      default:
-        half[0] = half[1] = half[2] = m->geom_rbound[g];
-    }
-    const mjtNum* r = d->geom_xmat + 9 * g;
-    const double bottom =
-        d->geom_xpos[3 * g + 2] -
-        (std::abs(r[6]) * half[0] + std::abs(r[7]) * half[1] + std::abs(r[8]) * half[2]);
+    const double bottom = d->geom_xpos[3 * g + 2] - geom_world_reach(m, d, g, 2);
     lowest = any ? std::min(lowest, bottom) : bottom;
     any = true;
   }
@@ -119,7 +99,8 @@ HandHeights measure_hand_heights(const robot::MjcfSource& source, const Trajecto
     const char* name = mj_id2name(m, mjOBJ_BODY, hand);
     heights.hand_bodies.push_back(name ? name : "body " + std::to_string(hand));
   }
-  if (hands.empty()) throw std::runtime_error("no body part of the run ends in a body with nothing below it");
+  if (hands.empty())
+    throw std::runtime_error("no body part of the run ends in a body with nothing below it");
 
   std::vector<int> address;  // qpos address of each trajectory column
   for (const std::string& name : trajectory.joint_names) {

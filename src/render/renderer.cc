@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "render/geom_extent.h"
 #include "render/stand.h"
 #include "robot/mjcf.h"
 
@@ -467,25 +468,8 @@ Bounds Renderer::workspace(const std::vector<JointPose>& poses_deg) {
     for (int g = 0; g < m->ngeom; ++g) {
       if (s.geom_moves[g] != moving || m->geom_type[g] == mjGEOM_PLANE) continue;
       if (m->geom_rgba[4 * g + 3] == 0.0f) continue;  // invisible: not in the picture
-      mjtNum half[3];
-      const mjtNum* size = m->geom_size + 3 * g;
-      switch (m->geom_type[g]) {
-        case mjGEOM_BOX:
-        case mjGEOM_ELLIPSOID:
-          for (int k = 0; k < 3; ++k) half[k] = size[k];
-          break;
-        case mjGEOM_CAPSULE:
-          half[0] = half[1] = size[0];
-          half[2] = size[1] + size[0];
-          break;
-        case mjGEOM_CYLINDER:
-          half[0] = half[1] = size[0];
-          half[2] = size[1];
-          break;
-        default:  // spheres, meshes: their bounding sphere
-          half[0] = half[1] = half[2] = m->geom_rbound[g];
-      }
-      include(s.data->geom_xpos + 3 * g, s.data->geom_xmat + 9 * g, half);
+      const std::array<mjtNum, 3> half = geom_half_extents(m, g);
+      include(s.data->geom_xpos + 3 * g, s.data->geom_xmat + 9 * g, half.data());
     }
   };
   mj_resetData(s.model, s.data);

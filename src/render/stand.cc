@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "render/geom_extent.h"
+
 namespace curious::render {
 namespace {
 
@@ -15,31 +17,10 @@ struct Box {
 
 // The world-axis box around geom `g` in `data`'s pose.
 Box geom_box(const mjModel* m, const mjData* d, int g) {
-  mjtNum half[3];
-  const mjtNum* size = m->geom_size + 3 * g;
-  switch (m->geom_type[g]) {
-    case mjGEOM_BOX:
-    case mjGEOM_ELLIPSOID:
-      for (int k = 0; k < 3; ++k) half[k] = size[k];
-      break;
-    case mjGEOM_CAPSULE:
-      half[0] = half[1] = size[0];
-      half[2] = size[1] + size[0];
-      break;
-    case mjGEOM_CYLINDER:
-      half[0] = half[1] = size[0];
-      half[2] = size[1];
-      break;
-    default:
-      half[0] = half[1] = half[2] = m->geom_rbound[g];
-  }
   const mjtNum* center = d->geom_xpos + 3 * g;
-  const mjtNum* rotation = d->geom_xmat + 9 * g;
   Box box;
   for (int k = 0; k < 3; ++k) {
-    const double reach = std::abs(rotation[3 * k]) * half[0] +
-                         std::abs(rotation[3 * k + 1]) * half[1] +
-                         std::abs(rotation[3 * k + 2]) * half[2];
+    const double reach = geom_world_reach(m, d, g, k);
     box.lower[k] = center[k] - reach;
     box.upper[k] = center[k] + reach;
   }
