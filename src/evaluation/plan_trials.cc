@@ -633,11 +633,12 @@ void execute_geometric(const TrialPlanners& planners, TrialBench& bench, StepCou
       outcome.run.cause = "step limit";
       break;
     }
-    // The check sees the world as the robot measures it now, not as it was when the roadmap
-    // was built: the torso a resting hand has pushed back (by up to 4 degrees at the table)
-    // or that has wandered, the moving bodies where they are. Held in the build's
-    // snapshot, a start the reactive layer rests in was refused as a hand inside the table.
-    planners.validity->set_held(bench.held_configuration());
+    // The check sees the world at rest (the roadmap's and the fair goals') and as the robot
+    // measures it now: the torso a resting hand has pushed back (up to 15 degrees against
+    // the shelf) or that has wandered; the moving bodies where they are. At rest alone, a start the
+    // reactive layer rests in was refused as a hand inside the table; as measured alone, the goal
+    // chosen at rest was refused in 8 of 40 first queries on a shelf model (plan_validity.h).
+    planners.validity->set_measured(bench.held_configuration());
     planners.validity->set_moving_bodies(bench.controller().robot().moving_obstacles());
     const auto plan_start = Clock::now();
     const planning::PathQueryResult query =
@@ -651,8 +652,8 @@ void execute_geometric(const TrialPlanners& planners, TrialBench& bench, StepCou
           std::string(planners.geometric->name()) + ": " + planners.geometric->failure(query);
       // A refused start is where the robot really rests: the check's reason says which of
       // its tests the reactive layer let the arm past ("range", "rule", "contact").
-      // A refused goal is the fair goal, valid in the roadmap's snapshot but not in the
-      // world as measured now (the torso leaning further than its middle state).
+      // A refused goal is one the moving bodies have since covered: chosen valid at rest,
+      // it stays valid there while they stay put.
       const std::string why = query.status == planning::PathStatus::kInvalidStart
                                   ? planners.validity->why_invalid(bench.learned_deg())
                               : query.status == planning::PathStatus::kInvalidGoal

@@ -8,7 +8,7 @@ namespace curious::evaluation {
 
 PartValidity::PartValidity(const robot::MjcfSource& model,
                            const reactive::ReactiveController& controller, int part,
-                           std::vector<int> learned_joints, std::span<const double> held_deg,
+                           std::vector<int> learned_joints, std::span<const double> rest_deg,
                            double clearance_m)
     : controller_(controller), learned_(std::move(learned_joints)), clearance_m_(clearance_m) {
   const auto& specs = controller_.robot().joints();
@@ -27,7 +27,9 @@ PartValidity::PartValidity(const robot::MjcfSource& model,
   std::vector<std::string> names;
   for (const auto& spec : specs) names.push_back(spec.name);
   geometry_ = std::make_unique<reactive::GeometricModel>(model, names, envelope);
-  set_held(held_deg);
+  check_size(rest_deg, "rest configuration");
+  rest_deg_.assign(rest_deg.begin(), rest_deg.end());
+  set_measured(rest_deg);
 
   // A body moves with the part when a joint of the part lies on its chain to the root;
   // MuJoCo numbers bodies so that a parent comes before its children.
@@ -44,22 +46,25 @@ PartValidity::PartValidity(const robot::MjcfSource& model,
 
 PartValidity::~PartValidity() = default;
 
-void PartValidity::set_held(std::span<const double> held_deg) {
-  if (held_deg.size() != controller_.robot().joints().size()) {
-    throw std::invalid_argument("PartValidity: held configuration needs " +
+void PartValidity::check_size(std::span<const double> whole_deg, const char* what) const {
+  if (whole_deg.size() != controller_.robot().joints().size()) {
+    throw std::invalid_argument("PartValidity: " + std::string(what) + " needs " +
                                 std::to_string(controller_.robot().joints().size()) +
-                                " angles, got " + std::to_string(held_deg.size()));
+                                " angles, got " + std::to_string(whole_deg.size()));
   }
-  held_deg_.assign(held_deg.begin(), held_deg.end());
-  q_ = held_deg_;
 }
 
-void PartValidity::fill(std::span<const double> q_deg) const {
+void PartValidity::set_measured(std::span<const double> measured_deg) {
+  check_size(measured_deg, "measured configuration");
+  measured_deg_.assign(measured_deg.begin(), measured_deg.end());
+}
+
+void PartValidity::fill(std::span<const double> q_deg, std::span<const double> held_deg) const {
   if (q_deg.size() != learned_.size()) {
     throw std::invalid_argument("PartValidity: expected " + std::to_string(learned_.size()) +
                                 " angles, got " + std::to_string(q_deg.size()));
   }
-  q_ = held_deg_;
+  q_.assign(held_deg.begin(), held_deg.end());
   for (size_t i = 0; i < learned_.size(); ++i) q_[static_cast<size_t>(learned_[i])] = q_deg[i];
 }
 
@@ -68,7 +73,16 @@ bool PartValidity::is_valid(std::span<const double> q_deg) const {
 }
 
 std::string PartValidity::why_invalid(std::span<const double> q_deg) const {
-  fill(q_deg);
+  // One world when they agree (before any query, and wherever nothing has pushed).
+  if (measured_deg_ == rest_deg_) return why_invalid_held(q_deg, rest_deg_);
+  if (why_invalid_held(q_deg, rest_deg_).empty()) return "";
+  return why_invalid_held(q_deg, measured_deg_);
+}
+
+std::string PartValidity::why_invalid_held(std::span<const double> q_deg,
+                                           std::span<const double> held_deg) const {
+  check_size(held_deg, "held configuration");
+  fill(q_deg, held_deg);
   const auto& specs = controller_.robot().joints();
   // Only the learned joints: a held joint may sit a noisy encoder reading past its limit
   // (the left elbow starts at 15 degrees, its lower limit), and no plan can move it.

@@ -8,6 +8,16 @@
 //   - every learned joint inside the robot's range (held joints are where they are);
 //   - every enforced linear rule's margin >= 0 (ReactiveController::constraint_margins on
 //     the whole robot configuration).
+// The joints the check does not vary are held in two worlds, and a configuration passes
+// when it passes in either (docs/design-notes.md, "The geometric baselines' vanishing goals"):
+//   - at rest: where the reactive layer holds the joints no planner moves (the torso, the
+//     other arm) when nothing pushes them; the world the roadmap is built in and the fair
+//     goals are chosen in, so a goal chosen valid stays valid at every later query;
+//   - as measured now (set_measured): where a push has left them. The reactive layer's
+//     fields move every joint that closes a gap, whoever owns it, so an arm resting against
+//     the shelf leans the torso away (up to 15 degrees) until the arm leaves; its start is
+//     valid only in that world.
+// During a path the held joints go from the one to the other, so both ends count.
 // Units: joint angles in degrees, lengths in metres.
 #pragma once
 
@@ -28,37 +38,47 @@ namespace curious::evaluation {
 class PartValidity final : public planning::ConfigurationValidity {
  public:
   // `model`: the world model the controller's geometric model loads. `learned_joints`: robot
-  // joint indices, one per dimension of the planner's box, in its order. `held_deg`: the
-  // whole robot configuration (robot order) the other joints are held at. `clearance_m` must
+  // joint indices, one per dimension of the planner's box, in its order. `rest_deg`: the
+  // whole robot configuration (robot order) the other joints are held at at rest; the
+  // measured world starts equal to it. `clearance_m` must
   // be in [0, envelope margin): contacts farther than the envelope are not reported.
   // The controller must outlive this object. Throws std::invalid_argument for bad
   // arguments, std::runtime_error when the model cannot be loaded.
   PartValidity(const robot::MjcfSource& model, const reactive::ReactiveController& controller,
-               int part, std::vector<int> learned_joints, std::span<const double> held_deg,
+               int part, std::vector<int> learned_joints, std::span<const double> rest_deg,
                double clearance_m = 0.0);
   ~PartValidity() override;
 
+  // Valid at rest or as measured.
   bool is_valid(std::span<const double> q_deg) const override;
-  // Why `q_deg` is invalid, or "" when it is valid: "range <joint>", "rule <name>",
-  // "contact <body1>|<body2>".
+  // Why `q_deg` is invalid in both worlds, or "" when it is valid in either: "range
+  // <joint>", "rule <name>", "contact <body1>|<body2>", the reason as measured now.
   std::string why_invalid(std::span<const double> q_deg) const;
+  // The reason in one world alone: the other joints at `held_deg` (robot order, whole
+  // configuration), moving bodies where set_moving_bodies put them.
+  std::string why_invalid_held(std::span<const double> q_deg,
+                               std::span<const double> held_deg) const;
 
-  // Changes where the other joints are held (robot order, whole configuration).
-  void set_held(std::span<const double> held_deg);
-  std::span<const double> held() const { return held_deg_; }
+  // Where the other joints are now (robot order, whole configuration): the measured world.
+  void set_measured(std::span<const double> measured_deg);
+  std::span<const double> rest() const { return rest_deg_; }
+  std::span<const double> measured() const { return measured_deg_; }
   // Puts the world's moving bodies where `obstacles` says (robot::Robot::moving_obstacles):
   // the check is of a snapshot of the world, as a roadmap is built in one. Throws
   // std::invalid_argument for a body the model has not as a moving one.
   void set_moving_bodies(std::span<const robot::ObstaclePosition> obstacles);
 
  private:
-  // The whole configuration with the learned joints at q_deg, in q_.
-  void fill(std::span<const double> q_deg) const;
+  // The whole configuration with the learned joints at q_deg, the others at held_deg, in q_.
+  void fill(std::span<const double> q_deg, std::span<const double> held_deg) const;
+  // Refuses a whole configuration of the wrong size, naming `what`.
+  void check_size(std::span<const double> whole_deg, const char* what) const;
 
   const reactive::ReactiveController& controller_;
   std::unique_ptr<reactive::GeometricModel> geometry_;  // set_positions in a const check
   std::vector<int> learned_;
-  std::vector<double> held_deg_;
+  std::vector<double> rest_deg_;
+  std::vector<double> measured_deg_;
   double clearance_m_;
   std::vector<char> part_body_;  // per geometric-model body: moves with the part's joints
   mutable std::vector<double> q_;
