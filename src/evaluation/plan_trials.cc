@@ -316,6 +316,10 @@ void check_options(const PlanTrialOptions& options) {
   if (!(options.rrt.time_limit_s > 0.0) || !std::isfinite(options.rrt.time_limit_s)) {
     throw std::invalid_argument("rrt.time_limit_s must be a number of seconds > 0");
   }
+  if (!(options.prm.goal_rest_radius_deg >= 0.0) ||
+      !std::isfinite(options.prm.goal_rest_radius_deg)) {
+    throw std::invalid_argument("prm.goal_rest_radius_deg must be a number of degrees >= 0");
+  }
   if (!(options.rrt.range_deg >= 0.0) || !std::isfinite(options.rrt.range_deg)) {
     throw std::invalid_argument("rrt.range_deg must be a number of degrees >= 0");
   }
@@ -487,7 +491,8 @@ struct TrialPlanners {
   std::unique_ptr<planning::DiscretePlanner> discrete;
   std::unique_ptr<PartValidity> validity;
   std::unique_ptr<planning::GeometricPlanner> geometric;
-  double query_time_limit_s = 0.0;  // the geometric planner's, per query
+  double query_time_limit_s = 0.0;    // the geometric planner's, per query
+  double goal_rest_radius_deg = 0.0;  // PrmTrialOptions::goal_rest_radius_deg
   std::optional<planning::PrmBuildCost> build;
 };
 
@@ -507,6 +512,7 @@ TrialPlanners make_planners(const PlanTrialOptions& options, const TrialSetup& s
       experiments::world_model(setup.world), bench.controller(), bench.planned().part(),
       bench.learned_robot_joints(), bench.held_configuration(), options.prm.clearance_m);
   planners.validity->set_moving_bodies(bench.controller().robot().moving_obstacles());
+  planners.goal_rest_radius_deg = options.prm.goal_rest_radius_deg;
   const bool observed = options.belief == Belief::kObserved;
   if (options.planner == Planner::kMdp) {
     planning::MdpPlannerOptions mdp;
@@ -633,12 +639,15 @@ void execute_geometric(const TrialPlanners& planners, TrialBench& bench, StepCou
       outcome.run.cause = "step limit";
       break;
     }
-    // The check sees the world at rest (the roadmap's and the fair goals') and as the robot
-    // measures it now: the torso a resting hand has pushed back (up to 15 degrees against
-    // the shelf) or that has wandered; the moving bodies where they are. At rest alone, a start the
-    // reactive layer rests in was refused as a hand inside the table; as measured alone, the goal
-    // chosen at rest was refused in 8 of 40 first queries on a shelf model (plan_validity.h).
-    planners.validity->set_measured(bench.held_configuration());
+    // The check sees the world as the robot measures it now, not as it was when the roadmap
+    // was built: the torso a resting hand has pushed back (up to 15 degrees against the
+    // shelf) or that has wandered, the moving bodies where they are. Held in the build's
+    // snapshot, a start the reactive layer rests in was refused as a hand inside the table.
+    // Near the goal the build's snapshot still holds: there the goal was chosen valid, and
+    // as measured alone it was refused in 8 of 40 first queries on a shelf model
+    // (plan_validity.h).
+    planners.validity->set_measured(bench.held_configuration(), goal_deg,
+                                    planners.goal_rest_radius_deg);
     planners.validity->set_moving_bodies(bench.controller().robot().moving_obstacles());
     const auto plan_start = Clock::now();
     const planning::PathQueryResult query =
@@ -652,8 +661,8 @@ void execute_geometric(const TrialPlanners& planners, TrialBench& bench, StepCou
           std::string(planners.geometric->name()) + ": " + planners.geometric->failure(query);
       // A refused start is where the robot really rests: the check's reason says which of
       // its tests the reactive layer let the arm past ("range", "rule", "contact").
-      // A refused goal is one the moving bodies have since covered: chosen valid at rest,
-      // it stays valid there while they stay put.
+      // A refused goal is one the moving bodies have since covered: chosen valid in the
+      // build's snapshot, it stays valid there while they stay put.
       const std::string why = query.status == planning::PathStatus::kInvalidStart
                                   ? planners.validity->why_invalid(bench.learned_deg())
                               : query.status == planning::PathStatus::kInvalidGoal

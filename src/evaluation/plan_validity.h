@@ -8,16 +8,18 @@
 //   - every learned joint inside the robot's range (held joints are where they are);
 //   - every enforced linear rule's margin >= 0 (ReactiveController::constraint_margins on
 //     the whole robot configuration).
-// The joints the check does not vary are held in two worlds, and a configuration passes
-// when it passes in either (docs/design-notes.md, "The geometric baselines' vanishing goals"):
-//   - at rest: where the reactive layer holds the joints no planner moves (the torso, the
-//     other arm) when nothing pushes them; the world the roadmap is built in and the fair
-//     goals are chosen in, so a goal chosen valid stays valid at every later query;
-//   - as measured now (set_measured): where a push has left them. The reactive layer's
-//     fields move every joint that closes a gap, whoever owns it, so an arm resting against
-//     the shelf leans the torso away (up to 15 degrees) until the arm leaves; its start is
-//     valid only in that world.
-// During a path the held joints go from the one to the other, so both ends count.
+// The joints the check does not vary are held in one of two worlds (docs/design-notes.md,
+// "The geometric baselines' vanishing goals"):
+//   - at rest: where they were when the check was made (the trials' first moment, nothing
+//     pushing them); the world the roadmap is built in and the fair goals are chosen in;
+//   - as measured now (set_measured): the reactive layer's fields move every joint that
+//     closes a gap, whoever owns it, so an arm resting against the shelf leans the torso
+//     away (up to 15 degrees at a trial's start) for as long as it stays near the shelf.
+// A configuration passes when it passes as measured, or, within the goal's radius of the
+// query's goal, at rest: a goal chosen valid stays valid at every query, and so does its
+// neighbourhood, the arm having left the place that leaned the torso when it gets there.
+// Elsewhere the measured world alone: a path judged at rest there hugs the shelf the
+// leaning torso keeps the arm from, and every step of it ends off plan.
 // Units: joint angles in degrees, lengths in metres.
 #pragma once
 
@@ -49,18 +51,23 @@ class PartValidity final : public planning::ConfigurationValidity {
                double clearance_m = 0.0);
   ~PartValidity() override;
 
-  // Valid at rest or as measured.
+  // Valid as measured, or at rest within the goal's radius (see the top of this file).
   bool is_valid(std::span<const double> q_deg) const override;
-  // Why `q_deg` is invalid in both worlds, or "" when it is valid in either: "range
-  // <joint>", "rule <name>", "contact <body1>|<body2>", the reason as measured now.
+  // Why `q_deg` is invalid, or "" when it is valid: "range <joint>", "rule <name>",
+  // "contact <body1>|<body2>"; within the goal's radius the rest world's reason, else the
+  // measured world's.
   std::string why_invalid(std::span<const double> q_deg) const;
   // The reason in one world alone: the other joints at `held_deg` (robot order, whole
   // configuration), moving bodies where set_moving_bodies put them.
   std::string why_invalid_held(std::span<const double> q_deg,
                                std::span<const double> held_deg) const;
 
-  // Where the other joints are now (robot order, whole configuration): the measured world.
-  void set_measured(std::span<const double> measured_deg);
+  // The measured world: the whole configuration as the encoders read it now (robot order;
+  // its learned joints are ignored); the rest world still holds within `radius_deg`
+  // (Euclidean over the learned joints, >= 0) of `goal_deg` (the learned joints, the box's
+  // order). Throws std::invalid_argument for wrong sizes or a bad radius.
+  void set_measured(std::span<const double> measured_deg, std::span<const double> goal_deg,
+                    double radius_deg);
   std::span<const double> rest() const { return rest_deg_; }
   std::span<const double> measured() const { return measured_deg_; }
   // Puts the world's moving bodies where `obstacles` says (robot::Robot::moving_obstacles):
@@ -79,6 +86,8 @@ class PartValidity final : public planning::ConfigurationValidity {
   std::vector<int> learned_;
   std::vector<double> rest_deg_;
   std::vector<double> measured_deg_;
+  std::vector<double> goal_deg_;  // empty: no query yet, the measured world is the rest one
+  double radius_deg_ = 0.0;
   double clearance_m_;
   std::vector<char> part_body_;  // per geometric-model body: moves with the part's joints
   mutable std::vector<double> q_;

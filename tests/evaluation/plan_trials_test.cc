@@ -400,6 +400,10 @@ TEST(PlanTrials, RrtConnectExecutesItsPathsAndRepeatsWithTheSeed) {
   EXPECT_EQ(rushed.failures.begin()->second, 2);
   hurried.rrt.time_limit_s = 0.0;
   EXPECT_NE(error_of(hurried).find("rrt.time_limit_s"), std::string::npos) << error_of(hurried);
+  hurried = trial_options("rrt-connect", 2);
+  hurried.prm.goal_rest_radius_deg = -1.0;
+  EXPECT_NE(error_of(hurried).find("prm.goal_rest_radius_deg"), std::string::npos)
+      << error_of(hurried);
 }
 
 TEST(PlanTrials, TorsoDisturbsTheTable) {
@@ -585,6 +589,71 @@ TEST(PartValidity, RejectsRulesRangesAndContacts) {
   EXPECT_GT(contacts, 0);
   EXPECT_GT(rules, 0);
   EXPECT_GT(valid, 1000);
+}
+
+// The torso a resting hand has pushed (the shelf's model 0, pair 10: pitch 10, roll -12,
+// yaw -1 degrees when its trial's first query came) must not make the goal chosen before the
+// push invalid: as measured alone it was, and the trial failed "invalid goal" before its
+// first step. Away from the goal the world as measured still decides.
+TEST(PartValidity, AGoalChosenAtRestStaysValidWhenAPushHasLeanedTheTorso) {
+  ArmValidity shelf = arm_validity("shelf");
+  PartValidity& validity = *shelf.validity;
+  const std::vector<double> rest(validity.rest().begin(), validity.rest().end());
+  std::vector<double> leaned = rest;
+  leaned[shelf.rig.robot->joint_index("torso_pitch")] += 10.0;
+  leaned[shelf.rig.robot->joint_index("torso_roll")] -= 12.0;
+  leaned[shelf.rig.robot->joint_index("torso_yaw")] -= 1.0;
+
+  // Configurations of the arm valid in one world and not the other, both kinds.
+  std::mt19937_64 rng(5);
+  std::vector<std::vector<double>> rest_only, leaned_only;
+  for (int i = 0; i < 4000 && (rest_only.size() < 20 || leaned_only.empty()); ++i) {
+    std::vector<double> q;
+    for (int joint : shelf.joints) {
+      const auto& s = shelf.rig.robot->joints()[joint];
+      q.push_back(std::uniform_real_distribution<double>(s.lower_deg, s.upper_deg)(rng));
+    }
+    const bool at_rest = validity.why_invalid_held(q, rest).empty();
+    const bool when_leaned = validity.why_invalid_held(q, leaned).empty();
+    if (at_rest && !when_leaned) rest_only.push_back(q);
+    if (!at_rest && when_leaned) leaned_only.push_back(q);
+  }
+  ASSERT_GE(rest_only.size(), 2u);
+  ASSERT_FALSE(leaned_only.empty());
+  const std::vector<double>& goal = rest_only[0];
+  EXPECT_TRUE(validity.is_valid(goal));  // no query yet: the rest world alone
+
+  validity.set_measured(leaned, goal, 5.0);
+  EXPECT_EQ(validity.why_invalid(goal), "");
+  EXPECT_TRUE(validity.is_valid(goal));
+  // Near the goal the rest world holds too.
+  std::vector<double> near_goal = goal;
+  near_goal[0] += 3.0;
+  if (validity.why_invalid_held(near_goal, rest).empty()) {
+    EXPECT_TRUE(validity.is_valid(near_goal));
+  }
+  // Elsewhere the world as measured: where the leaning torso lets the arm is valid (the
+  // start of a hand resting against the shelf), where it does not is refused with its reason.
+  EXPECT_TRUE(validity.is_valid(leaned_only[0]));
+  int refused = 0;
+  for (size_t i = 1; i < rest_only.size(); ++i) {
+    if (agent::distance(rest_only[i], goal) <= 5.0) continue;
+    ++refused;
+    EXPECT_FALSE(validity.is_valid(rest_only[i]));
+    EXPECT_EQ(validity.why_invalid(rest_only[i]), validity.why_invalid_held(rest_only[i], leaned));
+  }
+  EXPECT_GT(refused, 0);
+  // With no radius only the goal itself is judged at rest.
+  validity.set_measured(leaned, goal, 0.0);
+  EXPECT_TRUE(validity.is_valid(goal));
+  if (validity.why_invalid_held(near_goal, rest).empty() &&
+      !validity.why_invalid_held(near_goal, leaned).empty()) {
+    EXPECT_FALSE(validity.is_valid(near_goal));
+  }
+
+  EXPECT_THROW(validity.set_measured(leaned, goal, -1.0), std::invalid_argument);
+  EXPECT_THROW(validity.set_measured(leaned, std::vector<double>{0.0}, 5.0), std::invalid_argument);
+  EXPECT_THROW(validity.set_measured(std::vector<double>{0.0}, goal, 5.0), std::invalid_argument);
 }
 
 // Valid where the first joint is at least `from_deg`: a wall in joint space.
