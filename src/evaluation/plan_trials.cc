@@ -316,10 +316,6 @@ void check_options(const PlanTrialOptions& options) {
   if (!(options.rrt.time_limit_s > 0.0) || !std::isfinite(options.rrt.time_limit_s)) {
     throw std::invalid_argument("rrt.time_limit_s must be a number of seconds > 0");
   }
-  if (!(options.prm.goal_rest_radius_deg >= 0.0) ||
-      !std::isfinite(options.prm.goal_rest_radius_deg)) {
-    throw std::invalid_argument("prm.goal_rest_radius_deg must be a number of degrees >= 0");
-  }
   if (!(options.rrt.range_deg >= 0.0) || !std::isfinite(options.rrt.range_deg)) {
     throw std::invalid_argument("rrt.range_deg must be a number of degrees >= 0");
   }
@@ -491,8 +487,7 @@ struct TrialPlanners {
   std::unique_ptr<planning::DiscretePlanner> discrete;
   std::unique_ptr<PartValidity> validity;
   std::unique_ptr<planning::GeometricPlanner> geometric;
-  double query_time_limit_s = 0.0;    // the geometric planner's, per query
-  double goal_rest_radius_deg = 0.0;  // PrmTrialOptions::goal_rest_radius_deg
+  double query_time_limit_s = 0.0;  // the geometric planner's, per query
   std::optional<planning::PrmBuildCost> build;
 };
 
@@ -512,7 +507,6 @@ TrialPlanners make_planners(const PlanTrialOptions& options, const TrialSetup& s
       experiments::world_model(setup.world), bench.controller(), bench.planned().part(),
       bench.learned_robot_joints(), bench.held_configuration(), options.prm.clearance_m);
   planners.validity->set_moving_bodies(bench.controller().robot().moving_obstacles());
-  planners.goal_rest_radius_deg = options.prm.goal_rest_radius_deg;
   const bool observed = options.belief == Belief::kObserved;
   if (options.planner == Planner::kMdp) {
     planning::MdpPlannerOptions mdp;
@@ -643,11 +637,13 @@ void execute_geometric(const TrialPlanners& planners, TrialBench& bench, StepCou
     // was built: the torso a resting hand has pushed back (up to 15 degrees against the
     // shelf) or that has wandered, the moving bodies where they are. Held in the build's
     // snapshot, a start the reactive layer rests in was refused as a hand inside the table.
-    // Near the goal the build's snapshot still holds: there the goal was chosen valid, and
-    // as measured alone it was refused in 8 of 40 first queries on a shelf model
-    // (plan_validity.h).
-    planners.validity->set_measured(bench.held_configuration(), goal_deg,
-                                    planners.goal_rest_radius_deg);
+    // Inside the goal's region the build's snapshot holds too: there the goal was chosen
+    // valid, and as measured alone it was refused in 8 of 40 first queries on a shelf
+    // model (plan_validity.h).
+    planners.validity->set_measured(bench.held_configuration(),
+                                    [&bench, &arm, goal](std::span<const double> q_deg) {
+                                      return bench.state_of_part(arm.attractor_at(q_deg)) == goal;
+                                    });
     planners.validity->set_moving_bodies(bench.controller().robot().moving_obstacles());
     const auto plan_start = Clock::now();
     const planning::PathQueryResult query =

@@ -153,11 +153,6 @@ struct PrmTrialOptions {
   // intersect do (the envelope keeps the arm about 2 cm off anyway).
   double clearance_m = 0.0;
   double query_time_limit_s = 5.0;
-  // prm and rrt-connect: within this many degrees (Euclidean, the learned joints) of the
-  // goal's configuration a query's check also accepts the world the goal was chosen in,
-  // not only the world as measured (PartValidity::set_measured): the goal's tolerance,
-  // where the arm counts as there. >= 0.
-  double goal_rest_radius_deg = 5.0;
 };
 
 // Options of RRTConnect that are the experiment's to choose (planning::RrtConnectOptions;

@@ -54,20 +54,10 @@ void PartValidity::check_size(std::span<const double> whole_deg, const char* wha
   }
 }
 
-void PartValidity::set_measured(std::span<const double> measured_deg,
-                                std::span<const double> goal_deg, double radius_deg) {
+void PartValidity::set_measured(std::span<const double> measured_deg, GoalRegion goal_region) {
   check_size(measured_deg, "measured configuration");
-  if (goal_deg.size() != learned_.size()) {
-    throw std::invalid_argument("PartValidity: the goal needs " + std::to_string(learned_.size()) +
-                                " angles, got " + std::to_string(goal_deg.size()));
-  }
-  if (!(radius_deg >= 0.0) || !std::isfinite(radius_deg)) {
-    throw std::invalid_argument("PartValidity: the goal's radius must be finite and >= 0, not " +
-                                std::to_string(radius_deg));
-  }
   measured_deg_.assign(measured_deg.begin(), measured_deg.end());
-  goal_deg_.assign(goal_deg.begin(), goal_deg.end());
-  radius_deg_ = radius_deg;
+  goal_region_ = std::move(goal_region);
 }
 
 void PartValidity::fill(std::span<const double> q_deg, std::span<const double> held_deg) const {
@@ -85,14 +75,9 @@ bool PartValidity::is_valid(std::span<const double> q_deg) const {
 
 std::string PartValidity::why_invalid(std::span<const double> q_deg) const {
   // One world when they agree: before any query (the roadmap, the fair goals).
-  if (goal_deg_.empty() || measured_deg_ == rest_deg_) return why_invalid_held(q_deg, rest_deg_);
+  if (measured_deg_ == rest_deg_) return why_invalid_held(q_deg, rest_deg_);
   std::string measured = why_invalid_held(q_deg, measured_deg_);
-  if (measured.empty()) return measured;
-  double squared = 0.0;
-  for (size_t i = 0; i < q_deg.size(); ++i) {
-    squared += (q_deg[i] - goal_deg_[i]) * (q_deg[i] - goal_deg_[i]);
-  }
-  if (std::sqrt(squared) > radius_deg_) return measured;
+  if (measured.empty() || !goal_region_ || !goal_region_(q_deg)) return measured;
   return why_invalid_held(q_deg, rest_deg_);
 }
 

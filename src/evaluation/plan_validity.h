@@ -15,14 +15,16 @@
 //   - as measured now (set_measured): the reactive layer's fields move every joint that
 //     closes a gap, whoever owns it, so an arm resting against the shelf leans the torso
 //     away (up to 15 degrees at a trial's start) for as long as it stays near the shelf.
-// A configuration passes when it passes as measured, or, within the goal's radius of the
-// query's goal, at rest: a goal chosen valid stays valid at every query, and so does its
-// neighbourhood, the arm having left the place that leaned the torso when it gets there.
-// Elsewhere the measured world alone: a path judged at rest there hugs the shelf the
-// leaning torso keeps the arm from, and every step of it ends off plan.
+// A configuration passes when it passes as measured, or, inside the query's goal region (a
+// goal state's region: where the arm counts as arrived), at rest: a goal chosen valid stays
+// valid at every query, and so does the way into it, the arm having left the place that
+// leaned the torso when it gets there. Elsewhere the measured world alone: a path judged at
+// rest near a leaning arm runs into the shelf the lean keeps it from, and the PRM asked
+// again from where that step was blocked gives the same step until the step limit.
 // Units: joint angles in degrees, lengths in metres.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -39,6 +41,10 @@ namespace curious::evaluation {
 
 class PartValidity final : public planning::ConfigurationValidity {
  public:
+  // Whether a configuration of the learned joints (degrees, the box's order) lies in the
+  // query's goal region.
+  using GoalRegion = std::function<bool(std::span<const double>)>;
+
   // `model`: the world model the controller's geometric model loads. `learned_joints`: robot
   // joint indices, one per dimension of the planner's box, in its order. `rest_deg`: the
   // whole robot configuration (robot order) the other joints are held at at rest; the
@@ -51,10 +57,10 @@ class PartValidity final : public planning::ConfigurationValidity {
                double clearance_m = 0.0);
   ~PartValidity() override;
 
-  // Valid as measured, or at rest within the goal's radius (see the top of this file).
+  // Valid as measured, or at rest inside the goal region (see the top of this file).
   bool is_valid(std::span<const double> q_deg) const override;
   // Why `q_deg` is invalid, or "" when it is valid: "range <joint>", "rule <name>",
-  // "contact <body1>|<body2>"; within the goal's radius the rest world's reason, else the
+  // "contact <body1>|<body2>"; inside the goal region the rest world's reason, else the
   // measured world's.
   std::string why_invalid(std::span<const double> q_deg) const;
   // The reason in one world alone: the other joints at `held_deg` (robot order, whole
@@ -63,11 +69,10 @@ class PartValidity final : public planning::ConfigurationValidity {
                                std::span<const double> held_deg) const;
 
   // The measured world: the whole configuration as the encoders read it now (robot order;
-  // its learned joints are ignored); the rest world still holds within `radius_deg`
-  // (Euclidean over the learned joints, >= 0) of `goal_deg` (the learned joints, the box's
-  // order). Throws std::invalid_argument for wrong sizes or a bad radius.
-  void set_measured(std::span<const double> measured_deg, std::span<const double> goal_deg,
-                    double radius_deg);
+  // its learned joints are ignored). `goal_region` (the learned joints, the box's order)
+  // says where the rest world holds as well; empty: nowhere. Throws std::invalid_argument
+  // for a configuration of the wrong size.
+  void set_measured(std::span<const double> measured_deg, GoalRegion goal_region);
   std::span<const double> rest() const { return rest_deg_; }
   std::span<const double> measured() const { return measured_deg_; }
   // Puts the world's moving bodies where `obstacles` says (robot::Robot::moving_obstacles):
@@ -86,8 +91,7 @@ class PartValidity final : public planning::ConfigurationValidity {
   std::vector<int> learned_;
   std::vector<double> rest_deg_;
   std::vector<double> measured_deg_;
-  std::vector<double> goal_deg_;  // empty: no query yet, the measured world is the rest one
-  double radius_deg_ = 0.0;
+  GoalRegion goal_region_;  // empty: no query yet, or no goal region
   double clearance_m_;
   std::vector<char> part_body_;  // per geometric-model body: moves with the part's joints
   mutable std::vector<double> q_;

@@ -400,10 +400,6 @@ TEST(PlanTrials, RrtConnectExecutesItsPathsAndRepeatsWithTheSeed) {
   EXPECT_EQ(rushed.failures.begin()->second, 2);
   hurried.rrt.time_limit_s = 0.0;
   EXPECT_NE(error_of(hurried).find("rrt.time_limit_s"), std::string::npos) << error_of(hurried);
-  hurried = trial_options("rrt-connect", 2);
-  hurried.prm.goal_rest_radius_deg = -1.0;
-  EXPECT_NE(error_of(hurried).find("prm.goal_rest_radius_deg"), std::string::npos)
-      << error_of(hurried);
 }
 
 TEST(PlanTrials, TorsoDisturbsTheTable) {
@@ -623,10 +619,15 @@ TEST(PartValidity, AGoalChosenAtRestStaysValidWhenAPushHasLeanedTheTorso) {
   const std::vector<double>& goal = rest_only[0];
   EXPECT_TRUE(validity.is_valid(goal));  // no query yet: the rest world alone
 
-  validity.set_measured(leaned, goal, 5.0);
+  // The goal's region, here the configurations within 5 degrees of it (a trial's is its
+  // goal state's).
+  const PartValidity::GoalRegion region = [&goal](std::span<const double> q) {
+    return agent::distance(q, goal) <= 5.0;
+  };
+  validity.set_measured(leaned, region);
   EXPECT_EQ(validity.why_invalid(goal), "");
   EXPECT_TRUE(validity.is_valid(goal));
-  // Near the goal the rest world holds too.
+  // In the goal's region the rest world holds too.
   std::vector<double> near_goal = goal;
   near_goal[0] += 3.0;
   if (validity.why_invalid_held(near_goal, rest).empty()) {
@@ -637,23 +638,18 @@ TEST(PartValidity, AGoalChosenAtRestStaysValidWhenAPushHasLeanedTheTorso) {
   EXPECT_TRUE(validity.is_valid(leaned_only[0]));
   int refused = 0;
   for (size_t i = 1; i < rest_only.size(); ++i) {
-    if (agent::distance(rest_only[i], goal) <= 5.0) continue;
+    if (region(rest_only[i])) continue;
     ++refused;
     EXPECT_FALSE(validity.is_valid(rest_only[i]));
     EXPECT_EQ(validity.why_invalid(rest_only[i]), validity.why_invalid_held(rest_only[i], leaned));
   }
   EXPECT_GT(refused, 0);
-  // With no radius only the goal itself is judged at rest.
-  validity.set_measured(leaned, goal, 0.0);
-  EXPECT_TRUE(validity.is_valid(goal));
-  if (validity.why_invalid_held(near_goal, rest).empty() &&
-      !validity.why_invalid_held(near_goal, leaned).empty()) {
-    EXPECT_FALSE(validity.is_valid(near_goal));
-  }
+  // As measured alone, as the check was: the push makes the goal invalid.
+  validity.set_measured(leaned, {});
+  EXPECT_FALSE(validity.is_valid(goal));
+  EXPECT_EQ(validity.why_invalid(goal).rfind("contact", 0), 0u) << validity.why_invalid(goal);
 
-  EXPECT_THROW(validity.set_measured(leaned, goal, -1.0), std::invalid_argument);
-  EXPECT_THROW(validity.set_measured(leaned, std::vector<double>{0.0}, 5.0), std::invalid_argument);
-  EXPECT_THROW(validity.set_measured(std::vector<double>{0.0}, goal, 5.0), std::invalid_argument);
+  EXPECT_THROW(validity.set_measured(std::vector<double>{0.0}, region), std::invalid_argument);
 }
 
 // Valid where the first joint is at least `from_deg`: a wall in joint space.
