@@ -14,9 +14,10 @@
 //              successive attractors; when a step ends off the plan it plans again from
 //              where the arm is (the time counts).
 //   - "rrt-connect": OMPL's RRTConnect (MoveIt's default) over the same joints, with the
-//              same validity check, the same worlds at each query (at rest and as measured) and the
-//              same execution as prm's (the two share one seam, planning/geometric_planner.h); it
-//              builds nothing ahead: every query grows its own trees, in at most
+//              same validity check, the same world as measured at each query (and the
+//              roadmap's inside the goal's region, plan_validity.h) and the same execution
+//              as prm's (the two share one seam, planning/geometric_planner.h); it builds
+//              nothing ahead: every query grows its own trees, in at most
 //              RrtTrialOptions::time_limit_s. prm and rrt-connect are told the scene's true
 //              geometry: they know what the learner had to find out by acting.
 //   - "direct": the direct move, the first thing a user would try and the baseline every
