@@ -160,3 +160,55 @@ def test_hand_heights_of_a_run(script, table_run, tiny_run):
     assert "no table" in one_line_error(script("hand_heights.py", tiny_run), "hand_heights")
     assert "--every must be a positive" in one_line_error(
         script("hand_heights.py", table_run, "--every", "0"), "hand_heights")
+
+
+@pytest.fixture(scope="module")
+def table_seeds(tmp_path_factory, curious_bin):
+    """Two seeds of each explorer at the table, three transitions each."""
+    import subprocess
+    runs = {}
+    for explorer in ("curious", "random"):
+        for seed in (1, 2):
+            out = tmp_path_factory.mktemp("seeds") / f"{explorer}{seed}"
+            subprocess.run([curious_bin, "explore", "--experiment", "table", "--transitions",
+                            "3", "--seed", str(seed), "--explorer", explorer, "--out", str(out),
+                            "--no-progress"], check=True, capture_output=True)
+            runs.setdefault(explorer, []).append(out)
+    return runs
+
+
+def test_figure8_heights_compares_seeds_not_poses(script, table_seeds, tmp_path):
+    path = tmp_path / "h.json"
+    done = script("figure8_heights.py", "--group", "curious", *table_seeds["curious"],
+                  "--group", "random", *table_seeds["random"], "--every", "2", "--json", path)
+    assert done.returncode == 0, done.stderr
+    out = json.loads(path.read_text())
+    assert list(out["groups"]) == ["curious", "random"]
+    # Each seed's numbers are hand_heights.py's for that run and window.
+    for name, runs in table_seeds.items():
+        for entry, run in zip(out["groups"][name], runs):
+            alone = json.loads(script("hand_heights.py", run, "--from", "0", "--to", "3600",
+                                      "--every", "2").stdout)
+            assert entry["summary"] == alone["summary"]
+    medians = {n: sorted(e["summary"]["all"]["median_m"] for e in out["groups"][n])
+               for n in out["groups"]}
+    versus = out["first_against_second"]["all"]["median_m"]
+    assert versus["difference"] == pytest.approx(
+        sum(medians["curious"]) / 2 - sum(medians["random"]) / 2)
+    assert versus["low"] <= versus["high"] and 0 < versus["p_value"] <= 1
+    assert "| all | median height (m) |" in done.stdout
+
+
+def test_figure8_heights_bad_arguments(script, table_seeds, tmp_path):
+    curious, random = table_seeds["curious"], table_seeds["random"]
+    assert "give two groups" in one_line_error(
+        script("figure8_heights.py", "--group", "curious", *curious), "figure8_heights")
+    assert "at least two runs" in one_line_error(
+        script("figure8_heights.py", "--group", "curious", curious[0], "--group", "random",
+               *random), "figure8_heights")
+    assert "given twice (each run is one seed" in one_line_error(
+        script("figure8_heights.py", "--group", "curious", *curious, "--group", "random",
+               random[0], curious[0]), "figure8_heights")
+    assert "no such run directory" in one_line_error(
+        script("figure8_heights.py", "--group", "a", *curious, "--group", "b", random[0],
+               tmp_path / "nowhere"), "figure8_heights")
