@@ -33,3 +33,21 @@ def curious_program(prog):
               "CURIOUS_BIN)", file=sys.stderr)
         sys.exit(2)
     return program
+
+
+def fail(prog, what):
+    """The scripts' one error form: one line `PROG: what` on stderr, exit 2."""
+    print(f"{prog}: {what}", file=sys.stderr)
+    sys.exit(2)
+
+
+def one_line_parser(prog, hint=" (see --help)", **kwargs):
+    """An argparse parser whose errors (an unknown option, a missing argument) come out as
+    fail's one line, the message followed by `hint`, instead of argparse's usage block."""
+    import argparse
+
+    class Parser(argparse.ArgumentParser):
+        def error(self, message):
+            fail(prog, message.replace("\n", " ") + hint)
+
+    return Parser(prog=prog, **kwargs)

@@ -11,18 +11,17 @@ window --from/--to, default 0-3600 s, one pose every --every s, default 30): per
 for both, the median height and the share of poses within --near metres (default 0.05) of
 the table top. A seed is one number per measure, so the groups compare seeds, not poses:
 for the first two groups, the difference of the median per-seed values with its bootstrap
-interval, and a permutation test of the means (curious.stats). Prints a Markdown table; --json writes
-everything. Bad input prints one line `figure8_heights: <what is wrong>` on stderr and
+interval, and a permutation test of the means (curious.stats). Prints a Markdown table;
+--json writes everything. Bad input prints one line `figure8_heights: <what is wrong>` on stderr and
 exits 2.
 """
 
-import argparse
 import json
 import os
 import sys
 
 import hand_heights
-from curious_import import import_curious
+from curious_import import fail as script_fail, import_curious, one_line_parser
 
 PROG = "figure8_heights"
 stats = import_curious(PROG).stats
@@ -31,13 +30,8 @@ MEASURES = (("near_share", "within near of the table (share of poses)"),
 
 
 def fail(what):
-    print(f"{PROG}: {what}", file=sys.stderr)
-    sys.exit(2)
+    script_fail(PROG, what)
 
-
-class Parser(argparse.ArgumentParser):
-    def error(self, message):
-        fail(f"{message} (see --help)")
 
 
 def run_heights(run, window, near):
@@ -45,8 +39,6 @@ def run_heights(run, window, near):
         fail(f"{run}: no such run directory")
     try:
         return hand_heights.summarise(hand_heights.measured(run, window), near)["summary"]
-    except SystemExit:
-        raise
     except ValueError as e:
         fail(f"{run}: {e}")
 
@@ -68,7 +60,7 @@ def compare(first, second):
 
 
 def main(argv=None):
-    parser = Parser(prog=PROG, description=__doc__.splitlines()[0])
+    parser = one_line_parser(PROG, description=__doc__.splitlines()[0])
     parser.add_argument("--group", nargs="+", action="append", metavar=("NAME", "RUN"),
                         required=True)
     parser.add_argument("--from", dest="from_s", type=float, default=0.0)

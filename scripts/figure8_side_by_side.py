@@ -18,7 +18,6 @@ Bad input prints one line `figure8_side_by_side: <what is wrong>` on stderr and 
 nothing is written then.
 """
 
-import argparse
 import json
 import math
 import os
@@ -31,14 +30,14 @@ import matplotlib.image  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 
 import hand_heights  # noqa: E402
+from curious_import import fail as script_fail, one_line_parser  # noqa: E402
 
 PROG = "figure8_side_by_side"
 VIEWS = ("perspective", "front", "side", "top")
 
 
 def fail(what):
-    print(f"{PROG}: {what}", file=sys.stderr)
-    sys.exit(2)
+    script_fail(PROG, what)
 
 
 def read_side(folder, view, near):
@@ -106,15 +105,9 @@ def caption(label, about, heights):
     return "\n".join(lines)
 
 
-class Parser(argparse.ArgumentParser):
-    """Its errors in one line, as every other error here."""
-
-    def error(self, message):
-        fail(f"{message} (see --help)")
-
 
 def main(argv=None):
-    parser = Parser(prog=PROG, description=__doc__.splitlines()[0])
+    parser = one_line_parser(PROG, description=__doc__.splitlines()[0])
     parser.add_argument("left")
     parser.add_argument("right")
     parser.add_argument("--out", required=True, help="the picture to write (.png)")

@@ -22,22 +22,21 @@ The program is $CURIOUS_BIN, else build/curious. Bad input prints one line
 `hand_heights: <what is wrong>` on stderr and exits 2.
 """
 
-import argparse
 import json
 import math
 import os
 import subprocess
 import sys
 
-from curious_import import curious_program as find_curious, import_curious
+from curious_import import curious_program as find_curious
+from curious_import import fail as script_fail, import_curious, one_line_parser
 
 PROG = "hand_heights"
 stats = import_curious(PROG).stats
 
 
 def fail(what):
-    print(f"{PROG}: {what}", file=sys.stderr)
-    sys.exit(2)
+    script_fail(PROG, what)
 
 
 def curious_program():
@@ -94,15 +93,9 @@ def summarise(heights, near_m):
     return out
 
 
-class Parser(argparse.ArgumentParser):
-    """Its errors in one line, as every other error here."""
-
-    def error(self, message):
-        fail(f"{message} (see --help)")
-
 
 def main(argv=None):
-    parser = Parser(prog=PROG, description=__doc__.splitlines()[0])
+    parser = one_line_parser(PROG, description=__doc__.splitlines()[0])
     parser.add_argument("run", nargs="?", help="run directory")
     parser.add_argument("--sidecar", help="a composite's composite.json instead of a run")
     parser.add_argument("--from", dest="from_s", type=float)

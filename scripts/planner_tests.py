@@ -17,24 +17,18 @@ numbers.
 Bad input prints one line `planner_tests: <what is wrong>` on stderr and exits 2.
 """
 
-import argparse
 import json
 import sys
 
-from curious_import import import_curious
+from curious_import import fail as script_fail, import_curious, one_line_parser
 
 PROG = "planner_tests"
 stats = import_curious(PROG).stats
 
 
 def fail(what):
-    print(f"{PROG}: {what}", file=sys.stderr)
-    sys.exit(2)
+    script_fail(PROG, what)
 
-
-class Parser(argparse.ArgumentParser):
-    def error(self, message):
-        fail(message)
 
 
 def tests_of(path, measure):
@@ -52,7 +46,7 @@ def counts(m):
 
 
 def main(argv):
-    parser = Parser(prog=PROG, description=__doc__.splitlines()[0])
+    parser = one_line_parser(PROG, hint="", description=__doc__.splitlines()[0])
     parser.add_argument("planners", nargs="+")
     parser.add_argument("--measure", default="reached", choices=stats.MEASURES)
     parser.add_argument("--json")

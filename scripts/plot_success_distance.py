@@ -20,19 +20,17 @@ within the comparison's tolerance. --json writes the numbers drawn.
 Bad input prints one line `plot_success_distance: <what is wrong>` on stderr and exits 2.
 """
 
-import argparse
 import json
 import sys
 
-from curious_import import import_curious
+from curious_import import fail as script_fail, import_curious, one_line_parser
 
 PROG = "plot_success_distance"
 stats = import_curious(PROG).stats
 
 
 def fail(what):
-    print(f"{PROG}: {what}", file=sys.stderr)
-    sys.exit(2)
+    script_fail(PROG, what)
 
 
 def panels(paths, measure):
@@ -105,13 +103,9 @@ def draw(drawn, measure, path):
         plt.close(fig)
 
 
-class Parser(argparse.ArgumentParser):
-    def error(self, message):
-        fail(message)
-
 
 def main(argv):
-    parser = Parser(prog=PROG, description=__doc__.splitlines()[0])
+    parser = one_line_parser(PROG, hint="", description=__doc__.splitlines()[0])
     parser.add_argument("out")
     parser.add_argument("planners", nargs="+")
     parser.add_argument("--measure", default="reached", choices=stats.MEASURES)

@@ -19,7 +19,6 @@ trial's start, the camera). The program is $CURIOUS_BIN, else build/curious. Bad
 prints one line `trial_strip: <what is wrong>` on stderr and exits 2.
 """
 
-import argparse
 import json
 import os
 import subprocess
@@ -32,14 +31,14 @@ matplotlib.use("Agg")
 import matplotlib.image as mpimg  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 from curious_import import curious_program as find_curious  # noqa: E402
+from curious_import import fail as script_fail, one_line_parser  # noqa: E402
 
 PROG = "trial_strip"
 PLANNERS = ("direct", "graph", "mdp", "prm", "rrt-connect")
 
 
 def fail(what):
-    print(f"{PROG}: {what}", file=sys.stderr)
-    sys.exit(2)
+    script_fail(PROG, what)
 
 
 def curious_program():
@@ -103,19 +102,14 @@ def frame_times(times, frames):
 
 
 def main(argv):
-    parser = argparse.ArgumentParser(prog=PROG, description=__doc__.split("\n\n")[0])
+    parser = one_line_parser(PROG, description=__doc__.split("\n\n")[0])
     parser.add_argument("trials", nargs="+", help="recorded trial directories, one row each")
     parser.add_argument("--out", required=True, help="the strip, a .png")
     parser.add_argument("--frames", type=int, default=6)
     parser.add_argument("--view", default="side")
     parser.add_argument("--width", type=int, default=400)
     parser.add_argument("--height", type=int, default=300)
-    try:
-        args = parser.parse_args(argv[1:])
-    except SystemExit as e:
-        if e.code:
-            sys.exit(2)
-        raise
+    args = parser.parse_args(argv[1:])
     if not 2 <= args.frames <= 20:
         fail(f"--frames must be 2..20, not {args.frames}")
     if not args.out.endswith(".png"):
