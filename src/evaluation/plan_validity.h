@@ -74,7 +74,6 @@ class PartValidity final : public planning::ConfigurationValidity {
   // for a configuration of the wrong size.
   void set_measured(std::span<const double> measured_deg, GoalRegion goal_region);
   std::span<const double> rest() const { return rest_deg_; }
-  std::span<const double> measured() const { return measured_deg_; }
   // Puts the world's moving bodies where `obstacles` says (robot::Robot::moving_obstacles):
   // the check is of a snapshot of the world, as a roadmap is built in one. Throws
   // std::invalid_argument for a body the model has not as a moving one.

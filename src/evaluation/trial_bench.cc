@@ -117,7 +117,7 @@ BenchStep TrialBench::act(const std::vector<double>& attractor, bool disturbed) 
   while (true) {
     const std::vector<reactive::ActionOutcome> outcomes = controller_.tick();
     if (events_) events_->on_tick(controller_);
-    if (record_interval_s_ > 0.0) record_pose();
+    if (recorder_) recorder_->record();
     for (const reactive::ActionOutcome& outcome : outcomes) {
       if (disturber_ && outcome.part == disturber_->part()) {
         disturber_->finish(outcome);
@@ -142,26 +142,15 @@ void TrialBench::start_recording(double rate_hz) {
   if (!(rate_hz > 0.0) || !std::isfinite(rate_hz)) {
     throw std::invalid_argument("recording rate must be a positive number of samples a second");
   }
-  record_interval_s_ = 1.0 / rate_hz;
-  recorded_.clear();
-  next_record_s_ = robot_s();
-  record_pose();
+  recorder_.emplace(controller_, rate_hz);
+  recorder_->record();
 }
 
 std::vector<experiments::PoseRow> TrialBench::stop_recording() {
-  record_interval_s_ = 0.0;
-  return std::exchange(recorded_, {});
-}
-
-// As the exploration's trajectory samples (exploration.cc's PoseRecorder): on the first
-// tick at or after each multiple of the interval, so that a replay interpolates between
-// samples no further apart than it.
-void TrialBench::record_pose() {
-  const double now = robot_s();
-  if (now + 1e-9 < next_record_s_) return;
-  next_record_s_ += record_interval_s_;
-  const auto q = controller_.positions_deg();
-  recorded_.push_back({now, {q.begin(), q.end()}});
+  if (!recorder_) return {};
+  std::vector<experiments::PoseRow> poses = recorder_->take();
+  recorder_.reset();
+  return poses;
 }
 
 // Lets the robot come to rest where the reactive layer holds it before anything is

@@ -20,6 +20,7 @@
 #include "exploration/agent_stepper.h"
 #include "exploration/body_events.h"
 #include "exploration/part_agent.h"
+#include "exploration/pose_recorder.h"
 #include "exploration/world.h"
 #include "reactive/controller.h"
 #include "run_store/run_database.h"
@@ -87,7 +88,6 @@ class TrialBench {
   std::vector<experiments::PoseRow> stop_recording();
 
  private:
-  void record_pose();
   void settle();
   void start_disturber_move();
   int disturber_transitions() const;
@@ -101,9 +101,7 @@ class TrialBench {
   std::string start_state_;     // keep_start's checkpoint
   std::vector<int> learned_robot_;
   std::unique_ptr<experiments::BodyEventObserver> events_;
-  double record_interval_s_ = 0.0;  // 0: not recording
-  double next_record_s_ = 0.0;
-  std::vector<experiments::PoseRow> recorded_;
+  std::optional<experiments::PoseRecorder> recorder_;  // set while recording
 };
 
 }  // namespace curious::evaluation

@@ -13,6 +13,7 @@
 
 #include "agent/model_io.h"
 #include "common/duration_text.h"
+#include "exploration/pose_recorder.h"
 #include "run_store/derived_files.h"
 #include "run_store/output_dir.h"
 #include "run_store/run_database.h"
@@ -81,33 +82,6 @@ RewardSnapshot reward_snapshot(const AgentRun& run) {
   const auto rewards = run.stepper->explorer().model().rewards();
   return {run.name(), run.counts().transitions, {rewards.begin(), rewards.end()}};
 }
-
-// The trajectory: every joint once per interval of robot time, so that a run can be
-// replayed as motion (videos, the Figure-8 composite), kept until the next commit takes
-// them, in the same transaction as the transitions. The next sample's time is in the
-// checkpoint: a resumed run samples at the same ticks as an uninterrupted one.
-class PoseRecorder {
- public:
-  PoseRecorder(const reactive::ReactiveController& controller, double rate_hz)
-      : controller_(controller), interval_s_(1.0 / rate_hz), next_s_(controller.robot().time_s()) {}
-
-  void record() {
-    const double now = controller_.robot().time_s();
-    if (now + 1e-9 < next_s_) return;
-    next_s_ += interval_s_;
-    pending_.push_back(
-        {now, {controller_.positions_deg().begin(), controller_.positions_deg().end()}});
-  }
-  std::vector<PoseRow> take() { return std::exchange(pending_, {}); }
-  double next_s() const { return next_s_; }
-  void set_next_s(double next_s) { next_s_ = next_s; }
-
- private:
-  const reactive::ReactiveController& controller_;
-  double interval_s_;
-  double next_s_;
-  std::vector<PoseRow> pending_;
-};
 
 // Stage 3, per ended action: the transition, observed, and the row that records it.
 TransitionRow record_transition(AgentRun& run, const reactive::ActionOutcome& outcome) {

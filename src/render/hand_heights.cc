@@ -13,13 +13,6 @@
 namespace curious::render {
 namespace {
 
-struct ModelDeleter {
-  void operator()(mjModel* m) const { mj_deleteModel(m); }
-};
-struct DataDeleter {
-  void operator()(mjData* d) const { mj_deleteData(d); }
-};
-
 int depth(const mjModel* m, int body) {
   int n = 0;
   for (int b = body; b > 0; b = m->body_parentid[b]) ++n;
@@ -73,9 +66,9 @@ double lowest_point(const mjModel* m, const mjData* d, int body) {
 HandHeights measure_hand_heights(const robot::MjcfSource& source, const Trajectory& trajectory,
                                  const SelectedPoses& poses,
                                  const std::vector<BodyPartChain>& parts) {
-  const std::unique_ptr<mjModel, ModelDeleter> model(robot::load_mjcf(source).release());
+  const robot::MjModelPtr model = robot::load_mjcf(source);
   const mjModel* m = model.get();
-  const std::unique_ptr<mjData, DataDeleter> data(mj_makeData(m));
+  const robot::MjDataPtr data(mj_makeData(m));
   mjData* d = data.get();
   mj_kinematics(m, d);
   const std::vector<FreeTop> tops = free_standing_tops(m, d);
