@@ -51,3 +51,16 @@ def one_line_parser(prog, hint=" (see --help)", **kwargs):
             fail(prog, message.replace("\n", " ") + hint)
 
     return Parser(prog=prog, **kwargs)
+
+
+def run_curious(prog, args):
+    """Runs `curious ARGS...` and returns its stdout; a failure becomes fail's one line,
+    the program's own last line of stderr."""
+    import subprocess
+
+    done = subprocess.run([curious_program(prog), *map(str, args)], capture_output=True,
+                          text=True)
+    if done.returncode != 0:
+        lines = done.stderr.strip().splitlines()
+        fail(prog, lines[-1] if lines else f"curious {args[0]} exited {done.returncode}")
+    return done.stdout

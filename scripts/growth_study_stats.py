@@ -235,21 +235,20 @@ def print_paired(mine, shown):
           "only it / only %s | p |" % (reference, reference))
     print("|---|---|---|---|---|---|---|")
     for space in shown[1:]:
-        counts = {"all": [0, 0, 0], "missed": [0, 0]}
+        n = only_it = only_ref = missed_it = missed_ref = 0
         for r in (r for r in mine if r["space"] == space):
             ref = by_seed.get(r["seed"])
             if ref is None:
                 continue
             for x, y in zip(r["plan"]["runs"], ref["plan"]["runs"]):
-                counts["all"][0] += 1
-                first, second = x["within_tolerance"], y["within_tolerance"]
-                counts["all"][1] += first and not second
-                counts["all"][2] += second and not first
+                n += 1
+                it = x["within_tolerance"] and not y["within_tolerance"]
+                other = y["within_tolerance"] and not x["within_tolerance"]
+                only_it, only_ref = only_it + it, only_ref + other
+                # The trials pair, so the direct move's outcome is the same in both.
                 if not x["direct_within_tolerance"]:
-                    counts["missed"][0] += first and not second
-                    counts["missed"][1] += second and not first
-        n, a, b = counts["all"]
-        ma, mb = counts["missed"]
+                    missed_it, missed_ref = missed_it + it, missed_ref + other
+        a, b, ma, mb = only_it, only_ref, missed_it, missed_ref
         print("| %s | %d | %d | %d | %.3g | %d / %d | %.3g |"
               % (space, n, a, b, stats.mcnemar_exact(a, b).p_value, ma, mb,
                  stats.mcnemar_exact(ma, mb).p_value))

@@ -25,11 +25,9 @@ The program is $CURIOUS_BIN, else build/curious. Bad input prints one line
 import json
 import math
 import os
-import subprocess
 import sys
 
-from curious_import import curious_program as find_curious
-from curious_import import fail as script_fail, import_curious, one_line_parser
+from curious_import import fail as script_fail, import_curious, one_line_parser, run_curious
 
 PROG = "hand_heights"
 stats = import_curious(PROG).stats
@@ -39,18 +37,9 @@ def fail(what):
     script_fail(PROG, what)
 
 
-def curious_program():
-    return find_curious(PROG)
-
-
 def measured(run, window_args):
     """`curious render RUN --heights` with the window's flags, read as JSON."""
-    done = subprocess.run([curious_program(), "render", run, "--heights", *window_args],
-                          capture_output=True, text=True)
-    if done.returncode != 0:
-        lines = done.stderr.strip().splitlines()
-        fail(lines[-1] if lines else f"curious render exited {done.returncode}")
-    return json.loads(done.stdout)
+    return json.loads(run_curious(PROG, ["render", run, "--heights", *window_args]))
 
 
 def from_sidecar(path):

@@ -21,7 +21,6 @@ prints one line `trial_strip: <what is wrong>` on stderr and exits 2.
 
 import json
 import os
-import subprocess
 import sys
 import tempfile
 
@@ -30,8 +29,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.image as mpimg  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
-from curious_import import curious_program as find_curious  # noqa: E402
-from curious_import import fail as script_fail, one_line_parser  # noqa: E402
+from curious_import import fail as script_fail, one_line_parser, run_curious  # noqa: E402
 
 PROG = "trial_strip"
 PLANNERS = ("direct", "graph", "mdp", "prm", "rrt-connect")
@@ -41,15 +39,8 @@ def fail(what):
     script_fail(PROG, what)
 
 
-def curious_program():
-    return find_curious(PROG)
-
-
 def render(args):
-    done = subprocess.run([curious_program(), "render", *args], capture_output=True, text=True)
-    if done.returncode != 0:
-        lines = done.stderr.strip().splitlines()
-        fail(lines[-1] if lines else f"curious render exited {done.returncode}")
+    run_curious(PROG, ["render", *args])
 
 
 def planner_of(trial_dir):

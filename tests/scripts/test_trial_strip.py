@@ -56,4 +56,7 @@ def test_a_strip_refuses_what_is_not_a_recorded_trial(trials, script, tmp_path):
     line = one_line_error(script("trial_strip.py", trials[0], "--out", tmp_path / "s.png",
                                  "--view", "sideways"), "trial_strip")
     assert "sideways" in line
+    line = one_line_error(script("trial_strip.py", trials[0], "--out", tmp_path / "s.png",
+                                 "--colour", "red"), "trial_strip")
+    assert "unrecognized arguments: --colour red" in line
     assert not (tmp_path / "s.png").exists()
