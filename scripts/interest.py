@@ -173,19 +173,6 @@ def state_names(samples):
     return [str(s) for s in range(len(samples))]
 
 
-def pearson(x, y):
-    n = len(x)
-    if n < 2:
-        return None
-    mx, my = sum(x) / n, sum(y) / n
-    sxy = sum((a - mx) * (b - my) for a, b in zip(x, y))
-    sxx = sum((a - mx) ** 2 for a in x)
-    syy = sum((b - my) ** 2 for b in y)
-    if sxx <= 0 or syy <= 0:
-        return None  # one of them is constant
-    return sxy / math.sqrt(sxx * syy)
-
-
 def whole(value):
     """1.0 -> 1: the same imperfection written either way is one group."""
     if isinstance(value, float) and value.is_integer():
@@ -251,8 +238,8 @@ def analyse(run, summary, agent, tries, model):
         "in_degree": {"min": min(used), "max": max(used),
                       "states_never_a_goal": sum(d == 0 for d in in_degree)},
         "correlation_tries_inverse_in_degree": {
-            "pearson": pearson([float(t) for t in tries], inverse),
-            "spearman": pearson(stats.ranks(tries), stats.ranks(inverse))},
+            "pearson": stats.pearson([float(t) for t in tries], inverse),
+            "spearman": stats.spearman(tries, inverse)},
     }
     for name, idx in groups.items():
         pct = percentiles_of(idx, tries)
@@ -422,7 +409,7 @@ def print_arm_similarity(arm_tries):
     print("| run | Pearson(left arm's tries, right arm's tries), per state-action |")
     print("|---|---|")
     for run, arms in pairs:
-        print(f"| {run} | {fmt(pearson(arms['left_arm'], arms['right_arm']))} |")
+        print(f"| {run} | {fmt(stats.pearson(arms['left_arm'], arms['right_arm']))} |")
 
 
 if __name__ == "__main__":

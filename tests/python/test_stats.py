@@ -599,3 +599,21 @@ def test_a_sine_reads_cyclic_a_step_does_not():
     assert stats.quartile_crossings([0.2] * 10) == 0
     with pytest.raises(ValueError, match="lag"):
         stats.autocorrelation([1, 2, 3], 3)
+
+
+def test_pearson_and_spearman_agree_with_their_definitions():
+    # y = 2x + 1 is perfectly correlated; a monotone but bent y is so only by rank.
+    assert stats.pearson([1, 2, 3, 4], [3, 5, 7, 9]) == pytest.approx(1.0)
+    assert stats.pearson([1, 2, 3, 4], [9, 7, 5, 3]) == pytest.approx(-1.0)
+    bent = [1, 2, 3, 100]
+    assert stats.pearson([1, 2, 3, 4], bent) < 0.9
+    assert stats.spearman([1, 2, 3, 4], bent) == pytest.approx(1.0)
+    # By hand: x = 1,2,3, y = 1,3,2: sxy = 1, sxx = syy = 2, r = 0.5.
+    assert stats.pearson([1, 2, 3], [1, 3, 2]) == pytest.approx(0.5)
+    # Ties take the mean rank: ranks of y = (1.5, 1.5, 3), of x = (1, 2, 3).
+    assert stats.spearman([1, 2, 3], [5, 5, 7]) == pytest.approx(
+        stats.pearson([1, 2, 3], [1.5, 1.5, 3]))
+    assert stats.pearson([1, 2, 3], [4, 4, 4]) is None  # a constant has no correlation
+    assert stats.pearson([1], [2]) is None
+    with pytest.raises(ValueError, match="lengths 2 and 3"):
+        stats.pearson([1, 2], [1, 2, 3])

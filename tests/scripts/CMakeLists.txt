@@ -9,6 +9,7 @@ add_test(NAME scripts_stats
                  ${CMAKE_CURRENT_SOURCE_DIR}/test_growth_study_stats.py
                  ${CMAKE_CURRENT_SOURCE_DIR}/test_planner_scripts.py
                  ${CMAKE_CURRENT_SOURCE_DIR}/test_table_ablation.py
+                 ${CMAKE_CURRENT_SOURCE_DIR}/test_table_spikes.py
                  ${CMAKE_CURRENT_SOURCE_DIR}/test_accuracy_stats.py
                  ${CMAKE_CURRENT_SOURCE_DIR}/test_plan_failures.py
                  ${CMAKE_CURRENT_SOURCE_DIR}/test_every_script_tested.py)

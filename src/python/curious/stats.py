@@ -520,6 +520,29 @@ def ranks(values):
     return out
 
 
+def pearson(x, y):
+    """Pearson's correlation of two equally long sequences; None when fewer than two values
+    or either is constant (it has no correlation)."""
+    x, y = list(x), list(y)
+    if len(x) != len(y):
+        raise ValueError(f"pearson: sequences of lengths {len(x)} and {len(y)}")
+    n = len(x)
+    if n < 2:
+        return None
+    mx, my = sum(x) / n, sum(y) / n
+    sxy = sum((a - mx) * (b - my) for a, b in zip(x, y))
+    sxx = sum((a - mx) ** 2 for a in x)
+    syy = sum((b - my) ** 2 for b in y)
+    if sxx <= 0 or syy <= 0:
+        return None
+    return sxy / math.sqrt(sxx * syy)
+
+
+def spearman(x, y):
+    """Spearman's rank correlation: Pearson's of the ranks, ties averaged."""
+    return pearson(ranks(list(x)), ranks(list(y)))
+
+
 @dataclasses.dataclass(frozen=True)
 class Wilcoxon:
     """Wilcoxon signed-rank test of a - b over seeds.
