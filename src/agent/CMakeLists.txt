@@ -12,6 +12,8 @@ add_library(curious_agent
   little_sommer_world.cc
   oracle_model.cc
   missing_information.cc
+  parent_model.cc
+  parent_explorer.cc
 )
 target_include_directories(curious_agent PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(curious_agent PUBLIC curious_common nlohmann_json::nlohmann_json)

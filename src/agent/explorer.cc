@@ -18,25 +18,17 @@ void Explorer::observe(int s, int a, int s_next) { model_.observe(s, a, s_next);
 
 void Explorer::grow_to(TransitionModel grown) { model_ = std::move(grown); }
 
-std::string Explorer::save_state() const {
-  std::ostringstream out;
-  out << rng_;
-  return out.str();
-}
+std::string Explorer::save_state() const { return save_generator(rng_); }
 
 void Explorer::restore_state(const std::string& state) {
-  std::istringstream in(state);
-  std::mt19937_64 restored;
-  in >> restored;
-  if (!in) throw std::invalid_argument("not the state of an explorer's generator");
-  rng_ = restored;
+  rng_ = restore_generator(state, "an explorer's generator");
 }
 
 CuriousExplorer::CuriousExplorer(const StateSpace& space, uint64_t seed,
                                  ValueIterationOptions options)
     : Explorer(space, seed), options_(options) {
   // Exploration maximises intrinsic reward; a goal would turn it into planning.
-  if (options_.goal_state) {
+  if (options_.goal_state || !options_.goal_states.empty()) {
     throw std::invalid_argument("CuriousExplorer: options must not set a goal_state");
   }
   if (options_.solver == Solver::kIncremental) {

@@ -11,7 +11,7 @@ IncrementalValueIteration::IncrementalValueIteration(const TransitionModel& mode
                                                      std::span<const double> reward,
                                                      const ValueIterationOptions& options)
     : options_(options) {
-  if (options_.goal_state) {
+  if (options_.goal_state || !options_.goal_states.empty()) {
     throw std::invalid_argument("IncrementalValueIteration: options must not set a goal_state");
   }
   if (!(options_.gamma < 1.0)) {

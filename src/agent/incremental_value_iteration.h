@@ -43,7 +43,8 @@ namespace curious::agent {
 class IncrementalValueIteration {
  public:
   // Solves `model` with `reward` from zero (value_iteration, the reference), then makes
-  // the invariant hold. options.goal_state must be unset. Throws std::invalid_argument.
+  // the invariant hold. options.goal_state and goal_states must be unset. Throws
+  // std::invalid_argument.
   IncrementalValueIteration(const TransitionModel& model, std::span<const double> reward,
                             const ValueIterationOptions& options);
 

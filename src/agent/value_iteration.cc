@@ -13,7 +13,7 @@ namespace {
 void check(const TransitionModel& model, std::span<const double> reward,
            const ValueIterationOptions& options) {
   const StateSpace& space = model.space();
-  const bool reward_may_be_empty = options.goal_state.has_value();
+  const bool reward_may_be_empty = options.goal_state.has_value() || !options.goal_states.empty();
   if (reward.size() != static_cast<size_t>(space.num_state_actions()) &&
       !(reward.empty() && reward_may_be_empty)) {
     throw std::invalid_argument("value_iteration: reward has " + std::to_string(reward.size()) +
@@ -31,6 +31,20 @@ void check(const TransitionModel& model, std::span<const double> reward,
       (*options.goal_state < 0 || *options.goal_state >= space.num_states())) {
     throw std::invalid_argument("value_iteration: goal_state " +
                                 std::to_string(*options.goal_state) + " out of range");
+  }
+  if (options.goal_state && !options.goal_states.empty()) {
+    throw std::invalid_argument("value_iteration: goal_state and goal_states both given");
+  }
+  std::vector<char> seen(options.goal_states.empty() ? 0 : space.num_states(), 0);
+  for (int g : options.goal_states) {
+    if (g < 0 || g >= space.num_states()) {
+      throw std::invalid_argument("value_iteration: goal_states: state " + std::to_string(g) +
+                                  " out of range");
+    }
+    if (seen[g]++) {
+      throw std::invalid_argument("value_iteration: goal_states: state " + std::to_string(g) +
+                                  " twice");
+    }
   }
   if (!options.action_factor.empty()) {
     if (options.action_factor.size() != static_cast<size_t>(space.num_state_actions())) {
@@ -70,7 +84,10 @@ void value_iteration(const TransitionModel& model, std::span<const double> rewar
   const StateSpace& space = model.space();
   const int m = space.num_states();
   const int n = space.num_state_actions();
-  const int goal = options.goal_state.value_or(-1);
+  // One goal or a set: each absorbs and is worth 1 to reach.
+  const int single_goal = options.goal_state.value_or(-1);
+  const std::span<const int> goals =
+      single_goal >= 0 ? std::span<const int>(&single_goal, 1) : options.goal_states;
 
   result.state_action_values.assign(n, 0.0);
   result.state_values.assign(m, 0.0);
@@ -88,7 +105,7 @@ void value_iteration(const TransitionModel& model, std::span<const double> rewar
 
   while (result.sweeps < options.max_sweeps) {
     for (int s = 0; s < m; ++s) worth[s] = options.gamma * v[s];
-    if (goal >= 0) worth[goal] = 1.0;
+    for (int g : goals) worth[g] = 1.0;
 
     double max_change = 0.0;
     for (int sa = 0; sa < n; ++sa) {
@@ -107,7 +124,7 @@ void value_iteration(const TransitionModel& model, std::span<const double> rewar
 
     const std::span<const int> offsets = space.action_offsets();
     for (int s = 0; s < m; ++s) v[s] = *std::max_element(q + offsets[s], q + offsets[s + 1]);
-    if (goal >= 0) v[goal] = 0.0;
+    for (int g : goals) v[g] = 0.0;
     ++result.sweeps;
     if (max_change < options.delta) {
       result.converged = true;

@@ -12,6 +12,8 @@
 // Goal mode (options.goal_state set): the goal is absorbing with V(goal) = 0, and reaching
 // it earns 1, i.e. the reward used is reward(s,a) + T(s,a,goal) (reward may be empty, meaning
 // zeros). The greedy policy then heads for the goal along the path most likely to get there.
+// options.goal_states makes a goal of a set instead (a hand target that several states
+// reach): every state of it absorbs, and reaching any earns 1.
 #pragma once
 
 #include <cstdint>
@@ -43,6 +45,8 @@ struct ValueIterationOptions {
   double delta = 0.001;
   int max_sweeps = 10000;
   std::optional<int> goal_state;
+  // Empty, or the states of a goal set (distinct, in range); not with goal_state.
+  std::span<const int> goal_states;
   Solver solver = Solver::kFull;
   // Empty, or one factor in (0, 1] per state-action (dense index) that multiplies V(s,a)
   // as a whole: V(s,a) = f(s,a) (R(s,a) + gamma sum T V). A discount of the action's own,

@@ -11,5 +11,6 @@ curious_add_test(agent_test
   information_gain_test.cc
   little_sommer_world_test.cc
   oracle_model_test.cc
+  parent_model_test.cc
 )
 target_link_libraries(agent_test PRIVATE curious_agent)
