@@ -94,7 +94,7 @@ std::vector<int> interesting_state_actions(const TransitionModel& child,
   const double threshold = sorted[low] + (position - low) * (sorted[high] - sorted[low]);
   std::vector<int> chosen;
   for (int sa = 0; sa < n; ++sa) {
-    if (values[sa] > threshold) chosen.push_back(sa);
+    if (values[sa] >= threshold && values[sa] > sorted.front()) chosen.push_back(sa);
   }
   return chosen;
 }

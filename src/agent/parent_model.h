@@ -42,13 +42,14 @@ InterestingBy parse_interesting_by(std::string_view name);
 
 struct InterestingRule {
   InterestingBy by = InterestingBy::kTries;
-  // Interesting: strictly above this percentile (0-100, linear interpolation between the
-  // sorted values) of the child's state-actions' tries or rewards.
+  // Interesting: at or above this percentile (0-100, linear interpolation between the
+  // sorted values) of the child's state-actions' tries or rewards, and above their least,
+  // so that a child whose values are all equal has none.
   double percentile = 95.0;
 };
 
 // The dense state-action indices of `child` that the rule calls interesting, ascending. May
-// be empty (equal tries, or percentile 100). Throws for a percentile outside [0, 100].
+// be empty (all equal). Throws for a percentile outside [0, 100].
 std::vector<int> interesting_state_actions(const TransitionModel& child,
                                            const InterestingRule& rule);
 

@@ -6,6 +6,7 @@ add_library(curious_exploration
   agent_stepper.cc
   environment.cc
   exploration.cc
+  hierarchy.cc
   body_events.cc
 )
 target_include_directories(curious_exploration PUBLIC ${CMAKE_SOURCE_DIR}/src)

@@ -100,7 +100,7 @@ void AgentStepper::start_toward(reactive::ReactiveController& controller,
   controller.start_action(part(), attractor_);
 }
 
-AgentTransition AgentStepper::finish(const reactive::ActionOutcome& outcome) {
+AgentTransition AgentStepper::ended(const reactive::ActionOutcome& outcome) const {
   AgentTransition t;
   t.state = state_;
   t.action = action_;
@@ -111,19 +111,39 @@ AgentTransition AgentStepper::finish(const reactive::ActionOutcome& outcome) {
   t.duration_s = outcome.duration_s;
   t.start_deg = start_deg_;
   t.final_deg = outcome.final_deg;
+  return t;
+}
+
+AgentTransition AgentStepper::finish(const reactive::ActionOutcome& outcome) {
+  AgentTransition t = ended(outcome);
   const Observed observed = observe(t);
   t.reward = observed.reward;
   t.grew = observed.grew;
   return t;
 }
 
-void AgentStepper::replay(const AgentTransition& transition) {
+AgentTransition AgentStepper::finish_moved(const reactive::ActionOutcome& outcome) {
+  AgentTransition t = ended(outcome);
+  state_ = t.next_state;
+  return t;
+}
+
+void AgentStepper::check_starts_here(const AgentTransition& transition) const {
   if (transition.state != state_) {
     throw std::invalid_argument("agent '" + name() + "': a transition from state " +
                                 std::to_string(transition.state) + " while in state " +
                                 std::to_string(state_));
   }
+}
+
+void AgentStepper::replay(const AgentTransition& transition) {
+  check_starts_here(transition);
   observe(transition);
+}
+
+void AgentStepper::replay_moved(const AgentTransition& transition) {
+  check_starts_here(transition);
+  state_ = transition.next_state;
 }
 
 AgentStepper::Observed AgentStepper::observe(const AgentTransition& t) {

@@ -150,6 +150,13 @@ class AgentStepper {
   // A transition a record holds, observed and counted as finish() did it (a resumed run's
   // replay). Throws std::invalid_argument when it does not start where the agent is.
   void replay(const AgentTransition& transition);
+  // Its part's action ended, one that another agent chose (a parent, exploration/hierarchy.h)
+  // and started with start(): the agent is then in the state of the final configuration,
+  // but the transition is the other's, so its explorer observes nothing and nothing is
+  // counted. The reward is 0.
+  AgentTransition finish_moved(const reactive::ActionOutcome& outcome);
+  // The same for a record's transition (a resumed run's replay); throws as replay().
+  void replay_moved(const AgentTransition& transition);
 
   // The checkpoint's part of this agent that its transitions do not give: the explorer's
   // state (with growth, the grown space beside it), the action under way and its start.
@@ -166,6 +173,10 @@ class AgentStepper {
     bool grew = false;
   };
   Observed observe(const AgentTransition& transition);
+  // The transition an ended action of its part was, before anything learns from it.
+  AgentTransition ended(const reactive::ActionOutcome& outcome) const;
+  // Throws std::invalid_argument when `transition` does not start where the agent is.
+  void check_starts_here(const AgentTransition& transition) const;
 
   PartAgent part_;
   std::unique_ptr<agent::Explorer> explorer_;

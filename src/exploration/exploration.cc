@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "agent/model_io.h"
 #include "common/duration_text.h"
@@ -40,6 +41,20 @@ struct AgentRun {
   const AgentCounts& counts() const { return stepper->counts(); }
   const std::string& name() const { return stepper->name(); }
 };
+
+// The steppers of the parent's children, in its order.
+std::vector<AgentStepper*> children_of(const ParentRun& parent, std::vector<AgentRun>& runs) {
+  std::vector<AgentStepper*> children;
+  for (int i : parent.child_agents()) children.push_back(runs[i].stepper.get());
+  return children;
+}
+
+std::vector<const AgentStepper*> read_children(const ParentRun& parent,
+                                               const std::vector<AgentRun>& runs) {
+  std::vector<const AgentStepper*> children;
+  for (int i : parent.child_agents()) children.push_back(runs[i].stepper.get());
+  return children;
+}
 
 void draw_progress(int done, int total, double wall_s) {
   const int width = 40;
@@ -262,7 +277,7 @@ constexpr int kCheckpointVersion = 2;  // 2: the reactive state in a blob of its
 
 std::string make_checkpoint(const reactive::ReactiveController& controller,
                             const std::vector<AgentRun>& runs, const PoseRecorder& poses,
-                            const RunObserver* observer) {
+                            const RunObserver* observer, const ParentRun* parent) {
   common::StateWriter out;
   out.tag("exploration");
   out.put<int>(kCheckpointVersion);
@@ -287,6 +302,8 @@ std::string make_checkpoint(const reactive::ReactiveController& controller,
   common::StateWriter observed;
   if (observer) observer->save_state(observed);
   out.put(observed.data());
+  // Only a run with a parent has its part, so every other run checkpoints as before.
+  if (parent) parent->save_state(out);
   return out.data();
 }
 
@@ -295,7 +312,7 @@ std::string make_checkpoint(const reactive::ReactiveController& controller,
 // hardware) continues from where it is: every agent starts afresh from its current state.
 void restore_checkpoint(const std::string& checkpoint, reactive::ReactiveController& controller,
                         std::vector<AgentRun>& runs, PoseRecorder& poses, RunObserver* observer,
-                        bool restore_explorers) {
+                        ParentRun* parent, bool restore_explorers) {
   common::StateReader in(checkpoint);
   in.expect("exploration");
   if (in.get<int>() != kCheckpointVersion) {
@@ -334,6 +351,7 @@ void restore_checkpoint(const std::string& checkpoint, reactive::ReactiveControl
     common::StateReader observer_in(observed);
     observer->restore_state(observer_in);
   }
+  if (parent) parent->restore_state(in, restore_explorers, read_children(*parent, runs));
   if (!restored) {
     for (AgentRun& run : runs) {
       run.stepper->relocate(controller.positions_deg());
@@ -353,15 +371,29 @@ void start_next(reactive::ReactiveController& controller, AgentRun& run) {
 
 // After a commit, the schedule starts the agents that wait: async, each as soon as its own
 // transition is committed; lockstep, all together once no part's action is running.
+// With a parent, once it began, a lockstep round of the children and one parent transition
+// take turns.
 void start_pending(reactive::ReactiveController& controller, std::vector<AgentRun>& runs,
-                   Schedule schedule) {
+                   Schedule schedule, ParentRun* parent) {
   if (schedule == Schedule::kLockstep) {
     for (const AgentRun& run : runs) {
       if (controller.action_running(run.stepper->part())) return;
     }
+    if (parent && !parent->began() && parent->ready(read_children(*parent, runs))) {
+      parent->begin(read_children(*parent, runs));
+      parent->set_turn_next(true);
+    }
+    bool any_left = false;
+    for (const AgentRun& run : runs) any_left = any_left || !run.finished();
+    if (parent && parent->turn_next() && any_left) {
+      parent->set_turn_next(false);
+      parent->start(controller, children_of(*parent, runs));
+      return;
+    }
     for (AgentRun& run : runs) {
       if (!run.finished()) run.pending_start = true;
     }
+    if (parent && parent->began()) parent->set_turn_next(true);
   }
   for (AgentRun& run : runs) {
     if (run.pending_start && !run.finished()) start_next(controller, run);
@@ -408,14 +440,14 @@ bool done(const AgentRun& run, const ExplorationOptions& options, double elapsed
 // transitions holds its part; the schedule says when the others start again.
 LoopEnd run_loop(reactive::ReactiveController& controller, std::vector<AgentRun>& runs,
                  RunDatabase& database, PoseRecorder& poses, const ExplorationOptions& options,
-                 RunObserver* observer, double robot_start_s, int transitions_before,
-                 const std::function<double()>& wall_seconds) {
+                 RunObserver* observer, ParentRun* parent, double robot_start_s,
+                 int transitions_before, const std::function<double()>& wall_seconds) {
   const int all_transitions = options.transitions * static_cast<int>(runs.size());
   const int progress_step = std::max(1, all_transitions / 200);
   LoopEnd end{transitions_before, false};
   int finished = 0;
   for (const AgentRun& run : runs) finished += run.finished() ? 1 : 0;
-  start_pending(controller, runs, options.schedule);
+  start_pending(controller, runs, options.schedule, parent);
   while (finished < static_cast<int>(runs.size())) {
     if (options.stop && options.stop->load()) {
       end.interrupted = true;
@@ -433,6 +465,11 @@ LoopEnd run_loop(reactive::ReactiveController& controller, std::vector<AgentRun>
           index_of_part(runs, outcome.part,
                         [](const AgentRun& run) -> const AgentStepper& { return *run.stepper; });
       AgentRun& run = runs[index];
+      if (parent && parent->under_way() &&
+          parent->child_agents()[parent->moving_child()] == static_cast<int>(index)) {
+        rows.push_back(parent->finish(outcome, children_of(*parent, runs)));
+        continue;
+      }
       rows.push_back(record_transition(run, outcome));
       ++end.transitions;
       if (observer) {
@@ -452,8 +489,8 @@ LoopEnd run_loop(reactive::ReactiveController& controller, std::vector<AgentRun>
       }
     }
     database.commit(rows, snapshots, poses.take(),
-                    make_checkpoint(controller, runs, poses, observer));
-    start_pending(controller, runs, options.schedule);
+                    make_checkpoint(controller, runs, poses, observer, parent));
+    start_pending(controller, runs, options.schedule, parent);
   }
   if (options.progress) {
     // A run that ends early (until_covered) or is stopped still ends the bar's line.
@@ -463,7 +500,7 @@ LoopEnd run_loop(reactive::ReactiveController& controller, std::vector<AgentRun>
       std::fprintf(stderr, "\n");
   }
   // Poses since the last transition, and where the recorder is, for a later resume.
-  database.commit({}, {}, poses.take(), make_checkpoint(controller, runs, poses, observer));
+  database.commit({}, {}, poses.take(), make_checkpoint(controller, runs, poses, observer, parent));
   return end;
 }
 
@@ -515,11 +552,44 @@ nlohmann::json run_summary(const Rig& rig, const std::vector<AgentSpec>& specs,
   return summary;
 }
 
+// Stage 1 with a hierarchy: the parent over its children, checked before anything is
+// touched. Throws std::invalid_argument naming what is wrong.
+std::optional<ParentRun> make_parent_run(const std::vector<AgentSpec>& specs,
+                                         const ExplorationOptions& options) {
+  if (!options.hierarchy) return std::nullopt;
+  const HierarchySpec& spec = *options.hierarchy;
+  if (options.schedule != Schedule::kLockstep) {
+    throw std::invalid_argument("hierarchy: a parent agent needs the lockstep schedule");
+  }
+  std::vector<int> children;
+  for (const std::string& name : spec.children) {
+    int found = -1;
+    for (size_t i = 0; i < specs.size(); ++i) {
+      if (specs[i].name == name) found = static_cast<int>(i);
+    }
+    if (found < 0) throw std::invalid_argument("hierarchy: no agent '" + name + "'");
+    if (specs[found].growth) {
+      throw std::invalid_argument("hierarchy: agent '" + name +
+                                  "' grows its state space; a parent needs fixed ones");
+    }
+    children.push_back(found);
+  }
+  for (const AgentSpec& agent : specs) {
+    if (agent.name == kParentAgent) {
+      throw std::invalid_argument(std::string("hierarchy: an agent is named '") + kParentAgent +
+                                  "', the parent's name in the run's records");
+    }
+  }
+  return ParentRun(spec, children,
+                   explorer_seed_for_run(options.seed, static_cast<int>(specs.size())),
+                   options.value_iteration);
+}
+
 // Stage 2 of a new run: the directory, the database with the run's meta, the first reward
 // snapshots and a checkpoint before anything moved, and the extra files.
 RunDatabase create_run(const reactive::ReactiveController& controller, std::vector<AgentRun>& runs,
                        const PoseRecorder& poses, const ExplorationOptions& options,
-                       const RunObserver* observer) {
+                       const RunObserver* observer, const ParentRun* parent) {
   prepare_run_directory(options.out_dir, options.overwrite);
   RunDatabase database = RunDatabase::create(options.out_dir, options.meta);
   std::vector<RewardSnapshot> snapshots;
@@ -528,53 +598,64 @@ RunDatabase create_run(const reactive::ReactiveController& controller, std::vect
     run.pending_start = true;
     snapshots.push_back(reward_snapshot(run));
   }
-  database.commit({}, snapshots, {}, make_checkpoint(controller, runs, poses, observer));
+  database.commit({}, snapshots, {}, make_checkpoint(controller, runs, poses, observer, parent));
   return database;
 }
 
 // Stage 2 of a resumed run: the committed transitions replayed into the agents (models,
-// counters, the observer's counts), then the last checkpoint. Returns how many there were.
+// counters, the observer's counts), then the last checkpoint. Returns how many there were
+// (the agents', not the parent's). In commit order, because a parent's transition moves
+// a child between two of the child's own.
 int replay_run(RunDatabase& database, reactive::ReactiveController& controller,
                std::vector<AgentRun>& runs, PoseRecorder& poses, RunObserver* observer,
-               bool restore_explorers) {
+               ParentRun* parent, bool restore_explorers) {
+  for (AgentRun& run : runs) run.stepper->begin(controller.positions_deg());
+  const auto fault = [&](const TransitionRow& row, const std::string& what) {
+    return RunDatabaseError("run database '" + database.path() + "': transition " +
+                            std::to_string(row.n) + " of agent '" + row.agent + "' " + what);
+  };
   int replayed = 0;
-  for (size_t i = 0; i < runs.size(); ++i) {
-    AgentStepper& stepper = *runs[i].stepper;
-    stepper.begin(controller.positions_deg());
-    for (const TransitionRow& row : database.transitions(stepper.name())) {
-      if (row.n != stepper.counts().transitions + 1 || row.state != stepper.state()) {
-        throw RunDatabaseError("run database '" + database.path() + "': transition " +
-                               std::to_string(row.n) + " of agent '" + row.agent +
-                               "' does not follow the one before it");
+  for (const TransitionRow& row : database.transitions()) {
+    if (parent && row.agent == kParentAgent) {
+      try {
+        parent->replay(row, children_of(*parent, runs));
+      } catch (const std::invalid_argument& e) {
+        throw fault(row, std::string("cannot be replayed: ") + e.what());
       }
-      const auto end = reactive::action_end_from_name(row.ending);
-      if (!end) {
-        throw RunDatabaseError("run database '" + database.path() + "': transition " +
-                               std::to_string(row.n) + " of agent '" + row.agent +
-                               "' has an unknown ending '" + row.ending + "'");
-      }
-      stepper.replay({.state = row.state,
-                      .action = row.action,
-                      .goal = row.goal,
-                      .next_state = row.outcome,
-                      .end = *end,
-                      .start_robot_s = row.start_robot_s,
-                      .duration_s = row.duration_s,
-                      .start_deg = row.start_deg,
-                      .final_deg = row.final_deg});
-      if (observer) {
-        observer->replay_transition(static_cast<int>(i), stepper.counts().transitions, row.events);
-      }
-      ++replayed;
+      continue;
     }
+    size_t i = 0;
+    while (i < runs.size() && runs[i].name() != row.agent) ++i;
+    if (i == runs.size()) throw fault(row, "belongs to no agent of the run");
+    AgentStepper& stepper = *runs[i].stepper;
+    if (row.n != stepper.counts().transitions + 1 || row.state != stepper.state()) {
+      throw fault(row, "does not follow the one before it");
+    }
+    const auto end = reactive::action_end_from_name(row.ending);
+    if (!end) throw fault(row, "has an unknown ending '" + row.ending + "'");
+    stepper.replay({.state = row.state,
+                    .action = row.action,
+                    .goal = row.goal,
+                    .next_state = row.outcome,
+                    .end = *end,
+                    .start_robot_s = row.start_robot_s,
+                    .duration_s = row.duration_s,
+                    .start_deg = row.start_deg,
+                    .final_deg = row.final_deg});
+    if (observer) {
+      observer->replay_transition(static_cast<int>(i), stepper.counts().transitions, row.events);
+    }
+    ++replayed;
   }
   const std::optional<std::string> checkpoint = database.checkpoint();
   if (!checkpoint) {
     throw RunDatabaseError("run database '" + database.path() + "' holds no checkpoint");
   }
   try {
-    restore_checkpoint(*checkpoint, controller, runs, poses, observer, restore_explorers);
+    restore_checkpoint(*checkpoint, controller, runs, poses, observer, parent, restore_explorers);
   } catch (const common::StateError& e) {
+    throw RunDatabaseError("run database '" + database.path() + "': " + e.what());
+  } catch (const std::invalid_argument& e) {
     throw RunDatabaseError("run database '" + database.path() + "': " + e.what());
   }
   return replayed;
@@ -591,6 +672,8 @@ ExplorationResult run_exploration(Rig& rig, const std::vector<AgentSpec>& specs,
   }
   reactive::ReactiveController& controller = *rig.controller;
   std::vector<AgentRun> runs = make_agent_runs(controller, specs, options);
+  std::optional<ParentRun> parent_run = make_parent_run(specs, options);
+  ParentRun* parent = parent_run ? &*parent_run : nullptr;
   // Robot time is counted from the run's start: a new rig's, also when resuming.
   const double robot_start_s = controller.robot().time_s();
   PoseRecorder poses(controller, options.trajectory_hz);
@@ -599,10 +682,10 @@ ExplorationResult run_exploration(Rig& rig, const std::vector<AgentSpec>& specs,
   RunDatabase database = [&] {
     if (view) {
       RunDatabase opened = RunDatabase::open_for_reading(options.view_of);
-      before = replay_run(opened, controller, runs, poses, observer, false);
+      before = replay_run(opened, controller, runs, poses, observer, parent, false);
       return opened;
     }
-    if (!options.resume) return create_run(controller, runs, poses, options, observer);
+    if (!options.resume) return create_run(controller, runs, poses, options, observer, parent);
     RunDatabase opened = RunDatabase::open_for_writing(options.out_dir);
     for (const auto& [key, value] : options.meta) opened.set_meta(key, value);
     // Until it ends again, the directory holds a partial run.
@@ -610,7 +693,7 @@ ExplorationResult run_exploration(Rig& rig, const std::vector<AgentSpec>& specs,
     // The files are rewritten when it ends: until then no digest vouches for them.
     opened.set_derived_files({});
     std::filesystem::remove(options.out_dir + "/summary.json");
-    before = replay_run(opened, controller, runs, poses, observer, true);
+    before = replay_run(opened, controller, runs, poses, observer, parent, true);
     // An agent that was done may have more to do now (a larger --transitions).
     for (AgentRun& run : runs) {
       if (run.finished() && !done(run, options, *run.finished_s)) {
@@ -629,7 +712,7 @@ ExplorationResult run_exploration(Rig& rig, const std::vector<AgentSpec>& specs,
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   };
   const LoopEnd end = view ? LoopEnd{before, true}
-                           : run_loop(controller, runs, database, poses, options, observer,
+                           : run_loop(controller, runs, database, poses, options, observer, parent,
                                       robot_start_s, before, wall_seconds);
 
   nlohmann::json agents = nlohmann::json::object();
@@ -638,8 +721,13 @@ ExplorationResult run_exploration(Rig& rig, const std::vector<AgentSpec>& specs,
     if (observer) observer->add_to_summary(static_cast<int>(i), section);
     agents[runs[i].name()] = section;
   }
-  const nlohmann::json summary = run_summary(rig, specs, runs, agents, options, end, wall_seconds(),
-                                             controller.robot().time_s() - robot_start_s);
+  nlohmann::json summary = run_summary(rig, specs, runs, agents, options, end, wall_seconds(),
+                                       controller.robot().time_s() - robot_start_s);
+  if (parent) {
+    summary["parent"] = parent->summary(read_children(*parent, runs));
+    write_file_atomically(options.out_dir + "/transitions_" + kParentAgent + ".csv",
+                          transitions_csv(database.transitions(kParentAgent)));
+  }
   write_file_atomically(options.out_dir + "/summary.json", summary.dump(1) + "\n");
   // Last, once every file of the run is written: a run whose process dies before this has
   // no end in its database, and a study's runner continues it.

@@ -11,7 +11,8 @@
 //                     snapshots 0, 250, 500, 1000, 2000, 3000, ... of that agent's transitions
 //   model.json        the learned model (docs/model-format.md)
 //   growth.json       with growth on: every growth event (when, where, why, what changed)
-// and summary.json (see docs/run-format.md) and options.extra_files (spec.yaml). The
+// and summary.json (see docs/run-format.md) and options.extra_files (spec.yaml); with a
+// parent agent (options.hierarchy), transitions_parent.csv too. The
 // trajectory (every joint at trajectory_hz of robot time) stays in the database only.
 #pragma once
 
@@ -27,6 +28,7 @@
 #include "agent/explorer.h"
 #include "common/state_buffer.h"
 #include "exploration/agent_stepper.h"
+#include "exploration/hierarchy.h"
 #include "exploration/world.h"
 
 namespace curious::experiments {
@@ -123,6 +125,9 @@ struct ExplorationOptions {
   // The run's configuration for the run database's meta table (key, value), written when
   // the run is created.
   std::vector<std::pair<std::string, std::string>> meta = {};
+  // A parent agent over some of the agents (exploration/hierarchy.h); unset: none. It needs
+  // the lockstep schedule and built-in explorers for its children.
+  std::optional<HierarchySpec> hierarchy = std::nullopt;
   // Continue the run in out_dir from its database's last checkpoint, to `transitions` per
   // agent, instead of starting a new one (run_database.h; docs/run-format.md). The meta
   // above then replaces the stored values (a larger `transitions`).

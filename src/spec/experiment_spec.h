@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -51,6 +52,8 @@ struct ExperimentSpec {
   bool strict_constraints = false;
   // The part names the spec gave (empty: the robot's joint groups).
   bool parts_given = false;
+  // A parent agent over some of the agents (`hierarchy:`); unset: none.
+  std::optional<experiments::HierarchySpec> hierarchy;
 };
 
 // Overrides from the command line, applied to the file's tree before it is read, so they

@@ -930,6 +930,107 @@ std::vector<reactive::BodyPartSpec> read_parts(const SpecNode& node) {
   return parts;
 }
 
+// --- the parent agent -------------------------------------------------------------------
+
+const Keys<ExperimentSpec>& interesting_keys() {
+  static const agent::InterestingRule defaults;
+  static const Keys<ExperimentSpec> keys = {
+      {.name = "by",
+       .type = "choice",
+       .default_value = agent::interesting_by_name(defaults.by),
+       .doc = "What makes a child's state-action interesting: its tries (the paper's most "
+              "selected) or its intrinsic reward, when the parent begins.",
+       .read =
+           [](const SpecNode& value, const SpecNode&, ExperimentSpec& spec, const ReadContext&) {
+             if (!value.present()) return;
+             spec.hierarchy->interesting.by =
+                 agent::parse_interesting_by(value.choice({"tries", "reward"}));
+           },
+       .write = [](const ExperimentSpec& spec) -> std::optional<YAML::Node> {
+         return YAML::Node(agent::interesting_by_name(spec.hierarchy->interesting.by));
+       }},
+      {.name = "percentile",
+       .type = "number",
+       .default_value = number_text(defaults.percentile),
+       .doc = "Interesting: at or above this percentile of the child's tries or rewards, and "
+              "above their least.",
+       .read =
+           [](const SpecNode& value, const SpecNode&, ExperimentSpec& spec, const ReadContext&) {
+             if (!value.present()) return;
+             spec.hierarchy->interesting.percentile = value.number(0.0, 100.0);
+           },
+       .write = [](const ExperimentSpec& spec) -> std::optional<YAML::Node> {
+         return number_node(spec.hierarchy->interesting.percentile);
+       }},
+  };
+  return keys;
+}
+
+const Keys<ExperimentSpec>& hierarchy_keys() {
+  static const Keys<ExperimentSpec> keys = {
+      {.name = "children",
+       .type = "list of agents",
+       .default_value = "required",
+       .doc = "The agents the parent coordinates, in its order (its state is their states').",
+       .read =
+           [](const SpecNode& value, const SpecNode& section, ExperimentSpec& spec,
+              const ReadContext&) {
+             if (!value.present()) section.fail("a hierarchy needs its children: [AGENT, ...]");
+             spec.hierarchy->children = value.texts();
+             std::set<std::string> seen;
+             for (const std::string& child : spec.hierarchy->children) {
+               bool known = false;
+               for (const auto& agent : spec.agents) known = known || agent.name == child;
+               if (!known) value.fail("no agent '" + child + "'");
+               if (!seen.insert(child).second) value.fail("agent '" + child + "' twice");
+             }
+             if (spec.hierarchy->children.empty()) value.fail("expected at least one agent");
+           },
+       .write = [](const ExperimentSpec& spec) -> std::optional<YAML::Node> {
+         return YAML::Node(spec.hierarchy->children);
+       }},
+      {.name = "interesting",
+       .type = "map",
+       .default_value = "by tries, at or above the 95th percentile",
+       .doc = "How the children's interesting state-actions are chosen.",
+       .read =
+           [](const SpecNode& value, const SpecNode&, ExperimentSpec& spec,
+              const ReadContext& context) { read_keys(interesting_keys(), value, spec, context); },
+       .write = [](const ExperimentSpec& spec) -> std::optional<YAML::Node> {
+         return write_keys(interesting_keys(), spec);
+       },
+       .shape = Shape::kSection,
+       .children = [] { return trees_of(interesting_keys()); }},
+      {.name = "explorer",
+       .type = "choice",
+       .default_value = "curious",
+       .doc = "How the parent chooses its actions: curious or random.",
+       .read =
+           [](const SpecNode& value, const SpecNode&, ExperimentSpec& spec, const ReadContext&) {
+             if (!value.present()) return;
+             spec.hierarchy->explorer =
+                 agent::parse_parent_explorer(value.choice({"curious", "random"}));
+           },
+       .write = [](const ExperimentSpec& spec) -> std::optional<YAML::Node> {
+         return YAML::Node(agent::parent_explorer_name(spec.hierarchy->explorer));
+       }},
+      {.name = "start_after",
+       .type = "whole number",
+       .default_value = "each child's first full coverage",
+       .doc = "The transitions every child makes before the parent begins.",
+       .read =
+           [](const SpecNode& value, const SpecNode&, ExperimentSpec& spec, const ReadContext&) {
+             if (value.present()) spec.hierarchy->start_after = whole_in(value, kTransitionsRange);
+           },
+       .write = [](const ExperimentSpec& spec) -> std::optional<YAML::Node> {
+         if (!spec.hierarchy->start_after) return std::nullopt;
+         return YAML::Node(*spec.hierarchy->start_after);
+       },
+       .range = kTransitionsRange},
+  };
+  return keys;
+}
+
 const Keys<ExperimentSpec>& top_keys() {
   static const ExperimentSpec defaults;
   static const Keys<ExperimentSpec> keys = {
@@ -1194,6 +1295,40 @@ const Keys<ExperimentSpec>& top_keys() {
        },
        .shape = Shape::kItems,
        .children = [] { return trees_of(event_keys()); }},
+      {.name = "hierarchy",
+       .type = "map",
+       .default_value = "none",
+       .doc = "A parent agent over some of the agents (the paper's section 4.4).",
+       .read =
+           [](const SpecNode& value, const SpecNode&, ExperimentSpec& spec,
+              const ReadContext& context) {
+             if (!value.present()) return;
+             spec.hierarchy.emplace();
+             read_keys(hierarchy_keys(), value, spec, context);
+             for (const auto& agent : spec.agents) {
+               if (agent.name == experiments::kParentAgent) {
+                 value.fail(std::string("an agent is named '") + experiments::kParentAgent +
+                            "', the parent's name in a run's records");
+               }
+               bool child = false;
+               for (const auto& name : spec.hierarchy->children)
+                 child = child || name == agent.name;
+               if (child && agent.growth) {
+                 value.fail("agent '" + agent.name +
+                            "' grows its state space; a parent needs "
+                            "fixed ones");
+               }
+             }
+             if (spec.schedule != experiments::Schedule::kLockstep) {
+               value.fail("a parent agent needs schedule: lockstep");
+             }
+           },
+       .write = [](const ExperimentSpec& spec) -> std::optional<YAML::Node> {
+         if (!spec.hierarchy) return std::nullopt;
+         return write_keys(hierarchy_keys(), spec);
+       },
+       .shape = Shape::kSection,
+       .children = [] { return trees_of(hierarchy_keys()); }},
       {.name = "disturbance",
        .type = "text",
        .default_value = "none",

@@ -42,6 +42,7 @@ experiments::ExplorationOptions exploration_options(const ExperimentSpec& spec) 
   options.transitions = spec.transitions;
   options.seed = spec.seed;
   options.schedule = spec.schedule;
+  options.hierarchy = spec.hierarchy;
   options.until_covered = spec.until_covered;
   options.robot_seconds = spec.robot_seconds;
   options.trajectory_hz = spec.trajectory_hz;

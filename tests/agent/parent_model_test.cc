@@ -139,7 +139,7 @@ TEST(ParentModel, RefusesChildrenItCannotServe) {
   EXPECT_THROW(ParentModel({big, big, big}, {{0}, {0}, {0}}), std::invalid_argument);
 }
 
-TEST(InterestingStateActions, AreThoseStrictlyAboveThePercentileOfTriesOrRewards) {
+TEST(InterestingStateActions, AreThoseAtOrAboveThePercentileAndAboveTheLeast) {
   TransitionModel child(torso());
   child.initialise_optimistic();
   // 6 state-actions; tries 0, 0, 0, 1, 1, 5.
@@ -147,18 +147,25 @@ TEST(InterestingStateActions, AreThoseStrictlyAboveThePercentileOfTriesOrRewards
   child.observe(1, 1, child.space().goal(1, 1));
   for (int i = 0; i < 5; ++i) child.observe(2, 0, 0);
   const int top = child.space().state_action_index(2, 0);
-  // The 80th percentile of (0, 0, 0, 1, 1, 5) is 1 (position 4): only the 5 is above.
-  EXPECT_EQ(interesting_state_actions(child, {InterestingBy::kTries, 80.0}), std::vector<int>{top});
-  // The 50th is 0.5: the three tried ones.
+  // The 90th percentile of (0, 0, 0, 1, 1, 5) is 3 (position 4.5): only the 5 reaches it.
+  EXPECT_EQ(interesting_state_actions(child, {InterestingBy::kTries, 90.0}), std::vector<int>{top});
+  // The 80th is 1 (position 4): the three tried ones; so is the 50th (0.5).
+  EXPECT_EQ(interesting_state_actions(child, {InterestingBy::kTries, 80.0}).size(), 3u);
   EXPECT_EQ(interesting_state_actions(child, {InterestingBy::kTries, 50.0}).size(), 3u);
-  // Nothing is above the maximum.
-  EXPECT_TRUE(interesting_state_actions(child, {InterestingBy::kTries, 100.0}).empty());
-  // By reward: every chosen one's reward is above every other's, and strictly above the
-  // median leaves at most half of the six.
+  // The 100th is the maximum itself.
+  EXPECT_EQ(interesting_state_actions(child, {InterestingBy::kTries, 100.0}),
+            std::vector<int>{top});
+  // The least is never interesting, so the 0th gives the tried ones, and a child whose
+  // state-actions are all equal has none.
+  EXPECT_EQ(interesting_state_actions(child, {InterestingBy::kTries, 0.0}).size(), 3u);
+  TransitionModel untried(torso());
+  untried.initialise_optimistic();
+  EXPECT_TRUE(interesting_state_actions(untried, {InterestingBy::kTries, 50.0}).empty());
+  // By reward: every chosen one's reward is above every other's.
   const std::vector<int> by_reward =
       interesting_state_actions(child, {InterestingBy::kReward, 50.0});
   EXPECT_FALSE(by_reward.empty());
-  EXPECT_LE(by_reward.size(), 3u);
+  EXPECT_LT(by_reward.size(), 6u);
   for (int sa = 0; sa < 6; ++sa) {
     if (std::find(by_reward.begin(), by_reward.end(), sa) != by_reward.end()) continue;
     for (int chosen : by_reward) EXPECT_GT(child.rewards()[chosen], child.rewards()[sa]);

@@ -3,8 +3,9 @@
 # agent), single-arm with the incremental solver (200), single-arm growing its state
 # space (300), the moving box (200: the box's motion is in the checkpoint, issue 13),
 # single-arm with issue 29's pig and count-bonus explorers (200 each) and a mixed table run
-# (curious torso, random arms, 100 per agent; issue 30) are each killed with SIGKILL at
-# random moments (4, 4, 3, 3, 3, 3, 3 and 3) and resumed with
+# (curious torso, random arms, 100 per agent; issue 30) and a table run with a parent agent
+# (80 per agent; issue 31) are each killed with SIGKILL at random moments (4, 4, 3, 3, 3, 3,
+# 3, 3 and 3) and resumed with
 # `explore --resume DIR` each time; no committed transition may be lost, and the resumed
 # run must equal the uninterrupted one byte for byte (transitions*.csv, rewards*.csv,
 # model*.json, and the database's transitions and trajectory rows). The kill moments come from
@@ -55,8 +56,16 @@ failures=0
   --kills 3 --seed "$((SEED + 7))" --label mixed -- --experiment table --transitions 100 \
   --seed 10 --set agents.left_arm.explorer.kind=random --set agents.right_arm.explorer.kind=random ||
   failures=$((failures + 1))
+# A parent agent (issue 31) over the torso and the right arm, from the children's 20th
+# transition: its rows move a child between two of the child's own, so the replay runs in
+# commit order; its generator and whose turn is next come back from the checkpoint, and the
+# interesting sets the replay chooses again are checked against the checkpoint's.
+/usr/bin/python3 "$SOURCE/tests/experiments/kill_resume.py" "$TMP/curious" "$TMP" \
+  --kills 3 --seed "$((SEED + 8))" --label hierarchy -- --experiment table-hierarchy \
+  --transitions 80 --seed 11 --set hierarchy.start_after=20 ||
+  failures=$((failures + 1))
 if [ "$failures" -ne 0 ]; then
-  echo "kill_test: $failures of 8 experiments failed (kill-time seed $SEED)"
+  echo "kill_test: $failures of 9 experiments failed (kill-time seed $SEED)"
   exit 1
 fi
 echo "kill_test: ok"

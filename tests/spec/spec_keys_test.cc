@@ -198,7 +198,7 @@ TEST(ShippedSpecs, AreFoundByTheNamesTheyGiveThemselves) {
     EXPECT_EQ(load_experiment_spec(shipped_spec_by_name(s.name)).name, s.name);
   }
   EXPECT_EQ(names, (std::set<std::string>{"humanoid-arm", "moving-box", "panel", "shelf",
-                                          "single-arm", "table", "whole-arm"}));
+                                          "single-arm", "table", "table-hierarchy", "whole-arm"}));
   // The scene "alone" stands for the single arm where worlds are named by scene, and only
   // there.
   EXPECT_EQ(shipped_spec_path("alone"), shipped_spec_by_name("single-arm"));

@@ -338,6 +338,50 @@ TEST(Spec, AnAgentsExplorerMistakesAreOneLine) {
                  {.set = {{"agents.head.explorer.kind", "random"}}});
 }
 
+TEST(Spec, AHierarchyNamesItsChildrenAndReadsBackAsItself) {
+  const ExperimentSpec spec = load_experiment_spec(shipped_spec_path("table-hierarchy"));
+  ASSERT_TRUE(spec.hierarchy.has_value());
+  EXPECT_EQ(spec.hierarchy->children, (std::vector<std::string>{"torso", "right_arm"}));
+  EXPECT_EQ(spec.hierarchy->interesting.by, agent::InterestingBy::kTries);
+  EXPECT_EQ(spec.hierarchy->interesting.percentile, 95.0);
+  EXPECT_EQ(spec.hierarchy->explorer, agent::ParentExplorerKind::kCurious);
+  EXPECT_FALSE(spec.hierarchy->start_after.has_value());
+  const ExperimentSpec set = load_experiment_spec(shipped_spec_path("table-hierarchy"),
+                                                  {.set = {{"hierarchy.start_after", "300"},
+                                                           {"hierarchy.interesting.by", "reward"},
+                                                           {"hierarchy.explorer", "random"},
+                                                           {"hierarchy.children", "[left_arm]"}}});
+  EXPECT_EQ(set.hierarchy->start_after, 300);
+  EXPECT_EQ(set.hierarchy->interesting.by, agent::InterestingBy::kReward);
+  EXPECT_EQ(set.hierarchy->explorer, agent::ParentExplorerKind::kRandom);
+  EXPECT_EQ(set.hierarchy->children, std::vector<std::string>{"left_arm"});
+  // The filled spec says it again; a spec without one writes none.
+  const std::string yaml = spec_to_yaml(set);
+  const ExperimentSpec again = load_experiment_spec_text(yaml, "filled.yaml");
+  EXPECT_EQ(spec_to_yaml(again), yaml);
+  EXPECT_EQ(differing_keys(spec, set).size(), 4u);
+  EXPECT_EQ(spec_to_yaml(load_experiment_spec(shipped_spec_path("table"))).find("hierarchy"),
+            std::string::npos);
+}
+
+TEST(Spec, HierarchyMistakesAreOneLine) {
+  const fs::path spec = shipped_spec_path("table-hierarchy");
+  expect_refused(spec, {"hierarchy.children", "no agent 'head'"},
+                 {.set = {{"hierarchy.children", "[torso, head]"}}});
+  expect_refused(spec, {"hierarchy.children", "'torso' twice"},
+                 {.set = {{"hierarchy.children", "[torso, torso]"}}});
+  expect_refused(spec, {"hierarchy", "children"}, {.set = {{"hierarchy", "{explorer: random}"}}});
+  expect_refused(spec, {"hierarchy.interesting.percentile", "100"},
+                 {.set = {{"hierarchy.interesting.percentile", "101"}}});
+  expect_refused(spec, {"hierarchy.interesting.by", "tries", "reward"},
+                 {.set = {{"hierarchy.interesting.by", "most"}}});
+  expect_refused(spec, {"hierarchy.explorer", "curious", "random"},
+                 {.set = {{"hierarchy.explorer", "pig"}}});
+  expect_refused(spec, {"hierarchy.start_after"}, {.set = {{"hierarchy.start_after", "0"}}});
+  expect_refused(spec, {"hierarchy", "lockstep"}, {.set = {{"schedule", "async"}}});
+  expect_refused(spec, {"hierarchy", "grows"}, {.set = {{"agents.torso.grow", "true"}}});
+}
+
 TEST(Spec, BrokenFilesAreRefused) {
   expect_refused(write_spec("syntax.yaml", "name: x\nagents: [\n"), {"not valid YAML", "line"});
   expect_refused(write_spec("list.yaml", "- a\n- b\n"), {"expected a map"});
