@@ -8,7 +8,10 @@ One run: writes that run's figures into RUN_DIR/figures/ (or FIG_DIR).
   single-arm run:  coverage.png (Fig. 4), distributions.png (Fig. 5),
                    reward_decay.png (Fig. 6), mdp.png (Fig. 7); so is any run with one
                    agent's fields at the top of summary.json (e.g. humanoid-arm)
-  table run:       tries_per_agent.png (Fig. 10), interesting_outcomes.png (Fig. 9)
+  table run:       tries_per_agent.png (Fig. 10), interesting_outcomes.png (Fig. 9);
+                   with a parent agent (summary.json's `parent`, issue 31) also parent.png:
+                   per child, how often each of its interesting state-actions the parent
+                   tried reached its goal, in every state of the other children
 Several runs: writes comparison figures into FIG_DIR (required; created if its parent
 exists), runs overlaid and coloured by explorer, each seed faint and the median over seeds
 bold:
@@ -101,6 +104,8 @@ def _kind_ok(value, kind):
                 and math.isfinite(value))
     if kind == "str":
         return isinstance(value, str)
+    if kind == "bool":
+        return isinstance(value, bool)
     if kind == "list":
         return isinstance(value, list)
     if kind == "dict":
@@ -113,7 +118,7 @@ def _kind_ok(value, kind):
 
 
 KIND_NAMES = {"int": "an integer", "int?": "an integer or null", "num": "a finite number",
-              "str": "a string", "list": "an array", "dict": "an object",
+              "str": "a string", "bool": "true or false", "list": "an array", "dict": "an object",
               "intlist": "an array of integers", "strlist": "an array of strings"}
 
 
@@ -377,6 +382,7 @@ class Run:
                 self.rd.fail("summary.json: 'agents' is empty")
             order = [a for a in AGENT_ORDER if a in agents] + sorted(a for a in agents if a not in AGENT_ORDER)
             self.agents = {}
+            self.parent = read_parent(self.rd, s, agents) if "parent" in s else None
             for name in order:
                 actx = "summary.json: agents.%s" % name
                 self.agents[name] = read_agent(self.rd, agents[name], actx, need_coverage=False)
@@ -852,6 +858,100 @@ def fig_tries_per_agent(run, out, written):
     save(fig, out, "tries_per_agent.png", written)
 
 
+def read_parent(rd, summary, agents):
+    """summary.json's `parent` section, checked against the agents it names."""
+    ctx = "summary.json: parent"
+    p = rd.field(summary, "parent", "dict", "summary.json")
+    children = rd.field(p, "children", "list", ctx)
+    if not children or not all(isinstance(c, str) and c in agents for c in children):
+        rd.fail("%s: 'children' must name agents of 'agents'" % ctx)
+    out = {"children": children, "began": rd.field(p, "began", "bool", ctx),
+           "transitions": rd.field(p, "transitions", "int", ctx),
+           "explorer": rd.field(p, "explorer", "str", ctx), "interesting": {}}
+    if out["began"]:
+        interesting = rd.field(p, "interesting", "dict", ctx)
+        for c in children:
+            sas = interesting.get(c)
+            if not isinstance(sas, list) or not all(isinstance(x, int) for x in sas):
+                rd.fail("%s: interesting.%s must be a list of state-action indices" % (ctx, c))
+            out["interesting"][c] = set(sas)
+    return out
+
+
+def read_parent_transitions(rd, path):
+    rows = []
+    if not os.path.isfile(path):
+        rd.fail("transitions_parent.csv: missing (summary.json has a parent)")
+    with open(path, newline="", encoding="utf-8") as f:
+        for i, row in enumerate(csv.DictReader(f), start=2):
+            try:
+                rows.append((int(row["state"]), int(row["action"]), int(row["goal"]),
+                             int(row["next_state"])))
+            except (KeyError, TypeError, ValueError):
+                rd.fail("transitions_parent.csv: line %d is not a transition row" % i)
+    return rows
+
+
+def parent_outcomes(run):
+    """Per child of the parent: {(the child's interesting state-action, the product index of
+    the other children's states): (tries that reached the action's goal, tries)}, from the
+    parent's transitions that moved that child along one of its interesting state-actions."""
+    parent = run.parent
+    children = parent["children"]
+    sizes = [run.agents[c]["states_total"] for c in children]
+    ks = [run.agents[c]["k"] for c in children]
+    strides = [int(np.prod(sizes[i + 1:])) for i in range(len(children))]
+    total = int(np.prod(sizes))
+    rows = read_parent_transitions(run.rd, os.path.join(run.path, "transitions_parent.csv"))
+    out = {name: {} for name in children}
+    for x, a, goal, nxt in rows:
+        if not (0 <= x < total and 0 <= a < sum(ks) and 0 <= goal < total and 0 <= nxt < total):
+            run.rd.fail("transitions_parent.csv: a state or action out of the parent's range")
+        c = next(i for i in range(len(ks)) if a < sum(ks[:i + 1]))
+        s = (x // strides[c]) % sizes[c]
+        sa = s * ks[c] + a - sum(ks[:c])
+        if sa not in parent["interesting"].get(children[c], ()):
+            continue
+        key = (sa, x - s * strides[c])
+        reached, tries = out[children[c]].get(key, (0, 0))
+        out[children[c]][key] = (reached + int(nxt == goal), tries + 1)
+    return out
+
+
+def fig_parent(run, out, written):
+    """Per child, the parent's tries of the child's interesting state-actions: the share
+    that reached the action's goal (colour) in each state of the other children (columns)."""
+    parent = run.parent
+    outcomes = parent_outcomes(run)
+    children = parent["children"]
+    fig, axes = plt.subplots(len(children), 1, figsize=(10.0, 1.6 + 2.6 * len(children)),
+                             constrained_layout=True, squeeze=False)
+    for ax, name in zip(axes[:, 0], children):
+        cells = outcomes[name]
+        interesting = len(parent["interesting"].get(name, ()))
+        sas = sorted({k[0] for k in cells})
+        columns = sorted({k[1] for k in cells})
+        if not sas:
+            ax.text(0.5, 0.5, "the parent tried none of %s's %d interesting state-actions"
+                    % (name, interesting), ha="center", va="center", transform=ax.transAxes)
+            ax.set_axis_off()
+            continue
+        grid = np.full((len(sas), len(columns)), np.nan)
+        for (sa, col), (reached, tries) in cells.items():
+            grid[sas.index(sa), columns.index(col)] = reached / tries
+        image = ax.imshow(grid, aspect="auto", cmap="viridis", vmin=0, vmax=1,
+                          interpolation="nearest")
+        ax.set_ylabel("%s's interesting\nstate-actions tried (%d of %d)"
+                      % (name, len(sas), interesting))
+        ax.set_xlabel("state of the other children (%d seen)" % len(columns))
+        ax.set_yticks([])
+        ax.set_xticks([])
+        fig.colorbar(image, ax=ax, label="reached the goal (share)")
+    fig.suptitle("What the parent learned: %d transitions (%s), %s"
+                 % (parent["transitions"], parent["explorer"], run.title))
+    save(fig, out, "parent.png", written)
+
+
 def most_varied(models):
     """The arm state-action with the most distinct real outcomes (ties: most off-goal tries,
     then most tries, then agent order and index)."""
@@ -903,6 +1003,8 @@ def table_figures(run, out):
     written = []
     fig_tries_per_agent(run, out, written)
     fig_interesting_outcomes(run, models, out, written)
+    if run.parent and run.parent["began"]:
+        fig_parent(run, out, written)
     return written
 
 

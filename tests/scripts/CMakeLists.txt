@@ -18,6 +18,7 @@ add_test(NAME scripts_tools
                  ${CMAKE_CURRENT_SOURCE_DIR}/test_plots.py
                  ${CMAKE_CURRENT_SOURCE_DIR}/test_figure8.py
                  ${CMAKE_CURRENT_SOURCE_DIR}/test_benchmarks.py
-                 ${CMAKE_CURRENT_SOURCE_DIR}/test_trial_strip.py)
+                 ${CMAKE_CURRENT_SOURCE_DIR}/test_trial_strip.py
+                 ${CMAKE_CURRENT_SOURCE_DIR}/test_report_parent.py)
 set_tests_properties(scripts_stats scripts_tools PROPERTIES ENVIRONMENT "${CURIOUS_SCRIPT_TEST_ENV}"
                      TIMEOUT 300)
