@@ -3,6 +3,7 @@
 import json
 import os
 import shutil
+import subprocess
 
 import numpy as np
 import pytest
@@ -72,3 +73,23 @@ def test_load_run_errors(tmp_path, cli_run):
     with pytest.raises(curious.Error, match="run.sqlite") as info:
         curious.load_run(broken)
     assert "\n" not in str(info.value)
+
+
+def test_a_parent_agents_rows_are_its_own(tmp_path, curious_bin, cli_run):
+    """A run with a parent agent (issue 31): its rows are the agent 'parent''s, apart from
+    the children's, whose counts they do not change."""
+    out = tmp_path / "parent"
+    subprocess.run([curious_bin, "explore", "--experiment", "table-hierarchy", "--set",
+                    "hierarchy.start_after=10", "--transitions", "30", "--out", str(out),
+                    "--no-progress"], check=True, capture_output=True)
+    run = curious.load_run(out)
+    assert run.agents == ["torso", "left_arm", "right_arm"]
+    parent = run.of("parent")
+    assert len(parent) == run.summary["parent"]["transitions"] == 20
+    assert list(parent["transition"]) == list(range(1, 21))
+    for agent in run.agents:
+        assert len(run.of(agent)) == 30
+    with pytest.raises(ValueError, match="no agent 'nobody'"):
+        run.of("nobody")
+    with pytest.raises(ValueError, match="no agent 'parent'"):
+        curious.load_run(cli_run).of("parent")  # a run without one

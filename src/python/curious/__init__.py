@@ -358,10 +358,12 @@ class Run:
         return next(iter(self.models.values()))
 
     def of(self, agent):
-        """The transitions of one agent."""
-        if agent not in self.models:
+        """The transitions of one agent, or of the parent agent ("parent", issue 31), whose
+        states and actions are the product's (docs/run-format.md)."""
+        rows = self.transitions[self.transitions["agent"] == agent]
+        if agent not in self.models and not (agent == "parent" and len(rows)):
             raise ValueError(f"no agent '{agent}' (agents: {', '.join(self.models)})")
-        return self.transitions[self.transitions["agent"] == agent]
+        return rows
 
 
 def _transition_fields(columns):
