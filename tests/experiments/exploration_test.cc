@@ -511,3 +511,71 @@ TEST(Exploration, ARobotWithoutCheckpointsResumesFromTheLog) {
 
 }  // namespace
 }  // namespace curious::experiments
+
+namespace curious::experiments {
+namespace {
+
+TEST(Hierarchy, AParentTakesATurnAfterEachRoundOfItsChildrenAndCountsApart) {
+  const fs::path dir = fresh_dir("table_parent");
+  Rig rig = testing_support::shipped_rig("table", 3);
+  ExplorationOptions options;
+  options.experiment = "table-hierarchy";
+  options.transitions = 9;
+  options.seed = 3;
+  options.out_dir = dir.string();
+  HierarchySpec spec;
+  spec.children = {"torso", "right_arm"};
+  spec.start_after = 4;
+  options.hierarchy = spec;
+  const auto summary =
+      run_exploration(rig, testing_support::shipped("table").agents, options).summary;
+  for (const char* name : {"torso", "left_arm", "right_arm"}) {
+    EXPECT_EQ(summary["agents"][name]["transitions"], 9) << name;
+  }
+  const auto& parent = summary["parent"];
+  EXPECT_EQ(parent["began_after"], (std::vector<int>{4, 4}));
+  EXPECT_EQ(parent["transitions"], 5);  // after rounds 4..8: the run ends with round 9
+  // In commit order: 4 rounds of the three children, then a parent row after each round.
+  const std::vector<TransitionRow> rows = RunDatabase::open_for_reading(dir.string()).transitions();
+  ASSERT_EQ(rows.size(), 27u + 5u);
+  for (size_t i = 0; i < 12; ++i) EXPECT_NE(rows[i].agent, kParentAgent) << i;
+  for (int round = 0; round < 5; ++round) {
+    const size_t at = 12 + round * 4;
+    EXPECT_EQ(rows[at].agent, kParentAgent) << round;
+    for (size_t j = 1; j <= 3 && at + j < rows.size(); ++j) {
+      EXPECT_NE(rows[at + j].agent, kParentAgent) << round;
+    }
+    // The parent moves one child; the product state it starts from is the children's.
+    EXPECT_EQ(rows[at].n, round + 1);
+  }
+  EXPECT_TRUE(fs::exists(dir / "transitions_parent.csv"));
+}
+
+TEST(Hierarchy, AChildWithoutAnInterestingStateActionIsRefusedInOneLine) {
+  Rig rig = testing_support::shipped_rig("table", 1);
+  const auto agents = testing_support::shipped("table").agents;
+  std::vector<std::unique_ptr<AgentStepper>> steppers;
+  for (int i : {0, 2}) {
+    const agent::StateSpace space = state_space_for(agents[i], 1);
+    steppers.push_back(std::make_unique<AgentStepper>(
+        agents[i], *rig.controller, agent::make_explorer(agent::ExplorerKind::kCurious, space, 1)));
+  }
+  HierarchySpec spec;
+  spec.children = {"torso", "right_arm"};
+  ParentRun parent(spec, {0, 2}, 1, {});
+  const std::vector<const AgentStepper*> children = {steppers[0].get(), steppers[1].get()};
+  EXPECT_FALSE(parent.ready(children));  // no child has tried everything
+  try {
+    parent.begin(children);  // nothing tried: every state-action's tries are equal
+    ADD_FAILURE() << "began";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("agent 'torso' has no interesting state-action"), std::string::npos)
+        << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos);
+  }
+  EXPECT_FALSE(parent.began());
+}
+
+}  // namespace
+}  // namespace curious::experiments
