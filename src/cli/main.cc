@@ -36,6 +36,7 @@
 #include "common/duration_text.h"
 #include "common/json_file.h"
 #include "common/parse_number.h"
+#include "evaluation/hand_target_trials.h"
 #include "evaluation/oracle_build.h"
 #include "evaluation/plan_report.h"
 #include "evaluation/plan_trials.h"
@@ -1338,6 +1339,9 @@ struct PlanArgs {
   std::string planner = "mdp";
   std::string belief = "observed";
   std::string target;  // --target: random or degrees (evaluation/target_trials.h)
+  // --target-hand: random or x,y,z metres (evaluation/hand_target_trials.h), --tolerance-m
+  std::string target_hand;
+  double tolerance_m = 0.05;
   CLI::App* command = nullptr;
 };
 
@@ -1377,6 +1381,12 @@ CLI::App* add_plan(CLI::App& app, PlanArgs& args) {
   plan->add_option("--target", args.target,
                    "plan to configurations, not states: random, or \"q1 q2 ...\" (degrees, the "
                    "model's joints); the arm plans to the target's state, then to the target");
+  plan->add_option("--target-hand", args.target_hand,
+                   "a run with a parent agent (hierarchy:): plan whole-body reaches of its hand "
+                   "to random, or x,y,z (metres, the robot's base frame)");
+  add_number(plan, "--tolerance-m", args.tolerance_m,
+             "with --target-hand: metres from the target that count as reached (default 0.05)",
+             {0.001, 1, false});
   add_number(plan, "--rrt-time", o.rrt.time_limit_s, kRrtTimeHelp, kRrtTime);
   add_number(plan, "--tolerance", o.tolerance_deg,
              "degrees from the goal's configuration (with --target: the target) that count as "
@@ -1411,6 +1421,27 @@ int run_target_command(const PlanArgs& args) {
   return 0;
 }
 
+// plan --target-hand: the parent agent plans whole-body reaches (issue 31); prints the
+// result's JSON.
+int run_hand_target_command(const PlanArgs& args) {
+  for (const char* flag :
+       {"--goal", "--disturb", "--off-plan-cost", "--hold-obstacles", "--belief", "--min-distance",
+        "--target", "--tolerance", "--agent", "--scene", "--planner", "--rrt-time"}) {
+    if (args.command->count(flag)) {
+      throw std::invalid_argument(std::string("--target-hand does not take ") + flag);
+    }
+  }
+  evaluation::HandTargetOptions options;
+  options.run_dir = args.options.run_dir;
+  options.target_m = evaluation::parse_hand_target(args.target_hand);
+  options.trials = args.options.trials;
+  options.seed = args.options.seed;
+  options.tolerance_m = args.tolerance_m;
+  options.robots_dir = args.options.robots_dir;
+  std::cout << evaluation::to_json(evaluation::run_hand_target_trials(options)).dump(1) << "\n";
+  return 0;
+}
+
 // plan: the planner's name becomes its enum here, at the edge; prints the result's JSON. A
 // run in progress is planned with its model as its database holds it now.
 // The evaluation layer's option names as plan and compare-planners take them.
@@ -1425,6 +1456,8 @@ const std::vector<std::pair<std::string, std::string>> kPlanFlags = {
     {"disturb_part", "--disturb"},
     {"obstacles_move is false", "--hold-obstacles is given"},
     {"target_deg", "--target"},
+    {"target_m", "--target-hand"},
+    {"tolerance_m", "--tolerance-m"},
     {"goal must", "--goal must"},
     {"goal:", "--goal:"},
     {"run_dirs", "--model"},
@@ -1456,6 +1489,10 @@ int plan_command(PlanArgs args, const Common& common) {
     args.options.run_dir = view->path;
   }
   args.options.robots_dir = common.robots_dir;
+  if (args.command->count("--target-hand")) return run_hand_target_command(args);
+  if (args.command->count("--tolerance-m")) {
+    throw std::invalid_argument("--tolerance-m goes with --target-hand");
+  }
   if (args.command->count("--target")) return run_target_command(args);
   std::cout << evaluation::to_json(evaluation::run_plan_trials(args.options)).dump(1) << "\n";
   return 0;

@@ -11,6 +11,7 @@ add_library(curious_evaluation
   run_model.cc
   paired_tests.cc
   target_trials.cc
+  hand_target_trials.cc
   safety_check.cc
   oracle_world.cc
   oracle_build.cc

@@ -42,6 +42,9 @@ struct HierarchySpec {
   // Transitions every child makes before the parent begins; unset: until every child has
   // tried each of its state-actions.
   std::optional<int> start_after;
+  // The body whose position whole-body targets name (`plan --target-hand`), a body of the
+  // world's model; empty: none.
+  std::string hand;
 };
 
 // What the parent's transitions give; rebuilt on resume by replaying them.

@@ -12,8 +12,8 @@
 #include <tuple>
 
 #include "common/json_file.h"
-#include "run_store/run_database.h"
 #include "robot/mjcf.h"
+#include "run_store/run_database.h"
 #include "spec/robot_description.h"
 #include "spec/spec_keys.h"
 
@@ -147,6 +147,9 @@ void check_agents(const SpecNode& root, const ExperimentSpec& spec) {
 }
 
 void check_events(const SpecNode& root, const ExperimentSpec& spec, const ModelNames& names) {
+  if (spec.hierarchy && !spec.hierarchy->hand.empty() && !names.body(spec.hierarchy->hand)) {
+    root["hierarchy"]["hand"].fail("the model has no body '" + spec.hierarchy->hand + "'");
+  }
   const auto items = root["events"].items();
   std::set<std::pair<std::string, std::string>> seen;
   for (size_t i = 0; i < spec.events.size(); ++i) {
@@ -198,6 +201,9 @@ ExperimentSpec read_spec(const SpecNode& root, const std::string& path,
   for (auto& event : spec.events) {
     event.body1 = resolve_body(world.robot, event.body1);
     event.body2 = resolve_body(world.robot, event.body2);
+  }
+  if (spec.hierarchy && !spec.hierarchy->hand.empty()) {
+    spec.hierarchy->hand = resolve_body(world.robot, spec.hierarchy->hand);
   }
 
   // Names against the model itself: the robot's with the scene's additions.

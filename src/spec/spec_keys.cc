@@ -1014,6 +1014,20 @@ const Keys<ExperimentSpec>& hierarchy_keys() {
        .write = [](const ExperimentSpec& spec) -> std::optional<YAML::Node> {
          return YAML::Node(agent::parent_explorer_name(spec.hierarchy->explorer));
        }},
+      {.name = "hand",
+       .type = "text",
+       .default_value = "none",
+       .doc = "The body whose position whole-body targets name (plan --target-hand).",
+       .read =
+           [](const SpecNode& value, const SpecNode&, ExperimentSpec& spec, const ReadContext&) {
+             if (!value.present()) return;
+             spec.hierarchy->hand = value.text();
+             if (spec.hierarchy->hand.empty()) value.fail("expected a body's name");
+           },
+       .write = [](const ExperimentSpec& spec) -> std::optional<YAML::Node> {
+         if (spec.hierarchy->hand.empty()) return std::nullopt;
+         return YAML::Node(spec.hierarchy->hand);
+       }},
       {.name = "start_after",
        .type = "whole number",
        .default_value = "each child's first full coverage",

@@ -1,0 +1,371 @@
+#include "evaluation/hand_target_trials.h"
+
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+#include "agent/parent_model.h"
+#include "agent/value_iteration.h"
+#include "common/json_file.h"
+#include "common/parse_number.h"
+#include "common/seed_streams.h"
+#include "evaluation/run_model.h"
+#include "exploration/hierarchy.h"
+#include "exploration/part_agent.h"
+#include "exploration/world.h"
+#include "robot/mjcf.h"
+#include "run_store/run_database.h"
+
+namespace curious::evaluation {
+namespace {
+
+using Point = std::array<double, 3>;
+
+double distance_m(const Point& a, const Point& b) {
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                   (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+// The hand's position for a configuration of the robot: MuJoCo's forward kinematics on the
+// world's model, in the frame of the robot's root body.
+class HandKinematics {
+ public:
+  HandKinematics(const robot::MjcfSource& source, const std::string& hand,
+                 const std::vector<std::string>& robot_joints)
+      : model_(robot::load_mjcf(source)), data_(mj_makeData(model_.get())) {
+    const mjModel* m = model_.get();
+    hand_ = mj_name2id(m, mjOBJ_BODY, hand.c_str());
+    if (hand_ < 0) throw std::runtime_error("hierarchy.hand: the model has no body '" + hand + "'");
+    for (const std::string& name : robot_joints) {
+      const int joint = mj_name2id(m, mjOBJ_JOINT, name.c_str());
+      if (joint < 0) throw std::runtime_error("the model has no joint '" + name + "'");
+      address_.push_back(m->jnt_qposadr[joint]);
+      if (root_ < 0) {
+        root_ = m->jnt_bodyid[joint];
+        while (m->body_parentid[root_] != 0) root_ = m->body_parentid[root_];
+      }
+    }
+  }
+
+  Point position_m(std::span<const double> robot_q_deg) {
+    const mjModel* m = model_.get();
+    mjData* d = data_.get();
+    for (size_t j = 0; j < address_.size(); ++j) d->qpos[address_[j]] = robot_q_deg[j] * mjPI / 180;
+    mj_kinematics(m, d);
+    const double* p = d->xpos + 3 * hand_;
+    const double* origin = d->xpos + 3 * root_;
+    const double* r = d->xmat + 9 * root_;  // row-major, body to world
+    Point out{};
+    for (int i = 0; i < 3; ++i) {
+      out[i] = r[0 + i] * (p[0] - origin[0]) + r[3 + i] * (p[1] - origin[1]) +
+               r[6 + i] * (p[2] - origin[2]);
+    }
+    return out;
+  }
+
+ private:
+  robot::MjModelPtr model_;
+  robot::MjDataPtr data_;
+  int hand_ = -1, root_ = -1;
+  std::vector<int> address_;
+};
+
+// What the run settles before any trial: its world, the children, their models and the
+// parent's model as the run left it.
+struct Setup {
+  spec::ExperimentSpec spec;
+  std::vector<experiments::AgentSpec> children;
+  std::vector<agent::LoadedModel> models;
+  std::unique_ptr<agent::ParentModel> parent;
+  int parent_transitions = 0;
+};
+
+std::vector<int> interesting_of(const nlohmann::json& parent, const std::string& child,
+                                const std::string& path) {
+  const nlohmann::json& sets =
+      common::require(parent, "interesting", nlohmann::json::value_t::object, path, "parent: ");
+  const nlohmann::json& set =
+      common::require(sets, child, nlohmann::json::value_t::array, path, "parent.interesting: ");
+  std::vector<int> out;
+  for (const nlohmann::json& sa : set) {
+    if (!sa.is_number_integer()) {
+      throw std::runtime_error(path + ": parent.interesting." + child +
+                               " must list state-action indices");
+    }
+    out.push_back(sa.get<int>());
+  }
+  return out;
+}
+
+Setup resolve(const HandTargetOptions& options) {
+  Setup setup;
+  setup.spec = read_run_spec(options.run_dir, options.robots_dir);
+  if (!setup.spec.hierarchy) {
+    throw std::invalid_argument("run_dir: the run in '" + options.run_dir +
+                                "' has no parent agent (its spec has no hierarchy:)");
+  }
+  const experiments::HierarchySpec& hierarchy = *setup.spec.hierarchy;
+  if (hierarchy.hand.empty()) {
+    throw std::invalid_argument("run_dir: the run's hierarchy names no hand (hierarchy.hand)");
+  }
+  const std::string summary_path = options.run_dir + "/summary.json";
+  const nlohmann::json summary = common::read_json_file(summary_path, "the run's summary");
+  const nlohmann::json& parent_section =
+      common::require(summary, "parent", nlohmann::json::value_t::object, summary_path);
+  std::vector<agent::StateSpace> spaces;
+  std::vector<std::vector<int>> interesting;
+  for (const std::string& child : hierarchy.children) {
+    const auto agent = std::find_if(setup.spec.agents.begin(), setup.spec.agents.end(),
+                                    [&](const auto& a) { return a.name == child; });
+    setup.children.push_back(*agent);  // the spec's reader checked that it exists
+    setup.models.push_back(load_model_file(find_model_file(options.run_dir, child)));
+    spaces.push_back(setup.models.back().space());
+    interesting.push_back(interesting_of(parent_section, child, summary_path));
+  }
+  try {
+    setup.parent = std::make_unique<agent::ParentModel>(spaces, interesting);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(summary_path + ": parent: " + e.what());
+  }
+  const experiments::RunDatabase database =
+      experiments::RunDatabase::open_for_reading(options.run_dir);
+  for (const experiments::TransitionRow& row : database.transitions(experiments::kParentAgent)) {
+    try {
+      setup.parent->observe(row.state, row.action, row.outcome);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(database.path() + ": parent transition " + std::to_string(row.n) +
+                               ": " + e.what());
+    }
+    ++setup.parent_transitions;
+  }
+  return setup;
+}
+
+// The children's part maps on a rig.
+std::vector<experiments::PartAgent> part_maps(const Setup& setup,
+                                              const reactive::ReactiveController& controller) {
+  std::vector<experiments::PartAgent> maps;
+  for (size_t c = 0; c < setup.children.size(); ++c) {
+    const experiments::AgentSpec& child = setup.children[c];
+    maps.emplace_back(child.name, controller, child.part, child.learned_joints);
+    maps.back().check_space(setup.models[c].space());
+  }
+  return maps;
+}
+
+std::vector<std::string> joint_names(const robot::Robot& robot) {
+  std::vector<std::string> names;
+  for (const auto& joint : robot.joints()) names.push_back(joint.name);
+  return names;
+}
+
+// Every product state's hand position, the rest of the robot at `start_q_deg`.
+std::vector<Point> product_hands(const Setup& setup, const reactive::ReactiveController& controller,
+                                 const std::vector<experiments::PartAgent>& maps,
+                                 HandKinematics& kinematics,
+                                 std::span<const double> start_q_deg) {
+  const agent::StateSpace& product = setup.parent->space();
+  std::vector<Point> hands(product.num_states());
+  for (int x = 0; x < product.num_states(); ++x) {
+    std::vector<double> q(start_q_deg.begin(), start_q_deg.end());
+    const std::vector<int> states = setup.parent->child_states(x);
+    for (size_t c = 0; c < maps.size(); ++c) {
+      const std::vector<double> part = maps[c].attractor_for(setup.models[c].space(), states[c]);
+      const std::vector<int>& joints = controller.part_joints(maps[c].part());
+      for (size_t j = 0; j < joints.size(); ++j) q[joints[j]] = part[j];
+    }
+    hands[x] = kinematics.position_m(q);
+  }
+  return hands;
+}
+
+std::vector<int> goal_set(const std::vector<Point>& hands, const Point& target, double tolerance) {
+  std::vector<int> goals;
+  for (size_t x = 0; x < hands.size(); ++x) {
+    if (distance_m(hands[x], target) <= tolerance) goals.push_back(static_cast<int>(x));
+  }
+  return goals;
+}
+
+// Random targets: hand positions of the run's trajectory that some product state reaches
+// within the tolerance, but none with the first child where it starts.
+std::vector<Point> draw_targets(const HandTargetOptions& options, const Setup& setup,
+                                const std::vector<Point>& hands, int first_child_start,
+                                HandKinematics& kinematics) {
+  const std::vector<experiments::PoseRow> poses =
+      experiments::RunDatabase::open_for_reading(options.run_dir).trajectory();
+  std::vector<Point> pool;
+  const size_t stride = std::max<size_t>(1, poses.size() / 5000);
+  for (size_t i = 0; i < poses.size(); i += stride) {
+    const Point p = kinematics.position_m(poses[i].q_deg);
+    bool near_some = false, near_start = false;
+    for (size_t x = 0; x < hands.size() && !near_start; ++x) {
+      if (distance_m(hands[x], p) > options.tolerance_m) continue;
+      near_some = true;
+      near_start = setup.parent->child_states(static_cast<int>(x))[0] == first_child_start;
+    }
+    if (near_some && !near_start) pool.push_back(p);
+  }
+  if (pool.empty()) {
+    throw std::runtime_error("no hand position of the run's trajectory needs '" +
+                             setup.children[0].name + "' to move to come within " +
+                             std::to_string(options.tolerance_m) + " m: no random target");
+  }
+  std::mt19937_64 rng(common::seed_stream(options.seed, "hand-targets"));
+  std::vector<Point> targets;
+  for (int t = 0; t < options.trials; ++t) targets.push_back(pool[rng() % pool.size()]);
+  return targets;
+}
+
+HandTargetRun run_trial(const HandTargetOptions& options, const Setup& setup,
+                        const agent::TransitionModel& product, const Point& target, int t) {
+  experiments::Rig rig =
+      experiments::make_rig(setup.spec.world, common::seed_stream(options.seed, "hand-trial", t));
+  reactive::ReactiveController& controller = *rig.controller;
+  const std::vector<experiments::PartAgent> maps = part_maps(setup, controller);
+  HandKinematics kinematics(experiments::world_model(setup.spec.world), setup.spec.hierarchy->hand,
+                            joint_names(controller.robot()));
+  const std::vector<Point> hands =
+      product_hands(setup, controller, maps, kinematics, controller.positions_deg());
+  HandTargetRun run;
+  run.target_m = target;
+  std::vector<int> states;
+  for (size_t c = 0; c < maps.size(); ++c) {
+    states.push_back(maps[c].state_of_robot(setup.models[c].space(), controller.positions_deg()));
+  }
+  int x = setup.parent->product_state(states);
+  run.start_state = x;
+  const std::vector<int> goals = goal_set(hands, target, options.tolerance_m);
+  run.goal_states = static_cast<int>(goals.size());
+  const double robot_start = controller.robot().time_s();
+  const auto in_goals = [&](int s) {
+    return std::find(goals.begin(), goals.end(), s) != goals.end();
+  };
+  if (!goals.empty()) {
+    agent::ValueIterationOptions vi;
+    vi.goal_states = goals;
+    const agent::ValueIterationResult values = agent::value_iteration(product, {}, vi);
+    std::mt19937_64 ties(common::seed_stream(options.seed, "hand-trial-ties", t));
+    while (!in_goals(x) && run.steps < options.max_actions) {
+      const int a = agent::greedy_action(product.space(), values, x, ties);
+      const agent::ParentModel::ChildAction move = setup.parent->child_action(x, a);
+      const agent::StateSpace& space = setup.models[move.child].space();
+      const std::vector<int> now = setup.parent->child_states(x);
+      const auto outcome = controller.run_action(
+          maps[move.child].part(),
+          maps[move.child].attractor_for(space, space.goal(now[move.child], move.action)));
+      std::vector<int> next = now;
+      next[move.child] = maps[move.child].state_of_part(space, outcome.final_deg);
+      x = setup.parent->product_state(next);
+      ++run.steps;
+    }
+    run.reached_goal_set = in_goals(x);
+  }
+  run.final_m = kinematics.position_m(controller.positions_deg());
+  run.final_distance_m = distance_m(run.final_m, target);
+  run.reached = run.final_distance_m <= options.tolerance_m;
+  run.robot_seconds = controller.robot().time_s() - robot_start;
+  run.failure = run.reached             ? ""
+                : goals.empty()         ? "no state reaches it"
+                : !run.reached_goal_set ? "step limit"
+                                        : "ended off target";
+  return run;
+}
+
+}  // namespace
+
+std::optional<std::array<double, 3>> parse_hand_target(const std::string& text) {
+  if (text == "random") return std::nullopt;
+  std::string spaced = text;
+  std::replace(spaced.begin(), spaced.end(), ',', ' ');
+  std::istringstream in(spaced);
+  std::vector<double> values;
+  std::string field;
+  while (in >> field) {
+    const std::optional<double> value = common::parse_number(field);
+    if (!value) {
+      throw std::invalid_argument("target_m: '" + field + "' is not a position in metres");
+    }
+    values.push_back(*value);
+  }
+  if (values.size() != 3) {
+    throw std::invalid_argument("target_m must be 'random' or three numbers x,y,z in metres (got " +
+                                std::to_string(values.size()) + ")");
+  }
+  return Point{values[0], values[1], values[2]};
+}
+
+HandTargetResult run_hand_target_trials(const HandTargetOptions& options) {
+  if (options.trials < 1) throw std::invalid_argument("trials must be a whole number >= 1");
+  if (!(options.tolerance_m > 0.0 && options.tolerance_m <= 1.0)) {
+    throw std::invalid_argument("tolerance_m must be within (0, 1] metres");
+  }
+  if (options.max_actions < 1) throw std::invalid_argument("max_actions must be >= 1");
+  const Setup setup = resolve(options);
+  std::vector<const agent::TransitionModel*> children;
+  for (const agent::LoadedModel& loaded : setup.models) children.push_back(&loaded.model);
+  const agent::TransitionModel product = setup.parent->product_model(children);
+
+  std::vector<Point> targets;
+  if (options.target_m) {
+    targets.assign(options.trials, *options.target_m);
+  } else {
+    experiments::Rig rig = experiments::make_rig(setup.spec.world, options.seed);
+    const std::vector<experiments::PartAgent> maps = part_maps(setup, *rig.controller);
+    HandKinematics kinematics(experiments::world_model(setup.spec.world),
+                              setup.spec.hierarchy->hand, joint_names(rig.controller->robot()));
+    const std::span<const double> start = rig.controller->positions_deg();
+    const std::vector<Point> hands = product_hands(setup, *rig.controller, maps, kinematics, start);
+    const int first_start = maps[0].state_of_robot(setup.models[0].space(), start);
+    targets = draw_targets(options, setup, hands, first_start, kinematics);
+  }
+  HandTargetResult result;
+  result.hand = setup.spec.hierarchy->hand;
+  result.seed = options.seed;
+  result.tolerance_m = options.tolerance_m;
+  result.product_states = setup.parent->space().num_states();
+  result.parent_transitions = setup.parent_transitions;
+  double robot_s = 0.0;
+  for (int t = 0; t < options.trials; ++t) {
+    result.runs.push_back(run_trial(options, setup, product, targets[t], t));
+    result.reached += result.runs.back().reached ? 1 : 0;
+    robot_s += result.runs.back().robot_seconds;
+  }
+  result.trials = options.trials;
+  result.mean_robot_seconds = robot_s / options.trials;
+  return result;
+}
+
+nlohmann::json to_json(const HandTargetResult& result) {
+  nlohmann::json runs = nlohmann::json::array();
+  for (const HandTargetRun& run : result.runs) {
+    runs.push_back({{"target_m", run.target_m},
+                    {"final_m", run.final_m},
+                    {"start_state", run.start_state},
+                    {"goal_states", run.goal_states},
+                    {"reached_goal_set", run.reached_goal_set},
+                    {"steps", run.steps},
+                    {"final_distance_m", run.final_distance_m},
+                    {"reached", run.reached},
+                    {"robot_seconds", run.robot_seconds},
+                    {"failure", run.failure}});
+  }
+  return {{"planner", "parent"},
+          {"hand", result.hand},
+          {"seed", result.seed},
+          {"tolerance_m", result.tolerance_m},
+          {"product_states", result.product_states},
+          {"parent_transitions", result.parent_transitions},
+          {"trials", result.trials},
+          {"reached", result.reached},
+          {"reached_rate", static_cast<double>(result.reached) / result.trials},
+          {"mean_robot_seconds", result.mean_robot_seconds},
+          {"runs", runs}};
+}
+
+}  // namespace curious::evaluation

@@ -1,0 +1,76 @@
+// Whole-body reaching with a parent agent (issue 31): `curious plan --model DIR
+// --target-hand x,y,z|random`. The run must have a parent (`hierarchy:` with a `hand`).
+//
+// The parent's model is made as in the run: its children's models (model_<child>.json),
+// its interesting sets (summary.json's `parent`) and its own transitions replayed from the
+// run database. Every product state's hand position is the forward kinematics of the
+// world's model at the children's samples (the rest of the robot at the run's starting
+// pose). A target's goal set is the product states whose hand lies within the tolerance;
+// value iteration plans to it (agent::ValueIterationOptions::goal_states) and the greedy
+// action moves one child, closed loop, until the children are in the set or max_actions
+// have been taken. A trial reaches its target when the hand, measured on the robot at the
+// end, lies within the tolerance.
+//
+// Random targets are drawn, from the seed alone, among the hand positions the robot itself
+// reached in the run (its trajectory), keeping those that no product state with the first
+// child at its starting state (the torso upright, for the shipped spec) brings within the
+// tolerance: only moving that child brings them in reach. Each trial starts on a fresh rig
+// at the world's starting pose.
+//
+// Units: positions in metres in the robot's base frame (its root body's); robot time in
+// seconds. Invalid options and unusable runs throw std::invalid_argument or
+// std::runtime_error with one line naming the option (HandTargetOptions' field) or file.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace curious::evaluation {
+
+struct HandTargetOptions {
+  std::string run_dir;
+  std::optional<std::array<double, 3>> target_m;  // unset: random targets, one per trial
+  int trials = 5;
+  std::uint64_t seed = 1;
+  double tolerance_m = 0.05;
+  int max_actions = 30;
+  std::string robots_dir;  // robot descriptions; empty: spec::default_robots_dir()
+};
+
+struct HandTargetRun {
+  std::array<double, 3> target_m{}, final_m{};
+  int start_state = 0;  // product state
+  int goal_states = 0;  // product states within the tolerance of the target
+  bool reached_goal_set = false;
+  int steps = 0;
+  double final_distance_m = 0.0;
+  bool reached = false;  // the final hand within tolerance_m of the target
+  double robot_seconds = 0.0;
+  std::string failure;  // "", "no state reaches it", "step limit", "ended off target"
+};
+
+struct HandTargetResult {
+  std::string hand;
+  std::uint64_t seed = 0;
+  double tolerance_m = 0.0;
+  int product_states = 0;
+  int parent_transitions = 0;  // replayed into the parent's model
+  int trials = 0;
+  int reached = 0;
+  double mean_robot_seconds = 0.0;
+  std::vector<HandTargetRun> runs;
+};
+
+// "x,y,z" in metres, or "random" (unset). Throws std::invalid_argument, one line.
+std::optional<std::array<double, 3>> parse_hand_target(const std::string& text);
+
+HandTargetResult run_hand_target_trials(const HandTargetOptions& options);
+
+// `trials` and `reached` as `plan` prints them, with every trial under `runs`.
+nlohmann::json to_json(const HandTargetResult& result);
+
+}  // namespace curious::evaluation
