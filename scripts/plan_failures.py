@@ -25,18 +25,23 @@ state-action only arrive, only fail, or both, and then whether the trial's start
 a failed or a successful try's start; and the median distance (degrees, the learned
 joints) from a step's start to the nearest start of a successful try, for off-plan steps
 that exploration saw only arrive and for on-plan steps.
-A one-line error names a file that cannot be read.
+A one-line error names a file that cannot be read (planners.json is read by
+curious.stats.read_planners, so the built package is needed: scripts/curious_import.py).
 """
 
 import argparse
 import csv
-import json
 import math
 import sqlite3
 import statistics
 import struct
 import sys
 from collections import defaultdict, deque
+
+from curious_import import import_curious
+
+PROG = "plan_failures"
+stats = import_curious(PROG).stats
 
 
 def read_tries(run_dir):
@@ -171,10 +176,10 @@ def main():
     args = parser.parse_args()
     try:
         tries = read_tries(args.run_dir)
-        with open(args.planners_json) as f:
-            comparison = json.load(f)
+        # Each trial's path is not in the typed view; the checked file's value has it.
+        comparison = stats.read_planners(args.planners_json).data
     except (OSError, KeyError, ValueError) as error:
-        sys.exit(f"plan_failures: {error}")
+        sys.exit(f"{PROG}: {error}")
     planned = record(comparison, args.planner)
     direct = {run["pair"]: run for run in record(comparison, "direct")["runs"]}
     counts = defaultdict(int)
@@ -231,7 +236,7 @@ def main():
         try:
             starts = exploration_starts(args.run_dir, len(planned["runs"][0]["path"][0]["deg"]))
         except (sqlite3.Error, IndexError) as error:
-            sys.exit(f"plan_failures: {args.run_dir}/run.sqlite: {error}")
+            sys.exit(f"{PROG}: {args.run_dir}/run.sqlite: {error}")
         where_steps_began(planned, starts)
 
 

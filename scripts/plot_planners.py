@@ -20,10 +20,10 @@ a single point; bars span the models' values. prm's paths are half again as long
 squeeze the axis; it is in planners.png.
 
 Bad input prints one line `plot_planners: <file>: <what is wrong>` on stderr and exits 2.
-Run with Debian's /usr/bin/python3 (matplotlib); standard library and matplotlib only.
+Run with Debian's /usr/bin/python3 (matplotlib); planners.json is read by
+curious.stats.read_planners_json (the built package: scripts/curious_import.py).
 """
 
-import json
 import sys
 
 import matplotlib
@@ -31,6 +31,10 @@ import matplotlib
 matplotlib.use("Agg")
 
 import matplotlib.pyplot as plt  # noqa: E402
+from curious_import import fail as script_fail, import_curious  # noqa: E402
+
+PROG = "plot_planners"
+stats = import_curious(PROG).stats
 
 # Okabe-Ito colours, one per planner; markers tell them apart in grey too.
 STYLE = {"direct": ("#D55E00", "D"), "mdp": ("#0072B2", "o"), "graph": ("#E69F00", "s"),
@@ -38,8 +42,7 @@ STYLE = {"direct": ("#D55E00", "D"), "mdp": ("#0072B2", "o"), "graph": ("#E69F00
 
 
 def fail(path, what):
-    print(f"plot_planners: {path}: {what}", file=sys.stderr)
-    sys.exit(2)
+    script_fail(PROG, f"{path}: {what}")
 
 
 def number_or_none(value):
@@ -48,12 +51,10 @@ def number_or_none(value):
 
 def load(path):
     try:
-        with open(path) as f:
-            data = json.load(f)
-    except OSError as e:
-        fail(path, f"cannot read ({e.strerror})")
-    except json.JSONDecodeError as e:
-        fail(path, f"not valid JSON ({e.msg}, line {e.lineno})")
+        # Only the pooled records are drawn, so their trials' keys are not checked here.
+        data = stats.read_planners_json(path)
+    except ValueError as e:
+        script_fail(PROG, str(e))
     runs = data.get("runs") if isinstance(data, dict) else None
     if not isinstance(runs, list) or not runs:
         fail(path, 'no "runs" list')

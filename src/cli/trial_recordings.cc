@@ -2,6 +2,8 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "render/trajectory.h"
@@ -18,6 +20,20 @@ std::string recording_name(std::size_t model, const evaluation::PlanTrialResult&
     name += cost;
   }
   return name + "-" + result.scenario + "-trial" + std::to_string(pair);
+}
+
+// What the directory's name says, as data: a reader of the recording (trial_strip.py)
+// takes its planner from here instead of parsing the name.
+void write_trial_json(const std::filesystem::path& path, std::size_t model,
+                      const evaluation::PlanTrialResult& result, int pair) {
+  const nlohmann::json trial = {{"model", model},
+                                {"planner", planner_name(result.planner)},
+                                {"off_plan_cost", result.off_plan_cost},
+                                {"scenario", result.scenario},
+                                {"pair", pair}};
+  std::ofstream file(path);
+  file << trial.dump(1) << "\n";
+  if (!file) throw std::runtime_error("'" + path.string() + "': cannot write");
 }
 
 }  // namespace
@@ -48,6 +64,7 @@ void write_trial_recordings(const evaluation::PlannerComparison& comparison,
           trajectory.q_deg.push_back(pose.q_deg);
         }
         render::write_pose_csv((dir / "poses.csv").string(), trajectory);
+        write_trial_json(dir / "trial.json", m, result, run.pair);
         out << dir.string() << "\n";
       }
     }

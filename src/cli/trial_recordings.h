@@ -4,7 +4,9 @@
 //   OUT/trials/model<i>-<planner>[-cost<c>]-<scenario>-trial<t>/
 // where i counts the models from 0 as --model gives them, <planner> is its name (mdp with
 // an off-plan cost c > 0 gets -cost<c>), <scenario> the result's and t the pair's index
-// (planners.json's `pair`). A pair skipped for every planner (no valid goal) has no trial
+// (planners.json's `pair`). Beside spec.yaml and poses.csv, trial.json holds what the name
+// says: {"model": i, "planner": name, "off_plan_cost": c (0 but for mdp at a cost),
+// "scenario", "pair": t}. A pair skipped for every planner (no valid goal) has no trial
 // and so no directory. Robot time is the world's clock: each trial starts where the arm
 // reached its start state.
 #pragma once

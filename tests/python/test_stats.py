@@ -483,6 +483,8 @@ def test_read_planners_refuses_a_bad_file_in_one_line_naming_it(tmp_path):
         ("shelf", "static", "direct"), ("shelf", "static", "mdp (cost 0.5)")]
     assert model.record("static", "mdp (cost 0.5)").trials == (
         stats.PlannerTrial(0, 1, 2, None, True, False),)
+    # The file's whole value comes along, for the keys the typed view leaves out.
+    assert read.data == good
 
     def refused(text, *words):
         bad = tmp_path / "bad.json"
@@ -518,6 +520,26 @@ def test_read_planners_refuses_a_bad_file_in_one_line_naming_it(tmp_path):
     refused(json.dumps({"runs": []}), 'no "models" list')
     with pytest.raises(ValueError, match="none.json: cannot read"):
         stats.read_planners(tmp_path / "none.json")
+
+
+def test_read_planners_json_reads_what_read_planners_would_refuse_for_its_keys(tmp_path):
+    # A file from before trials had a "distance": its value reads, its typed view does not.
+    old = {"models": [{"run_dir": "m0", "runs": [record("direct", [trial(0, 1, 2, 3, False)])]}],
+           "runs": [{"planner": "direct", "scenario": "static"}]}
+    del old["models"][0]["runs"][0]["runs"][0]["distance"]
+    path = tmp_path / "planners.json"
+    path.write_text(json.dumps(old))
+    assert stats.read_planners_json(path) == old
+    with pytest.raises(ValueError, match=r'runs\[0\]: no "distance"'):
+        stats.read_planners(path)
+    # What it does refuse, it refuses as read_planners does: one line naming the file.
+    path.write_text(json.dumps(old)[:20])
+    with pytest.raises(ValueError) as e:
+        stats.read_planners_json(path)
+    line = str(e.value)
+    assert line.startswith(f"{path}: not valid JSON") and "\n" not in line, line
+    with pytest.raises(ValueError, match="none.json: cannot read"):
+        stats.read_planners_json(tmp_path / "none.json")
 
 
 def test_success_by_distance_per_model_and_pooled():

@@ -1,7 +1,7 @@
 """scripts/plan_failures.py on a hand-made exploration and comparison: a failing trial that
 repeats a blocked step is counted as such, the pairs' routes of arriving tries are found,
 --starts compares where steps began with where exploration began them, and a missing file
-is one line."""
+is one line, and so is a comparison with a bad trial."""
 
 import json
 import os
@@ -38,14 +38,16 @@ def step(aimed, state, end="settled", deg=(0.5, 0.5, 0.5, 0.5)):
 
 
 def make_comparison(tmp_path):
-    stuck = {"pair": 0, "start": 0, "goal": 3, "distance": 2, "reached": False, "steps": 3,
-             "final_distance_deg": 40.0,
+    stuck = {"pair": 0, "start": 0, "goal": 3, "distance": 2, "reached": False,
+             "reached_within_tolerance": False, "steps": 3, "final_distance_deg": 40.0,
              "path": [step(2, 0, "blocked", (29.0,) * 4), step(2, 0, "blocked", (29.0,) * 4),
                       step(2, 0, "blocked", (29.0,) * 4)]}
-    round_ = {"pair": 1, "start": 0, "goal": 3, "distance": 2, "reached": True, "steps": 2,
-              "final_distance_deg": 1.0, "path": [step(1, 1, deg=(4.0,) * 4), step(3, 3)]}
-    direct = {"pair": 0, "start": 0, "goal": 3, "distance": 2, "reached": False, "steps": 1,
-              "final_distance_deg": 40.0, "path": [step(3, 0, "blocked", (29.5,) * 4)]}
+    round_ = {"pair": 1, "start": 0, "goal": 3, "distance": 2, "reached": True,
+              "reached_within_tolerance": True, "steps": 2, "final_distance_deg": 1.0,
+              "path": [step(1, 1, deg=(4.0,) * 4), step(3, 3)]}
+    direct = {"pair": 0, "start": 0, "goal": 3, "distance": 2, "reached": False,
+              "reached_within_tolerance": False, "steps": 1, "final_distance_deg": 40.0,
+              "path": [step(3, 0, "blocked", (29.5,) * 4)]}
     records = [
         {"planner": "graph", "scenario": "static", "trials": 2, "reached": 1,
          "runs": [stuck, round_]},
@@ -86,3 +88,16 @@ def test_a_missing_file_is_one_line(tmp_path):
     assert done.returncode != 0
     assert "plan_failures:" in done.stderr
     assert len(done.stderr.strip().splitlines()) == 1
+
+
+def test_a_comparison_with_a_bad_trial_is_one_line_naming_its_key(tmp_path):
+    # planners.json is read by curious.stats.read_planners, which checks every trial.
+    run = make_run(tmp_path)
+    comparison = make_comparison(tmp_path)
+    data = json.loads(comparison.read_text())
+    data["models"][0]["runs"][1]["runs"][0]["reached"] = "no"
+    comparison.write_text(json.dumps(data))
+    done = run_script(run, comparison)
+    assert done.returncode != 0 and done.stdout == ""
+    assert done.stderr.strip() == (f"plan_failures: {comparison}: models[0].runs[1].runs[0]."
+                                   "reached: expected true or false, not str \"no\"")

@@ -1,6 +1,7 @@
 """The figure and target scripts on a tiny real run: scripts/plot_coverage.py,
 scripts/plot_trace.py (on a trace of `curious check-safety --trace`) and
-scripts/rest_targets.py; what they write, and one line with exit 2 on bad input."""
+scripts/rest_targets.py; scripts/plot_planners.py on a hand-made planners.json; what they
+write, and one line with exit 2 on bad input."""
 
 import json
 import subprocess
@@ -91,3 +92,43 @@ def test_rest_targets_bad_input(script, tiny_run, tmp_path):
     assert "no transitions of agent no_such_agent" in line
     line = one_line_error(script("rest_targets.py", tmp_path, agent, 1, 1), "rest_targets")
     assert "no run.sqlite" in line
+
+
+def pooled_record(planner, cost=0.0):
+    """A planners.json pooled record with every key plot_planners.py draws."""
+    return {"planner": planner, "off_plan_cost": cost, "scenario": "static", "trials": 4,
+            "reach_rate": 0.75, "first_attempt_rate": 0.5, "off_plan_step_share": 0.25,
+            "mean_steps": 2.0, "contacts": 1, "robot_seconds_quartiles": [1.0, 2.0, 3.0],
+            "per_model": {"first_attempt_rate": [0.5], "reach_rate": [0.75]}}
+
+
+def test_plot_planners_draws_the_pooled_records_of_a_file_older_than_trial_distances(
+        script, tmp_path):
+    # Its trials lack "distance" (a file from before it was written): the plot reads only
+    # the pooled records, so it still draws.
+    trial = {"pair": 0, "start": 1, "goal": 2, "reached": True, "reached_within_tolerance": True}
+    comparison = {"models": [{"run_dir": "m0", "runs": [
+        {"planner": "mdp", "scenario": "static", "runs": [trial]}]}],
+        "runs": [pooled_record("direct"), pooled_record("mdp"), pooled_record("mdp", 0.5),
+                 pooled_record("graph")]}
+    path = tmp_path / "planners.json"
+    path.write_text(json.dumps(comparison))
+    done = script("plot_planners.py", path, tmp_path / "p.png", tmp_path / "t.png")
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.splitlines() == [str(tmp_path / "p.png"), str(tmp_path / "t.png")]
+    assert (tmp_path / "p.png").read_bytes()[:8] == PNG
+    assert (tmp_path / "t.png").read_bytes()[:8] == PNG
+
+
+def test_plot_planners_bad_input(script, tmp_path):
+    path = tmp_path / "planners.json"
+    path.write_text('{"runs": [')
+    line = one_line_error(script("plot_planners.py", path, tmp_path / "p.png"), "plot_planners")
+    assert line.startswith(f"plot_planners: {path}: not valid JSON"), line
+    line = one_line_error(script("plot_planners.py", tmp_path / "none.json", tmp_path / "p.png"),
+                          "plot_planners")
+    assert line.startswith(f"plot_planners: {tmp_path / 'none.json'}: cannot read"), line
+    path.write_text(json.dumps({"runs": [{"planner": "direct"}]}))
+    line = one_line_error(script("plot_planners.py", path, tmp_path / "p.png"), "plot_planners")
+    assert "a run lacks a usable field" in line
+    assert not (tmp_path / "p.png").exists()

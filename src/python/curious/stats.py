@@ -747,9 +747,12 @@ class PlannerModel:
 
 @dataclasses.dataclass(frozen=True)
 class PlannersFile:
-    """A planners.json as the statistics read it: where it came from, and its models."""
+    """A planners.json as the statistics read it: where it came from, and its models. data:
+    the file's whole value as json.load gives it, for the keys the typed view leaves out
+    (each trial's path, the pooled records), so that a script reads the file once, here."""
     source: str
     models: tuple
+    data: object = dataclasses.field(default=None, compare=False, repr=False)
 
 
 def _planners_field(obj, key, kinds, where, source, what):
@@ -814,23 +817,30 @@ def planners_of(data, source="planners.json"):
         out.append(PlannerModel(str(run_dir), tuple(
             _planner_record(r, f"{where}.runs[{i}]", source) for i, r in enumerate(records)),
             str(source)))
-    return PlannersFile(str(source), tuple(out))
+    return PlannersFile(str(source), tuple(out), data)
+
+
+def read_planners_json(path):
+    """The value of the planners.json at `path` as json.load gives it, or ValueError naming
+    the file: unreadable, or not JSON (a truncated file). None of its keys is checked, so a
+    file older than a key the statistics read (a trial's "distance") still reads: a reader
+    of its pooled records (plot_planners.py) needs no more."""
+    path = os.fspath(path)
+    try:
+        with open(path, encoding="utf-8") as f:
+            return json.load(f)
+    except json.JSONDecodeError as e:
+        raise ValueError(f"{path}: not valid JSON (line {e.lineno} column {e.colno}: "
+                         f"{e.msg})") from None
+    except (OSError, UnicodeDecodeError) as e:
+        raise ValueError(f"{path}: cannot read ({getattr(e, 'strerror', None) or e})") from None
 
 
 def read_planners(path):
     """The planners.json at `path` (what `curious compare-planners` writes) as a
     PlannersFile, or ValueError naming the file and what is wrong: unreadable, not JSON
     (a truncated file), a key missing or of the wrong type."""
-    path = os.fspath(path)
-    try:
-        with open(path, encoding="utf-8") as f:
-            data = json.load(f)
-    except json.JSONDecodeError as e:
-        raise ValueError(f"{path}: not valid JSON (line {e.lineno} column {e.colno}: "
-                         f"{e.msg})") from None
-    except (OSError, UnicodeDecodeError) as e:
-        raise ValueError(f"{path}: cannot read ({getattr(e, 'strerror', None) or e})") from None
-    return planners_of(data, path)
+    return planners_of(read_planners_json(path), os.fspath(path))
 
 
 def _check_measure(measure):
