@@ -6,8 +6,9 @@ the direct move rest against an obstacle where a plan goes round it.
         [--view NAME] [--width PX] [--height PX]
 
 A TRIAL_DIR is what `curious compare-planners --record-trials` writes
-(OUT/trials/model<i>-<planner>-<scenario>-trial<t>/: spec.yaml and poses.csv); its row is
-labelled by the planner in its name. Each row shows --frames frames (default 6), evenly
+(OUT/trials/model<i>-<planner>-<scenario>-trial<t>/: spec.yaml, poses.csv and trial.json);
+its row is labelled by the planner trial.json names (mdp at an off-plan cost with its cost),
+whatever the directory is called. Each row shows --frames frames (default 6), evenly
 spaced in robot time from the trial's first sample to its last, each the pose of the sample
 nearest that time (`curious render DIR --from --to --every` around it: snapshot_VIEW.png).
 Every frame is seen through one camera: the one `curious render` fits to the widest of the
@@ -32,7 +33,6 @@ import matplotlib.pyplot as plt  # noqa: E402
 from curious_import import fail as script_fail, one_line_parser, run_curious  # noqa: E402
 
 PROG = "trial_strip"
-PLANNERS = ("direct", "graph", "mdp", "prm", "rrt-connect")
 
 
 def fail(what):
@@ -44,17 +44,24 @@ def render(args):
 
 
 def planner_of(trial_dir):
-    """The planner in a recorded trial's name: model<i>-<planner>[-cost<c>]-<scenario>-trial<t>."""
-    name = os.path.basename(os.path.normpath(trial_dir))
-    parts = name.split("-", 1)
-    if len(parts) == 2 and parts[0].startswith("model"):
-        for planner in sorted(PLANNERS, key=len, reverse=True):
-            if parts[1].startswith(planner + "-"):
-                rest = parts[1][len(planner) + 1:]
-                if rest.startswith("cost"):
-                    return f"{planner} (off-plan cost {rest.split('-', 1)[0][4:]})"
-                return planner
-    return name
+    """A recorded trial's planner as its row is labelled, from its trial.json
+    (src/cli/trial_recordings.h): "mdp (off-plan cost c)" for mdp at a cost c > 0."""
+    path = os.path.join(trial_dir, "trial.json")
+    try:
+        with open(path) as f:
+            trial = json.load(f)
+    except OSError as e:
+        fail(f"{path}: cannot read ({e.strerror})")
+    except ValueError as e:
+        fail(f"{path}: not valid JSON ({e})")
+    planner = trial.get("planner") if isinstance(trial, dict) else None
+    cost = trial.get("off_plan_cost", 0.0) if isinstance(trial, dict) else None
+    if not isinstance(planner, str) or not planner:
+        fail(f'{path}: no "planner" (a name)')
+    if isinstance(cost, bool) or not isinstance(cost, (int, float)):
+        fail(f'{path}: "off_plan_cost" must be a number')
+    # The directory's name gives mdp's cost as %g; so does the label.
+    return f"{planner} (off-plan cost {cost:g})" if planner == "mdp" and cost > 0 else planner
 
 
 def sample_times(trial_dir):
@@ -62,8 +69,9 @@ def sample_times(trial_dir):
     path = os.path.join(trial_dir, "poses.csv")
     if not os.path.isdir(trial_dir):
         fail(f"{trial_dir}: no such directory")
-    if not os.path.isfile(path) or not os.path.isfile(os.path.join(trial_dir, "spec.yaml")):
-        fail(f"{trial_dir}: not a recorded trial (no poses.csv and spec.yaml; "
+    if not all(os.path.isfile(os.path.join(trial_dir, name))
+               for name in ("poses.csv", "spec.yaml", "trial.json")):
+        fail(f"{trial_dir}: not a recorded trial (no poses.csv, spec.yaml and trial.json; "
              "compare-planners --record-trials writes them)")
     times = []
     with open(path) as f:
@@ -105,11 +113,11 @@ def main(argv):
         fail(f"--frames must be 2..20, not {args.frames}")
     if not args.out.endswith(".png"):
         fail(f"--out {args.out}: must end in .png")
-    rows = [(d, sample_times(d)) for d in args.trials]
+    rows = [(d, sample_times(d), planner_of(d)) for d in args.trials]
     with tempfile.TemporaryDirectory() as tmp:
         # One camera for every frame: each trial's whole motion is fitted, the widest kept.
         cameras = []
-        for i, (trial, _) in enumerate(rows):
+        for i, (trial, _, _) in enumerate(rows):
             out = os.path.join(tmp, f"fit{i}")
             render([trial, "--every", "0.5", "--views", args.view, "--width", str(args.width),
                     "--height", str(args.height), "--out", out])
@@ -118,7 +126,7 @@ def main(argv):
             cameras.append((camera["distance_m"], os.path.join(out, "composite.json"), camera))
         _, camera_file, camera = max(cameras, key=lambda c: c[0])
         grid, record = [], []
-        for i, (trial, times) in enumerate(rows):
+        for i, (trial, times, planner) in enumerate(rows):
             chosen, half = frame_times(times, args.frames)
             images = []
             for j, t in enumerate(chosen):
@@ -129,7 +137,7 @@ def main(argv):
                         camera_file, "--out", out])
                 images.append(mpimg.imread(os.path.join(out, f"snapshot_{args.view}.png")))
             grid.append(images)
-            record.append({"trial": trial, "planner": planner_of(trial),
+            record.append({"trial": trial, "planner": planner,
                            "frames_s": [round(t - times[0], 6) for t in chosen],
                            "duration_s": round(times[-1] - times[0], 6)})
     fig, axes = plt.subplots(len(grid), args.frames, squeeze=False,

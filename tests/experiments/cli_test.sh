@@ -223,6 +223,10 @@ for record in json.load(open(root + "/planners.json"))["models"][0]["runs"]:
     assert times == sorted(times) and len(rows) >= 2, record["planner"]
     # 10 samples a second over the trial's robot time, within a sample either way.
     assert abs(len(rows) - 10 * trial["robot_seconds"]) <= 2, (len(rows), trial["robot_seconds"])
+    # What the directory's name says is in its trial.json too, for its readers.
+    named = json.load(open(f"{root}/trials/model0-{record['planner']}-static-trial1/trial.json"))
+    assert named == {"model": 0, "planner": record["planner"], "off_plan_cost": 0.0,
+                     "scenario": "static", "pair": 1}, named
     last = trial["path"][-1]["deg"]
     joints = ["r_shoulder_pitch", "r_shoulder_roll", "r_shoulder_yaw", "r_elbow"]
     moved = [float(rows[-1][j]) for j in joints]

@@ -1,8 +1,10 @@
 """scripts/trial_strip.py on trials that compare-planners recorded from a tiny run: one row a
-trial, labelled by its planner, its frames spread over the trial's robot time, every frame
-through one camera; and its one-line refusals."""
+trial, labelled by the planner its trial.json names (not its directory's name), its frames
+spread over the trial's robot time, every frame through one camera; and its one-line
+refusals."""
 
 import json
+import shutil
 import subprocess
 
 import pytest
@@ -59,4 +61,40 @@ def test_a_strip_refuses_what_is_not_a_recorded_trial(trials, script, tmp_path):
     line = one_line_error(script("trial_strip.py", trials[0], "--out", tmp_path / "s.png",
                                  "--colour", "red"), "trial_strip")
     assert "unrecognized arguments: --colour red" in line
+    assert not (tmp_path / "s.png").exists()
+
+
+def test_a_row_is_labelled_by_trial_json_not_by_the_directory_name(trials, script, tmp_path):
+    recorded = json.loads((trials[1] / "trial.json").read_text())
+    assert recorded == {"model": 0, "planner": "graph", "off_plan_cost": 0.0,
+                        "scenario": "static", "pair": 0}
+    renamed = tmp_path / "model0-direct-static-trial0-copy"
+    shutil.copytree(trials[1], renamed)
+    costly = tmp_path / "anything"
+    shutil.copytree(trials[0], costly)
+    (costly / "trial.json").write_text(json.dumps(dict(recorded, planner="mdp",
+                                                       off_plan_cost=0.25)))
+    strip = tmp_path / "strip.png"
+    done = script("trial_strip.py", renamed, costly, "--out", strip, "--frames", "2", "--width",
+                  "32", "--height", "24")
+    assert done.returncode == 0, done.stderr
+    record = json.loads((tmp_path / "strip.json").read_text())
+    assert [row["planner"] for row in record["rows"]] == ["graph", "mdp (off-plan cost 0.25)"]
+
+
+def test_a_strip_refuses_a_bad_trial_json(trials, script, tmp_path):
+    bad = tmp_path / "bad"
+    shutil.copytree(trials[0], bad)
+    for text, words in (('{"planner": ', "trial.json: not valid JSON"),
+                        ('{"scenario": "static"}', 'trial.json: no "planner"'),
+                        ('{"planner": "mdp", "off_plan_cost": "high"}',
+                         '"off_plan_cost" must be a number')):
+        (bad / "trial.json").write_text(text)
+        line = one_line_error(script("trial_strip.py", bad, "--out", tmp_path / "s.png"),
+                              "trial_strip")
+        assert words in line, line
+    (bad / "trial.json").unlink()
+    line = one_line_error(script("trial_strip.py", bad, "--out", tmp_path / "s.png"),
+                          "trial_strip")
+    assert "not a recorded trial" in line and "trial.json" in line
     assert not (tmp_path / "s.png").exists()
