@@ -9,7 +9,7 @@ PY=/usr/bin/python3
 TMP=$(mktemp -d "${TMPDIR:-/tmp}/render_window_test.XXXXXX")
 trap 'rm -rf "$TMP"' EXIT
 failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+. "$(dirname "${BASH_SOURCE[0]}")/../lib/refusal.sh"
 
 # A few transitions at the table: a run of some tens of seconds of robot time.
 "$C" explore --experiment table --transitions 3 --seed 1 --no-progress --out "$TMP/run" \

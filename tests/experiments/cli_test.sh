@@ -7,26 +7,9 @@ TMP=$(mktemp -d "${TMPDIR:-/tmp}/cli_test.XXXXXX")
 trap 'rm -rf "$TMP"' EXIT
 failures=0
 
-# refuses WHAT ARGS...: the command exits non-zero, prints exactly one line on stderr
-# mentioning WHAT, and nothing on stdout.
-refuses() {
-  local what=$1; shift
-  "$CURIOUS" "$@" >"$TMP/out" 2>"$TMP/err"
-  local rc=$?
-  local lines
-  lines=$(wc -l <"$TMP/err")
-  if [ "$rc" -eq 0 ]; then
-    echo "FAIL: '$*' exited 0"; failures=$((failures + 1))
-  elif [ "$lines" -ne 1 ]; then
-    echo "FAIL: '$*' printed $lines lines on stderr:"; cat "$TMP/err"; failures=$((failures + 1))
-  elif ! grep -qi -- "$what" "$TMP/err"; then
-    echo "FAIL: '$*' error does not mention '$what':"; cat "$TMP/err"; failures=$((failures + 1))
-  elif [ -s "$TMP/out" ]; then
-    echo "FAIL: '$*' printed on stdout"; failures=$((failures + 1))
-  else
-    echo "ok: $* -> $(cat "$TMP/err")"
-  fi
-}
+# refuses WHAT ARGS... (tests/lib/refusal.sh): the command exits non-zero, prints exactly
+# one line on stderr mentioning WHAT, and nothing on stdout.
+. "$(dirname "${BASH_SOURCE[0]}")/../lib/refusal.sh"
 
 refuses "subcommand" 
 refuses "frobnicate" frobnicate

@@ -14,7 +14,7 @@ TMP=$(mktemp -d "${TMPDIR:-/tmp}/growth_test.XXXXXX")
 trap 'rm -rf "$TMP"' EXIT
 PY=/usr/bin/python3
 failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+. "$(dirname "${BASH_SOURCE[0]}")/../lib/refusal.sh"
 
 # digest RUN FILE EXPECTED
 digest() {
@@ -63,7 +63,8 @@ assert b["states_total"] == 82 and b["growth"]["max_states"] == 82, b["states_to
 print("ok: growth adds", s["states_added"], "states, logged, model version 3; max_states kept")
 PYEOF
 
-# refuses WHAT ARGS...: non-zero exit, one line on stderr mentioning WHAT.
+# refuses WHAT ARGS...: non-zero exit, one line on stderr mentioning WHAT. Not
+# tests/lib/refusal.sh's: this one does not require an empty stdout.
 refuses() {
   local what=$1; shift
   "$CURIOUS" "$@" >"$TMP/out" 2>"$TMP/err"

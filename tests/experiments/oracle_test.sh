@@ -11,23 +11,11 @@ PY=/usr/bin/python3
 TMP=$(mktemp -d "${TMPDIR:-/tmp}/oracle_test.XXXXXX")
 trap 'rm -rf "$TMP"' EXIT
 failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+. "$(dirname "${BASH_SOURCE[0]}")/../lib/refusal.sh"
 
 SMALL=(--experiment single-arm --set "agents.right_arm.joints=[r_shoulder_pitch, r_elbow]"
        --set agents.right_arm.k=4)
 ORACLE=(oracle "${SMALL[@]}" --repeats 2 --seed 3 --reference-transitions 40)
-
-refuses() {  # WHAT ARGS...: non-zero, one line on stderr naming WHAT, nothing on stdout
-  local what=$1; shift
-  "$CURIOUS" "$@" >"$TMP/out" 2>"$TMP/err"
-  local rc=$?
-  if [ "$rc" -eq 0 ]; then fail "'$*' exited 0"
-  elif [ "$(wc -l <"$TMP/err")" -ne 1 ]; then fail "'$*' printed several lines:"; cat "$TMP/err"
-  elif ! grep -qi -- "$what" "$TMP/err"; then fail "'$*' does not say '$what':"; cat "$TMP/err"
-  elif [ -s "$TMP/out" ]; then fail "'$*' printed on stdout"
-  else echo "ok: refused: $(cat "$TMP/err")"
-  fi
-}
 
 # One build, uninterrupted.
 "$CURIOUS" "${ORACLE[@]}" --out "$TMP/whole" >"$TMP/whole.log" 2>&1 || { fail "oracle build"; cat "$TMP/whole.log"; }

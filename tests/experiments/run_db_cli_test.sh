@@ -27,7 +27,7 @@ trap cleanup EXIT
 cp "$CURIOUS" "$TMP/curious"
 C=$TMP/curious
 failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+. "$(dirname "${BASH_SOURCE[0]}")/../lib/refusal.sh"
 RUN=(--transitions 300 --seed 4)
 
 # The committed transitions of DIR, one line each (every column), in (agent, n) order.
@@ -71,7 +71,8 @@ partial_run() {
   kill -9 "$pid"; wait "$pid" 2>/dev/null
 }
 # refuses WHAT ARGS...: curious exits non-zero (not by a signal) with exactly one line on
-# stderr that mentions WHAT (an extended regular expression).
+# stderr that mentions WHAT (an extended regular expression). Not tests/lib/refusal.sh's:
+# it matches case-sensitively, tells a signal from a refusal and allows stdout.
 refuses() {
   local what=$1; shift
   "$C" "$@" >"$TMP/out" 2>"$TMP/err"

@@ -9,7 +9,7 @@ CURIOUS=${2:?usage: spec_run_test.sh SOURCE_DIR PATH_TO_CURIOUS}
 TMP=$(mktemp -d "${TMPDIR:-/tmp}/spec_run_test.XXXXXX")
 trap 'rm -rf "$TMP"' EXIT
 failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+. "$(dirname "${BASH_SOURCE[0]}")/../lib/refusal.sh"
 explore() { "$CURIOUS" explore --no-progress "$@" >/dev/null 2>"$TMP/err" || { fail "explore $*: $(cat "$TMP/err")"; return 1; }; }
 
 for experiment in single-arm table; do

@@ -26,7 +26,7 @@ trap cleanup EXIT
 cp "$CURIOUS" "$TMP/curious"
 C=$TMP/curious
 failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+. "$(dirname "${BASH_SOURCE[0]}")/../lib/refusal.sh"
 
 # SQL on DIR/run.sqlite, as another program would run it.
 sql() {
@@ -40,7 +40,8 @@ PY
 }
 
 # Runs `curious ARGS...`; it must exit non-zero with one line on stderr holding each of
-# the patterns given after --.
+# the patterns given after --. Not tests/lib/refusal.sh's: it names each check and runs
+# $C, a copy of the program.
 refuses() {
   local name=$1; shift
   local args=() patterns=()

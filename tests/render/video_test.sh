@@ -9,7 +9,7 @@ PY=/usr/bin/python3
 TMP=$(mktemp -d "${TMPDIR:-/tmp}/video_test.XXXXXX")
 trap 'rm -rf "$TMP"' EXIT
 failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+. "$(dirname "${BASH_SOURCE[0]}")/../lib/refusal.sh"
 
 "$C" explore --experiment single-arm --transitions 12 --seed 2 --no-progress --out "$TMP/run" \
   >/dev/null 2>"$TMP/err" || { echo "FAIL: the run: $(cat "$TMP/err")"; exit 1; }

@@ -8,7 +8,7 @@ C=${2:?usage: experiment_names_test.sh SOURCE_DIR PATH_TO_CURIOUS}
 TMP=$(mktemp -d "${TMPDIR:-/tmp}/experiment_names.XXXXXX")
 trap 'rm -rf "$TMP"' EXIT
 failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+. "$(dirname "${BASH_SOURCE[0]}")/../lib/refusal.sh"
 
 # runs NAME TRANSITIONS: a run of the shipped spec NAME, its spec.yaml naming it.
 runs() {

@@ -30,10 +30,7 @@ cleanup() {
 trap cleanup EXIT
 trap 'exit 130' INT TERM
 failures=0
-fail() {
-  echo "FAIL: $*"
-  failures=$((failures + 1))
-}
+. "$(dirname "${BASH_SOURCE[0]}")/../lib/refusal.sh"
 
 bash "$CLUSTER" start "$TMP/cluster" || {
   echo "FAIL: the test cluster did not start"

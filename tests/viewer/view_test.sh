@@ -17,7 +17,7 @@ cleanup() {
 }
 trap cleanup EXIT
 failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+. "$(dirname "${BASH_SOURCE[0]}")/../lib/refusal.sh"
 
 # --- no display ---------------------------------------------------------------------------
 for command in "demo --view" \
