@@ -7,26 +7,9 @@ TMP=$(mktemp -d "${TMPDIR:-/tmp}/cli_test.XXXXXX")
 trap 'rm -rf "$TMP"' EXIT
 failures=0
 
-# refuses WHAT ARGS...: the command exits non-zero, prints exactly one line on stderr
-# mentioning WHAT, and nothing on stdout.
-refuses() {
-  local what=$1; shift
-  "$CURIOUS" "$@" >"$TMP/out" 2>"$TMP/err"
-  local rc=$?
-  local lines
-  lines=$(wc -l <"$TMP/err")
-  if [ "$rc" -eq 0 ]; then
-    echo "FAIL: '$*' exited 0"; failures=$((failures + 1))
-  elif [ "$lines" -ne 1 ]; then
-    echo "FAIL: '$*' printed $lines lines on stderr:"; cat "$TMP/err"; failures=$((failures + 1))
-  elif ! grep -qi -- "$what" "$TMP/err"; then
-    echo "FAIL: '$*' error does not mention '$what':"; cat "$TMP/err"; failures=$((failures + 1))
-  elif [ -s "$TMP/out" ]; then
-    echo "FAIL: '$*' printed on stdout"; failures=$((failures + 1))
-  else
-    echo "ok: $* -> $(cat "$TMP/err")"
-  fi
-}
+# refuses WHAT ARGS... (tests/lib/refusal.sh): the command exits non-zero, prints exactly
+# one line on stderr mentioning WHAT, and nothing on stdout.
+. "$(dirname "${BASH_SOURCE[0]}")/../lib/refusal.sh"
 
 refuses "subcommand" 
 refuses "frobnicate" frobnicate
@@ -223,6 +206,10 @@ for record in json.load(open(root + "/planners.json"))["models"][0]["runs"]:
     assert times == sorted(times) and len(rows) >= 2, record["planner"]
     # 10 samples a second over the trial's robot time, within a sample either way.
     assert abs(len(rows) - 10 * trial["robot_seconds"]) <= 2, (len(rows), trial["robot_seconds"])
+    # What the directory's name says is in its trial.json too, for its readers.
+    named = json.load(open(f"{root}/trials/model0-{record['planner']}-static-trial1/trial.json"))
+    assert named == {"model": 0, "planner": record["planner"], "off_plan_cost": 0.0,
+                     "scenario": "static", "pair": 1}, named
     last = trial["path"][-1]["deg"]
     joints = ["r_shoulder_pitch", "r_shoulder_roll", "r_shoulder_yaw", "r_elbow"]
     moved = [float(rows[-1][j]) for j in joints]
