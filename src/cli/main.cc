@@ -1457,6 +1457,7 @@ const std::vector<std::pair<std::string, std::string>> kPlanFlags = {
     {"obstacles_move is false", "--hold-obstacles is given"},
     {"target_deg", "--target"},
     {"target_m", "--target-hand"},
+    {"run_dir:", "--model:"},
     {"tolerance_m", "--tolerance-m"},
     {"goal must", "--goal must"},
     {"goal:", "--goal:"},

@@ -222,6 +222,44 @@ else
   failures=$((failures + 1))
 fi
 
+# A run with a parent agent (issue 31), short as the issue asks: plan --target-hand works
+# on it, and its mistakes are one line each.
+if "$CURIOUS" explore --experiment table-hierarchy --set hierarchy.start_after=30 \
+    --transitions 90 --out "$TMP/parent" --no-progress >/dev/null 2>"$TMP/err" &&
+  "$CURIOUS" plan --model "$TMP/parent" --target-hand random --trials 3 >"$TMP/hand.json" \
+    2>"$TMP/err" &&
+  /usr/bin/python3 - "$TMP/hand.json" <<'PY'
+import json, math, sys
+result = json.load(open(sys.argv[1]))
+assert result["trials"] == 3 and 0 <= result["reached"] <= 3, result
+assert result["parent_transitions"] == 60, result  # after 30 of 90, one per round
+assert result["reached"] == sum(r["reached"] for r in result["runs"]), result
+for r in result["runs"]:
+    # reached is the final hand's distance within the tolerance, as measured.
+    assert abs(math.dist(r["final_m"], r["target_m"]) - r["final_distance_m"]) < 1e-9, r
+    assert r["reached"] == (r["final_distance_m"] <= result["tolerance_m"]), r
+    assert r["reached"] or r["failure"] in ("no state reaches it", "step limit",
+                                            "ended off target"), r
+    assert r["goal_states"] > 0, r  # random targets are drawn where some state reaches them
+PY
+then
+  echo "ok: plan --target-hand random on a short run with a parent"
+else
+  echo "FAIL: plan --target-hand:"; cat "$TMP/err"
+  failures=$((failures + 1))
+fi
+refuses "^curious: --target-hand must be 'random' or three numbers x,y,z in metres (got 2)$" \
+  plan --model "$TMP/parent" --target-hand 0.1,0.2
+refuses "^curious: --target-hand: 'up' is not a position in metres$" \
+  plan --model "$TMP/parent" --target-hand 0.1,0.2,up
+refuses "no parent agent" plan --model "$TMP/slash" --target-hand random
+refuses "^curious: --tolerance-m goes with --target-hand$" plan --model "$TMP/parent" \
+  --tolerance-m 0.1
+refuses "^curious: --target-hand does not take --planner$" plan --model "$TMP/parent" \
+  --target-hand random --planner graph
+refuses "hierarchy.children" explore --experiment table-hierarchy --set \
+  'hierarchy.children=[torso, head]' --out "$TMP/p2"
+
 if [ "$failures" -ne 0 ]; then
   echo "$failures failed"; exit 1
 fi
