@@ -45,6 +45,7 @@ class HandKinematics {
       const int joint = mj_name2id(m, mjOBJ_JOINT, name.c_str());
       if (joint < 0) throw std::runtime_error("the model has no joint '" + name + "'");
       address_.push_back(m->jnt_qposadr[joint]);
+      dof_.push_back(m->jnt_dofadr[joint]);
       if (root_ < 0) {
         root_ = m->jnt_bodyid[joint];
         while (m->body_parentid[root_] != 0) root_ = m->body_parentid[root_];
@@ -53,10 +54,8 @@ class HandKinematics {
   }
 
   Point position_m(std::span<const double> robot_q_deg) {
-    const mjModel* m = model_.get();
-    mjData* d = data_.get();
-    for (size_t j = 0; j < address_.size(); ++j) d->qpos[address_[j]] = robot_q_deg[j] * mjPI / 180;
-    mj_kinematics(m, d);
+    const mjData* d = data_.get();
+    pose(robot_q_deg);
     const double* p = d->xpos + 3 * hand_;
     const double* origin = d->xpos + 3 * root_;
     const double* r = d->xmat + 9 * root_;  // row-major, body to world
@@ -68,12 +67,88 @@ class HandKinematics {
     return out;
   }
 
+  // d(hand position, base frame)/d(joint), metres per radian, for the robot joints
+  // `joints` (indices into the robot's order), at `robot_q_deg`: row i is axis i.
+  std::vector<std::vector<double>> jacobian(std::span<const double> robot_q_deg,
+                                            const std::vector<int>& joints) {
+    const mjModel* m = model_.get();
+    mjData* d = data_.get();
+    pose(robot_q_deg);
+    mj_comPos(m, d);  // mj_jacBody reads the bodies' centres of mass
+    std::vector<mjtNum> jacp(3 * m->nv);
+    mj_jacBody(m, d, jacp.data(), nullptr, hand_);
+    const double* r = d->xmat + 9 * root_;
+    std::vector<std::vector<double>> out(3, std::vector<double>(joints.size()));
+    for (size_t k = 0; k < joints.size(); ++k) {
+      const int dof = dof_[joints[k]];
+      for (int i = 0; i < 3; ++i) {
+        out[i][k] =
+            r[0 + i] * jacp[dof] + r[3 + i] * jacp[m->nv + dof] + r[6 + i] * jacp[2 * m->nv + dof];
+      }
+    }
+    return out;
+  }
+
  private:
+  void pose(std::span<const double> robot_q_deg) {
+    mjData* d = data_.get();
+    for (size_t j = 0; j < address_.size(); ++j) d->qpos[address_[j]] = robot_q_deg[j] * mjPI / 180;
+    mj_kinematics(model_.get(), d);
+  }
+
   robot::MjModelPtr model_;
   robot::MjDataPtr data_;
   int hand_ = -1, root_ = -1;
-  std::vector<int> address_;
+  std::vector<int> address_, dof_;
 };
+
+// An inverse-kinematics solution for the hand at `target` over the children's learned
+// joints, from `start_q_deg`: damped least squares on the Jacobian (lambda 0.01 m), each
+// step at most 10 degrees a joint, joints kept in their ranges. Returns the robot
+// configuration (the other joints as they start) and leaves `residual_m` the distance
+// that remains.
+std::vector<double> solve_ik(HandKinematics& kinematics, std::span<const double> start_q_deg,
+                             const std::vector<int>& joints, const std::vector<double>& lower,
+                             const std::vector<double>& upper, const Point& target,
+                             double& residual_m) {
+  std::vector<double> q(start_q_deg.begin(), start_q_deg.end());
+  constexpr double kLambda2 = 1e-4;
+  for (int iteration = 0; iteration < 300; ++iteration) {
+    const Point p = kinematics.position_m(q);
+    const double e[3] = {target[0] - p[0], target[1] - p[1], target[2] - p[2]};
+    if (std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]) < 1e-4) break;
+    const auto j = kinematics.jacobian(q, joints);
+    // (J J^T + lambda^2 I) y = e, a 3 x 3 system, by Cramer's rule.
+    double a[3][3];
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) {
+        a[r][c] = (r == c ? kLambda2 : 0.0);
+        for (size_t k = 0; k < joints.size(); ++k) a[r][c] += j[r][k] * j[c][k];
+      }
+    }
+    const auto det3 = [](const double m[3][3]) {
+      return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+             m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+             m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    };
+    const double det = det3(a);
+    double y[3];
+    for (int c = 0; c < 3; ++c) {
+      double b[3][3];
+      for (int r = 0; r < 3; ++r) {
+        for (int k = 0; k < 3; ++k) b[r][k] = k == c ? e[r] : a[r][k];
+      }
+      y[c] = det3(b) / det;
+    }
+    for (size_t k = 0; k < joints.size(); ++k) {
+      double step = (j[0][k] * y[0] + j[1][k] * y[1] + j[2][k] * y[2]) * 180.0 / mjPI;
+      step = std::clamp(step, -10.0, 10.0);
+      q[joints[k]] = std::clamp(q[joints[k]] + step, lower[k], upper[k]);
+    }
+  }
+  residual_m = distance_m(kinematics.position_m(q), target);
+  return q;
+}
 
 // What the run settles before any trial: its world, the children, their models and the
 // parent's model as the run left it.
@@ -167,8 +242,7 @@ std::vector<std::string> joint_names(const robot::Robot& robot) {
 // Every product state's hand position, the rest of the robot at `start_q_deg`.
 std::vector<Point> product_hands(const Setup& setup, const reactive::ReactiveController& controller,
                                  const std::vector<experiments::PartAgent>& maps,
-                                 HandKinematics& kinematics,
-                                 std::span<const double> start_q_deg) {
+                                 HandKinematics& kinematics, std::span<const double> start_q_deg) {
   const agent::StateSpace& product = setup.parent->space();
   std::vector<Point> hands(product.num_states());
   for (int x = 0; x < product.num_states(); ++x) {
@@ -222,6 +296,48 @@ std::vector<Point> draw_targets(const HandTargetOptions& options, const Setup& s
   return targets;
 }
 
+// The baseline that needs no learning: from the same start on a fresh rig, an
+// inverse-kinematics solution for the target over the children's learned joints, set as
+// one attractor of each child's part, all started together.
+void direct_move(const HandTargetOptions& options, const Setup& setup, const Point& target, int t,
+                 HandTargetRun& run) {
+  experiments::Rig rig =
+      experiments::make_rig(setup.spec.world, common::seed_stream(options.seed, "hand-trial", t));
+  reactive::ReactiveController& controller = *rig.controller;
+  const std::vector<experiments::PartAgent> maps = part_maps(setup, controller);
+  HandKinematics kinematics(experiments::world_model(setup.spec.world), setup.spec.hierarchy->hand,
+                            joint_names(controller.robot()));
+  std::vector<int> joints;
+  std::vector<double> lower, upper;
+  for (const experiments::PartAgent& map : maps) {
+    const std::vector<std::string>& names = map.learned_joints();
+    const std::vector<double> low = map.learned_deg_of(std::vector<double>(names.size(), 0.0));
+    const std::vector<double> high = map.learned_deg_of(std::vector<double>(names.size(), 1.0));
+    for (size_t k = 0; k < names.size(); ++k) {
+      joints.push_back(controller.robot().joint_index(names[k]));
+      lower.push_back(low[k]);
+      upper.push_back(high[k]);
+    }
+  }
+  const std::vector<double> solution = solve_ik(kinematics, controller.positions_deg(), joints,
+                                                lower, upper, target, run.ik_residual_m);
+  const double start_s = controller.robot().time_s();
+  for (const experiments::PartAgent& map : maps) {
+    controller.start_action(map.part(), map.attractor_at(map.learned_deg(solution)));
+  }
+  const auto running = [&] {
+    for (const experiments::PartAgent& map : maps) {
+      if (controller.action_running(map.part())) return true;
+    }
+    return false;
+  };
+  while (running()) controller.tick();
+  run.direct_robot_seconds = controller.robot().time_s() - start_s;
+  run.direct_final_distance_m =
+      distance_m(kinematics.position_m(controller.positions_deg()), target);
+  run.direct_reached = run.direct_final_distance_m <= options.tolerance_m;
+}
+
 HandTargetRun run_trial(const HandTargetOptions& options, const Setup& setup,
                         const agent::TransitionModel& product, const Point& target, int t) {
   experiments::Rig rig =
@@ -270,6 +386,7 @@ HandTargetRun run_trial(const HandTargetOptions& options, const Setup& setup,
   run.final_distance_m = distance_m(run.final_m, target);
   run.reached = run.final_distance_m <= options.tolerance_m;
   run.robot_seconds = controller.robot().time_s() - robot_start;
+  direct_move(options, setup, target, t, run);
   run.failure = run.reached             ? ""
                 : goals.empty()         ? "no state reaches it"
                 : !run.reached_goal_set ? "step limit"
@@ -334,6 +451,7 @@ HandTargetResult run_hand_target_trials(const HandTargetOptions& options) {
   for (int t = 0; t < options.trials; ++t) {
     result.runs.push_back(run_trial(options, setup, product, targets[t], t));
     result.reached += result.runs.back().reached ? 1 : 0;
+    result.direct_reached += result.runs.back().direct_reached ? 1 : 0;
     robot_s += result.runs.back().robot_seconds;
   }
   result.trials = options.trials;
@@ -353,7 +471,11 @@ nlohmann::json to_json(const HandTargetResult& result) {
                     {"final_distance_m", run.final_distance_m},
                     {"reached", run.reached},
                     {"robot_seconds", run.robot_seconds},
-                    {"failure", run.failure}});
+                    {"failure", run.failure},
+                    {"direct_final_distance_m", run.direct_final_distance_m},
+                    {"direct_reached", run.direct_reached},
+                    {"direct_robot_seconds", run.direct_robot_seconds},
+                    {"ik_residual_m", run.ik_residual_m}});
   }
   return {{"planner", "parent"},
           {"hand", result.hand},
@@ -365,6 +487,7 @@ nlohmann::json to_json(const HandTargetResult& result) {
           {"reached", result.reached},
           {"reached_rate", static_cast<double>(result.reached) / result.trials},
           {"mean_robot_seconds", result.mean_robot_seconds},
+          {"direct_reached", result.direct_reached},
           {"runs", runs}};
 }
 

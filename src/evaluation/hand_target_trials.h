@@ -9,7 +9,10 @@
 // value iteration plans to it (agent::ValueIterationOptions::goal_states) and the greedy
 // action moves one child, closed loop, until the children are in the set or max_actions
 // have been taken. A trial reaches its target when the hand, measured on the robot at the
-// end, lies within the tolerance.
+// end, lies within the tolerance. Beside each, the baseline that needs no learning: from
+// the same start on a fresh rig, an inverse-kinematics solution (damped least squares on
+// MuJoCo's Jacobian) over the children's learned joints, one attractor of each part, set
+// together (`direct_*`).
 //
 // Random targets are drawn, from the seed alone, among the hand positions the robot itself
 // reached in the run (its trajectory), keeping those that no product state with the first
@@ -51,6 +54,12 @@ struct HandTargetRun {
   bool reached = false;  // the final hand within tolerance_m of the target
   double robot_seconds = 0.0;
   std::string failure;  // "", "no state reaches it", "step limit", "ended off target"
+  // Without a model, from the same start: an inverse-kinematics solution over the
+  // children's learned joints (ik_residual_m short of the target), one attractor a part.
+  double ik_residual_m = 0.0;
+  double direct_final_distance_m = 0.0;
+  bool direct_reached = false;
+  double direct_robot_seconds = 0.0;
 };
 
 struct HandTargetResult {
@@ -62,6 +71,7 @@ struct HandTargetResult {
   int trials = 0;
   int reached = 0;
   double mean_robot_seconds = 0.0;
+  int direct_reached = 0;  // the inverse-kinematics baseline's
   std::vector<HandTargetRun> runs;
 };
 

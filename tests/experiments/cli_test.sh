@@ -241,6 +241,10 @@ for r in result["runs"]:
     assert r["reached"] or r["failure"] in ("no state reaches it", "step limit",
                                             "ended off target"), r
     assert r["goal_states"] > 0, r  # random targets are drawn where some state reaches them
+    # The inverse-kinematics baseline beside it, judged by the same tolerance.
+    assert r["direct_reached"] == (r["direct_final_distance_m"] <= result["tolerance_m"]), r
+    assert r["ik_residual_m"] >= 0 and r["direct_robot_seconds"] > 0, r
+assert result["direct_reached"] == sum(r["direct_reached"] for r in result["runs"]), result
 PY
 then
   echo "ok: plan --target-hand random on a short run with a parent"
