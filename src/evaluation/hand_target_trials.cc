@@ -296,6 +296,66 @@ std::vector<Point> draw_targets(const HandTargetOptions& options, const Setup& s
   return targets;
 }
 
+// Child c walks on its own model to `goal`: value iteration in goal mode, the greedy action,
+// one action at a time, until it is there or has taken `max_steps`. Returns its actions.
+int walk_child(reactive::ReactiveController& controller, const experiments::PartAgent& map,
+               const agent::TransitionModel& model, int goal, int max_steps,
+               std::mt19937_64& ties) {
+  const agent::StateSpace& space = model.space();
+  agent::ValueIterationOptions vi;
+  vi.goal_state = goal;
+  const agent::ValueIterationResult values = agent::value_iteration(model, {}, vi);
+  int state = map.state_of_robot(space, controller.positions_deg());
+  int steps = 0;
+  while (state != goal && steps < max_steps) {
+    const int a = agent::greedy_action(space, values, state, ties);
+    const auto outcome =
+        controller.run_action(map.part(), map.attractor_for(space, space.goal(state, a)));
+    state = map.state_of_part(space, outcome.final_deg);
+    ++steps;
+  }
+  return steps;
+}
+
+// The children alone, each with its own model and blind to the others': the first child
+// (the torso) walks to its state from which some state of the others puts the hand nearest
+// the target, and holds it; then each other child walks to its state that, with the ones
+// before where they are, puts the hand nearest. max_actions is shared.
+void children_alone(const HandTargetOptions& options, const Setup& setup, const Point& target,
+                    int t, HandTargetRun& run) {
+  experiments::Rig rig =
+      experiments::make_rig(setup.spec.world, common::seed_stream(options.seed, "hand-trial", t));
+  reactive::ReactiveController& controller = *rig.controller;
+  const std::vector<experiments::PartAgent> maps = part_maps(setup, controller);
+  HandKinematics kinematics(experiments::world_model(setup.spec.world), setup.spec.hierarchy->hand,
+                            joint_names(controller.robot()));
+  const std::vector<Point> hands =
+      product_hands(setup, controller, maps, kinematics, controller.positions_deg());
+  std::mt19937_64 ties(common::seed_stream(options.seed, "hand-trial-alone", t));
+  const double start_s = controller.robot().time_s();
+  int left = options.max_actions;
+  std::vector<int> fixed;  // the children's chosen states so far
+  for (size_t c = 0; c < maps.size(); ++c) {
+    // The nearest product state whose earlier children are where they were put.
+    int best = -1;
+    double nearest = 0.0;
+    for (size_t x = 0; x < hands.size(); ++x) {
+      const std::vector<int> states = setup.parent->child_states(static_cast<int>(x));
+      if (!std::equal(fixed.begin(), fixed.end(), states.begin())) continue;
+      const double d = distance_m(hands[x], target);
+      if (best < 0 || d < nearest) best = static_cast<int>(x), nearest = d;
+    }
+    const int goal = setup.parent->child_states(best)[c];
+    left -= walk_child(controller, maps[c], setup.models[c].model, goal, left, ties);
+    fixed.push_back(maps[c].state_of_robot(setup.models[c].space(), controller.positions_deg()));
+  }
+  run.alone_steps = options.max_actions - left;
+  run.alone_robot_seconds = controller.robot().time_s() - start_s;
+  run.alone_final_distance_m =
+      distance_m(kinematics.position_m(controller.positions_deg()), target);
+  run.alone_reached = run.alone_final_distance_m <= options.tolerance_m;
+}
+
 // The baseline that needs no learning: from the same start on a fresh rig, an
 // inverse-kinematics solution for the target over the children's learned joints, set as
 // one attractor of each child's part, all started together.
@@ -387,6 +447,7 @@ HandTargetRun run_trial(const HandTargetOptions& options, const Setup& setup,
   run.reached = run.final_distance_m <= options.tolerance_m;
   run.robot_seconds = controller.robot().time_s() - robot_start;
   direct_move(options, setup, target, t, run);
+  children_alone(options, setup, target, t, run);
   run.failure = run.reached             ? ""
                 : goals.empty()         ? "no state reaches it"
                 : !run.reached_goal_set ? "step limit"
@@ -452,6 +513,7 @@ HandTargetResult run_hand_target_trials(const HandTargetOptions& options) {
     result.runs.push_back(run_trial(options, setup, product, targets[t], t));
     result.reached += result.runs.back().reached ? 1 : 0;
     result.direct_reached += result.runs.back().direct_reached ? 1 : 0;
+    result.alone_reached += result.runs.back().alone_reached ? 1 : 0;
     robot_s += result.runs.back().robot_seconds;
   }
   result.trials = options.trials;
@@ -475,7 +537,11 @@ nlohmann::json to_json(const HandTargetResult& result) {
                     {"direct_final_distance_m", run.direct_final_distance_m},
                     {"direct_reached", run.direct_reached},
                     {"direct_robot_seconds", run.direct_robot_seconds},
-                    {"ik_residual_m", run.ik_residual_m}});
+                    {"ik_residual_m", run.ik_residual_m},
+                    {"alone_final_distance_m", run.alone_final_distance_m},
+                    {"alone_reached", run.alone_reached},
+                    {"alone_steps", run.alone_steps},
+                    {"alone_robot_seconds", run.alone_robot_seconds}});
   }
   return {{"planner", "parent"},
           {"hand", result.hand},
@@ -488,6 +554,7 @@ nlohmann::json to_json(const HandTargetResult& result) {
           {"reached_rate", static_cast<double>(result.reached) / result.trials},
           {"mean_robot_seconds", result.mean_robot_seconds},
           {"direct_reached", result.direct_reached},
+          {"alone_reached", result.alone_reached},
           {"runs", runs}};
 }
 

@@ -12,7 +12,10 @@
 // end, lies within the tolerance. Beside each, the baseline that needs no learning: from
 // the same start on a fresh rig, an inverse-kinematics solution (damped least squares on
 // MuJoCo's Jacobian) over the children's learned joints, one attractor of each part, set
-// together (`direct_*`).
+// together (`direct_*`); and the children alone (`alone_*`), each planning on its own
+// model, blind to the others: the first child (the torso) walks to its state that, with
+// some state of the others, puts the hand nearest the target, then each next child to its
+// state nearest with the earlier ones where they ended.
 //
 // Random targets are drawn, from the seed alone, among the hand positions the robot itself
 // reached in the run (its trajectory), keeping those that no product state with the first
@@ -60,6 +63,12 @@ struct HandTargetRun {
   double direct_final_distance_m = 0.0;
   bool direct_reached = false;
   double direct_robot_seconds = 0.0;
+  // The children alone, each on its own model (alone_*): the first walks to its state
+  // nearest the target for some state of the others, then each next one to its nearest.
+  double alone_final_distance_m = 0.0;
+  bool alone_reached = false;
+  int alone_steps = 0;
+  double alone_robot_seconds = 0.0;
 };
 
 struct HandTargetResult {
@@ -72,6 +81,7 @@ struct HandTargetResult {
   int reached = 0;
   double mean_robot_seconds = 0.0;
   int direct_reached = 0;  // the inverse-kinematics baseline's
+  int alone_reached = 0;   // the children alone's
   std::vector<HandTargetRun> runs;
 };
 

@@ -244,7 +244,11 @@ for r in result["runs"]:
     # The inverse-kinematics baseline beside it, judged by the same tolerance.
     assert r["direct_reached"] == (r["direct_final_distance_m"] <= result["tolerance_m"]), r
     assert r["ik_residual_m"] >= 0 and r["direct_robot_seconds"] > 0, r
+    # And the children alone, each on its own model, within the same step limit.
+    assert r["alone_reached"] == (r["alone_final_distance_m"] <= result["tolerance_m"]), r
+    assert 0 <= r["alone_steps"] <= 30, r
 assert result["direct_reached"] == sum(r["direct_reached"] for r in result["runs"]), result
+assert result["alone_reached"] == sum(r["alone_reached"] for r in result["runs"]), result
 PY
 then
   echo "ok: plan --target-hand random on a short run with a parent"
