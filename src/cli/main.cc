@@ -1342,6 +1342,7 @@ struct PlanArgs {
   // --target-hand: random or x,y,z metres (evaluation/hand_target_trials.h), --tolerance-m
   std::string target_hand;
   double tolerance_m = 0.05;
+  std::string hand;  // --hand: the body (default: the run's hierarchy.hand)
   CLI::App* command = nullptr;
 };
 
@@ -1382,8 +1383,11 @@ CLI::App* add_plan(CLI::App& app, PlanArgs& args) {
                    "plan to configurations, not states: random, or \"q1 q2 ...\" (degrees, the "
                    "model's joints); the arm plans to the target's state, then to the target");
   plan->add_option("--target-hand", args.target_hand,
-                   "a run with a parent agent (hierarchy:): plan whole-body reaches of its hand "
-                   "to random, or x,y,z (metres, the robot's base frame)");
+                   "whole-body reaches of a hand: random, x,y,z (metres, the robot's base "
+                   "frame) or @FILE (an earlier result's targets); planned by the run's parent "
+                   "agent (hierarchy:), or by --agent in a run without one");
+  plan->add_option("--hand", args.hand,
+                   "with --target-hand: the body (default: the run's hierarchy.hand)");
   add_number(plan, "--tolerance-m", args.tolerance_m,
              "with --target-hand: metres from the target that count as reached (default 0.05)",
              {0.001, 1, false});
@@ -1426,15 +1430,21 @@ int run_target_command(const PlanArgs& args) {
 int run_hand_target_command(const PlanArgs& args) {
   for (const char* flag :
        {"--goal", "--disturb", "--off-plan-cost", "--hold-obstacles", "--belief", "--min-distance",
-        "--target", "--tolerance", "--agent", "--scene", "--planner", "--rrt-time"}) {
+        "--target", "--tolerance", "--scene", "--planner", "--rrt-time"}) {
     if (args.command->count(flag)) {
       throw std::invalid_argument(std::string("--target-hand does not take ") + flag);
     }
   }
   evaluation::HandTargetOptions options;
   options.run_dir = args.options.run_dir;
-  options.target_m = evaluation::parse_hand_target(args.target_hand);
+  options.targets_m = evaluation::parse_hand_targets(args.target_hand);
+  options.agent = args.options.agent;
+  options.hand = args.hand;
   options.trials = args.options.trials;
+  // Targets from an earlier result: one trial each, unless --trials says otherwise.
+  if (options.targets_m.size() > 1 && !args.command->count("--trials")) {
+    options.trials = static_cast<int>(options.targets_m.size());
+  }
   options.seed = args.options.seed;
   options.tolerance_m = args.tolerance_m;
   options.robots_dir = args.options.robots_dir;
@@ -1457,6 +1467,9 @@ const std::vector<std::pair<std::string, std::string>> kPlanFlags = {
     {"obstacles_move is false", "--hold-obstacles is given"},
     {"target_deg", "--target"},
     {"target_m", "--target-hand"},
+    {"hand: the", "--hand: the"},
+    {"hand: a run", "--hand: a run"},
+    {"agent: the run", "--agent: the run"},
     {"run_dir:", "--model:"},
     {"tolerance_m", "--tolerance-m"},
     {"goal must", "--goal must"},
@@ -1491,8 +1504,10 @@ int plan_command(PlanArgs args, const Common& common) {
   }
   args.options.robots_dir = common.robots_dir;
   if (args.command->count("--target-hand")) return run_hand_target_command(args);
-  if (args.command->count("--tolerance-m")) {
-    throw std::invalid_argument("--tolerance-m goes with --target-hand");
+  for (const char* flag : {"--tolerance-m", "--hand"}) {
+    if (args.command->count(flag)) {
+      throw std::invalid_argument(std::string(flag) + " goes with --target-hand");
+    }
   }
   if (args.command->count("--target")) return run_target_command(args);
   std::cout << evaluation::to_json(evaluation::run_plan_trials(args.options)).dump(1) << "\n";

@@ -40,7 +40,7 @@ class HandKinematics {
       : model_(robot::load_mjcf(source)), data_(mj_makeData(model_.get())) {
     const mjModel* m = model_.get();
     hand_ = mj_name2id(m, mjOBJ_BODY, hand.c_str());
-    if (hand_ < 0) throw std::runtime_error("hierarchy.hand: the model has no body '" + hand + "'");
+    if (hand_ < 0) throw std::invalid_argument("hand: the model has no body '" + hand + "'");
     for (const std::string& name : robot_joints) {
       const int joint = mj_name2id(m, mjOBJ_JOINT, name.c_str());
       if (joint < 0) throw std::runtime_error("the model has no joint '" + name + "'");
@@ -156,8 +156,22 @@ struct Setup {
   spec::ExperimentSpec spec;
   std::vector<experiments::AgentSpec> children;
   std::vector<agent::LoadedModel> models;
-  std::unique_ptr<agent::ParentModel> parent;
+  std::unique_ptr<agent::ParentModel> parent;  // null: one flat agent, children[0]
   int parent_transitions = 0;
+  std::string hand;  // a body of the world's model
+
+  // The planner's space, and its states and actions in the children's terms; a flat agent
+  // is its own one child.
+  const agent::StateSpace& space() const { return parent ? parent->space() : models[0].space(); }
+  std::vector<int> child_states(int x) const {
+    return parent ? parent->child_states(x) : std::vector<int>{x};
+  }
+  int state_of(const std::vector<int>& states) const {
+    return parent ? parent->product_state(states) : states[0];
+  }
+  agent::ParentModel::ChildAction move_of(int x, int a) const {
+    return parent ? parent->child_action(x, a) : agent::ParentModel::ChildAction{0, a};
+  }
 };
 
 std::vector<int> interesting_of(const nlohmann::json& parent, const std::string& child,
@@ -177,16 +191,48 @@ std::vector<int> interesting_of(const nlohmann::json& parent, const std::string&
   return out;
 }
 
+// A body's name in the world's model: the robot's name for it (its description's bodies:,
+// "right_hand" -> "r_hand"), or the name itself.
+std::string body_name(const spec::ExperimentSpec& spec, const std::string& name) {
+  for (const auto& [alias, body] : spec.world.robot.bodies) {
+    if (alias == name) return body;
+  }
+  return name;
+}
+
+// A run without a parent: one agent (options.agent) plans with its own model, as the flat
+// baseline over the torso's and the arm's joints does.
+Setup resolve_flat(const HandTargetOptions& options, Setup setup) {
+  if (options.agent.empty()) {
+    throw std::invalid_argument("agent: the run in '" + options.run_dir +
+                                "' has no parent agent (hierarchy:); name the agent that plans "
+                                "the reach");
+  }
+  if (options.hand.empty()) {
+    throw std::invalid_argument("hand: a run without a parent agent names no hand; give one");
+  }
+  const auto agent = std::find_if(setup.spec.agents.begin(), setup.spec.agents.end(),
+                                  [&](const auto& a) { return a.name == options.agent; });
+  if (agent == setup.spec.agents.end()) {
+    throw std::invalid_argument("agent: the run has no agent '" + options.agent + "'");
+  }
+  setup.children.push_back(*agent);
+  setup.models.push_back(load_model_file(find_model_file(options.run_dir, options.agent)));
+  setup.hand = body_name(setup.spec, options.hand);
+  return setup;
+}
+
 Setup resolve(const HandTargetOptions& options) {
   Setup setup;
   setup.spec = read_run_spec(options.run_dir, options.robots_dir);
-  if (!setup.spec.hierarchy) {
-    throw std::invalid_argument("run_dir: the run in '" + options.run_dir +
-                                "' has no parent agent (its spec has no hierarchy:)");
+  if (!setup.spec.hierarchy) return resolve_flat(options, std::move(setup));
+  if (!options.agent.empty()) {
+    throw std::invalid_argument("agent: the run has a parent agent, which plans for its children");
   }
   const experiments::HierarchySpec& hierarchy = *setup.spec.hierarchy;
-  if (hierarchy.hand.empty()) {
-    throw std::invalid_argument("run_dir: the run's hierarchy names no hand (hierarchy.hand)");
+  setup.hand = options.hand.empty() ? hierarchy.hand : body_name(setup.spec, options.hand);
+  if (setup.hand.empty()) {
+    throw std::invalid_argument("hand: the run's hierarchy names no hand (hierarchy.hand)");
   }
   const std::string summary_path = options.run_dir + "/summary.json";
   const nlohmann::json summary = common::read_json_file(summary_path, "the run's summary");
@@ -243,11 +289,11 @@ std::vector<std::string> joint_names(const robot::Robot& robot) {
 std::vector<Point> product_hands(const Setup& setup, const reactive::ReactiveController& controller,
                                  const std::vector<experiments::PartAgent>& maps,
                                  HandKinematics& kinematics, std::span<const double> start_q_deg) {
-  const agent::StateSpace& product = setup.parent->space();
+  const agent::StateSpace& product = setup.space();
   std::vector<Point> hands(product.num_states());
   for (int x = 0; x < product.num_states(); ++x) {
     std::vector<double> q(start_q_deg.begin(), start_q_deg.end());
-    const std::vector<int> states = setup.parent->child_states(x);
+    const std::vector<int> states = setup.child_states(x);
     for (size_t c = 0; c < maps.size(); ++c) {
       const std::vector<double> part = maps[c].attractor_for(setup.models[c].space(), states[c]);
       const std::vector<int>& joints = controller.part_joints(maps[c].part());
@@ -281,7 +327,7 @@ std::vector<Point> draw_targets(const HandTargetOptions& options, const Setup& s
     for (size_t x = 0; x < hands.size() && !near_start; ++x) {
       if (distance_m(hands[x], p) > options.tolerance_m) continue;
       near_some = true;
-      near_start = setup.parent->child_states(static_cast<int>(x))[0] == first_child_start;
+      near_start = setup.child_states(static_cast<int>(x))[0] == first_child_start;
     }
     if (near_some && !near_start) pool.push_back(p);
   }
@@ -327,7 +373,7 @@ void children_alone(const HandTargetOptions& options, const Setup& setup, const 
       experiments::make_rig(setup.spec.world, common::seed_stream(options.seed, "hand-trial", t));
   reactive::ReactiveController& controller = *rig.controller;
   const std::vector<experiments::PartAgent> maps = part_maps(setup, controller);
-  HandKinematics kinematics(experiments::world_model(setup.spec.world), setup.spec.hierarchy->hand,
+  HandKinematics kinematics(experiments::world_model(setup.spec.world), setup.hand,
                             joint_names(controller.robot()));
   const std::vector<Point> hands =
       product_hands(setup, controller, maps, kinematics, controller.positions_deg());
@@ -340,12 +386,12 @@ void children_alone(const HandTargetOptions& options, const Setup& setup, const 
     int best = -1;
     double nearest = 0.0;
     for (size_t x = 0; x < hands.size(); ++x) {
-      const std::vector<int> states = setup.parent->child_states(static_cast<int>(x));
+      const std::vector<int> states = setup.child_states(static_cast<int>(x));
       if (!std::equal(fixed.begin(), fixed.end(), states.begin())) continue;
       const double d = distance_m(hands[x], target);
       if (best < 0 || d < nearest) best = static_cast<int>(x), nearest = d;
     }
-    const int goal = setup.parent->child_states(best)[c];
+    const int goal = setup.child_states(best)[c];
     left -= walk_child(controller, maps[c], setup.models[c].model, goal, left, ties);
     fixed.push_back(maps[c].state_of_robot(setup.models[c].space(), controller.positions_deg()));
   }
@@ -365,7 +411,7 @@ void direct_move(const HandTargetOptions& options, const Setup& setup, const Poi
       experiments::make_rig(setup.spec.world, common::seed_stream(options.seed, "hand-trial", t));
   reactive::ReactiveController& controller = *rig.controller;
   const std::vector<experiments::PartAgent> maps = part_maps(setup, controller);
-  HandKinematics kinematics(experiments::world_model(setup.spec.world), setup.spec.hierarchy->hand,
+  HandKinematics kinematics(experiments::world_model(setup.spec.world), setup.hand,
                             joint_names(controller.robot()));
   std::vector<int> joints;
   std::vector<double> lower, upper;
@@ -404,7 +450,7 @@ HandTargetRun run_trial(const HandTargetOptions& options, const Setup& setup,
       experiments::make_rig(setup.spec.world, common::seed_stream(options.seed, "hand-trial", t));
   reactive::ReactiveController& controller = *rig.controller;
   const std::vector<experiments::PartAgent> maps = part_maps(setup, controller);
-  HandKinematics kinematics(experiments::world_model(setup.spec.world), setup.spec.hierarchy->hand,
+  HandKinematics kinematics(experiments::world_model(setup.spec.world), setup.hand,
                             joint_names(controller.robot()));
   const std::vector<Point> hands =
       product_hands(setup, controller, maps, kinematics, controller.positions_deg());
@@ -414,7 +460,7 @@ HandTargetRun run_trial(const HandTargetOptions& options, const Setup& setup,
   for (size_t c = 0; c < maps.size(); ++c) {
     states.push_back(maps[c].state_of_robot(setup.models[c].space(), controller.positions_deg()));
   }
-  int x = setup.parent->product_state(states);
+  int x = setup.state_of(states);
   run.start_state = x;
   const std::vector<int> goals = goal_set(hands, target, options.tolerance_m);
   run.goal_states = static_cast<int>(goals.size());
@@ -429,15 +475,15 @@ HandTargetRun run_trial(const HandTargetOptions& options, const Setup& setup,
     std::mt19937_64 ties(common::seed_stream(options.seed, "hand-trial-ties", t));
     while (!in_goals(x) && run.steps < options.max_actions) {
       const int a = agent::greedy_action(product.space(), values, x, ties);
-      const agent::ParentModel::ChildAction move = setup.parent->child_action(x, a);
+      const agent::ParentModel::ChildAction move = setup.move_of(x, a);
       const agent::StateSpace& space = setup.models[move.child].space();
-      const std::vector<int> now = setup.parent->child_states(x);
+      const std::vector<int> now = setup.child_states(x);
       const auto outcome = controller.run_action(
           maps[move.child].part(),
           maps[move.child].attractor_for(space, space.goal(now[move.child], move.action)));
       std::vector<int> next = now;
       next[move.child] = maps[move.child].state_of_part(space, outcome.final_deg);
-      x = setup.parent->product_state(next);
+      x = setup.state_of(next);
       ++run.steps;
     }
     run.reached_goal_set = in_goals(x);
@@ -457,8 +503,25 @@ HandTargetRun run_trial(const HandTargetOptions& options, const Setup& setup,
 
 }  // namespace
 
-std::optional<std::array<double, 3>> parse_hand_target(const std::string& text) {
-  if (text == "random") return std::nullopt;
+std::vector<std::array<double, 3>> parse_hand_targets(const std::string& text) {
+  if (text == "random") return {};
+  if (!text.empty() && text[0] == '@') {
+    const std::string path = text.substr(1);
+    const nlohmann::json result = common::read_json_file(path, "targets (an earlier result)");
+    const nlohmann::json& runs =
+        common::require(result, "runs", nlohmann::json::value_t::array, path);
+    std::vector<Point> targets;
+    for (const nlohmann::json& run : runs) {
+      const nlohmann::json& t =
+          common::require(run, "target_m", nlohmann::json::value_t::array, path, "runs: ");
+      if (t.size() != 3 || !t[0].is_number() || !t[1].is_number() || !t[2].is_number()) {
+        throw std::invalid_argument("target_m: " + path + ": a run's target_m is not x, y, z");
+      }
+      targets.push_back({t[0].get<double>(), t[1].get<double>(), t[2].get<double>()});
+    }
+    if (targets.empty()) throw std::invalid_argument("target_m: " + path + " holds no runs");
+    return targets;
+  }
   std::string spaced = text;
   std::replace(spaced.begin(), spaced.end(), ',', ' ');
   std::istringstream in(spaced);
@@ -472,10 +535,11 @@ std::optional<std::array<double, 3>> parse_hand_target(const std::string& text) 
     values.push_back(*value);
   }
   if (values.size() != 3) {
-    throw std::invalid_argument("target_m must be 'random' or three numbers x,y,z in metres (got " +
-                                std::to_string(values.size()) + ")");
+    throw std::invalid_argument(
+        "target_m must be 'random', @FILE or three numbers x,y,z in metres (got " +
+        std::to_string(values.size()) + ")");
   }
-  return Point{values[0], values[1], values[2]};
+  return {Point{values[0], values[1], values[2]}};
 }
 
 HandTargetResult run_hand_target_trials(const HandTargetOptions& options) {
@@ -487,26 +551,34 @@ HandTargetResult run_hand_target_trials(const HandTargetOptions& options) {
   const Setup setup = resolve(options);
   std::vector<const agent::TransitionModel*> children;
   for (const agent::LoadedModel& loaded : setup.models) children.push_back(&loaded.model);
-  const agent::TransitionModel product = setup.parent->product_model(children);
+  const agent::TransitionModel product =
+      setup.parent ? setup.parent->product_model(children) : setup.models[0].model;
 
   std::vector<Point> targets;
-  if (options.target_m) {
-    targets.assign(options.trials, *options.target_m);
+  if (options.targets_m.size() == 1) {
+    targets.assign(options.trials, options.targets_m[0]);
+  } else if (!options.targets_m.empty()) {
+    if (static_cast<int>(options.targets_m.size()) != options.trials) {
+      throw std::invalid_argument("trials: " + std::to_string(options.trials) + " for " +
+                                  std::to_string(options.targets_m.size()) + " targets");
+    }
+    targets = options.targets_m;
   } else {
     experiments::Rig rig = experiments::make_rig(setup.spec.world, options.seed);
     const std::vector<experiments::PartAgent> maps = part_maps(setup, *rig.controller);
-    HandKinematics kinematics(experiments::world_model(setup.spec.world),
-                              setup.spec.hierarchy->hand, joint_names(rig.controller->robot()));
+    HandKinematics kinematics(experiments::world_model(setup.spec.world), setup.hand,
+                              joint_names(rig.controller->robot()));
     const std::span<const double> start = rig.controller->positions_deg();
     const std::vector<Point> hands = product_hands(setup, *rig.controller, maps, kinematics, start);
     const int first_start = maps[0].state_of_robot(setup.models[0].space(), start);
     targets = draw_targets(options, setup, hands, first_start, kinematics);
   }
   HandTargetResult result;
-  result.hand = setup.spec.hierarchy->hand;
+  result.hand = setup.hand;
   result.seed = options.seed;
   result.tolerance_m = options.tolerance_m;
-  result.product_states = setup.parent->space().num_states();
+  result.planner = setup.parent ? "parent" : "flat";
+  result.product_states = setup.space().num_states();
   result.parent_transitions = setup.parent_transitions;
   double robot_s = 0.0;
   for (int t = 0; t < options.trials; ++t) {
@@ -543,7 +615,7 @@ nlohmann::json to_json(const HandTargetResult& result) {
                     {"alone_steps", run.alone_steps},
                     {"alone_robot_seconds", run.alone_robot_seconds}});
   }
-  return {{"planner", "parent"},
+  return {{"planner", result.planner},
           {"hand", result.hand},
           {"seed", result.seed},
           {"tolerance_m", result.tolerance_m},

@@ -39,7 +39,13 @@ namespace curious::evaluation {
 
 struct HandTargetOptions {
   std::string run_dir;
-  std::optional<std::array<double, 3>> target_m;  // unset: random targets, one per trial
+  // Targets: empty, random ones, one per trial; one, for every trial; several, one a trial
+  // (then trials must be their number).
+  std::vector<std::array<double, 3>> targets_m;
+  // A run without a parent: the agent that plans the reach with its own model (the flat
+  // baseline); must be empty for a run with one.
+  std::string agent;
+  std::string hand;  // the body; empty: the run's hierarchy.hand
   int trials = 5;
   std::uint64_t seed = 1;
   double tolerance_m = 0.05;
@@ -72,6 +78,7 @@ struct HandTargetRun {
 };
 
 struct HandTargetResult {
+  std::string planner;  // "parent" or "flat"
   std::string hand;
   std::uint64_t seed = 0;
   double tolerance_m = 0.0;
@@ -85,8 +92,10 @@ struct HandTargetResult {
   std::vector<HandTargetRun> runs;
 };
 
-// "x,y,z" in metres, or "random" (unset). Throws std::invalid_argument, one line.
-std::optional<std::array<double, 3>> parse_hand_target(const std::string& text);
+// "x,y,z" in metres (one target), "random" (none: drawn), or "@FILE", the targets of an
+// earlier result's JSON (its runs' target_m, in order), so that several planners meet the
+// same ones. Throws std::invalid_argument, one line.
+std::vector<std::array<double, 3>> parse_hand_targets(const std::string& text);
 
 HandTargetResult run_hand_target_trials(const HandTargetOptions& options);
 

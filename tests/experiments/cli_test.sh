@@ -256,7 +256,35 @@ else
   echo "FAIL: plan --target-hand:"; cat "$TMP/err"
   failures=$((failures + 1))
 fi
-refuses "^curious: --target-hand must be 'random' or three numbers x,y,z in metres (got 2)$" \
+# The flat baseline (one agent over the torso's and the arm's joints) meets the same
+# targets through @FILE: one trial a target.
+if "$CURIOUS" explore --experiment table-flat --transitions 60 --out "$TMP/flat" --no-progress \
+    >/dev/null 2>"$TMP/err" &&
+  "$CURIOUS" plan --model "$TMP/flat" --agent body --hand right_hand \
+    --target-hand "@$TMP/hand.json" >"$TMP/flat.json" 2>"$TMP/err" &&
+  /usr/bin/python3 - "$TMP/hand.json" "$TMP/flat.json" <<'PY'
+import json, sys
+parent, flat = (json.load(open(p)) for p in sys.argv[1:])
+assert flat["planner"] == "flat" and parent["planner"] == "parent", (flat, parent)
+assert [r["target_m"] for r in flat["runs"]] == [r["target_m"] for r in parent["runs"]]
+assert flat["trials"] == 3 and flat["hand"] == parent["hand"] == "r_hand", flat
+PY
+then
+  echo "ok: plan --target-hand @FILE on the flat baseline's run"
+else
+  echo "FAIL: plan --target-hand @FILE on a flat run:"; cat "$TMP/err"
+  failures=$((failures + 1))
+fi
+refuses "^curious: --agent: the run in '.*flat' has no parent agent" \
+  plan --model "$TMP/flat" --target-hand random
+refuses "^curious: --hand: the model has no body 'nose'$" \
+  plan --model "$TMP/flat" --agent body --hand nose --target-hand random
+refuses "^curious: --agent: the run has a parent agent" \
+  plan --model "$TMP/parent" --agent torso --target-hand random
+refuses "^curious: --hand goes with --target-hand$" plan --model "$TMP/parent" --hand right_hand
+echo '{"runs": []}' >"$TMP/empty.json"
+refuses "holds no runs" plan --model "$TMP/parent" --target-hand "@$TMP/empty.json"
+refuses "^curious: --target-hand must be 'random', @FILE or three numbers x,y,z in metres (got 2)$" \
   plan --model "$TMP/parent" --target-hand 0.1,0.2
 refuses "^curious: --target-hand: 'up' is not a position in metres$" \
   plan --model "$TMP/parent" --target-hand 0.1,0.2,up

@@ -197,8 +197,9 @@ TEST(ShippedSpecs, AreFoundByTheNamesTheyGiveThemselves) {
     names.insert(s.name);
     EXPECT_EQ(load_experiment_spec(shipped_spec_by_name(s.name)).name, s.name);
   }
-  EXPECT_EQ(names, (std::set<std::string>{"humanoid-arm", "moving-box", "panel", "shelf",
-                                          "single-arm", "table", "table-hierarchy", "whole-arm"}));
+  EXPECT_EQ(names,
+            (std::set<std::string>{"humanoid-arm", "moving-box", "panel", "shelf", "single-arm",
+                                   "table", "table-flat", "table-hierarchy", "whole-arm"}));
   // The scene "alone" stands for the single arm where worlds are named by scene, and only
   // there.
   EXPECT_EQ(shipped_spec_path("alone"), shipped_spec_by_name("single-arm"));
