@@ -1,5 +1,5 @@
 """The built Python package `curious`, and the built program, for the scripts beside this
-file.
+file; write_outputs, the statistics scripts' one way to write their tables.
 
 PYTHONPATH's `curious` if it has one (ctest sets it to the build's), else the source
 tree's build/python (`make build`); the program is $CURIOUS_BIN, else build/curious. Not
@@ -64,3 +64,17 @@ def run_curious(prog, args):
         lines = done.stderr.strip().splitlines()
         fail(prog, lines[-1] if lines else f"curious {args[0]} exited {done.returncode}")
     return done.stdout
+
+
+def write_outputs(text, markdown=None, json_path=None, result=None):
+    """A statistics script's outputs: its markdown on stdout, and into MARKDOWN and its
+    numbers as JSON into JSON_PATH when they are given."""
+    import json
+    print(text, end="")
+    if markdown:
+        with open(markdown, "w", encoding="utf-8") as f:
+            f.write(text)
+    if json_path:
+        with open(json_path, "w", encoding="utf-8") as f:
+            json.dump(result, f, indent=1)
+            f.write("\n")

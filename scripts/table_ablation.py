@@ -34,12 +34,11 @@ Bad input: one line on stderr, exit 2.
 
 import argparse
 import csv
-import json
 import math
 import os
 import sys
 
-from curious_import import import_curious
+from curious_import import import_curious, write_outputs
 
 curious = import_curious("table_ablation")
 stats = curious.stats
@@ -339,14 +338,7 @@ def main(argv=None):
         print(f"table_ablation: {e}", file=sys.stderr)
         return 2
     text = markdown(result)
-    print(text, end="")
-    if args.markdown:
-        with open(args.markdown, "w", encoding="utf-8") as f:
-            f.write(text)
-    if args.json:
-        with open(args.json, "w", encoding="utf-8") as f:
-            json.dump(result, f, indent=1)
-            f.write("\n")
+    write_outputs(text, args.markdown, args.json, result)
     if args.figure:
         figure(result, args.figure)
     return 0

@@ -37,12 +37,11 @@ Bad input: one line on stderr, exit 2.
 
 import argparse
 import bisect
-import json
 import math
 import os
 import sys
 
-from curious_import import import_curious
+from curious_import import import_curious, write_outputs
 from interest import state_names
 from table_ablation import ARMS, BadInput, condition_of
 
@@ -372,14 +371,7 @@ def main(argv=None):
     except BadInput as e:
         print(f"table_spikes: {e}", file=sys.stderr)
         return 2
-    print(text, end="")
-    if args.markdown:
-        with open(args.markdown, "w", encoding="utf-8") as f:
-            f.write(text)
-    if args.json:
-        with open(args.json, "w", encoding="utf-8") as f:
-            json.dump(result, f, indent=1)
-            f.write("\n")
+    write_outputs(text, args.markdown, args.json, result)
     return 0
 
 

@@ -304,6 +304,26 @@ std::vector<Point> product_hands(const Setup& setup, const reactive::ReactiveCon
   return hands;
 }
 
+// A rig at the world's starting pose with what a trial reads from it: the children's part
+// maps, the hand's kinematics and every planner state's hand position there.
+struct HandRig {
+  experiments::Rig rig;
+  std::vector<experiments::PartAgent> maps;
+  std::unique_ptr<HandKinematics> kinematics;
+  std::vector<Point> hands;
+};
+
+HandRig hand_rig(const Setup& setup, std::uint64_t seed) {
+  HandRig made{experiments::make_rig(setup.spec.world, seed), {}, nullptr, {}};
+  const reactive::ReactiveController& controller = *made.rig.controller;
+  made.maps = part_maps(setup, controller);
+  made.kinematics = std::make_unique<HandKinematics>(experiments::world_model(setup.spec.world),
+                                                     setup.hand, joint_names(controller.robot()));
+  made.hands =
+      product_hands(setup, controller, made.maps, *made.kinematics, controller.positions_deg());
+  return made;
+}
+
 std::vector<int> goal_set(const std::vector<Point>& hands, const Point& target, double tolerance) {
   std::vector<int> goals;
   for (size_t x = 0; x < hands.size(); ++x) {
@@ -369,14 +389,11 @@ int walk_child(reactive::ReactiveController& controller, const experiments::Part
 // before where they are, puts the hand nearest. max_actions is shared.
 void children_alone(const HandTargetOptions& options, const Setup& setup, const Point& target,
                     int t, HandTargetRun& run) {
-  experiments::Rig rig =
-      experiments::make_rig(setup.spec.world, common::seed_stream(options.seed, "hand-trial", t));
-  reactive::ReactiveController& controller = *rig.controller;
-  const std::vector<experiments::PartAgent> maps = part_maps(setup, controller);
-  HandKinematics kinematics(experiments::world_model(setup.spec.world), setup.hand,
-                            joint_names(controller.robot()));
-  const std::vector<Point> hands =
-      product_hands(setup, controller, maps, kinematics, controller.positions_deg());
+  HandRig made = hand_rig(setup, common::seed_stream(options.seed, "hand-trial", t));
+  reactive::ReactiveController& controller = *made.rig.controller;
+  const std::vector<experiments::PartAgent>& maps = made.maps;
+  HandKinematics& kinematics = *made.kinematics;
+  const std::vector<Point>& hands = made.hands;
   std::mt19937_64 ties(common::seed_stream(options.seed, "hand-trial-alone", t));
   const double start_s = controller.robot().time_s();
   int left = options.max_actions;
@@ -407,12 +424,10 @@ void children_alone(const HandTargetOptions& options, const Setup& setup, const 
 // one attractor of each child's part, all started together.
 void direct_move(const HandTargetOptions& options, const Setup& setup, const Point& target, int t,
                  HandTargetRun& run) {
-  experiments::Rig rig =
-      experiments::make_rig(setup.spec.world, common::seed_stream(options.seed, "hand-trial", t));
-  reactive::ReactiveController& controller = *rig.controller;
-  const std::vector<experiments::PartAgent> maps = part_maps(setup, controller);
-  HandKinematics kinematics(experiments::world_model(setup.spec.world), setup.hand,
-                            joint_names(controller.robot()));
+  HandRig made = hand_rig(setup, common::seed_stream(options.seed, "hand-trial", t));
+  reactive::ReactiveController& controller = *made.rig.controller;
+  const std::vector<experiments::PartAgent>& maps = made.maps;
+  HandKinematics& kinematics = *made.kinematics;
   std::vector<int> joints;
   std::vector<double> lower, upper;
   for (const experiments::PartAgent& map : maps) {
@@ -446,14 +461,11 @@ void direct_move(const HandTargetOptions& options, const Setup& setup, const Poi
 
 HandTargetRun run_trial(const HandTargetOptions& options, const Setup& setup,
                         const agent::TransitionModel& product, const Point& target, int t) {
-  experiments::Rig rig =
-      experiments::make_rig(setup.spec.world, common::seed_stream(options.seed, "hand-trial", t));
-  reactive::ReactiveController& controller = *rig.controller;
-  const std::vector<experiments::PartAgent> maps = part_maps(setup, controller);
-  HandKinematics kinematics(experiments::world_model(setup.spec.world), setup.hand,
-                            joint_names(controller.robot()));
-  const std::vector<Point> hands =
-      product_hands(setup, controller, maps, kinematics, controller.positions_deg());
+  HandRig made = hand_rig(setup, common::seed_stream(options.seed, "hand-trial", t));
+  reactive::ReactiveController& controller = *made.rig.controller;
+  const std::vector<experiments::PartAgent>& maps = made.maps;
+  HandKinematics& kinematics = *made.kinematics;
+  const std::vector<Point>& hands = made.hands;
   HandTargetRun run;
   run.target_m = target;
   std::vector<int> states;
@@ -564,14 +576,10 @@ HandTargetResult run_hand_target_trials(const HandTargetOptions& options) {
     }
     targets = options.targets_m;
   } else {
-    experiments::Rig rig = experiments::make_rig(setup.spec.world, options.seed);
-    const std::vector<experiments::PartAgent> maps = part_maps(setup, *rig.controller);
-    HandKinematics kinematics(experiments::world_model(setup.spec.world), setup.hand,
-                              joint_names(rig.controller->robot()));
-    const std::span<const double> start = rig.controller->positions_deg();
-    const std::vector<Point> hands = product_hands(setup, *rig.controller, maps, kinematics, start);
-    const int first_start = maps[0].state_of_robot(setup.models[0].space(), start);
-    targets = draw_targets(options, setup, hands, first_start, kinematics);
+    HandRig made = hand_rig(setup, options.seed);
+    const int first_start =
+        made.maps[0].state_of_robot(setup.models[0].space(), made.rig.controller->positions_deg());
+    targets = draw_targets(options, setup, made.hands, first_start, *made.kinematics);
   }
   HandTargetResult result;
   result.hand = setup.hand;
