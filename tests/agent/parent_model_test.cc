@@ -19,6 +19,18 @@ namespace {
 StateSpace torso() { return StateSpace::lattice(1, {0.25, 0.5, 0.75}, 2); }
 StateSpace arm() { return StateSpace::lattice(2, {0.25, 0.5, 0.75}, 4); }
 
+// A torso and an arm with optimistic models, and their parent, which learns the torso's
+// first state-action and the arm's action 1 of its middle state.
+struct Family {
+  StateSpace t = torso(), a = arm();
+  ParentModel parent{{t, a}, {{0}, {a.state_action_index(4, 1)}}};
+  TransitionModel torso_model{t}, arm_model{a};
+  Family() {
+    torso_model.initialise_optimistic();
+    arm_model.initialise_optimistic();
+  }
+};
+
 ValueIterationOptions aiming_at(std::span<const int> goals) {
   ValueIterationOptions options;
   options.goal_states = goals;
@@ -85,12 +97,10 @@ TEST(ParentModel, LearnsItsChildrensInterestingStateActionsInEveryOtherChildsSta
 }
 
 TEST(ParentModel, TheProductModelLiftsBoringActionsFromTheChildAndTakesLearnedOnesFromItself) {
-  const StateSpace t = torso(), a = arm();
-  const int arm_sa = a.state_action_index(4, 1);
-  ParentModel parent({t, a}, {{0}, {arm_sa}});
-  TransitionModel torso_model(t), arm_model(a);
-  torso_model.initialise_optimistic();
-  arm_model.initialise_optimistic();
+  Family family;
+  const StateSpace& a = family.a;
+  ParentModel& parent = family.parent;
+  TransitionModel &torso_model = family.torso_model, &arm_model = family.arm_model;
   // The arm's action 0 of state 4 once ended in state 8 instead of its goal.
   arm_model.observe(4, 0, 8);
   arm_model.observe(4, 1, 0);  // learned by the parent: the child's data must not leak in
@@ -179,12 +189,10 @@ TEST(InterestingStateActions, AreThoseAtOrAboveThePercentileAndAboveTheLeast) {
 }
 
 TEST(ParentExplorer, CuriousHeadsForTheLearnedStateActionsAndRandomIsUniform) {
-  const StateSpace t = torso(), a = arm();
-  const int arm_sa = a.state_action_index(4, 1);
-  ParentModel parent({t, a}, {{0}, {arm_sa}});
-  TransitionModel torso_model(t), arm_model(a);
-  torso_model.initialise_optimistic();
-  arm_model.initialise_optimistic();
+  Family family;
+  const StateSpace& t = family.t;
+  ParentModel& parent = family.parent;
+  TransitionModel &torso_model = family.torso_model, &arm_model = family.arm_model;
   // Every child action tried and boring, so only the parent's rewards lead.
   for (int s = 0; s < 3; ++s) {
     for (int act = 0; act < 2; ++act) torso_model.observe(s, act, t.goal(s, act));
