@@ -296,9 +296,21 @@ def markdown(result):
     return "\n".join(lines) + "\n"
 
 
+# Colours that keep the conditions apart (Okabe-Ito): the two compared most, curious and
+# random, in blue and black; the rest in colours far from both and from each other.
+CONDITION_COLOURS = {"all curious": "#0072B2", "all random": "#000000",
+                     "torso curious, arms random": "#E69F00",
+                     "torso random, arms curious": "#56B4E9",
+                     "all count-bonus": "#009E73", "all least-tried": "#CC79A7"}
+
+
+def condition_colour(condition, i):
+    return CONDITION_COLOURS.get(condition, stats.COLOURS[i % len(stats.COLOURS)])
+
+
 def figure(result, path):
     plt = stats._pyplot()
-    fig, axes = plt.subplots(2, 1, figsize=(8.0, 6.4), sharex=True)
+    fig, axes = plt.subplots(2, 1, figsize=(10.5, 6.4), sharex=True)
     try:
         for row, (measure, title) in enumerate((("near_table", "near-table share"),
                                                 ("constrained", "share into constrained goals"))):
@@ -306,13 +318,13 @@ def figure(result, path):
             for i, (condition, measures) in enumerate(sorted(result["time_course"].items())):
                 tc = measures[measure][BOTH]
                 x = [(w + 0.5) * tc["window"] for w in range(tc["windows"])]
-                colour = stats.COLOURS[i % len(stats.COLOURS)]
+                colour = condition_colour(condition, i)
                 ax.fill_between(x, tc["q25"], tc["q75"], color=colour, alpha=0.2, lw=0)
                 seeds = len(tc["courses"])
                 ax.plot(x, tc["median"], color=colour, lw=1.8, label=f"{condition} ({seeds})")
             ax.set_ylabel(f"{title}, both arms")
             ax.grid(alpha=0.3)
-        axes[0].legend(fontsize=7, loc="upper right")
+        axes[0].legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
         axes[1].set_xlabel(f"transitions per agent (windows of {result['window']}; median and "
                            "IQR over seeds)")
         fig.tight_layout()

@@ -43,7 +43,7 @@ import sys
 
 from curious_import import import_curious, write_outputs
 from interest import state_names
-from table_ablation import ARMS, BadInput, condition_of
+from table_ablation import ARMS, BadInput, condition_colour, condition_of
 
 curious = import_curious("table_spikes")
 stats = curious.stats
@@ -170,6 +170,7 @@ def analyse_run(run_dir, top, touching):
         names = state_names(run.models[agent].space.samples.tolist())
         tallest = sorted(range(len(rows)), key=lambda i: (-rows[i]["tries"], i))[:SPIKES]
         agents[agent] = {"tries": [r["tries"] for r in rows],
+                         "order": [(r["state"], r["action"]) for r in rows],
                          "near_share": [near_share(r) for r in rows],
                          "constrained": [r["constrained"] for r in rows],
                          "spikes": [describe(rows, i, names) for i in tallest]}
@@ -287,6 +288,11 @@ def deciles(tries, near):
     return out
 
 
+def chosen_rows(run, agent):
+    """The (state, action) of each bar of the agent, in the bars' (dense) order."""
+    return run["agents"][agent]["order"]
+
+
 def figure(result, path, figure_run):
     runs = result["runs"]
     chosen = next((r for r in runs if os.path.samefile(r["run"], figure_run)), None) \
@@ -295,8 +301,9 @@ def figure(result, path, figure_run):
         raise BadInput(f"--figure-run: {figure_run} is not one of the runs given")
     plt = stats._pyplot()
     agents = list(chosen["agents"])
-    fig, axes = plt.subplots(len(agents), 2, figsize=(11.0, 2.6 * len(agents)),
-                             gridspec_kw={"width_ratios": [3, 1]})
+    # Wide enough that an arm's 1296 bars are each a pixel or more at 100 dpi.
+    fig, axes = plt.subplots(len(agents), 2, figsize=(17.0, 2.8 * len(agents)),
+                             gridspec_kw={"width_ratios": [4, 1]})
     touching = result["touching"]
     try:
         for row, agent in enumerate(agents):
@@ -311,6 +318,14 @@ def figure(result, path, figure_run):
                 else:
                     colours.append("#0072B2")
             ax.bar(range(len(a["tries"])), a["tries"], width=1.0, color=colours, lw=0)
+            # The tallest, marked and named: a bar a pixel wide is easy to miss.
+            for rank, spike in enumerate(a["spikes"], start=1):
+                i = next(k for k, r in enumerate(chosen_rows(chosen, agent))
+                         if r == (spike["state"], spike["action"]))
+                ax.plot([i], [spike["tries"]], marker="v", color="black", ms=6,
+                        transform=ax.transData, clip_on=False)
+                ax.annotate(f"{rank}: {spike['from']}->{spike['to']}", (i, spike["tries"]),
+                            textcoords="offset points", xytext=(4, 2), fontsize=7)
             ax.set_ylabel(f"{agent}\ntries")
             ax.set_xlim(-0.5, len(a["tries"]) - 0.5)
             ax.grid(alpha=0.3, axis="y")
@@ -319,7 +334,7 @@ def figure(result, path, figure_run):
                 side.axis("off")
                 continue
             for i, (condition, c) in enumerate(result["conditions"].items()):
-                colour = stats.COLOURS[i % len(stats.COLOURS)]
+                colour = condition_colour(condition, i)
                 curves = [deciles(r["agents"][agent]["tries"], r["agents"][agent]["near_share"])
                           for r in runs if r["condition"] == condition]
                 for curve in curves:
