@@ -40,7 +40,6 @@ hierarchy:
   interesting: {by: tries, percentile: 95}
   explorer: curious
   hand: right_hand  # what plan --target-hand reaches with
-disturbance: torso
 events:
   - {name: near_table, agent: left_arm, bodies: [left_hand, table], distance_m: 0.02}
   - {name: near_table, agent: right_arm, bodies: [right_hand, table], distance_m: 0.02}

@@ -90,13 +90,18 @@ spec::ExperimentSpec shipped_world(const std::string& scene, const spec::Experim
   const spec::ExperimentSpec* found = nullptr;
   const spec::ExperimentSpec* other_robot = nullptr;
   std::set<std::string> scenes;  // of the run's robot
+  // Of several with the scene: the one named like the run's experiment, else the one named
+  // like the scene (the table's own experiment, not its variants), else the first.
+  const auto rank = [&](const spec::ExperimentSpec& spec) {
+    return spec.name == run_spec.name ? 2 : spec.name == scene ? 1 : 0;
+  };
   for (const spec::ExperimentSpec& spec : specs) {
     const bool mine = same_robot(spec, run_spec);
     if (mine) scenes.insert(spec.world.scene.name);
     if (spec.world.scene.name != scene) continue;
     if (!mine) {
       other_robot = &spec;
-    } else if (!found || (found->name != run_spec.name && spec.name == run_spec.name)) {
+    } else if (!found || rank(spec) > rank(*found)) {
       found = &spec;
     }
   }

@@ -33,7 +33,7 @@ double model_imperfection(const agent::LoadedModel& loaded, const std::string& p
 // robot it was learned on, so only the run's robot's worlds are offered.
 
 // The shipped experiment of the run's robot whose scene is `scene`; of several, the one
-// named like the run's experiment, else the first. Throws std::invalid_argument naming the
+// named like the run's experiment, else the one named like the scene, else the first. Throws std::invalid_argument naming the
 // scenes there are, or the robot whose world it is.
 spec::ExperimentSpec shipped_world(const std::string& scene, const spec::ExperimentSpec& run_spec,
                                    const std::string& robots_dir);

@@ -98,11 +98,19 @@ def findings(names, fragments, sources):
                             yield f"{path}:{number}: \"{token}\" in \"{literal}\""
 
 
+# Words of the generic interface that a robot's model also uses as a fragment: "hand" is
+# what `plan --target-hand` and a spec's `hierarchy.hand` reach with, whatever body the
+# spec names (the iCub's "r_hand", the humanoid's "right_hand"); those bodies' full names
+# are still caught.
+INTERFACE_WORDS = {"hand"}
+
+
 def main():
     if len(sys.argv) < 3:
         sys.exit(__doc__.strip().splitlines()[-1].strip())
     names, fragments = robot_names(sys.argv[1])
-    found = list(findings(names, fragments - {""}, sys.argv[2:]))
+    found = list(findings(names - INTERFACE_WORDS, fragments - {""} - INTERFACE_WORDS,
+                          sys.argv[2:]))
     for line in found:
         print(line)
     if found:

@@ -20,8 +20,10 @@ runs() {
   local before=$failures file
   [ -n "$(ls "$out"/model*.json 2>/dev/null)" ] || fail "--experiment $name wrote no model"
   grep -qx "name: $name" "$out/spec.yaml" || fail "--experiment $name: spec.yaml names another"
-  # One file of transitions per agent (transitions_AGENT.csv when there are several).
+  # One file of transitions per agent (transitions_AGENT.csv when there are several); a
+  # parent agent's (transitions_parent.csv) begins only after its children's start_after.
   for file in "$out"/transitions*.csv; do
+    [ "$(basename "$file")" = transitions_parent.csv ] && continue
     [ -f "$file" ] && [ "$(tail -n +2 "$file" | wc -l)" -ge "$transitions" ] ||
       fail "--experiment $name: fewer than $transitions transitions in $(basename "$file")"
   done
