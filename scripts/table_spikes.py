@@ -43,7 +43,7 @@ import sys
 
 from curious_import import import_curious, write_outputs
 from interest import state_names
-from table_ablation import ARMS, BadInput, condition_colour, condition_of
+from table_ablation import ARMS, BadInput, by_condition, condition_colour, condition_of
 
 curious = import_curious("table_spikes")
 stats = curious.stats
@@ -201,13 +201,7 @@ def median_range(values):
 def analyse(results, top, touching):
     if not results:
         raise BadInput("no runs")
-    groups = {}
-    for r in results:
-        seeds = groups.setdefault(r["condition"], {})
-        if r["seed"] in seeds:
-            raise BadInput(f"{r['run']} and {seeds[r['seed']]['run']} are both seed "
-                           f"{r['seed']} of '{r['condition']}'")
-        seeds[r["seed"]] = r
+    groups = by_condition(results)
     conditions = {}
     for condition, seeds in sorted(groups.items()):
         runs = [seeds[s] for s in sorted(seeds)]

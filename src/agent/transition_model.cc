@@ -63,29 +63,33 @@ TransitionModel::TransitionModel(StateSpace space, std::vector<std::vector<Bin>>
     throw size_error("visits", visits_.size(), space_.num_states());
   }
   for (size_t sa = 0; sa < n; ++sa) {
-    const std::string where = "TransitionModel: state-action " + std::to_string(sa) + ": ";
+    // Made only for a message: a product model of 52 488 state-actions is restored at every
+    // parent decision (agent/parent_model.h).
+    const auto where = [sa] {
+      return "TransitionModel: state-action " + std::to_string(sa) + ": ";
+    };
     for (size_t i = 0; i < outcomes_[sa].size(); ++i) {
       const Bin& bin = outcomes_[sa][i];
       if (bin.state < 0 || bin.state >= space_.num_states()) {
-        throw std::invalid_argument(where + "outcome state " + std::to_string(bin.state) +
+        throw std::invalid_argument(where() + "outcome state " + std::to_string(bin.state) +
                                     " out of range");
       }
       // Bounded so that a state-action's total stays far inside int (a hand-made file
       // could otherwise overflow it).
       if (bin.count < 1 || bin.count > 100'000'000) {
-        throw std::invalid_argument(where + "bin count " + std::to_string(bin.count) +
+        throw std::invalid_argument(where() + "bin count " + std::to_string(bin.count) +
                                     " must be within 1..100000000");
       }
       for (size_t j = 0; j < i; ++j) {
         if (outcomes_[sa][j].state == bin.state) {
-          throw std::invalid_argument(where + "outcome state " + std::to_string(bin.state) +
+          throw std::invalid_argument(where() + "outcome state " + std::to_string(bin.state) +
                                       " has two bins");
         }
       }
       totals_[sa] += bin.count;
     }
-    if (tries_[sa] < 0) throw std::invalid_argument(where + "negative tries");
-    if (!std::isfinite(rewards_[sa])) throw std::invalid_argument(where + "reward not finite");
+    if (tries_[sa] < 0) throw std::invalid_argument(where() + "negative tries");
+    if (!std::isfinite(rewards_[sa])) throw std::invalid_argument(where() + "reward not finite");
   }
   for (int v : visits_) {
     if (v < 0) throw std::invalid_argument("TransitionModel: negative visits");

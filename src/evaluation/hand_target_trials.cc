@@ -18,6 +18,7 @@
 #include "exploration/hierarchy.h"
 #include "exploration/part_agent.h"
 #include "exploration/world.h"
+#include "planning/planner.h"
 #include "robot/mjcf.h"
 #include "run_store/run_database.h"
 
@@ -362,25 +363,23 @@ std::vector<Point> draw_targets(const HandTargetOptions& options, const Setup& s
   return targets;
 }
 
-// Child c walks on its own model to `goal`: value iteration in goal mode, the greedy action,
-// one action at a time, until it is there or has taken `max_steps`. Returns its actions.
+// A child walks on its own model to `goal` as every trial plans a discrete step: the MDP
+// planner, closed loop, failed steps set aside (planning::execute_trial_plan), until it
+// is there or has taken `max_steps`. Returns its actions.
 int walk_child(reactive::ReactiveController& controller, const experiments::PartAgent& map,
-               const agent::TransitionModel& model, int goal, int max_steps,
-               std::mt19937_64& ties) {
+               const agent::TransitionModel& model, int goal, int max_steps) {
   const agent::StateSpace& space = model.space();
-  agent::ValueIterationOptions vi;
-  vi.goal_state = goal;
-  const agent::ValueIterationResult values = agent::value_iteration(model, {}, vi);
-  int state = map.state_of_robot(space, controller.positions_deg());
-  int steps = 0;
-  while (state != goal && steps < max_steps) {
-    const int a = agent::greedy_action(space, values, state, ties);
-    const auto outcome =
-        controller.run_action(map.part(), map.attractor_for(space, space.goal(state, a)));
-    state = map.state_of_part(space, outcome.final_deg);
-    ++steps;
-  }
-  return steps;
+  planning::MdpPlanner planner(model);
+  planner.plan(goal);
+  const planning::Execution walked = planning::execute_trial_plan(
+      planner, map.state_of_robot(space, controller.positions_deg()),
+      [&](int state, int action) {
+        const auto outcome =
+            controller.run_action(map.part(), map.attractor_for(space, space.goal(state, action)));
+        return map.state_of_part(space, outcome.final_deg);
+      },
+      max_steps);
+  return static_cast<int>(walked.actions.size());
 }
 
 // The children alone, each with its own model and blind to the others': the first child
@@ -394,7 +393,6 @@ void children_alone(const HandTargetOptions& options, const Setup& setup, const 
   const std::vector<experiments::PartAgent>& maps = made.maps;
   HandKinematics& kinematics = *made.kinematics;
   const std::vector<Point>& hands = made.hands;
-  std::mt19937_64 ties(common::seed_stream(options.seed, "hand-trial-alone", t));
   const double start_s = controller.robot().time_s();
   int left = options.max_actions;
   std::vector<int> fixed;  // the children's chosen states so far
@@ -409,7 +407,7 @@ void children_alone(const HandTargetOptions& options, const Setup& setup, const 
       if (best < 0 || d < nearest) best = static_cast<int>(x), nearest = d;
     }
     const int goal = setup.child_states(best)[c];
-    left -= walk_child(controller, maps[c], setup.models[c].model, goal, left, ties);
+    left -= walk_child(controller, maps[c], setup.models[c].model, goal, left);
     fixed.push_back(maps[c].state_of_robot(setup.models[c].space(), controller.positions_deg()));
   }
   run.alone_steps = options.max_actions - left;
